@@ -1,0 +1,7 @@
+# eval: pure functions over recorded runs — events, strides, chaos, statistics, reports.
+add_library(hopeval
+  record.cpp
+)
+add_library(hopbench::eval ALIAS hopeval)
+target_include_directories(hopeval PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(hopeval PUBLIC hopterrain PRIVATE hopbench_warnings)

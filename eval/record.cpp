@@ -1,0 +1,28 @@
+// record.cpp: names of outcomes and fall causes as they appear in the CSVs.
+#include "record.h"
+
+namespace hop {
+
+const char* to_string(Outcome o) {
+  switch (o) {
+    case Outcome::completed: return "completed";
+    case Outcome::fell: return "fell";
+    case Outcome::stalled: return "stalled";
+    case Outcome::sim_error: return "sim_error";
+  }
+  return "?";
+}
+
+const char* to_string(FallCause c) {
+  switch (c) {
+    case FallCause::none: return "";
+    case FallCause::body_contact: return "body_contact";
+    case FallCause::tilt: return "tilt";
+    case FallCause::collapse: return "collapse";
+    case FallCause::stall: return "stall";
+    case FallCause::sim_error: return "sim_error";
+  }
+  return "?";
+}
+
+}  // namespace hop

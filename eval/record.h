@@ -1,0 +1,70 @@
+// record.h: what one simulated run records for the evaluator.
+//
+// The simulator (src/) fills a RunRecord; everything in eval/ is a pure function of it (and of the
+// terrain and the [eval] thresholds). One ServoSample per physics step.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hop {
+
+enum class Outcome : std::uint8_t { completed, fell, stalled, sim_error };
+enum class FallCause : std::uint8_t { none, body_contact, tilt, collapse, stall, sim_error };
+
+const char* to_string(Outcome o);    ///< "completed", "fell", "stalled", "sim_error"
+const char* to_string(FallCause c);  ///< "", "body_contact", "tilt", "collapse", "stall", "sim_error"
+
+/// Bits of ServoSample::flags.
+enum SampleFlag : std::uint8_t {
+  kFootContact = 1u << 0,  ///< the foot carries load (normal force above the touchdown threshold)
+  kTbClipped = 1u << 1,    ///< the anti-slip constraint clipped the balance torque this step
+  kArmTouch = 1u << 2,     ///< the balance arm (body) touches the ground or an obstacle
+  kStanceLaw = 1u << 3,    ///< the controller's stance PD law is the one in force
+  kObstacle = 1u << 4,     ///< the foot's main contact is on an obstacle, not the ground
+};
+
+/// One physics step (the servo rate). Positions in metres, angles in radians, forces in newtons.
+struct ServoSample {
+  double t = 0;             ///< simulated time, s
+  float hip_x = 0;          ///< hip position
+  float hip_y = 0;
+  float body_pitch = 0;     ///< balance-arm angle from level, rad (counter-clockwise positive)
+  float leg_angle = 0;      ///< leg angle from vertical, rad (counter-clockwise positive)
+  float foot_x = 0;         ///< foot's main contact point (the one with the largest normal force);
+  float foot_y = 0;         ///< foot reference point when not in contact
+  float fn = 0;             ///< total ground reaction on the foot, normal to the ground under it, >= 0
+  float ft = 0;             ///< total ground reaction on the foot, tangential (signed, +x along ground)
+  float slip_speed = 0;     ///< tangential speed of the main contact point relative to the ground, signed
+  float tb_cmd = 0;         ///< balance torque the locomotion controller asked for, N·m
+  float tb_applied = 0;     ///< balance torque applied after the anti-slip constraint, N·m
+  float fh = 0;             ///< leg axial force (spring + hop actuator), N
+  float ground_angle_est = 0;  ///< the foot's own estimate of the ground slope, rad
+  std::int32_t segment = -1;   ///< terrain segment under the main contact (or under the hip), -1 none
+  std::uint8_t flags = 0;      ///< SampleFlag bits
+};
+
+/// How a run ended.
+struct RunEnd {
+  Outcome outcome = Outcome::completed;
+  FallCause cause = FallCause::none;
+  double fall_time_s = 0;  ///< time of the fall (or sim_error), s; 0 when none
+  double fall_x_m = 0;     ///< hip x at the fall, m
+  double sim_time_s = 0;   ///< simulated time when the run ended, s
+  std::string message;     ///< for sim_error: what went wrong (ODE message, NaN, energy)
+};
+
+/// Everything the evaluator needs from one (terrain, foot, variant) run.
+struct RunRecord {
+  int terrain = 0;
+  std::string terrain_class;
+  char foot = 'A';
+  std::string variant = "base";
+  double dt = 0.001;                 ///< physics step, s
+  double start_x = 0;                ///< hip x at t = 0, m
+  std::vector<ServoSample> samples;  ///< one per physics step, in time order
+  RunEnd end;
+};
+
+}  // namespace hop

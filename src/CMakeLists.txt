@@ -1,0 +1,27 @@
+# hopcore: config, hopper model, controller, simulation and batch runner (no CLI library here).
+add_library(hopcore
+  # --- config (key table, TOML) ---
+  config.cpp
+  config_keys_batch.cpp
+  config_keys_terrain.cpp
+  config_keys_hopper.cpp
+  config_keys_eval.cpp
+  # --- simulation (ODE hopper, controller, feet) ---
+  # --- batch runner ---
+)
+add_library(hopbench::core ALIAS hopcore)
+target_include_directories(hopcore PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(hopcore
+  PUBLIC hopterrain hopeval PkgConfig::ODE Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE hopbench_warnings tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+
+configure_file(version.h.in ${CMAKE_BINARY_DIR}/generated/version.h @ONLY)
+
+# the executable: the only target that sees CLI11
+add_executable(hopbench
+  main.cpp
+)
+target_include_directories(hopbench PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(hopbench PRIVATE hopcore CLI11::CLI11 nlohmann_json::nlohmann_json
+                      tomlplusplus::tomlplusplus hopbench_warnings)
+set_target_properties(hopbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,543 @@
+// config.cpp: the key table, the TOML reader (toml++), --set, variants and the resolved writer.
+#include "config.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+namespace hop {
+
+// --- builders ---------------------------------------------------------------------------------
+
+KeyDef real_key(const char* name, const char* unit, double lo, double hi, const char* doc,
+                double& (*field)(Config&)) {
+  KeyDef k;
+  k.name = name;
+  k.type = KeyType::Real;
+  k.unit = unit;
+  k.min = lo;
+  k.max = hi;
+  k.doc = doc;
+  k.real_field = field;
+  return k;
+}
+
+KeyDef int_key(const char* name, const char* unit, int lo, int hi, const char* doc,
+               int& (*field)(Config&)) {
+  KeyDef k;
+  k.name = name;
+  k.type = KeyType::Int;
+  k.unit = unit;
+  k.min = lo;
+  k.max = hi;
+  k.doc = doc;
+  k.int_field = field;
+  return k;
+}
+
+KeyDef bool_key(const char* name, const char* doc, bool& (*field)(Config&)) {
+  KeyDef k;
+  k.name = name;
+  k.type = KeyType::Bool;
+  k.doc = doc;
+  k.bool_field = field;
+  return k;
+}
+
+KeyDef choice_key(const char* name, std::vector<std::string> choices, const char* doc,
+                  std::string& (*field)(Config&)) {
+  KeyDef k;
+  k.name = name;
+  k.type = KeyType::Choice;
+  k.doc = doc;
+  k.choices = std::move(choices);
+  k.string_field = field;
+  return k;
+}
+
+KeyDef variant_ok(KeyDef k) {
+  k.in_variants = true;
+  return k;
+}
+
+const std::vector<KeyDef>& key_table() {
+  static const std::vector<KeyDef> table = [] {
+    std::vector<KeyDef> keys;
+    add_batch_keys(keys);
+    add_terrain_keys(keys);
+    add_hopper_keys(keys);
+    add_eval_keys(keys);
+    return keys;
+  }();
+  return table;
+}
+
+const KeyDef* find_key(const std::string& name) {
+  for (const KeyDef& k : key_table())
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+// --- helpers ----------------------------------------------------------------------------------
+
+namespace {
+
+const char* type_name(KeyType t) {
+  switch (t) {
+    case KeyType::Bool: return "boolean";
+    case KeyType::Int: return "integer";
+    case KeyType::Real: return "number";
+    case KeyType::Choice: return "string";
+    case KeyType::StringList: return "list of strings";
+    case KeyType::RealOrAdaptive: return "number or \"adaptive\"";
+    case KeyType::Seed: return "non-negative integer";
+  }
+  return "?";
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string unknown_key_message(const std::string& key) {
+  std::string best;
+  std::size_t best_d = 1000;
+  for (const KeyDef& k : key_table()) {
+    std::size_t d = edit_distance(key, k.name);
+    if (d < best_d) best_d = d, best = k.name;
+  }
+  std::string msg = "unknown key '" + key + "'";
+  if (best_d <= 3) msg += " (did you mean '" + best + "'?)";
+  return msg;
+}
+
+std::string format_real(double v) {
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  std::string s(buf, r.ptr);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // keep it a TOML float
+  return s;
+}
+
+std::string format_range(const KeyDef& k) {
+  if (k.type == KeyType::Int) return "[" + std::to_string(static_cast<long long>(k.min)) + ", " +
+                                     std::to_string(static_cast<long long>(k.max)) + "]";
+  return "[" + format_real(k.min) + ", " + format_real(k.max) + "]";
+}
+
+std::string quote(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream in(s);
+  while (std::getline(in, item, ',')) {
+    auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
+    out.push_back(b == std::string::npos ? std::string() : item.substr(b, e - b + 1));
+  }
+  return out;
+}
+
+bool parse_real(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size();
+}
+
+bool parse_int(const std::string& s, std::int64_t& out) {
+  if (s.empty()) return false;
+  auto r = std::from_chars(s.data(), s.data() + s.size(), out);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+// a --set value, typed by the key it is for
+Value value_from_string(const KeyDef& k, const std::string& s, const std::string& where) {
+  auto bad = [&] {
+    return ConfigError(where + ": key '" + k.name + "': '" + s + "' is not a " + type_name(k.type));
+  };
+  switch (k.type) {
+    case KeyType::Bool:
+      if (s == "true") return true;
+      if (s == "false") return false;
+      throw bad();
+    case KeyType::Int:
+    case KeyType::Seed: {
+      std::int64_t v;
+      if (!parse_int(s, v)) throw bad();
+      return v;
+    }
+    case KeyType::Real: {
+      double v;
+      if (!parse_real(s, v)) throw bad();
+      return v;
+    }
+    case KeyType::RealOrAdaptive: {
+      if (s == "adaptive" || s == "\"adaptive\"") return std::string("adaptive");
+      double v;
+      if (!parse_real(s, v)) throw bad();
+      return v;
+    }
+    case KeyType::Choice: {
+      std::string v = s;
+      if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
+      return v;
+    }
+    case KeyType::StringList: return split_list(s);
+  }
+  throw bad();
+}
+
+// a TOML node as a Value; nullopt-like error message when it is of no supported type
+bool value_from_node(const toml::node& n, Value& out) {
+  if (auto b = n.as_boolean()) return out = b->get(), true;
+  if (auto i = n.as_integer()) return out = i->get(), true;
+  if (auto f = n.as_floating_point()) return out = f->get(), true;
+  if (auto s = n.as_string()) return out = s->get(), true;
+  if (auto a = n.as_array()) {
+    std::vector<std::string> list;
+    for (const toml::node& e : *a) {
+      auto s = e.as_string();
+      if (!s) return false;
+      list.push_back(s->get());
+    }
+    out = std::move(list);
+    return true;
+  }
+  return false;
+}
+
+std::string where_line(const std::string& file, const toml::node& n) {
+  return file + ":" + std::to_string(n.source().begin.line);
+}
+
+// every leaf under `t` as (dotted key, node)
+void flatten(const toml::table& t, const std::string& prefix,
+             std::vector<std::pair<std::string, const toml::node*>>& out) {
+  for (auto&& [k, v] : t) {
+    std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (auto sub = v.as_table())
+      flatten(*sub, key, out);
+    else
+      out.emplace_back(key, &v);
+  }
+}
+
+}  // namespace
+
+// --- setting keys -----------------------------------------------------------------------------
+
+void set_key(Config& c, const std::string& key, const Value& v, const std::string& where) {
+  const KeyDef* k = find_key(key);
+  if (!k) throw ConfigError(where + ": " + unknown_key_message(key));
+  auto fail = [&](const std::string& why) { return ConfigError(where + ": key '" + key + "': " + why); };
+  auto wrong_type = [&] { return fail(std::string("expected a ") + type_name(k->type)); };
+  auto check_range = [&](double x) {
+    if (!std::isfinite(x)) throw fail("value is not a finite number");
+    if (x < k->min || x > k->max)
+      throw fail("value " + format_real(x) + " is out of range " + format_range(*k) +
+                 (k->unit.empty() || k->unit == "1" ? "" : " " + k->unit));
+  };
+  switch (k->type) {
+    case KeyType::Bool:
+      if (!std::holds_alternative<bool>(v)) throw wrong_type();
+      k->bool_field(c) = std::get<bool>(v);
+      return;
+    case KeyType::Int: {
+      if (!std::holds_alternative<std::int64_t>(v)) throw wrong_type();
+      auto x = std::get<std::int64_t>(v);
+      check_range(static_cast<double>(x));
+      k->int_field(c) = static_cast<int>(x);
+      return;
+    }
+    case KeyType::Seed: {
+      if (!std::holds_alternative<std::int64_t>(v)) throw wrong_type();
+      auto x = std::get<std::int64_t>(v);
+      if (x < 0) throw fail("seed must be >= 0");
+      k->seed_field(c) = static_cast<std::uint64_t>(x);
+      return;
+    }
+    case KeyType::Real:
+    case KeyType::RealOrAdaptive: {
+      double x;
+      if (std::holds_alternative<double>(v))
+        x = std::get<double>(v);
+      else if (std::holds_alternative<std::int64_t>(v))
+        x = static_cast<double>(std::get<std::int64_t>(v));
+      else if (k->type == KeyType::RealOrAdaptive && std::holds_alternative<std::string>(v)) {
+        if (std::get<std::string>(v) != "adaptive") throw wrong_type();
+        k->adaptive_flag(c) = true;
+        return;
+      } else
+        throw wrong_type();
+      check_range(x);
+      k->real_field(c) = x;
+      if (k->type == KeyType::RealOrAdaptive) k->adaptive_flag(c) = false;
+      return;
+    }
+    case KeyType::Choice: {
+      if (!std::holds_alternative<std::string>(v)) throw wrong_type();
+      const auto& s = std::get<std::string>(v);
+      if (std::find(k->choices.begin(), k->choices.end(), s) == k->choices.end()) {
+        std::string list;
+        for (auto& ch : k->choices) list += (list.empty() ? "" : ", ") + ch;
+        throw fail("'" + s + "' is not one of " + list);
+      }
+      k->string_field(c) = s;
+      return;
+    }
+    case KeyType::StringList: {
+      std::vector<std::string> list;
+      if (std::holds_alternative<std::vector<std::string>>(v))
+        list = std::get<std::vector<std::string>>(v);
+      else if (std::holds_alternative<std::string>(v))
+        list = split_list(std::get<std::string>(v));
+      else
+        throw wrong_type();
+      if (list.empty()) throw fail("list is empty");
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        if (!k->choices.empty() &&
+            std::find(k->choices.begin(), k->choices.end(), list[i]) == k->choices.end())
+          throw fail("'" + list[i] + "' is not allowed");
+        for (std::size_t j = 0; j < i; ++j)
+          if (list[j] == list[i]) throw fail("'" + list[i] + "' is listed twice");
+      }
+      k->list_field(c) = list;
+      return;
+    }
+  }
+}
+
+void apply_setting(Config& c, const std::string& kv, const std::string& where) {
+  auto eq = kv.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ConfigError(where + ": '" + kv + "' is not KEY=VALUE");
+  std::string key = kv.substr(0, eq), val = kv.substr(eq + 1);
+  const KeyDef* k = find_key(key);
+  if (!k) throw ConfigError(where + ": " + unknown_key_message(key));
+  set_key(c, key, value_from_string(*k, val, where), where);
+  // a --set on a variant key applies to every variant: it overrides the variants' own value
+  for (Variant& var : c.variants)
+    var.overrides.erase(std::remove_if(var.overrides.begin(), var.overrides.end(),
+                                       [&](auto& o) { return o.first == key; }),
+                        var.overrides.end());
+}
+
+Config resolve_variant(const Config& base, const Variant& v) {
+  Config c = base;
+  for (const auto& [key, val] : v.overrides) set_key(c, key, val, "variant '" + v.name + "'");
+  c.variants = {v};
+  return c;
+}
+
+void validate(const Config& c, const std::string& where) {
+  if (c.variants.empty()) throw ConfigError(where + ": at least one variant is needed");
+  for (std::size_t i = 0; i < c.variants.size(); ++i) {
+    const std::string& n = c.variants[i].name;
+    if (n.empty()) throw ConfigError(where + ": variant " + std::to_string(i + 1) + " has no name");
+    for (char ch : n)
+      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
+        throw ConfigError(where + ": variant name '" + n +
+                          "' may hold only letters, digits, '_' and '-'");
+    for (std::size_t j = 0; j < i; ++j)
+      if (c.variants[j].name == n) throw ConfigError(where + ": variant name '" + n + "' is used twice");
+  }
+  for (const Variant& v : c.variants) (void)resolve_variant(c, v);  // each override must be valid
+}
+
+// --- reading ----------------------------------------------------------------------------------
+
+Config default_config() { return Config{}; }
+
+Config load_config(const std::string& path) {
+  toml::table doc;
+  try {
+    doc = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::string what(e.description());
+    if (e.source().begin.line == 0 && e.source().begin.column == 0)
+      throw ConfigError(path + ": " + what);
+    throw ConfigError(path + ":" + std::to_string(e.source().begin.line) + ":" +
+                      std::to_string(e.source().begin.column) + ": " + what);
+  }
+  Config c = default_config();
+  std::vector<std::pair<std::string, const toml::node*>> leaves;
+  const toml::array* variants = nullptr;
+  for (auto&& [k, v] : doc) {
+    if (k.str() == "variants") {
+      variants = v.as_array();
+      if (!variants || !variants->is_array_of_tables())
+        throw ConfigError(where_line(path, v) + ": 'variants' must be written as [[variants]] tables");
+      continue;
+    }
+    if (auto t = v.as_table())
+      flatten(*t, std::string(k.str()), leaves);
+    else
+      leaves.emplace_back(std::string(k.str()), &v);
+  }
+  for (const auto& [key, node] : leaves) {
+    Value val;
+    if (!value_from_node(*node, val))
+      throw ConfigError(where_line(path, *node) + ": key '" + key + "': unsupported value type");
+    set_key(c, key, val, where_line(path, *node));
+  }
+  if (variants) {
+    c.variants.clear();
+    for (const toml::node& vn : *variants) {
+      const toml::table& vt = *vn.as_table();
+      Variant var;
+      var.name.clear();
+      std::vector<std::pair<std::string, const toml::node*>> ov;
+      flatten(vt, "", ov);
+      for (const auto& [key, node] : ov) {
+        std::string w = where_line(path, *node);
+        if (key == "name") {
+          auto s = node->as_string();
+          if (!s) throw ConfigError(w + ": variant 'name' must be a string");
+          var.name = s->get();
+          continue;
+        }
+        const KeyDef* kd = find_key(key);
+        if (!kd) throw ConfigError(w + ": variant: " + unknown_key_message(key));
+        if (!kd->in_variants)
+          throw ConfigError(w + ": variant: key '" + key + "' cannot be varied within a batch");
+        Value val;
+        if (!value_from_node(*node, val))
+          throw ConfigError(w + ": key '" + key + "': unsupported value type");
+        Config probe = c;
+        set_key(probe, key, val, w);  // validates type and range with the line number
+        var.overrides.emplace_back(key, val);
+      }
+      if (var.name.empty())
+        throw ConfigError(where_line(path, vn) + ": every [[variants]] table needs a name");
+      c.variants.push_back(std::move(var));
+    }
+  }
+  validate(c, path);
+  return c;
+}
+
+// --- writing ----------------------------------------------------------------------------------
+
+namespace {
+
+std::string format_value(const Value& v) {
+  struct {
+    std::string operator()(bool b) const { return b ? "true" : "false"; }
+    std::string operator()(std::int64_t i) const { return std::to_string(i); }
+    std::string operator()(double d) const { return format_real(d); }
+    std::string operator()(const std::string& s) const { return quote(s); }
+    std::string operator()(const std::vector<std::string>& l) const {
+      std::string out = "[";
+      for (std::size_t i = 0; i < l.size(); ++i) out += (i ? ", " : "") + quote(l[i]);
+      return out + "]";
+    }
+  } f;
+  return std::visit(f, v);
+}
+
+Value get_value(const KeyDef& k, const Config& cc) {
+  Config& c = const_cast<Config&>(cc);  // accessors are shared by get and set; nothing is written
+  switch (k.type) {
+    case KeyType::Bool: return k.bool_field(c);
+    case KeyType::Int: return static_cast<std::int64_t>(k.int_field(c));
+    case KeyType::Seed: return static_cast<std::int64_t>(k.seed_field(c));
+    case KeyType::Real: return k.real_field(c);
+    case KeyType::RealOrAdaptive:
+      if (k.adaptive_flag(c)) return std::string("adaptive");
+      return k.real_field(c);
+    case KeyType::Choice: return k.string_field(c);
+    case KeyType::StringList: return k.list_field(c);
+  }
+  return false;
+}
+
+}  // namespace
+
+std::string to_toml(const Config& c) {
+  // group keys by section (all but the last dotted component), in order of first appearance
+  std::vector<std::string> sections;
+  std::map<std::string, std::vector<const KeyDef*>> by_section;
+  for (const KeyDef& k : key_table()) {
+    std::string sec = k.name.substr(0, k.name.rfind('.'));
+    if (!by_section.count(sec)) sections.push_back(sec);
+    by_section[sec].push_back(&k);
+  }
+  std::string out;
+  for (const std::string& sec : sections) {
+    out += "[" + sec + "]\n";
+    for (const KeyDef* k : by_section[sec])
+      out += k->name.substr(sec.size() + 1) + " = " + format_value(get_value(*k, c)) + "\n";
+    out += "\n";
+  }
+  for (const Variant& v : c.variants) {
+    out += "[[variants]]\nname = " + quote(v.name) + "\n";
+    for (const auto& [key, val] : v.overrides) out += key + " = " + format_value(val) + "\n";
+    out += "\n";
+  }
+  return out;
+}
+
+std::string config_hash(const Config& c) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
+  for (unsigned char ch : to_toml(c)) h = (h ^ ch) * 1099511628211ull;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::string config_markdown() {
+  Config d = default_config();
+  std::string out =
+      "# Configuration keys\n\n"
+      "Generated by `hopbench config --markdown` from the key table in `src/config_keys_*.cpp`; "
+      "do not edit by hand.\n\n"
+      "Every key can be set in a TOML file (`[section]` then `key = value`), on the command line "
+      "with `--set section.key=value`, and — where marked — per variant in `[[variants]]`. "
+      "Unknown keys, wrong types and values out of range are errors (exit 2) naming file, line "
+      "and key.\n";
+  std::string section;
+  for (const KeyDef& k : key_table()) {
+    std::string sec = k.name.substr(0, k.name.rfind('.'));
+    std::string top = sec.substr(0, sec.find('.'));
+    if (top != section) {
+      section = top;
+      out += "\n## [" + top + "]\n\n| key | type | unit | range | default | variants | description |\n"
+             "|---|---|---|---|---|---|---|\n";
+    }
+    std::string range;
+    if (k.type == KeyType::Int || k.type == KeyType::Real || k.type == KeyType::RealOrAdaptive)
+      range = format_range(k);
+    else if (!k.choices.empty()) {
+      for (auto& ch : k.choices) range += (range.empty() ? "" : ", ") + ch;
+    }
+    std::string def = format_value(get_value(k, d));
+    std::string doc = k.doc;
+    std::replace(doc.begin(), doc.end(), '|', '/');
+    out += "| `" + k.name + "` | " + type_name(k.type) + " | " + k.unit + " | " + range + " | `" + def +
+           "` | " + (k.in_variants ? "yes" : "") + " | " + doc + " |\n";
+  }
+  return out;
+}
+
+}  // namespace hop

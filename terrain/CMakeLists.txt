@@ -1,0 +1,8 @@
+# terrain: the generator and terrain geometry; the only library that includes CGAL.
+# CGAL translation units are expensive (20-40 s, >1 GB): keep them few and build them without -g.
+add_library(hopterrain
+  terrain.cpp
+)
+add_library(hopbench::terrain ALIAS hopterrain)
+target_include_directories(hopterrain PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(hopterrain PRIVATE hopbench_warnings)

@@ -1,0 +1,51 @@
+// terrain.cpp: queries on the bare profile (binary search on x; no CGAL needed for these).
+#include "terrain.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hop {
+
+int segment_index_at(const Terrain& t, double x) {
+  if (t.segments.empty()) return -1;
+  // first segment whose x1 is beyond x
+  auto it = std::upper_bound(t.segments.begin(), t.segments.end(), x,
+                             [](double v, const Segment& s) { return v < s.x1; });
+  if (it == t.segments.end()) return static_cast<int>(t.segments.size()) - 1;
+  return static_cast<int>(it - t.segments.begin());
+}
+
+double ground_height_at(const Terrain& t, double x) {
+  int i = segment_index_at(t, x);
+  if (i < 0) return 0.0;
+  const Segment& s = t.segments[static_cast<std::size_t>(i)];
+  double u = (x - s.x0) / (s.x1 - s.x0);
+  u = std::clamp(u, 0.0, 1.0);
+  return s.y0 + u * (s.y1 - s.y0);
+}
+
+double ground_slope_at(const Terrain& t, double x) {
+  int i = segment_index_at(t, x);
+  if (i < 0) return 0.0;
+  const Segment& s = t.segments[static_cast<std::size_t>(i)];
+  return std::atan2(s.y1 - s.y0, s.x1 - s.x0);
+}
+
+ObstaclePose obstacle_pose_at(const Terrain& terrain, const Obstacle& o, double t) {
+  double x = o.x;
+  if (o.vx != 0.0 && o.travel > 0.0) {
+    // triangle wave: x, x+travel, x, x-travel, x, ... starting towards sign(vx)
+    double period = 4.0 * o.travel / std::fabs(o.vx);
+    double phase = std::fmod(t, period) / period;  // [0, 1)
+    double w = phase < 0.25 ? phase * 4.0 : phase < 0.75 ? 2.0 - phase * 4.0 : phase * 4.0 - 4.0;
+    x = o.x + (o.vx > 0 ? 1.0 : -1.0) * o.travel * w;
+  }
+  // rest on the highest ground under the box footprint
+  double half = 0.5 * o.width;
+  double y = std::max(ground_height_at(terrain, x - half), ground_height_at(terrain, x + half));
+  int i0 = segment_index_at(terrain, x - half), i1 = segment_index_at(terrain, x + half);
+  for (int i = i0 + 1; i >= 0 && i <= i1; ++i) y = std::max(y, terrain.segments[static_cast<std::size_t>(i)].y0);
+  return {x, y};
+}
+
+}  // namespace hop
