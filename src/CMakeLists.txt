@@ -8,9 +8,12 @@ add_library(hopcore
   config_keys_eval.cpp
   # --- simulation (ODE hopper, controller, feet) ---
   # --- batch runner ---
+  output.cpp
+  # batch.cpp  (enabled once the sim and eval interfaces land)
+  # commands.cpp
 )
 add_library(hopbench::core ALIAS hopcore)
-target_include_directories(hopcore PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(hopcore PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(hopcore
   PUBLIC hopterrain hopeval PkgConfig::ODE Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE hopbench_warnings tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)

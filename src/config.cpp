@@ -314,7 +314,7 @@ void set_key(Config& c, const std::string& key, const Value& v, const std::strin
         list = split_list(std::get<std::string>(v));
       else
         throw wrong_type();
-      if (list.empty()) throw fail("list is empty");
+      if (list.empty() && !k->choices.empty()) throw fail("list is empty");
       for (std::size_t i = 0; i < list.size(); ++i) {
         if (!k->choices.empty() &&
             std::find(k->choices.begin(), k->choices.end(), list[i]) == k->choices.end())
@@ -474,7 +474,7 @@ Value get_value(const KeyDef& k, const Config& cc) {
 
 }  // namespace
 
-std::string to_toml(const Config& c) {
+std::string to_toml(const Config& c, bool with_docs) {
   // group keys by section (all but the last dotted component), in order of first appearance
   std::vector<std::string> sections;
   std::map<std::string, std::vector<const KeyDef*>> by_section;
@@ -486,8 +486,16 @@ std::string to_toml(const Config& c) {
   std::string out;
   for (const std::string& sec : sections) {
     out += "[" + sec + "]\n";
-    for (const KeyDef* k : by_section[sec])
+    for (const KeyDef* k : by_section[sec]) {
+      if (with_docs) {
+        out += "# " + k->doc;
+        if (!k->unit.empty() && k->unit != "1") out += " [" + k->unit + "]";
+        if (k->type == KeyType::Int || k->type == KeyType::Real || k->type == KeyType::RealOrAdaptive)
+          out += ", range " + format_range(*k);
+        out += "\n";
+      }
       out += k->name.substr(sec.size() + 1) + " = " + format_value(get_value(*k, c)) + "\n";
+    }
     out += "\n";
   }
   for (const Variant& v : c.variants) {
@@ -499,8 +507,10 @@ std::string to_toml(const Config& c) {
 }
 
 std::string config_hash(const Config& c) {
+  Config copy = c;
+  copy.batch.threads = 0;
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
-  for (unsigned char ch : to_toml(c)) h = (h ^ ch) * 1099511628211ull;
+  for (unsigned char ch : to_toml(copy)) h = (h ^ ch) * 1099511628211ull;
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;

@@ -26,6 +26,7 @@ struct BatchParams {
   double duration_s = 40.0;       ///< simulated seconds per run at most, s, (0, 3600]
   std::vector<std::string> feet = {"A", "B", "C"};  ///< foot designs to run
   int threads = 0;                ///< worker threads, 0 = all cores
+  std::vector<std::string> terrain_files;  ///< user profiles to run instead of generated terrains
 };
 
 /// A config value as written in TOML or on the command line.
@@ -111,9 +112,10 @@ void set_key(Config& c, const std::string& key, const Value& v, const std::strin
 void validate(const Config& c, const std::string& where);
 /// The config with one variant's overrides applied.
 Config resolve_variant(const Config& base, const Variant& v);
-/// The resolved config as TOML, every key written (re-reading it gives the same Config).
-std::string to_toml(const Config& c);
-/// A stable hash (hex) of to_toml(c).
+/// The resolved config as TOML, every key written (re-reading it gives the same Config);
+/// with `with_docs`, a comment with unit, range and description above each key.
+std::string to_toml(const Config& c, bool with_docs = false);
+/// A stable hash (hex) of to_toml(c) with batch.threads left out (it does not change results).
 std::string config_hash(const Config& c);
 /// docs/config.md: every key with type, unit, range, default and doc.
 std::string config_markdown();

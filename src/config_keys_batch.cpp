@@ -22,6 +22,12 @@ void add_batch_keys(std::vector<KeyDef>& k) {
   feet.choices = {"A", "B", "C"};
   feet.list_field = [](Config& c) -> std::vector<std::string>& { return c.batch.feet; };
   k.push_back(feet);
+  KeyDef files;
+  files.name = "batch.terrain_files";
+  files.type = KeyType::StringList;
+  files.doc = "terrain profiles (CSV, format of terrains/T0000.csv) to run instead of generated ones";
+  files.list_field = [](Config& c) -> std::vector<std::string>& { return c.batch.terrain_files; };
+  k.push_back(files);
   k.push_back(int_key("batch.threads", "", 0, 4096, "worker threads; 0 = all cores",
                       [](Config& c) -> int& { return c.batch.threads; }));
 }
