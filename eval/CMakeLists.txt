@@ -1,6 +1,12 @@
 # eval: pure functions over recorded runs — events, strides, chaos, statistics, reports.
 add_library(hopeval
   record.cpp
+  chaos.cpp
+  stats.cpp
+  csv.cpp
+  evaluate.cpp
+  summary.cpp
+  regression.cpp
 )
 add_library(hopbench::eval ALIAS hopeval)
 target_include_directories(hopeval PUBLIC ${CMAKE_SOURCE_DIR})

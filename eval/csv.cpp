@@ -1,0 +1,269 @@
+// csv.cpp: column tables of runs, strides, events, summary and comparisons; cell formatting and
+// strict parsing.
+#include "csv.h"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <tuple>
+
+#include "csv_columns.h"
+
+namespace hop {
+
+namespace csv_detail {
+
+void append_real(std::string& out, double v, int precision, bool optional, const char* column) {
+  if (!std::isfinite(v)) {
+    if (optional) return;  // empty cell
+    throw CsvError(std::string("format: column ") + column + ": value is not finite");
+  }
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, precision);
+  if (res.ec != std::errc()) throw CsvError(std::string("format: column ") + column + ": value out of range");
+  std::string s(buf, res.ptr);
+  // "-0.000" -> "0.000": a sign on a rounded zero is noise
+  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  out += s;
+}
+
+void append_int(std::string& out, int v, bool optional) {
+  if (optional && v < 0) return;
+  char buf[16];
+  auto res = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, res.ptr);
+}
+
+void append_str(std::string& out, const std::string& v, const char* column) {
+  if (v.find_first_of(",\"\r\n") != std::string::npos)
+    throw CsvError(std::string("format: column ") + column + ": '" + v +
+                   "' contains a comma, quote or line break");
+  out += v;
+}
+
+int parse_int_cell(const std::string& cell, bool optional, const std::string& where, const char* column) {
+  if (cell.empty()) {
+    if (optional) return -1;
+    throw CsvError(where + ": column " + column + ": empty");
+  }
+  int v = 0;
+  auto res = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+  if (res.ec != std::errc() || res.ptr != cell.data() + cell.size() || (optional && v < 0))
+    throw CsvError(where + ": column " + column + ": not an integer: '" + cell + "'");
+  return v;
+}
+
+double parse_real_cell(const std::string& cell, bool optional, const std::string& where, const char* column) {
+  if (cell.empty()) {
+    if (optional) return std::numeric_limits<double>::quiet_NaN();
+    throw CsvError(where + ": column " + column + ": empty");
+  }
+  double v = 0;
+  auto res = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+  if (res.ec != std::errc() || res.ptr != cell.data() + cell.size() || !std::isfinite(v))
+    throw CsvError(where + ": column " + column + ": not a number: '" + cell + "'");
+  return v;
+}
+
+std::vector<std::string> split_line(const std::string& line) {
+  std::string l = line;
+  if (!l.empty() && l.back() == '\n') l.pop_back();
+  std::vector<std::string> cells;
+  std::size_t start = 0;
+  while (true) {
+    std::size_t comma = l.find(',', start);
+    if (comma == std::string::npos) {
+      cells.push_back(l.substr(start));
+      break;
+    }
+    cells.push_back(l.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return cells;
+}
+
+template <class Row>
+std::vector<Row> read_file(const std::vector<Column<Row>>& cols, const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CsvError(path + ": cannot open");
+  std::string line, want = header(cols);
+  want.pop_back();
+  if (!std::getline(in, line)) throw CsvError(path + ":1: empty file (expected the header)");
+  if (line != want) throw CsvError(path + ":1: header differs from '" + want + "'");
+  std::vector<Row> rows;
+  int n = 1;
+  while (std::getline(in, line)) {
+    ++n;
+    if (in.eof()) throw CsvError(path + ":" + std::to_string(n) + ": last line does not end with a newline");
+    rows.push_back(parse(cols, line, path + ":" + std::to_string(n)));
+  }
+  return rows;
+}
+
+}  // namespace csv_detail
+
+using namespace csv_detail;
+
+namespace {
+
+const std::vector<std::string> kOutcomes = {"completed", "fell", "stalled", "sim_error"};
+const std::vector<std::string> kCauses = {"", "body_contact", "tilt", "collapse", "stall", "sim_error"};
+const std::vector<std::string> kEventTypes = {"slip", "arm_touch", "torque_limit", "fall", "sim_error"};
+const std::vector<std::string> kVerdicts = {"a_better", "b_better", "no_difference"};
+
+const std::vector<Column<RunRow>>& run_cols() {
+  using R = RunRow;
+  static const std::vector<Column<R>> c = {
+      int_col<R>("terrain", &R::terrain),
+      str_col<R>("terrain_class", &R::terrain_class),
+      str_col<R>("foot", &R::foot),
+      str_col<R>("variant", &R::variant),
+      str_col<R>("outcome", &R::outcome, kOutcomes),
+      str_col<R>("fall_cause", &R::fall_cause, kCauses, true),
+      opt_real_col<R>("fall_time_s", 4, &R::fall_time_s),
+      opt_real_col<R>("fall_x_m", 4, &R::fall_x_m),
+      real_col<R>("sim_time_s", 4, &R::sim_time_s),
+      opt_real_col<R>("distance_m", 4, &R::distance_m),
+      int_col<R>("hops", &R::hops),
+      int_col<R>("slip_events", &R::slip_events),
+      real_col<R>("slip_distance_m", 5, &R::slip_distance_m),
+      int_col<R>("torque_limited_stances", &R::torque_limited_stances),
+      int_col<R>("arm_touches", &R::arm_touches),
+      opt_real_col<R>("max_friction_use", 4, &R::max_friction_use),
+      opt_real_col<R>("stride_mean_m", 4, &R::stride_mean_m),
+      opt_real_col<R>("stride_cv", 5, &R::stride_cv),
+      opt_real_col<R>("stride_return_slope", 4, &R::stride_return_slope),
+      opt_int_col<R>("stride_period", &R::stride_period),
+      opt_real_col<R>("stride_lyapunov", 4, &R::stride_lyapunov),
+      opt_real_col<R>("stride_sampen", 4, &R::stride_sampen),
+      opt_int_col<R>("chaotic", &R::chaotic),
+  };
+  return c;
+}
+
+const std::vector<Column<StrideRow>>& stride_cols() {
+  using R = StrideRow;
+  static const std::vector<Column<R>> c = {
+      int_col<R>("terrain", &R::terrain),
+      str_col<R>("foot", &R::foot),
+      str_col<R>("variant", &R::variant),
+      int_col<R>("stride", &R::stride),
+      real_col<R>("t_touchdown_s", 4, &R::t_touchdown_s),
+      real_col<R>("x_touchdown_m", 4, &R::x_touchdown_m),
+      real_col<R>("slope_deg", 3, &R::slope_deg),
+      opt_real_col<R>("ground_angle_error_deg", 3, &R::ground_angle_error_deg),
+      real_col<R>("length_m", kStrideLengthPrecision, &R::length_m),
+      real_col<R>("period_s", 4, &R::period_s),
+      opt_real_col<R>("apex_m", 4, &R::apex_m),
+      int_col<R>("slipped", &R::slipped),
+      int_col<R>("torque_limited", &R::torque_limited),
+      opt_real_col<R>("friction_use", 4, &R::friction_use),
+  };
+  return c;
+}
+
+const std::vector<Column<EventRow>>& event_cols() {
+  using R = EventRow;
+  static const std::vector<Column<R>> c = {
+      int_col<R>("terrain", &R::terrain),
+      str_col<R>("foot", &R::foot),
+      str_col<R>("variant", &R::variant),
+      real_col<R>("t_s", 4, &R::t_s),
+      real_col<R>("x_m", 4, &R::x_m),
+      int_col<R>("segment", &R::segment),
+      str_col<R>("type", &R::type, kEventTypes),
+      real_col<R>("value", 5, &R::value),
+  };
+  return c;
+}
+
+const std::vector<Column<SummaryRow>>& summary_cols() {
+  using R = SummaryRow;
+  static const std::vector<Column<R>> c = {
+      str_col<R>("foot", &R::foot),
+      str_col<R>("variant", &R::variant),
+      str_col<R>("terrain_class", &R::terrain_class),
+      int_col<R>("runs", &R::runs),
+      int_col<R>("falls", &R::falls),
+      opt_real_col<R>("fall_rate", 4, &R::fall_rate),
+      opt_real_col<R>("fall_ci_low", 4, &R::fall_ci_low),
+      opt_real_col<R>("fall_ci_high", 4, &R::fall_ci_high),
+      opt_real_col<R>("slips_per_100_hops", 3, &R::slips_per_100_hops),
+      opt_real_col<R>("torque_limited_share", 4, &R::torque_limited_share),
+      opt_real_col<R>("arm_touches_per_100_hops", 3, &R::arm_touches_per_100_hops),
+      opt_real_col<R>("mean_distance_m", 3, &R::mean_distance_m),
+      opt_real_col<R>("median_stride_cv", 5, &R::median_stride_cv),
+      opt_real_col<R>("chaotic_share", 4, &R::chaotic_share),
+      int_col<R>("sim_errors", &R::sim_errors),
+      int_col<R>("hops", &R::hops),
+  };
+  return c;
+}
+
+const std::vector<Column<ComparisonRow>>& comparison_cols() {
+  using R = ComparisonRow;
+  static const std::vector<Column<R>> c = {
+      str_col<R>("a", &R::a),
+      str_col<R>("b", &R::b),
+      str_col<R>("terrain_class", &R::terrain_class),
+      int_col<R>("pairs", &R::pairs),
+      int_col<R>("a_only_falls", &R::a_only_falls),
+      int_col<R>("b_only_falls", &R::b_only_falls),
+      int_col<R>("both_fall", &R::both_fall),
+      int_col<R>("neither", &R::neither),
+      real_col<R>("p_exact", 6, &R::p_exact),
+      real_col<R>("p_holm", 6, &R::p_holm),
+      str_col<R>("verdict", &R::verdict, kVerdicts),
+  };
+  return c;
+}
+
+}  // namespace
+
+std::string runs_csv_header() { return header(run_cols()); }
+std::string format_csv(const RunRow& r) { return format(run_cols(), r); }
+std::string strides_csv_header() { return header(stride_cols()); }
+std::string format_csv(const StrideRow& r) { return format(stride_cols(), r); }
+std::string events_csv_header() { return header(event_cols()); }
+std::string format_csv(const EventRow& r) { return format(event_cols(), r); }
+std::string summary_csv_header() { return header(summary_cols()); }
+std::string format_csv(const SummaryRow& r) { return format(summary_cols(), r); }
+std::string comparisons_csv_header() { return header(comparison_cols()); }
+std::string format_csv(const ComparisonRow& r) { return format(comparison_cols(), r); }
+
+RunRow parse_run_row(const std::string& line, const std::string& where) { return parse(run_cols(), line, where); }
+StrideRow parse_stride_row(const std::string& line, const std::string& where) {
+  return parse(stride_cols(), line, where);
+}
+EventRow parse_event_row(const std::string& line, const std::string& where) { return parse(event_cols(), line, where); }
+SummaryRow parse_summary_row(const std::string& line, const std::string& where) {
+  return parse(summary_cols(), line, where);
+}
+ComparisonRow parse_comparison_row(const std::string& line, const std::string& where) {
+  return parse(comparison_cols(), line, where);
+}
+
+std::vector<RunRow> read_runs_csv(const std::string& path) { return read_file(run_cols(), path); }
+std::vector<StrideRow> read_strides_csv(const std::string& path) { return read_file(stride_cols(), path); }
+std::vector<EventRow> read_events_csv(const std::string& path) { return read_file(event_cols(), path); }
+
+double csv_rounded(double v, int precision) {
+  if (!std::isfinite(v)) return v;
+  std::string s;
+  append_real(s, v, precision, false, "value");
+  return parse_real_cell(s, false, "round", "value");
+}
+
+bool run_order(const RunRow& a, const RunRow& b) {
+  return std::tie(a.terrain, a.foot, a.variant) < std::tie(b.terrain, b.foot, b.variant);
+}
+bool stride_order(const StrideRow& a, const StrideRow& b) {
+  return std::tie(a.terrain, a.foot, a.variant, a.stride) < std::tie(b.terrain, b.foot, b.variant, b.stride);
+}
+bool event_order(const EventRow& a, const EventRow& b) {
+  return std::tie(a.terrain, a.foot, a.variant, a.t_s, a.type, a.x_m) <
+         std::tie(b.terrain, b.foot, b.variant, b.t_s, b.type, b.x_m);
+}
+
+}  // namespace hop

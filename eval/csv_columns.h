@@ -1,0 +1,120 @@
+// csv_columns.h: the column-table machinery behind csv.cpp and regression.cpp (internal).
+//
+// Each CSV file is a table of columns: name, kind, precision and the row field it reads and
+// writes. Formatting and strict parsing both walk the same table, so they cannot drift apart.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "csv.h"
+
+namespace hop {
+namespace csv_detail {
+
+enum class Kind { Int, OptInt, Real, OptReal, Str };
+
+/// One column of a row type.
+template <class Row>
+struct Column {
+  const char* name;
+  Kind kind;
+  int precision = 0;                        ///< decimals for reals
+  int Row::*i = nullptr;
+  double Row::*d = nullptr;
+  std::string Row::*s = nullptr;
+  std::vector<std::string> choices = {};    ///< allowed strings; empty = any non-empty name
+  bool may_be_empty = false;                ///< Str: empty allowed
+};
+
+template <class Row>
+Column<Row> int_col(const char* n, int Row::*f) { Column<Row> c{n, Kind::Int}; c.i = f; return c; }
+template <class Row>
+Column<Row> opt_int_col(const char* n, int Row::*f) { Column<Row> c{n, Kind::OptInt}; c.i = f; return c; }
+template <class Row>
+Column<Row> real_col(const char* n, int prec, double Row::*f) { Column<Row> c{n, Kind::Real, prec}; c.d = f; return c; }
+template <class Row>
+Column<Row> opt_real_col(const char* n, int prec, double Row::*f) { Column<Row> c{n, Kind::OptReal, prec}; c.d = f; return c; }
+template <class Row>
+Column<Row> str_col(const char* n, std::string Row::*f, std::vector<std::string> choices = {}, bool may_be_empty = false) {
+  Column<Row> c{n, Kind::Str};
+  c.s = f;
+  c.choices = std::move(choices);
+  c.may_be_empty = may_be_empty;
+  return c;
+}
+
+// cell-level helpers (csv.cpp)
+void append_real(std::string& out, double v, int precision, bool optional, const char* column);
+void append_int(std::string& out, int v, bool optional);
+void append_str(std::string& out, const std::string& v, const char* column);
+int parse_int_cell(const std::string& cell, bool optional, const std::string& where, const char* column);
+double parse_real_cell(const std::string& cell, bool optional, const std::string& where, const char* column);
+std::vector<std::string> split_line(const std::string& line);
+
+template <class Row>
+std::string header(const std::vector<Column<Row>>& cols) {
+  std::string h;
+  for (std::size_t k = 0; k < cols.size(); ++k) {
+    if (k) h += ',';
+    h += cols[k].name;
+  }
+  h += '\n';
+  return h;
+}
+
+template <class Row>
+std::string format(const std::vector<Column<Row>>& cols, const Row& r) {
+  std::string out;
+  out.reserve(256);
+  for (std::size_t k = 0; k < cols.size(); ++k) {
+    const Column<Row>& c = cols[k];
+    if (k) out += ',';
+    switch (c.kind) {
+      case Kind::Int: append_int(out, r.*(c.i), false); break;
+      case Kind::OptInt: append_int(out, r.*(c.i), true); break;
+      case Kind::Real: append_real(out, r.*(c.d), c.precision, false, c.name); break;
+      case Kind::OptReal: append_real(out, r.*(c.d), c.precision, true, c.name); break;
+      case Kind::Str: append_str(out, r.*(c.s), c.name); break;
+    }
+  }
+  out += '\n';
+  return out;
+}
+
+template <class Row>
+Row parse(const std::vector<Column<Row>>& cols, const std::string& line, const std::string& where) {
+  std::vector<std::string> cells = split_line(line);
+  if (cells.size() != cols.size())
+    throw CsvError(where + ": expected " + std::to_string(cols.size()) + " columns, found " +
+                   std::to_string(cells.size()));
+  Row r;
+  for (std::size_t k = 0; k < cols.size(); ++k) {
+    const Column<Row>& c = cols[k];
+    const std::string& cell = cells[k];
+    switch (c.kind) {
+      case Kind::Int: r.*(c.i) = parse_int_cell(cell, false, where, c.name); break;
+      case Kind::OptInt: r.*(c.i) = parse_int_cell(cell, true, where, c.name); break;
+      case Kind::Real: r.*(c.d) = parse_real_cell(cell, false, where, c.name); break;
+      case Kind::OptReal: r.*(c.d) = parse_real_cell(cell, true, where, c.name); break;
+      case Kind::Str: {
+        if (cell.empty() && !c.may_be_empty) throw CsvError(where + ": column " + c.name + ": empty");
+        if (!c.choices.empty()) {
+          bool ok = false;
+          for (const std::string& ch : c.choices) ok = ok || ch == cell;
+          if (!ok) throw CsvError(where + ": column " + c.name + ": unknown value '" + cell + "'");
+        }
+        r.*(c.s) = cell;
+        break;
+      }
+    }
+  }
+  return r;
+}
+
+/// Reads a whole file: exact header, then one row per line (the last line ends with '\n').
+template <class Row>
+std::vector<Row> read_file(const std::vector<Column<Row>>& cols, const std::string& path);
+
+}  // namespace csv_detail
+}  // namespace hop

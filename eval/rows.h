@@ -1,0 +1,105 @@
+// rows.h: one struct per CSV row of the output directory (spec section 6), fields in column order.
+//
+// Undefined values are NaN (reals) and -1 (the integers stride_period and chaotic); they are
+// written as empty cells. Extra columns beyond the spec's key columns come last and are marked.
+#pragma once
+
+#include <string>
+
+namespace hop {
+
+/// runs.csv: one (terrain, foot, variant) run.
+struct RunRow {
+  int terrain = 0;
+  std::string terrain_class;
+  std::string foot;
+  std::string variant;
+  std::string outcome;             ///< completed, fell, stalled, sim_error
+  std::string fall_cause;          ///< "", body_contact, tilt, collapse, stall, sim_error
+  double fall_time_s = 0;          ///< s; NaN when the run did not end by a fall or sim_error
+  double fall_x_m = 0;             ///< hip x at the fall, m; NaN when none
+  double sim_time_s = 0;           ///< s
+  double distance_m = 0;           ///< hip x at end minus at start, m; NaN without samples
+  int hops = 0;                    ///< touchdowns
+  int slip_events = 0;
+  double slip_distance_m = 0;      ///< total slip distance over all slip events, m
+  int torque_limited_stances = 0;
+  int arm_touches = 0;             ///< episodes of the arm-touch flag
+  double max_friction_use = 0;     ///< max over stances of peak |Ft|/Fn; NaN without a loaded stance
+  double stride_mean_m = 0;        ///< NaN without strides
+  double stride_cv = 0;            ///< NaN when too few strides (eval.stride_min_n)
+  double stride_return_slope = 0;  ///< NaN when too few strides
+  int stride_period = -1;          ///< 1..period_max, 0 aperiodic, -1 undefined
+  double stride_lyapunov = 0;      ///< per stride; NaN when too few strides (eval.lyapunov_min_n)
+  double stride_sampen = 0;        ///< NaN when too few strides (eval.sampen_min_n) or undefined
+  int chaotic = -1;                ///< 1 / 0, -1 undefined
+};
+
+/// strides.csv: one stride, from one touchdown to the next.
+struct StrideRow {
+  int terrain = 0;
+  std::string foot;
+  std::string variant;
+  int stride = 0;                      ///< 0-based within the run
+  double t_touchdown_s = 0;            ///< s
+  double x_touchdown_m = 0;            ///< foot contact point x at touchdown, m
+  double slope_deg = 0;                ///< true ground slope at the touchdown point, deg
+  double ground_angle_error_deg = 0;   ///< foot's estimate (early-stance mean) minus true slope, deg; NaN if none
+  double length_m = 0;                 ///< x of the next touchdown minus this one, m (signed)
+  double period_s = 0;                 ///< time to the next touchdown, s
+  double apex_m = 0;                   ///< max hip height above the ground in the stride's flight, m; NaN if no flight sample
+  int slipped = 0;                     ///< 1 when the stride's stance had a slip event
+  int torque_limited = 0;              ///< 1 when Tb was clipped in the stride's stance
+  // --- extra columns ---
+  double friction_use = 0;             ///< peak |Ft|/Fn in the stance (Fn above eval.friction_fn_floor); NaN if none
+};
+
+/// events.csv: one event.
+struct EventRow {
+  int terrain = 0;
+  std::string foot;
+  std::string variant;
+  double t_s = 0;      ///< s, start of the episode
+  double x_m = 0;      ///< m, foot x (slip, torque_limit) or hip x (arm_touch, fall, sim_error)
+  int segment = -1;    ///< terrain segment, -1 none
+  std::string type;    ///< slip, arm_touch, torque_limit, fall, sim_error
+  double value = 0;    ///< slip: distance m; arm_touch, torque_limit: duration s; fall, sim_error: cause code
+};
+
+/// summary.csv: one (foot, variant, terrain_class) group; terrain_class "all" = every class.
+struct SummaryRow {
+  std::string foot;
+  std::string variant;
+  std::string terrain_class;
+  int runs = 0;                       ///< every run of the group, sim_error included
+  int falls = 0;                      ///< outcome fell or stalled
+  double fall_rate = 0;               ///< falls / (runs - sim_errors); NaN when no such run
+  double fall_ci_low = 0;             ///< Wilson 95 %
+  double fall_ci_high = 0;
+  double slips_per_100_hops = 0;      ///< over runs that are not sim_error; NaN without hops
+  double torque_limited_share = 0;    ///< torque-limited stances / hops
+  double arm_touches_per_100_hops = 0;
+  double mean_distance_m = 0;
+  double median_stride_cv = 0;        ///< over runs with a defined CV; NaN when none
+  double chaotic_share = 0;           ///< chaotic / runs with a defined flag; NaN when none
+  // --- extra columns ---
+  int sim_errors = 0;                 ///< runs with outcome sim_error (left out of every rate)
+  int hops = 0;                       ///< total hops of the non-sim_error runs
+};
+
+/// comparisons.csv: one pair of (foot, variant) labels on one terrain class, paired by terrain.
+struct ComparisonRow {
+  std::string a;              ///< label FOOT/VARIANT, a < b
+  std::string b;
+  std::string terrain_class;
+  int pairs = 0;              ///< terrains where both ran and neither ended in sim_error
+  int a_only_falls = 0;
+  int b_only_falls = 0;
+  int both_fall = 0;
+  int neither = 0;
+  double p_exact = 0;         ///< McNemar exact, two-sided
+  double p_holm = 0;          ///< Holm-adjusted across the pairs of this terrain class
+  std::string verdict;        ///< a_better, b_better, no_difference
+};
+
+}  // namespace hop

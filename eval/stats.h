@@ -1,0 +1,26 @@
+// stats.h: fall-rate intervals and paired tests (spec section 8).
+#pragma once
+
+#include <vector>
+
+namespace hop {
+
+/// A confidence interval [low, high]; both NaN when undefined.
+struct Interval {
+  double low, high;
+};
+
+/// Wilson score interval for a binomial proportion successes / n at the normal quantile z
+/// (1.96 = 95 %). n = 0 gives NaN bounds; 0 and n successes give exactly 0 and 1 at the ends.
+Interval wilson_interval(int successes, int n, double z = 1.959963984540054);
+
+/// McNemar's exact test, two-sided: with b and c the discordant counts, p = min(1, 2 P(X <= min(b, c)))
+/// for X ~ Binomial(b + c, 1/2). 1 when b + c = 0. Exact for any size (log-space sums).
+double mcnemar_exact_p(int b, int c);
+
+/// Holm's step-down adjustment of a family of p-values, returned in the input order:
+/// sorted ascending, p'(i) = max over j <= i of min(1, (m - j) p(j)) (j from 0). NaN entries stay NaN
+/// and do not count in m.
+std::vector<double> holm_adjust(const std::vector<double>& p);
+
+}  // namespace hop

@@ -1,0 +1,166 @@
+// summary.cpp: summary rows and paired comparisons of (foot, variant) labels.
+#include "summary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <tuple>
+
+#include "stats.h"
+
+namespace hop {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+const std::string kAll = "all";
+
+double median(std::vector<double> v) {
+  if (v.empty()) return kNaN;
+  std::sort(v.begin(), v.end());
+  std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// running totals of one summary group
+struct Acc {
+  int runs = 0, falls = 0, sim_errors = 0, valid = 0;
+  long long hops = 0, slips = 0, limited = 0, touches = 0;
+  double distance = 0;
+  int distance_n = 0, chaotic = 0, chaotic_n = 0;
+  std::vector<double> cvs;
+
+  void add(const RunRow& r) {
+    ++runs;
+    if (is_sim_error(r)) {
+      ++sim_errors;
+      return;
+    }
+    ++valid;
+    if (is_fall(r)) ++falls;
+    hops += r.hops;
+    slips += r.slip_events;
+    limited += r.torque_limited_stances;
+    touches += r.arm_touches;
+    if (std::isfinite(r.distance_m)) distance += r.distance_m, ++distance_n;
+    if (std::isfinite(r.stride_cv)) cvs.push_back(r.stride_cv);
+    if (r.chaotic >= 0) chaotic += r.chaotic, ++chaotic_n;
+  }
+};
+
+}  // namespace
+
+std::string run_label(const std::string& foot, const std::string& variant) { return foot + "/" + variant; }
+bool is_fall(const RunRow& r) { return r.outcome == "fell" || r.outcome == "stalled"; }
+bool is_sim_error(const RunRow& r) { return r.outcome == "sim_error"; }
+
+bool class_order(const std::string& a, const std::string& b) {
+  bool aa = a == kAll, ba = b == kAll;
+  if (aa != ba) return ba;  // "all" last
+  return a < b;
+}
+
+std::vector<SummaryRow> summarize(const std::vector<RunRow>& runs) {
+  // (foot, variant) -> class -> totals
+  std::map<std::pair<std::string, std::string>, std::map<std::string, Acc>> groups;
+  for (const RunRow& r : runs) {
+    auto& g = groups[{r.foot, r.variant}];
+    g[r.terrain_class].add(r);
+    g[kAll].add(r);
+  }
+  std::vector<SummaryRow> out;
+  for (auto& [key, classes] : groups) {
+    std::vector<std::string> names;
+    for (auto& c : classes) names.push_back(c.first);
+    std::sort(names.begin(), names.end(), class_order);
+    for (const std::string& cls : names) {
+      const Acc& a = classes[cls];
+      SummaryRow s;
+      s.foot = key.first;
+      s.variant = key.second;
+      s.terrain_class = cls;
+      s.runs = a.runs;
+      s.falls = a.falls;
+      s.sim_errors = a.sim_errors;
+      s.hops = static_cast<int>(a.hops);
+      s.fall_rate = a.valid > 0 ? static_cast<double>(a.falls) / a.valid : kNaN;
+      Interval ci = wilson_interval(a.falls, a.valid);
+      s.fall_ci_low = ci.low;
+      s.fall_ci_high = ci.high;
+      const double hops = static_cast<double>(a.hops);
+      s.slips_per_100_hops = a.hops > 0 ? 100.0 * a.slips / hops : kNaN;
+      s.torque_limited_share = a.hops > 0 ? a.limited / hops : kNaN;
+      s.arm_touches_per_100_hops = a.hops > 0 ? 100.0 * a.touches / hops : kNaN;
+      s.mean_distance_m = a.distance_n > 0 ? a.distance / a.distance_n : kNaN;
+      s.median_stride_cv = median(a.cvs);
+      s.chaotic_share = a.chaotic_n > 0 ? static_cast<double>(a.chaotic) / a.chaotic_n : kNaN;
+      out.push_back(s);
+    }
+  }
+  return out;
+}
+
+std::vector<ComparisonRow> compare_pairs(const std::vector<RunRow>& runs, double alpha) {
+  // label -> terrain -> fell?, and terrain -> class
+  std::map<std::string, std::map<int, bool>> fell;
+  std::map<int, std::string> terrain_class;
+  std::set<std::string> classes;
+  for (const RunRow& r : runs) {
+    std::map<int, bool>& f = fell[run_label(r.foot, r.variant)];
+    terrain_class[r.terrain] = r.terrain_class;
+    classes.insert(r.terrain_class);
+    if (!is_sim_error(r)) f[r.terrain] = is_fall(r);
+  }
+  std::vector<std::string> class_list(classes.begin(), classes.end());
+  class_list.push_back(kAll);
+
+  std::vector<ComparisonRow> out;
+  for (const std::string& cls : class_list) {
+    std::vector<ComparisonRow> family;
+    for (auto ia = fell.begin(); ia != fell.end(); ++ia) {
+      for (auto ib = std::next(ia); ib != fell.end(); ++ib) {
+        ComparisonRow c;
+        c.a = ia->first;
+        c.b = ib->first;
+        c.terrain_class = cls;
+        // 2x2 table over terrains where both ran without sim_error
+        for (const auto& [terrain, a_fell] : ia->second) {
+          if (cls != kAll && terrain_class[terrain] != cls) continue;
+          auto jb = ib->second.find(terrain);
+          if (jb == ib->second.end()) continue;
+          bool b_fell = jb->second;
+          ++c.pairs;
+          if (a_fell && b_fell) ++c.both_fall;
+          else if (a_fell) ++c.a_only_falls;
+          else if (b_fell) ++c.b_only_falls;
+          else ++c.neither;
+        }
+        c.p_exact = mcnemar_exact_p(c.a_only_falls, c.b_only_falls);
+        family.push_back(c);
+      }
+    }
+    // Holm within the class
+    std::vector<double> p;
+    for (const ComparisonRow& c : family) p.push_back(c.p_exact);
+    std::vector<double> adj = holm_adjust(p);
+    for (std::size_t k = 0; k < family.size(); ++k) {
+      ComparisonRow& c = family[k];
+      c.p_holm = adj[k];
+      if (c.p_holm < alpha && c.a_only_falls != c.b_only_falls)
+        c.verdict = c.a_only_falls < c.b_only_falls ? "a_better" : "b_better";
+      else
+        c.verdict = "no_difference";
+      out.push_back(c);
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const ComparisonRow& x, const ComparisonRow& y) {
+    if (x.a != y.a) return x.a < y.a;
+    if (x.b != y.b) return x.b < y.b;
+    return class_order(x.terrain_class, y.terrain_class);
+  });
+  return out;
+}
+
+}  // namespace hop
