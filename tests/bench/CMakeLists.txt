@@ -5,5 +5,6 @@ if(NOT benchmark_FOUND)
 endif()
 add_executable(hopbench_bench
   bench_main.cpp
+  bench_parallel.cpp
 )
 target_link_libraries(hopbench_bench PRIVATE hopcore benchmark::benchmark hopbench_warnings)
