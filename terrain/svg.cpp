@@ -1,0 +1,128 @@
+// svg.cpp: terrain pictures (plain text SVG, fixed precision, no external resources).
+#include "svg.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace hop {
+
+namespace {
+
+std::string f2(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+/// Friction colour: mu_s 0 (icy blue) .. 1 and above (clay brown).
+std::string friction_colour(double mu_s) {
+  double u = std::clamp(mu_s, 0.0, 1.0);
+  int r = static_cast<int>(std::lround(70 + u * (150 - 70)));
+  int g = static_cast<int>(std::lround(150 + u * (95 - 150)));
+  int b = static_cast<int>(std::lround(230 + u * (40 - 230)));
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", r, g, b);
+  return buf;
+}
+
+/// A "nice" tick step (1, 2 or 5 times a power of ten) for a range, about n ticks.
+double tick_step(double range, int n) {
+  double raw = range / n;
+  double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * p >= raw) return m * p;
+  return 10 * p;
+}
+
+}  // namespace
+
+SvgView terrain_view(const Terrain& t, double width_px, double height_px) {
+  SvgView v;
+  v.width_px = width_px;
+  v.height_px = height_px;
+  v.x_min = t.x_min();
+  v.x_max = t.x_max() > t.x_min() ? t.x_max() : t.x_min() + 1;
+  double lo = 0, hi = 0;
+  if (!t.segments.empty()) lo = hi = t.segments.front().y0;
+  for (const Segment& s : t.segments) lo = std::min({lo, s.y0, s.y1}), hi = std::max({hi, s.y0, s.y1});
+  for (const Obstacle& o : t.obstacles) hi = std::max(hi, ground_height_at(t, o.x) + o.height);
+  double pad = std::max(0.1, 0.15 * (hi - lo));
+  v.y_min = lo - pad;
+  v.y_max = hi + pad;
+  return v;
+}
+
+std::string terrain_svg_body(const Terrain& t, const SvgView& v) {
+  std::string s;
+  // ground fill under the profile
+  if (!t.segments.empty()) {
+    s += "<path fill=\"#eee6d8\" stroke=\"none\" d=\"M" + f2(v.px(t.x_min())) + "," + f2(v.py(v.y_min));
+    for (const Segment& g : t.segments) s += " L" + f2(v.px(g.x0)) + "," + f2(v.py(g.y0));
+    s += " L" + f2(v.px(t.x_max())) + "," + f2(v.py(t.segments.back().y1));
+    s += " L" + f2(v.px(t.x_max())) + "," + f2(v.py(v.y_min)) + " Z\"/>\n";
+  }
+  // segments coloured by static friction
+  for (const Segment& g : t.segments)
+    s += "<line x1=\"" + f2(v.px(g.x0)) + "\" y1=\"" + f2(v.py(g.y0)) + "\" x2=\"" + f2(v.px(g.x1)) + "\" y2=\"" +
+         f2(v.py(g.y1)) + "\" stroke=\"" + friction_colour(g.material.mu_s) + "\" stroke-width=\"3\"/>\n";
+  // obstacles at t = 0; moving ones dashed with their range of motion
+  for (const Obstacle& o : t.obstacles) {
+    ObstaclePose pose = obstacle_pose_at(t, o, 0.0);
+    double x0 = pose.x - 0.5 * o.width, y1 = pose.y_bottom + o.height;
+    bool moving = o.vx != 0 && o.travel > 0;
+    s += "<rect x=\"" + f2(v.px(x0)) + "\" y=\"" + f2(v.py(y1)) + "\" width=\"" +
+         f2(std::max(1.0, v.px(x0 + o.width) - v.px(x0))) + "\" height=\"" +
+         f2(std::max(1.0, v.py(pose.y_bottom) - v.py(y1))) + "\" fill=\"#7a5230\" stroke=\"#3b2410\"" +
+         (moving ? " stroke-dasharray=\"3,2\" fill-opacity=\"0.6\"" : "") + "/>\n";
+    if (moving)
+      s += "<line x1=\"" + f2(v.px(o.x - o.travel)) + "\" y1=\"" + f2(v.py(y1) - 4) + "\" x2=\"" +
+           f2(v.px(o.x + o.travel)) + "\" y2=\"" + f2(v.py(y1) - 4) + "\" stroke=\"#3b2410\" stroke-width=\"1\"/>\n";
+  }
+  return s;
+}
+
+std::string terrain_svg(const Terrain& t) {
+  SvgView v = terrain_view(t);
+  double W = v.left_px + v.width_px + 20, H = v.top_px + v.height_px + 60;
+  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + f2(W) + "\" height=\"" + f2(H) +
+                  "\" viewBox=\"0 0 " + f2(W) + " " + f2(H) + "\" font-family=\"sans-serif\" font-size=\"11\">\n";
+  s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  s += "<text x=\"" + f2(v.left_px) + "\" y=\"14\">terrain " + std::to_string(t.index) + " (" + t.terrain_class +
+       "), vertical scale exaggerated</text>\n";
+  s += terrain_svg_body(t, v);
+  // axes with ticks in metres
+  double xb = v.py(v.y_min), xl = v.px(v.x_min);
+  s += "<line x1=\"" + f2(xl) + "\" y1=\"" + f2(xb) + "\" x2=\"" + f2(v.px(v.x_max)) + "\" y2=\"" + f2(xb) +
+       "\" stroke=\"black\"/>\n";
+  s += "<line x1=\"" + f2(xl) + "\" y1=\"" + f2(xb) + "\" x2=\"" + f2(xl) + "\" y2=\"" + f2(v.py(v.y_max)) +
+       "\" stroke=\"black\"/>\n";
+  double dx = tick_step(v.x_max - v.x_min, 10);
+  for (double x = std::ceil(v.x_min / dx) * dx; x <= v.x_max + 1e-9; x += dx)
+    s += "<line x1=\"" + f2(v.px(x)) + "\" y1=\"" + f2(xb) + "\" x2=\"" + f2(v.px(x)) + "\" y2=\"" + f2(xb + 4) +
+         "\" stroke=\"black\"/><text x=\"" + f2(v.px(x)) + "\" y=\"" + f2(xb + 16) + "\" text-anchor=\"middle\">" +
+         f2(x) + "</text>\n";
+  double dy = tick_step(v.y_max - v.y_min, 5);
+  for (double y = std::ceil(v.y_min / dy) * dy; y <= v.y_max + 1e-9; y += dy)
+    s += "<line x1=\"" + f2(xl - 4) + "\" y1=\"" + f2(v.py(y)) + "\" x2=\"" + f2(xl) + "\" y2=\"" + f2(v.py(y)) +
+         "\" stroke=\"black\"/><text x=\"" + f2(xl - 6) + "\" y=\"" + f2(v.py(y) + 4) + "\" text-anchor=\"end\">" +
+         f2(y) + "</text>\n";
+  s += "<text x=\"" + f2(v.px(0.5 * (v.x_min + v.x_max))) + "\" y=\"" + f2(xb + 32) +
+       "\" text-anchor=\"middle\">x (m)</text>\n";
+  s += "<text x=\"12\" y=\"" + f2(v.py(0.5 * (v.y_min + v.y_max))) + "\" transform=\"rotate(-90 12 " +
+       f2(v.py(0.5 * (v.y_min + v.y_max))) + ")\" text-anchor=\"middle\">y (m)</text>\n";
+  // friction legend
+  double lx = v.px(v.x_max) - 260, ly = xb + 44;
+  s += "<text x=\"" + f2(lx - 6) + "\" y=\"" + f2(ly + 4) + "\" text-anchor=\"end\">mu_s</text>\n";
+  for (int i = 0; i <= 5; ++i) {
+    double mu = 0.2 * i;
+    s += "<rect x=\"" + f2(lx + 40 * i) + "\" y=\"" + f2(ly - 4) + "\" width=\"18\" height=\"8\" fill=\"" +
+         friction_colour(mu) + "\"/><text x=\"" + f2(lx + 40 * i + 20) + "\" y=\"" + f2(ly + 4) + "\">" + f2(mu) +
+         "</text>\n";
+  }
+  s += "</svg>\n";
+  return s;
+}
+
+}  // namespace hop

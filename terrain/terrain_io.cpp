@@ -1,0 +1,348 @@
+// terrain_io.cpp: terrain CSV writing (fixed precision, locale-independent) and strict reading.
+#include "terrain_io.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "generator.h"
+#include "geometry.h"
+
+namespace hop {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+const std::vector<std::string> kSegmentColumns = {"x0",   "y0",          "x1",        "y1",     "mu_s",
+                                                  "mu_k", "restitution", "stiffness", "damping"};
+const std::vector<std::string> kObstacleColumns = {"x",    "width",       "height",    "vx",      "travel",
+                                                   "mu_s", "mu_k",        "restitution", "stiffness", "damping"};
+
+// --- writing ------------------------------------------------------------------------------------
+
+/// "%.6f" of v, with -0.000000 written as 0.000000
+void put6(std::string& line, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6f", v);
+  if (std::string(buf) == "-0.000000") std::snprintf(buf, sizeof buf, "0.000000");
+  line += buf;
+}
+void put1(std::string& line, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  if (std::string(buf) == "-0.0") std::snprintf(buf, sizeof buf, "0.0");
+  line += buf;
+}
+
+void put_material(std::string& line, const Material& m) {
+  put6(line, m.mu_s);
+  line += ',';
+  put6(line, m.mu_k);
+  line += ',';
+  put6(line, m.restitution);
+  line += ',';
+  put1(line, m.stiffness);
+  line += ',';
+  put1(line, m.damping);
+}
+
+std::string join(const std::vector<std::string>& cols) {
+  std::string s;
+  for (std::size_t i = 0; i < cols.size(); ++i) s += (i ? "," : "") + cols[i];
+  return s;
+}
+
+// --- reading ------------------------------------------------------------------------------------
+
+/// Reads one CSV file of numbers with a fixed header; every error names file, line and column.
+class CsvReader {
+ public:
+  CsvReader(const std::string& path, const std::vector<std::string>& columns) : path_(path), cols_(columns) {}
+
+  /// All data rows; each has exactly cols_.size() finite numbers. `lines` gets their line numbers.
+  std::vector<std::vector<double>> read(std::vector<int>& lines) {
+    std::ifstream in(path_, std::ios::binary);
+    if (!in) throw TerrainFileError(path_ + ": cannot open file");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::vector<std::string> rows = split_lines(text);
+    if (rows.empty() || (rows.size() == 1 && rows[0].empty()))
+      fail(1, "", "empty file (expected the header '" + join(cols_) + "')");
+    check_header(rows[0]);
+    std::vector<std::vector<double>> out;
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      int line = static_cast<int>(i) + 1;
+      if (rows[i].empty()) {
+        if (i + 1 == rows.size()) break;  // final newline
+        fail(line, "", "empty line");
+      }
+      out.push_back(parse_row(rows[i], line));
+      lines.push_back(line);
+    }
+    return out;
+  }
+
+  [[noreturn]] void fail(int line, const std::string& column, const std::string& what) const {
+    std::string msg = path_ + ":" + std::to_string(line) + ": ";
+    if (!column.empty()) msg += "column '" + column + "': ";
+    throw TerrainFileError(msg + what);
+  }
+
+ private:
+  static std::vector<std::string> split_lines(const std::string& text) {
+    std::vector<std::string> rows;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+      std::size_t nl = text.find('\n', start);
+      std::string row = text.substr(start, nl == std::string::npos ? std::string::npos : nl - start);
+      if (!row.empty() && row.back() == '\r') row.pop_back();
+      rows.push_back(row);
+      if (nl == std::string::npos) break;
+      start = nl + 1;
+    }
+    if (rows.size() > 1 && rows.back().empty()) rows.pop_back();
+    return rows;
+  }
+
+  static std::vector<std::string> split_fields(const std::string& row) {
+    std::vector<std::string> f;
+    std::size_t start = 0;
+    while (true) {
+      std::size_t c = row.find(',', start);
+      std::string s = row.substr(start, c == std::string::npos ? std::string::npos : c - start);
+      // trim blanks
+      std::size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
+      f.push_back(a == std::string::npos ? std::string() : s.substr(a, b - a + 1));
+      if (c == std::string::npos) break;
+      start = c + 1;
+    }
+    return f;
+  }
+
+  void check_header(const std::string& row) const {
+    std::vector<std::string> f = split_fields(row);
+    for (std::size_t i = 0; i < cols_.size(); ++i) {
+      if (i >= f.size()) fail(1, cols_[i], "missing column (expected the header '" + join(cols_) + "')");
+      if (f[i] != cols_[i])
+        fail(1, cols_[i], "header has '" + f[i] + "' where '" + cols_[i] + "' is expected (header '" +
+                              join(cols_) + "')");
+    }
+    if (f.size() > cols_.size()) fail(1, f[cols_.size()], "unexpected extra column");
+  }
+
+  std::vector<double> parse_row(const std::string& row, int line) const {
+    std::vector<std::string> f = split_fields(row);
+    if (f.size() < cols_.size())
+      fail(line, cols_[f.size()], "missing value (" + std::to_string(f.size()) + " of " +
+                                     std::to_string(cols_.size()) + " columns)");
+    if (f.size() > cols_.size())
+      fail(line, "", "extra value '" + f[cols_.size()] + "' after column '" + cols_.back() + "'");
+    std::vector<double> v(cols_.size());
+    for (std::size_t i = 0; i < cols_.size(); ++i) {
+      const std::string& s = f[i];
+      double x = 0;
+      auto r = std::from_chars(s.data(), s.data() + s.size(), x);
+      if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size())
+        fail(line, cols_[i], "'" + s + "' is not a number");
+      if (!std::isfinite(x)) fail(line, cols_[i], "'" + s + "' is not a finite number");
+      v[i] = x;
+    }
+    return v;
+  }
+
+  std::string path_;
+  std::vector<std::string> cols_;
+};
+
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+/// Material columns start at `c0`; checks ranges (spec section 9) and mu_k <= mu_s.
+Material read_material(const CsvReader& r, const std::vector<double>& v, std::size_t c0, int line,
+                       const std::vector<std::string>& cols) {
+  Material m{v[c0], v[c0 + 1], v[c0 + 2], v[c0 + 3], v[c0 + 4]};
+  auto range = [&](std::size_t c, double x, double lo, double hi, bool open_lo) {
+    if (x < lo || x > hi || (open_lo && x == lo))
+      r.fail(line, cols[c], num(x) + " is out of range " + (open_lo ? "(" : "[") + num(lo) + ", " + num(hi) + "]");
+  };
+  range(c0, m.mu_s, 0, 5, false);
+  range(c0 + 1, m.mu_k, 0, 5, false);
+  if (m.mu_k > m.mu_s) r.fail(line, cols[c0 + 1], num(m.mu_k) + " is greater than mu_s " + num(m.mu_s));
+  range(c0 + 2, m.restitution, 0, 1, false);
+  range(c0 + 3, m.stiffness, 0, 1e9, true);
+  range(c0 + 4, m.damping, 0, 1e7, false);
+  return m;
+}
+
+}  // namespace
+
+// --- public -------------------------------------------------------------------------------------
+
+void write_segments_csv(const Terrain& t, std::ostream& out) {
+  std::string s = join(kSegmentColumns) + "\n";
+  for (const Segment& g : t.segments) {
+    put6(s, g.x0);
+    s += ',';
+    put6(s, g.y0);
+    s += ',';
+    put6(s, g.x1);
+    s += ',';
+    put6(s, g.y1);
+    s += ',';
+    put_material(s, g.material);
+    s += '\n';
+  }
+  out << s;
+}
+
+void write_obstacles_csv(const Terrain& t, std::ostream& out) {
+  std::string s = join(kObstacleColumns) + "\n";
+  for (const Obstacle& o : t.obstacles) {
+    for (double v : {o.x, o.width, o.height, o.vx, o.travel}) {
+      put6(s, v);
+      s += ',';
+    }
+    put_material(s, o.material);
+    s += '\n';
+  }
+  out << s;
+}
+
+std::string obstacles_path_for(const std::string& segments_path) {
+  std::string base = segments_path;
+  if (base.size() >= 4 && base.compare(base.size() - 4, 4, ".csv") == 0) base.resize(base.size() - 4);
+  return base + ".obstacles.csv";
+}
+
+Terrain read_terrain_file(const std::string& path, int index) {
+  Terrain t;
+  t.index = index;
+  t.terrain_class = "file";
+  t.seed = 0;
+
+  // segments: numbers, ranges, monotone, contiguous
+  CsvReader seg_reader(path, kSegmentColumns);
+  std::vector<int> lines;
+  std::vector<std::vector<double>> rows = seg_reader.read(lines);
+  if (rows.empty()) seg_reader.fail(2, "", "no segments after the header");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::vector<double>& v = rows[i];
+    int line = lines[i];
+    for (std::size_t c = 0; c < 4; ++c)
+      if (std::fabs(v[c]) > 1e6) seg_reader.fail(line, kSegmentColumns[c], num(v[c]) + " is out of range [-1e6, 1e6]");
+    Segment s;
+    s.x0 = v[0], s.y0 = v[1], s.x1 = v[2], s.y1 = v[3];
+    if (!(s.x1 > s.x0)) seg_reader.fail(line, "x1", num(s.x1) + " is not greater than x0 " + num(s.x0));
+    if (!t.segments.empty()) {
+      const Segment& p = t.segments.back();
+      if (s.x0 != p.x1)
+        seg_reader.fail(line, "x0", num(s.x0) + " does not continue the previous segment's x1 " + num(p.x1));
+      if (s.y0 != p.y1)
+        seg_reader.fail(line, "y0", num(s.y0) + " does not continue the previous segment's y1 " + num(p.y1));
+    }
+    s.material = read_material(seg_reader, v, 4, line, kSegmentColumns);
+    t.segments.push_back(s);
+  }
+
+  // obstacles, when the companion file exists
+  std::string opath = obstacles_path_for(path);
+  if (std::ifstream(opath).good()) {
+    CsvReader ob_reader(opath, kObstacleColumns);
+    std::vector<int> olines;
+    std::vector<std::vector<double>> orows = ob_reader.read(olines);
+    double prev_hi = t.x_min();
+    for (std::size_t i = 0; i < orows.size(); ++i) {
+      const std::vector<double>& v = orows[i];
+      int line = olines[i];
+      Obstacle o;
+      o.x = v[0], o.width = v[1], o.height = v[2], o.vx = v[3], o.travel = v[4];
+      if (!(o.width > 0 && o.width <= 100)) ob_reader.fail(line, "width", num(o.width) + " is out of range (0, 100]");
+      if (!(o.height > 0 && o.height <= 10)) ob_reader.fail(line, "height", num(o.height) + " is out of range (0, 10]");
+      if (std::fabs(o.vx) > 100) ob_reader.fail(line, "vx", num(o.vx) + " is out of range [-100, 100]");
+      if (o.travel < 0 || o.travel > 1e4) ob_reader.fail(line, "travel", num(o.travel) + " is out of range [0, 10000]");
+      double lo = o.x - 0.5 * o.width - o.travel, hi = o.x + 0.5 * o.width + o.travel;
+      if (lo < t.x_min() || hi > t.x_max())
+        ob_reader.fail(line, "x", num(o.x) + ": the obstacle's swept footprint [" + num(lo) + ", " + num(hi) +
+                                      "] is outside the profile [" + num(t.x_min()) + ", " + num(t.x_max()) + "]");
+      if (i > 0 && lo < prev_hi)
+        ob_reader.fail(line, "x", num(o.x) + ": the obstacle's swept footprint overlaps the previous obstacle's");
+      prev_hi = hi;
+      o.material = read_material(ob_reader, v, 5, line, kObstacleColumns);
+      t.obstacles.push_back(o);
+    }
+  }
+
+  // exact check (CGAL) of what the row checks cannot see
+  try {
+    validate_profile_exact(t);
+  } catch (const std::invalid_argument& e) {
+    throw TerrainFileError(path + ":1: " + e.what());
+  }
+  t.start_x = default_start_x(t);
+  return t;
+}
+
+std::string terrains_csv_header() {
+  return "terrain,class,seed,length_m,mean_slope_deg,max_slope_deg,roughness_m,mu_s_min,mu_s_max,"
+         "restitution_max,obstacles\n";
+}
+
+TerrainStats terrain_stats(const Terrain& t) {
+  TerrainStats st;
+  st.length_m = t.length();
+  st.obstacles = static_cast<int>(t.obstacles.size());
+  if (t.segments.empty()) return st;
+  st.mu_s_min = st.mu_s_max = t.segments.front().material.mu_s;
+  double weighted = 0;
+  for (const Segment& s : t.segments) {
+    double dx = s.x1 - s.x0;
+    double deg = std::fabs(std::atan2(s.y1 - s.y0, dx)) * 180.0 / kPi;
+    weighted += deg * dx;
+    st.max_slope_deg = std::max(st.max_slope_deg, deg);
+    st.mu_s_min = std::min(st.mu_s_min, s.material.mu_s);
+    st.mu_s_max = std::max(st.mu_s_max, s.material.mu_s);
+    st.restitution_max = std::max(st.restitution_max, s.material.restitution);
+  }
+  st.mean_slope_deg = st.length_m > 0 ? weighted / st.length_m : 0;
+
+  // roughness: RMS of y minus its moving average over +-1 m (window clipped to the profile)
+  const double h = 0.05, half = 1.0;
+  int n = static_cast<int>(std::floor(st.length_m / h)) + 1;
+  std::vector<double> y(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) y[static_cast<std::size_t>(i)] = ground_height_at(t, t.x_min() + i * h);
+  std::vector<double> prefix(y.size() + 1, 0.0);
+  for (std::size_t i = 0; i < y.size(); ++i) prefix[i + 1] = prefix[i] + y[i];
+  int w = static_cast<int>(std::lround(half / h));
+  double sum2 = 0;
+  for (int i = 0; i < n; ++i) {
+    int a = std::max(0, i - w), b = std::min(n - 1, i + w);
+    double mean = (prefix[static_cast<std::size_t>(b) + 1] - prefix[static_cast<std::size_t>(a)]) / (b - a + 1);
+    double d = y[static_cast<std::size_t>(i)] - mean;
+    sum2 += d * d;
+  }
+  st.roughness_m = std::sqrt(sum2 / n);
+  return st;
+}
+
+std::string terrains_csv_row(const Terrain& t) {
+  TerrainStats st = terrain_stats(t);
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%d,%s,%llu,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d\n", t.index,
+                t.terrain_class.c_str(), static_cast<unsigned long long>(t.seed), st.length_m, st.mean_slope_deg,
+                st.max_slope_deg, st.roughness_m, st.mu_s_min, st.mu_s_max, st.restitution_max, st.obstacles);
+  return buf;
+}
+
+std::string terrain_file_name(int index) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "T%04d.csv", index);
+  return buf;
+}
+
+}  // namespace hop

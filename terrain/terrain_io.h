@@ -1,0 +1,47 @@
+// terrain_io.h: terrain CSV files (spec section 6) — writing them byte-stably and reading them
+// back with a one-line error naming file, line and column. Formats: docs/terrain.md.
+#pragma once
+
+#include <ostream>
+#include <stdexcept>
+#include <string>
+
+#include "terrain.h"
+
+namespace hop {
+
+/// A malformed terrain file. what() is one line: "FILE:LINE: column 'NAME': what is wrong".
+struct TerrainFileError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// terrains/T0000.csv: header x0,y0,x1,y1,mu_s,mu_k,restitution,stiffness,damping, one row per segment.
+void write_segments_csv(const Terrain& t, std::ostream& out);
+/// terrains/T0000.obstacles.csv: header x,width,height,vx,travel,mu_s,mu_k,restitution,stiffness,damping.
+void write_obstacles_csv(const Terrain& t, std::ostream& out);
+/// Reads PATH (segments) and, when it exists, PATH minus ".csv" plus ".obstacles.csv". The terrain
+/// gets class "file", seed 0 and the given index. Validates everything (also exactly, with CGAL).
+/// Throws TerrainFileError.
+Terrain read_terrain_file(const std::string& path, int index);
+/// The obstacle file that belongs to a segment file ("a/T0001.csv" -> "a/T0001.obstacles.csv").
+std::string obstacles_path_for(const std::string& segments_path);
+
+/// terrains.csv header (spec section 6 columns, in order), with '\n'.
+std::string terrains_csv_header();
+/// One terrains.csv line for t, with '\n'.
+std::string terrains_csv_row(const Terrain& t);
+/// "T0000.csv" for index 0.
+std::string terrain_file_name(int index);
+
+/// Summary statistics of a profile (the terrains.csv columns).
+struct TerrainStats {
+  double length_m = 0;
+  double mean_slope_deg = 0;  ///< length-weighted mean of |slope|
+  double max_slope_deg = 0;   ///< largest |slope| of any segment
+  double roughness_m = 0;     ///< RMS of y minus its 2 m moving average, sampled every 0.05 m
+  double mu_s_min = 0, mu_s_max = 0, restitution_max = 0;
+  int obstacles = 0;
+};
+TerrainStats terrain_stats(const Terrain& t);
+
+}  // namespace hop
