@@ -103,10 +103,10 @@ RunEvaluation evaluate_run(const RunRecord& rec, const Terrain& terrain, const E
   };
   std::vector<StanceInfo> info(stances.size());
   const double min_slip_samples = p.slip_min_s / dt - 1e-9;
+  const std::size_t window_n = static_cast<std::size_t>(std::max(1LL, std::llround(p.ground_angle_window_s / dt)));
   for (std::size_t k = 0; k < stances.size(); ++k) {
     const Stance& st = stances[k];
     StanceInfo& in = info[k];
-    const double t_window = s[st.touchdown].t + p.ground_angle_window_s;
     double angle_sum = 0;
     int angle_n = 0;
     std::size_t slip_start = 0, slip_n = 0, clip_start = 0, clip_n = 0;
@@ -143,7 +143,7 @@ RunEvaluation evaluate_run(const RunRecord& rec, const Terrain& terrain, const E
         if (!(in.friction >= use)) in.friction = use;
       }
       // the foot's ground-angle estimate over early stance
-      if (contact && a.t < t_window && std::isfinite(a.ground_angle_est)) {
+      if (contact && i - st.touchdown < window_n && std::isfinite(a.ground_angle_est)) {
         angle_sum += a.ground_angle_est;
         ++angle_n;
       }

@@ -1,0 +1,195 @@
+// eval_chaos_test.cpp: stride chaos metrics against known maps and series.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "eval/chaos.h"
+
+using namespace hop;
+
+namespace {
+
+std::vector<double> logistic(double r, int n, int discard = 1000, double x = 0.3) {
+  for (int i = 0; i < discard; ++i) x = r * x * (1 - x);
+  std::vector<double> out;
+  for (int i = 0; i < n; ++i) out.push_back(x = r * x * (1 - x));
+  return out;
+}
+
+std::vector<double> henon_x(int n) {
+  double a = 0.1, b = 0.1;
+  for (int i = 0; i < 1000; ++i) {
+    double an = 1 - 1.4 * a * a + b;
+    b = 0.3 * a;
+    a = an;
+  }
+  std::vector<double> out;
+  for (int i = 0; i < n; ++i) {
+    double an = 1 - 1.4 * a * a + b;
+    b = 0.3 * a;
+    a = an;
+    out.push_back(a);
+  }
+  return out;
+}
+
+std::vector<double> white_noise(int n, std::uint64_t seed) {
+  std::mt19937_64 g(seed);
+  std::normal_distribution<double> d(0.5, 0.02);
+  std::vector<double> out;
+  for (int i = 0; i < n; ++i) out.push_back(d(g));
+  return out;
+}
+
+LyapunovOptions defaults() {
+  EvalParams p;
+  return {p.lyapunov_dim, p.lyapunov_delay, p.lyapunov_theiler, p.lyapunov_fit_start, p.lyapunov_fit_end};
+}
+
+}  // namespace
+
+TEST_CASE("chaos: Rosenstein exponent of the logistic map r = 4 is ln 2", "[eval][chaos]") {
+  double l = lyapunov_rosenstein(logistic(4.0, 500), defaults());
+  CHECK(l == Approx(std::log(2.0)).epsilon(0.10));
+}
+
+TEST_CASE("chaos: Rosenstein exponent of the Henon map is 0.4192", "[eval][chaos]") {
+  double l = lyapunov_rosenstein(henon_x(500), defaults());
+  CHECK(l == Approx(0.4192).epsilon(0.15));
+}
+
+TEST_CASE("chaos: a stable period-2 orbit has no positive exponent", "[eval][chaos]") {
+  // neighbours sit on the same orbit point up to rounding: the log distance does not grow
+  double l = lyapunov_rosenstein(logistic(3.2, 200), defaults());
+  INFO("exponent " << l);
+  CHECK((std::isnan(l) || l < 0.05));
+}
+
+TEST_CASE("chaos: too short series give no exponent", "[eval][chaos]") {
+  CHECK(std::isnan(lyapunov_rosenstein(logistic(4.0, 12), defaults())));
+  CHECK(std::isnan(lyapunov_rosenstein({}, defaults())));
+}
+
+TEST_CASE("chaos: white noise is not chaotic against shuffled surrogates", "[eval][chaos]") {
+  EvalParams p;
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    ChaosMetrics c = stride_chaos(white_noise(300, seed), p, 77 + seed);
+    REQUIRE(std::isfinite(c.lyapunov));
+    CHECK(c.lyapunov > 0);  // noise has a positive Rosenstein slope too...
+    CHECK(c.period == 0);
+    CHECK(c.chaotic == 0);  // ...but no more than its shuffles
+    CHECK(c.surrogate_sd > 0);
+  }
+}
+
+TEST_CASE("chaos: the logistic map r = 4 is chaotic against shuffled surrogates", "[eval][chaos]") {
+  EvalParams p;
+  ChaosMetrics c = stride_chaos(logistic(4.0, 300), p, 5);
+  CHECK(c.period == 0);
+  CHECK(c.lyapunov > c.surrogate_mean + 2 * c.surrogate_sd);
+  CHECK(c.chaotic == 1);
+  CHECK(std::isfinite(c.sampen));
+}
+
+TEST_CASE("chaos: logistic orbits r = 3.2 and 3.5 have periods 2 and 4", "[eval][chaos]") {
+  auto p2 = logistic(3.2, 64);
+  CHECK(smallest_period(p2, 8, 0.05) == 2);
+  CHECK(std::min(p2[0], p2[1]) == Approx(0.5130).margin(1e-4));
+  CHECK(std::max(p2[0], p2[1]) == Approx(0.7995).margin(1e-4));
+  CHECK(smallest_period(logistic(3.5, 64), 8, 0.05) == 4);
+  CHECK(smallest_period(logistic(4.0, 64), 8, 0.05) == 0);
+  CHECK(smallest_period(std::vector<double>(20, 0.5), 8, 0.05) == 1);
+  CHECK(smallest_period(logistic(3.2, 15), 8, 0.05) == -1);  // shorter than 2 * kmax
+}
+
+TEST_CASE("chaos: periodic stride series is periodic, not chaotic", "[eval][chaos]") {
+  EvalParams p;
+  std::vector<double> x;
+  for (int i = 0; i < 120; ++i) x.push_back(i % 3 == 0 ? 0.52 : i % 3 == 1 ? 0.48 : 0.55);
+  ChaosMetrics c = stride_chaos(x, p, 1);
+  CHECK(c.period == 3);
+  CHECK(c.chaotic == 0);
+  CHECK(c.sampen == Approx(0.0).margin(1e-12));
+  CHECK(c.return_slope < 0);
+}
+
+TEST_CASE("chaos: sample entropy of the reference series is ln 2", "[eval][chaos]") {
+  std::vector<double> x = {0, 1, 5, 4, 1, 0, 1, 5, 3};
+  double mean = 0, ss = 0;
+  for (double v : x) mean += v / x.size();
+  for (double v : x) ss += (v - mean) * (v - mean);
+  double sd = std::sqrt(ss / (x.size() - 1));
+  CHECK(sample_entropy(x, 2, 0.2 * sd) == Approx(std::log(2.0)).epsilon(1e-12));
+}
+
+TEST_CASE("chaos: sample entropy of a periodic series is 0, of noise about 2.19", "[eval][chaos]") {
+  std::vector<double> per;
+  for (int i = 0; i < 200; ++i) per.push_back(std::sin(2 * M_PI * i / 10.0));
+  CHECK(sample_entropy(per, 2, 0.1) == Approx(0.0).margin(1e-12));
+  auto wn = white_noise(3000, 9);
+  double mean = 0, ss = 0;
+  for (double v : wn) mean += v / wn.size();
+  for (double v : wn) ss += (v - mean) * (v - mean);
+  CHECK(sample_entropy(wn, 2, 0.2 * std::sqrt(ss / (wn.size() - 1))) == Approx(2.185).epsilon(0.05));
+}
+
+TEST_CASE("chaos: undefined sample entropy is NaN", "[eval][chaos]") {
+  CHECK(std::isnan(sample_entropy({1, 2, 3}, 2, 0.5)));         // N <= m + 1
+  CHECK(std::isnan(sample_entropy({0, 10, 20, 30, 40, 50}, 2, 1)));  // no matches at all
+}
+
+TEST_CASE("chaos: short series give empty metrics", "[eval][chaos]") {
+  EvalParams p;
+  ChaosMetrics none = stride_chaos({}, p, 1);
+  CHECK(std::isnan(none.mean));
+  CHECK(std::isnan(none.cv));
+  CHECK(none.period == -1);
+  CHECK(none.chaotic == -1);
+
+  ChaosMetrics few = stride_chaos({0.5, 0.6, 0.55}, p, 1);
+  CHECK(few.mean == Approx(0.55));
+  CHECK(std::isnan(few.cv));
+  CHECK(std::isnan(few.return_slope));
+  CHECK(few.period == -1);
+
+  // 40 strides (a 40 s run): CV, slope and period but no entropy or exponent
+  ChaosMetrics mid = stride_chaos(white_noise(40, 4), p, 1);
+  CHECK(std::isfinite(mid.cv));
+  CHECK(std::isfinite(mid.return_slope));
+  CHECK(mid.period == 0);
+  CHECK(std::isnan(mid.sampen));
+  CHECK(std::isnan(mid.lyapunov));
+  CHECK(mid.chaotic == -1);
+
+  // a non-finite length spoils the whole series
+  ChaosMetrics bad = stride_chaos({0.5, NAN, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5}, p, 1);
+  CHECK(std::isnan(bad.mean));
+}
+
+TEST_CASE("chaos: CV and return-map slope by hand", "[eval][chaos]") {
+  EvalParams p;
+  p.stride_min_n = 4;
+  // alternating series: slope -1 (up to the end effect), CV = SD / mean
+  std::vector<double> x = {0.4, 0.6, 0.4, 0.6, 0.4, 0.6};
+  ChaosMetrics c = stride_chaos(x, p, 1);
+  double sd = std::sqrt(6 * 0.01 / 5);
+  CHECK(c.cv == Approx(sd / 0.5));
+  CHECK(c.return_slope == Approx(-1.0));
+  CHECK(c.period == -1);  // 6 < 2 * 8
+}
+
+TEST_CASE("chaos: surrogate comparison is deterministic for a seed", "[eval][chaos]") {
+  EvalParams p;
+  auto x = logistic(4.0, 120);
+  ChaosMetrics a = stride_chaos(x, p, 42), b = stride_chaos(x, p, 42), c = stride_chaos(x, p, 43);
+  CHECK(a.surrogate_mean == b.surrogate_mean);
+  CHECK(a.surrogate_sd == b.surrogate_sd);
+  CHECK(a.surrogate_mean != c.surrogate_mean);
+  std::vector<double> s = {1, 2, 3, 4, 5, 6, 7, 8};
+  shuffle_series(s, 11);
+  std::vector<double> sorted = s;
+  std::sort(sorted.begin(), sorted.end());
+  CHECK(sorted == std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8});
+  CHECK(s != sorted);
+}
