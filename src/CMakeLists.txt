@@ -7,6 +7,14 @@ add_library(hopcore
   config_keys_hopper.cpp
   config_keys_eval.cpp
   # --- simulation (ODE hopper, controller, feet) ---
+  controller.cpp
+  anti_slip.cpp
+  contact.cpp
+  terrain_collider.cpp
+  hopper_model.cpp
+  feet.cpp
+  simulation.cpp
+  trace.cpp
   # --- batch runner ---
   output.cpp
   # batch.cpp  (enabled once the sim and eval interfaces land)
