@@ -6,5 +6,6 @@ endif()
 add_executable(hopbench_bench
   bench_main.cpp
   bench_parallel.cpp
+  bench_eval.cpp
 )
 target_link_libraries(hopbench_bench PRIVATE hopcore benchmark::benchmark hopbench_warnings)

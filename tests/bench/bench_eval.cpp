@@ -1,0 +1,80 @@
+// bench_eval.cpp: cost of evaluating one 40 s run, of stride chaos, and of a 10 000-run summary.
+#include <benchmark/benchmark.h>
+
+#include "eval/chaos.h"
+#include "eval/evaluate.h"
+#include "eval/regression.h"
+#include "eval/summary.h"
+#include "tests/eval_synthetic.h"
+
+using namespace hop;
+
+namespace {
+
+// 40 s of hopping at 1 kHz: 50 strides of 0.8 s, with slips and clipped torque in some stances
+RunRecord forty_second_run(const Terrain& t) {
+  std::vector<double> lengths;
+  double x = 0.3;
+  for (int i = 0; i < 49; ++i) lengths.push_back(0.4 + 0.2 * (x = 3.9 * x * (1 - x)));
+  RunRecord rec = synth::hopping_run(lengths, t);
+  for (std::size_t i = 0; i < rec.samples.size(); ++i) {
+    ServoSample& s = rec.samples[i];
+    if (!(s.flags & kFootContact)) continue;
+    s.ft = 0.3f * s.fn;
+    if (i % 4000 < 30) s.slip_speed = 0.2f;
+    if (i % 2400 < 10) s.flags |= kTbClipped;
+  }
+  return rec;
+}
+
+std::vector<RunRow> many_runs(int n) {
+  const char* classes[] = {"flat", "hills", "rough", "steps", "slippery", "obstacles"};
+  const char* feet[] = {"A", "B", "C"};
+  std::vector<RunRow> runs;
+  for (int k = 0; k < n; ++k) {
+    int terrain = k / 3;
+    const char* out = (k * 7919) % 10 < 3 ? "fell" : "completed";
+    runs.push_back(synth::run_row(terrain, classes[terrain % 6], feet[k % 3], "base", out));
+  }
+  return runs;
+}
+
+}  // namespace
+
+static void BM_EvaluateRun40s(benchmark::State& state) {
+  Terrain t = synth::flat_terrain();
+  RunRecord rec = forty_second_run(t);
+  EvalParams p;
+  for (auto _ : state) benchmark::DoNotOptimize(evaluate_run(rec, t, p));
+  state.counters["samples"] = static_cast<double>(rec.samples.size());
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(rec.samples.size()));
+}
+BENCHMARK(BM_EvaluateRun40s)->Unit(benchmark::kMillisecond);
+
+static void BM_StrideChaos(benchmark::State& state) {
+  std::vector<double> x;
+  double v = 0.3;
+  for (long i = 0; i < state.range(0); ++i) x.push_back(v = 4 * v * (1 - v));
+  EvalParams p;
+  for (auto _ : state) benchmark::DoNotOptimize(stride_chaos(x, p, 1));
+}
+BENCHMARK(BM_StrideChaos)->Arg(50)->Arg(100)->Arg(500)->Unit(benchmark::kMillisecond);
+
+static void BM_Summary10k(benchmark::State& state) {
+  std::vector<RunRow> runs = many_runs(10000);
+  for (auto _ : state) benchmark::DoNotOptimize(summarize(runs));
+}
+BENCHMARK(BM_Summary10k)->Unit(benchmark::kMillisecond);
+
+static void BM_ComparePairs10k(benchmark::State& state) {
+  std::vector<RunRow> runs = many_runs(10000);
+  for (auto _ : state) benchmark::DoNotOptimize(compare_pairs(runs, 0.05));
+}
+BENCHMARK(BM_ComparePairs10k)->Unit(benchmark::kMillisecond);
+
+static void BM_CompareBatches10k(benchmark::State& state) {
+  std::vector<RunRow> base = many_runs(10000), cand = base;
+  for (std::size_t k = 0; k < cand.size(); k += 17) cand[k].outcome = "fell";
+  for (auto _ : state) benchmark::DoNotOptimize(compare_batches(base, cand, 0.05, 0.02));
+}
+BENCHMARK(BM_CompareBatches10k)->Unit(benchmark::kMillisecond);
