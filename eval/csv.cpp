@@ -170,7 +170,7 @@ const std::vector<Column<EventRow>>& event_cols() {
       str_col<R>("foot", &R::foot),
       str_col<R>("variant", &R::variant),
       real_col<R>("t_s", 4, &R::t_s),
-      real_col<R>("x_m", 4, &R::x_m),
+      opt_real_col<R>("x_m", 4, &R::x_m),
       int_col<R>("segment", &R::segment),
       str_col<R>("type", &R::type, kEventTypes),
       real_col<R>("value", 5, &R::value),

@@ -83,12 +83,14 @@ RunEvaluation evaluate_run(const RunRecord& rec, const Terrain& terrain, const E
   const bool ended_badly = rec.end.outcome != Outcome::completed;
   run.fall_time_s = ended_badly ? rec.end.fall_time_s : kNaN;
   run.fall_x_m = ended_badly ? rec.end.fall_x_m : kNaN;
-  run.sim_time_s = rec.end.sim_time_s;
+  run.sim_time_s = std::isfinite(rec.end.sim_time_s) ? rec.end.sim_time_s : s.empty() ? 0.0 : s.back().t;
   run.distance_m = s.empty() ? kNaN : static_cast<double>(s.back().hip_x) - rec.start_x;
   run.max_friction_use = kNaN;
 
+  // x may be unknown (NaN: an empty cell) once the state diverged
   auto event = [&](double t, double x, int segment, const char* type, double value) {
-    ev.events.push_back({rec.terrain, foot, rec.variant, t, x, segment, type, value});
+    if (!std::isfinite(x)) segment = -1;
+    ev.events.push_back({rec.terrain, foot, rec.variant, t, x, segment, type, std::isfinite(value) ? value : 0.0});
   };
 
   // stances; one that begins with the record had no flight before it: not a touchdown
@@ -160,11 +162,12 @@ RunEvaluation evaluate_run(const RunRecord& rec, const Terrain& terrain, const E
   }
   run.hops = static_cast<int>(stances.size() - first_td);
 
-  // strides: touchdown k to touchdown k + 1
+  // strides: touchdown k to touchdown k + 1; a diverged state (non-finite touchdown) ends the series
   std::vector<double> lengths;
   for (std::size_t k = first_td; k + 1 < stances.size(); ++k) {
     const ServoSample& a = s[stances[k].touchdown];
     const ServoSample& b = s[stances[k + 1].touchdown];
+    if (!std::isfinite(a.foot_x) || !std::isfinite(b.foot_x) || !std::isfinite(a.t) || !std::isfinite(b.t)) break;
     StrideRow r;
     r.terrain = rec.terrain;
     r.foot = foot;
@@ -172,7 +175,8 @@ RunEvaluation evaluate_run(const RunRecord& rec, const Terrain& terrain, const E
     r.stride = static_cast<int>(k - first_td);
     r.t_touchdown_s = a.t;
     r.x_touchdown_m = a.foot_x;
-    const double slope = ground_slope_at(terrain, a.foot_x);
+    // an obstacle is an axis-aligned box: its top is level
+    const double slope = (a.flags & kObstacle) ? 0.0 : ground_slope_at(terrain, a.foot_x);
     r.slope_deg = slope * kDeg;
     r.ground_angle_error_deg = (info[k].angle_est - slope) * kDeg;  // NaN when no estimate
     r.length_m = static_cast<double>(b.foot_x) - a.foot_x;
@@ -210,7 +214,7 @@ RunEvaluation evaluate_run(const RunRecord& rec, const Terrain& terrain, const E
     double t = std::isfinite(rec.end.fall_time_s) ? rec.end.fall_time_s : rec.end.sim_time_s;
     double x = std::isfinite(rec.end.fall_x_m) ? rec.end.fall_x_m
                : (!s.empty() && std::isfinite(s.back().hip_x)) ? s.back().hip_x : rec.start_x;
-    if (!std::isfinite(t)) t = 0;
+    if (!std::isfinite(t)) t = s.empty() ? 0.0 : s.back().t;
     if (rec.end.outcome == Outcome::sim_error)
       event(t, x, segment_index_at(terrain, x), "sim_error", fall_cause_code(FallCause::sim_error));
     else

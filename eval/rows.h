@@ -60,7 +60,7 @@ struct EventRow {
   std::string foot;
   std::string variant;
   double t_s = 0;      ///< s, start of the episode
-  double x_m = 0;      ///< m, foot x (slip, torque_limit) or hip x (arm_touch, fall, sim_error)
+  double x_m = 0;      ///< m, foot x (slip, torque_limit) or hip x (arm_touch, fall, sim_error); NaN if unknown
   int segment = -1;    ///< terrain segment, -1 none
   std::string type;    ///< slip, arm_touch, torque_limit, fall, sim_error
   double value = 0;    ///< slip: distance m; arm_touch, torque_limit: duration s; fall, sim_error: cause code

@@ -294,3 +294,42 @@ TEST_CASE("evaluate: report recomputes the stride columns exactly from strides.c
   recompute_stride_metrics(again, parsed, EvalParams{});
   CHECK(format_csv(again) == format_csv(ev.run));
 }
+
+TEST_CASE("evaluate: a run whose state turns NaN still evaluates and formats", "[eval][evaluate]") {
+  Terrain t = synth::flat_terrain();
+  RunRecord rec = synth::hopping_run({0.5, 0.5, 0.5, 0.5}, t);
+  // from 2.0 s on every position is NaN, contact and slipping flags still set
+  for (std::size_t i = synth::at(rec, 2.0); i < rec.samples.size(); ++i) {
+    ServoSample& s = rec.samples[i];
+    s.hip_x = s.hip_y = s.foot_x = s.foot_y = NAN;
+    s.slip_speed = 1.0f;
+    s.fn = NAN;
+    s.flags |= kArmTouch;
+  }
+  rec.end.outcome = Outcome::sim_error;
+  rec.end.cause = FallCause::sim_error;
+  rec.end.fall_time_s = 3.0;
+  rec.end.fall_x_m = NAN;
+  rec.end.sim_time_s = NAN;
+  RunEvaluation ev = evaluate_run(rec, t, EvalParams{});
+  CHECK(ev.strides.size() == 1);  // the touchdown at 2.2 s has no finite x: it ends the stride series
+  CHECK(ev.run.sim_time_s == rec.samples.back().t);
+  CHECK_NOTHROW(format_csv(ev.run));
+  for (const StrideRow& s : ev.strides) CHECK_NOTHROW(format_csv(s));
+  for (const EventRow& e : ev.events) {
+    CHECK_NOTHROW(format_csv(e));
+    if (std::isnan(e.x_m)) CHECK(e.segment == -1);
+  }
+  REQUIRE(count_type(ev, "arm_touch") == 1);
+  CHECK(format_csv(*first_of(ev, "arm_touch")).find(",,-1,arm_touch,") != std::string::npos);
+}
+
+TEST_CASE("evaluate: a touchdown on an obstacle has a level slope", "[eval][evaluate]") {
+  Terrain t = synth::sloped_terrain(0.1);
+  RunRecord rec = synth::hopping_run({0.5, 0.5}, t);
+  for (std::size_t i = synth::at(rec, 1.4); i < synth::at(rec, 1.6); ++i) rec.samples[i].flags |= kObstacle;
+  RunEvaluation ev = evaluate_run(rec, t, EvalParams{});
+  REQUIRE(ev.strides.size() == 2);
+  CHECK(ev.strides[0].slope_deg == Approx(0.1 * 180 / M_PI));
+  CHECK(ev.strides[1].slope_deg == 0.0);
+}
