@@ -47,14 +47,14 @@ Material quantize(Material m) {
   return m;
 }
 
-/// Appends (x, y) unless it is beyond `end`, where the polyline is cut (interpolated).
+/// Appends (x, y) unless it is beyond `end`, where the polyline ends level instead.
 /// Returns false once the end is reached.
 bool add_until(Polyline& pl, double x, double y, double end) {
   const Vertex& last = pl.back();
   if (x - last.x < 0.01) return true;  // degenerate piece (e.g. a zero gap): skip
   if (x >= end) {
-    double u = (end - last.x) / (x - last.x);
-    pl.push_back({end, last.y + u * (y - last.y)});
+    // the feature that would cross the end is dropped: level ground to the end
+    pl.push_back({end, last.y});
     return false;
   }
   pl.push_back({x, y});
@@ -103,7 +103,7 @@ Polyline fbm_profile(double amplitude, double hurst, double segment, double max_
     for (std::size_t i = half; i < n; i += step) y[i] = 0.5 * (y[i - half] + y[i + half]) + sd * rng.normal();
   }
   // slope limiter: no segment steeper than max_grade
-  double dmax = tan_deg(max_grade_deg) * dx;
+  double dmax = std::max(0.0, tan_deg(max_grade_deg) * (dx - 2e-6) - 2e-6);  // margin for the 1e-6 m rounding
   y[0] = 0.0;
   for (std::size_t i = 1; i <= n; ++i) y[i] = std::clamp(y[i], y[i - 1] - dmax, y[i - 1] + dmax);
   Polyline pl;
@@ -178,7 +178,7 @@ std::vector<Obstacle> place_obstacles(const ObstacleParams& o, const Material& m
   for (int i = 0; i < count; ++i) {
     double lo = a0 + i * slot + 0.5 * o.spacing_min_m, hi = a0 + (i + 1) * slot - 0.5 * o.spacing_min_m;
     Obstacle b;
-    b.width = quantize(rng.uniform(o.width_min_m, o.width_max_m), 2e-6);
+    b.width = quantize6(quantize(rng.uniform(o.width_min_m, o.width_max_m), 2e-6));  // even micrometres
     b.height = quantize6(rng.uniform(o.height_min_m, o.height_max_m));
     bool moving = rng.chance(o.moving_share);
     double speed = rng.uniform(o.speed_min_m_s, o.speed_max_m_s);
@@ -352,7 +352,7 @@ Terrain generate_terrain(const TerrainParams& p, std::uint64_t batch_seed, int i
     s.material = quantize(material_at(patches, base, 0.5 * (s.x0 + s.x1)));
     t.segments.push_back(s);
   }
-  if (p.simplify_tolerance_m > 0) t.segments = simplify_profile(t, p.simplify_tolerance_m);
+  if (p.simplify_tolerance_m > 0) t.segments = simplify_profile(t, p.simplify_tolerance_m, {x0});
   t.start_x = default_start_x(t);
   return t;
 }

@@ -45,7 +45,8 @@ void validate_profile_exact(const Terrain& t);
 /// lies within `tolerance` vertically of the simplified ground. Simplified together with the
 /// obstacles in one constrained triangulation (CGAL Polyline_simplification_2, custom cost), so the
 /// ground never cuts an obstacle; material boundaries and the ground under each obstacle's swept
-/// footprint are kept exactly. Returns the new segments (a subset of the old vertices).
-std::vector<Segment> simplify_profile(const Terrain& t, double tolerance);
+/// footprint are kept exactly, and so is any vertex at an x of `keep_x` (e.g. the end of the run-up).
+/// Returns the new segments (a subset of the old vertices).
+std::vector<Segment> simplify_profile(const Terrain& t, double tolerance, const std::vector<double>& keep_x = {});
 
 }  // namespace hop

@@ -64,7 +64,7 @@ struct GroundRun {
 
 }  // namespace
 
-std::vector<Segment> simplify_profile(const Terrain& t, double tolerance) {
+std::vector<Segment> simplify_profile(const Terrain& t, double tolerance, const std::vector<double>& keep_x) {
   const std::vector<Segment>& seg = t.segments;
   if (seg.size() < 2 || !(tolerance > 0)) return seg;
 
@@ -76,10 +76,16 @@ std::vector<Segment> simplify_profile(const Terrain& t, double tolerance) {
       if (seg[i].x1 > lo && seg[i].x0 < hi) protect[i] = 1;
   }
 
+  // vertices to keep: a run ends there
+  std::vector<char> cut(seg.size(), 0);  // cut[i]: a run ends at seg[i].x0
+  for (double x : keep_x)
+    for (std::size_t i = 1; i < seg.size(); ++i)
+      if (seg[i].x0 == x) cut[i] = 1;
+
   // runs of equal material and equal protection: each becomes one polyline constraint
   std::vector<GroundRun> runs;
   for (std::size_t i = 0; i < seg.size(); ++i) {
-    if (!runs.empty() && !protect[i] && !protect[runs.back().last] &&
+    if (!runs.empty() && !cut[i] && !protect[i] && !protect[runs.back().last] &&
         same_material(seg[i].material, seg[runs.back().last].material))
       runs.back().last = i;
     else
