@@ -7,5 +7,6 @@ add_executable(hopbench_bench
   bench_main.cpp
   bench_parallel.cpp
   bench_eval.cpp
+  bench_terrain.cpp
 )
 target_link_libraries(hopbench_bench PRIVATE hopcore benchmark::benchmark hopbench_warnings)
