@@ -94,6 +94,7 @@ class SimRun {
  private:
   void read_sensors();
   void record_sample();
+  void record_trace(const ServoSample& smp);
   bool check_end();
   void end(Outcome o, FallCause c, const std::string& msg);
   double energy() const;

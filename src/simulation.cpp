@@ -252,6 +252,12 @@ SimRun::SimRun(const Terrain& terrain, char foot, const Config& c, const std::st
   rec.start_x = hx;
   e0_ = energy();
   read_sensors();
+  if (trace_period_ > 0) {
+    // the start pose is the first trace row
+    ServoSample smp;
+    smp.foot_x = static_cast<float>(hx);
+    record_trace(smp);
+  }
 }
 
 double SimRun::energy() const {
@@ -400,7 +406,14 @@ void SimRun::record_sample() {
   result.record.samples.push_back(smp);
 
   // trace at its own period
-  if (trace_period_ > 0 && w.t + 1e-9 >= next_trace_) {
+  if (trace_period_ > 0 && w.t + 1e-9 >= next_trace_) record_trace(smp);
+}
+
+void SimRun::record_trace(const ServoSample& smp) {
+  const HopperModel& m = w.model;
+  double hx = smp.hip_x, hy = smp.hip_y;
+  hip_point(m, &hx, &hy);
+  {
     next_trace_ += trace_period_;
     TraceSample tr;
     tr.t = w.t;
