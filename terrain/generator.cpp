@@ -245,7 +245,7 @@ const char* pick_class(const TerrainClassWeights& w, TerrainRng& rng) {
 }
 
 void require(bool ok, const std::string& msg) {
-  if (!ok) throw std::invalid_argument("[terrain] " + msg);
+  if (!ok) throw std::invalid_argument(msg);
 }
 
 void require_range(double lo, double hi, const char* lo_key, const char* hi_key) {
