@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 #include "terrain/geometry.h"
 
@@ -149,4 +151,25 @@ TEST_CASE("terrain: simplification keeps the ground under obstacles and never cu
   st.segments = s;
   CHECK(obstacle_pose_at(st, o, 0).y_bottom == obstacle_pose_at(t, o, 0).y_bottom);
   CHECK_NOTHROW(validate_profile_exact(st));
+}
+
+TEST_CASE("terrain: GroundGeometry is built and queried the same in 2 threads", "[terrain]") {
+  Terrain t = polyline({{0, 0}, {2, 0}, {4, 1}, {6, 1}, {9, 0.2}});
+  Obstacle o;
+  o.x = 7.5, o.width = 0.3, o.height = 0.1, o.vx = 0.1, o.travel = 0.5;
+  t.obstacles.push_back(o);
+  auto sample = [&t](double time) {
+    GroundGeometry g(t, time);
+    std::vector<double> y;
+    for (int i = 0; i <= 900; ++i) y.push_back(g.height_at(0.01 * i) + 10.0 * g.segment_at(0.01 * i));
+    return y;
+  };
+  std::vector<double> a0 = sample(1.0), b0 = sample(2.0), a, b;
+  std::thread ta([&] { for (int k = 0; k < 20; ++k) a = sample(1.0); });
+  std::thread tb([&] { for (int k = 0; k < 20; ++k) b = sample(2.0); });
+  ta.join();
+  tb.join();
+  CHECK(a == a0);
+  CHECK(b == b0);
+  CHECK(a0 != b0);  // the box moved
 }
