@@ -86,6 +86,12 @@ class SimRun {
   bool harness_step();
   /// Runs to the end; fills record.end.
   void run();
+  /// Applies a balance torque and hop force plus the model's own springs (leg, foot joints);
+  /// harness_step calls it, and a benchmark replays recorded commands with it.
+  void apply_actuators(double tb, double thrust);
+  /// The commands applied in the last harness step.
+  double last_tb() const { return tb_applied_; }
+  double last_thrust() const { return thrust_applied_; }
 
   SimWorld w;
   const Config& cfg;

@@ -319,15 +319,10 @@ bool SimRun::harness_step() {
     tb_applied_ = anti_slip_clip(cmd_.tb, bounds_, &clipped_);
   }
   thrust_applied_ = cmd_.thrust;
-  // actuators and springs
-  const HopperModel& m = w.model;
-  dBodyAddTorque(m.upper, 0, 0, tb_applied_);
-  dBodyAddTorque(m.body, 0, 0, -tb_applied_);
-  double spring = hp.leg_spring * (hp.leg_rest_length - s_.leg_length) - hp.leg_damping * s_.leg_length_rate;
-  dJointAddSliderForce(m.slider, spring + thrust_applied_);
-  apply_foot_springs(m);
+  apply_actuators(tb_applied_, thrust_applied_);
 
   w.physics_step();
+  const HopperModel& m = w.model;
 
   // contact bookkeeping: foot total, arm normal force, the foot's main contact
   foot_fx_ = foot_fy_ = arm_fn_ = 0;
@@ -351,6 +346,17 @@ bool SimRun::harness_step() {
   read_sensors();
   record_sample();
   return !check_end();
+}
+
+void SimRun::apply_actuators(double tb, double thrust) {
+  const HopperModel& m = w.model;
+  const HopperParams& hp = cfg.hopper;
+  dBodyAddTorque(m.upper, 0, 0, tb);
+  dBodyAddTorque(m.body, 0, 0, -tb);
+  // leg spring (model physics) plus the hop actuator
+  double x = dJointGetSliderPosition(m.slider), v = dJointGetSliderPositionRate(m.slider);
+  dJointAddSliderForce(m.slider, -hp.leg_spring * x - hp.leg_damping * v + thrust);
+  apply_foot_springs(m);
 }
 
 void SimRun::record_sample() {

@@ -8,5 +8,6 @@ add_executable(hopbench_bench
   bench_parallel.cpp
   bench_eval.cpp
   bench_terrain.cpp
+  bench_sim.cpp
 )
 target_link_libraries(hopbench_bench PRIVATE hopcore benchmark::benchmark hopbench_warnings)

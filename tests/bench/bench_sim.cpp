@@ -1,0 +1,104 @@
+// bench_sim.cpp: bare ODE stepping of the hopper against one full harness step; their ratio is the
+// harness overhead (sensors, controller, anti-slip, contact bookkeeping, evaluation checks, recording).
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "src/config.h"
+#include "src/sim_world.h"
+#include "src/simulation.h"
+
+namespace {
+
+hop::Terrain bench_terrain() {
+  hop::Terrain t;
+  t.terrain_class = "flat";
+  hop::Segment s;
+  s.x0 = -5;
+  s.x1 = 100000;  // never reached
+  t.segments.push_back(s);
+  return t;
+}
+
+hop::Config bench_config() {
+  hop::Config c = hop::default_config();
+  c.batch.duration_s = 300;
+  return c;
+}
+
+// the hopper model alone: collide, dWorldStep, drift removal, contact feedback, no controller.
+// The actuator commands of a full run are recorded first and replayed open-loop, so that the bare
+// stepping goes through the same hops and contacts as BM_HarnessStep.
+void BM_OdeStepOnly(benchmark::State& state) {
+  hop::ode_init_process();
+  hop::ode_init_thread();
+  hop::Terrain t = bench_terrain();
+  hop::Config c = bench_config();
+  char foot = static_cast<char>('A' + state.range(0));
+  const std::size_t n = 20000;  // 20 s of commands
+  std::vector<std::pair<double, double>> cmds;
+  cmds.reserve(n);
+  {
+    hop::SimRun rec(t, foot, c, "base", hop::RunOptions{});
+    while (cmds.size() < n && rec.harness_step()) cmds.emplace_back(rec.last_tb(), rec.last_thrust());
+  }
+  auto run = std::make_unique<hop::SimRun>(t, foot, c, "base", hop::RunOptions{});
+  std::size_t i = 0;
+  long contacts = 0;
+  for (auto _ : state) {
+    if (i == cmds.size()) {
+      state.PauseTiming();
+      run = std::make_unique<hop::SimRun>(t, foot, c, "base", hop::RunOptions{});
+      i = 0;
+      state.ResumeTiming();
+    }
+    run->apply_actuators(cmds[i].first, cmds[i].second);
+    ++i;
+    run->w.physics_step();
+    contacts += run->w.n_contacts;
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
+                                                     benchmark::Counter::kIsRate);
+  state.counters["contacts"] = static_cast<double>(contacts) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_OdeStepOnly)->DenseRange(0, 2)->ArgName("foot");
+
+// one physics step of a full run
+void BM_HarnessStep(benchmark::State& state) {
+  hop::ode_init_process();
+  hop::ode_init_thread();
+  hop::Terrain t = bench_terrain();
+  hop::Config c = bench_config();
+  char foot = static_cast<char>('A' + state.range(0));
+  auto run = std::make_unique<hop::SimRun>(t, foot, c, "base", hop::RunOptions{});
+  for (auto _ : state) {
+    if (!run->harness_step()) {
+      state.PauseTiming();
+      run = std::make_unique<hop::SimRun>(t, foot, c, "base", hop::RunOptions{});
+      state.ResumeTiming();
+    }
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
+                                                     benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_HarnessStep)->DenseRange(0, 2)->ArgName("foot");
+
+// a whole 10 s run through simulate_run (hops per second of wall time)
+void BM_SimulateRun10s(benchmark::State& state) {
+  hop::ode_init_process();
+  hop::ode_init_thread();
+  hop::Terrain t = bench_terrain();
+  hop::Config c = bench_config();
+  c.batch.duration_s = 10;
+  for (auto _ : state) {
+    hop::RunResult r = hop::simulate_run(t, 'C', c, "base", hop::RunOptions{});
+    benchmark::DoNotOptimize(r.record.samples.data());
+  }
+  state.counters["sim_s_per_s"] = benchmark::Counter(10.0 * static_cast<double>(state.iterations()),
+                                                     benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SimulateRun10s)->Unit(benchmark::kMillisecond);
+
+}  // namespace
