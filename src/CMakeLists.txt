@@ -17,8 +17,8 @@ add_library(hopcore
   trace.cpp
   # --- batch runner ---
   output.cpp
-  # batch.cpp  (enabled once the sim and eval interfaces land)
-  # commands.cpp
+  batch.cpp
+  commands.cpp
 )
 add_library(hopbench::core ALIAS hopcore)
 target_include_directories(hopcore PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${CMAKE_BINARY_DIR}/generated)
