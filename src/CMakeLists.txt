@@ -19,6 +19,10 @@ add_library(hopcore
   output.cpp
   batch.cpp
   commands.cpp
+  # --- report ---
+  svg_chart.cpp
+  report_html.cpp
+  report_strobe.cpp
 )
 add_library(hopbench::core ALIAS hopcore)
 target_include_directories(hopcore PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${CMAKE_BINARY_DIR}/generated)
