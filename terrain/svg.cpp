@@ -16,6 +16,15 @@ std::string f2(double v) {
   return buf;
 }
 
+/// A tick label with as many decimals as the tick step needs; never "-0".
+std::string tick_label(double v, double step) {
+  int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+  if (std::fabs(v) < 0.5 * step) v = 0.0;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
 /// Friction colour: mu_s 0 (icy blue) .. 1 and above (clay brown).
 std::string friction_colour(double mu_s) {
   double u = std::clamp(mu_s, 0.0, 1.0);
@@ -102,24 +111,24 @@ std::string terrain_svg(const Terrain& t) {
   for (double x = std::ceil(v.x_min / dx) * dx; x <= v.x_max + 1e-9; x += dx)
     s += "<line x1=\"" + f2(v.px(x)) + "\" y1=\"" + f2(xb) + "\" x2=\"" + f2(v.px(x)) + "\" y2=\"" + f2(xb + 4) +
          "\" stroke=\"black\"/><text x=\"" + f2(v.px(x)) + "\" y=\"" + f2(xb + 16) + "\" text-anchor=\"middle\">" +
-         f2(x) + "</text>\n";
+         tick_label(x, dx) + "</text>\n";
   double dy = tick_step(v.y_max - v.y_min, 5);
   for (double y = std::ceil(v.y_min / dy) * dy; y <= v.y_max + 1e-9; y += dy)
     s += "<line x1=\"" + f2(xl - 4) + "\" y1=\"" + f2(v.py(y)) + "\" x2=\"" + f2(xl) + "\" y2=\"" + f2(v.py(y)) +
          "\" stroke=\"black\"/><text x=\"" + f2(xl - 6) + "\" y=\"" + f2(v.py(y) + 4) + "\" text-anchor=\"end\">" +
-         f2(y) + "</text>\n";
+         tick_label(y, dy) + "</text>\n";
   s += "<text x=\"" + f2(v.px(0.5 * (v.x_min + v.x_max))) + "\" y=\"" + f2(xb + 32) +
        "\" text-anchor=\"middle\">x (m)</text>\n";
   s += "<text x=\"12\" y=\"" + f2(v.py(0.5 * (v.y_min + v.y_max))) + "\" transform=\"rotate(-90 12 " +
        f2(v.py(0.5 * (v.y_min + v.y_max))) + ")\" text-anchor=\"middle\">y (m)</text>\n";
   // friction legend
-  double lx = v.px(v.x_max) - 260, ly = xb + 44;
+  double lx = v.px(v.x_max) - 330, ly = xb + 44;
   s += "<text x=\"" + f2(lx - 6) + "\" y=\"" + f2(ly + 4) + "\" text-anchor=\"end\">mu_s</text>\n";
   for (int i = 0; i <= 5; ++i) {
     double mu = 0.2 * i;
-    s += "<rect x=\"" + f2(lx + 40 * i) + "\" y=\"" + f2(ly - 4) + "\" width=\"18\" height=\"8\" fill=\"" +
-         friction_colour(mu) + "\"/><text x=\"" + f2(lx + 40 * i + 20) + "\" y=\"" + f2(ly + 4) + "\">" + f2(mu) +
-         "</text>\n";
+    s += "<rect x=\"" + f2(lx + 55 * i) + "\" y=\"" + f2(ly - 4) + "\" width=\"18\" height=\"8\" fill=\"" +
+         friction_colour(mu) + "\"/><text x=\"" + f2(lx + 55 * i + 22) + "\" y=\"" + f2(ly + 4) + "\">" +
+         tick_label(mu, 0.1) + (i == 5 ? "+" : "") + "</text>\n";
   }
   s += "</svg>\n";
   return s;
