@@ -42,6 +42,60 @@ void shuffle_series(std::vector<double>& x, std::uint64_t seed) {
   for (std::size_t i = x.size(); i > 1; --i) std::swap(x[i - 1], x[uniform_below(g, i)]);
 }
 
+std::vector<double> linear_surrogate(const std::vector<double>& x, int order, std::uint64_t seed) {
+  const std::size_t n = x.size(), q = static_cast<std::size_t>(std::max(order, 1));
+  if (n <= 2 * q + 2) return x;
+  const double m = mean_of(x);
+  std::vector<double> y(n);
+  for (std::size_t i = 0; i < n; ++i) y[i] = x[i] - m;
+  // least squares: y[t] = sum_k a[k] y[t - 1 - k], normal equations solved by Gauss-Jordan
+  std::vector<double> A(q * q, 0.0), b(q, 0.0), a(q, 0.0);
+  for (std::size_t t = q; t < n; ++t)
+    for (std::size_t j = 0; j < q; ++j) {
+      b[j] += y[t] * y[t - 1 - j];
+      for (std::size_t k = 0; k < q; ++k) A[j * q + k] += y[t - 1 - j] * y[t - 1 - k];
+    }
+  for (std::size_t c = 0; c < q; ++c) {
+    std::size_t piv = c;
+    for (std::size_t r = c + 1; r < q; ++r)
+      if (std::fabs(A[r * q + c]) > std::fabs(A[piv * q + c])) piv = r;
+    if (!(std::fabs(A[piv * q + c]) > 1e-300)) return x;
+    for (std::size_t k = 0; k < q; ++k) std::swap(A[c * q + k], A[piv * q + k]);
+    std::swap(b[c], b[piv]);
+    for (std::size_t r = 0; r < q; ++r) {
+      if (r == c) continue;
+      double f = A[r * q + c] / A[c * q + c];
+      for (std::size_t k = 0; k < q; ++k) A[r * q + k] -= f * A[c * q + k];
+      b[r] -= f * b[c];
+    }
+  }
+  for (std::size_t c = 0; c < q; ++c) a[c] = b[c] / A[c * q + c];
+  // residuals, shuffled, drive the model from the series' own first values
+  std::vector<double> e;
+  for (std::size_t t = q; t < n; ++t) {
+    double pred = 0;
+    for (std::size_t k = 0; k < q; ++k) pred += a[k] * y[t - 1 - k];
+    e.push_back(y[t] - pred);
+  }
+  shuffle_series(e, seed);
+  std::vector<double> s(y.begin(), y.begin() + static_cast<long>(q));
+  for (std::size_t t = q; t < n; ++t) {
+    double v = e[t - q];
+    for (std::size_t k = 0; k < q; ++k) v += a[k] * s[t - 1 - k];
+    s.push_back(v);
+  }
+  for (double v : s)
+    if (!std::isfinite(v)) return x;  // an explosive fit: no surrogate
+  // rank-remap onto the original values (ties by position: deterministic)
+  std::vector<std::size_t> idx(n);
+  for (std::size_t i = 0; i < n; ++i) idx[i] = i;
+  std::stable_sort(idx.begin(), idx.end(), [&](std::size_t i, std::size_t j) { return s[i] < s[j]; });
+  std::vector<double> sorted = x, out(n);
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t r = 0; r < n; ++r) out[idx[r]] = sorted[r];
+  return out;
+}
+
 double return_map_slope(const std::vector<double>& x) {
   if (x.size() < 3) return kNaN;
   double m = mean_of(x), sxy = 0, sxx = 0;
@@ -135,6 +189,7 @@ double lyapunov_rosenstein(const std::vector<double>& x, const LyapunovOptions& 
 ChaosMetrics stride_chaos(const std::vector<double>& lengths, const EvalParams& p, std::uint64_t seed) {
   ChaosMetrics c;
   c.mean = c.cv = c.return_slope = c.sampen = c.lyapunov = c.surrogate_mean = c.surrogate_sd = kNaN;
+  c.linear_mean = c.linear_sd = kNaN;
   c.period = -1;
   c.chaotic = -1;
   const std::size_t n = lengths.size();
@@ -159,26 +214,41 @@ ChaosMetrics stride_chaos(const std::vector<double>& lengths, const EvalParams& 
                       p.lyapunov_fit_end};
     c.lyapunov = lyapunov_rosenstein(lengths, o);
     if (std::isfinite(c.lyapunov) && p.surrogates >= 2) {
-      std::vector<double> s = lengths, ex;
+      std::vector<double> s, ex, lin;
       std::mt19937_64 seeds(seed);
       for (int k = 0; k < p.surrogates; ++k) {
+        // shuffled: same values, no order
         s = lengths;
         shuffle_series(s, seeds());
         double l = lyapunov_rosenstein(s, o);
         if (std::isfinite(l)) ex.push_back(l);
+        // linear: same values and autocorrelation, no nonlinear structure
+        std::uint64_t lin_seed = seeds();
+        if (p.linear_surrogate_order > 0) {
+          double ll = lyapunov_rosenstein(linear_surrogate(lengths, p.linear_surrogate_order, lin_seed), o);
+          if (std::isfinite(ll)) lin.push_back(ll);
+        }
       }
       if (ex.size() >= 2) {
         c.surrogate_mean = mean_of(ex);
         c.surrogate_sd = sd_of(ex, true);
       }
+      if (lin.size() >= 2) {
+        c.linear_mean = mean_of(lin);
+        c.linear_sd = sd_of(lin, true);
+      }
     }
   }
 
-  // chaotic: aperiodic and an exponent positive and above the surrogates
+  // chaotic: aperiodic and an exponent positive and above both kinds of surrogates
+  const bool linear_on = p.linear_surrogate_order > 0;
   if (c.period > 0) {
     c.chaotic = 0;
-  } else if (c.period == 0 && std::isfinite(c.lyapunov) && std::isfinite(c.surrogate_mean)) {
-    c.chaotic = (c.lyapunov > 0 && c.lyapunov > c.surrogate_mean + p.surrogate_sigma * c.surrogate_sd) ? 1 : 0;
+  } else if (c.period == 0 && std::isfinite(c.lyapunov) && std::isfinite(c.surrogate_mean) &&
+             (!linear_on || std::isfinite(c.linear_mean))) {
+    bool above = c.lyapunov > 0 && c.lyapunov > c.surrogate_mean + p.surrogate_sigma * c.surrogate_sd;
+    if (linear_on) above = above && c.lyapunov > c.linear_mean + p.surrogate_sigma * c.linear_sd;
+    c.chaotic = above ? 1 : 0;
   }
   return c;
 }

@@ -21,6 +21,8 @@ struct ChaosMetrics {
   double lyapunov = 0;       ///< largest Lyapunov exponent (Rosenstein), per stride
   double surrogate_mean = 0; ///< mean exponent of the shuffled surrogates
   double surrogate_sd = 0;   ///< SD of the surrogate exponents
+  double linear_mean = 0;    ///< mean exponent of the linear (AR) surrogates; NaN when off
+  double linear_sd = 0;      ///< SD of the linear-surrogate exponents
   int chaotic = -1;          ///< 1 chaotic, 0 not, -1 undefined
 };
 
@@ -54,6 +56,12 @@ int smallest_period(const std::vector<double>& x, int kmax, double tol);
 /// Least-squares slope of (x[n+1] - mean) on (x[n] - mean), mean over the whole series; NaN when
 /// N < 3 or zero variance.
 double return_map_slope(const std::vector<double>& x);
+
+/// A linear surrogate of x: an AR(order) model fitted to x by least squares, driven by its own
+/// residuals shuffled with `seed`, then rank-remapped onto the values of x (so it has exactly the
+/// distribution of x and about its autocorrelation up to lag `order`, but no nonlinear structure).
+/// x itself when the fit is impossible (N <= 2 * order + 2 or a singular fit).
+std::vector<double> linear_surrogate(const std::vector<double>& x, int order, std::uint64_t seed);
 
 /// The series shuffled in place by Fisher-Yates with a portable generator (same result on every
 /// platform and library, unlike std::shuffle).

@@ -35,6 +35,7 @@ struct EvalParams {
   int lyapunov_fit_end = 4;     ///< last divergence step of the slope fit, strides, [1, 50]
   int surrogates = 19;          ///< shuffled surrogates for the Lyapunov comparison, [0, 1000]
   double surrogate_sigma = 2.0; ///< chaotic when the exponent exceeds surrogate mean + this many SD, [0, 10]
+  int linear_surrogate_order = 2;  ///< AR order of the linear surrogates (also required to be exceeded), 0 = shuffles only, [0, 10]
 
   // --- statistics ---
   double alpha = 0.05;          ///< significance level of the paired comparisons in comparisons.csv, (0, 0.5]

@@ -64,6 +64,10 @@ void add_eval_keys(std::vector<KeyDef>& k) {
                        "chaotic when the exponent exceeds the surrogate mean by this many SD",
                        [](Config& c) -> double& { return c.eval.surrogate_sigma; }));
 
+  k.push_back(int_key("eval.linear_surrogate_order", "1", 0, 10,
+                      "AR order of the linear surrogates the exponent must also exceed (0 = shuffles only)",
+                      [](Config& c) -> int& { return c.eval.linear_surrogate_order; }));
+
   // statistics
   k.push_back(real_key("eval.alpha", "1", 1e-6, 0.5,
                        "significance level of the paired comparisons in comparisons.csv",

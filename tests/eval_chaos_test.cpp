@@ -193,3 +193,66 @@ TEST_CASE("chaos: surrogate comparison is deterministic for a seed", "[eval][cha
   CHECK(sorted == std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8});
   CHECK(s != sorted);
 }
+
+namespace {
+
+// AR(1) noise around 1 m: x[n+1] - 1 = phi (x[n] - 1) + e, the kind of stride series a hopper
+// on rough ground gives (correlated, not chaotic)
+std::vector<double> ar1(double phi, int n, std::uint64_t seed) {
+  std::mt19937_64 g(seed);
+  std::normal_distribution<double> d(0, 0.05);
+  std::vector<double> x;
+  double v = 0;
+  for (int i = 0; i < n + 100; ++i) {
+    v = phi * v + d(g);
+    if (i >= 100) x.push_back(1 + v);
+  }
+  return x;
+}
+
+double lag1(const std::vector<double>& x) {
+  double m = 0, num = 0, den = 0;
+  for (double v : x) m += v / x.size();
+  for (std::size_t i = 0; i + 1 < x.size(); ++i) num += (x[i] - m) * (x[i + 1] - m);
+  for (double v : x) den += (v - m) * (v - m);
+  return num / den;
+}
+
+}  // namespace
+
+TEST_CASE("chaos: a linear surrogate keeps the values and the autocorrelation", "[eval][chaos]") {
+  auto x = ar1(-0.7, 400, 3);
+  auto s = linear_surrogate(x, 2, 9);
+  auto xs = x, ss = s;
+  std::sort(xs.begin(), xs.end());
+  std::sort(ss.begin(), ss.end());
+  CHECK(xs == ss);
+  CHECK(s != x);
+  CHECK(lag1(s) == Approx(lag1(x)).margin(0.12));
+  CHECK(lag1(x) < -0.6);
+  // too short for an AR(2) fit: the series itself
+  std::vector<double> tiny = {1, 2, 3, 4, 5};
+  CHECK(linear_surrogate(tiny, 2, 1) == tiny);
+}
+
+TEST_CASE("chaos: correlated noise is not chaotic once linear surrogates are used", "[eval][chaos]") {
+  // shuffles alone mistake strongly correlated noise for chaos; AR(2) surrogates do not
+  EvalParams with, without;
+  without.linear_surrogate_order = 0;
+  int flagged_with = 0, flagged_without = 0;
+  for (double phi : {-0.8, 0.9})
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      auto x = ar1(phi, 100, seed);
+      flagged_with += stride_chaos(x, with, seed * 7).chaotic == 1;
+      flagged_without += stride_chaos(x, without, seed * 7).chaotic == 1;
+    }
+  CHECK(flagged_without >= 15);  // of 40
+  CHECK(flagged_with <= 4);
+}
+
+TEST_CASE("chaos: the Henon map is chaotic against both surrogates", "[eval][chaos]") {
+  ChaosMetrics c = stride_chaos(henon_x(300), EvalParams{}, 3);
+  CHECK(c.chaotic == 1);
+  CHECK(std::isfinite(c.linear_mean));
+  CHECK(c.lyapunov > c.linear_mean + 2 * c.linear_sd);
+}
