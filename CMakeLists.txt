@@ -11,6 +11,7 @@ endif()
 option(HOPBENCH_TESTS "Build the Catch2 tests" ON)
 option(HOPBENCH_BENCH "Build the Google Benchmark benchmarks" ON)
 option(HOPBENCH_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(HOPBENCH_FUZZ "Build the libFuzzer targets (clang; driven by tests/fuzz/run_smoke.sh)" OFF)
 
 # ccache when present: CGAL translation units are expensive to rebuild
 find_program(CCACHE_PROGRAM ccache)
@@ -64,6 +65,9 @@ endif()
 add_subdirectory(terrain)
 add_subdirectory(eval)
 add_subdirectory(src)
+if(HOPBENCH_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(HOPBENCH_TESTS)
   find_package(Catch2 QUIET)

@@ -24,6 +24,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/terrain.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sim.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/eval.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/hardening.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake)
 
 if(HOPBENCH_BENCH)

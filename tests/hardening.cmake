@@ -1,0 +1,13 @@
+# hardening: fuzz replay, bad-input table, kill and fault tests (owner: hardening; docs/hardening.md)
+hopbench_test(hardening_fuzz_replay_test SOURCES hardening_fuzz_replay_test.cpp LIBS hopcore LABELS hardening)
+target_include_directories(hardening_fuzz_replay_test PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+hopbench_test(hardening_bad_input_test SOURCES hardening_bad_input_test.cpp LIBS LABELS hardening)
+add_dependencies(hardening_bad_input_test hopbench)
+hopbench_test(hardening_kill_test SOURCES hardening_kill_test.cpp LIBS LABELS kill)
+add_dependencies(hardening_kill_test hopbench)
+hopbench_test(hardening_sim_fault_test SOURCES hardening_sim_fault_test.cpp LIBS LABELS hardening)
+add_dependencies(hardening_sim_fault_test hopbench)
+# fuzz smoke: its own clang build directory (libFuzzer), 30 s per target after replaying the saved
+# crash inputs; label fuzz. Needs clang and libclang-rt-14-dev (scripts/setup installs them).
+add_test(NAME fuzz_smoke COMMAND ${CMAKE_SOURCE_DIR}/tests/fuzz/run_smoke.sh 30 ${CMAKE_BINARY_DIR}/fuzz-clang)
+set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 1800 ENVIRONMENT HOPBENCH_FUZZ_JOBS=2)
