@@ -17,7 +17,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kCoordQuantum = 1e-6;  // m, the CSV precision of coordinates
-constexpr double kMinVertexGap = 1e-4;  // m, breakpoints closer than this to a vertex snap to it
+constexpr double kMinVertexGap = 0.005;  // m, no breakpoint closer than this to a vertex (no sliver segments)
 
 struct Vertex {
   double x, y;
