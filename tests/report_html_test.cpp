@@ -7,6 +7,7 @@
 
 #include "browser/report_sample.h"
 #include "eval/summary.h"
+#include "src/config.h"
 #include "src/report_html.h"
 #include "src/svg_chart.h"
 #include "test_util.h"
@@ -203,4 +204,51 @@ TEST_CASE("report: chart helpers give nice ticks and stable numbers", "[report]"
   // feet keep their colours everywhere and differ from each other
   CHECK(hop::foot_colour("A") != hop::foot_colour("B"));
   CHECK(hop::foot_colour("B") != hop::foot_colour("C"));
+}
+
+TEST_CASE("report: write_report_html writes the page, and notes runs it cannot re-simulate", "[report]") {
+  TempDir d;
+  hoptest::write_sample_batch(d.path);  // no config.toml: the strobe runs cannot be re-simulated
+  hop::write_report_html(d.path);
+  std::string html = hoptest::read_text(d.file("report.html"));
+  REQUIRE(html.rfind("<!DOCTYPE html>", 0) == 0);
+  CHECK(html.find("cannot re-simulate") != std::string::npos);
+  CHECK(count_of(html, "<figure class=\"strobe-pic\">") == 6);
+  // nothing left behind by the atomic write
+  std::string listing;
+  hoptest::run_command("ls -a '" + d.path + "'", &listing);
+  CHECK(listing.find(".tmp") == std::string::npos);
+}
+
+TEST_CASE("report: strobe pictures re-simulate a run of the batch's config", "[report]") {
+  TempDir d;
+  hop::Config cfg = hop::default_config();
+  cfg.batch.terrains = 1;
+  cfg.batch.duration_s = 3.0;
+  cfg.batch.feet = {"A"};
+  hoptest::write_text(d.file("config.toml"), hop::to_toml(cfg));
+  hop::RunRow r;
+  r.terrain = 0;
+  r.terrain_class = "hills";
+  r.foot = "A";
+  r.variant = "base";
+  r.outcome = "completed";
+  r.fall_time_s = NAN;
+  r.fall_x_m = NAN;
+  r.sim_time_s = 3.0;
+  hop::ReportOptions opt;
+  opt.strobe_runs = 1;
+  opt.strobe_window_s = 2.0;
+  std::vector<hop::StrobePicture> p = hop::strobe_pictures(d.path, {r}, opt);
+  REQUIRE(p.size() == 1);
+  CHECK(p[0].caption.find("T0000") != std::string::npos);
+  CHECK(p[0].caption.find("foot A") != std::string::npos);
+  REQUIRE(p[0].svg.find("<svg") != std::string::npos);
+  CHECK(p[0].note.find("0.00 s to ") == 0);  // a window from the start
+  // a run the config does not have gets a note, not a picture
+  r.variant = "nope";
+  p = hop::strobe_pictures(d.path, {r}, opt);
+  REQUIRE(p.size() == 1);
+  CHECK(p[0].svg.empty());
+  CHECK(p[0].note.find("not in this batch") != std::string::npos);
 }
