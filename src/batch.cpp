@@ -269,13 +269,13 @@ std::string write_terrains(const BatchPlan& plan, const std::string& dir, bool w
   return buf;
 }
 
-void write_summaries(const std::string& dir) {
+void write_summaries(const std::string& dir, double alpha) {
   std::vector<RunRow> runs = read_runs_csv(dir + "/runs.csv");
   std::string s = summary_csv_header();
   for (const SummaryRow& r : summarize(runs)) s += format_csv(r);
   write_file_atomic(dir + "/summary.csv", s);
   std::string c = comparisons_csv_header();
-  for (const ComparisonRow& r : compare_pairs(runs, 0.05)) c += format_csv(r);
+  for (const ComparisonRow& r : compare_pairs(runs, alpha)) c += format_csv(r);
   write_file_atomic(dir + "/comparisons.csv", c);
 }
 
@@ -313,7 +313,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   int threads = opt.threads > 0 ? opt.threads : cfg.batch.threads > 0 ? cfg.batch.threads : omp_get_num_procs();
   std::string terrain_hash = write_terrains(plan, dir, true);
   write_file_atomic(dir + "/config.toml",
-                    "# hopbench resolved config: `hopbench run " + dir + "/config.toml` reproduces this batch\n" +
+                    "# hopbench resolved config: `hopbench run DIR/config.toml` reproduces this batch\n" +
                         to_toml(cfg, true));
 
   nlohmann::ordered_json manifest;
@@ -428,7 +428,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
     events.commit();
     runs.commit();
   }
-  write_summaries(dir);
+  write_summaries(dir, cfg.eval.alpha);
   manifest["runs_done"] = shard_runs.size();
   manifest["runs_failed_this_invocation"] = failed.load();
   manifest["complete"] = true;

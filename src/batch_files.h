@@ -10,7 +10,7 @@ namespace hop {
 /// Writes terrains.csv and terrains/T*.csv (when `write`); returns the terrain-set hash, a hash
 /// of every terrain file's bytes and of terrains.csv, as manifest.json records it.
 std::string write_terrains(const BatchPlan& plan, const std::string& dir, bool write);
-/// summary.csv and comparisons.csv from DIR/runs.csv.
-void write_summaries(const std::string& dir);
+/// summary.csv and comparisons.csv from DIR/runs.csv; `alpha` for the comparisons' verdicts.
+void write_summaries(const std::string& dir, double alpha);
 
 }  // namespace hop

@@ -170,7 +170,7 @@ int merge_batches(const std::vector<std::string>& dirs, const std::string& out_d
   merge_csv(dirs, "strides.csv", 1, variant_index, out_dir);
   merge_csv(dirs, "events.csv", 1, variant_index, out_dir);
   merge_csv(dirs, "runs.csv", 2, variant_index, out_dir);
-  write_summaries(out_dir);
+  write_summaries(out_dir, cfg.eval.alpha);
 
   nlohmann::ordered_json m;
   m["version"] = HOPBENCH_VERSION;
@@ -258,7 +258,7 @@ int report_dir(const std::string& dir) {
     out += format_csv(r);
   }
   write_file_atomic(dir + "/runs.csv", out);
-  write_summaries(dir);
+  write_summaries(dir, cfg.eval.alpha);
   return 0;
 }
 

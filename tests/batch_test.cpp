@@ -231,3 +231,10 @@ TEST_CASE("cli: compare finds a constructed regression and refuses other terrain
   CHECK_THAT(out, Catch::Contains("not comparable"));
   CHECK(hopbench("compare " + d.file("base") + " " + d.file("nowhere"), &out) == 2);
 }
+
+TEST_CASE("cli: docs/config.md is the key table's own reference", "[cli][docs]") {
+  std::string out;
+  REQUIRE(run_command(hb() + " config --markdown 2>/dev/null", &out) == 0);
+  // regenerate with scripts/gen-docs after changing a key or a default
+  CHECK(out == read_text(std::string(HOPBENCH_SOURCE_DIR) + "/docs/config.md"));
+}
