@@ -233,6 +233,7 @@ SimRun::SimRun(const Terrain& terrain, char foot, const Config& c, const std::st
   control_every_ = std::max(1L, std::lround(cp.control_period_s / cfg.sim.dt));
   bound_every_ = cp.anti_slip_period_s > 0 ? std::max(1L, std::lround(cp.anti_slip_period_s / cfg.sim.dt)) : 1;
   adaptive_ = adaptive_start(cp);
+  k_used_ = anti_slip_k(cp, adaptive_);
 
   // start in flight over the run-up, moving at the desired speed, the leg at its neutral angle
   HopperPose pose;

@@ -66,10 +66,14 @@ std::string strobe_svg(const Terrain& terrain, const std::vector<TraceSample>& t
   o << "<g stroke-width=\"2\">\n";
   for (const Segment& g : terrain.segments) {
     if (g.x1 < x0 || g.x0 > x1) continue;
+    // clip the segment to the view
+    double ax = std::max(g.x0, x0), bx = std::min(g.x1, x1);
+    double ay = g.y0 + (ax - g.x0) / (g.x1 - g.x0) * (g.y1 - g.y0);
+    double by = g.y0 + (bx - g.x0) / (g.x1 - g.x0) * (g.y1 - g.y0);
     int shade = static_cast<int>(std::clamp(200.0 - 150.0 * g.material.mu_s, 30.0, 200.0));
     std::snprintf(b, sizeof b,
                   "<polygon points=\"%.1f,%.1f %.1f,%.1f %.1f,%.1f %.1f,%.1f\" fill=\"rgb(%d,%d,%d)\" stroke=\"none\"/>\n",
-                  X(g.x0), Y(g.y0), X(g.x1), Y(g.y1), X(g.x1), H, X(g.x0), H, 210, 190 - shade / 4, shade);
+                  X(ax), Y(ay), X(bx), Y(by), X(bx), H, X(ax), H, 210, 190 - shade / 4, shade);
     o << b;
   }
   o << "</g>\n";
