@@ -45,8 +45,9 @@ std::uint64_t chaos_seed(int terrain, const std::string& foot, const std::string
   return h;
 }
 
-std::vector<Stance> find_stances(const std::vector<ServoSample>& s, int debounce_samples) {
-  const int need = std::max(1, debounce_samples);
+std::vector<Stance> find_stances(const std::vector<ServoSample>& s, int touchdown_samples, int liftoff_samples) {
+  const int need_on = std::max(1, touchdown_samples);
+  const int need_off = liftoff_samples < 0 ? need_on : std::max(1, liftoff_samples);
   std::vector<Stance> out;
   bool stance = false;
   std::size_t run_start = 0;
@@ -58,7 +59,7 @@ std::vector<Stance> find_stances(const std::vector<ServoSample>& s, int debounce
       continue;
     }
     if (run_len++ == 0) run_start = i;
-    if (run_len < need) continue;
+    if (run_len < (raw ? need_on : need_off)) continue;
     // the flag held long enough: the state changes at the start of this run
     if (raw) out.push_back({run_start, s.size()});
     else out.back().liftoff = run_start;
@@ -95,7 +96,8 @@ RunEvaluation evaluate_run(const RunRecord& rec, const Terrain& terrain, const E
 
   // stances; one that begins with the record had no flight before it: not a touchdown
   const int debounce = static_cast<int>(std::llround(p.contact_debounce_s / dt));
-  std::vector<Stance> stances = find_stances(s, debounce);
+  const int min_flight = static_cast<int>(std::llround(p.min_flight_s / dt));
+  std::vector<Stance> stances = find_stances(s, debounce, std::max(debounce, min_flight));
   const std::size_t first_td = (!stances.empty() && stances.front().touchdown == 0) ? 1 : 0;
 
   // per stance: slips, clipping, friction use, ground-angle estimate

@@ -31,9 +31,10 @@ struct Stance {
   std::size_t liftoff = 0;    ///< first sample after it (samples.size() when the run ends in stance)
 };
 
-/// Debounced stances: the raw contact flag must hold (or be absent) for `debounce_samples` samples
-/// in a row to make a touchdown (liftoff), dated at the first sample of that run.
-std::vector<Stance> find_stances(const std::vector<ServoSample>& s, int debounce_samples);
+/// Debounced stances: the raw contact flag must hold for `touchdown_samples` samples in a row to
+/// make a touchdown, and be absent for `liftoff_samples` (default: the same) to make a liftoff; each
+/// dated at the first sample of that run. A shorter break in contact (a bounce) stays in the stance.
+std::vector<Stance> find_stances(const std::vector<ServoSample>& s, int touchdown_samples, int liftoff_samples = -1);
 
 /// Seed of a run's surrogate shuffles: a hash of (terrain, foot, variant), the same in `run` and
 /// in `report`.

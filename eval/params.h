@@ -17,6 +17,7 @@ struct EvalParams {
 
   // --- events and strides ---
   double contact_debounce_s = 0.005;  ///< s, the contact flag must hold this long to make a touchdown or liftoff, [0, 0.1]
+  double min_flight_s = 0.1;          ///< s, a break in contact shorter than this is a bounce within the stance, not a liftoff, [0, 1]
   double friction_fn_floor = 5.0;     ///< N, friction use |Ft|/Fn is taken only where Fn is above this, [0, 1000]
   double ground_angle_window_s = 0.05;  ///< s, early-stance window over which the foot's ground-angle estimate is averaged, [0.001, 1]
 

@@ -23,6 +23,9 @@ void add_eval_keys(std::vector<KeyDef>& k) {
   k.push_back(real_key("eval.contact_debounce_s", "s", 0, 0.1,
                        "the foot-contact flag must hold this long to make a touchdown or a liftoff",
                        [](Config& c) -> double& { return c.eval.contact_debounce_s; }));
+  k.push_back(real_key("eval.min_flight_s", "s", 0, 1,
+                       "a break in foot contact shorter than this is a bounce within the stance, not a liftoff",
+                       [](Config& c) -> double& { return c.eval.min_flight_s; }));
   k.push_back(real_key("eval.friction_fn_floor", "N", 0, 1000,
                        "friction use |Ft|/Fn is taken only where the normal force is above this",
                        [](Config& c) -> double& { return c.eval.friction_fn_floor; }));

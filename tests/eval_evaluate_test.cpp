@@ -130,6 +130,7 @@ TEST_CASE("evaluate: contact chatter is debounced", "[eval][evaluate]") {
   CHECK(ev.strides.size() == 3);
   // without debouncing the dropout is a liftoff and a touchdown
   p.contact_debounce_s = 0;
+  p.min_flight_s = 0;
   RunEvaluation raw = evaluate_run(rec, t, p);
   CHECK(raw.run.hops == 5);
   // touchdown is dated at the first contact sample, not when the debounce completes
@@ -332,4 +333,23 @@ TEST_CASE("evaluate: a touchdown on an obstacle has a level slope", "[eval][eval
   REQUIRE(ev.strides.size() == 2);
   CHECK(ev.strides[0].slope_deg == Approx(0.1 * 180 / M_PI));
   CHECK(ev.strides[1].slope_deg == 0.0);
+}
+
+TEST_CASE("evaluate: a bounce shorter than min_flight_s is no hop", "[eval][evaluate]") {
+  Terrain t = synth::flat_terrain();
+  RunRecord rec = synth::hopping_run({0.5, 0.5, 0.5}, t);
+  // the foot leaves the ground for 40 ms early in the second stance (1.4 .. 1.6 s)
+  for (std::size_t i = synth::at(rec, 1.42); i < synth::at(rec, 1.46); ++i)
+    rec.samples[i].flags &= static_cast<std::uint8_t>(~kFootContact);
+  EvalParams p;
+  RunEvaluation ev = evaluate_run(rec, t, p);
+  CHECK(ev.run.hops == 4);
+  REQUIRE(ev.strides.size() == 3);
+  CHECK(ev.strides[1].t_touchdown_s == Approx(1.4).margin(1e-9));
+  CHECK(ev.strides[1].period_s == Approx(0.8).margin(1e-9));
+  // counted as a hop when bounces are allowed
+  p.min_flight_s = 0.02;
+  RunEvaluation b = evaluate_run(rec, t, p);
+  CHECK(b.run.hops == 5);
+  CHECK(b.strides[1].period_s == Approx(0.06).margin(1e-9));
 }
