@@ -353,3 +353,24 @@ TEST_CASE("evaluate: a bounce shorter than min_flight_s is no hop", "[eval][eval
   CHECK(b.run.hops == 5);
   CHECK(b.strides[1].period_s == Approx(0.06).margin(1e-9));
 }
+
+TEST_CASE("evaluate: the same record gives byte-identical rows", "[eval][evaluate]") {
+  Terrain t = synth::flat_terrain(2000);
+  std::vector<double> lengths;
+  double x = 0.2;
+  for (int i = 0; i < 80; ++i) lengths.push_back(0.3 + 0.4 * (x = 3.9 * x * (1 - x)));
+  RunRecord rec = synth::hopping_run(lengths, t);
+  for (std::size_t i = 0; i < rec.samples.size(); i += 997) rec.samples[i].slip_speed = 0.3f;
+  auto text = [&](const RunEvaluation& ev) {
+    std::string s = format_csv(ev.run);
+    for (const StrideRow& r : ev.strides) s += format_csv(r);
+    for (const EventRow& e : ev.events) s += format_csv(e);
+    return s;
+  };
+  std::string a = text(evaluate_run(rec, t, EvalParams{})), b = text(evaluate_run(rec, t, EvalParams{}));
+  CHECK(a == b);
+  // another variant name changes only the surrogate seed, never the lengths
+  rec.variant = "other";
+  RunEvaluation c = evaluate_run(rec, t, EvalParams{});
+  CHECK(c.run.stride_cv == evaluate_run(synth::hopping_run(lengths, t), t, EvalParams{}).run.stride_cv);
+}
