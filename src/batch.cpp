@@ -22,6 +22,7 @@
 #include "eval/summary.h"
 #include "batch_files.h"
 #include "output.h"
+#include "report_html.h"
 #include "simulation.h"
 #include "terrain/generator.h"
 #include "terrain/terrain_io.h"
@@ -304,6 +305,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
       throw UsageError("--resume: " + dir + " holds shard " + m.value("shard", std::string("?")) +
                        ", not " + opt.shard.str());
     if (m.value("complete", false)) {
+      if (!file_exists(dir + "/report.html")) write_report_html(dir);  // stopped just before it
       std::fprintf(stderr, "hopbench: %s is complete; nothing to resume\n", dir.c_str());
       return 0;
     }
@@ -433,6 +435,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   manifest["runs_failed_this_invocation"] = failed.load();
   manifest["complete"] = true;
   write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n");
+  write_report_html(dir);  // after the manifest, so the page shows the batch's final facts
   std::remove(journal.path().c_str());
 
   // one-line summary on stderr: runs, falls by foot, wall time

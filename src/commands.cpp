@@ -14,6 +14,7 @@
 #include "eval/evaluate.h"
 #include "eval/regression.h"
 #include "output.h"
+#include "report_html.h"
 #include "simulation.h"
 #include "terrain/generator.h"
 #include "terrain/terrain_io.h"
@@ -171,6 +172,7 @@ int merge_batches(const std::vector<std::string>& dirs, const std::string& out_d
   merge_csv(dirs, "events.csv", 1, variant_index, out_dir);
   merge_csv(dirs, "runs.csv", 2, variant_index, out_dir);
   write_summaries(out_dir, cfg.eval.alpha);
+  write_report_html(out_dir);
 
   nlohmann::ordered_json m;
   m["version"] = HOPBENCH_VERSION;
@@ -259,6 +261,7 @@ int report_dir(const std::string& dir) {
   }
   write_file_atomic(dir + "/runs.csv", out);
   write_summaries(dir, cfg.eval.alpha);
+  write_report_html(dir);
   return 0;
 }
 
