@@ -558,8 +558,8 @@ svg.chart { width: 100%; height: auto; display: block; }
 .grid { display: grid; grid-template-columns: repeat(auto-fill, minmax(270px, 1fr)); gap: 12px; }
 figure { margin: 0; }
 figcaption { font-size: 0.85em; color: #444; margin-top: 2px; }
-.strobes figure { margin: 0 0 14px; }
-.strobe-pic svg { width: 100%; height: auto; max-height: 420px; display: block; border: 1px solid #eee; }
+.strobes { display: grid; grid-template-columns: repeat(auto-fill, minmax(520px, 1fr)); gap: 14px; }
+.strobe-pic svg { width: 100%; height: auto; max-height: 360px; display: block; border: 1px solid #eee; }
 .table-wrap { overflow-x: auto; }
 table.cmp { border-collapse: collapse; font-size: 0.9em; font-variant-numeric: tabular-nums; }
 table.cmp th, table.cmp td { border-bottom: 1px solid #e2e2e2; padding: 3px 10px; text-align: right; }

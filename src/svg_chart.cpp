@@ -246,6 +246,10 @@ void SvgChart::bar(double x_centre, double width_px, double base, double value, 
   body_ += "<rect x=\"" + num(x) + "\" y=\"" + num(top) + "\" width=\"" + num(width_px) + "\" height=\"" +
            num(h) + "\" fill=\"" + fill_of(style) + "\" stroke=\"" + foot_colour(style.foot) +
            "\" stroke-width=\"1\"><title>" + html_escape(tooltip) + "</title></rect>";
+  // a zero-height bar still shows where it is: a short line in the foot's colour
+  if (h < 2)
+    body_ += "<line x1=\"" + num(x) + "\" y1=\"" + num(y0 - 1) + "\" x2=\"" + num(x + width_px) + "\" y2=\"" +
+             num(y0 - 1) + "\" stroke=\"" + foot_colour(style.foot) + "\" stroke-width=\"3\"/>";
 }
 
 void SvgChart::whisker(double x, double lo, double hi, double cap_px, const std::string& colour) {

@@ -1,6 +1,7 @@
 // report_sample_main.cpp: writes the sample batch into DIR and DIR/report.html, with one strobe
 // picture of a real simulated run on the sample's first terrain (for the browser test).
-//   report_sample DIR
+//   report_sample DIR           the sample batch and its report
+//   report_sample --batch DIR   write_report_html on an existing batch directory (e.g. of hopbench run)
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -12,8 +13,17 @@
 #include "src/simulation.h"
 
 int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "--batch") {
+    try {
+      hop::write_report_html(argv[2]);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "report_sample: %s\n", e.what());
+      return 1;
+    }
+    return 0;
+  }
   if (argc != 2) {
-    std::fprintf(stderr, "usage: report_sample DIR\n");
+    std::fprintf(stderr, "usage: report_sample DIR | report_sample --batch DIR\n");
     return 2;
   }
   const std::string dir = argv[1];
