@@ -55,13 +55,6 @@ if(HOPBENCH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# git commit for --version and manifest.json
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE HOPBENCH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT HOPBENCH_GIT_COMMIT)
-  set(HOPBENCH_GIT_COMMIT "unknown")
-endif()
-
 add_subdirectory(terrain)
 add_subdirectory(eval)
 add_subdirectory(src)

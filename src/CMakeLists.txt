@@ -30,13 +30,20 @@ target_link_libraries(hopcore
   PUBLIC hopterrain hopeval PkgConfig::ODE Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE hopbench_warnings tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 
-configure_file(version.h.in ${CMAKE_BINARY_DIR}/generated/version.h @ONLY)
+# generated/version.h: version and git commit, refreshed at every build (cmake/version.cmake)
+add_custom_target(hopbench_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUTPUT=${CMAKE_BINARY_DIR}/generated/version.h -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/version.h
+  COMMENT "" VERBATIM)
+add_dependencies(hopcore hopbench_version)
 
 # the executable: the only target that sees CLI11
 add_executable(hopbench
   main.cpp
 )
 target_include_directories(hopbench PRIVATE ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(hopbench hopbench_version)
 target_link_libraries(hopbench PRIVATE hopcore CLI11::CLI11 nlohmann_json::nlohmann_json
                       tomlplusplus::tomlplusplus hopbench_warnings)
 set_target_properties(hopbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
