@@ -37,7 +37,7 @@ int index_of(const std::vector<std::string>& v, const std::string& s) {
 std::vector<StrobePicture> strobe_pictures(const std::string& dir, const std::vector<RunRow>& runs,
                                            const ReportOptions& opt) {
   std::vector<StrobePicture> out;
-  std::vector<RunRow> picks = pick_strobe_runs(runs, opt.strobe_runs);
+  std::vector<RunRow> picks = pick_strobe_runs(runs, std::clamp(opt.strobe_runs, 0, 100));
   if (picks.empty()) return out;
   // the batch as it ran: resolved config, plan, variant configs
   BatchPlan plan;

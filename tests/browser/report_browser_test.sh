@@ -41,6 +41,12 @@ for id in fall-rate slips comparisons return-maps fall-sites strobe; do
     fail=1
   fi
 done
+# self-contained: nothing in the rendered page points outside it
+if grep -qiE "https?://|<script[^>]* src=|<link[ >]" "$out/dom.html"; then
+  echo "FAIL: the rendered page refers to something outside it:"
+  grep -oiE ".{0,40}(https?://|<script[^>]* src=|<link[ >]).{0,40}" "$out/dom.html" | head -5
+  fail=1
+fi
 n_svg=$(grep -o "<svg" "$out/dom.html" | wc -l)
 echo "rendered DOM: $(wc -c <"$out/dom.html") bytes, $n_svg svg elements"
 [ "$n_svg" -ge 6 ] || { echo "FAIL: only $n_svg svg elements rendered"; fail=1; }
