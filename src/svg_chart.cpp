@@ -46,7 +46,9 @@ std::string fmt_sig(double v, int digits) {
   return fmt_fixed(v, std::max(0, digits - 1 - mag));
 }
 
-std::vector<double> nice_ticks(double lo, double hi, int target) {
+namespace {
+
+std::vector<double> ticks_at_target(double lo, double hi, int target) {
   std::vector<double> ticks;
   if (!std::isfinite(lo) || !std::isfinite(hi)) return ticks;
   if (hi < lo) std::swap(lo, hi);
@@ -68,6 +70,15 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
     ticks.push_back(std::fabs(r) < step * 1e-9 ? 0.0 : r);
     if (ticks.size() > 100) break;
   }
+  return ticks;
+}
+
+}  // namespace
+
+std::vector<double> nice_ticks(double lo, double hi, int target) {
+  // a step of 5 can leave a single tick inside a narrow range: ask for more until there are 3
+  std::vector<double> ticks = ticks_at_target(lo, hi, target);
+  for (int t = target * 2; ticks.size() < 3 && hi - lo > 1e-12 && t <= 64; t *= 2) ticks = ticks_at_target(lo, hi, t);
   return ticks;
 }
 

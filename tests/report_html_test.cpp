@@ -197,6 +197,10 @@ TEST_CASE("report: chart helpers give nice ticks and stable numbers", "[report]"
   CHECK(t.front() == 0);
   CHECK(t[1] - t[0] == Approx(0.05).epsilon(1e-12));
   CHECK(t.back() <= 0.37 + 1e-12);
+  // a range just under a 5-step still gets at least 3 ticks
+  CHECK(hop::nice_ticks(1.12, 1.98, 4).size() >= 3);
+  CHECK(hop::covering_ticks(0.03, 0.97, 5).front() <= 0.03);
+  CHECK(hop::covering_ticks(0.03, 0.97, 5).back() >= 0.97);
   CHECK(hop::fmt_fixed(-0.0001, 2) == "0.00");
   CHECK(hop::fmt_fixed(NAN, 2) == "\xE2\x80\x93");
   CHECK(hop::fmt_sig(0.012345, 3) == "0.0123");
