@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <toml++/toml.h>
@@ -141,8 +142,18 @@ std::string format_range(const KeyDef& k) {
 std::string quote(const std::string& s) {
   std::string out = "\"";
   for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
+    unsigned char u = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (u < 0x20 || u == 0x7f) {
+      // TOML forbids raw control characters in strings: write them as \uXXXX
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04X", u);
+      out += buf;
+    } else {
+      out += ch;
+    }
   }
   return out + "\"";
 }
@@ -169,6 +180,26 @@ bool parse_int(const std::string& s, std::int64_t& out) {
   if (s.empty()) return false;
   auto r = std::from_chars(s.data(), s.data() + s.size(), out);
   return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+// well-formed UTF-8 (what TOML strings hold): a --set value must be, so config.toml can hold it
+bool valid_utf8(const std::string& s) {
+  for (std::size_t i = 0; i < s.size();) {
+    unsigned char c = static_cast<unsigned char>(s[i]);
+    // n = continuation bytes after the lead byte
+    std::size_t n = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xe ? 2 : (c >> 3) == 0x1e ? 3 : 4;
+    if (n == 4 || i + n >= s.size()) return false;
+    std::uint32_t cp = n == 0 ? c : n == 1 ? (c & 0x1fu) : n == 2 ? (c & 0x0fu) : (c & 0x07u);
+    for (std::size_t k = 1; k <= n; ++k) {
+      unsigned char d = static_cast<unsigned char>(s[i + k]);
+      if ((d >> 6) != 0x2) return false;
+      cp = (cp << 6) | (d & 0x3fu);
+    }
+    static const std::uint32_t kMin[] = {0, 0x80, 0x800, 0x10000};
+    if (cp < kMin[n] || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) return false;
+    i += n + 1;
+  }
+  return true;
 }
 
 // a --set value, typed by the key it is for
@@ -241,6 +272,15 @@ void flatten(const toml::table& t, const std::string& prefix,
     else
       out.emplace_back(key, &v);
   }
+}
+
+// one config key written twice under different TOML spellings ("a.b" quoted and a.b dotted)
+void reject_duplicates(const std::vector<std::pair<std::string, const toml::node*>>& leaves,
+                       const std::string& file) {
+  std::set<std::string> seen;
+  for (const auto& [key, node] : leaves)
+    if (!seen.insert(key).second)
+      throw ConfigError(where_line(file, *node) + ": key '" + key + "' is given twice");
 }
 
 }  // namespace
@@ -335,6 +375,7 @@ void apply_setting(Config& c, const std::string& kv, const std::string& where) {
   std::string key = kv.substr(0, eq), val = kv.substr(eq + 1);
   const KeyDef* k = find_key(key);
   if (!k) throw ConfigError(where + ": " + unknown_key_message(key));
+  if (!valid_utf8(val)) throw ConfigError(where + ": key '" + key + "': value is not valid UTF-8");
   set_key(c, key, value_from_string(*k, val, where), where);
   // a --set on a variant key applies to every variant: it overrides the variants' own value
   for (Variant& var : c.variants)
@@ -395,6 +436,7 @@ Config load_config(const std::string& path) {
     else
       leaves.emplace_back(std::string(k.str()), &v);
   }
+  reject_duplicates(leaves, path);
   for (const auto& [key, node] : leaves) {
     Value val;
     if (!value_from_node(*node, val))
@@ -409,6 +451,7 @@ Config load_config(const std::string& path) {
       var.name.clear();
       std::vector<std::pair<std::string, const toml::node*>> ov;
       flatten(vt, "", ov);
+      reject_duplicates(ov, path);
       for (const auto& [key, node] : ov) {
         std::string w = where_line(path, *node);
         if (key == "name") {
