@@ -26,6 +26,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/eval.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/hardening.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/paper.cmake)
 
 if(HOPBENCH_BENCH)
   add_subdirectory(bench)

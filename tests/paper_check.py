@@ -1,0 +1,72 @@
+#!/usr/bin/env python3
+"""CTest check of one paper finding: run the scenario, measure the claims, compare with EXPECTED.
+
+Usage: paper_check.py SCENARIO HOPBENCH SOURCE_DIR OUT_DIR
+SCENARIO is hill-climb, slippery or feet. Runs `HOPBENCH run SOURCE_DIR/data/scenarios/SCENARIO.toml
+--out OUT_DIR/SCENARIO --force`, then computes the claims with scripts/reproduce_table.py. Each claim
+has an expected result: True = the paper's statement holds and is asserted; False = a known deviation
+(docs/reproduction.md says what was measured instead), asserted as not holding so that a change in
+behaviour either way fails the test. Exit 0 when every claim matches, 1 otherwise.
+"""
+import os
+import subprocess
+import sys
+
+# the measured state of each claim (True = reproduces the paper, False = known deviation)
+EXPECTED = {
+    "hill-climb": {
+        "hill.no_anti_slip_falls_on_climb": False,
+        "hill.shorter_strides_on_slope": False,
+        "hill.penalty_3d_costs_slope": False,
+    },
+    "slippery": {
+        "slippery.k008_no_fall": True,
+        "slippery.k008_torque_limited": True,
+        "slippery.k008_irregular_strides": True,
+        "slippery.k008_chaotic": False,
+        "slippery.k010_falls_after_strides": True,
+    },
+    "feet": {
+        "feet.order_c_b_a": False,
+        "feet.c_below_a": False,
+        "feet.a_slips_most": False,
+        "feet.b_error_at_crests": True,
+    },
+}
+
+
+def main(argv):
+    if len(argv) != 5 or argv[1] not in EXPECTED:
+        print(__doc__, file=sys.stderr)
+        return 2
+    name, hopbench, src, out = argv[1:]
+    sys.path.insert(0, os.path.join(src, "scripts"))
+    import reproduce_table as R
+
+    run_dir = os.path.join(out, name)
+    cmd = [hopbench, "run", os.path.join(src, "data", "scenarios", name + ".toml"),
+           "--out", run_dir, "--force", "--progress", "never"]
+    print(" ".join(cmd), flush=True)
+    rc = subprocess.call(cmd)
+    if rc != 0:
+        print("hopbench exited with %d" % rc)
+        return 1
+    run = R.load(run_dir)
+    fn = {"hill-climb": R.hill_climb, "slippery": lambda r: R.slippery(r, R.SLIPPERY_FOOT), "feet": R.feet}[name]
+    claims = {c.key: c for c in fn(run)}
+    bad = 0
+    for key, want in EXPECTED[name].items():
+        c = claims.get(key)
+        if c is None:
+            print("MISSING %s" % key)
+            bad += 1
+            continue
+        ok = c.holds == want
+        tag = "paper" if want else "known deviation"
+        print("%s %s (%s): holds=%s; %s" % ("ok  " if ok else "FAIL", key, tag, c.holds, c.measured))
+        bad += not ok
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
