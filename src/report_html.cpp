@@ -280,7 +280,7 @@ std::string fall_rate_html(const ReportData& d, const std::vector<Label>& labels
   }
   c.x_categories(cats);
   c.x_label("terrain class");
-  return o + c.str() + "\n</section>\n";
+  return o + "<div class=\"wide\">" + c.str() + "</div>\n</section>\n";
 }
 
 // one bar per label of class "all"
@@ -554,7 +554,9 @@ ul.warnings { color: #8a3b00; font-size: 0.9em; }
 details pre { max-height: 24em; overflow: auto; background: #f4f4f4; padding: 8px; font-size: 0.8em; }
 svg.chart { width: 100%; height: auto; display: block; }
 .row { display: flex; flex-wrap: wrap; gap: 12px; }
-.row > svg { flex: 1 1 460px; min-width: 0; }
+.row > svg { flex: 1 1 460px; min-width: 0; max-width: 700px; }
+.wide { overflow-x: auto; }
+.wide > svg { min-width: 760px; }
 .grid { display: grid; grid-template-columns: repeat(auto-fill, minmax(270px, 1fr)); gap: 12px; }
 figure { margin: 0; }
 figcaption { font-size: 0.85em; color: #444; margin-top: 2px; }
