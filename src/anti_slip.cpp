@@ -40,9 +40,11 @@ AdaptiveK adaptive_start(const ControllerParams& p) {
 
 void adaptive_update(const ControllerParams& p, AdaptiveK& a, bool stance, double slip_speed, double dt,
                      bool* slipping) {
-  bool slip_now = stance && std::fabs(slip_speed) > p.adaptive_slip_speed;
+  a.loaded_s = stance ? a.loaded_s + dt : 0.0;
+  bool settled = a.loaded_s > p.adaptive_settle_s;
+  bool slip_now = stance && settled && std::fabs(slip_speed) > p.adaptive_slip_speed;
   if (slip_now && !*slipping) a.k *= p.adaptive_backoff;  // back off once per slip episode
-  else if (stance && !slip_now) a.k += p.adaptive_rate * dt;
+  else if (stance && settled && !slip_now) a.k += p.adaptive_rate * dt;
   *slipping = slip_now;
   a.k = std::clamp(a.k, p.adaptive_floor, p.adaptive_ceiling);
 }

@@ -25,12 +25,14 @@ double anti_slip_clip(double tb, const TorqueBounds& b, bool* clipped);
 /// The adaptive friction estimate's state (the only memory below the controller).
 struct AdaptiveK {
   double k = 0.3;
+  double loaded_s = 0;  ///< s, time the foot has been loaded (touchdown skids are not slips)
 };
 
 /// Starts the adaptive estimate at adaptive_initial.
 AdaptiveK adaptive_start(const ControllerParams& p);
 /// One update over dt: rise by adaptive_rate·dt while in stance without slip; on a sensed slip
-/// (|slip_speed| > adaptive_slip_speed in stance) multiply by adaptive_backoff once per slip episode.
+/// (|slip_speed| > adaptive_slip_speed in stance, after the first adaptive_settle_s of the stance,
+/// which is the landing skid) multiply by adaptive_backoff once per slip episode.
 void adaptive_update(const ControllerParams& p, AdaptiveK& a, bool stance, double slip_speed, double dt,
                      bool* slipping);
 /// K the anti-slip layer uses: (adaptive or fixed estimate) × friction_share.

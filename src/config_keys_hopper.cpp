@@ -68,6 +68,8 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
   HOP_REAL("controller.adaptive_ceiling", "1", 0, 5, "highest adaptive K", controller.adaptive_ceiling);
   HOP_REAL("controller.adaptive_slip_speed", "m/s", 0.001, 10, "sensed foot slip speed that triggers a back-off",
            controller.adaptive_slip_speed);
+  HOP_REAL("controller.adaptive_settle_s", "s", 0, 1, "landing skid: slips this soon after touchdown do not count",
+           controller.adaptive_settle_s);
 
   // [feet.A]
   HOP_REAL("feet.A.length", "m", 0.02, 1, "block length along the sole", feet.A.length);

@@ -45,12 +45,13 @@ struct ControllerParams {
   double friction_estimate = 0.9;  ///< 1, anti-slip K when fixed, [0, 5]
   double friction_share = 1.0;     ///< 1, the paper's "3D penalty": K used = K × share, [0, 1]
   double anti_slip_period_s = 0.0; ///< s, anti-slip update period, 0 = every physics step, [0, 1]
-  double adaptive_initial = 0.3;   ///< 1, adaptive K at the start of a run, [0, 5]
+  double adaptive_initial = 0.6;   ///< 1, adaptive K at the start of a run, [0, 5]
   double adaptive_rate = 0.05;     ///< 1/s, rise of adaptive K per second of stance without slip, [0, 100]
   double adaptive_backoff = 0.6;   ///< 1, factor applied to K on a sensed slip (< mu_k/mu_s), [0.01, 1]
   double adaptive_floor = 0.05;    ///< 1, lowest adaptive K, [0, 5]
   double adaptive_ceiling = 1.5;   ///< 1, highest adaptive K, [0, 5]
   double adaptive_slip_speed = 0.05;  ///< m/s, sensed foot slip speed that triggers a back-off, [0.001, 10]
+  double adaptive_settle_s = 0.08;    ///< s, landing skid: slips this soon after touchdown do not count, [0, 1]
 };
 
 /// Foot A: a block on an ankle hinge with a rotational spring; ground angle from the ankle deflection.

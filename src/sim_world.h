@@ -112,6 +112,7 @@ class SimRun {
   TorqueBounds bounds_;
   bool clipped_ = false;
   double tb_applied_ = 0, thrust_applied_ = 0, k_used_ = 0;
+  double last_slip_ = 0;  ///< m/s, slip speed of the foot's main contact in the last step
   long control_every_ = 50, bound_every_ = 1;
   double duration_ = 40, next_trace_ = 0, trace_period_ = 0;
   double e0_ = 0;

@@ -303,14 +303,8 @@ bool SimRun::harness_step() {
   if (w.steps % control_every_ == 0) cmd_ = control_step(cp, hp, s_);
   // anti-slip layer: final authority over Tb while the foot is loaded
   bool loaded = s_.foot_axial > cp.touchdown_load;
-  double slip_sensed = 0;
-  {
-    // foot speed along the estimated ground, from leg kinematics
-    dVector3 va;
-    dBodyGetRelPointVel(w.model.lower, 0, w.model.ankle_in_lower_y, 0, va);
-    slip_sensed = va[0] * std::cos(s_.ground_angle) + va[1] * std::sin(s_.ground_angle);
-  }
-  if (cp.friction_adaptive) adaptive_update(cp, adaptive_, loaded, slip_sensed, cfg.sim.dt, &slipping_);
+  // sensed slip: speed of the loaded foot part at its contact point (leg and foot kinematics)
+  if (cp.friction_adaptive) adaptive_update(cp, adaptive_, loaded, last_slip_, cfg.sim.dt, &slipping_);
   k_used_ = anti_slip_k(cp, adaptive_);
   tb_applied_ = cmd_.tb;
   clipped_ = false;
@@ -391,7 +385,9 @@ void SimRun::record_sample() {
       vt -= ovx * ny - ovy * nx;
     }
     smp.slip_speed = static_cast<float>(vt);
+    last_slip_ = vt;
   } else {
+    last_slip_ = 0;
     double ax, ay;
     ankle_point(m, &ax, &ay);
     smp.foot_x = static_cast<float>(ax);

@@ -68,6 +68,7 @@ TEST_CASE("controller: adaptive K rises slowly and backs off on slip", "[control
   p.adaptive_floor = 0.05;
   p.adaptive_ceiling = 1.0;
   p.adaptive_slip_speed = 0.05;
+  p.adaptive_settle_s = 0.0;
   p.friction_share = 1.0;
   AdaptiveK a = adaptive_start(p);
   CHECK(a.k == Approx(0.3));
@@ -82,6 +83,15 @@ TEST_CASE("controller: adaptive K rises slowly and backs off on slip", "[control
   for (int i = 0; i < 20; ++i) adaptive_update(p, a, true, 0.2, 0.001, &slipping);
   CHECK(a.k == Approx(0.24).epsilon(1e-9));
   CHECK(slipping);
+  // with a settling time, a skid right after touchdown is not a slip
+  p.adaptive_settle_s = 0.05;
+  for (int i = 0; i < 10; ++i) adaptive_update(p, a, false, 0.0, 0.001, &slipping);
+  double before = a.k;
+  for (int i = 0; i < 40; ++i) adaptive_update(p, a, true, 0.5, 0.001, &slipping);
+  CHECK(a.k == before);
+  for (int i = 0; i < 20; ++i) adaptive_update(p, a, true, 0.5, 0.001, &slipping);
+  CHECK(a.k == Approx(before * 0.6));
+  p.adaptive_settle_s = 0.0;
   // the ceiling and the floor hold
   for (int i = 0; i < 100000; ++i) adaptive_update(p, a, true, 0.0, 0.001, &slipping);
   CHECK(a.k == Approx(1.0));

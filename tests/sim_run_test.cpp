@@ -215,3 +215,32 @@ TEST_CASE("sim: falls are detected (tilt with the balance loop off)", "[sim]") {
   CHECK(r.record.end.fall_time_s > 0);
   CHECK(r.record.end.fall_time_s < 20);
 }
+
+TEST_CASE("sim: adaptive K rises on clay and backs off when the foot slips", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  Config c = config(20);
+  c.controller.friction_adaptive = true;
+  c.controller.adaptive_initial = 0.6;
+  c.controller.adaptive_rate = 0.05;
+  c.controller.adaptive_ceiling = 1.2;
+  RunOptions o;
+  o.trace_period_s = 0.01;
+  // foot A barely slips on clay: K climbs (about rate × stance time)
+  RunResult clay = simulate_run(flat_clay(), 'A', c, "base", o);
+  REQUIRE(clay.trace.size() > 100);
+  CHECK(clay.record.end.outcome == Outcome::completed);
+  CHECK(clay.trace.front().k_used == Approx(0.6));
+  CHECK(clay.trace.back().k_used > 0.7);
+  for (const TraceSample& s : clay.trace) CHECK(s.k_used <= 1.2 + 1e-12);
+  // on ice the estimate is too high at first: the first slips cut it by the back-off factor
+  Terrain ice = flat_clay();
+  ice.segments[0].material.mu_s = 0.25;
+  ice.segments[0].material.mu_k = 0.12;
+  c.controller.adaptive_initial = 0.8;
+  RunResult r = simulate_run(ice, 'C', c, "base", o);
+  bool backed_off = false;
+  for (std::size_t i = 1; i < r.trace.size(); ++i)
+    if (r.trace[i].k_used < r.trace[i - 1].k_used * 0.9) backed_off = true;
+  CHECK(backed_off);
+}
