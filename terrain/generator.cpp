@@ -16,7 +16,6 @@ namespace hop {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kCoordQuantum = 1e-6;  // m, the CSV precision of coordinates
 constexpr double kMinVertexGap = 0.005;  // m, no breakpoint closer than this to a vertex (no sliver segments)
 
 struct Vertex {
