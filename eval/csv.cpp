@@ -66,6 +66,20 @@ double parse_real_cell(const std::string& cell, bool optional, const std::string
   return v;
 }
 
+}  // namespace csv_detail
+
+std::string csv_safe_text(const std::string& text) {
+  std::string out = text;
+  for (char& ch : out) {
+    if (ch == ',') ch = ';';
+    else if (ch == '"') ch = '\'';
+    else if (static_cast<unsigned char>(ch) < 0x20) ch = ' ';
+  }
+  return out;
+}
+
+namespace csv_detail {
+
 std::vector<std::string> split_line(const std::string& line) {
   std::string l = line;
   if (!l.empty() && l.back() == '\n') l.pop_back();
@@ -174,6 +188,7 @@ const std::vector<Column<EventRow>>& event_cols() {
       int_col<R>("segment", &R::segment),
       str_col<R>("type", &R::type, kEventTypes),
       real_col<R>("value", 5, &R::value),
+      str_col<R>("detail", &R::detail, {}, true),
   };
   return c;
 }

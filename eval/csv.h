@@ -46,6 +46,10 @@ std::vector<EventRow> read_events_csv(const std::string& path);
 /// computes stride chaos from the rounded lengths so that `hopbench report` reproduces it exactly.
 double csv_rounded(double v, int precision);
 
+/// Free text made safe for an unquoted CSV cell: commas become ';', quotes '\'', line breaks
+/// and other control characters ' '.
+std::string csv_safe_text(const std::string& text);
+
 /// Decimals of strides.csv length_m (the precision csv_rounded uses for stride lengths).
 constexpr int kStrideLengthPrecision = 4;
 

@@ -89,9 +89,11 @@ RunEvaluation evaluate_run(const RunRecord& rec, const Terrain& terrain, const E
   run.max_friction_use = kNaN;
 
   // x may be unknown (NaN: an empty cell) once the state diverged
-  auto event = [&](double t, double x, int segment, const char* type, double value) {
+  auto event = [&](double t, double x, int segment, const char* type, double value,
+                   const std::string& detail = std::string()) {
     if (!std::isfinite(x)) segment = -1;
-    ev.events.push_back({rec.terrain, foot, rec.variant, t, x, segment, type, std::isfinite(value) ? value : 0.0});
+    ev.events.push_back({rec.terrain, foot, rec.variant, t, x, segment, type, std::isfinite(value) ? value : 0.0,
+                         csv_safe_text(detail)});
   };
 
   // stances; one that begins with the record had no flight before it: not a touchdown
@@ -218,9 +220,10 @@ RunEvaluation evaluate_run(const RunRecord& rec, const Terrain& terrain, const E
                : (!s.empty() && std::isfinite(s.back().hip_x)) ? s.back().hip_x : rec.start_x;
     if (!std::isfinite(t)) t = s.empty() ? 0.0 : s.back().t;
     if (rec.end.outcome == Outcome::sim_error)
-      event(t, x, segment_index_at(terrain, x), "sim_error", fall_cause_code(FallCause::sim_error));
+      event(t, x, segment_index_at(terrain, x), "sim_error", fall_cause_code(FallCause::sim_error),
+            rec.end.message.empty() ? std::string("sim_error") : rec.end.message);
     else
-      event(t, x, segment_index_at(terrain, x), "fall", fall_cause_code(rec.end.cause));
+      event(t, x, segment_index_at(terrain, x), "fall", fall_cause_code(rec.end.cause), to_string(rec.end.cause));
   }
   std::stable_sort(ev.events.begin(), ev.events.end(), event_order);
   return ev;

@@ -64,6 +64,8 @@ struct EventRow {
   int segment = -1;    ///< terrain segment, -1 none
   std::string type;    ///< slip, arm_touch, torque_limit, fall, sim_error
   double value = 0;    ///< slip: distance m; arm_touch, torque_limit: duration s; fall, sim_error: cause code
+  // --- extra columns ---
+  std::string detail;  ///< fall: the cause; sim_error: what went wrong (commas and quotes replaced); else empty
 };
 
 /// summary.csv: one (foot, variant, terrain_class) group; terrain_class "all" = every class.

@@ -172,7 +172,6 @@ int merge_batches(const std::vector<std::string>& dirs, const std::string& out_d
   merge_csv(dirs, "events.csv", 1, variant_index, out_dir);
   merge_csv(dirs, "runs.csv", 2, variant_index, out_dir);
   write_summaries(out_dir, cfg.eval.alpha);
-  write_report_html(out_dir);
 
   nlohmann::ordered_json m;
   m["version"] = HOPBENCH_VERSION;
@@ -201,6 +200,7 @@ int merge_batches(const std::vector<std::string>& dirs, const std::string& out_d
   m["complete"] = true;
   m["merged_from"] = dirs;
   write_file_atomic(out_dir + "/manifest.json", m.dump(2) + "\n");
+  write_report_html(out_dir);
   std::fprintf(stderr, "hopbench: merged %zu shards -> %s\n", dirs.size(), out_dir.c_str());
   return 0;
 }

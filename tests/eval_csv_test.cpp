@@ -19,7 +19,7 @@ TEST_CASE("csv: headers are the spec's columns in order", "[eval][csv]") {
   CHECK(strides_csv_header().rfind(
             "terrain,foot,variant,stride,t_touchdown_s,x_touchdown_m,slope_deg,ground_angle_error_deg,length_m,"
             "period_s,apex_m,slipped,torque_limited", 0) == 0);
-  CHECK(events_csv_header() == "terrain,foot,variant,t_s,x_m,segment,type,value\n");
+  CHECK(events_csv_header() == "terrain,foot,variant,t_s,x_m,segment,type,value,detail\n");
   CHECK(summary_csv_header().rfind(
             "foot,variant,terrain_class,runs,falls,fall_rate,fall_ci_low,fall_ci_high,slips_per_100_hops,"
             "torque_limited_share,arm_touches_per_100_hops,mean_distance_m,median_stride_cv,chaotic_share", 0) == 0);
@@ -52,10 +52,14 @@ TEST_CASE("csv: round trips are identical", "[eval][csv]") {
   CHECK(sl == "1,B,base,3,3.1410,2.5000,-4.250,,0.5123,0.8000,1.2000,1,0,0.4000\n");
   CHECK(format_csv(parse_stride_row(sl, "x")) == sl);
 
-  EventRow e{4, "C", "base", 1.25, 3.5, 17, "slip", 0.0042};
+  EventRow e{4, "C", "base", 1.25, 3.5, 17, "slip", 0.0042, ""};
   std::string el = format_csv(e);
-  CHECK(el == "4,C,base,1.2500,3.5000,17,slip,0.00420\n");
+  CHECK(el == "4,C,base,1.2500,3.5000,17,slip,0.00420,\n");
   CHECK(format_csv(parse_event_row(el, "x")) == el);
+  EventRow err{4, "C", "base", 2.0, 3.5, 17, "sim_error", 5, csv_safe_text("ODE: \"bad\", NaN\nhere")};
+  std::string errl = format_csv(err);
+  CHECK(errl == "4,C,base,2.0000,3.5000,17,sim_error,5.00000,ODE: 'bad'; NaN here\n");
+  CHECK(format_csv(parse_event_row(errl, "x")) == errl);
 
   std::vector<RunRow> runs;
   for (int t = 0; t < 6; ++t) {
@@ -145,6 +149,6 @@ TEST_CASE("csv: csv_rounded is the value as written", "[eval][csv]") {
 TEST_CASE("csv: sort orders", "[eval][csv]") {
   RunRow a = synth::run_row(2, "flat", "A", "base", "completed"), b = synth::run_row(10, "flat", "A", "base", "completed");
   CHECK(run_order(a, b));  // numeric terrain order, not text
-  EventRow e1{1, "A", "base", 2.0, 0, 0, "slip", 0}, e2{1, "A", "base", 10.0, 0, 0, "arm_touch", 0};
+  EventRow e1{1, "A", "base", 2.0, 0, 0, "slip", 0, ""}, e2{1, "A", "base", 10.0, 0, 0, "arm_touch", 0, ""};
   CHECK(event_order(e1, e2));
 }
