@@ -81,7 +81,7 @@ TEST_CASE("sim: a block sticks on a slope below atan mu_s", "[sim]") {
   CHECK(r.segment == 1);
 }
 
-TEST_CASE("sim: a block slides above atan mu_s with g(sin - mu_k cos), per segment material", "[sim]") {
+TEST_CASE("sim: a block slides above atan mu_s with g(sin - mu_k cos) per segment material", "[sim]") {
   for (auto mk : {std::pair<double, double>{0.5, 0.3}, std::pair<double, double>{0.3, 0.15}}) {
     Material m = mat(mk.first, mk.second, 0, 1e7, 1e4);
     double theta = 35.0 * M_PI / 180.0;  // tan 35° = 0.70 > mu_s
@@ -122,7 +122,7 @@ TEST_CASE("sim: a ball dropped on a hard segment returns to e^2 of its height", 
   }
 }
 
-TEST_CASE("sim: a resting body sinks mg/kp into a soft segment, on the right segment", "[sim]") {
+TEST_CASE("sim: a resting body sinks mg/kp into a soft segment on the right segment", "[sim]") {
   ode_init_process();
   ode_init_thread();
   Terrain t = slope_terrain(0.0, mat(0.9, 0.7, 0, 2e4, 2e3), mat(0.9, 0.7, 0, 1e8, 1e4));

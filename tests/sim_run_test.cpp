@@ -136,7 +136,7 @@ TEST_CASE("sim: the anti-slip layer clips Tb only when on and the foot is loaded
   CHECK(clipped_off == 0);
 }
 
-TEST_CASE("sim: a run is deterministic, sequentially and in 4 threads", "[sim]") {
+TEST_CASE("sim: a run is deterministic sequentially and in 4 threads", "[sim]") {
   ode_init_process();
   ode_init_thread();
   Terrain t = flat_clay();
@@ -243,4 +243,17 @@ TEST_CASE("sim: adaptive K rises on clay and backs off when the foot slips", "[s
   for (std::size_t i = 1; i < r.trace.size(); ++i)
     if (r.trace[i].k_used < r.trace[i - 1].k_used * 0.9) backed_off = true;
   CHECK(backed_off);
+}
+
+TEST_CASE("sim: an ODE error becomes sim_error and not an abort", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  Config c = config(2);
+  c.hopper.leg_inertia = 0;  // outside the key range: ODE's mass check fails in dBodySetMass
+  RunResult r = simulate_run(flat_clay(), 'A', c, "base", RunOptions{});
+  CHECK(r.record.end.outcome == Outcome::sim_error);
+  CHECK(r.record.end.message.find("ODE") != std::string::npos);
+  // the process goes on: a normal run still works
+  RunResult ok = simulate_run(flat_clay(), 'A', config(2), "base", RunOptions{});
+  CHECK(ok.record.end.outcome == Outcome::completed);
 }
