@@ -88,6 +88,17 @@ def mean_ci(xs, z=1.959964):
     return (m, m - h, m + h)
 
 
+def diff_ci(xs, ys, z=1.959964):
+    """Difference of means of two independent samples with a normal (Welch) 95 % interval."""
+    if len(xs) < 2 or len(ys) < 2:
+        return (float("nan"),) * 3
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    vx = sum((x - mx) ** 2 for x in xs) / (len(xs) - 1)
+    vy = sum((y - my) ** 2 for y in ys) / (len(ys) - 1)
+    h = z * math.sqrt(vx / len(xs) + vy / len(ys))
+    return (mx - my, mx - my - h, mx - my + h)
+
+
 def mcnemar_exact(b, c):
     """Two-sided exact McNemar p = min(1, 2·P(X ≤ min(b, c))), X ~ Bin(b + c, 1/2)."""
     n = b + c
@@ -213,6 +224,28 @@ def hill_climb(run, foot="C"):
             SLOPE_DEG, off, fmt_rate(c_off, len(common)), on, fmt_rate(c_on, len(common)), b, c, p,
             off, fmt_rate(k_off, n_off), on, fmt_rate(k_on, n_on), off, slips_off, on, slips_on),
         c_off > c_on and p < 0.05))
+
+    # all falls and slip distance, paired by terrain, wherever on the hills they happen
+    fb = sum(r_off[t]["outcome"] in ("fell", "stalled") and r_on[t]["outcome"] not in ("fell", "stalled") for t in common)
+    fc = sum(r_on[t]["outcome"] in ("fell", "stalled") and r_off[t]["outcome"] not in ("fell", "stalled") for t in common)
+    pf = mcnemar_exact(fb, fc)
+    # slip distance per metre travelled, per run (runs end at different places)
+    def slip_per_m(r):
+        d = float(r["distance_m"] or 0)
+        return float(r["slip_distance_m"] or 0) / d if d > 1.0 else float("nan")
+    sd = [slip_per_m(r_off[t]) - slip_per_m(r_on[t]) for t in common]
+    sd = [x for x in sd if not math.isnan(x)]
+    ms = mean_ci(sd)
+    descent = sum(r_off[t]["outcome"] in ("fell", "stalled") and r_off[t]["fall_x_m"] != ""
+                  and slope_deg_at(run.terrains[t], float(r_off[t]["fall_x_m"])) < -SLOPE_DEG for t in common)
+    claims.append(Claim(
+        "hill.no_anti_slip_slips_and_falls",
+        "Without the anti-slip constraint the hopper slips and falls (anywhere on the hills).",
+        "all falls: %s %s, %s %s; discordant %d vs %d, McNemar exact p = %.4f; %s falls on a descent "
+        "(< −%g deg): %d; slip distance per metre travelled, %s − %s: %s m/m over %d runs" % (
+            off, fmt_rate(k_off, n_off), on, fmt_rate(k_on, n_on), fb, fc, pf, off, SLOPE_DEG, descent,
+            off, on, "%.4f [%.4f, %.4f]" % ms, len(sd)),
+        fb > fc and pf < 0.05 and not math.isnan(ms[1]) and ms[1] > 0.0))
 
     # stride length on the slope vs the flat, per run, with the anti-slip constraint
     diffs = []
@@ -345,6 +378,18 @@ def feet(run, variant="base"):
     claims.append(comparison_claim(
         run, "feet.c_below_a",
         "C significantly below A (paired McNemar exact, Holm).", "C/" + variant, "A/" + variant))
+    claims.append(comparison_claim(
+        run, "feet.b_better_than_a",
+        "B, with a round, load-bearing heel and a passive, sprung ground angle probe, was an improvement [over A].",
+        "B/" + variant, "A/" + variant))
+    # progress: a foot that does not fall may still fail to climb
+    dist = {f: [float(r["distance_m"]) for r in runs_of(run, f, variant).values() if r["distance_m"] != ""] for f in "ABC"}
+    md = {f: mean_ci(dist[f]) for f in "ABC"}
+    claims.append(Claim(
+        "feet.b_progress_like_a",
+        "(implied) B's improvement is in locomotion: it gets over the hills at least as far as A.",
+        "mean distance per run (m): A %s, B %s, C %s" % tuple(fmt_mean(md[f]) for f in "ABC"),
+        not math.isnan(md["B"][2]) and md["B"][2] >= md["A"][1]))
     # slips per 100 hops (A's failure mode)
     sl = {f: summary_row(run, f, variant)["slips_per_100_hops"] for f in "ABC"}
     claims.append(Claim(
@@ -369,14 +414,16 @@ def feet(run, variant="base"):
             away.append(abs(e))
     mn, ma = mean_ci(near), mean_ci(away)
     mu = mean_ci(near_up)
+    dm = diff_ci(near, away)
     claims.append(Claim(
         "feet.b_error_at_crests",
         "B was subject to error at the top of hills, when the angle sensor reached over the crest and "
         "underestimated the ascending slope.",
         "foot B |ground-angle error| within %.1f m of a crest %s deg (%d touchdowns), elsewhere %s deg (%d); "
-        "signed error on the ascent just before a crest %s deg (%d)" % (
-            CREST_WINDOW_M, fmt_mean(mn), len(near), fmt_mean(ma), len(away), fmt_mean(mu), len(near_up)),
-        not math.isnan(mn[1]) and mn[1] > ma[2]))
+        "difference %s deg (Welch); signed error on the ascent just before a crest %s deg (%d)" % (
+            CREST_WINDOW_M, fmt_mean(mn), len(near), fmt_mean(ma), len(away), fmt_mean(dm), fmt_mean(mu),
+            len(near_up)),
+        not math.isnan(dm[1]) and dm[1] > 0.0))
     return claims
 
 
@@ -384,6 +431,7 @@ def feet(run, variant="base"):
 
 SCENARIOS = [
     ("1. Hill climb", "hill-climb", lambda r: hill_climb(r)),
+    ("1b. Hill climb, wet clay", "hill-climb-wet", lambda r: hill_climb(r, "A")),
     ("2. Slippery", "slippery", lambda r: slippery(r, SLIPPERY_FOOT)),
     ("3. Feet", "feet", lambda r: feet(r)),
 ]
@@ -418,7 +466,7 @@ def markdown(root, notes=None):
     for title, name, claims in all_claims(root):
         for c in claims:
             verdict = "yes" if c.holds else "**no**"
-            note = notes.get(c.key, "")
+            note = notes.get(name + ":" + c.key, notes.get(c.key, ""))
             meas = c.measured + ((" — " + note) if (note and not c.holds) else "")
             lines.append("| %s `%s` | %s | %s | %s | `hopbench run data/scenarios/%s.toml --out OUT/%s` |" % (
                 title, c.key, _cell(c.paper), _cell(meas), verdict, name, name))
@@ -444,12 +492,20 @@ NOTES = {
         "partly: every k008 run is aperiodic with a high CV, but against shuffled and AR(2) surrogates "
         "only a minority of the series is flagged chaotic; the paper's 'appears to have become chaotic' "
         "was an impression from one animation",
+    "hill-climb-wet:hill.no_anti_slip_falls_on_climb":
+        "on wet clay the constraint does prevent falls (next row), but they happen on the descents: without "
+        "it the foot slides on landing on the downslope (slip distance 1.3-2.2 m before the falls) and the "
+        "leg collapses; on the ascents the falls are the 3D variant's",
     "feet.order_c_b_a":
-        "not reproduced: A and B do not fall and C falls most; B 'survives' by failing to climb (it hops "
-        "back down the ascents, see its short mean distance). C's slippery toe (toe_mu 0.2) slips on the "
-        "ascents (the most slips per 100 hops), which this simulator's foot C does not compensate",
+        "not reproduced: B < A < C. B never falls because it does not climb: on ascents its probe misreads "
+        "the slope and it hops back down (negative strides; see feet.b_progress_like_a). Foot C, even tuned "
+        "(data/scenarios/feet.toml), falls on ascents steeper than ~20 deg: its slippery toe (toe_mu 0.2, the "
+        "paper's value) takes the load late in stance and slips (most slips per 100 hops), the hop is lost "
+        "and the body tilts over",
     "feet.c_below_a":
         "reversed: C falls significantly more than A (see the verdict)",
+    "feet.b_progress_like_a":
+        "not reproduced: B's low fall rate is from not climbing; it stays on the first ascents",
     "feet.a_slips_most":
         "not reproduced: C slips most (its toe is slippery by design), then A, then B",
 }

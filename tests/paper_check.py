@@ -2,7 +2,7 @@
 """CTest check of one paper finding: run the scenario, measure the claims, compare with EXPECTED.
 
 Usage: paper_check.py SCENARIO HOPBENCH SOURCE_DIR OUT_DIR
-SCENARIO is hill-climb, slippery or feet. Runs `HOPBENCH run SOURCE_DIR/data/scenarios/SCENARIO.toml
+SCENARIO is hill-climb, hill-climb-wet, slippery or feet. Runs `HOPBENCH run SOURCE_DIR/data/scenarios/SCENARIO.toml
 --out OUT_DIR/SCENARIO --force`, then computes the claims with scripts/reproduce_table.py. Each claim
 has an expected result: True = the paper's statement holds and is asserted; False = a known deviation
 (docs/reproduction.md says what was measured instead), asserted as not holding so that a change in
@@ -16,8 +16,15 @@ import sys
 EXPECTED = {
     "hill-climb": {
         "hill.no_anti_slip_falls_on_climb": False,
+        "hill.no_anti_slip_slips_and_falls": False,
         "hill.shorter_strides_on_slope": False,
         "hill.penalty_3d_costs_slope": False,
+    },
+    "hill-climb-wet": {
+        "hill.no_anti_slip_falls_on_climb": False,
+        "hill.no_anti_slip_slips_and_falls": True,
+        "hill.shorter_strides_on_slope": False,
+        "hill.penalty_3d_costs_slope": True,
     },
     "slippery": {
         "slippery.k008_no_fall": True,
@@ -29,6 +36,8 @@ EXPECTED = {
     "feet": {
         "feet.order_c_b_a": False,
         "feet.c_below_a": False,
+        "feet.b_better_than_a": True,
+        "feet.b_progress_like_a": False,
         "feet.a_slips_most": False,
         "feet.b_error_at_crests": True,
     },
@@ -52,7 +61,10 @@ def main(argv):
         print("hopbench exited with %d" % rc)
         return 1
     run = R.load(run_dir)
-    fn = {"hill-climb": R.hill_climb, "slippery": lambda r: R.slippery(r, R.SLIPPERY_FOOT), "feet": R.feet}[name]
+    fn = {"hill-climb": R.hill_climb,
+          "hill-climb-wet": lambda r: R.hill_climb(r, "A"),
+          "slippery": lambda r: R.slippery(r, R.SLIPPERY_FOOT),
+          "feet": R.feet}[name]
     claims = {c.key: c for c in fn(run)}
     bad = 0
     for key, want in EXPECTED[name].items():
