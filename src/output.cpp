@@ -41,6 +41,14 @@ void remove_tree(const std::string& path) {
   }
 }
 
+// a name hopbench itself writes in an output directory (also the temporary ones of a killed run)
+bool owned_name(const std::string& n) {
+  if (n == "terrains" || n == ".hopbench-write-test") return true;
+  for (const char* o : kOwnedNames)
+    if (n == o || n == std::string(o) + ".tmp") return true;
+  return false;
+}
+
 void write_all(int fd, const char* p, std::size_t n, const std::string& path) {
   while (n > 0) {
     ssize_t w = ::write(fd, p, n);
@@ -110,11 +118,13 @@ void write_file_atomic(const std::string& path, const std::string& content) {
 bool prepare_output_dir(const std::string& dir, OutDirMode mode) {
   if (file_exists(dir) && !is_directory(dir))
     throw UsageError("--out " + dir + ": exists and is not a directory");
-  bool non_empty = false;
+  bool non_empty = false, foreign = false;
   if (DIR* d = opendir(dir.c_str())) {
     while (dirent* e = readdir(d)) {
       std::string n = e->d_name;
-      if (n != "." && n != "..") non_empty = true;
+      if (n == "." || n == "..") continue;
+      non_empty = true;
+      if (!owned_name(n)) foreign = true;
     }
     closedir(d);
   } else if (file_exists(dir)) {
@@ -123,13 +133,18 @@ bool prepare_output_dir(const std::string& dir, OutDirMode mode) {
   if (non_empty && mode == OutDirMode::fresh)
     throw UsageError("--out " + dir + ": directory is not empty (use --resume to finish its missing "
                      "runs, or --force to overwrite it)");
-  if (non_empty && mode == OutDirMode::resume && !file_exists(dir + "/config.toml"))
+  // a batch killed before its config.toml was written left only hopbench's own files: resumable
+  if (non_empty && mode == OutDirMode::resume && !file_exists(dir + "/config.toml") && foreign)
     throw UsageError("--out " + dir + ": --resume: no batch here (config.toml missing)");
   if (non_empty && mode == OutDirMode::force) {
     for (const char* n : kOwnedNames) remove_tree(dir + "/" + n);
     remove_tree(dir + "/terrains");
   }
-  make_dirs(dir);
+  try {
+    make_dirs(dir);
+  } catch (const RuntimeFailure& e) {
+    throw UsageError(std::string("--out ") + e.what());  // found before anything is written: exit 2
+  }
   // writable? (fail now, before any run, rather than after an hour)
   std::string probe = dir + "/.hopbench-write-test";
   int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
