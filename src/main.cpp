@@ -45,8 +45,8 @@ int main(int argc, char** argv) {
 
   // run
   std::string run_config, out_dir = "hopbench-out", shard = "1/1", progress = "auto";
-  int terrains = 0, threads = 0;
-  std::string seed, duration, feet;
+  int threads = 0;
+  std::string terrains, seed, duration, feet;  // validated by the config reader (range, type)
   bool resume = false, force = false;
   std::vector<std::string> terrain_files, sets;
   auto* run = app.add_subcommand("run", "run a batch: every (terrain, foot, variant) of the config");
@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) {
       std::vector<std::string> sh;
-      if (terrains) sh.push_back("batch.terrains=" + std::to_string(terrains));
+      if (!terrains.empty()) sh.push_back("batch.terrains=" + terrains);
       if (!seed.empty()) sh.push_back("batch.seed=" + seed);
       if (!duration.empty()) sh.push_back("batch.duration_s=" + duration);
       if (!feet.empty()) sh.push_back("batch.feet=" + feet);
