@@ -112,9 +112,12 @@ TEST_CASE("hardening: bad inputs exit with the documented status and message", "
         } else {
           chmod(out.c_str(), 0555);
         }
-      } else if (c.setup == "tiny_tmpfs_out") {
+      } else if (c.setup.rfind("tmpfs_out:", 0) == 0) {
+        // a full disk: a tmpfs of the given size (tmpfs_out:24k fills while terrains are written,
+        // tmpfs_out:112k while the results are)
         mkdir(out.c_str(), 0755);
-        mounted = geteuid() == 0 && mount("tmpfs", out.c_str(), "tmpfs", 0, "size=24k") == 0;
+        std::string opts = "size=" + c.setup.substr(10);
+        mounted = geteuid() == 0 && mount("tmpfs", out.c_str(), "tmpfs", 0, opts.c_str()) == 0;
         if (!mounted) {
           WARN("mounting a tiny tmpfs needs root; row skipped (file_size_limit covers a full disk)");
           continue;

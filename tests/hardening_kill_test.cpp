@@ -14,12 +14,12 @@ using namespace hoptest;
 
 namespace {
 
-// a small batch: 3 terrains x 3 feet, short runs, two threads (a few seconds)
+// a small batch: 6 terrains x 3 feet, 20 s runs, two threads (about 5 s on two busy cores)
 const char* kConfig =
     "[batch]\n"
     "seed = 20261213\n"
-    "terrains = 3\n"
-    "duration_s = 6.0\n"
+    "terrains = 6\n"
+    "duration_s = 20.0\n"
     "feet = [\"A\", \"B\", \"C\"]\n"
     "threads = 2\n";
 
