@@ -304,7 +304,9 @@ bool SimRun::harness_step() {
   // anti-slip layer: final authority over Tb while the foot is loaded
   bool loaded = s_.foot_axial > cp.touchdown_load;
   // sensed slip: speed of the loaded foot part at its contact point (leg and foot kinematics)
-  if (cp.friction_adaptive) adaptive_update(cp, adaptive_, loaded, last_slip_, cfg.sim.dt, &slipping_);
+  // (only while the leg pushes: a toe dragging at liftoff is not a friction limit)
+  bool pushing = loaded && s_.leg_force > cp.touchdown_load;
+  if (cp.friction_adaptive) adaptive_update(cp, adaptive_, pushing, last_slip_, cfg.sim.dt, &slipping_);
   k_used_ = anti_slip_k(cp, adaptive_);
   tb_applied_ = cmd_.tb;
   clipped_ = false;
