@@ -18,12 +18,14 @@ EXPECTED = {
         "hill.no_anti_slip_falls_on_climb": False,
         "hill.no_anti_slip_slips_and_falls": False,
         "hill.shorter_strides_on_slope": False,
+        "hill.constraint_shortens_slope_strides": False,
         "hill.penalty_3d_costs_slope": False,
     },
     "hill-climb-wet": {
         "hill.no_anti_slip_falls_on_climb": False,
         "hill.no_anti_slip_slips_and_falls": True,
         "hill.shorter_strides_on_slope": False,
+        "hill.constraint_shortens_slope_strides": False,
         "hill.penalty_3d_costs_slope": True,
     },
     "slippery": {
