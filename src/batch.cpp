@@ -305,7 +305,9 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
       throw UsageError("--resume: " + dir + " holds shard " + m.value("shard", std::string("?")) +
                        ", not " + opt.shard.str());
     if (m.value("complete", false)) {
-      if (!file_exists(dir + "/report.html")) write_report_html(dir);  // stopped just before it
+      // stopped between the manifest and the end: finish the tidying
+      std::remove((dir + "/journal.log").c_str());
+      if (!file_exists(dir + "/report.html")) write_report_html(dir);
       std::fprintf(stderr, "hopbench: %s is complete; nothing to resume\n", dir.c_str());
       return 0;
     }
@@ -435,8 +437,8 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   manifest["runs_failed_this_invocation"] = failed.load();
   manifest["complete"] = true;
   write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n");
+  std::remove(journal.path().c_str());  // the CSVs hold everything now
   write_report_html(dir);  // after the manifest, so the page shows the batch's final facts
-  std::remove(journal.path().c_str());
 
   // one-line summary on stderr: runs, falls by foot, wall time
   std::vector<RunRow> rows = read_runs_csv(dir + "/runs.csv");

@@ -136,6 +136,11 @@ bool prepare_output_dir(const std::string& dir, OutDirMode mode) {
   // a batch killed before its config.toml was written left only hopbench's own files: resumable
   if (non_empty && mode == OutDirMode::resume && !file_exists(dir + "/config.toml") && foreign)
     throw UsageError("--out " + dir + ": --resume: no batch here (config.toml missing)");
+  try {
+    make_dirs(dir);
+  } catch (const RuntimeFailure& e) {
+    throw UsageError(std::string("--out: ") + e.what());  // an unusable --out is bad input
+  }
   if (non_empty && mode == OutDirMode::force) {
     for (const char* n : kOwnedNames) remove_tree(dir + "/" + n);
     remove_tree(dir + "/terrains");
