@@ -17,6 +17,7 @@ struct Fault {
   const char* name;
   std::vector<std::string> args;  ///< extra hopbench run arguments
   const char* terrain;            ///< terrain file contents, or nullptr for generated terrains
+  int min_errors;                 ///< at least this many runs must end as sim_error (-1: every run)
 };
 
 // a flat profile on absurdly stiff, undamped, bouncy ground
@@ -55,14 +56,24 @@ int column(const std::vector<std::string>& header, const std::string& name) {
 
 TEST_CASE("hardening: diverging simulations end as sim_error, the batch goes on", "[hardening]") {
   const std::vector<Fault> faults = {
-      {"stiff_coarse", {"--set", "sim.dt=0.01"}, kStiffGround},
+      // a 1e6 N/m leg spring on a 10 g leg at a 10 ms step: the explicit spring force diverges in
+      // every run (exit 3: every run failed)
+      {"stiff_leg_coarse_step", {"--set", "sim.dt=0.01", "--set", "hopper.leg_spring=1e6", "--set", "hopper.leg_mass=0.01"},
+       nullptr, -1},
+      // stiff ankle and toe springs on a light leg at a 10 ms step: feet A and C diverge, foot B
+      // (no such spring) runs on: the batch goes on, exit 0
+      {"stiff_feet_coarse_step", {"--set", "sim.dt=0.01", "--set", "feet.A.ankle_spring=1e4", "--set",
+                                  "feet.C.toe_spring=1e4", "--set", "hopper.leg_inertia=0.001"}, nullptr, 1},
+      // an energy cap below the hopper's own energy: every run is a sim_error
+      {"energy_cap", {"--set", "sim.max_energy=1"}, nullptr, -1},
+      // absurdly stiff, undamped, bouncy ground with a 1 m step, coarse step; tiny masses; huge
+      // thrust on a light body: whatever the outcome, no crash and a consistent report
+      {"stiff_ground", {"--set", "sim.dt=0.01"}, kStiffGround, 0},
       {"tiny_masses", {"--set", "hopper.leg_mass=0.01", "--set", "feet.A.mass=0.01", "--set", "feet.B.probe_mass=0.01",
-                       "--set", "feet.C.mass=0.01", "--set", "hopper.body_inertia=0.01"}, nullptr},
-      {"huge_thrust", {"--set", "hopper.max_thrust=1000000", "--set", "controller.hop_thrust=1000000",
-                       "--set", "hopper.body_mass=0.1"}, nullptr},
-      {"energy_cap", {"--set", "sim.max_energy=1"}, nullptr},
+                       "--set", "feet.C.mass=0.01", "--set", "hopper.body_inertia=0.01"}, nullptr, 0},
+      {"huge_thrust", {"--set", "hopper.max_thrust=1000000", "--set", "controller.hop_thrust=100000",
+                       "--set", "hopper.body_mass=0.1"}, nullptr, 0},
   };
-  int sim_errors_total = 0;
   for (const Fault& f : faults) {
     DYNAMIC_SECTION(f.name) {
       TempDir root;
@@ -83,7 +94,7 @@ TEST_CASE("hardening: diverging simulations end as sim_error, the batch goes on"
       REQUIRE(runs.size() > 1);
       REQUIRE(events.size() >= 1);
       int c_outcome = column(runs[0], "outcome"), c_cause = column(runs[0], "fall_cause");
-      int e_type = column(events[0], "type"), e_value = column(events[0], "value");
+      int e_type = column(events[0], "type"), e_detail = column(events[0], "detail");
       REQUIRE(c_outcome >= 0);
       REQUIRE(e_type >= 0);
       const std::set<std::string> outcomes = {"completed", "fell", "stalled", "sim_error"};
@@ -99,13 +110,19 @@ TEST_CASE("hardening: diverging simulations end as sim_error, the batch goes on"
           for (std::size_t j = 1; j < events.size(); ++j)
             if (events[j][0] == runs[i][0] && events[j][1] == runs[i][2] && events[j][2] == runs[i][3] &&
                 events[j][static_cast<std::size_t>(e_type)] == "sim_error")
-              found = found || (e_value >= 0 && !events[j][static_cast<std::size_t>(e_value)].empty());
+              found = found || (e_detail >= 0 && events[j].size() > static_cast<std::size_t>(e_detail) &&
+                                !events[j][static_cast<std::size_t>(e_detail)].empty());
           CHECK(found);
         }
       }
       // exit 3 exactly when every run failed
       CHECK(code == (errors == static_cast<int>(runs.size()) - 1 ? 3 : 0));
-      sim_errors_total += errors;
+      const int n_runs = static_cast<int>(runs.size()) - 1;
+      if (f.min_errors < 0)
+        CHECK(errors == n_runs);
+      else
+        CHECK(errors >= f.min_errors);
+      if (f.min_errors > 0) CHECK(errors < n_runs);  // and the other runs went on
       WARN(f.name << ": " << errors << " of " << runs.size() - 1 << " runs sim_error, exit " << code);
     }
   }
