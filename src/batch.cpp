@@ -270,6 +270,20 @@ std::string write_terrains(const BatchPlan& plan, const std::string& dir, bool w
   return buf;
 }
 
+nlohmann::ordered_json manifest_head(const Config& cfg, const std::string& config_hash,
+                                     const std::string& terrain_set_hash, const nlohmann::json& threads,
+                                     const std::string& shard) {
+  nlohmann::ordered_json m;
+  m["version"] = HOPBENCH_VERSION;
+  m["git_commit"] = HOPBENCH_GIT_COMMIT;
+  m["config_hash"] = config_hash;
+  m["terrain_set_hash"] = terrain_set_hash;
+  m["seed"] = cfg.batch.seed;
+  m["threads"] = threads;
+  m["shard"] = shard;
+  return m;
+}
+
 void write_summaries(const std::string& dir, double alpha) {
   std::vector<RunRow> runs = read_runs_csv(dir + "/runs.csv");
   std::string s = summary_csv_header();
@@ -320,14 +334,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
                     "# hopbench resolved config: `hopbench run DIR/config.toml` reproduces this batch\n" +
                         to_toml(cfg, true));
 
-  nlohmann::ordered_json manifest;
-  manifest["version"] = HOPBENCH_VERSION;
-  manifest["git_commit"] = HOPBENCH_GIT_COMMIT;
-  manifest["config_hash"] = hash;
-  manifest["terrain_set_hash"] = terrain_hash;
-  manifest["seed"] = cfg.batch.seed;
-  manifest["threads"] = threads;
-  manifest["shard"] = opt.shard.str();
+  nlohmann::ordered_json manifest = manifest_head(cfg, hash, terrain_hash, threads, opt.shard.str());
   manifest["start_time"] = iso_time(start_time);
   manifest["end_time"] = nullptr;
   manifest["wall_seconds"] = 0.0;

@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "batch.h"
 
 namespace hop {
@@ -10,6 +12,10 @@ namespace hop {
 /// Writes terrains.csv and terrains/T*.csv (when `write`); returns the terrain-set hash, a hash
 /// of every terrain file's bytes and of terrains.csv, as manifest.json records it.
 std::string write_terrains(const BatchPlan& plan, const std::string& dir, bool write);
+/// The keys every manifest.json starts with: version, commit, hashes, seed, threads, shard.
+nlohmann::ordered_json manifest_head(const Config& cfg, const std::string& config_hash,
+                                     const std::string& terrain_set_hash, const nlohmann::json& threads,
+                                     const std::string& shard);
 /// summary.csv and comparisons.csv from DIR/runs.csv; `alpha` for the comparisons' verdicts.
 void write_summaries(const std::string& dir, double alpha);
 

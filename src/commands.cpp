@@ -18,7 +18,6 @@
 #include "simulation.h"
 #include "terrain/generator.h"
 #include "terrain/terrain_io.h"
-#include "version.h"
 
 namespace hop {
 
@@ -173,14 +172,7 @@ int merge_batches(const std::vector<std::string>& dirs, const std::string& out_d
   merge_csv(dirs, "runs.csv", 2, variant_index, out_dir);
   write_summaries(out_dir, cfg.eval.alpha);
 
-  nlohmann::ordered_json m;
-  m["version"] = HOPBENCH_VERSION;
-  m["git_commit"] = HOPBENCH_GIT_COMMIT;
-  m["config_hash"] = hash;
-  m["terrain_set_hash"] = thash;
-  m["seed"] = cfg.batch.seed;
-  m["threads"] = nullptr;
-  m["shard"] = "1/1";
+  nlohmann::ordered_json m = manifest_head(cfg, hash, thash, nullptr, "1/1");
   double wall = 0, cpu = 0, simulated = 0;
   long long steps = 0;
   for (const auto& sm : ms) {

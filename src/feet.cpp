@@ -8,13 +8,6 @@ namespace hop {
 
 namespace {
 
-void set_mass(dBodyID b, double mass, double inertia) {
-  dMass m;
-  dMassSetZero(&m);
-  dMassSetParameters(&m, mass, 0, 0, 0, inertia, inertia, inertia, 0, 0, 0);
-  dBodySetMass(b, &m);
-}
-
 // a body at (x, y) rotated by angle
 dBodyID make_body(dWorldID w, double x, double y, double angle, double mass, double inertia) {
   dBodyID b = dBodyCreate(w);

@@ -8,14 +8,14 @@
 
 namespace hop {
 
-namespace {
-
 void set_mass(dBodyID b, double mass, double inertia) {
   dMass m;
   dMassSetZero(&m);
   dMassSetParameters(&m, mass, 0, 0, 0, inertia, inertia, inertia, 0, 0, 0);
   dBodySetMass(b, &m);
 }
+
+namespace {
 
 void place(dBodyID b, double x, double y, double angle) {
   dBodySetPosition(b, x, y, 0);

@@ -68,4 +68,8 @@ double lowest_foot_point(const HopperModel& m);
 void hip_point(const HopperModel& m, double* x, double* y);
 void ankle_point(const HopperModel& m, double* x, double* y);
 
+/// Gives body b a point mass with the same rotational inertia about every axis (only z matters
+/// in the plane).
+void set_mass(dBodyID b, double mass, double inertia);
+
 }  // namespace hop
