@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   run->add_option("--duration", duration, "simulated seconds per run at most (batch.duration_s)");
   run->add_option("--feet", feet, "foot designs, e.g. A,B,C (batch.feet)");
   run->add_option("--threads", threads, "worker threads (default: batch.threads, 0 = all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 4096));  // the range of batch.threads; 100000 crashed in libgomp
   run->add_option("--shard", shard, "run the K-th of N disjoint parts of the batch, e.g. 2/8");
   run->add_flag("--resume", resume, "finish the missing runs of an existing output directory");
   run->add_flag("--force", force, "overwrite an existing output directory");
