@@ -403,6 +403,10 @@ void validate(const Config& c, const std::string& where) {
     for (std::size_t j = 0; j < i; ++j)
       if (c.variants[j].name == n) throw ConfigError(where + ": variant name '" + n + "' is used twice");
   }
+  if (c.eval.lyapunov_fit_end <= c.eval.lyapunov_fit_start)
+    throw ConfigError(where + ": eval.lyapunov_fit_end (" + std::to_string(c.eval.lyapunov_fit_end) +
+                      ") must be greater than eval.lyapunov_fit_start (" +
+                      std::to_string(c.eval.lyapunov_fit_start) + ")");
   for (const Variant& v : c.variants) (void)resolve_variant(c, v);  // each override must be valid
 }
 

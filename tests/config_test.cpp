@@ -85,6 +85,10 @@ TEST_CASE("config: errors name file, line and key", "[config]") {
     std::string e = load_error("[batch]\nfeet = [\"A\", \"D\"]\n");
     CHECK_THAT(e, Catch::Contains("batch.feet") && Catch::Contains("'D'"));
   }
+  SECTION("keys that contradict each other") {
+    std::string e = load_error("[eval]\nlyapunov_fit_start = 5\nlyapunov_fit_end = 3\n");
+    CHECK_THAT(e, Catch::Contains("eval.lyapunov_fit_end") && Catch::Contains("greater"));
+  }
   SECTION("negative seed") {
     std::string e = load_error("[batch]\nseed = -4\n");
     CHECK_THAT(e, Catch::Contains("batch.seed"));
