@@ -449,6 +449,7 @@ def feet(run, variant="base"):
 
 SCENARIOS = [
     ("1. Hill climb", "hill-climb", lambda r: hill_climb(r)),
+    ("1a. Hill climb, default gains (control)", "hill-climb-default-gains", lambda r: hill_climb(r)),
     ("1b. Hill climb, wet clay", "hill-climb-wet", lambda r: hill_climb(r, "A")),
     ("2. Slippery", "slippery", lambda r: slippery(r, SLIPPERY_FOOT)),
     ("3. Feet", "feet", lambda r: feet(r)),
@@ -504,36 +505,49 @@ def markdown(root, notes=None):
 
 # what we think the difference is, for claims that do not hold (shown only when they do not)
 NOTES = {
-    "hill.no_anti_slip_falls_on_climb":
-        "not reproduced: on clay (mu_s 0.9, mu_k 0.7) the stance law's torques stay far inside the friction "
-        "cone (peak |Ft|/Fn about 0.6 on ascents for both variants), so removing the constraint changes "
-        "neither slips nor falls; the falls on 20+ deg ramps come with and without it (tilt, body contact) "
-        "from the leg trailing far behind the normal late in stance, which the constraint (a limit on Tb "
-        "only) cannot fix. The slips counted are the touchdown skids of the 1 kg·m² leg (docs/controller.md)",
-    "hill.shorter_strides_on_slope":
-        "not reproduced: strides on ascents are longer than on the flat with and without the constraint, "
-        "because the constraint is rarely active on clay (see above)",
-    "hill.no_anti_slip_slips_and_falls":
-        "not reproduced on dry clay: the variants fall on the same terrains (see the row above)",
-    "hill.constraint_shortens_slope_strides":
-        "not reproduced: the constraint clips Tb in part of the ascent stances, but the ascent strides "
-        "are as long with it as without it (the clipped torque changes the arm, not the next foot placement, "
-        "which the flight law sets from the speed)",
-    "hill-climb-wet:hill.shorter_strides_on_slope":
-        "not reproduced: on the wet clay the constraint is active in about half of the ascent stances, yet "
-        "ascent strides are longer than flat ones for every variant (also without the constraint): in this "
-        "model the stride on a ramp is set by the flight law's placement, not by the stance torque",
-    "hill.penalty_3d_costs_slope":
-        "not reproduced: K × 0.707 = 0.64 still exceeds the friction the controller uses on these slopes, "
-        "so the 3D variant falls where anti_slip falls",
-    "slippery.k008_chaotic":
-        "partly: every k008 run is aperiodic with a high CV, but against shuffled and AR(2) surrogates "
-        "only a minority of the series is flagged chaotic; the paper's 'appears to have become chaotic' "
-        "was an impression from one animation",
+    # hill-climb (stiff stance servo, dry clay)
+    "hill-climb:hill.shorter_strides_on_slope":
+        "not reproduced: with the constraint, ascent strides are as long as flat ones (the per-run "
+        "difference is within a few cm of 0); in this model the stride is set by the flight law's foot "
+        "placement from the speed, and the clipped stance torque changes the arm's pitch, not the speed",
+    "hill-climb:hill.constraint_shortens_slope_strides":
+        "reversed: ascent strides are longer with the constraint than without it — without it the foot "
+        "slides back during the stance, and the run soon falls",
+    "hill-climb:hill.penalty_3d_costs_slope":
+        "not reproduced on dry clay: with K × 0.707 = 0.64 the 3D variant falls where anti_slip falls; "
+        "the climbs that fail need more than 0.9 or fail for another reason (tilt on 20+ deg). It does "
+        "reproduce on wet clay (1b)",
+    # hill-climb-default-gains (the control)
+    "hill-climb-default-gains:hill.no_anti_slip_falls_on_climb":
+        "expected for this control: with the default (soft) stance servo the stance torques stay inside the "
+        "clay's friction cone (peak |Ft|/Fn about 0.6), so the constraint changes neither slips nor falls; "
+        "the falls on 20+ deg ramps come with and without it. The slips counted are mostly the touchdown "
+        "skids of the 1 kg·m² leg (docs/controller.md)",
+    "hill-climb-default-gains:hill.no_anti_slip_slips_and_falls":
+        "as above: the same falls with and without the constraint",
+    "hill-climb-default-gains:hill.shorter_strides_on_slope":
+        "ascent strides are longer than flat ones with the soft servo",
+    "hill-climb-default-gains:hill.constraint_shortens_slope_strides":
+        "the constraint, active in a third of the ascent stances, does not change the stride",
+    "hill-climb-default-gains:hill.penalty_3d_costs_slope":
+        "the 3D variant falls where anti_slip falls",
+    # hill-climb-wet
     "hill-climb-wet:hill.no_anti_slip_falls_on_climb":
         "on wet clay the constraint does prevent falls (next row), but they happen on the descents: without "
         "it the foot slides on landing on the downslope (slip distance 1.3-2.2 m before the falls) and the "
         "leg collapses; on the ascents the falls are the 3D variant's",
+    "hill-climb-wet:hill.shorter_strides_on_slope":
+        "not reproduced: on the wet clay the constraint is active in about half of the ascent stances, yet "
+        "ascent strides are longer than flat ones for every variant (also without the constraint): in this "
+        "model the stride on a ramp is set by the flight law's placement, not by the stance torque",
+    "hill-climb-wet:hill.constraint_shortens_slope_strides":
+        "not reproduced: the ascent strides are the same with and without the constraint",
+    # slippery
+    "slippery.k008_chaotic":
+        "partly: every k008 run is aperiodic with a high CV, but against shuffled and AR(2) surrogates "
+        "only a minority of the series is flagged chaotic; the paper's 'appears to have become chaotic' "
+        "was an impression from one animation",
+    # feet
     "feet.order_c_b_a":
         "not reproduced: B < A < C. B never falls because it does not climb: on ascents its probe misreads "
         "the slope and it hops back down (negative strides; see feet.b_progress_like_a). Foot C, even tuned "

@@ -2,7 +2,7 @@
 """CTest check of one paper finding: run the scenario, measure the claims, compare with EXPECTED.
 
 Usage: paper_check.py SCENARIO HOPBENCH SOURCE_DIR OUT_DIR
-SCENARIO is hill-climb, hill-climb-wet, slippery or feet. Runs `HOPBENCH run SOURCE_DIR/data/scenarios/SCENARIO.toml
+SCENARIO is hill-climb, hill-climb-default-gains, hill-climb-wet, slippery or feet. Runs `HOPBENCH run SOURCE_DIR/data/scenarios/SCENARIO.toml
 --out OUT_DIR/SCENARIO --force`, then computes the claims with scripts/reproduce_table.py. Each claim
 has an expected result: True = the paper's statement holds and is asserted; False = a known deviation
 (docs/reproduction.md says what was measured instead), asserted as not holding so that a change in
@@ -15,6 +15,14 @@ import sys
 # the measured state of each claim (True = reproduces the paper, False = known deviation)
 EXPECTED = {
     "hill-climb": {
+        "hill.no_anti_slip_falls_on_climb": True,
+        "hill.no_anti_slip_slips_and_falls": True,
+        "hill.shorter_strides_on_slope": False,
+        "hill.constraint_shortens_slope_strides": False,
+        "hill.penalty_3d_costs_slope": False,
+    },
+    # the control: the default (soft) gains, where the constraint changes nothing
+    "hill-climb-default-gains": {
         "hill.no_anti_slip_falls_on_climb": False,
         "hill.no_anti_slip_slips_and_falls": False,
         "hill.shorter_strides_on_slope": False,
@@ -64,6 +72,7 @@ def main(argv):
         return 1
     run = R.load(run_dir)
     fn = {"hill-climb": R.hill_climb,
+          "hill-climb-default-gains": R.hill_climb,
           "hill-climb-wet": lambda r: R.hill_climb(r, "A"),
           "slippery": lambda r: R.slippery(r, R.SLIPPERY_FOOT),
           "feet": R.feet}[name]
