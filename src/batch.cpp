@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -33,9 +34,14 @@ namespace hop {
 // --- plan -------------------------------------------------------------------------------------
 
 Shard parse_shard(const std::string& s) {
+  // from_chars, not sscanf("%d"): an out-of-range number is an error, not undefined behaviour
   int k = 0, n = 0;
-  char slash = 0, extra = 0;
-  if (std::sscanf(s.c_str(), "%d%c%d%c", &k, &slash, &n, &extra) != 3 || slash != '/')
+  auto number = [&s](std::size_t a, std::size_t b, int& out) {
+    auto r = std::from_chars(s.data() + a, s.data() + b, out);
+    return b > a && r.ec == std::errc() && r.ptr == s.data() + b;
+  };
+  std::size_t slash = s.find('/');
+  if (slash == std::string::npos || !number(0, slash, k) || !number(slash + 1, s.size(), n))
     throw UsageError("--shard '" + s + "': expected K/N, e.g. 1/4");
   if (n < 1 || k < 1 || k > n)
     throw UsageError("--shard '" + s + "': impossible shard (need 1 <= K <= N)");
