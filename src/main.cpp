@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
 
   // terrain
   std::string terrain_config, terrain_out = "hopbench-terrains", terrain_seed;
-  int terrain_count = 0;
+  int terrain_count = -1;  // -1: batch.terrains
   bool terrain_svg = false;
   auto* ter = app.add_subcommand("terrain", "generate terrains only (terrains.csv, terrains/T*.csv, --svg pictures)");
   ter->add_option("CONFIG", terrain_config, "config file (TOML); its [terrain] and [batch] are used")
@@ -128,7 +128,14 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
-    std::fprintf(stderr, "hopbench: %s\n", e.what());
+    // name an unknown subcommand rather than CLI11's "a subcommand is required"
+    std::string first = argc > 1 ? argv[1] : "";
+    bool known = first.empty() || first[0] == '-';
+    for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->get_name() == first;
+    if (!known)
+      std::fprintf(stderr, "hopbench: unknown subcommand '%s'\n", first.c_str());
+    else
+      std::fprintf(stderr, "hopbench: %s\n", e.what());
     std::fprintf(stderr, "usage: hopbench {run|terrain|replay|report|compare|merge|config} [ARGS] "
                          "(see 'hopbench --help')\n");
     return 2;
@@ -161,7 +168,7 @@ int main(int argc, char** argv) {
       std::vector<std::string> sh;
       if (!terrain_seed.empty()) sh.push_back("batch.seed=" + terrain_seed);
       Config c = build_config(terrain_config, sh, {});
-      return terrain_command(c, c.batch.seed, terrain_count > 0 ? terrain_count : c.batch.terrains,
+      return terrain_command(c, c.batch.seed, terrain_count >= 0 ? terrain_count : c.batch.terrains,
                              terrain_out, terrain_svg);
     }
     if (*rep) {

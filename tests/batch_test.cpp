@@ -69,7 +69,9 @@ TEST_CASE("cli: version, help, and bad usage", "[cli]") {
     CHECK(hopbench(std::string(sub) + " --help") == 0);
   }
   CHECK(hopbench("fly", &out) == 2);
-  CHECK_THAT(out, Catch::Contains("usage"));
+  CHECK_THAT(out, Catch::Contains("usage") && Catch::Contains("unknown subcommand 'fly'"));
+  CHECK(hopbench("terrain --count 0 --out /tmp/never-written-hopbench", &out) == 2);
+  CHECK_THAT(out, Catch::Contains("--count"));
   CHECK(hopbench("run --no-such-flag", &out) == 2);
   CHECK_THAT(out, Catch::Contains("usage"));
   CHECK(hopbench("", &out) == 2);
