@@ -519,12 +519,12 @@ NOTES = {
         "reproduce on wet clay (1b)",
     # hill-climb-default-gains (the control)
     "hill-climb-default-gains:hill.no_anti_slip_falls_on_climb":
-        "expected for this control: with the default (soft) stance servo the stance torques stay inside the "
-        "clay's friction cone (peak |Ft|/Fn about 0.6), so the constraint changes neither slips nor falls; "
-        "the falls on 20+ deg ramps come with and without it. The slips counted are mostly the touchdown "
-        "skids of the 1 kg·m² leg (docs/controller.md)",
+        "with the default (soft) stance servo the stance torques mostly stay inside the clay's friction "
+        "cone, so the constraint prevents few climb falls (see the discordant pairs; not significant); the "
+        "constraint's effect shows in all falls (next row), on the descents. The slips counted are mostly "
+        "the touchdown skids of the 1 kg·m² leg (docs/controller.md)",
     "hill-climb-default-gains:hill.no_anti_slip_slips_and_falls":
-        "as above: the same falls with and without the constraint",
+        "as above: with the soft servo the constraint changes few runs",
     "hill-climb-default-gains:hill.shorter_strides_on_slope":
         "ascent strides are longer than flat ones with the soft servo",
     "hill-climb-default-gains:hill.constraint_shortens_slope_strides":
@@ -549,17 +549,16 @@ NOTES = {
         "was an impression from one animation",
     # feet
     "feet.order_c_b_a":
-        "not reproduced: B < A < C. B never falls because it does not climb: on ascents its probe misreads "
-        "the slope and it hops back down (negative strides; see feet.b_progress_like_a). Foot C, even tuned "
-        "(data/scenarios/feet.toml), falls on ascents steeper than ~20 deg: its slippery toe (toe_mu 0.2, the "
-        "paper's value) takes the load late in stance and slips (most slips per 100 hops), the hop is lost "
-        "and the body tilts over",
+        "not reproduced: B < C < A. B never falls because it does not climb: on ascents its probe misreads "
+        "the slope and it hops back down (negative strides; see feet.b_progress_like_a). Foot C, with its "
+        "heel fixed under the leg and the toe foot hinged at the heel centre (src/feet.cpp), falls less "
+        "than A (not significantly, next row) and travels a little less far (mean distance above)",
     "feet.c_below_a":
-        "reversed: C falls significantly more than A (see the verdict)",
+        "fewer C falls than A, but not significantly so on 100 terrains (see the verdict)",
     "feet.b_progress_like_a":
         "not reproduced: B's low fall rate is from not climbing; it stays on the first ascents",
     "feet.a_slips_most":
-        "not reproduced: C slips most (its toe is slippery by design), then A, then B",
+        "not reproduced: see the slips per 100 hops",
 }
 
 

@@ -93,7 +93,7 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
   HOP_REAL("feet.C.heel_radius", "m", 0.005, 0.5, "rubbery heel radius", feet.C.heel_radius);
   HOP_REAL("feet.C.toe_radius", "m", 0.002, 0.2, "slippery toe radius", feet.C.toe_radius);
   HOP_REAL("feet.C.mass", "kg", 0.001, 10, "foot mass", feet.C.mass);
-  HOP_REAL("feet.C.heel_ahead", "m", -0.5, 0.5, "heel centre ahead of the ankle along the sole", feet.C.heel_ahead);
+  HOP_REAL("feet.C.heel_ahead", "m", -0.5, 0.5, "heel centre (the foot hinge) ahead of the leg axis", feet.C.heel_ahead);
   HOP_REAL("feet.C.heel_stiffness", "N/m", 1, 1e9, "rubbery heel stiffness (in series with the ground)",
            feet.C.heel_stiffness);
   HOP_REAL("feet.C.heel_damping", "N*s/m", 0, 1e7, "rubbery heel damping (in series with the ground)",

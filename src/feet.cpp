@@ -81,21 +81,30 @@ void build_foot(dWorldID w, const FeetParams& f, double ax, double ay, double ps
     m->joint_offset = p.probe_rest;
     add_geom(m, dCreateSphere(nullptr, p.probe_radius), m->foot_body, PartKind::probe, 0.5 * l, 0);
   } else {
-    // C: heel and toe on a sole line 2·heel_radius below the ankle, hanging toe-down on the rope
+    // C: a round rubbery heel fixed to the lower leg (it bears the leg's load, as B's heel), and a
+    // foot carrying the slippery toe and the sole, hinged at the heel centre and sprung toe-down,
+    // hanging on the rope. The hinge at the heel centre means the leg force goes into the heel,
+    // whatever the leg tilt: the toe carries only the spring's torque over the foot length. (With
+    // the hinge at the ankle, 2 heel radii above the sole, the leg force crossed the sole up to
+    // ±5 cm from the ankle with the leg tilt, and the toe took a large share of the load.)
     const FootCParams& p = f.C;
     double d0 = -std::min(p.toe_preload, p.rope_limit);
     double a = psi + d0, rh = p.heel_radius, len = p.length;
+    double lower_ankle = m->ankle_in_lower_y;
+    HopperGeom& heel =
+        add_geom(m, dCreateSphere(nullptr, rh), m->lower, PartKind::heel, p.heel_ahead, lower_ankle - rh);
+    heel.material.stiffness = p.heel_stiffness;
+    heel.material.damping = p.heel_damping;
+    double hx, hy;
+    rot(ax, ay, psi, p.heel_ahead, -rh, &hx, &hy);
     double cx, cy;
-    rot(ax, ay, a, p.heel_ahead + 0.5 * len, -rh, &cx, &cy);
+    rot(hx, hy, a, 0.5 * len, 0, &cx, &cy);
     m->foot_body = make_body(w, cx, cy, a, p.mass, p.mass * len * len / 12);
-    m->ankle = make_hinge(w, m->lower, m->foot_body, ax, ay, -p.rope_limit - d0, p.heel_limit - d0);
+    m->ankle = make_hinge(w, m->lower, m->foot_body, hx, hy, -p.rope_limit - d0, p.heel_limit - d0);
     m->joint_spring = p.toe_spring;
     m->joint_damping = p.toe_damping;
     m->joint_rest = -p.toe_preload;
     m->joint_offset = d0;
-    HopperGeom& heel = add_geom(m, dCreateSphere(nullptr, rh), m->foot_body, PartKind::heel, -0.5 * len, 0);
-    heel.material.stiffness = p.heel_stiffness;
-    heel.material.damping = p.heel_damping;
     HopperGeom& toe = add_geom(m, dCreateSphere(nullptr, p.toe_radius), m->foot_body, PartKind::toe, 0.5 * len,
                                -rh + p.toe_radius);
     toe.material.mu_cap = p.toe_mu;

@@ -83,7 +83,7 @@ struct FootCParams {
   double heel_radius = 0.04;     ///< m, [0.005, 0.5]
   double toe_radius = 0.015;     ///< m, [0.002, 0.2]
   double mass = 0.1;             ///< kg, [0.001, 10]
-  double heel_ahead = -0.03;     ///< m, heel centre ahead of the ankle along the sole (negative = behind), [-0.5, 0.5]
+  double heel_ahead = 0.0;       ///< m, heel centre (the foot hinge) ahead of the leg axis (negative = behind), [-0.5, 0.5]
   double heel_stiffness = 4.0e4; ///< N/m, rubbery heel (in series with the ground), [1, 1e9]
   double heel_damping = 600.0;   ///< N·s/m, heel damping (in series with the ground), [0, 1e7]
   double toe_mu = 0.2;           ///< 1, toe friction K (min with the ground's mu), [0, 5]

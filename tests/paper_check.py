@@ -17,14 +17,15 @@ EXPECTED = {
     "hill-climb": {
         "hill.no_anti_slip_falls_on_climb": True,
         "hill.no_anti_slip_slips_and_falls": True,
-        "hill.shorter_strides_on_slope": False,
+        "hill.shorter_strides_on_slope": True,
         "hill.constraint_shortens_slope_strides": False,
         "hill.penalty_3d_costs_slope": False,
     },
-    # the control: the default (soft) gains, where the constraint changes nothing
+    # the control: the default (soft) gains, where the constraint changes few runs (with the
+    # heel-hinged foot C, Dec 2026, enough for all falls to differ: no_anti_slip 11/48, anti_slip 5/48)
     "hill-climb-default-gains": {
         "hill.no_anti_slip_falls_on_climb": False,
-        "hill.no_anti_slip_slips_and_falls": False,
+        "hill.no_anti_slip_slips_and_falls": True,
         "hill.shorter_strides_on_slope": False,
         "hill.constraint_shortens_slope_strides": False,
         "hill.penalty_3d_costs_slope": False,
@@ -48,7 +49,7 @@ EXPECTED = {
         "feet.c_below_a": False,
         "feet.b_better_than_a": True,
         "feet.b_progress_like_a": False,
-        "feet.a_slips_most": False,
+        "feet.a_slips_most": True,
         "feet.b_error_at_crests": True,
     },
 }
