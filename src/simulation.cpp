@@ -487,6 +487,16 @@ bool SimRun::check_end() {
       return true;
     }
   }
+  // a body turning more than 2 rad per step: the integration is meaningless, and the next step may
+  // reach NaN inside dWorldStep, where ODE's error (dNormalize4) aborts the process instead of
+  // ending the run (the exception cannot unwind through ODE's stepper jobs)
+  for (dBodyID b : bodies) {
+    const dReal* av = dBodyGetAngularVel(b);
+    if (std::sqrt(av[0] * av[0] + av[1] * av[1] + av[2] * av[2]) * cfg.sim.dt > 2.0) {
+      end(Outcome::sim_error, FallCause::sim_error, "runaway rotation: a body turns more than 2 rad per step");
+      return true;
+    }
+  }
   double e = energy() - e0_;
   if (e > cfg.sim.max_energy) {
     char buf[160];
