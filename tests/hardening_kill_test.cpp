@@ -99,7 +99,12 @@ TEST_CASE("hardening: SIGKILL at random moments, --resume, results equal an unin
         break;
       }
       kill(pid, SIGKILL);
-      REQUIRE(wait_for(pid) == 128 + SIGKILL);
+      const int status = wait_for(pid);
+      if (status == 0) {  // it finished between the check above and the kill
+        ++finished_before_kill;
+        break;
+      }
+      REQUIRE(status == 128 + SIGKILL);
       ++kills;
       check_whole(dir, ref, "after kill " + std::to_string(kills) + " at " + std::to_string(delay) + " s");
       resume = true;
