@@ -174,9 +174,15 @@ TEST_CASE("cli: a batch killed with SIGKILL and resumed equals an uninterrupted 
       execv(argv[0], argv.data());
       _exit(127);
     }
-    // let it finish a few runs, then kill it without warning
-    std::this_thread::sleep_for(std::chrono::milliseconds(600 + 300 * attempt));
+    // let it journal a run or more, then kill it without warning
     int status = 0;
+    for (int i = 0; i < 4000; ++i) {
+      struct stat js;
+      if (stat((dir + "/journal.log").c_str(), &js) == 0 && js.st_size > 0) break;
+      if (waitpid(pid, &status, WNOHANG) != 0) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50 * attempt));
     if (waitpid(pid, &status, WNOHANG) == 0) {
       kill(pid, SIGKILL);
       waitpid(pid, &status, 0);
