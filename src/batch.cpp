@@ -271,9 +271,7 @@ std::string write_terrains(const BatchPlan& plan, const std::string& dir, bool w
   }
   h = fnv1a(table, h);
   if (write) write_file_atomic(dir + "/terrains.csv", table);
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return hex64(h);
 }
 
 nlohmann::ordered_json manifest_head(const Config& cfg, const std::string& config_hash,
@@ -290,7 +288,7 @@ nlohmann::ordered_json manifest_head(const Config& cfg, const std::string& confi
   return m;
 }
 
-void write_summaries(const std::string& dir, double alpha) {
+std::vector<RunRow> write_summaries(const std::string& dir, double alpha) {
   std::vector<RunRow> runs = read_runs_csv(dir + "/runs.csv");
   std::string s = summary_csv_header();
   for (const SummaryRow& r : summarize(runs)) s += format_csv(r);
@@ -298,6 +296,7 @@ void write_summaries(const std::string& dir, double alpha) {
   std::string c = comparisons_csv_header();
   for (const ComparisonRow& r : compare_pairs(runs, alpha)) c += format_csv(r);
   write_file_atomic(dir + "/comparisons.csv", c);
+  return runs;
 }
 
 // --- run --------------------------------------------------------------------------------------
@@ -445,7 +444,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
     events.commit();
     runs.commit();
   }
-  write_summaries(dir, cfg.eval.alpha);
+  const std::vector<RunRow> rows = write_summaries(dir, cfg.eval.alpha);
   manifest["runs_done"] = shard_runs.size();
   manifest["runs_failed_this_invocation"] = failed.load();
   manifest["complete"] = true;
@@ -454,7 +453,6 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   write_report_html(dir);  // after the manifest, so the page shows the batch's final facts
 
   // one-line summary on stderr: runs, falls by foot, wall time
-  std::vector<RunRow> rows = read_runs_csv(dir + "/runs.csv");
   std::string by_foot;
   std::int64_t errors = 0;
   for (const std::string& f : plan.feet) {

@@ -2,10 +2,12 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "batch.h"
+#include "eval/rows.h"
 
 namespace hop {
 
@@ -17,6 +19,7 @@ nlohmann::ordered_json manifest_head(const Config& cfg, const std::string& confi
                                      const std::string& terrain_set_hash, const nlohmann::json& threads,
                                      const std::string& shard);
 /// summary.csv and comparisons.csv from DIR/runs.csv; `alpha` for the comparisons' verdicts.
-void write_summaries(const std::string& dir, double alpha);
+/// Returns the rows of runs.csv it read.
+std::vector<RunRow> write_summaries(const std::string& dir, double alpha);
 
 }  // namespace hop

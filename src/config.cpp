@@ -11,6 +11,8 @@
 
 #include <toml++/toml.h>
 
+#include "output.h"
+
 namespace hop {
 
 // --- builders ---------------------------------------------------------------------------------
@@ -556,11 +558,7 @@ std::string to_toml(const Config& c, bool with_docs) {
 std::string config_hash(const Config& c) {
   Config copy = c;
   copy.batch.threads = 0;
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
-  for (unsigned char ch : to_toml(copy)) h = (h ^ ch) * 1099511628211ull;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return fnv1a_hex(to_toml(copy));
 }
 
 std::string config_markdown() {

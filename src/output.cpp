@@ -68,11 +68,13 @@ std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h) {
   return h;
 }
 
-std::string fnv1a_hex(const std::string& bytes) {
+std::string hex64(std::uint64_t v) {
   char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a(bytes)));
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
   return buf;
 }
+
+std::string fnv1a_hex(const std::string& bytes) { return hex64(fnv1a(bytes)); }
 
 bool file_exists(const std::string& path) {
   struct stat st;

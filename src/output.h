@@ -93,8 +93,10 @@ class AtomicFileWriter {
   std::FILE* f_ = nullptr;
 };
 
-/// FNV-1a 64-bit hash of bytes, as 16 hex digits.
-std::string fnv1a_hex(const std::string& bytes);
+/// FNV-1a 64-bit hash of bytes (continuing from h), and the same as 16 hex digits.
 std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h = 1469598103934665603ull);
+std::string fnv1a_hex(const std::string& bytes);
+/// A 64-bit value as 16 lowercase hex digits.
+std::string hex64(std::uint64_t v);
 
 }  // namespace hop
