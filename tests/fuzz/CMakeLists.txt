@@ -21,7 +21,8 @@ add_library(hopbench_fuzz_config STATIC
   ${CMAKE_SOURCE_DIR}/src/config_keys_batch.cpp
   ${CMAKE_SOURCE_DIR}/src/config_keys_terrain.cpp
   ${CMAKE_SOURCE_DIR}/src/config_keys_hopper.cpp
-  ${CMAKE_SOURCE_DIR}/src/config_keys_eval.cpp)
+  ${CMAKE_SOURCE_DIR}/src/config_keys_eval.cpp
+  ${CMAKE_SOURCE_DIR}/src/output.cpp)  # config_hash uses its FNV-1a
 target_include_directories(hopbench_fuzz_config PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(hopbench_fuzz_config PRIVATE tomlplusplus::tomlplusplus hopbench_warnings)
 
