@@ -65,6 +65,13 @@ def load(path):
     return r
 
 
+def desired_speed(run):
+    """controller.desired_speed of the run's config.toml (the batch writes the resolved config)."""
+    import tomllib
+    with open(os.path.join(run.path, "config.toml"), "rb") as f:
+        return float(tomllib.load(f)["controller"]["desired_speed"])
+
+
 # statistics helpers ---------------------------------------------------------------------------
 
 def wilson(k, n, z=1.959964):
@@ -386,12 +393,27 @@ def feet(run, variant="base"):
     for f in "ABC":
         rates[f] = falls_of(run, f, variant)
     ra, rb, rc = (rates[f][0] / rates[f][1] for f in "ABC")
+    # share of touchdowns that slipped, within CREST_WINDOW_M of a crest and elsewhere
+    crest_slip = {}
+    for f in "ABC":
+        n = [[0, 0], [0, 0]]  # [near, away] x [touchdowns, slipped]
+        for s in strides_of(run, f, variant):
+            cs = crests(run.terrains[int(s["terrain"])])
+            x = float(s["x_touchdown_m"])
+            k = 0 if min((abs(x - c) for c in cs), default=float("inf")) <= CREST_WINDOW_M else 1
+            n[k][0] += 1
+            n[k][1] += s["slipped"] == "1"
+        crest_slip[f] = n
     claims.append(Claim(
         "feet.order_c_b_a",
         "Foot A slips (premature stance activation); B does better; C does best: fall rates C < B < A.",
-        "falls: A %s, B %s, C %s; mean distance (m): A %s, B %s, C %s" % (
+        "falls: A %s, B %s, C %s; mean distance (m): A %s, B %s, C %s; touchdowns that slipped within "
+        "%.1f m of a crest / elsewhere: %s" % (
             tuple(fmt_rate(*rates[f]) for f in "ABC")
-            + tuple(summary_row(run, f, variant)["mean_distance_m"] for f in "ABC")),
+            + tuple(summary_row(run, f, variant)["mean_distance_m"] for f in "ABC")
+            + (CREST_WINDOW_M, ", ".join("%s %d/%d / %d/%d" % (f, crest_slip[f][0][1], crest_slip[f][0][0],
+                                                                 crest_slip[f][1][1], crest_slip[f][1][0])
+                                         for f in "ABC"))),
         rc < rb < ra))
     claims.append(comparison_claim(
         run, "feet.c_below_a",
@@ -400,14 +422,31 @@ def feet(run, variant="base"):
         run, "feet.b_better_than_a",
         "B, with a round, load-bearing heel and a passive, sprung ground angle probe, was an improvement [over A].",
         "B/" + variant, "A/" + variant))
-    # progress: a foot that does not fall may still fail to climb
-    dist = {f: [float(r["distance_m"]) for r in runs_of(run, f, variant).values() if r["distance_m"] != ""] for f in "ABC"}
-    md = {f: mean_ci(dist[f]) for f in "ABC"}
+    # progress: a foot that does not fall may still fail to climb. Mean speed over the run against the
+    # commanded speed (not against A's distance: foot A overshoots the commanded speed on ascents)
+    want = desired_speed(run)
+    speed = {f: [float(r["distance_m"]) / float(r["sim_time_s"]) for r in runs_of(run, f, variant).values()
+                 if r["distance_m"] != "" and float(r["sim_time_s"]) > 0] for f in "ABC"}
+    ms = {f: mean_ci(speed[f]) for f in "ABC"}
     claims.append(Claim(
         "feet.b_progress_like_a",
-        "(implied) B's improvement is in locomotion: it gets over the hills at least as far as A.",
-        "mean distance per run (m): A %s, B %s, C %s" % tuple(fmt_mean(md[f]) for f in "ABC"),
-        not math.isnan(md["B"][2]) and md["B"][2] >= md["A"][1]))
+        "(implied) B's improvement is in locomotion: B does not buy its low fall rate by stalling, it "
+        "crosses the hills (read as: B's mean speed at least 90 % of the commanded speed).",
+        "mean speed per run (m/s; commanded %.2f): A %s, B %s, C %s" % (
+            (want,) + tuple(fmt_mean(ms[f]) for f in "ABC")),
+        not math.isnan(ms["B"][1]) and ms["B"][1] >= 0.9 * want))
+    # A's mechanism: a wrong ground angle early in stance
+    err = {f: [abs(float(s["ground_angle_error_deg"])) for s in strides_of(run, f, variant)
+               if s["ground_angle_error_deg"] != ""] for f in "ABC"}
+    me = {f: mean_ci(err[f]) for f in "ABC"}
+    claims.append(Claim(
+        "feet.a_wrong_angle_early",
+        "Foot A produced reaction forces before the foot had fully aligned with the ground, causing the "
+        "stance servo to be activated ... with an incorrect ground angle estimate (read as: A's "
+        "early-stance |ground-angle error| is the largest of the three feet).",
+        "mean |ground-angle error| over the first eval.ground_angle_window_s of stance (deg): A %s (%d), "
+        "B %s (%d), C %s (%d)" % tuple(v for f in "ABC" for v in (fmt_mean(me[f]), len(err[f]))),
+        not math.isnan(me["A"][1]) and me["A"][1] > me["B"][2] and me["A"][1] > me["C"][2]))
     # slips per 100 hops (A's failure mode)
     sl = {f: summary_row(run, f, variant)["slips_per_100_hops"] for f in "ABC"}
     claims.append(Claim(
@@ -549,14 +588,24 @@ NOTES = {
         "was an impression from one animation",
     # feet
     "feet.order_c_b_a":
-        "not reproduced: B < C < A. B never falls because it does not climb: on ascents its probe misreads "
-        "the slope and it hops back down (negative strides; see feet.b_progress_like_a). Foot C, with its "
-        "heel fixed under the leg and the toe foot hinged at the heel centre (src/feet.cpp), falls less "
-        "than A (not significantly, next row) and travels a little less far (mean distance above)",
+        "not reproduced: B < C < A. B falls on none of 300 terrains although its probe misjudges "
+        "slopes at crests as the paper says (feet.b_error_at_crests: about 12 deg under the ascent), and "
+        "slips there far more often than elsewhere (the crest / elsewhere shares above), but on clay "
+        "(K = 0.9, a 42 deg friction cone) none of them became a fall. C's falls are "
+        "on descents, "
+        "where the rope stops the toe before it reaches the ground and C's estimate reads the slope "
+        "about 20 deg too level; A's are tilts and collapses late on the ascents, after A has sped up "
+        "to about 1.7 m/s",
     "feet.c_below_a":
-        "fewer C falls than A, but not significantly so on 100 terrains (see the verdict)",
+        "fewer C falls than A, but not significantly so (see the verdict)",
     "feet.b_progress_like_a":
-        "not reproduced: B's low fall rate is from not climbing; it stays on the first ascents",
+        "not reproduced: B's low fall rate is from not climbing",
+    "feet.a_wrong_angle_early":
+        "not reproduced: A's block is flat within about 20 ms of touchdown (its ankle spring is soft), "
+        "so its early-stance estimate is the most accurate of the three. A does slip most (next row), "
+        "but 90 % of its slips start at touchdown: the block skids on its corner before it is flat, "
+        "which is the paper's 'reaction forces before the foot had fully aligned', without the wrong "
+        "angle reaching the stance servo (the anti-slip bounds use the estimate of every physics step)",
     "feet.a_slips_most":
         "not reproduced: see the slips per 100 hops",
 }

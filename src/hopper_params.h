@@ -74,7 +74,11 @@ struct FootBParams {
   double probe_spring = 0.6;   ///< N·m/rad, spring pushing the probe down, [0, 1e3]
   double probe_damping = 0.005;  ///< N·m·s/rad, [0, 100]
   double probe_rest = -0.4;    ///< rad, probe rest angle below the sole line (negative = tip down), [-1.5, 0]
-  double probe_limit = 0.6;    ///< rad, probe hinge stops at rest ± this, [0.01, 1.5]
+  // 0.8: the probe's up-stop (rest + 0.8 = 0.4 rad above the leg normal) must clear the slopes the
+  // probe meets. With 0.6 the probe hit its stop on grades above ~15 deg plus the leg tilt, became a
+  // rigid strut 25 cm ahead of the heel and threw the hopper back down every ascent of the feet
+  // scenario (B 10 m against A 31 m in 30 s); with 0.8 it climbs them (28.5 m, seed 7, 200 terrains).
+  double probe_limit = 0.8;    ///< rad, probe hinge stops at rest ± this, [0.01, 1.5]
 };
 
 /// Foot C: sprung toe, rubbery heel, slippery toe, crest-sensing sole and an anti-extension rope.

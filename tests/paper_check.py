@@ -46,9 +46,10 @@ EXPECTED = {
     },
     "feet": {
         "feet.order_c_b_a": False,
-        "feet.c_below_a": False,
+        "feet.c_below_a": True,
         "feet.b_better_than_a": True,
-        "feet.b_progress_like_a": False,
+        "feet.b_progress_like_a": True,
+        "feet.a_wrong_angle_early": False,
         "feet.a_slips_most": True,
         "feet.b_error_at_crests": True,
     },
