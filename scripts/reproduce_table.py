@@ -603,7 +603,8 @@ NOTES = {
     "feet.a_wrong_angle_early":
         "not reproduced: A's block is flat within about 20 ms of touchdown (its ankle spring is soft), "
         "so its early-stance estimate is the most accurate of the three. A does slip most (next row), "
-        "but most of its slips start at touchdown (90 % within 10 ms of it in events.csv, seed 1995, Dec 2026): the block skids on its corner before it is flat, "
+        "but most of its slips start at touchdown (90 % within 10 ms of it in events.csv, seed 1995, "
+        "Dec 2026): the block skids on its corner before it is flat, "
         "which is the paper's 'reaction forces before the foot had fully aligned', without the wrong "
         "angle reaching the stance servo (the anti-slip bounds use the estimate of every physics step)",
     "feet.a_slips_most":
