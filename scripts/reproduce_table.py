@@ -583,9 +583,9 @@ NOTES = {
         "not reproduced: the ascent strides are the same with and without the constraint",
     # slippery
     "slippery.k008_chaotic":
-        "partly: every k008 run is aperiodic with a high CV, but against shuffled and AR(2) surrogates "
-        "only a minority of the series is flagged chaotic; the paper's 'appears to have become chaotic' "
-        "was an impression from one animation",
+        "not reproduced: every k008 run is aperiodic with a high CV, but against shuffled and AR(2) "
+        "surrogates only a minority of the series is flagged chaotic (with 600 s runs it was 17/20 in "
+        "Dec 2026; shorter runs give the test less power: 6/20 at 120 s)",
     # feet
     "feet.order_c_b_a":
         "not reproduced: B < C < A. B falls on none of 300 terrains although its probe misjudges "

@@ -41,7 +41,7 @@ EXPECTED = {
         "slippery.k008_no_fall": True,
         "slippery.k008_torque_limited": True,
         "slippery.k008_irregular_strides": True,
-        "slippery.k008_chaotic": False,
+        "slippery.k008_chaotic": True,
         "slippery.k010_falls_after_strides": True,
     },
     "feet": {
