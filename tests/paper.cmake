@@ -9,4 +9,9 @@ if(Python3_Interpreter_FOUND)
               $<TARGET_FILE:hopbench> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/paper-out)
     set_tests_properties(${test_name} PROPERTIES LABELS paper TIMEOUT 600)
   endforeach()
+  # scripts/stance_stats.py (the leg hard-stop figures of docs/controller.md): fast, not labelled paper
+  add_test(NAME "scripts: stance_stats counts stances and those reaching the lower stop"
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/stance_stats_test.py
+            $<TARGET_FILE:hopbench> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/stance-stats-test)
+  set_tests_properties("scripts: stance_stats counts stances and those reaching the lower stop" PROPERTIES TIMEOUT 120)
 endif()

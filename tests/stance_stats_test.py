@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""Test of scripts/stance_stats.py on a synthetic trace, and on a real replay trace.
+
+Usage: stance_stats_test.py HOPBENCH SOURCE_DIR WORK_DIR
+"""
+import os
+import subprocess
+import sys
+
+
+def run(cmd):
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    return p.returncode, p.stdout + p.stderr
+
+
+def main(argv):
+    hopbench, src, work = argv[1:4]
+    os.makedirs(work, exist_ok=True)
+    script = os.path.join(src, "scripts", "stance_stats.py")
+    bad = 0
+    # synthetic: stance 1 reaches the stop (0.70) with a bounce inside it, stance 2 does not
+    rows = ["t,fn,leg_length"]
+    for i in range(600):
+        t = i * 0.001
+        if 0.100 <= t < 0.300:
+            fn, length = (5000.0 if 0.200 <= t < 0.202 else 300.0), (0.70 if 0.200 <= t < 0.210 else 0.9)
+            if 0.120 <= t < 0.130:
+                fn = 0.0  # a 10 ms bounce: still the same stance
+        elif 0.450 <= t < 0.550:
+            fn, length = 250.0, 0.85
+        else:
+            fn, length = 0.0, 1.0
+        rows.append("%.3f,%.1f,%.3f" % (t, fn, length))
+    trace = os.path.join(work, "synthetic.csv")
+    with open(trace, "w") as f:
+        f.write("\n".join(rows) + "\n")
+    rc, out = run([sys.executable, script, trace])
+    want = "stances 2; reaching the lower stop 1 (0.50)"
+    if rc != 0 or want not in out:
+        print("FAIL synthetic: rc %d, output %r, expected %r" % (rc, out, want))
+        bad += 1
+    # a missing file: exit 2 with the file named
+    rc, out = run([sys.executable, script, os.path.join(work, "missing.csv")])
+    if rc != 2 or "missing.csv" not in out:
+        print("FAIL missing file: rc %d, output %r" % (rc, out))
+        bad += 1
+    # a real replay of foot C on a reference terrain: stances are found and the figures are printed
+    real = os.path.join(work, "replay.csv")
+    rc, out = run([hopbench, "replay", os.path.join(src, "data", "configs", "default.toml"), "--terrain-file",
+                   os.path.join(src, "data", "terrains", "crest-10deg.csv"), "--foot", "C", "--trace", real,
+                   "--strobe-ms", "1"])
+    if rc != 0:
+        print("FAIL replay: rc %d, %s" % (rc, out))
+        return 1
+    rc, out = run([sys.executable, script, real])
+    if rc != 0 or not out.startswith("stances ") or int(out.split()[1].rstrip(";")) < 10:
+        print("FAIL replay trace: rc %d, output %r" % (rc, out))
+        bad += 1
+    print(out.strip())
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
