@@ -24,6 +24,11 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
   HOP_REAL("hopper.leg_travel", "m", 0.01, 2, "leg spring travel to the lower hard stop", hopper.leg_travel);
   HOP_REAL("hopper.leg_spring", "N/m", 1, 1e6, "leg spring stiffness", hopper.leg_spring);
   HOP_REAL("hopper.leg_damping", "N*s/m", 0, 1e4, "viscous damping of the leg slider", hopper.leg_damping);
+  HOP_REAL("hopper.leg_bumper_travel", "m", 0, 2, "last part of the leg travel where a rubber bumper engages (0 = none)",
+           hopper.leg_bumper_travel);
+  HOP_REAL("hopper.leg_bumper_stiffness", "N/m", 0, 1e7, "leg bumper stiffness", hopper.leg_bumper_stiffness);
+  HOP_REAL("hopper.leg_bumper_damping", "N*s/m", 0, 1e5, "leg bumper damping while it is compressed further",
+           hopper.leg_bumper_damping);
   HOP_REAL("hopper.hip_offset", "m", 0, 5, "hip below the body's centre of mass", hopper.hip_offset);
   HOP_REAL("hopper.max_hip_torque", "N*m", 0, 1e5, "balance actuator limit |Tb|", hopper.max_hip_torque);
   HOP_REAL("hopper.max_thrust", "N", 0, 1e6, "hop actuator limit beyond the spring", hopper.max_thrust);

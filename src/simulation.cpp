@@ -18,6 +18,17 @@ namespace {
 
 constexpr double kGravity = 9.81;
 
+/// Passive axial force of the leg (N, > 0 extends it) at slider position x (m, <= 0 when
+/// compressed) and rate v: the spring, plus the rubber bumper over the last leg_bumper_travel of
+/// the travel (its damping acts only while it is being compressed further).
+double leg_passive_force(const HopperParams& hp, double x, double v) {
+  double f = -hp.leg_spring * x;
+  double depth = -x - (hp.leg_travel - hp.leg_bumper_travel);
+  if (hp.leg_bumper_travel > 0 && depth > 0)
+    f += std::max(0.0, hp.leg_bumper_stiffness * depth + hp.leg_bumper_damping * std::max(0.0, -v));
+  return f;
+}
+
 /// An ODE error or debug message, turned into a C++ exception that ends the run as sim_error.
 struct OdeError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -291,7 +302,7 @@ void SimRun::read_sensors() {
   double ux = -std::sin(s_.leg_angle), uy = std::cos(s_.leg_angle);
   s_.foot_axial = foot_fx_ * ux + foot_fy_ * uy;
   s_.foot_lateral = foot_fx_ * uy - foot_fy_ * ux;
-  s_.leg_force = hp.leg_spring * (hp.leg_rest_length - s_.leg_length) + thrust_applied_;
+  s_.leg_force = leg_passive_force(hp, s_.leg_length - hp.leg_rest_length, 0.0) + thrust_applied_;
   s_.ground_angle = foot_ground_angle(m, cfg.feet, s_.leg_angle);
 }
 
@@ -352,7 +363,7 @@ void SimRun::apply_actuators(double tb, double thrust) {
   dBodyAddTorque(m.body, 0, 0, -tb);
   // leg spring (model physics) plus the hop actuator
   double x = dJointGetSliderPosition(m.slider), v = dJointGetSliderPositionRate(m.slider);
-  dJointAddSliderForce(m.slider, -hp.leg_spring * x - hp.leg_damping * v + thrust);
+  dJointAddSliderForce(m.slider, leg_passive_force(hp, x, v) - hp.leg_damping * v + thrust);
   apply_foot_springs(m);
 }
 

@@ -257,3 +257,40 @@ TEST_CASE("sim: an ODE error becomes sim_error and not an abort", "[sim]") {
   RunResult ok = simulate_run(flat_clay(), 'A', config(2), "base", RunOptions{});
   CHECK(ok.record.end.outcome == Outcome::completed);
 }
+
+TEST_CASE("sim: the leg bumper keeps stances off the hard stop and lowers the peak force", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  Terrain t = flat_clay(30);
+  RunOptions o;
+  o.trace_period_s = 0.001;  // every physics step: the stop impact lasts a few ms
+  // share of traced contact samples with the leg within 5 mm of the lower stop, and the peak force
+  auto measure = [&](const Config& c, double* at_stop, double* peak) {
+    RunResult r = simulate_run(t, 'A', c, "base", o);
+    double stop = c.hopper.leg_rest_length - c.hopper.leg_travel;
+    int loaded = 0, near = 0;
+    *peak = 0;
+    for (const TraceSample& s : r.trace) {
+      if (s.fn <= c.controller.touchdown_load) continue;
+      ++loaded;
+      near += s.leg_length < stop + 0.005;
+      *peak = std::max(*peak, s.fn);
+    }
+    REQUIRE(loaded > 100);
+    *at_stop = static_cast<double>(near) / loaded;
+  };
+  Config rigid = config(8);
+  Config bumper = rigid;
+  bumper.hopper.leg_bumper_travel = 0.08;
+  bumper.hopper.leg_bumper_stiffness = 12500;
+  bumper.hopper.leg_bumper_damping = 200;
+  double stop_rigid, peak_rigid, stop_bumper, peak_bumper;
+  measure(rigid, &stop_rigid, &peak_rigid);
+  measure(bumper, &stop_bumper, &peak_bumper);
+  // without a bumper the leg lands on the stop (docs/controller.md, known limits)
+  CHECK(stop_rigid > 0.05);
+  CHECK(peak_rigid > 3000);
+  // the bumper absorbs the landing before the stop: a fifth of the contact samples or fewer at it
+  CHECK(stop_bumper < 0.2 * stop_rigid);
+  CHECK(peak_bumper < 0.5 * peak_rigid);
+}
