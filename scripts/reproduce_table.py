@@ -492,6 +492,10 @@ SCENARIOS = [
     ("1b. Hill climb, wet clay", "hill-climb-wet", lambda r: hill_climb(r, "A")),
     ("2. Slippery", "slippery", lambda r: slippery(r, SLIPPERY_FOOT)),
     ("3. Feet", "feet", lambda r: feet(r)),
+    # the same findings on a leg with a bumper, which never lands on its hard stop (docs/controller.md)
+    ("1c. Hill climb, leg with bumper", "hill-climb-bumper", lambda r: hill_climb(r)),
+    ("2a. Slippery, leg with bumper", "slippery-bumper", lambda r: slippery(r, SLIPPERY_FOOT)),
+    ("3a. Feet, leg with bumper, 20–28° hills", "feet-bumper", lambda r: feet(r)),
 ]
 # the foot of the slippery scenario (the one the scenario runs)
 SLIPPERY_FOOT = "A"
@@ -582,12 +586,12 @@ NOTES = {
     "hill-climb-wet:hill.constraint_shortens_slope_strides":
         "not reproduced: the ascent strides are the same with and without the constraint",
     # slippery
-    "slippery.k008_chaotic":
+    "slippery:slippery.k008_chaotic":
         "not reproduced: every k008 run is aperiodic with a high CV, but against shuffled and AR(2) "
         "surrogates only a minority of the series is flagged chaotic (with 600 s runs it was 17/20 in "
         "Dec 2026; shorter runs give the test less power: 6/20 at 120 s)",
     # feet
-    "feet.order_c_b_a":
+    "feet:feet.order_c_b_a":
         "not reproduced: B < C < A. B falls on none of 300 terrains although its probe misjudges "
         "slopes at crests as the paper says (feet.b_error_at_crests: about 12 deg under the ascent), and "
         "slips there far more often than elsewhere (the crest / elsewhere shares above), but on clay "
@@ -596,19 +600,34 @@ NOTES = {
         "where the rope stops the toe before it reaches the ground and C's estimate reads the slope "
         "about 20 deg too level; A's are tilts and collapses late on the ascents, after A has sped up "
         "to about 1.7 m/s",
-    "feet.c_below_a":
+    "feet:feet.c_below_a":
         "fewer C falls than A, but not significantly so (see the verdict)",
-    "feet.b_progress_like_a":
+    "feet:feet.b_progress_like_a":
         "not reproduced: B's low fall rate is from not climbing",
-    "feet.a_wrong_angle_early":
+    "feet:feet.a_wrong_angle_early":
         "not reproduced: A's block is flat within about 20 ms of touchdown (its ankle spring is soft), "
         "so its early-stance estimate is the most accurate of the three. A does slip most (next row), "
         "but most of its slips start at touchdown (90 % within 10 ms of it in events.csv, seed 1995, "
         "Dec 2026): the block skids on its corner before it is flat, "
         "which is the paper's 'reaction forces before the foot had fully aligned', without the wrong "
         "angle reaching the stance servo (the anti-slip bounds use the estimate of every physics step)",
-    "feet.a_slips_most":
+    "feet:feet.a_slips_most":
         "not reproduced: see the slips per 100 hops",
+    # the same scenarios on the leg with a bumper
+    "hill-climb-bumper:hill.constraint_shortens_slope_strides":
+        "not reproduced: with the bumper leg the ascent strides are the same with and without the "
+        "constraint",
+    "hill-climb-bumper:hill.penalty_3d_costs_slope":
+        "not reproduced on dry clay, as with the rigid stop: K × 0.707 = 0.64 still covers these climbs",
+    "feet-bumper:feet.order_c_b_a":
+        "not reproduced: B < A < C. As with the rigid stop B falls least; C falls most, 122 of its 164 "
+        "falls on ascents (A: 102 of 108)",
+    "feet-bumper:feet.c_below_a":
+        "reversed: on these 20–28° hills C falls significantly more often than A (see the verdict)",
+    "feet-bumper:feet.b_progress_like_a":
+        "not reproduced: on these 20–28° hills B keeps from falling by slowing down (mean speed above)",
+    "feet-bumper:feet.a_wrong_angle_early":
+        "not reproduced: A's early-stance error is about B's, below C's",
 }
 
 

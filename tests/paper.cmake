@@ -2,7 +2,8 @@
 # hopbench executable and checks the measured claims (tests/paper_check.py, scripts/reproduce_table.py)
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
-  foreach(scenario hill-climb hill-climb-default-gains hill-climb-wet slippery feet)
+  foreach(scenario hill-climb hill-climb-default-gains hill-climb-wet slippery feet hill-climb-bumper
+          slippery-bumper feet-bumper)
     string(REPLACE "-" "_" test_name "paper_${scenario}")
     add_test(NAME ${test_name}
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/paper_check.py ${scenario}

@@ -2,7 +2,7 @@
 """CTest check of one paper finding: run the scenario, measure the claims, compare with EXPECTED.
 
 Usage: paper_check.py SCENARIO HOPBENCH SOURCE_DIR OUT_DIR
-SCENARIO is hill-climb, hill-climb-default-gains, hill-climb-wet, slippery or feet. Runs `HOPBENCH run SOURCE_DIR/data/scenarios/SCENARIO.toml
+SCENARIO is one of scripts/reproduce_table.py's SCENARIOS (hill-climb, slippery, feet, ...). Runs `HOPBENCH run SOURCE_DIR/data/scenarios/SCENARIO.toml
 --out OUT_DIR/SCENARIO --force`, then computes the claims with scripts/reproduce_table.py. Each claim
 has an expected result: True = the paper's statement holds and is asserted; False = a known deviation
 (docs/reproduction.md says what was measured instead), asserted as not holding so that a change in
@@ -53,6 +53,30 @@ EXPECTED = {
         "feet.a_slips_most": True,
         "feet.b_error_at_crests": True,
     },
+    # the same findings on the leg with a bumper (it never lands on the hard stop)
+    "hill-climb-bumper": {
+        "hill.no_anti_slip_falls_on_climb": True,
+        "hill.no_anti_slip_slips_and_falls": True,
+        "hill.shorter_strides_on_slope": True,
+        "hill.constraint_shortens_slope_strides": False,
+        "hill.penalty_3d_costs_slope": False,
+    },
+    "slippery-bumper": {
+        "slippery.k008_no_fall": True,
+        "slippery.k008_torque_limited": True,
+        "slippery.k008_irregular_strides": True,
+        "slippery.k008_chaotic": True,
+        "slippery.k010_falls_after_strides": True,
+    },
+    "feet-bumper": {
+        "feet.order_c_b_a": False,
+        "feet.c_below_a": False,
+        "feet.b_better_than_a": True,
+        "feet.b_progress_like_a": False,
+        "feet.a_wrong_angle_early": False,
+        "feet.a_slips_most": True,
+        "feet.b_error_at_crests": True,
+    },
 }
 
 
@@ -73,11 +97,7 @@ def main(argv):
         print("hopbench exited with %d" % rc)
         return 1
     run = R.load(run_dir)
-    fn = {"hill-climb": R.hill_climb,
-          "hill-climb-default-gains": R.hill_climb,
-          "hill-climb-wet": lambda r: R.hill_climb(r, "A"),
-          "slippery": lambda r: R.slippery(r, R.SLIPPERY_FOOT),
-          "feet": R.feet}[name]
+    fn = {scenario: claims_of for _, scenario, claims_of in R.SCENARIOS}[name]
     claims = {c.key: c for c in fn(run)}
     bad = 0
     for key, want in EXPECTED[name].items():
