@@ -618,7 +618,8 @@ NOTES = {
         "not reproduced: with the bumper leg the ascent strides are the same with and without the "
         "constraint",
     "hill-climb-bumper:hill.penalty_3d_costs_slope":
-        "not reproduced on dry clay, as with the rigid stop: K × 0.707 = 0.64 still covers these climbs",
+        "not reproduced on dry clay, as with the rigid stop: with K × 0.707 = 0.64 the 3D variant falls "
+        "no more often than anti_slip on the steepest terrains",
     "feet-bumper:feet.order_c_b_a":
         "not reproduced: B < A < C. As with the rigid stop B falls least; C falls most, 122 of its 164 "
         "falls on ascents (A: 102 of 108)",
