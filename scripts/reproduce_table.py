@@ -2,6 +2,7 @@
 """Measure the paper's findings from hopbench scenario outputs and write docs/reproduction.md.
 
 Usage: reproduce_table.py OUTROOT [--md FILE]
+       reproduce_table.py --list        (the scenario names, one per line, in table order)
 OUTROOT holds one run directory per scenario: hill-climb/, slippery/, feet/ (each written by
 `hopbench run data/scenarios/NAME.toml --out OUTROOT/NAME`). Every figure in the table is computed
 here from runs.csv, strides.csv, summary.csv, comparisons.csv and terrains/T*.csv; nothing is typed in.
@@ -44,6 +45,7 @@ class Run:
     summary: list = field(default_factory=list)
     comparisons: list = field(default_factory=list)
     terrains: dict = field(default_factory=dict)
+    crests: dict = field(default_factory=dict)  # terrain -> x of its crests (see crests())
 
 
 def _read(path):
@@ -62,6 +64,7 @@ def load(path):
         i = int(t["terrain"])
         segs = _read(os.path.join(path, "terrains", "T%04d.csv" % i))
         r.terrains[i] = [(float(s["x0"]), float(s["y0"]), float(s["x1"]), float(s["y1"])) for s in segs]
+        r.crests[i] = crests(r.terrains[i])
     return r
 
 
@@ -145,6 +148,13 @@ def crests(segs):
         if ga > 1.0 and ga - gb >= CREST_DROP_DEG:
             out.append(a[2])
     return out
+
+
+def crest_offset(run, stride):
+    """Signed horizontal distance (m) of a stride's touchdown from the nearest crest of its terrain
+    (< 0 before the crest, on the ascent); inf when the terrain has no crest."""
+    x = float(stride["x_touchdown_m"])
+    return min((x - c for c in run.crests[int(stride["terrain"])]), key=abs, default=float("inf"))
 
 
 # summary rows ---------------------------------------------------------------------------------
@@ -398,9 +408,7 @@ def feet(run, variant="base"):
     for f in "ABC":
         n = [[0, 0], [0, 0]]  # [near, away] x [touchdowns, slipped]
         for s in strides_of(run, f, variant):
-            cs = crests(run.terrains[int(s["terrain"])])
-            x = float(s["x_touchdown_m"])
-            k = 0 if min((abs(x - c) for c in cs), default=float("inf")) <= CREST_WINDOW_M else 1
+            k = 0 if abs(crest_offset(run, s)) <= CREST_WINDOW_M else 1
             n[k][0] += 1
             n[k][1] += s["slipped"] == "1"
         crest_slip[f] = n
@@ -460,9 +468,7 @@ def feet(run, variant="base"):
         if s["ground_angle_error_deg"] == "":
             continue
         e = float(s["ground_angle_error_deg"])
-        x = float(s["x_touchdown_m"])
-        cs = crests(run.terrains[int(s["terrain"])])
-        d = min((x - c for c in cs), key=abs, default=float("inf"))
+        d = crest_offset(run, s)
         if abs(d) <= CREST_WINDOW_M:
             near.append(abs(e))
             if d < 0:
@@ -636,6 +642,9 @@ def main(argv):
     if len(argv) < 2:
         print(__doc__, file=sys.stderr)
         return 2
+    if argv[1] == "--list":
+        print("\n".join(name for _, name, _ in SCENARIOS))
+        return 0
     root = argv[1]
     md = markdown(root, NOTES)
     if len(argv) >= 4 and argv[2] == "--md":

@@ -361,7 +361,7 @@ void SimRun::apply_actuators(double tb, double thrust) {
   const HopperParams& hp = cfg.hopper;
   dBodyAddTorque(m.upper, 0, 0, tb);
   dBodyAddTorque(m.body, 0, 0, -tb);
-  // leg spring (model physics) plus the hop actuator
+  // leg spring and bumper (model physics) plus the hop actuator
   double x = dJointGetSliderPosition(m.slider), v = dJointGetSliderPositionRate(m.slider);
   dJointAddSliderForce(m.slider, leg_passive_force(hp, x, v) - hp.leg_damping * v + thrust);
   apply_foot_springs(m);
