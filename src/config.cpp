@@ -115,15 +115,22 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return prev[b.size()];
 }
 
+// The suggestion is the key at edit distance <= 3. The distance is at least the difference in
+// length, so keys whose length differs by more than 3 are skipped unscored: a mistyped key of
+// thousands of characters then costs one pass over the table, not seconds of quadratic work.
+constexpr std::size_t kMaxSuggestDistance = 3;
+
 std::string unknown_key_message(const std::string& key) {
   std::string best;
-  std::size_t best_d = 1000;
+  std::size_t best_d = kMaxSuggestDistance + 1;
   for (const KeyDef& k : key_table()) {
+    std::size_t la = key.size(), lb = k.name.size();
+    if ((la > lb ? la - lb : lb - la) > kMaxSuggestDistance) continue;
     std::size_t d = edit_distance(key, k.name);
     if (d < best_d) best_d = d, best = k.name;
   }
   std::string msg = "unknown key '" + key + "'";
-  if (best_d <= 3) msg += " (did you mean '" + best + "'?)";
+  if (best_d <= kMaxSuggestDistance) msg += " (did you mean '" + best + "'?)";
   return msg;
 }
 

@@ -63,6 +63,18 @@ TEST_CASE("config: errors name file, line and key", "[config]") {
     CHECK_THAT(e, Catch::Contains("c.toml:3") && Catch::Contains("unknown key 'controller.friction_estimat'") &&
                       Catch::Contains("did you mean 'controller.friction_estimate'"));
   }
+  SECTION("a suggestion up to 3 edits away, also when the length differs by 3") {
+    std::string e = load_error("[controller]\nfriction_estim = 0.5\n");
+    CHECK_THAT(e, Catch::Contains("did you mean 'controller.friction_estimate'"));
+    e = load_error("[controller]\nfriction_est = 0.5\n");  // 5 edits: no suggestion
+    CHECK_THAT(e, Catch::Contains("unknown key 'controller.friction_est'") && !Catch::Contains("did you mean"));
+  }
+  SECTION("a key of thousands of characters: named, no suggestion (fuzz: long_unknown_key.toml)") {
+    std::string key(6000, 'x');
+    std::string e = load_error("[controller]\n" + key + " = 1\n");
+    CHECK_THAT(e, Catch::Contains("c.toml:2") && Catch::Contains("unknown key 'controller.xxxx") &&
+                      !Catch::Contains("did you mean"));
+  }
   SECTION("wrong type") {
     std::string e = load_error("[controller]\nanti_slip = 3\n");
     CHECK_THAT(e, Catch::Contains("c.toml:2") && Catch::Contains("controller.anti_slip") &&

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # tests/fuzz/run_smoke.sh: builds the libFuzzer targets with clang in their own build directory,
 # replays every saved crash input (tests/fuzz/regressions/TARGET/), then fuzzes each target for a
-# while (nice -n 19: the machine is shared). Exit 0 when nothing was found; otherwise the input
+# while (the build under nice -n 19: the machine is shared). Exit 0 when nothing was found; otherwise the input
 # that failed is in BUILD/fuzz/artifacts/TARGET/ — add it to tests/fuzz/regressions/TARGET/.
 #   tests/fuzz/run_smoke.sh [SECONDS_PER_TARGET (default 30)] [BUILD_DIR (default build-fuzz)]
 #   HOPBENCH_FUZZ_TARGETS="config set terrain"   which targets
@@ -55,7 +55,9 @@ for t in $targets; do
   [ -d "$src/tests/data/bad/$t" ] && seeds+=("$src/tests/data/bad/$t")
   dict=()
   [ -f "$src/tests/fuzz/$t.dict" ] && dict=("-dict=$src/tests/fuzz/$t.dict")
-  if nice -n 19 "$bin" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+  # at normal priority: -timeout is wall-clock time, and at nice 19 behind the paper tests (ctest -j)
+  # the fuzzer got so little CPU that an ordinary input overran it in CI
+  if "$bin" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
        -print_final_stats=1 -artifact_prefix="$arts" "${dict[@]}" "$work" "${seeds[@]}" \
        >"$build/fuzz/fuzz-$t.log" 2>&1; then
     echo "run_smoke.sh: $t: $(grep -E '^stat::number_of_executed_units' "$build/fuzz/fuzz-$t.log" | awk '{print $2}') inputs in ${secs} s, no finding"
