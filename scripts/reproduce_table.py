@@ -197,6 +197,24 @@ def runs_of(run, foot, variant):
             if r["foot"] == foot and r["variant"] == variant and r["outcome"] != "sim_error"}
 
 
+def crest_errors(run, foot, variant):
+    """Ground-angle errors of one foot's touchdowns (deg): |error| within CREST_WINDOW_M of a crest,
+    |error| elsewhere, and the signed error of those within the window before (uphill of) a crest."""
+    near, away, near_up = [], [], []
+    for s in strides_of(run, foot, variant):
+        if s["ground_angle_error_deg"] == "":
+            continue
+        e = float(s["ground_angle_error_deg"])
+        d = crest_offset(run, s)
+        if abs(d) <= CREST_WINDOW_M:
+            near.append(abs(e))
+            if d < 0:
+                near_up.append(e)
+        else:
+            away.append(abs(e))
+    return near, away, near_up
+
+
 def strides_of(run, foot, variant):
     return [s for s in run.strides if s["foot"] == foot and s["variant"] == variant and s["length_m"] != ""]
 
@@ -463,18 +481,8 @@ def feet(run, variant="base"):
         "slips per 100 hops: A %s, B %s, C %s" % (sl["A"], sl["B"], sl["C"]),
         float(sl["A"]) > float(sl["B"]) and float(sl["A"]) > float(sl["C"])))
     # foot B's ground-angle error at crests
-    near, away, near_up = [], [], []
-    for s in strides_of(run, "B", variant):
-        if s["ground_angle_error_deg"] == "":
-            continue
-        e = float(s["ground_angle_error_deg"])
-        d = crest_offset(run, s)
-        if abs(d) <= CREST_WINDOW_M:
-            near.append(abs(e))
-            if d < 0:
-                near_up.append(e)
-        else:
-            away.append(abs(e))
+    ce = {f: crest_errors(run, f, variant) for f in "ABC"}
+    near, away, near_up = ce["B"]
     mn, ma = mean_ci(near), mean_ci(away)
     mu = mean_ci(near_up)
     dm = diff_ci(near, away)
@@ -487,6 +495,21 @@ def feet(run, variant="base"):
             CREST_WINDOW_M, fmt_mean(mn), len(near), fmt_mean(ma), len(away), fmt_mean(dm), fmt_mean(mu),
             len(near_up)),
         not math.isnan(dm[1]) and dm[1] > 0.0))
+    # foot C's sole: the fix for B's crest error. On the ascent just before a crest B underestimates
+    # the slope (signed error < 0); C's underestimate must be significantly smaller
+    up_b, up_c = mean_ci(ce["B"][2]), mean_ci(ce["C"][2])
+    d_cb = diff_ci(ce["C"][2], ce["B"][2])
+    claims.append(Claim(
+        "feet.c_fixes_crest_error",
+        "Addressing that problem [B underestimating the ascending slope at crests] yielded foot C ... "
+        "a 'sole' to sense tops of hills (read as: on the ascent just before a crest, C's signed "
+        "ground-angle error is significantly closer to zero than B's).",
+        "signed ground-angle error within %.1f m before a crest (deg): B %s (%d), C %s (%d), "
+        "C − B %s (Welch); |error| within %.1f m of a crest: B %s, C %s, elsewhere: B %s, C %s" % (
+            CREST_WINDOW_M, fmt_mean(up_b), len(ce["B"][2]), fmt_mean(up_c), len(ce["C"][2]),
+            fmt_mean(d_cb), CREST_WINDOW_M, fmt_mean(mn), fmt_mean(mean_ci(ce["C"][0])), fmt_mean(ma),
+            fmt_mean(mean_ci(ce["C"][1]))),
+        not math.isnan(d_cb[1]) and up_b[0] < 0.0 and d_cb[1] > 0.0))
     return claims
 
 

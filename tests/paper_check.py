@@ -52,6 +52,7 @@ EXPECTED = {
         "feet.a_wrong_angle_early": False,
         "feet.a_slips_most": True,
         "feet.b_error_at_crests": True,
+        "feet.c_fixes_crest_error": True,
     },
     # the same findings on the leg with a bumper (it never lands on the hard stop)
     "hill-climb-bumper": {
@@ -76,6 +77,7 @@ EXPECTED = {
         "feet.a_wrong_angle_early": False,
         "feet.a_slips_most": True,
         "feet.b_error_at_crests": True,
+        "feet.c_fixes_crest_error": True,
     },
 }
 
