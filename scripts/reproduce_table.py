@@ -68,11 +68,15 @@ def load(path):
     return r
 
 
-def desired_speed(run):
-    """controller.desired_speed of the run's config.toml (the batch writes the resolved config)."""
+def config_value(run, section, key):
+    """[section] key of the run's config.toml (the batch writes the resolved config)."""
     import tomllib
     with open(os.path.join(run.path, "config.toml"), "rb") as f:
-        return float(tomllib.load(f)["controller"]["desired_speed"])
+        return tomllib.load(f)[section][key]
+
+
+def desired_speed(run):
+    return float(config_value(run, "controller", "desired_speed"))
 
 
 # statistics helpers ---------------------------------------------------------------------------
@@ -468,18 +472,31 @@ def feet(run, variant="base"):
     claims.append(Claim(
         "feet.a_wrong_angle_early",
         "Foot A produced reaction forces before the foot had fully aligned with the ground, causing the "
-        "stance servo to be activated ... with an incorrect ground angle estimate (read as: A's "
-        "early-stance |ground-angle error| is the largest of the three feet).",
-        "mean |ground-angle error| over the first eval.ground_angle_window_s of stance (deg): A %s (%d), "
-        "B %s (%d), C %s (%d)" % tuple(v for f in "ABC" for v in (fmt_mean(me[f]), len(err[f]))),
+        "stance servo to be activated ... with an incorrect ground angle estimate (read as: while A's "
+        "block is still turning flat — the first eval.ground_angle_window_s of stance — A's "
+        "|ground-angle error| is the largest of the three feet; the wrong angle is short-lived, so a "
+        "window much longer than the block's alignment averages it away).",
+        "mean |ground-angle error| over the first %.0f ms of stance (deg): A %s (%d), B %s (%d), C %s (%d)" % (
+            (1000 * float(config_value(run, "eval", "ground_angle_window_s")),)
+            + tuple(v for f in "ABC" for v in (fmt_mean(me[f]), len(err[f])))),
         not math.isnan(me["A"][1]) and me["A"][1] > me["B"][2] and me["A"][1] > me["C"][2]))
-    # slips per 100 hops (A's failure mode)
+    # slips per 100 hops (A's failure mode), and the link to the wrong angle: A's touchdowns that
+    # slipped against those that did not, by early-stance |ground-angle error|
     sl = {f: summary_row(run, f, variant)["slips_per_100_hops"] for f in "ABC"}
+    by_slip = {k: [abs(float(s["ground_angle_error_deg"])) for s in strides_of(run, "A", variant)
+                   if s["ground_angle_error_deg"] != "" and s["slipped"] == k] for k in "01"}
+    d_slip = diff_ci(by_slip["1"], by_slip["0"])
     claims.append(Claim(
         "feet.a_slips_most",
-        "Foot A ... causing the stance servo to be activated prematurely with an incorrect ground angle, resulting in slip.",
-        "slips per 100 hops: A %s, B %s, C %s" % (sl["A"], sl["B"], sl["C"]),
-        float(sl["A"]) > float(sl["B"]) and float(sl["A"]) > float(sl["C"])))
+        "Foot A ... causing the stance servo to be activated prematurely with an incorrect ground angle, "
+        "resulting in slip (read as: A slips most, and A's touchdowns that slip are those with the "
+        "larger early-stance |ground-angle error|).",
+        "slips per 100 hops: A %s, B %s, C %s; A's early |ground-angle error| (deg) on touchdowns that "
+        "slipped %s (%d), that did not %s (%d), difference %s (Welch)" % (
+            sl["A"], sl["B"], sl["C"], fmt_mean(mean_ci(by_slip["1"])), len(by_slip["1"]),
+            fmt_mean(mean_ci(by_slip["0"])), len(by_slip["0"]), fmt_mean(d_slip)),
+        float(sl["A"]) > float(sl["B"]) and float(sl["A"]) > float(sl["C"])
+        and not math.isnan(d_slip[1]) and d_slip[1] > 0.0))
     # foot B's ground-angle error at crests
     ce = {f: crest_errors(run, f, variant) for f in "ABC"}
     near, away, near_up = ce["B"]
@@ -634,12 +651,8 @@ NOTES = {
     "feet:feet.b_progress_like_a":
         "not reproduced: B's low fall rate is from not climbing",
     "feet:feet.a_wrong_angle_early":
-        "not reproduced: A's block is flat within about 20 ms of touchdown (its ankle spring is soft), "
-        "so its early-stance estimate is the most accurate of the three. A does slip most (next row), "
-        "but most of its slips start at touchdown (90 % within 10 ms of it in events.csv, seed 1995, "
-        "Dec 2026): the block skids on its corner before it is flat, "
-        "which is the paper's 'reaction forces before the foot had fully aligned', without the wrong "
-        "angle reaching the stance servo (the anti-slip bounds use the estimate of every physics step)",
+        "not reproduced: A's |error| is not the largest over this window. A's block turns flat in about "
+        "10 ms (feet.toml [eval]); a window much longer than that averages the wrong angle away",
     "feet:feet.a_slips_most":
         "not reproduced: see the slips per 100 hops",
     # the same scenarios on the leg with a bumper
@@ -657,7 +670,7 @@ NOTES = {
     "feet-bumper:feet.b_progress_like_a":
         "not reproduced: on these 20–28° hills B keeps from falling by slowing down (mean speed above)",
     "feet-bumper:feet.a_wrong_angle_early":
-        "not reproduced: A's early-stance error is about B's, below C's",
+        "not reproduced: A's |error| is not the largest over this window (see feet.toml [eval])",
 }
 
 
