@@ -609,9 +609,8 @@ NOTES = {
     # hill-climb-default-gains (the control)
     "hill-climb-default-gains:hill.no_anti_slip_falls_on_climb":
         "with the default (soft) stance servo the stance torques mostly stay inside the clay's friction "
-        "cone, so the constraint prevents few climb falls (see the discordant pairs; not significant); the "
-        "constraint's effect shows in all falls (next row), on the descents. The slips counted are mostly "
-        "the touchdown skids of the 1 kg·m² leg (docs/controller.md)",
+        "cone, so the constraint changes few runs (see the discordant pairs; not significant). The "
+        "slips counted are mostly the touchdown skids of the 1 kg·m² leg (docs/controller.md)",
     "hill-climb-default-gains:hill.no_anti_slip_slips_and_falls":
         "as above: with the soft servo the constraint changes few runs",
     "hill-climb-default-gains:hill.shorter_strides_on_slope":
@@ -641,11 +640,9 @@ NOTES = {
         "not reproduced: B < C < A. B falls on none of 300 terrains although its probe misjudges "
         "slopes at crests as the paper says (feet.b_error_at_crests: about 12 deg under the ascent), and "
         "slips there far more often than elsewhere (the crest / elsewhere shares above), but on clay "
-        "(K = 0.9, a 42 deg friction cone) none of them became a fall. C's falls are "
-        "on descents, "
-        "where the rope stops the toe before it reaches the ground and C's estimate reads the slope "
-        "about 20 deg too level; A's are tilts and collapses late on the ascents, after A has sped up "
-        "to about 1.7 m/s",
+        "(K = 0.9, a 42 deg friction cone) none of them became a fall. C's few falls are all on "
+        "descents, where the rope stops the toe before it reaches the ground and C's estimate reads the "
+        "slope too level; A's are tilts and collapses on the ascents, after A has sped up",
     "feet:feet.c_below_a":
         "fewer C falls than A, but not significantly so (see the verdict)",
     "feet:feet.b_progress_like_a":
@@ -663,10 +660,10 @@ NOTES = {
         "not reproduced on dry clay, as with the rigid stop: with K × 0.707 = 0.64 the 3D variant falls "
         "no more often than anti_slip on the steepest terrains",
     "feet-bumper:feet.order_c_b_a":
-        "not reproduced: B < A < C. As with the rigid stop B falls least; C falls most, 122 of its 164 "
-        "falls on ascents (A: 102 of 108)",
+        "not reproduced: B < C < A, as with the rigid stop. B falls least; C's falls come on ascents "
+        "and descents, A's nearly all on ascents",
     "feet-bumper:feet.c_below_a":
-        "reversed: on these 20–28° hills C falls significantly more often than A (see the verdict)",
+        "C does not fall significantly less often than A on these 20–28° hills (see the verdict)",
     "feet-bumper:feet.b_progress_like_a":
         "not reproduced: on these 20–28° hills B keeps from falling by slowing down (mean speed above)",
     "feet-bumper:feet.a_wrong_angle_early":

@@ -98,7 +98,11 @@ struct FootCParams {
   double toe_damping = 0.05;     ///< N·m·s/rad, [0, 1e3]
   double toe_preload = 0.3;      ///< rad, spring rest angle, toe down from the leg normal, [0, 1.5]
   double rope_limit = 0.45;      ///< rad, the rope stops the toe going further down than this, [0.01, 1.5]
-  double heel_limit = 0.6;       ///< rad, toe-up hard stop, [0.01, 1.5]
+  // toe-up stop 0.8 rad (was 0.6): late in an ascent stance the hip passes over the flat foot and the
+  // hinge opens toe-up; on 20-28 deg grades it reached 0.6, the heel levered up onto the slippery toe
+  // and the hopper pitched back (replay of feet-bumper terrain 4, seed 7). Falls of C, seed 7, 200
+  // terrains: feet scenario 9 (0.6) / 4 (0.8) / 4 (1.0); feet-bumper 103 / 45 / 44.
+  double heel_limit = 0.8;       ///< rad, toe-up hard stop, [0.01, 1.5]
   double sole_thickness = 0.01;  ///< m, crest-sensing sole box between heel and toe, [0.001, 0.1]
 };
 

@@ -21,11 +21,11 @@ EXPECTED = {
         "hill.constraint_shortens_slope_strides": False,
         "hill.penalty_3d_costs_slope": False,
     },
-    # the control: the default (soft) gains, where the constraint changes few runs (with the
-    # heel-hinged foot C, Dec 2026, enough for all falls to differ: no_anti_slip 11/48, anti_slip 5/48)
+    # the control: the default (soft) gains, where the constraint changes few runs (with foot C's
+    # toe-up stop at 0.8 rad, Dec 2026, they barely fall at all: no_anti_slip 2/48, anti_slip 1/48)
     "hill-climb-default-gains": {
         "hill.no_anti_slip_falls_on_climb": False,
-        "hill.no_anti_slip_slips_and_falls": True,
+        "hill.no_anti_slip_slips_and_falls": False,
         "hill.shorter_strides_on_slope": False,
         "hill.constraint_shortens_slope_strides": False,
         "hill.penalty_3d_costs_slope": False,
@@ -71,7 +71,7 @@ EXPECTED = {
     },
     "feet-bumper": {
         "feet.order_c_b_a": False,
-        "feet.c_below_a": False,
+        "feet.c_below_a": True,
         "feet.b_better_than_a": True,
         "feet.b_progress_like_a": False,
         "feet.a_wrong_angle_early": True,
