@@ -665,7 +665,8 @@ NOTES = {
     "feet-bumper:feet.c_below_a":
         "C does not fall significantly less often than A on these 20–28° hills (see the verdict)",
     "feet-bumper:feet.b_progress_like_a":
-        "not reproduced: on these 20–28° hills B keeps from falling by slowing down (mean speed above)",
+        "not reproduced: on these 20–28° hills B keeps from falling by slowing down (mean speed above; "
+        "with the probe's stop at 0.8 rad it was 0.77 m/s, at 1.0 it is just above 0.9)",
     "feet-bumper:feet.a_wrong_angle_early":
         "not reproduced: A's |error| is not the largest over this window (see feet.toml [eval])",
 }

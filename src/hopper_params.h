@@ -81,7 +81,11 @@ struct FootBParams {
   // probe meets. With 0.6 the probe hit its stop on grades above ~15 deg plus the leg tilt, became a
   // rigid strut 25 cm ahead of the heel and threw the hopper back down every ascent of the feet
   // scenario (B 10 m against A 31 m in 30 s); with 0.8 it climbs them (28.5 m, seed 7, 200 terrains).
-  double probe_limit = 0.8;    ///< rad, probe hinge stops at rest ± this, [0.01, 1.5]
+  // 1.0 (0.6 rad above the leg normal): on the 20-28 deg hills of feet-bumper the 0.8 stop was reached
+  // again at the foot of 28 deg ramps and B bounced back down (terrain 94, seed 7: 5.9 m in 30 s);
+  // with 1.0 B's mean speed there is 0.907 m/s against 0.754 (seed 7, 100 terrains), and on the feet
+  // scenario's 14-23 deg hills nothing changes (0.952 m/s either way).
+  double probe_limit = 1.0;    ///< rad, probe hinge stops at rest ± this, [0.01, 1.5]
 };
 
 /// Foot C: sprung toe, rubbery heel, slippery toe, crest-sensing sole and an anti-extension rope.

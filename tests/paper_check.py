@@ -73,7 +73,7 @@ EXPECTED = {
         "feet.order_c_b_a": False,
         "feet.c_below_a": True,
         "feet.b_better_than_a": True,
-        "feet.b_progress_like_a": False,
+        "feet.b_progress_like_a": True,  # 0.904 m/s against the 0.9 bar (Dec 2026): close
         "feet.a_wrong_angle_early": True,
         "feet.a_slips_most": True,
         "feet.b_error_at_crests": True,
