@@ -201,11 +201,11 @@ def runs_of(run, foot, variant):
             if r["foot"] == foot and r["variant"] == variant and r["outcome"] != "sim_error"}
 
 
-def crest_errors(run, foot, variant):
-    """Ground-angle errors of one foot's touchdowns (deg): |error| within CREST_WINDOW_M of a crest,
+def crest_errors(run, strides):
+    """Ground-angle errors of one foot's strides (deg): |error| within CREST_WINDOW_M of a crest,
     |error| elsewhere, and the signed error of those within the window before (uphill of) a crest."""
     near, away, near_up = [], [], []
-    for s in strides_of(run, foot, variant):
+    for s in strides:
         if s["ground_angle_error_deg"] == "":
             continue
         e = float(s["ground_angle_error_deg"])
@@ -425,11 +425,12 @@ def feet(run, variant="base"):
     for f in "ABC":
         rates[f] = falls_of(run, f, variant)
     ra, rb, rc = (rates[f][0] / rates[f][1] for f in "ABC")
+    st = {f: strides_of(run, f, variant) for f in "ABC"}  # each foot's strides, read once
     # share of touchdowns that slipped, within CREST_WINDOW_M of a crest and elsewhere
     crest_slip = {}
     for f in "ABC":
         n = [[0, 0], [0, 0]]  # [near, away] x [touchdowns, slipped]
-        for s in strides_of(run, f, variant):
+        for s in st[f]:
             k = 0 if abs(crest_offset(run, s)) <= CREST_WINDOW_M else 1
             n[k][0] += 1
             n[k][1] += s["slipped"] == "1"
@@ -466,7 +467,7 @@ def feet(run, variant="base"):
             (want,) + tuple(fmt_mean(ms[f]) for f in "ABC")),
         not math.isnan(ms["B"][1]) and ms["B"][1] >= 0.9 * want))
     # A's mechanism: a wrong ground angle early in stance
-    err = {f: [abs(float(s["ground_angle_error_deg"])) for s in strides_of(run, f, variant)
+    err = {f: [abs(float(s["ground_angle_error_deg"])) for s in st[f]
                if s["ground_angle_error_deg"] != ""] for f in "ABC"}
     me = {f: mean_ci(err[f]) for f in "ABC"}
     claims.append(Claim(
@@ -483,7 +484,7 @@ def feet(run, variant="base"):
     # slips per 100 hops (A's failure mode), and the link to the wrong angle: A's touchdowns that
     # slipped against those that did not, by early-stance |ground-angle error|
     sl = {f: summary_row(run, f, variant)["slips_per_100_hops"] for f in "ABC"}
-    by_slip = {k: [abs(float(s["ground_angle_error_deg"])) for s in strides_of(run, "A", variant)
+    by_slip = {k: [abs(float(s["ground_angle_error_deg"])) for s in st["A"]
                    if s["ground_angle_error_deg"] != "" and s["slipped"] == k] for k in "01"}
     d_slip = diff_ci(by_slip["1"], by_slip["0"])
     claims.append(Claim(
@@ -498,7 +499,7 @@ def feet(run, variant="base"):
         float(sl["A"]) > float(sl["B"]) and float(sl["A"]) > float(sl["C"])
         and not math.isnan(d_slip[1]) and d_slip[1] > 0.0))
     # foot B's ground-angle error at crests
-    ce = {f: crest_errors(run, f, variant) for f in "ABC"}
+    ce = {f: crest_errors(run, st[f]) for f in "ABC"}
     near, away, near_up = ce["B"]
     mn, ma = mean_ci(near), mean_ci(away)
     mu = mean_ci(near_up)
