@@ -55,6 +55,11 @@ if(HOPBENCH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# the layers (docs/architecture.md); cmake/layers.cmake refuses an include across a forbidden edge
+include(cmake/layers.cmake)
+add_library(hoputil src/util/hash.cpp src/util/files.cpp)
+target_include_directories(hoputil PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(hoputil PRIVATE hopbench_warnings)
 add_subdirectory(terrain)
 add_subdirectory(eval)
 add_subdirectory(src)

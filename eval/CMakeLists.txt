@@ -1,6 +1,7 @@
 # eval: pure functions over recorded runs — events, strides, chaos, statistics, reports.
 add_library(hopeval
   record.cpp
+  trace.cpp
   chaos.cpp
   stats.cpp
   csv.cpp
@@ -9,5 +10,5 @@ add_library(hopeval
   regression.cpp
 )
 add_library(hopbench::eval ALIAS hopeval)
-target_include_directories(hopeval PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(hopeval PUBLIC hopterrain PRIVATE hopbench_warnings)
+target_include_directories(hopeval PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(hopeval PUBLIC hopterrain hoputil PRIVATE hopbench_warnings Eigen3::Eigen)

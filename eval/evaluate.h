@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "../terrain/terrain.h"
+#include "terrain/terrain.h"
 #include "params.h"
 #include "record.h"
 #include "rows.h"

@@ -25,4 +25,18 @@ const char* to_string(FallCause c) {
   return "?";
 }
 
+RunRecord sim_error_record(int terrain, const std::string& terrain_class, char foot, const std::string& variant,
+                           double dt, const std::string& message) {
+  RunRecord r;
+  r.terrain = terrain;
+  r.terrain_class = terrain_class;
+  r.foot = foot;
+  r.variant = variant;
+  r.dt = dt;
+  r.end.outcome = Outcome::sim_error;
+  r.end.cause = FallCause::sim_error;
+  r.end.message = message;
+  return r;
+}
+
 }  // namespace hop

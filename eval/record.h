@@ -67,4 +67,9 @@ struct RunRecord {
   RunEnd end;
 };
 
+/// The record of a run that failed outside its physics (set-up, an exception): outcome sim_error,
+/// no samples, `message` saying what went wrong.
+RunRecord sim_error_record(int terrain, const std::string& terrain_class, char foot, const std::string& variant,
+                           double dt, const std::string& message);
+
 }  // namespace hop

@@ -4,17 +4,25 @@
 Usage: reproduce_table.py OUTROOT [--md FILE]
        reproduce_table.py --list        (the scenario names, one per line, in table order)
 OUTROOT holds one run directory per scenario: hill-climb/, slippery/, feet/ (each written by
-`hopbench run data/scenarios/NAME.toml --out OUTROOT/NAME`). Every figure in the table is computed
-here from runs.csv, strides.csv, summary.csv, comparisons.csv and terrains/T*.csv; nothing is typed in.
+`hopbench run data/scenarios/NAME.toml --out OUTROOT/NAME`). Every figure in the table comes from
+runs.csv, strides.csv, summary.csv, comparisons.csv and terrains/T*.csv; nothing is typed in.
 
-The functions hill_climb(), slippery() and feet() return a list of Claim records; tests/paper_check.py
-uses the same functions to assert the findings (or the measured deviation from them).
+A statistic the tool writes is read, not recomputed: fall rates with their Wilson intervals, slips,
+torque-limited share, mean distance, median stride CV and chaotic share from summary.csv, and the paired
+fall comparisons (McNemar exact, Holm) from comparisons.csv. Only statistics over subsets that no CSV
+has (falls on a climb, strides on ascents, touchdowns near a crest, ...) are computed here, each by one
+helper under "statistics over subsets".
+
+The functions hill_climb(), slippery() and feet() return a list of Claim records;
+tests/paper/paper_check.py uses the same functions to assert the findings (or the measured deviation
+from them).
 """
 import csv
 import json
 import math
 import os
 import sys
+import tomllib
 from dataclasses import dataclass, field
 
 # crest detection: a vertex where the profile's slope drops by at least this much (deg)
@@ -24,16 +32,20 @@ CREST_WINDOW_M = 0.3
 # slope bins for stride length (deg): |slope| below FLAT is flat, above SLOPE is on the hill
 FLAT_DEG = 2.0
 SLOPE_DEG = 8.0
+# the two-sided 95 % normal quantile (the tool's Wilson intervals use the same)
+Z95 = 1.959964
+NAN = float("nan")
+# runs.csv outcomes that count as a fall (spec section 7)
+FALL_OUTCOMES = ("fell", "stalled")
 
 
 @dataclass
 class Claim:
     """One checked statement of a finding: the paper's words, what was measured, whether it holds."""
-    key: str           # stable id used by the tests, e.g. "hill.no_anti_slip_falls_more"
+    key: str           # stable id used by the tests, e.g. "hill.no_anti_slip_falls_on_climb"
     paper: str         # the paper's words (or the brief's reading of them)
     measured: str      # figures with intervals
     holds: bool        # the paper's statement holds in the measured data
-    note: str = ""     # what we think the difference is, when it does not hold
 
 
 @dataclass
@@ -48,7 +60,10 @@ class Run:
     crests: dict = field(default_factory=dict)  # terrain -> x of its crests (see crests())
 
 
+# reading a run directory ----------------------------------------------------------------------
+
 def _read(path):
+    """The rows of a CSV file as dicts by column name."""
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
 
@@ -70,21 +85,68 @@ def load(path):
 
 def config_value(run, section, key):
     """[section] key of the run's config.toml (the batch writes the resolved config)."""
-    import tomllib
     with open(os.path.join(run.path, "config.toml"), "rb") as f:
         return tomllib.load(f)[section][key]
 
 
 def desired_speed(run):
+    """The commanded speed (m/s) of the run's controller."""
     return float(config_value(run, "controller", "desired_speed"))
 
 
-# statistics helpers ---------------------------------------------------------------------------
+def number(cell):
+    """A CSV number; nan for an empty cell (the tool leaves undefined statistics empty)."""
+    return float(cell) if cell != "" else NAN
 
-def wilson(k, n, z=1.959964):
-    """Wilson 95 % score interval of k successes in n."""
+
+def label(foot, variant):
+    """The label of a (foot, variant) in comparisons.csv, e.g. "C/base"."""
+    return foot + "/" + variant
+
+
+# what the tool wrote: summary.csv and comparisons.csv -----------------------------------------
+
+def summary_row(run, foot, variant, cls="all"):
+    """The summary.csv row of (foot, variant, terrain_class)."""
+    for s in run.summary:
+        if s["foot"] == foot and s["variant"] == variant and s["terrain_class"] == cls:
+            return s
+    raise KeyError("no summary row %s/%s/%s in %s" % (foot, variant, cls, run.path))
+
+
+def fall_counts(row):
+    """(falls, runs without sim_error) of a summary.csv row: the k and n of its fall_rate."""
+    return int(row["falls"]), int(row["runs"]) - int(row["sim_errors"])
+
+
+@dataclass
+class Paired:
+    """A comparisons.csv row seen from labels x and y (the tool writes each pair once, a < b)."""
+    x_only: int      # terrains where x fell and y did not
+    y_only: int      # terrains where y fell and x did not
+    p_exact: float   # McNemar exact p on the discordant terrains
+    p_holm: float    # the same, Holm-adjusted across the pairs of its terrain class
+    x_better: bool   # the tool's verdict: x falls significantly less often than y
+    row: dict        # the row as written
+
+
+def paired_falls(run, x, y, cls="all"):
+    """The comparisons.csv row of labels x and y (either order), as a Paired from x's side."""
+    for s in run.comparisons:
+        if s["terrain_class"] != cls or {s["a"], s["b"]} != {x, y}:
+            continue
+        mine, other = ("a", "b") if s["a"] == x else ("b", "a")
+        return Paired(int(s[mine + "_only_falls"]), int(s[other + "_only_falls"]), float(s["p_exact"]),
+                      float(s["p_holm"]), s["verdict"] == mine + "_better", s)
+    raise KeyError("no comparison %s vs %s in %s" % (x, y, run.path))
+
+
+# statistics over subsets that no CSV has ------------------------------------------------------
+
+def wilson(k, n, z=Z95):
+    """Wilson 95 % score interval of k successes in n (as summary.csv's fall_ci_*); nan for n = 0."""
     if n == 0:
-        return (float("nan"), float("nan"))
+        return (NAN, NAN)
     p = k / n
     d = 1 + z * z / n
     c = (p + z * z / (2 * n)) / d
@@ -92,63 +154,102 @@ def wilson(k, n, z=1.959964):
     return (0.0 if k == 0 else c - h, 1.0 if k == n else c + h)
 
 
-def mean_ci(xs, z=1.959964):
+def _mean_var(xs):
+    """Mean and sample variance (n − 1 in the denominator) of two or more values."""
+    m = sum(xs) / len(xs)
+    return m, sum((x - m) ** 2 for x in xs) / (len(xs) - 1)
+
+
+def mean_ci(xs, z=Z95):
     """Mean and normal 95 % interval (z · SE) of independent values; (nan, nan, nan) when < 2."""
-    n = len(xs)
-    if n < 2:
-        return (float("nan"),) * 3
-    m = sum(xs) / n
-    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (n - 1))
-    h = z * sd / math.sqrt(n)
+    if len(xs) < 2:
+        return (NAN,) * 3
+    m, v = _mean_var(xs)
+    h = z * math.sqrt(v) / math.sqrt(len(xs))
     return (m, m - h, m + h)
 
 
-def diff_ci(xs, ys, z=1.959964):
+def diff_ci(xs, ys, z=Z95):
     """Difference of means of two independent samples with a normal (Welch) 95 % interval."""
     if len(xs) < 2 or len(ys) < 2:
-        return (float("nan"),) * 3
-    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
-    vx = sum((x - mx) ** 2 for x in xs) / (len(xs) - 1)
-    vy = sum((y - my) ** 2 for y in ys) / (len(ys) - 1)
+        return (NAN,) * 3
+    (mx, vx), (my, vy) = _mean_var(xs), _mean_var(ys)
     h = z * math.sqrt(vx / len(xs) + vy / len(ys))
     return (mx - my, mx - my - h, mx - my + h)
 
 
 def mcnemar_exact(b, c):
-    """Two-sided exact McNemar p = min(1, 2·P(X ≤ min(b, c))), X ~ Bin(b + c, 1/2)."""
-    n = b + c
-    if n == 0:
-        return 1.0
-    k = min(b, c)
-    s = sum(math.comb(n, i) for i in range(k + 1))
-    return min(1.0, 2.0 * s / 2.0 ** n)
+    """Two-sided exact McNemar p = min(1, 2·P(X ≤ min(b, c))), X ~ Bin(b + c, 1/2), as comparisons.csv's
+    p_exact. The tail sum and 2^n are exact integers and int / int is correctly rounded in Python, so
+    no count overflows (a p below the smallest double is 0.0)."""
+    n, k = b + c, min(b, c)
+    term = tail = 1  # C(n, 0)
+    for i in range(k):
+        term = term * (n - i) // (i + 1)  # C(n, i + 1), exact
+        tail += term
+    return min(1.0, 2 * tail / 2 ** n)
 
 
-def fmt_rate(k, n):
-    lo, hi = wilson(k, n)
-    return "%d/%d = %.2f [%.2f, %.2f]" % (k, n, k / n if n else float("nan"), lo, hi)
+def discordant(pairs):
+    """(b, c) of paired booleans (x, y): b = pairs where only x is true, c = pairs where only y is."""
+    pairs = list(pairs)
+    return sum(x and not y for x, y in pairs), sum(y and not x for x, y in pairs)
+
+
+def upper_median(xs):
+    """The middle value of xs (the upper of the two middle ones when len(xs) is even)."""
+    return sorted(xs)[len(xs) // 2]
+
+
+# formatting -----------------------------------------------------------------------------------
+
+def _fmt_rate(k, n, rate, lo, hi):
+    """k of n as "k/n = rate [lo, hi]"."""
+    return "%d/%d = %.2f [%.2f, %.2f]" % (k, n, rate, lo, hi)
+
+
+def fmt_share(k, n):
+    """k of n with its Wilson interval, for a share over a subset that no CSV has."""
+    return _fmt_rate(k, n, k / n if n else NAN, *wilson(k, n))
+
+
+def fmt_falls(row):
+    """A summary.csv row's falls, fall_rate and fall_ci_low/high (runs with sim_error left out)."""
+    return _fmt_rate(*fall_counts(row), number(row["fall_rate"]), number(row["fall_ci_low"]),
+                     number(row["fall_ci_high"]))
 
 
 def fmt_mean(m):
+    """A (mean, low, high) triple as "mean [low, high]"."""
     return "%.3f [%.3f, %.3f]" % m
 
 
 # terrain geometry -----------------------------------------------------------------------------
 
+def segment_slope_deg(seg):
+    """True slope (deg) of one segment (x0, y0, x1, y1); > 0 ascending."""
+    x0, y0, x1, y1 = seg
+    return math.degrees(math.atan2(y1 - y0, x1 - x0))
+
+
 def slope_deg_at(segs, x):
     """True slope (deg) of the segment under x."""
-    for x0, y0, x1, y1 in segs:
-        if x0 <= x < x1:
-            return math.degrees(math.atan2(y1 - y0, x1 - x0))
+    for s in segs:
+        if s[0] <= x < s[2]:
+            return segment_slope_deg(s)
     return 0.0
+
+
+def max_ascent_deg(segs):
+    """The steepest ascending slope (deg) of a profile (terrains.csv's max_slope_deg counts descents too)."""
+    return max(segment_slope_deg(s) for s in segs)
 
 
 def crests(segs):
     """x of every vertex where the slope drops by CREST_DROP_DEG or more (ascent → less ascent/descent)."""
     out = []
     for a, b in zip(segs, segs[1:]):
-        ga = math.degrees(math.atan2(a[3] - a[1], a[2] - a[0]))
-        gb = math.degrees(math.atan2(b[3] - b[1], b[2] - b[0]))
+        ga, gb = segment_slope_deg(a), segment_slope_deg(b)
         if ga > 1.0 and ga - gb >= CREST_DROP_DEG:
             out.append(a[2])
     return out
@@ -161,44 +262,88 @@ def crest_offset(run, stride):
     return min((x - c for c in run.crests[int(stride["terrain"])]), key=abs, default=float("inf"))
 
 
-# summary rows ---------------------------------------------------------------------------------
+# runs and strides -----------------------------------------------------------------------------
 
-def summary_row(run, foot, variant, cls="all"):
-    for s in run.summary:
-        if s["foot"] == foot and s["variant"] == variant and s["terrain_class"] == cls:
-            return s
-    raise KeyError("no summary row %s/%s/%s in %s" % (foot, variant, cls, run.path))
+def fell(r):
+    """Whether a runs.csv row ended in a fall."""
+    return r["outcome"] in FALL_OUTCOMES
 
 
-def comparison_row(run, a, b, cls="all"):
-    """The comparisons.csv row of labels a and b (either order); returns (row, swapped)."""
-    for s in run.comparisons:
-        if s["terrain_class"] != cls:
-            continue
-        if s["a"] == a and s["b"] == b:
-            return s, False
-        if s["a"] == b and s["b"] == a:
-            return s, True
-    raise KeyError("no comparison %s vs %s in %s" % (a, b, run.path))
-
-
-def falls_of(run, foot, variant):
-    rows = [r for r in run.runs if r["foot"] == foot and r["variant"] == variant and r["outcome"] != "sim_error"]
-    return sum(r["outcome"] in ("fell", "stalled") for r in rows), len(rows)
+def runs_of(run, foot, variant):
+    """The runs of (foot, variant) without sim_error, by terrain."""
+    return {int(r["terrain"]): r for r in run.runs
+            if r["foot"] == foot and r["variant"] == variant and r["outcome"] != "sim_error"}
 
 
 def fall_on_climb(run, r):
     """A fall whose site (fall_x_m) or the 1 m before it lies on an ascending segment (> SLOPE_DEG)."""
-    if r["outcome"] not in ("fell", "stalled") or r["fall_x_m"] == "":
+    if not fell(r) or r["fall_x_m"] == "":
         return False
     segs = run.terrains[int(r["terrain"])]
     x = float(r["fall_x_m"])
     return any(slope_deg_at(segs, x - dx) > SLOPE_DEG for dx in (0.0, 0.5, 1.0))
 
 
-def runs_of(run, foot, variant):
-    return {int(r["terrain"]): r for r in run.runs
-            if r["foot"] == foot and r["variant"] == variant and r["outcome"] != "sim_error"}
+def fall_on_descent(run, r):
+    """A fall whose site lies on a descending segment (< −SLOPE_DEG)."""
+    return (fell(r) and r["fall_x_m"] != ""
+            and slope_deg_at(run.terrains[int(r["terrain"])], float(r["fall_x_m"])) < -SLOPE_DEG)
+
+
+def slip_per_metre(r):
+    """A run's slip distance per metre travelled (runs end at different places); nan under 1 m."""
+    d = float(r["distance_m"] or 0)
+    return float(r["slip_distance_m"] or 0) / d if d > 1.0 else NAN
+
+
+def column_values(rows, column):
+    """The non-empty cells of a numeric column."""
+    return [float(r[column]) for r in rows if r[column] != ""]
+
+
+def flag_counts(rows, column, value):
+    """(rows whose integer cell equals value, rows where the cell is not empty)."""
+    cells = [int(r[column]) for r in rows if r[column] != ""]
+    return sum(c == value for c in cells), len(cells)
+
+
+def strides_of(run, foot, variant):
+    """The strides of (foot, variant) that have a length."""
+    return [s for s in run.strides if s["foot"] == foot and s["variant"] == variant and s["length_m"] != ""]
+
+
+def by_terrain(strides):
+    """Strides grouped by terrain, each group in file order."""
+    out = {}
+    for s in strides:
+        out.setdefault(int(s["terrain"]), []).append(s)
+    return out
+
+
+def on_ascent(s):
+    """A stride whose touchdown is on an ascent steeper than SLOPE_DEG."""
+    return float(s["slope_deg"]) > SLOPE_DEG
+
+
+def on_flat(s):
+    """A stride whose touchdown is on the flat (|slope| < FLAT_DEG)."""
+    return abs(float(s["slope_deg"])) < FLAT_DEG
+
+
+def lengths(strides, where):
+    """Stride lengths (m) of the strides for which where(stride) holds."""
+    return [float(s["length_m"]) for s in strides if where(s)]
+
+
+def ascent_mean(strides):
+    """Mean length (m) of the ascent strides among these; nan when fewer than 3."""
+    xs = lengths(strides, on_ascent)
+    return sum(xs) / len(xs) if len(xs) >= 3 else NAN
+
+
+def abs_angle_errors(strides):
+    """|ground-angle error| (deg) of the strides that have one."""
+    return [abs(float(s["ground_angle_error_deg"])) for s in strides if s["ground_angle_error_deg"] != ""]
 
 
 def crest_errors(run, strides):
@@ -219,258 +364,288 @@ def crest_errors(run, strides):
     return near, away, near_up
 
 
-def strides_of(run, foot, variant):
-    return [s for s in run.strides if s["foot"] == foot and s["variant"] == variant and s["length_m"] != ""]
+def crest_slips(run, strides):
+    """[[touchdowns, slipped] within CREST_WINDOW_M of a crest, [touchdowns, slipped] elsewhere]."""
+    n = [[0, 0], [0, 0]]
+    for s in strides:
+        k = 0 if abs(crest_offset(run, s)) <= CREST_WINDOW_M else 1
+        n[k][0] += 1
+        n[k][1] += s["slipped"] == "1"
+    return n
 
 
 def comparison_claim(run, key, paper, better, worse, cls="all"):
     """Claim 'better falls significantly less than worse' from comparisons.csv (paired McNemar, Holm)."""
-    row, swapped = comparison_row(run, better, worse, cls)
-    only_better = int(row["b_only_falls"] if swapped else row["a_only_falls"])
-    only_worse = int(row["a_only_falls"] if swapped else row["b_only_falls"])
-    holm = float(row["p_holm"])
-    verdict_ok = row["verdict"] == ("b_better" if swapped else "a_better")
-    measured = "%s only falls %d, %s only falls %d, both %s, neither %s of %s pairs; p_exact %s, p_holm %s, verdict %s" % (
-        better, only_better, worse, only_worse, row["both_fall"], row["neither"], row["pairs"],
+    pf = paired_falls(run, better, worse, cls)
+    row = pf.row
+    measured = ("%s only falls %d, %s only falls %d, both %s, neither %s of %s pairs; "
+                "p_exact %s, p_holm %s, verdict %s") % (
+        better, pf.x_only, worse, pf.y_only, row["both_fall"], row["neither"], row["pairs"],
         row["p_exact"], row["p_holm"], row["verdict"])
-    return Claim(key, paper, measured, verdict_ok and holm < 0.05)
+    return Claim(key, paper, measured, pf.x_better and pf.p_holm < 0.05)
 
 
 # finding 1: hill climb ------------------------------------------------------------------------
 
+ON, OFF, P3 = "anti_slip", "no_anti_slip", "anti_slip_3d"
+
+
+@dataclass
+class Hill:
+    """One foot's runs of the hill-climb scenario, per variant, by terrain."""
+    run: Run
+    foot: str
+    on: dict
+    off: dict
+    p3: dict
+    common: list  # terrains where anti_slip and no_anti_slip both ran without sim_error
+
+    def summary(self, variant):
+        """The summary.csv row (all terrains) of this foot and variant."""
+        return summary_row(self.run, self.foot, variant)
+
+
 def hill_climb(run, foot="C"):
     """Claims of finding 1 from the hill-climb scenario (variants anti_slip, no_anti_slip, anti_slip_3d)."""
-    claims = []
-    on, off, p3 = "anti_slip", "no_anti_slip", "anti_slip_3d"
-    k_on, n_on = falls_of(run, foot, on)
-    k_off, n_off = falls_of(run, foot, off)
-    k_3d, n_3d = falls_of(run, foot, p3)
+    on, off = runs_of(run, foot, ON), runs_of(run, foot, OFF)
+    h = Hill(run, foot, on, off, runs_of(run, foot, P3), sorted(set(on) & set(off)))
+    return [_falls_on_climb(h), _slips_and_falls(h), _shorter_strides_on_slope(h),
+            _constraint_shortens_slope_strides(h), _penalty_3d_costs_slope(h)]
 
-    # falls on the climb, paired by terrain
-    r_on, r_off, r_3d = runs_of(run, foot, on), runs_of(run, foot, off), runs_of(run, foot, p3)
-    common = sorted(set(r_on) & set(r_off))
-    c_on = sum(fall_on_climb(run, r_on[t]) for t in common)
-    c_off = sum(fall_on_climb(run, r_off[t]) for t in common)
-    b = sum(fall_on_climb(run, r_off[t]) and not fall_on_climb(run, r_on[t]) for t in common)
-    c = sum(fall_on_climb(run, r_on[t]) and not fall_on_climb(run, r_off[t]) for t in common)
+
+def _falls_on_climb(h):
+    """Falls on a climb, paired by terrain (the site of a fall is in no summary)."""
+    climb = [(fall_on_climb(h.run, h.off[t]), fall_on_climb(h.run, h.on[t])) for t in h.common]
+    c_off, c_on = sum(x for x, _ in climb), sum(y for _, y in climb)
+    b, c = discordant(climb)
     p = mcnemar_exact(b, c)
-    slips_on = summary_row(run, foot, on)["slips_per_100_hops"]
-    slips_off = summary_row(run, foot, off)["slips_per_100_hops"]
-    claims.append(Claim(
+    s_on, s_off = h.summary(ON), h.summary(OFF)
+    return Claim(
         "hill.no_anti_slip_falls_on_climb",
         "Without the anti-slip constraint the hopper slips and falls on the climb; with it, it climbs.",
         "falls on a climb (> %g deg): %s %s, %s %s; discordant %d vs %d, McNemar exact p = %.4f. "
         "All falls: %s %s, %s %s. Slips per 100 hops: %s %s, %s %s" % (
-            SLOPE_DEG, off, fmt_rate(c_off, len(common)), on, fmt_rate(c_on, len(common)), b, c, p,
-            off, fmt_rate(k_off, n_off), on, fmt_rate(k_on, n_on), off, slips_off, on, slips_on),
-        c_off > c_on and p < 0.05))
+            SLOPE_DEG, OFF, fmt_share(c_off, len(h.common)), ON, fmt_share(c_on, len(h.common)), b, c, p,
+            OFF, fmt_falls(s_off), ON, fmt_falls(s_on), OFF, s_off["slips_per_100_hops"],
+            ON, s_on["slips_per_100_hops"]),
+        c_off > c_on and p < 0.05)
 
-    # all falls and slip distance, paired by terrain, wherever on the hills they happen
-    fb = sum(r_off[t]["outcome"] in ("fell", "stalled") and r_on[t]["outcome"] not in ("fell", "stalled") for t in common)
-    fc = sum(r_on[t]["outcome"] in ("fell", "stalled") and r_off[t]["outcome"] not in ("fell", "stalled") for t in common)
-    pf = mcnemar_exact(fb, fc)
-    # slip distance per metre travelled, per run (runs end at different places)
-    def slip_per_m(r):
-        d = float(r["distance_m"] or 0)
-        return float(r["slip_distance_m"] or 0) / d if d > 1.0 else float("nan")
-    sd = [slip_per_m(r_off[t]) - slip_per_m(r_on[t]) for t in common]
+
+def _slips_and_falls(h):
+    """All falls paired by terrain (comparisons.csv) and the slip distance per metre, wherever on the hills."""
+    pf = paired_falls(h.run, label(h.foot, OFF), label(h.foot, ON))
+    sd = [slip_per_metre(h.off[t]) - slip_per_metre(h.on[t]) for t in h.common]
     sd = [x for x in sd if not math.isnan(x)]
     ms = mean_ci(sd)
-    descent = sum(r_off[t]["outcome"] in ("fell", "stalled") and r_off[t]["fall_x_m"] != ""
-                  and slope_deg_at(run.terrains[t], float(r_off[t]["fall_x_m"])) < -SLOPE_DEG for t in common)
-    claims.append(Claim(
+    descent = sum(fall_on_descent(h.run, h.off[t]) for t in h.common)
+    return Claim(
         "hill.no_anti_slip_slips_and_falls",
         "Without the anti-slip constraint the hopper slips and falls (anywhere on the hills).",
         "all falls: %s %s, %s %s; discordant %d vs %d, McNemar exact p = %.4f; %s falls on a descent "
         "(< −%g deg): %d; slip distance per metre travelled, %s − %s: %s m/m over %d runs" % (
-            off, fmt_rate(k_off, n_off), on, fmt_rate(k_on, n_on), fb, fc, pf, off, SLOPE_DEG, descent,
-            off, on, "%.4f [%.4f, %.4f]" % ms, len(sd)),
-        fb > fc and pf < 0.05 and not math.isnan(ms[1]) and ms[1] > 0.0))
+            OFF, fmt_falls(h.summary(OFF)), ON, fmt_falls(h.summary(ON)), pf.x_only, pf.y_only, pf.p_exact,
+            OFF, SLOPE_DEG, descent, OFF, ON, "%.4f [%.4f, %.4f]" % ms, len(sd)),
+        pf.x_only > pf.y_only and pf.p_exact < 0.05 and not math.isnan(ms[1]) and ms[1] > 0.0)
 
-    # stride length on the slope vs the flat, per run, with the anti-slip constraint
+
+def _shorter_strides_on_slope(h):
+    """Stride length on the ascents against the flat, per run, with the anti-slip constraint."""
+    strides = strides_of(h.run, h.foot, ON)
+    per_terrain = by_terrain(strides)
     diffs = []
-    for t, r in sorted(r_on.items()):
-        ss = [s for s in strides_of(run, foot, on) if int(s["terrain"]) == t]
-        flat = [float(s["length_m"]) for s in ss if abs(float(s["slope_deg"])) < FLAT_DEG]
-        hill = [float(s["length_m"]) for s in ss if float(s["slope_deg"]) > SLOPE_DEG]
+    for t in sorted(h.on):
+        ss = per_terrain.get(t, [])
+        flat, hill = lengths(ss, on_flat), lengths(ss, on_ascent)
         if len(flat) >= 3 and len(hill) >= 3:
             diffs.append(sum(hill) / len(hill) - sum(flat) / len(flat))
-    up = [float(s["length_m"]) for s in strides_of(run, foot, on) if float(s["slope_deg"]) > SLOPE_DEG]
-    fl = [float(s["length_m"]) for s in strides_of(run, foot, on) if abs(float(s["slope_deg"])) < FLAT_DEG]
+    up, fl = lengths(strides, on_ascent), lengths(strides, on_flat)
     m = mean_ci(diffs)
-    claims.append(Claim(
+    return Claim(
         "hill.shorter_strides_on_slope",
         "The shortened stride length on the hill is a consequence of the anti-slip constraint.",
         "%s: mean stride on ascents (> %g deg) %.3f m (%d strides), on the flat (< %g deg) %.3f m (%d strides); "
         "per-run difference ascent − flat %s m over %d runs" % (
-            on, SLOPE_DEG, sum(up) / max(1, len(up)), len(up), FLAT_DEG, sum(fl) / max(1, len(fl)), len(fl),
+            ON, SLOPE_DEG, sum(up) / max(1, len(up)), len(up), FLAT_DEG, sum(fl) / max(1, len(fl)), len(fl),
             fmt_mean(m), len(diffs)),
-        not math.isnan(m[2]) and m[2] < 0.0))
+        not math.isnan(m[2]) and m[2] < 0.0)
 
-    # the constraint's own effect on ascent strides: per terrain, anti_slip minus no_anti_slip
-    def ascent_mean(variant, t):
-        xs = [float(s["length_m"]) for s in strides_of(run, foot, variant)
-              if int(s["terrain"]) == t and float(s["slope_deg"]) > SLOPE_DEG]
-        return sum(xs) / len(xs) if len(xs) >= 3 else float("nan")
-    pd = [ascent_mean(on, t) - ascent_mean(off, t) for t in common]
+
+def _constraint_shortens_slope_strides(h):
+    """The constraint's own effect on ascent strides: per terrain, anti_slip minus no_anti_slip."""
+    on_strides = strides_of(h.run, h.foot, ON)
+    s_on, s_off = by_terrain(on_strides), by_terrain(strides_of(h.run, h.foot, OFF))
+    pd = [ascent_mean(s_on.get(t, [])) - ascent_mean(s_off.get(t, [])) for t in h.common]
     pd = [x for x in pd if not math.isnan(x)]
     mp = mean_ci(pd)
-    tl_up = [int(s["torque_limited"]) for s in strides_of(run, foot, on) if float(s["slope_deg"]) > SLOPE_DEG]
-    claims.append(Claim(
+    tl_up = [int(s["torque_limited"]) for s in on_strides if on_ascent(s)]
+    return Claim(
         "hill.constraint_shortens_slope_strides",
         "The shortened stride length on the hill is a consequence of the anti-slip constraint "
         "(read as: with the constraint, ascent strides are shorter than without it).",
         "mean ascent stride per terrain, %s − %s: %s m over %d terrains; the constraint clipped Tb in %s "
-        "of the ascent stances" % (on, off, fmt_mean(mp), len(pd), fmt_rate(sum(tl_up), len(tl_up))),
-        not math.isnan(mp[2]) and mp[2] < 0.0))
+        "of the ascent stances" % (ON, OFF, fmt_mean(mp), len(pd), fmt_share(sum(tl_up), len(tl_up))),
+        not math.isnan(mp[2]) and mp[2] < 0.0)
 
-    # the 3D penalty: friction_share 0.707 costs climbable slope
-    steep = {}
-    for t in sorted(set(r_on) & set(r_3d)):
-        steep[t] = max(slope_deg_at(run.terrains[t], (x0 + x1) / 2) for x0, _, x1, _ in run.terrains[t])
+
+def _penalty_3d_costs_slope(h):
+    """The 3D penalty (friction_share 0.707) on the half of the terrains with the steepest ascents."""
+    steep = {t: max_ascent_deg(h.run.terrains[t]) for t in sorted(set(h.on) & set(h.p3))}
     lim = sorted(steep.values())[len(steep) // 2] if steep else 0.0
     hard = [t for t in steep if steep[t] >= lim]
-    h_on = sum(r_on[t]["outcome"] in ("fell", "stalled") for t in hard)
-    h_3d = sum(r_3d[t]["outcome"] in ("fell", "stalled") for t in hard)
-    # paired on the hard terrains: b3 = only the 3D variant fell, c3 = only anti_slip fell
-    b3 = sum(r_3d[t]["outcome"] in ("fell", "stalled") and r_on[t]["outcome"] not in ("fell", "stalled") for t in hard)
-    c3 = sum(r_on[t]["outcome"] in ("fell", "stalled") and r_3d[t]["outcome"] not in ("fell", "stalled") for t in hard)
-    d_on = [float(r_on[t]["distance_m"]) for t in hard]
-    d_3d = [float(r_3d[t]["distance_m"]) for t in hard]
-    dd = mean_ci([a - b for a, b in zip(d_3d, d_on)])
-    claims.append(Claim(
+    h_on = sum(fell(h.on[t]) for t in hard)
+    h_3d = sum(fell(h.p3[t]) for t in hard)
+    # b3 = only the 3D variant fell, c3 = only anti_slip fell
+    b3, c3 = discordant((fell(h.p3[t]), fell(h.on[t])) for t in hard)
+    p = mcnemar_exact(b3, c3)
+    dd = mean_ci([float(h.p3[t]["distance_m"]) - float(h.on[t]["distance_m"]) for t in hard])
+    return Claim(
         "hill.penalty_3d_costs_slope",
         "The 3D penalty (K × 0.707): some hills that should be climbable will not be.",
         "terrains with the steepest ascents (max grade ≥ %.1f deg, %d terrains): falls %s %s, %s %s; "
         "discordant %d vs %d, McNemar exact p = %.4f; distance %s − %s %s m. All terrains: %s %s, %s %s" % (
-            lim, len(hard), p3, fmt_rate(h_3d, len(hard)), on, fmt_rate(h_on, len(hard)), b3, c3,
-            mcnemar_exact(b3, c3), p3, on, fmt_mean(dd),
-            p3, fmt_rate(k_3d, n_3d), on, fmt_rate(k_on, n_on)),
-        mcnemar_exact(b3, c3) < 0.05 and b3 > c3 or (not math.isnan(dd[2]) and dd[2] < 0.0)))
-    return claims
+            lim, len(hard), P3, fmt_share(h_3d, len(hard)), ON, fmt_share(h_on, len(hard)), b3, c3,
+            p, P3, ON, fmt_mean(dd), P3, fmt_falls(h.summary(P3)), ON, fmt_falls(h.summary(ON))),
+        p < 0.05 and b3 > c3 or (not math.isnan(dd[2]) and dd[2] < 0.0))
 
 
 # finding 2: slippery --------------------------------------------------------------------------
 
-def _strides_before_fall(run, foot, variant):
-    n = []
-    for t, r in sorted(runs_of(run, foot, variant).items()):
-        if r["outcome"] in ("fell", "stalled"):
-            n.append(int(r["hops"]))
-    return n
-
-
 def slippery(run, foot):
     """Claims of finding 2 from the slippery scenario (variants k008, k010)."""
-    claims = []
-    s8 = summary_row(run, foot, "k008")
-    s10 = summary_row(run, foot, "k010")
-    k8, n8 = falls_of(run, foot, "k008")
-    k10, n10 = falls_of(run, foot, "k010")
-    tl = float(s8["torque_limited_share"] or "nan")
-    claims.append(Claim(
+    s8, s10 = summary_row(run, foot, "k008"), summary_row(run, foot, "k010")
+    rows8 = list(runs_of(run, foot, "k008").values())
+    return [_k008_no_fall(foot, s8), _k008_torque_limited(s8), _k008_irregular_strides(s8, rows8),
+            _k008_chaotic(s8, rows8), _k010_falls_after_strides(run, foot, s10)]
+
+
+def _k008_no_fall(foot, s8):
+    """k008 does not fall: the upper end of its fall rate's interval (summary.csv) below 0.25."""
+    return Claim(
         "slippery.k008_no_fall",
         "With K = 0.08 slip was avoided ... but the hopper didn't fall down.",
         "foot %s, k008: falls %s; slips per 100 hops %s (touchdown skids included)" % (
-            foot, fmt_rate(k8, n8), s8["slips_per_100_hops"]),
-        wilson(k8, n8)[1] < 0.25))
-    claims.append(Claim(
+            foot, fmt_falls(s8), s8["slips_per_100_hops"]),
+        number(s8["fall_ci_high"]) < 0.25)
+
+
+def _k008_torque_limited(s8):
+    """k008's balance servo torque-limited on almost every hop (summary.csv)."""
+    tl = number(s8["torque_limited_share"])
+    return Claim(
         "slippery.k008_torque_limited",
         "The balance servo was torque-limited on almost every hop; the arm even touched the ground twice.",
         "k008: torque-limited share %.4f of %s hops; arm touches per 100 hops %s" % (
             tl, s8["hops"], s8["arm_touches_per_100_hops"]),
-        tl >= 0.9))
-    rows = list(runs_of(run, foot, "k008").values())
-    cvs = [float(r["stride_cv"]) for r in rows if r["stride_cv"] != ""]
-    aper = [r for r in rows if r["stride_period"] != ""]
-    n_aper = sum(int(r["stride_period"]) == 0 for r in aper)
-    chaotic = [r for r in rows if r["chaotic"] != ""]
-    n_ch = sum(int(r["chaotic"]) == 1 for r in chaotic)
+        tl >= 0.9)
+
+
+def _chaotic_flags(rows):
+    """The runs flagged chaotic among those where the flag is defined, or "undefined"."""
+    n_ch, n = flag_counts(rows, "chaotic", 1)
+    return fmt_share(n_ch, n) if n else "undefined"
+
+
+def _k008_irregular_strides(s8, rows):
+    """Every k008 run aperiodic (runs.csv stride_period 0) and the median stride CV (summary.csv) above 0.1."""
+    n_aper, n = flag_counts(rows, "stride_period", 0)
     nstr = sorted(int(r["hops"]) for r in rows)
-    claims.append(Claim(
+    return Claim(
         "slippery.k008_irregular_strides",
         "The stride length appears to have become chaotic (read as: irregular — aperiodic, high CV).",
         "k008: median stride CV %s (runs' CV mean %s); aperiodic (period 0) %s; chaotic flag %s; "
-        "strides per run %d–%d%s" % (
-            s8["median_stride_cv"], fmt_mean(mean_ci(cvs)), fmt_rate(n_aper, len(aper)),
-            fmt_rate(n_ch, len(chaotic)) if chaotic else "undefined", nstr[0] if nstr else 0,
-            nstr[-1] if nstr else 0, ""),
-        len(aper) > 0 and n_aper == len(aper) and float(s8["median_stride_cv"] or 0) > 0.1))
-    claims.append(Claim(
+        "strides per run %d–%d" % (
+            s8["median_stride_cv"], fmt_mean(mean_ci(column_values(rows, "stride_cv"))), fmt_share(n_aper, n),
+            _chaotic_flags(rows), nstr[0] if nstr else 0, nstr[-1] if nstr else 0),
+        n > 0 and n_aper == n and float(s8["median_stride_cv"] or 0) > 0.1)
+
+
+def _k008_chaotic(s8, rows):
+    """Most k008 runs flagged chaotic (summary.csv's chaotic_share)."""
+    return Claim(
         "slippery.k008_chaotic",
         "The stride length appears to have become chaotic (read as: most runs flagged chaotic by the "
         "Lyapunov exponent against shuffled and linear surrogates).",
         "k008: chaotic flag %s; Lyapunov exponent %s per stride; sample entropy %s" % (
-            fmt_rate(n_ch, len(chaotic)) if chaotic else "undefined",
-            fmt_mean(mean_ci([float(r["stride_lyapunov"]) for r in rows if r["stride_lyapunov"] != ""])),
-            fmt_mean(mean_ci([float(r["stride_sampen"]) for r in rows if r["stride_sampen"] != ""]))),
-        bool(chaotic) and n_ch / len(chaotic) >= 0.5))
-    nb = _strides_before_fall(run, foot, "k010")
-    claims.append(Claim(
+            _chaotic_flags(rows), fmt_mean(mean_ci(column_values(rows, "stride_lyapunov"))),
+            fmt_mean(mean_ci(column_values(rows, "stride_sampen")))),
+        number(s8["chaotic_share"]) >= 0.5)
+
+
+def _k010_falls_after_strides(run, foot, s10):
+    """k010 falls (summary.csv), after a median of 3 or more hops (runs.csv, the runs that fell)."""
+    nb = [int(r["hops"]) for _, r in sorted(runs_of(run, foot, "k010").items()) if fell(r)]
+    return Claim(
         "slippery.k010_falls_after_strides",
         "If the friction estimate is set to 0.10, the hopper does slip and fall. It takes a few strides.",
         "foot %s, k010: falls %s; hops before the fall %s; slips per 100 hops %s" % (
-            foot, fmt_rate(k10, n10), ("median %d, range %d–%d" % (sorted(nb)[len(nb) // 2], min(nb), max(nb))) if nb else "none",
+            foot, fmt_falls(s10),
+            ("median %d, range %d–%d" % (upper_median(nb), min(nb), max(nb))) if nb else "none",
             s10["slips_per_100_hops"]),
-        wilson(k10, n10)[0] > 0.5 and bool(nb) and sorted(nb)[len(nb) // 2] >= 3))
-    return claims
+        number(s10["fall_ci_low"]) > 0.5 and bool(nb) and upper_median(nb) >= 3)
 
 
 # finding 3: feet ------------------------------------------------------------------------------
 
 def feet(run, variant="base"):
     """Claims of finding 3 from the feet scenario (feet A, B, C)."""
-    claims = []
-    rates = {}
-    for f in "ABC":
-        rates[f] = falls_of(run, f, variant)
-    ra, rb, rc = (rates[f][0] / rates[f][1] for f in "ABC")
     st = {f: strides_of(run, f, variant) for f in "ABC"}  # each foot's strides, read once
+    ce = {f: crest_errors(run, st[f]) for f in "BC"}
+    return [
+        _order_c_b_a(run, variant, st),
+        comparison_claim(
+            run, "feet.c_below_a",
+            "C significantly below A (paired McNemar exact, Holm).", label("C", variant), label("A", variant)),
+        comparison_claim(
+            run, "feet.b_better_than_a",
+            "B, with a round, load-bearing heel and a passive, sprung ground angle probe, was an improvement [over A].",
+            label("B", variant), label("A", variant)),
+        _b_progress_like_a(run, variant),
+        _a_wrong_angle_early(run, st),
+        _a_slips_most(run, variant, st),
+        _b_error_at_crests(ce),
+        _c_fixes_crest_error(ce),
+    ]
+
+
+def _order_c_b_a(run, variant, st):
+    """Fall rates (summary.csv) in the order C < B < A."""
+    rows = {f: summary_row(run, f, variant) for f in "ABC"}
+    ra, rb, rc = (number(rows[f]["fall_rate"]) for f in "ABC")
     # share of touchdowns that slipped, within CREST_WINDOW_M of a crest and elsewhere
-    crest_slip = {}
-    for f in "ABC":
-        n = [[0, 0], [0, 0]]  # [near, away] x [touchdowns, slipped]
-        for s in st[f]:
-            k = 0 if abs(crest_offset(run, s)) <= CREST_WINDOW_M else 1
-            n[k][0] += 1
-            n[k][1] += s["slipped"] == "1"
-        crest_slip[f] = n
-    claims.append(Claim(
+    cs = {f: crest_slips(run, st[f]) for f in "ABC"}
+    return Claim(
         "feet.order_c_b_a",
         "Foot A slips (premature stance activation); B does better; C does best: fall rates C < B < A.",
         "falls: A %s, B %s, C %s; mean distance (m): A %s, B %s, C %s; touchdowns that slipped within "
         "%.1f m of a crest / elsewhere: %s" % (
-            tuple(fmt_rate(*rates[f]) for f in "ABC")
-            + tuple(summary_row(run, f, variant)["mean_distance_m"] for f in "ABC")
-            + (CREST_WINDOW_M, ", ".join("%s %d/%d / %d/%d" % (f, crest_slip[f][0][1], crest_slip[f][0][0],
-                                                                 crest_slip[f][1][1], crest_slip[f][1][0])
+            tuple(fmt_falls(rows[f]) for f in "ABC")
+            + tuple(rows[f]["mean_distance_m"] for f in "ABC")
+            + (CREST_WINDOW_M, ", ".join("%s %d/%d / %d/%d" % (f, cs[f][0][1], cs[f][0][0], cs[f][1][1], cs[f][1][0])
                                          for f in "ABC"))),
-        rc < rb < ra))
-    claims.append(comparison_claim(
-        run, "feet.c_below_a",
-        "C significantly below A (paired McNemar exact, Holm).", "C/" + variant, "A/" + variant))
-    claims.append(comparison_claim(
-        run, "feet.b_better_than_a",
-        "B, with a round, load-bearing heel and a passive, sprung ground angle probe, was an improvement [over A].",
-        "B/" + variant, "A/" + variant))
-    # progress: a foot that does not fall may still fail to climb. Mean speed over the run against the
-    # commanded speed (not against A's distance: foot A overshoots the commanded speed on ascents)
+        rc < rb < ra)
+
+
+def _b_progress_like_a(run, variant):
+    """Progress: a foot that does not fall may still fail to climb. Mean speed over the run against the
+    commanded speed (not against A's distance: foot A overshoots the commanded speed on ascents)."""
     want = desired_speed(run)
     speed = {f: [float(r["distance_m"]) / float(r["sim_time_s"]) for r in runs_of(run, f, variant).values()
                  if r["distance_m"] != "" and float(r["sim_time_s"]) > 0] for f in "ABC"}
     ms = {f: mean_ci(speed[f]) for f in "ABC"}
-    claims.append(Claim(
+    return Claim(
         "feet.b_progress_like_a",
         "(implied) B's improvement is in locomotion: B does not buy its low fall rate by stalling, it "
         "crosses the hills (read as: B's mean speed at least 90 % of the commanded speed).",
         "mean speed per run (m/s; commanded %.2f): A %s, B %s, C %s" % (
             (want,) + tuple(fmt_mean(ms[f]) for f in "ABC")),
-        not math.isnan(ms["B"][1]) and ms["B"][1] >= 0.9 * want))
-    # A's mechanism: a wrong ground angle early in stance
-    err = {f: [abs(float(s["ground_angle_error_deg"])) for s in st[f]
-               if s["ground_angle_error_deg"] != ""] for f in "ABC"}
+        not math.isnan(ms["B"][1]) and ms["B"][1] >= 0.9 * want)
+
+
+def _a_wrong_angle_early(run, st):
+    """A's mechanism: a wrong ground angle early in stance."""
+    err = {f: abs_angle_errors(st[f]) for f in "ABC"}
     me = {f: mean_ci(err[f]) for f in "ABC"}
-    claims.append(Claim(
+    return Claim(
         "feet.a_wrong_angle_early",
         "Foot A produced reaction forces before the foot had fully aligned with the ground, causing the "
         "stance servo to be activated ... with an incorrect ground angle estimate (read as: while A's "
@@ -480,14 +655,16 @@ def feet(run, variant="base"):
         "mean |ground-angle error| over the first %.0f ms of stance (deg): A %s (%d), B %s (%d), C %s (%d)" % (
             (1000 * float(config_value(run, "eval", "ground_angle_window_s")),)
             + tuple(v for f in "ABC" for v in (fmt_mean(me[f]), len(err[f])))),
-        not math.isnan(me["A"][1]) and me["A"][1] > me["B"][2] and me["A"][1] > me["C"][2]))
-    # slips per 100 hops (A's failure mode), and the link to the wrong angle: A's touchdowns that
-    # slipped against those that did not, by early-stance |ground-angle error|
+        not math.isnan(me["A"][1]) and me["A"][1] > me["B"][2] and me["A"][1] > me["C"][2])
+
+
+def _a_slips_most(run, variant, st):
+    """Slips per 100 hops (A's failure mode), and the link to the wrong angle: A's touchdowns that
+    slipped against those that did not, by early-stance |ground-angle error|."""
     sl = {f: summary_row(run, f, variant)["slips_per_100_hops"] for f in "ABC"}
-    by_slip = {k: [abs(float(s["ground_angle_error_deg"])) for s in st["A"]
-                   if s["ground_angle_error_deg"] != "" and s["slipped"] == k] for k in "01"}
+    by_slip = {k: abs_angle_errors([s for s in st["A"] if s["slipped"] == k]) for k in "01"}
     d_slip = diff_ci(by_slip["1"], by_slip["0"])
-    claims.append(Claim(
+    return Claim(
         "feet.a_slips_most",
         "Foot A ... causing the stance servo to be activated prematurely with an incorrect ground angle, "
         "resulting in slip (read as: A slips most, and A's touchdowns that slip are those with the "
@@ -497,27 +674,30 @@ def feet(run, variant="base"):
             sl["A"], sl["B"], sl["C"], fmt_mean(mean_ci(by_slip["1"])), len(by_slip["1"]),
             fmt_mean(mean_ci(by_slip["0"])), len(by_slip["0"]), fmt_mean(d_slip)),
         float(sl["A"]) > float(sl["B"]) and float(sl["A"]) > float(sl["C"])
-        and not math.isnan(d_slip[1]) and d_slip[1] > 0.0))
-    # foot B's ground-angle error at crests
-    ce = {f: crest_errors(run, st[f]) for f in "ABC"}
+        and not math.isnan(d_slip[1]) and d_slip[1] > 0.0)
+
+
+def _b_error_at_crests(ce):
+    """Foot B's ground-angle error at crests against elsewhere."""
     near, away, near_up = ce["B"]
-    mn, ma = mean_ci(near), mean_ci(away)
-    mu = mean_ci(near_up)
     dm = diff_ci(near, away)
-    claims.append(Claim(
+    return Claim(
         "feet.b_error_at_crests",
         "B was subject to error at the top of hills, when the angle sensor reached over the crest and "
         "underestimated the ascending slope.",
         "foot B |ground-angle error| within %.1f m of a crest %s deg (%d touchdowns), elsewhere %s deg (%d); "
         "difference %s deg (Welch); signed error on the ascent just before a crest %s deg (%d)" % (
-            CREST_WINDOW_M, fmt_mean(mn), len(near), fmt_mean(ma), len(away), fmt_mean(dm), fmt_mean(mu),
-            len(near_up)),
-        not math.isnan(dm[1]) and dm[1] > 0.0))
-    # foot C's sole: the fix for B's crest error. On the ascent just before a crest B underestimates
-    # the slope (signed error < 0); C's underestimate must be significantly smaller
+            CREST_WINDOW_M, fmt_mean(mean_ci(near)), len(near), fmt_mean(mean_ci(away)), len(away), fmt_mean(dm),
+            fmt_mean(mean_ci(near_up)), len(near_up)),
+        not math.isnan(dm[1]) and dm[1] > 0.0)
+
+
+def _c_fixes_crest_error(ce):
+    """Foot C's sole, the fix for B's crest error: on the ascent just before a crest B underestimates
+    the slope (signed error < 0); C's underestimate must be significantly smaller."""
     up_b, up_c = mean_ci(ce["B"][2]), mean_ci(ce["C"][2])
     d_cb = diff_ci(ce["C"][2], ce["B"][2])
-    claims.append(Claim(
+    return Claim(
         "feet.c_fixes_crest_error",
         "Addressing that problem [B underestimating the ascending slope at crests] yielded foot C ... "
         "a 'sole' to sense tops of hills (read as: on the ascent just before a crest, C's signed "
@@ -525,10 +705,9 @@ def feet(run, variant="base"):
         "signed ground-angle error within %.1f m before a crest (deg): B %s (%d), C %s (%d), "
         "C − B %s (Welch); |error| within %.1f m of a crest: B %s, C %s, elsewhere: B %s, C %s" % (
             CREST_WINDOW_M, fmt_mean(up_b), len(ce["B"][2]), fmt_mean(up_c), len(ce["C"][2]),
-            fmt_mean(d_cb), CREST_WINDOW_M, fmt_mean(mn), fmt_mean(mean_ci(ce["C"][0])), fmt_mean(ma),
-            fmt_mean(mean_ci(ce["C"][1]))),
-        not math.isnan(d_cb[1]) and up_b[0] < 0.0 and d_cb[1] > 0.0))
-    return claims
+            fmt_mean(d_cb), CREST_WINDOW_M, fmt_mean(mean_ci(ce["B"][0])), fmt_mean(mean_ci(ce["C"][0])),
+            fmt_mean(mean_ci(ce["B"][1])), fmt_mean(mean_ci(ce["C"][1]))),
+        not math.isnan(d_cb[1]) and up_b[0] < 0.0 and d_cb[1] > 0.0)
 
 
 # the table ------------------------------------------------------------------------------------
@@ -549,29 +728,17 @@ SLIPPERY_FOOT = "A"
 
 
 def all_claims(root):
-    out = []
-    for title, name, fn in SCENARIOS:
-        out.append((title, name, fn(load(os.path.join(root, name)))))
-    return out
+    """(title, scenario name, claims) of every scenario under root, in table order."""
+    return [(title, name, fn(load(os.path.join(root, name)))) for title, name, fn in SCENARIOS]
 
 
 def _cell(s):
+    """Text for one cell of a markdown table."""
     return s.replace("|", "\\|").replace("\n", " ")
 
 
-def markdown(root, notes=None):
-    notes = notes or {}
-    lines = [
-        "# Reproduction of Nagle (1995), anti-slip control",
-        "",
-        "Generated by `scripts/reproduce` (`scripts/reproduce_table.py`) from the scenario outputs; do not edit by hand.",
-        "Intervals are 95 %: Wilson for rates, mean ± 1.96·SE for means; paired comparisons are McNemar exact",
-        "(Holm-adjusted in comparisons.csv). Built from hopbench commit(s) %s (manifest.json). Reproduce one scenario with",
-        "`build/hopbench run data/scenarios/NAME.toml --out OUT/NAME`, all of them and this page with `scripts/reproduce`.",
-        "",
-        "| finding | the paper | measured | reproduced | command |",
-        "|---|---|---|---|---|",
-    ]
+def _commits(root):
+    """The hopbench commits the scenario outputs were built from (manifest.json), each once, "?" if unknown."""
     commits = []
     for _, name, _ in SCENARIOS:
         try:
@@ -581,7 +748,24 @@ def markdown(root, notes=None):
             c = "?"
         if c not in commits:
             commits.append(c)
-    lines[4] = lines[4] % ", ".join("`%s`" % c for c in commits)
+    return commits
+
+
+def markdown(root, notes=None):
+    """docs/reproduction.md from the scenario outputs under root; notes by "scenario:key" or "key"."""
+    notes = notes or {}
+    lines = [
+        "# Reproduction of Nagle (1995), anti-slip control",
+        "",
+        "Generated by `scripts/reproduce` (`scripts/reproduce_table.py`) from the scenario outputs; do not edit by hand.",
+        "Intervals are 95 %: Wilson for rates, mean ± 1.96·SE for means; paired comparisons are McNemar exact",
+        "(Holm-adjusted in comparisons.csv). Built from hopbench commit(s) %s (manifest.json). Reproduce one scenario with"
+        % ", ".join("`%s`" % c for c in _commits(root)),
+        "`build/hopbench run data/scenarios/NAME.toml --out OUT/NAME`, all of them and this page with `scripts/reproduce`.",
+        "",
+        "| finding | the paper | measured | reproduced | command |",
+        "|---|---|---|---|---|",
+    ]
     for title, name, claims in all_claims(root):
         for c in claims:
             verdict = "yes" if c.holds else "**no**"
@@ -674,6 +858,7 @@ NOTES = {
 
 
 def main(argv):
+    """The command line (see the module's docstring)."""
     if len(argv) < 2:
         print(__doc__, file=sys.stderr)
         return 2

@@ -4,13 +4,12 @@ add_library(hopterrain
   terrain.cpp
   generator.cpp
   terrain_io.cpp
-  terrain_set.cpp
   svg.cpp
   # CGAL inside (plain C++ interface in geometry.h)
   geometry.cpp
   simplify.cpp
 )
 add_library(hopbench::terrain ALIAS hopterrain)
-target_include_directories(hopterrain PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(hopterrain PRIVATE hopbench_warnings CGAL::CGAL)
+target_include_directories(hopterrain PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(hopterrain PUBLIC hoputil PRIVATE hopbench_warnings CGAL::CGAL)
 set_source_files_properties(geometry.cpp simplify.cpp PROPERTIES COMPILE_OPTIONS "-g0")

@@ -26,10 +26,4 @@ std::uint64_t terrain_seed(std::uint64_t batch_seed, int index);
 /// Where the hopper starts on a profile: a few metres into its leading flat (the run-up).
 double default_start_x(const Terrain& t);
 
-/// Writes a generated terrain set into out_dir (assumed to exist and be empty): terrains.csv,
-/// terrains/T0000.csv (+ T0000.obstacles.csv when it has obstacles) and, with svg, terrains/T0000.svg.
-/// Each file is written under a temporary name and renamed. Throws std::runtime_error on I/O errors.
-void write_terrain_set(const TerrainParams& p, std::uint64_t seed, int count, const std::string& out_dir,
-                       bool svg);
-
 }  // namespace hop

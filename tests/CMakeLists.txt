@@ -1,4 +1,5 @@
-# Catch2 tests, one executable per module, registered with CTest through catch_discover_tests.
+# Catch2 tests, one folder per layer (the folders mirror src/, terrain/ and eval/), registered with
+# CTest through catch_discover_tests.
 include(Catch)
 
 # shared main
@@ -10,6 +11,7 @@ function(hopbench_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE hopbench_catch_main ${T_LIBS} hopbench_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
   target_compile_definitions(${name} PRIVATE
     HOPBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HOPBENCH_BINARY_DIR="${CMAKE_BINARY_DIR}")
   if(T_LABELS)
@@ -19,15 +21,23 @@ function(hopbench_test name)
   endif()
 endfunction()
 
-# one file per module owner
-include(${CMAKE_CURRENT_SOURCE_DIR}/terrain.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/sim.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/eval.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/cli.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/hardening.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/report.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/paper.cmake)
+find_package(Python3 COMPONENTS Interpreter)
+
+add_subdirectory(terrain)
+add_subdirectory(eval)
+add_subdirectory(control)
+add_subdirectory(config)
+add_subdirectory(sim)
+add_subdirectory(report)
+add_subdirectory(batch)
+add_subdirectory(hardening)
+add_subdirectory(paper)
+add_subdirectory(scripts)
 
 if(HOPBENCH_BENCH)
   add_subdirectory(bench)
 endif()
+
+# the layering rules of cmake/layers.cmake hold for the tree and refuse a forbidden include
+add_test(NAME "layers: the dependency rules hold and refuse a forbidden include"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${CMAKE_SOURCE_DIR})

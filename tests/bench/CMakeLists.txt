@@ -10,4 +10,4 @@ add_executable(hopbench_bench
   bench_terrain.cpp
   bench_sim.cpp
 )
-target_link_libraries(hopbench_bench PRIVATE hopcore benchmark::benchmark hopbench_warnings)
+target_link_libraries(hopbench_bench PRIVATE hopbatch benchmark::benchmark hopbench_warnings)

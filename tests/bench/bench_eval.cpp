@@ -5,7 +5,7 @@
 #include "eval/evaluate.h"
 #include "eval/regression.h"
 #include "eval/summary.h"
-#include "tests/eval_synthetic.h"
+#include "tests/eval/synthetic.h"
 
 using namespace hop;
 

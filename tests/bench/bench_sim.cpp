@@ -6,9 +6,10 @@
 #include <utility>
 #include <vector>
 
-#include "src/config.h"
-#include "src/sim_world.h"
-#include "src/simulation.h"
+#include "batch/batch.h"
+#include "config/config.h"
+#include "sim/sim_world.h"
+#include "sim/simulation.h"
 
 namespace {
 
@@ -22,10 +23,10 @@ hop::Terrain bench_terrain() {
   return t;
 }
 
-hop::Config bench_config() {
+hop::SimSetup bench_setup(char foot, double duration_s = 300) {
   hop::Config c = hop::default_config();
-  c.batch.duration_s = 300;
-  return c;
+  c.batch.duration_s = duration_s;
+  return hop::sim_setup(c, foot);
 }
 
 // the hopper model alone: collide, dWorldStep, drift removal, contact feedback, no controller.
@@ -35,22 +36,21 @@ void BM_OdeStepOnly(benchmark::State& state) {
   hop::ode_init_process();
   hop::ode_init_thread();
   hop::Terrain t = bench_terrain();
-  hop::Config c = bench_config();
-  char foot = static_cast<char>('A' + state.range(0));
+  const hop::SimSetup c = bench_setup(static_cast<char>('A' + state.range(0)));
   const std::size_t n = 20000;  // 20 s of commands
   std::vector<std::pair<double, double>> cmds;
   cmds.reserve(n);
   {
-    hop::SimRun rec(t, foot, c, "base", hop::RunOptions{});
+    hop::SimRun rec(t, c, hop::RunOptions{});
     while (cmds.size() < n && rec.harness_step()) cmds.emplace_back(rec.last_tb(), rec.last_thrust());
   }
-  auto run = std::make_unique<hop::SimRun>(t, foot, c, "base", hop::RunOptions{});
+  auto run = std::make_unique<hop::SimRun>(t, c, hop::RunOptions{});
   std::size_t i = 0;
   long contacts = 0;
   for (auto _ : state) {
     if (i == cmds.size()) {
       state.PauseTiming();
-      run = std::make_unique<hop::SimRun>(t, foot, c, "base", hop::RunOptions{});
+      run = std::make_unique<hop::SimRun>(t, c, hop::RunOptions{});
       i = 0;
       state.ResumeTiming();
     }
@@ -70,13 +70,12 @@ void BM_HarnessStep(benchmark::State& state) {
   hop::ode_init_process();
   hop::ode_init_thread();
   hop::Terrain t = bench_terrain();
-  hop::Config c = bench_config();
-  char foot = static_cast<char>('A' + state.range(0));
-  auto run = std::make_unique<hop::SimRun>(t, foot, c, "base", hop::RunOptions{});
+  const hop::SimSetup c = bench_setup(static_cast<char>('A' + state.range(0)));
+  auto run = std::make_unique<hop::SimRun>(t, c, hop::RunOptions{});
   for (auto _ : state) {
     if (!run->harness_step()) {
       state.PauseTiming();
-      run = std::make_unique<hop::SimRun>(t, foot, c, "base", hop::RunOptions{});
+      run = std::make_unique<hop::SimRun>(t, c, hop::RunOptions{});
       state.ResumeTiming();
     }
   }
@@ -90,10 +89,9 @@ void BM_SimulateRun10s(benchmark::State& state) {
   hop::ode_init_process();
   hop::ode_init_thread();
   hop::Terrain t = bench_terrain();
-  hop::Config c = bench_config();
-  c.batch.duration_s = 10;
+  const hop::SimSetup c = bench_setup('C', 10);
   for (auto _ : state) {
-    hop::RunResult r = hop::simulate_run(t, 'C', c, "base", hop::RunOptions{});
+    hop::RunResult r = hop::simulate_run(t, c, hop::RunOptions{});
     benchmark::DoNotOptimize(r.record.samples.data());
   }
   state.counters["sim_s_per_s"] = benchmark::Counter(10.0 * static_cast<double>(state.iterations()),

@@ -1,6 +1,6 @@
 // fuzz_harness.h: the bodies of the fuzz targets, shared by the libFuzzer entry points
 // (tests/fuzz/fuzz_*.cpp) and the Catch2 replay of the saved crash inputs
-// (tests/hardening_fuzz_replay_test.cpp).
+// (tests/hardening/fuzz_replay_test.cpp).
 //
 // Each function feeds one input to a parser. The documented exceptions (ConfigError,
 // TerrainFileError) are normal outcomes; anything else escapes, and a broken invariant aborts:
@@ -15,7 +15,7 @@
 
 #include <unistd.h>
 
-#include "src/config.h"
+#include "config/config.h"
 #include "terrain/terrain_io.h"
 
 namespace hopfuzz {

@@ -1,0 +1,21 @@
+// cmd_merge.cpp: `hopbench merge` — shard directories into the unsharded batch's files.
+#include <memory>
+
+#include "app/commands.h"
+#include "batch/batch.h"
+
+namespace hop {
+
+Subcommand add_merge_command(CLI::App& app) {
+  struct Args {
+    std::vector<std::string> dirs;
+    std::string out;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* mrg = app.add_subcommand("merge", "merge shard directories into the unsharded batch's files");
+  mrg->add_option("SHARD_DIR", a->dirs, "shard directories")->required();
+  mrg->add_option("--out", a->out, "output directory")->required();
+  return {mrg, [a] { return merge_batches(a->dirs, a->out); }};
+}
+
+}  // namespace hop

@@ -1,0 +1,99 @@
+// batch.h: the batch runner — every (terrain, foot, variant) of a config, in parallel (OpenMP),
+// deterministic, durable (journal + --resume), shardable — and the commands built on its files
+// (merge, compare, report, replay, terrain). This is the interface the hopbench executable calls.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "config/config.h"
+#include "sim/simulation.h"
+#include "terrain/terrain.h"
+
+namespace hop {
+
+/// Which part of a batch a process runs: runs whose index i has i % count == index - 1.
+struct Shard {
+  int index = 1;  ///< 1-based, K of K/N
+  int count = 1;  ///< N
+  bool contains(std::int64_t run) const { return run % count == index - 1; }
+  std::string str() const { return std::to_string(index) + "/" + std::to_string(count); }
+};
+/// Parses "K/N" (1 <= K <= N). Throws UsageError.
+Shard parse_shard(const std::string& s);
+
+enum class ProgressMode { automatic, always, never };
+
+struct BatchOptions {
+  std::string out_dir = "hopbench-out";
+  int threads = 0;  ///< 0 = batch.threads, and 0 there = all cores
+  Shard shard;
+  bool resume = false;
+  bool force = false;
+  ProgressMode progress = ProgressMode::automatic;
+  std::string command_line;  ///< for manifest.json and the resume hint
+};
+
+/// What the runs of a batch are: terrains × feet (by letter) × variants (config order).
+/// Run index = (terrain · feet + foot) · variants + variant, which is also the order of the CSV rows.
+struct BatchPlan {
+  Config config;
+  std::vector<std::string> feet;      ///< sorted letters
+  std::vector<Config> variant_configs;  ///< config resolved for each variant
+  int terrain_count = 0;
+  bool from_files = false;
+
+  std::int64_t run_count() const {
+    return static_cast<std::int64_t>(terrain_count) * static_cast<std::int64_t>(feet.size()) *
+           static_cast<std::int64_t>(variant_configs.size());
+  }
+  struct RunId {
+    int terrain, foot, variant;
+  };
+  RunId decode(std::int64_t run) const;
+  /// Terrain i of the batch: generated from (seed, i) or read from the i-th terrain file.
+  Terrain terrain(int i) const;
+  /// What the simulator needs for run `id`: its variant's model, controller and solver, its foot.
+  SimSetup setup(const RunId& id) const;
+};
+
+/// Builds the plan; validates the config, terrain params and every terrain file (UsageError).
+BatchPlan make_plan(const Config& cfg);
+
+/// The simulator's set-up from a variant-resolved config and a foot letter.
+SimSetup sim_setup(const Config& cfg, char foot);
+
+/// `hopbench run`. Returns the exit status (0 ok, 3 every run failed or I/O, 130 interrupted).
+/// Throws UsageError (exit 2) for bad input found before anything is written.
+int run_batch(const Config& cfg, const BatchOptions& opt);
+
+/// `hopbench merge`: shard directories → one directory with the bytes of the unsharded batch.
+int merge_batches(const std::vector<std::string>& shard_dirs, const std::string& out_dir);
+
+/// `hopbench compare`: exit 0 (no regression), 1 (regression); UsageError when not comparable.
+int compare_dirs(const std::string& baseline, const std::string& candidate, double alpha,
+                 double margin, const std::string& out_csv);
+
+/// `hopbench report`: rewrites summary.csv, comparisons.csv (and report.html) from the run files.
+int report_dir(const std::string& dir);
+
+/// `hopbench replay`: one run with a trace; prints its runs.csv line to stdout.
+struct ReplayOptions {
+  std::string dir;           ///< batch directory (with terrain_index), or empty
+  int terrain_index = -1;
+  std::string terrain_file;  ///< or a user's profile
+  std::string config_file;   ///< with terrain_file: optional config
+  std::string foot = "C";
+  std::string variant;       ///< empty = the first variant
+  std::vector<std::string> settings;  ///< --set KEY=VALUE
+  std::string svg_file, trace_file;
+  double strobe_ms = 50;
+};
+int replay_run(const ReplayOptions& opt);
+
+/// `hopbench terrain`.
+int terrain_command(const Config& cfg, std::uint64_t seed, int count, const std::string& out_dir,
+                    bool svg);
+
+}  // namespace hop

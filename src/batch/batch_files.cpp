@@ -1,0 +1,89 @@
+// batch_files.cpp: the terrain-set writer, manifest keys, summaries and reading a batch directory.
+#include "batch/batch_files.h"
+
+#include <sstream>
+
+#include "eval/csv.h"
+#include "eval/summary.h"
+#include "terrain/svg.h"
+#include "terrain/terrain_io.h"
+#include "util/files.h"
+#include "util/hash.h"
+#include "version.h"
+
+namespace hop {
+
+std::string write_terrains(const std::function<Terrain(int)>& terrain, int count, const std::string& dir,
+                           bool write, bool svg) {
+  std::uint64_t h = kFnvOffset;
+  std::string table = terrains_csv_header();
+  if (write) make_dirs(dir + "/terrains");
+  for (int i = 0; i < count; ++i) {
+    Terrain t = terrain(i);
+    std::ostringstream seg, obs;
+    write_segments_csv(t, seg);
+    write_obstacles_csv(t, obs);
+    h = fnv1a(seg.str(), h);
+    h = fnv1a(obs.str(), h);
+    table += terrains_csv_row(t);
+    if (write) {
+      std::string name = terrain_file_name(i);
+      std::string base = dir + "/terrains/" + name.substr(0, name.size() - 4);
+      write_file_atomic(base + ".csv", seg.str());
+      if (!t.obstacles.empty()) write_file_atomic(base + ".obstacles.csv", obs.str());
+      if (svg) write_file_atomic(base + ".svg", terrain_svg(t));
+    }
+  }
+  h = fnv1a(table, h);
+  if (write) write_file_atomic(dir + "/terrains.csv", table);
+  return hex64(h);
+}
+
+std::string write_terrains(const BatchPlan& plan, const std::string& dir, bool write) {
+  return write_terrains([&plan](int i) { return plan.terrain(i); }, plan.terrain_count, dir, write);
+}
+
+nlohmann::ordered_json manifest_head(const Config& cfg, const std::string& config_hash,
+                                     const std::string& terrain_set_hash, const nlohmann::json& threads,
+                                     const std::string& shard) {
+  nlohmann::ordered_json m;
+  m["version"] = HOPBENCH_VERSION;
+  m["git_commit"] = HOPBENCH_GIT_COMMIT;
+  m["config_hash"] = config_hash;
+  m["terrain_set_hash"] = terrain_set_hash;
+  m["seed"] = cfg.batch.seed;
+  m["threads"] = threads;
+  m["shard"] = shard;
+  return m;
+}
+
+std::vector<RunRow> write_summaries(const std::string& dir, double alpha) {
+  std::vector<RunRow> runs = read_runs_csv(dir + "/runs.csv");
+  std::string s = summary_csv_header();
+  for (const SummaryRow& r : summarize(runs)) s += format_csv(r);
+  write_file_atomic(dir + "/summary.csv", s);
+  std::string c = comparisons_csv_header();
+  for (const ComparisonRow& r : compare_pairs(runs, alpha)) c += format_csv(r);
+  write_file_atomic(dir + "/comparisons.csv", c);
+  return runs;
+}
+
+nlohmann::json read_manifest(const std::string& dir) {
+  std::string path = dir + "/manifest.json";
+  if (!file_exists(path)) throw UsageError(path + ": missing (not a hopbench batch directory?)");
+  nlohmann::json m = nlohmann::json::parse(read_file(path), nullptr, false);
+  if (m.is_discarded() || !m.is_object()) throw UsageError(path + ": not valid JSON");
+  for (const char* k : {"config_hash", "terrain_set_hash", "shard", "complete"})
+    if (!m.contains(k)) throw UsageError(path + ": key '" + k + "' missing");
+  return m;
+}
+
+Config load_dir_config(const std::string& dir) {
+  try {
+    return load_config(dir + "/config.toml");
+  } catch (const ConfigError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+}  // namespace hop

@@ -1,0 +1,43 @@
+// batch_files.h: pieces of a batch directory shared by run, merge, report, replay and terrain.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "batch/batch.h"
+#include "eval/rows.h"
+#include "report/report_html.h"
+
+namespace hop {
+
+/// The project's one terrain-set writer: terrains.csv and terrains/T*.csv (+ .obstacles.csv, and
+/// .svg pictures with `svg`) of terrain(0) .. terrain(count - 1), when `write`. Returns the
+/// terrain-set hash, a hash of every terrain file's bytes and of terrains.csv, as manifest.json
+/// records it.
+std::string write_terrains(const std::function<Terrain(int)>& terrain, int count, const std::string& dir,
+                           bool write, bool svg = false);
+/// The same for the terrains of a plan.
+std::string write_terrains(const BatchPlan& plan, const std::string& dir, bool write);
+/// The keys every manifest.json starts with: version, commit, hashes, seed, threads, shard.
+nlohmann::ordered_json manifest_head(const Config& cfg, const std::string& config_hash,
+                                     const std::string& terrain_set_hash, const nlohmann::json& threads,
+                                     const std::string& shard);
+/// summary.csv and comparisons.csv from DIR/runs.csv; `alpha` for the comparisons' verdicts.
+/// Returns the rows of runs.csv it read.
+std::vector<RunRow> write_summaries(const std::string& dir, double alpha);
+/// DIR/manifest.json, checked for the keys every batch has. Throws UsageError.
+nlohmann::json read_manifest(const std::string& dir);
+/// DIR/config.toml. Throws UsageError.
+Config load_dir_config(const std::string& dir);
+/// Re-simulates the runs of pick_strobe_runs(runs, opt.strobe_runs) exactly as the batch did
+/// (DIR/config.toml) and draws each over its window. A run that cannot be re-simulated gets a note.
+std::vector<StrobePicture> strobe_pictures(const std::string& dir, const std::vector<RunRow>& runs,
+                                           const ReportOptions& opt);
+/// Re-simulates a few sample runs of DIR (falls first) as the batch ran them and writes
+/// DIR/report.html with their strobe pictures (batch/strobes.cpp).
+void write_report(const std::string& dir);
+
+}  // namespace hop

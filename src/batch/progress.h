@@ -1,0 +1,32 @@
+// progress.h: the progress line of `hopbench run` on stderr.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <mutex>
+#include <string>
+
+#include "batch/batch.h"
+
+namespace hop {
+
+/// "m:ss" or "h:mm:ss"; "?" when unknown.
+std::string format_duration(double s);
+
+/// On a terminal one live line (done/total, runs/s, falls, ETA); elsewhere a plain line at most
+/// every 10 s. Thread-safe.
+class Progress {
+ public:
+  Progress(ProgressMode mode, std::int64_t total, std::int64_t already);
+  void tick(bool fell);
+  void finish();
+
+ private:
+  void print(std::chrono::steady_clock::time_point now);
+  std::mutex m_;
+  std::int64_t total_, done_, start_done_, falls_ = 0;
+  bool live_, plain_, live_tty_;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+}  // namespace hop

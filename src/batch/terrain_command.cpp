@@ -1,0 +1,25 @@
+// terrain_command.cpp: `hopbench terrain` — a generated terrain set (and pictures) without runs.
+#include <cstdio>
+#include <stdexcept>
+
+#include "batch/batch.h"
+#include "batch/batch_files.h"
+#include "batch/output.h"
+#include "terrain/generator.h"
+
+namespace hop {
+
+int terrain_command(const Config& cfg, std::uint64_t seed, int count, const std::string& out_dir, bool svg) {
+  try {
+    validate_terrain_params(cfg.terrain);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("config: [terrain]: ") + e.what());
+  }
+  if (count < 1) throw UsageError("--count must be at least 1");
+  prepare_output_dir(out_dir, OutDirMode::fresh);
+  write_terrains([&](int i) { return generate_terrain(cfg.terrain, seed, i); }, count, out_dir, true, svg);
+  std::fprintf(stderr, "hopbench: %d terrains -> %s\n", count, out_dir.c_str());
+  return 0;
+}
+
+}  // namespace hop

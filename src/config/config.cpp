@@ -1,0 +1,464 @@
+// config.cpp: the key table, the TOML reader (toml++), --set and variants.
+#include "config/config.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "config/format.h"
+
+namespace hop {
+
+// --- builders ---------------------------------------------------------------------------------
+
+KeyDef real_key(const char* name, const char* unit, double lo, double hi, const char* doc,
+                double& (*field)(Config&)) {
+  KeyDef k;
+  k.name = name;
+  k.type = KeyType::Real;
+  k.unit = unit;
+  k.min = lo;
+  k.max = hi;
+  k.doc = doc;
+  k.real_field = field;
+  return k;
+}
+
+KeyDef int_key(const char* name, const char* unit, int lo, int hi, const char* doc,
+               int& (*field)(Config&)) {
+  KeyDef k;
+  k.name = name;
+  k.type = KeyType::Int;
+  k.unit = unit;
+  k.min = lo;
+  k.max = hi;
+  k.doc = doc;
+  k.int_field = field;
+  return k;
+}
+
+KeyDef bool_key(const char* name, const char* doc, bool& (*field)(Config&)) {
+  KeyDef k;
+  k.name = name;
+  k.type = KeyType::Bool;
+  k.doc = doc;
+  k.bool_field = field;
+  return k;
+}
+
+KeyDef choice_key(const char* name, std::vector<std::string> choices, const char* doc,
+                  std::string& (*field)(Config&)) {
+  KeyDef k;
+  k.name = name;
+  k.type = KeyType::Choice;
+  k.doc = doc;
+  k.choices = std::move(choices);
+  k.string_field = field;
+  return k;
+}
+
+KeyDef variant_ok(KeyDef k) {
+  k.in_variants = true;
+  return k;
+}
+
+const std::vector<KeyDef>& key_table() {
+  static const std::vector<KeyDef> table = [] {
+    std::vector<KeyDef> keys;
+    add_batch_keys(keys);
+    add_terrain_keys(keys);
+    add_hopper_keys(keys);
+    add_eval_keys(keys);
+    return keys;
+  }();
+  return table;
+}
+
+const KeyDef* find_key(const std::string& name) {
+  for (const KeyDef& k : key_table())
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+// --- helpers ----------------------------------------------------------------------------------
+
+namespace {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+// The suggestion is the key at edit distance <= 3. The distance is at least the difference in
+// length, so keys whose length differs by more than 3 are skipped unscored: a mistyped key of
+// thousands of characters then costs one pass over the table, not seconds of quadratic work.
+constexpr std::size_t kMaxSuggestDistance = 3;
+
+std::string unknown_key_message(const std::string& key) {
+  std::string best;
+  std::size_t best_d = kMaxSuggestDistance + 1;
+  for (const KeyDef& k : key_table()) {
+    std::size_t la = key.size(), lb = k.name.size();
+    if ((la > lb ? la - lb : lb - la) > kMaxSuggestDistance) continue;
+    std::size_t d = edit_distance(key, k.name);
+    if (d < best_d) best_d = d, best = k.name;
+  }
+  std::string msg = "unknown key '" + key + "'";
+  if (best_d <= kMaxSuggestDistance) msg += " (did you mean '" + best + "'?)";
+  return msg;
+}
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream in(s);
+  while (std::getline(in, item, ',')) {
+    auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
+    out.push_back(b == std::string::npos ? std::string() : item.substr(b, e - b + 1));
+  }
+  return out;
+}
+
+bool parse_real(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size();
+}
+
+bool parse_int(const std::string& s, std::int64_t& out) {
+  if (s.empty()) return false;
+  auto r = std::from_chars(s.data(), s.data() + s.size(), out);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+// well-formed UTF-8 (what TOML strings hold): a --set value must be, so config.toml can hold it
+bool valid_utf8(const std::string& s) {
+  for (std::size_t i = 0; i < s.size();) {
+    unsigned char c = static_cast<unsigned char>(s[i]);
+    // n = continuation bytes after the lead byte
+    std::size_t n = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xe ? 2 : (c >> 3) == 0x1e ? 3 : 4;
+    if (n == 4 || i + n >= s.size()) return false;
+    std::uint32_t cp = n == 0 ? c : n == 1 ? (c & 0x1fu) : n == 2 ? (c & 0x0fu) : (c & 0x07u);
+    for (std::size_t k = 1; k <= n; ++k) {
+      unsigned char d = static_cast<unsigned char>(s[i + k]);
+      if ((d >> 6) != 0x2) return false;
+      cp = (cp << 6) | (d & 0x3fu);
+    }
+    static const std::uint32_t kMin[] = {0, 0x80, 0x800, 0x10000};
+    if (cp < kMin[n] || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) return false;
+    i += n + 1;
+  }
+  return true;
+}
+
+// a --set value, typed by the key it is for
+Value value_from_string(const KeyDef& k, const std::string& s, const std::string& where) {
+  auto bad = [&] {
+    return ConfigError(where + ": key '" + k.name + "': '" + s + "' is not a " + type_name(k.type));
+  };
+  switch (k.type) {
+    case KeyType::Bool:
+      if (s == "true") return true;
+      if (s == "false") return false;
+      throw bad();
+    case KeyType::Int:
+    case KeyType::Seed: {
+      std::int64_t v;
+      if (!parse_int(s, v)) throw bad();
+      return v;
+    }
+    case KeyType::Real: {
+      double v;
+      if (!parse_real(s, v)) throw bad();
+      return v;
+    }
+    case KeyType::RealOrAdaptive: {
+      if (s == "adaptive" || s == "\"adaptive\"") return std::string("adaptive");
+      double v;
+      if (!parse_real(s, v)) throw bad();
+      return v;
+    }
+    case KeyType::Choice: {
+      std::string v = s;
+      if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
+      return v;
+    }
+    case KeyType::StringList: return split_list(s);
+  }
+  throw bad();
+}
+
+// a TOML node as a Value; nullopt-like error message when it is of no supported type
+bool value_from_node(const toml::node& n, Value& out) {
+  if (auto b = n.as_boolean()) return out = b->get(), true;
+  if (auto i = n.as_integer()) return out = i->get(), true;
+  if (auto f = n.as_floating_point()) return out = f->get(), true;
+  if (auto s = n.as_string()) return out = s->get(), true;
+  if (auto a = n.as_array()) {
+    std::vector<std::string> list;
+    for (const toml::node& e : *a) {
+      auto s = e.as_string();
+      if (!s) return false;
+      list.push_back(s->get());
+    }
+    out = std::move(list);
+    return true;
+  }
+  return false;
+}
+
+std::string where_line(const std::string& file, const toml::node& n) {
+  return file + ":" + std::to_string(n.source().begin.line);
+}
+
+// every leaf under `t` as (dotted key, node)
+void flatten(const toml::table& t, const std::string& prefix,
+             std::vector<std::pair<std::string, const toml::node*>>& out) {
+  for (auto&& [k, v] : t) {
+    std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (auto sub = v.as_table())
+      flatten(*sub, key, out);
+    else
+      out.emplace_back(key, &v);
+  }
+}
+
+// one config key written twice under different TOML spellings ("a.b" quoted and a.b dotted)
+void reject_duplicates(const std::vector<std::pair<std::string, const toml::node*>>& leaves,
+                       const std::string& file) {
+  std::set<std::string> seen;
+  for (const auto& [key, node] : leaves)
+    if (!seen.insert(key).second)
+      throw ConfigError(where_line(file, *node) + ": key '" + key + "' is given twice");
+}
+
+}  // namespace
+
+// --- setting keys -----------------------------------------------------------------------------
+
+void set_key(Config& c, const std::string& key, const Value& v, const std::string& where) {
+  const KeyDef* k = find_key(key);
+  if (!k) throw ConfigError(where + ": " + unknown_key_message(key));
+  auto fail = [&](const std::string& why) { return ConfigError(where + ": key '" + key + "': " + why); };
+  auto wrong_type = [&] { return fail(std::string("expected a ") + type_name(k->type)); };
+  auto check_range = [&](double x) {
+    if (!std::isfinite(x)) throw fail("value is not a finite number");
+    if (x < k->min || x > k->max)
+      throw fail("value " + format_real(x) + " is out of range " + format_range(*k) +
+                 (k->unit.empty() || k->unit == "1" ? "" : " " + k->unit));
+  };
+  switch (k->type) {
+    case KeyType::Bool:
+      if (!std::holds_alternative<bool>(v)) throw wrong_type();
+      k->bool_field(c) = std::get<bool>(v);
+      return;
+    case KeyType::Int: {
+      if (!std::holds_alternative<std::int64_t>(v)) throw wrong_type();
+      auto x = std::get<std::int64_t>(v);
+      check_range(static_cast<double>(x));
+      k->int_field(c) = static_cast<int>(x);
+      return;
+    }
+    case KeyType::Seed: {
+      if (!std::holds_alternative<std::int64_t>(v)) throw wrong_type();
+      auto x = std::get<std::int64_t>(v);
+      if (x < 0) throw fail("seed must be >= 0");
+      k->seed_field(c) = static_cast<std::uint64_t>(x);
+      return;
+    }
+    case KeyType::Real:
+    case KeyType::RealOrAdaptive: {
+      double x;
+      if (std::holds_alternative<double>(v))
+        x = std::get<double>(v);
+      else if (std::holds_alternative<std::int64_t>(v))
+        x = static_cast<double>(std::get<std::int64_t>(v));
+      else if (k->type == KeyType::RealOrAdaptive && std::holds_alternative<std::string>(v)) {
+        if (std::get<std::string>(v) != "adaptive") throw wrong_type();
+        k->adaptive_flag(c) = true;
+        return;
+      } else
+        throw wrong_type();
+      check_range(x);
+      k->real_field(c) = x;
+      if (k->type == KeyType::RealOrAdaptive) k->adaptive_flag(c) = false;
+      return;
+    }
+    case KeyType::Choice: {
+      if (!std::holds_alternative<std::string>(v)) throw wrong_type();
+      const auto& s = std::get<std::string>(v);
+      if (std::find(k->choices.begin(), k->choices.end(), s) == k->choices.end()) {
+        std::string list;
+        for (auto& ch : k->choices) list += (list.empty() ? "" : ", ") + ch;
+        throw fail("'" + s + "' is not one of " + list);
+      }
+      k->string_field(c) = s;
+      return;
+    }
+    case KeyType::StringList: {
+      std::vector<std::string> list;
+      if (std::holds_alternative<std::vector<std::string>>(v))
+        list = std::get<std::vector<std::string>>(v);
+      else if (std::holds_alternative<std::string>(v))
+        list = split_list(std::get<std::string>(v));
+      else
+        throw wrong_type();
+      if (list.empty() && !k->choices.empty()) throw fail("list is empty");
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        if (!k->choices.empty() &&
+            std::find(k->choices.begin(), k->choices.end(), list[i]) == k->choices.end())
+          throw fail("'" + list[i] + "' is not allowed");
+        for (std::size_t j = 0; j < i; ++j)
+          if (list[j] == list[i]) throw fail("'" + list[i] + "' is listed twice");
+      }
+      k->list_field(c) = list;
+      return;
+    }
+  }
+}
+
+void apply_setting(Config& c, const std::string& kv, const std::string& where) {
+  auto eq = kv.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ConfigError(where + ": '" + kv + "' is not KEY=VALUE");
+  std::string key = kv.substr(0, eq), val = kv.substr(eq + 1);
+  const KeyDef* k = find_key(key);
+  if (!k) throw ConfigError(where + ": " + unknown_key_message(key));
+  if (!valid_utf8(val)) throw ConfigError(where + ": key '" + key + "': value is not valid UTF-8");
+  set_key(c, key, value_from_string(*k, val, where), where);
+  // a --set on a variant key applies to every variant: it overrides the variants' own value
+  for (Variant& var : c.variants)
+    var.overrides.erase(std::remove_if(var.overrides.begin(), var.overrides.end(),
+                                       [&](auto& o) { return o.first == key; }),
+                        var.overrides.end());
+}
+
+Config resolve_variant(const Config& base, const Variant& v) {
+  Config c = base;
+  for (const auto& [key, val] : v.overrides) set_key(c, key, val, "variant '" + v.name + "'");
+  c.variants = {v};
+  return c;
+}
+
+namespace {
+
+// relations between keys that their ranges alone cannot express
+void check_relations(const Config& c, const std::string& where) {
+  if (c.eval.lyapunov_fit_end <= c.eval.lyapunov_fit_start)
+    throw ConfigError(where + ": eval.lyapunov_fit_end (" + std::to_string(c.eval.lyapunov_fit_end) +
+                      ") must be greater than eval.lyapunov_fit_start (" +
+                      std::to_string(c.eval.lyapunov_fit_start) + ")");
+  const ControllerParams& k = c.controller;
+  if (k.adaptive_floor > k.adaptive_ceiling)
+    throw ConfigError(where + ": controller.adaptive_floor (" + format_real(k.adaptive_floor) +
+                      ") must not exceed controller.adaptive_ceiling (" + format_real(k.adaptive_ceiling) + ")");
+}
+
+}  // namespace
+
+void validate(const Config& c, const std::string& where) {
+  if (c.variants.empty()) throw ConfigError(where + ": at least one variant is needed");
+  for (std::size_t i = 0; i < c.variants.size(); ++i) {
+    const std::string& n = c.variants[i].name;
+    if (n.empty()) throw ConfigError(where + ": variant " + std::to_string(i + 1) + " has no name");
+    for (char ch : n)
+      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
+        throw ConfigError(where + ": variant name '" + n +
+                          "' may hold only letters, digits, '_' and '-'");
+    for (std::size_t j = 0; j < i; ++j)
+      if (c.variants[j].name == n) throw ConfigError(where + ": variant name '" + n + "' is used twice");
+  }
+  check_relations(c, where);
+  // each override must be valid, and each variant's resolved config consistent
+  for (const Variant& v : c.variants) check_relations(resolve_variant(c, v), where + ": variant '" + v.name + "'");
+}
+
+// --- reading ----------------------------------------------------------------------------------
+
+Config default_config() { return Config{}; }
+
+Config load_config(const std::string& path) {
+  toml::table doc;
+  try {
+    doc = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::string what(e.description());
+    if (e.source().begin.line == 0 && e.source().begin.column == 0)
+      throw ConfigError(path + ": " + what);
+    throw ConfigError(path + ":" + std::to_string(e.source().begin.line) + ":" +
+                      std::to_string(e.source().begin.column) + ": " + what);
+  }
+  Config c = default_config();
+  std::vector<std::pair<std::string, const toml::node*>> leaves;
+  const toml::array* variants = nullptr;
+  for (auto&& [k, v] : doc) {
+    if (k.str() == "variants") {
+      variants = v.as_array();
+      if (!variants || !variants->is_array_of_tables())
+        throw ConfigError(where_line(path, v) + ": 'variants' must be written as [[variants]] tables");
+      continue;
+    }
+    if (auto t = v.as_table())
+      flatten(*t, std::string(k.str()), leaves);
+    else
+      leaves.emplace_back(std::string(k.str()), &v);
+  }
+  reject_duplicates(leaves, path);
+  for (const auto& [key, node] : leaves) {
+    Value val;
+    if (!value_from_node(*node, val))
+      throw ConfigError(where_line(path, *node) + ": key '" + key + "': unsupported value type");
+    set_key(c, key, val, where_line(path, *node));
+  }
+  if (variants) {
+    c.variants.clear();
+    for (const toml::node& vn : *variants) {
+      const toml::table& vt = *vn.as_table();
+      Variant var;
+      var.name.clear();
+      std::vector<std::pair<std::string, const toml::node*>> ov;
+      flatten(vt, "", ov);
+      reject_duplicates(ov, path);
+      for (const auto& [key, node] : ov) {
+        std::string w = where_line(path, *node);
+        if (key == "name") {
+          auto s = node->as_string();
+          if (!s) throw ConfigError(w + ": variant 'name' must be a string");
+          var.name = s->get();
+          continue;
+        }
+        const KeyDef* kd = find_key(key);
+        if (!kd) throw ConfigError(w + ": variant: " + unknown_key_message(key));
+        if (!kd->in_variants)
+          throw ConfigError(w + ": variant: key '" + key + "' cannot be varied within a batch");
+        Value val;
+        if (!value_from_node(*node, val))
+          throw ConfigError(w + ": key '" + key + "': unsupported value type");
+        Config probe = c;
+        set_key(probe, key, val, w);  // validates type and range with the line number
+        var.overrides.emplace_back(key, val);
+      }
+      if (var.name.empty())
+        throw ConfigError(where_line(path, vn) + ": every [[variants]] table needs a name");
+      c.variants.push_back(std::move(var));
+    }
+  }
+  validate(c, path);
+  return c;
+}
+
+}  // namespace hop

@@ -1,0 +1,126 @@
+// config.h: the resolved configuration of a batch and the key table behind the TOML parser.
+//
+// Every config key is declared once, in a KeyDef (name, type, unit, range, doc, and the field it
+// sets). The TOML reader, `--set`, `[[variants]]`, the resolved `config.toml` writer and
+// docs/config.md all come from that one table. Module owners add their keys in
+// src/config/keys_<module>.cpp.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "eval/params.h"
+#include "terrain/params.h"
+#include "control/params.h"
+#include "model/params.h"
+#include "sim/params.h"
+
+namespace hop {
+
+/// [batch]: what to run.
+struct BatchParams {
+  std::uint64_t seed = 1;         ///< batch seed
+  int terrains = 24;              ///< number of generated terrains
+  double duration_s = 40.0;       ///< simulated seconds per run at most, s
+  std::vector<std::string> feet = {"A", "B", "C"};  ///< foot designs to run
+  int threads = 0;                ///< worker threads, 0 = all cores
+  std::vector<std::string> terrain_files;  ///< user profiles to run instead of generated terrains
+};
+
+/// A config value as written in TOML or on the command line.
+using Value = std::variant<bool, std::int64_t, double, std::string, std::vector<std::string>>;
+
+/// A named set of overrides ([[variants]]): one batch runs every (terrain, foot, variant).
+struct Variant {
+  std::string name = "base";
+  std::vector<std::pair<std::string, Value>> overrides;  ///< key -> value, in file order
+};
+
+/// The whole configuration. Model (what does not change during a run) only; no run state.
+struct Config {
+  BatchParams batch;
+  TerrainParams terrain;
+  HopperParams hopper;
+  ControllerParams controller;
+  FeetParams feet;
+  SimParams sim;
+  SolverParams solver;  ///< keyed sim.* with [sim]
+  EvalParams eval;
+  std::vector<Variant> variants = {Variant{}};
+};
+
+/// Bad configuration: the message names the file, line and key. The CLI exits 2 on it.
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum class KeyType { Bool, Int, Real, Choice, StringList, RealOrAdaptive, Seed };
+
+/// One config key. `field` functions return a reference into a Config.
+struct KeyDef {
+  std::string name;    ///< dotted, e.g. "controller.friction_estimate"
+  KeyType type = KeyType::Real;
+  std::string unit;    ///< "m", "kg", "N/m", "1" (dimensionless), "" for bool/choice
+  double min = 0;      ///< inclusive range for Int/Real/RealOrAdaptive
+  double max = 0;
+  std::string doc;     ///< one line
+  std::vector<std::string> choices;  ///< Choice / StringList: allowed values
+  bool in_variants = false;          ///< may be overridden in [[variants]]
+
+  // accessors; exactly one is set, matching `type`
+  bool& (*bool_field)(Config&) = nullptr;
+  int& (*int_field)(Config&) = nullptr;
+  double& (*real_field)(Config&) = nullptr;
+  std::string& (*string_field)(Config&) = nullptr;
+  std::vector<std::string>& (*list_field)(Config&) = nullptr;
+  std::uint64_t& (*seed_field)(Config&) = nullptr;
+  bool& (*adaptive_flag)(Config&) = nullptr;  ///< RealOrAdaptive: set when the value is "adaptive"
+};
+
+// builders used by the keys_*.cpp files
+KeyDef real_key(const char* name, const char* unit, double lo, double hi, const char* doc,
+                double& (*field)(Config&));
+KeyDef int_key(const char* name, const char* unit, int lo, int hi, const char* doc,
+               int& (*field)(Config&));
+KeyDef bool_key(const char* name, const char* doc, bool& (*field)(Config&));
+KeyDef choice_key(const char* name, std::vector<std::string> choices, const char* doc,
+                  std::string& (*field)(Config&));
+
+/// Marks a key as allowed in [[variants]] (any key of [controller], [hopper], [feet.*], [sim]).
+KeyDef variant_ok(KeyDef k);
+
+/// The key table: every key of every section, in documentation order.
+const std::vector<KeyDef>& key_table();
+const KeyDef* find_key(const std::string& name);
+
+// per-module key lists (src/config/keys_<module>.cpp)
+void add_batch_keys(std::vector<KeyDef>& keys);
+void add_terrain_keys(std::vector<KeyDef>& keys);
+void add_hopper_keys(std::vector<KeyDef>& keys);  ///< [hopper], [controller], [feet.*], [sim]
+void add_eval_keys(std::vector<KeyDef>& keys);
+
+/// Built-in defaults (the same values as data/configs/default.toml).
+Config default_config();
+/// Reads a TOML file on top of the defaults. Throws ConfigError naming file, line and key.
+Config load_config(const std::string& path);
+/// Applies "KEY=VALUE" (from --set); `where` names the source in messages ("--set").
+void apply_setting(Config& c, const std::string& key_equals_value, const std::string& where);
+/// Sets one key to a value, validating type and range. Throws ConfigError prefixed by `where`.
+void set_key(Config& c, const std::string& key, const Value& v, const std::string& where);
+/// Checks relations between keys (e.g. feet names, variant names unique). Throws ConfigError.
+void validate(const Config& c, const std::string& where);
+/// The config with one variant's overrides applied.
+Config resolve_variant(const Config& base, const Variant& v);
+/// The resolved config as TOML, every key written (re-reading it gives the same Config);
+/// with `with_docs`, a comment with unit, range and description above each key.
+std::string to_toml(const Config& c, bool with_docs = false);
+/// A stable hash (hex) of to_toml(c) with batch.threads left out (it does not change results).
+std::string config_hash(const Config& c);
+/// docs/config.md: every key with type, unit, range, default and doc.
+std::string config_markdown();
+
+}  // namespace hop

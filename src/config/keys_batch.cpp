@@ -1,0 +1,35 @@
+// keys_batch.cpp: the [batch] keys.
+#include "config/config.h"
+
+namespace hop {
+
+void add_batch_keys(std::vector<KeyDef>& k) {
+  KeyDef seed;
+  seed.name = "batch.seed";
+  seed.type = KeyType::Seed;
+  seed.doc = "batch seed: every terrain and run derives its randomness from it";
+  seed.seed_field = [](Config& c) -> std::uint64_t& { return c.batch.seed; };
+  k.push_back(seed);
+  k.push_back(int_key("batch.terrains", "", 1, 1000000, "number of generated terrains",
+                      [](Config& c) -> int& { return c.batch.terrains; }));
+  k.push_back(real_key("batch.duration_s", "s", 0.1, 3600,
+                       "simulated time per run at most (a run also ends at a fall or the end of the terrain)",
+                       [](Config& c) -> double& { return c.batch.duration_s; }));
+  KeyDef feet;
+  feet.name = "batch.feet";
+  feet.type = KeyType::StringList;
+  feet.doc = "foot designs to run, each of A, B, C";
+  feet.choices = {"A", "B", "C"};
+  feet.list_field = [](Config& c) -> std::vector<std::string>& { return c.batch.feet; };
+  k.push_back(feet);
+  KeyDef files;
+  files.name = "batch.terrain_files";
+  files.type = KeyType::StringList;
+  files.doc = "terrain profiles (CSV, format of terrains/T0000.csv) to run instead of generated ones";
+  files.list_field = [](Config& c) -> std::vector<std::string>& { return c.batch.terrain_files; };
+  k.push_back(files);
+  k.push_back(int_key("batch.threads", "", 0, 4096, "worker threads; 0 = all cores",
+                      [](Config& c) -> int& { return c.batch.threads; }));
+}
+
+}  // namespace hop

@@ -1,0 +1,41 @@
+// anti_slip.h: the anti-slip torque constraint (Nagle 1995) and the adaptive friction estimate.
+//
+// Derivation (massless leg, axes and signs as in controller.h): the ground force on the foot is
+// F = Fh·u + (Tb/L)·p, with u the unit leg axis (ankle -> hip) and p = z × u. With θ the leg tilt
+// from the ground normal n (counter-clockwise positive; θ = leg_angle - ground_angle, θ > 0 when
+// the foot is ahead of the hip), Fn = Fh·cosθ - (Tb/L)·sinθ and Ft = -Fh·sinθ - (Tb/L)·cosθ.
+// |Ft| <= K·Fn with K = tan α gives  -L·Fh·tan(α + θ) <= Tb <= L·Fh·tan(α - θ).
+#pragma once
+
+#include "control/params.h"
+
+namespace hop {
+
+/// Allowed balance torque range [lo, hi] for leg length L, sensed axial force Fh, tilt θ, K.
+struct TorqueBounds {
+  double lo = 0;
+  double hi = 0;
+};
+
+/// The anti-slip bounds. Fh <= 0 (unloaded leg) gives [0, 0]; a side beyond 90° is unbounded.
+TorqueBounds anti_slip_bounds(double leg_length, double leg_force, double tilt, double k);
+/// Clips tb to the bounds; sets *clipped when it changed.
+double anti_slip_clip(double tb, const TorqueBounds& b, bool* clipped);
+
+/// The adaptive friction estimate's state (the only memory below the controller).
+struct AdaptiveK {
+  double k = 0.3;
+  double loaded_s = 0;    ///< s, time the foot has been loaded (touchdown skids are not slips)
+  bool slipping = false;  ///< inside a sensed slip episode (one back-off per episode)
+};
+
+/// Starts the adaptive estimate at adaptive_initial.
+AdaptiveK adaptive_start(const ControllerParams& p);
+/// One update over dt: rise by adaptive_rate·dt while in stance without slip; on a sensed slip
+/// (|slip_speed| > adaptive_slip_speed in stance, after the first adaptive_settle_s of the stance,
+/// which is the landing skid) multiply by adaptive_backoff once per slip episode.
+void adaptive_update(const ControllerParams& p, AdaptiveK& a, bool stance, double slip_speed, double dt);
+/// K the anti-slip layer uses: (adaptive or fixed estimate) × friction_share.
+double anti_slip_k(const ControllerParams& p, const AdaptiveK& a);
+
+}  // namespace hop

@@ -1,0 +1,54 @@
+// control_loop.cpp: the servo step — locomotion controller at its period, adaptive K, anti-slip.
+#include "control/control_loop.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hop {
+
+ControlLoopParams make_control_loop(const ControllerParams& c, const ActuatorLimits& lim, double dt) {
+  ControlLoopParams p;
+  p.controller = c;
+  p.limits = lim;
+  p.dt = dt;
+  p.control_every = std::max(1L, std::lround(c.control_period_s / dt));
+  p.bound_every = c.anti_slip_period_s > 0 ? std::max(1L, std::lround(c.anti_slip_period_s / dt)) : 1;
+  return p;
+}
+
+ControlState control_start(const ControlLoopParams& p) {
+  ControlState s;
+  s.adaptive = adaptive_start(p.controller);
+  return s;
+}
+
+Actuation idle_actuation(const ControlLoopParams& p, const ControlState& s) {
+  Actuation a;
+  a.k_used = anti_slip_k(p.controller, s.adaptive);
+  return a;
+}
+
+ControlTick controller_tick(const ControlLoopParams& p, const ControlState& state, const SensorReadings& s) {
+  const ControllerParams& cp = p.controller;
+  ControlTick t{state, {}};
+  ControlState& next = t.state;
+  // locomotion controller at its own period; commands held between ticks
+  if (state.step % p.control_every == 0) next.held = control_step(cp, p.limits, s);
+  // the foot is loaded: the anti-slip layer has authority over Tb
+  bool loaded = s.foot_axial > cp.touchdown_load;
+  // the adaptive estimate learns only while the leg pushes (a toe dragging at liftoff is no limit)
+  bool pushing = loaded && s.leg_force > cp.touchdown_load;
+  if (cp.friction_adaptive) adaptive_update(cp, next.adaptive, pushing, s.foot_slip_speed, p.dt);
+  t.out.k_used = anti_slip_k(cp, next.adaptive);
+  t.out.tb = next.held.tb;
+  if (cp.anti_slip && loaded) {
+    if (state.step % p.bound_every == 0)
+      next.bounds = anti_slip_bounds(s.leg_length, s.leg_force, s.leg_angle - s.ground_angle, t.out.k_used);
+    t.out.tb = anti_slip_clip(next.held.tb, next.bounds, &t.out.clipped);
+  }
+  t.out.thrust = next.held.thrust;
+  ++next.step;
+  return t;
+}
+
+}  // namespace hop

@@ -1,0 +1,164 @@
+// feet.cpp: the three foot designs. Each foot's sensing comes from its own joint encoder.
+#include "model/feet.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "control/ground_angle.h"
+
+namespace hop {
+
+namespace {
+
+// a body at (x, y) rotated by angle
+dBodyID make_body(dWorldID w, double x, double y, double angle, double mass, double inertia) {
+  dBodyID b = dBodyCreate(w);
+  set_mass(b, mass, inertia);
+  dBodySetPosition(b, x, y, 0);
+  dMatrix3 R;
+  dRFromAxisAndAngle(R, 0, 0, 1, angle);
+  dBodySetRotation(b, R);
+  return b;
+}
+
+// hinge about -z so that the angle reads (body2 angle - body1 angle), limited to [lo, hi]
+dJointID make_hinge(dWorldID w, const SolverParams& sp, dBodyID b1, dBodyID b2, double x, double y, double lo,
+                    double hi) {
+  dJointID j = dJointCreateHinge(w, nullptr);
+  dJointAttach(j, b1, b2);
+  dJointSetHingeAnchor(j, x, y, 0);
+  dJointSetHingeAxis(j, 0, 0, -1);
+  dJointSetHingeParam(j, dParamLoStop, lo);
+  dJointSetHingeParam(j, dParamHiStop, hi);
+  dJointSetHingeParam(j, dParamStopERP, sp.joint_stop_erp);
+  dJointSetHingeParam(j, dParamStopCFM, sp.foot_stop_cfm);
+  return j;
+}
+
+HopperGeom& add_geom(HopperModel* m, dGeomID g, dBodyID b, PartKind kind, double ox, double oy) {
+  dGeomSetBody(g, b);
+  dGeomSetOffsetPosition(g, ox, oy, 0);
+  HopperGeom& hg = m->geoms[m->n_geoms++];
+  hg.geom = g;
+  hg.body = b;
+  hg.kind = kind;
+  hg.is_foot = true;
+  return hg;
+}
+
+// world point of local (lx, ly) in a frame at (x, y) rotated by a
+void rot(double x, double y, double a, double lx, double ly, double* ox, double* oy) {
+  *ox = x + std::cos(a) * lx - std::sin(a) * ly;
+  *oy = y + std::sin(a) * lx + std::cos(a) * ly;
+}
+
+}  // namespace
+
+void build_foot(dWorldID w, const FeetParams& f, const SolverParams& sp, double ax, double ay, double psi,
+                HopperModel* m) {
+  if (m->foot == 'A') {
+    // a block hanging from the ankle hinge; its top face at the ankle
+    const FootAParams& p = f.A;
+    double cx, cy;
+    rot(ax, ay, psi, -p.toe_ahead, -0.5 * p.height, &cx, &cy);
+    m->foot_body = make_body(w, cx, cy, psi, p.mass, p.mass * (p.length * p.length + p.height * p.height) / 12);
+    m->ankle = make_hinge(w, sp, m->lower, m->foot_body, ax, ay, -p.ankle_limit, p.ankle_limit);
+    m->joint_spring = p.ankle_spring;
+    m->joint_damping = p.ankle_damping;
+    m->joint_rest = 0;
+    m->joint_offset = 0;
+    add_geom(m, dCreateBox(nullptr, p.length, p.height, 0.1), m->foot_body, PartKind::block, 0, 0);
+  } else if (m->foot == 'B') {
+    // round heel fixed to the lower leg; probe hinged at the heel centre, sprung tip-down
+    const FootBParams& p = f.B;
+    double lower_ankle = m->ankle_in_lower_y;
+    add_geom(m, dCreateSphere(nullptr, p.heel_radius), m->lower, PartKind::heel, 0, lower_ankle - p.heel_radius);
+    double hx, hy;
+    rot(ax, ay, psi, 0, -p.heel_radius, &hx, &hy);
+    double a = psi + p.probe_rest, l = p.probe_length;
+    m->foot_body = make_body(w, hx + 0.5 * l * std::cos(a), hy + 0.5 * l * std::sin(a), a, p.probe_mass,
+                             p.probe_mass * l * l / 12);
+    m->ankle = make_hinge(w, sp, m->lower, m->foot_body, hx, hy, -p.probe_limit, p.probe_limit);
+    m->joint_spring = p.probe_spring;
+    m->joint_damping = p.probe_damping;
+    m->joint_rest = p.probe_rest;
+    m->joint_offset = p.probe_rest;
+    add_geom(m, dCreateSphere(nullptr, p.probe_radius), m->foot_body, PartKind::probe, 0.5 * l, 0);
+  } else {
+    // C: a round rubbery heel fixed to the lower leg (it bears the leg's load, as B's heel), and a
+    // foot carrying the slippery toe and the sole, hinged at the heel centre and sprung toe-down,
+    // hanging on the rope. The hinge at the heel centre means the leg force goes into the heel,
+    // whatever the leg tilt: the toe carries only the spring's torque over the foot length. (With
+    // the hinge at the ankle, 2 heel radii above the sole, the leg force crossed the sole up to
+    // ±5 cm from the ankle with the leg tilt, and the toe took a large share of the load.)
+    const FootCParams& p = f.C;
+    double d0 = -std::min(p.toe_preload, p.rope_limit);
+    double a = psi + d0, rh = p.heel_radius, len = p.length;
+    double lower_ankle = m->ankle_in_lower_y;
+    HopperGeom& heel =
+        add_geom(m, dCreateSphere(nullptr, rh), m->lower, PartKind::heel, p.heel_ahead, lower_ankle - rh);
+    heel.material.stiffness = p.heel_stiffness;
+    heel.material.damping = p.heel_damping;
+    double hx, hy;
+    rot(ax, ay, psi, p.heel_ahead, -rh, &hx, &hy);
+    double cx, cy;
+    rot(hx, hy, a, 0.5 * len, 0, &cx, &cy);
+    m->foot_body = make_body(w, cx, cy, a, p.mass, p.mass * len * len / 12);
+    m->ankle = make_hinge(w, sp, m->lower, m->foot_body, hx, hy, -p.rope_limit - d0, p.heel_limit - d0);
+    m->joint_spring = p.toe_spring;
+    m->joint_damping = p.toe_damping;
+    m->joint_rest = -p.toe_preload;
+    m->joint_offset = d0;
+    HopperGeom& toe = add_geom(m, dCreateSphere(nullptr, p.toe_radius), m->foot_body, PartKind::toe, 0.5 * len,
+                               -rh + p.toe_radius);
+    toe.material.mu_cap = p.toe_mu;
+    // sole between heel and toe, recessed by half a heel radius: it touches only a crest
+    double sole_len = std::max(len - rh - p.toe_radius, 0.01);
+    double sole_x = 0.5 * (rh - p.toe_radius);
+    add_geom(m, dCreateBox(nullptr, sole_len, p.sole_thickness, 0.1), m->foot_body, PartKind::sole, sole_x,
+             -0.5 * rh + 0.5 * p.sole_thickness);
+  }
+}
+
+double foot_joint_angle(const HopperModel& m) { return dJointGetHingeAngle(m.ankle) + m.joint_offset; }
+
+void apply_foot_springs(const HopperModel& m) {
+  double d = foot_joint_angle(m);
+  double rate = dBodyGetAngularVel(m.foot_body)[2] - dBodyGetAngularVel(m.lower)[2];
+  double tau = -m.joint_spring * (d - m.joint_rest) - m.joint_damping * rate;
+  dBodyAddTorque(m.foot_body, 0, 0, tau);
+  dBodyAddTorque(m.lower, 0, 0, -tau);
+}
+
+double foot_ground_angle(const HopperModel& m, const FeetParams& f, double leg_angle) {
+  double d = foot_joint_angle(m);
+  if (m.foot == 'B') return probe_ground_angle(leg_angle, d, f.B.heel_radius, f.B.probe_radius, f.B.probe_length);
+  return sole_ground_angle(leg_angle, d);
+}
+
+int foot_outline(const HopperModel& m, const FeetParams& f, double* xs, double* ys) {
+  const dReal* p = dBodyGetPosition(m.foot_body);
+  double a = body_angle(m.foot_body);
+  if (m.foot == 'A') {
+    double hx = 0.5 * f.A.length, hy = 0.5 * f.A.height;
+    const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
+    for (int k = 0; k < 4; ++k) rot(p[0], p[1], a, sx[k] * hx, sy[k] * hy, &xs[k], &ys[k]);
+    return 4;
+  }
+  if (m.foot == 'B') {
+    double l = f.B.probe_length;
+    ankle_point(m, &xs[0], &ys[0]);
+    rot(p[0], p[1], a, -0.5 * l, 0, &xs[1], &ys[1]);
+    rot(p[0], p[1], a, 0.5 * l, 0, &xs[2], &ys[2]);
+    return 3;
+  }
+  double l = f.C.length;
+  ankle_point(m, &xs[0], &ys[0]);
+  rot(p[0], p[1], a, -0.5 * l, 0, &xs[1], &ys[1]);
+  rot(p[0], p[1], a, 0.5 * l, -f.C.heel_radius + f.C.toe_radius, &xs[2], &ys[2]);
+  xs[3] = xs[0];
+  ys[3] = ys[0];
+  return 4;
+}
+
+}  // namespace hop

@@ -1,0 +1,23 @@
+// feet.h: feet A, B and C — their bodies, joint springs and their own ground-angle estimates.
+#pragma once
+
+#include <ode/ode.h>
+
+#include "model/hopper_model.h"
+
+namespace hop {
+
+/// Adds foot `m->foot` to the hopper below the ankle (ax, ay) with leg angle psi.
+void build_foot(dWorldID w, const FeetParams& f, const SolverParams& sp, double ax, double ay, double psi,
+                HopperModel* m);
+/// Deflection of the foot joint (A, C: foot angle minus leg angle; B: probe angle from the leg normal), rad.
+double foot_joint_angle(const HopperModel& m);
+/// Applies the foot joint's spring and damper torques (call every physics step).
+void apply_foot_springs(const HopperModel& m);
+/// The foot's own estimate of the ground slope (rad, uphill towards +x > 0), from its joint sensor
+/// and the leg angle — never from the terrain (the geometry: control/ground_angle.h).
+double foot_ground_angle(const HopperModel& m, const FeetParams& f, double leg_angle);
+/// Outline points of the foot for drawing (up to 4; returns the count).
+int foot_outline(const HopperModel& m, const FeetParams& f, double* xs, double* ys);
+
+}  // namespace hop

@@ -1,0 +1,145 @@
+// hopper_model.cpp: building the ODE hopper and keeping it in the plane.
+#include "model/hopper_model.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "model/feet.h"
+
+namespace hop {
+
+void set_mass(dBodyID b, double mass, double inertia) {
+  dMass m;
+  dMassSetZero(&m);
+  dMassSetParameters(&m, mass, 0, 0, 0, inertia, inertia, inertia, 0, 0, 0);
+  dBodySetMass(b, &m);
+}
+
+namespace {
+
+void place(dBodyID b, double x, double y, double angle) {
+  dBodySetPosition(b, x, y, 0);
+  dMatrix3 R;
+  dRFromAxisAndAngle(R, 0, 0, 1, angle);
+  dBodySetRotation(b, R);
+}
+
+}  // namespace
+
+double body_angle(dBodyID b) {
+  const dReal* R = dBodyGetRotation(b);
+  return std::atan2(R[4], R[0]);
+}
+
+void build_hopper(dWorldID w, const HopperParams& h, const FeetParams& f, const SolverParams& sp, char foot,
+                  const HopperPose& p, HopperModel* m) {
+  if (foot != 'A' && foot != 'B' && foot != 'C') throw std::invalid_argument("unknown foot design");
+  *m = HopperModel{};
+  m->foot = foot;
+  double ux = -std::sin(p.leg_angle), uy = std::cos(p.leg_angle);
+  double sphi = std::sin(p.body_pitch), cphi = std::cos(p.body_pitch);
+
+  // body: the balance arm, constrained to the plane
+  m->body = dBodyCreate(w);
+  set_mass(m->body, h.body_mass, h.body_inertia);
+  m->hip_in_body_y = -h.hip_offset;
+  place(m->body, p.hip_x - h.hip_offset * sphi, p.hip_y + h.hip_offset * cphi, p.body_pitch);
+  m->plane = dJointCreatePlane2D(w, nullptr);
+  dJointAttach(m->plane, m->body, nullptr);
+
+  // upper leg (hip hinge) and lower leg (slider), split by lower_leg_fraction
+  double fl = h.lower_leg_fraction;
+  double cu = 0.3 * h.leg_rest_length, cl = 0.2 * h.leg_rest_length;
+  m->hip_in_upper_y = cu;
+  m->ankle_in_lower_y = -cl;
+  m->upper = dBodyCreate(w);
+  set_mass(m->upper, h.leg_mass * (1 - fl), h.leg_inertia * (1 - fl));
+  place(m->upper, p.hip_x - cu * ux, p.hip_y - cu * uy, p.leg_angle);
+  double ax = p.hip_x - h.leg_rest_length * ux, ay = p.hip_y - h.leg_rest_length * uy;
+  m->lower = dBodyCreate(w);
+  set_mass(m->lower, h.leg_mass * fl, h.leg_inertia * fl);
+  place(m->lower, ax + cl * ux, ay + cl * uy, p.leg_angle);
+
+  m->hip = dJointCreateHinge(w, nullptr);
+  dJointAttach(m->hip, m->body, m->upper);
+  dJointSetHingeAnchor(m->hip, p.hip_x, p.hip_y, 0);
+  dJointSetHingeAxis(m->hip, 0, 0, 1);
+
+  // slider position = extension beyond full length (<= 0): stops at full extension and compression
+  m->slider = dJointCreateSlider(w, nullptr);
+  dJointAttach(m->slider, m->upper, m->lower);
+  dJointSetSliderAxis(m->slider, ux, uy, 0);
+  dJointSetSliderParam(m->slider, dParamLoStop, -h.leg_travel);
+  dJointSetSliderParam(m->slider, dParamHiStop, 0.0);
+  dJointSetSliderParam(m->slider, dParamStopERP, sp.joint_stop_erp);
+  dJointSetSliderParam(m->slider, dParamStopCFM, sp.leg_stop_cfm);
+  dJointSetSliderParam(m->slider, dParamBounce, 0.0);
+
+  // arm collision box on the body
+  HopperGeom& arm = m->geoms[m->n_geoms++];
+  arm.geom = dCreateBox(nullptr, h.arm_length, h.arm_thickness, 0.1);
+  dGeomSetBody(arm.geom, m->body);
+  arm.body = m->body;
+  arm.kind = PartKind::arm;
+
+  build_foot(w, f, sp, ax, ay, p.leg_angle, m);
+
+  // every body starts with the same velocity
+  dBodyID bodies[] = {m->body, m->upper, m->lower, m->foot_body};
+  for (dBodyID b : bodies)
+    if (b) dBodySetLinearVel(b, p.vx, p.vy, 0);
+}
+
+void remove_drift(const HopperModel& m) {
+  dBodyID bodies[] = {m.body, m.upper, m.lower, m.foot_body};
+  for (dBodyID b : bodies) {
+    if (!b) continue;
+    const dReal* p = dBodyGetPosition(b);
+    const dReal* v = dBodyGetLinearVel(b);
+    const dReal* wv = dBodyGetAngularVel(b);
+    double a = body_angle(b);
+    dBodySetPosition(b, p[0], p[1], 0);
+    dBodySetLinearVel(b, v[0], v[1], 0);
+    dBodySetAngularVel(b, 0, 0, wv[2]);
+    dMatrix3 R;
+    dRFromAxisAndAngle(R, 0, 0, 1, a);
+    dBodySetRotation(b, R);
+  }
+}
+
+void translate_hopper(const HopperModel& m, double dx, double dy) {
+  dBodyID bodies[] = {m.body, m.upper, m.lower, m.foot_body};
+  for (dBodyID b : bodies) {
+    if (!b) continue;
+    const dReal* p = dBodyGetPosition(b);
+    dBodySetPosition(b, p[0] + dx, p[1] + dy, 0);
+  }
+}
+
+double lowest_foot_point(const HopperModel& m) {
+  double low = 1e300;
+  for (int i = 0; i < m.n_geoms; ++i) {
+    const HopperGeom& g = m.geoms[i];
+    if (!g.is_foot) continue;
+    dReal aabb[6];
+    dGeomGetAABB(g.geom, aabb);
+    low = std::fmin(low, aabb[2]);
+  }
+  return low;
+}
+
+void hip_point(const HopperModel& m, double* x, double* y) {
+  dVector3 r;
+  dBodyGetRelPointPos(m.body, 0, m.hip_in_body_y, 0, r);
+  *x = r[0];
+  *y = r[1];
+}
+
+void ankle_point(const HopperModel& m, double* x, double* y) {
+  dVector3 r;
+  dBodyGetRelPointPos(m.lower, 0, m.ankle_in_lower_y, 0, r);
+  *x = r[0];
+  *y = r[1];
+}
+
+}  // namespace hop

@@ -1,0 +1,75 @@
+// hopper_model.h: the planar hopper as ODE bodies, joints and collision geoms.
+//
+// Bodies: the body (balance arm, root, Plane2D), the upper leg (z hinge at the hip), the lower leg
+// (slider along the leg axis, hard stops at full extension and full compression) and the foot's
+// bodies (feet.h). Angles counter-clockwise about +z; a leg-frame body's local +y is the leg axis
+// u (ankle -> hip) and local +x the leg normal s (forward when the leg is vertical).
+#pragma once
+
+#include <ode/ode.h>
+
+#include "model/contact.h"
+#include "model/params.h"
+
+namespace hop {
+
+/// What a collision geom is, for bookkeeping (forces per foot part, arm touches).
+enum class PartKind : unsigned char { arm, heel, toe, sole, block, probe };
+
+/// One collision geom of the hopper.
+struct HopperGeom {
+  dGeomID geom = nullptr;
+  dBodyID body = nullptr;
+  PartKind kind = PartKind::arm;
+  PartMaterial material;
+  bool is_foot = false;
+};
+
+/// Where and how the hopper starts.
+struct HopperPose {
+  double hip_x = 0, hip_y = 1.2;  ///< m
+  double body_pitch = 0;          ///< rad
+  double leg_angle = 0;           ///< rad from vertical
+  double vx = 0, vy = 0;          ///< m/s, every body
+};
+
+constexpr int kMaxHopperGeoms = 6;
+
+/// The built hopper: ODE handles (owned by the world) plus the geometry the sensors need.
+struct HopperModel {
+  char foot = 'C';
+  dBodyID body = nullptr, upper = nullptr, lower = nullptr;
+  dBodyID foot_body = nullptr;  ///< A: block, B: probe, C: foot
+  dJointID plane = nullptr, hip = nullptr, slider = nullptr, ankle = nullptr;
+  HopperGeom geoms[kMaxHopperGeoms];
+  int n_geoms = 0;
+  double hip_in_body_y = -0.4;  ///< hip in the body frame (0, this)
+  double hip_in_upper_y = 0.3;  ///< hip in the upper-leg frame (0, this)
+  double ankle_in_lower_y = -0.2;  ///< ankle in the lower-leg frame (0, this)
+  // foot joint spring (A: ankle, B: probe, C: ankle)
+  double joint_spring = 0, joint_damping = 0, joint_rest = 0;
+  double joint_offset = 0;  ///< rad, foot joint deflection when the hinge angle reads 0
+};
+
+/// Builds the hopper with foot `foot` ('A', 'B', 'C') at pose `p` in world w.
+/// Geoms are created in no space. Throws std::invalid_argument on an unknown foot.
+void build_hopper(dWorldID w, const HopperParams& h, const FeetParams& f, const SolverParams& sp, char foot,
+                  const HopperPose& p, HopperModel* m);
+
+/// Planar angle of a body about z, rad.
+double body_angle(dBodyID b);
+/// Removes out-of-plane drift from every hopper body (z, vz, rotation and spin about x and y).
+void remove_drift(const HopperModel& m);
+/// Moves every hopper body by (dx, dy) (joints follow).
+void translate_hopper(const HopperModel& m, double dx, double dy);
+/// Lowest point of the hopper's foot geoms, m.
+double lowest_foot_point(const HopperModel& m);
+/// Hip and ankle in world coordinates.
+void hip_point(const HopperModel& m, double* x, double* y);
+void ankle_point(const HopperModel& m, double* x, double* y);
+
+/// Gives body b a point mass with the same rotational inertia about every axis (only z matters
+/// in the plane).
+void set_mass(dBodyID b, double mass, double inertia);
+
+}  // namespace hop

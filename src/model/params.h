@@ -1,0 +1,99 @@
+// model/params.h: [hopper] and [feet.A|B|C] — the mechanics of the hopper, never run state.
+//
+// Axes: x forward, y up, z out of the plane; angles counter-clockwise positive about +z.
+// Every field is a config key; its range and doc are in the key table (src/config/keys_hopper.cpp).
+#pragma once
+
+namespace hop {
+
+/// The hopper's mechanics ([hopper]).
+struct HopperParams {
+  double body_mass = 10.0;       ///< kg, balance arm (body, the reaction mass)
+  double body_inertia = 10.0;    ///< kg·m², body about z
+  double arm_length = 1.6;       ///< m, collision length of the balance arm (thin box)
+  double arm_thickness = 0.06;   ///< m, collision thickness of the arm
+  double leg_mass = 1.0;         ///< kg, whole leg (upper + lower)
+  double leg_inertia = 1.0;      ///< kg·m², whole leg about its centre
+  double lower_leg_fraction = 0.3;  ///< 1, share of leg mass and inertia in the sliding lower leg
+  double leg_rest_length = 1.0;  ///< m, hip to ankle at full extension (hard stop)
+  double leg_travel = 0.3;       ///< m, spring travel from full extension to the lower hard stop
+  double leg_spring = 1000.0;    ///< N/m, leg spring
+  double leg_damping = 2.0;      ///< N·s/m, viscous damping of the leg slider
+  double leg_bumper_travel = 0.0;     ///< m, last part of the travel where a rubber bumper engages (0 = none)
+  double leg_bumper_stiffness = 1e4;  ///< N/m, bumper stiffness
+  double leg_bumper_damping = 100.0;  ///< N·s/m, bumper damping (only while compressing it)
+  double hip_offset = 0.4;       ///< m, hip below the body's centre of mass
+  double max_hip_torque = 200.0; ///< N·m, balance actuator limit |Tb|
+  double max_thrust = 800.0;     ///< N, hop actuator limit |Fh| beyond the spring
+  double start_height = 0.05;    ///< m, foot clearance above the ground at the start
+};
+
+/// Foot A: a block on an ankle hinge with a rotational spring; ground angle from the ankle deflection.
+struct FootAParams {
+  double length = 0.20;        ///< m, block length along the sole
+  double height = 0.04;        ///< m, block height
+  double mass = 0.1;           ///< kg
+  double ankle_spring = 8.0;   ///< N·m/rad, rotational spring at the ankle
+  double ankle_damping = 0.05; ///< N·m·s/rad
+  double ankle_limit = 0.6;    ///< rad, ankle hinge stops at ± this
+  double toe_ahead = 0.04;     ///< m, ankle ahead of the block centre (negative = behind)
+};
+
+/// Foot B: a round load-bearing heel and a passive sprung ground-angle probe ahead of it.
+struct FootBParams {
+  double heel_radius = 0.05;   ///< m, heel sphere radius (fixed to the lower leg)
+  double probe_length = 0.25;  ///< m, heel centre to probe tip
+  double probe_radius = 0.01;  ///< m, probe tip radius
+  double probe_mass = 0.02;    ///< kg
+  double probe_spring = 0.6;   ///< N·m/rad, spring pushing the probe down
+  double probe_damping = 0.005;  ///< N·m·s/rad
+  double probe_rest = -0.4;    ///< rad, probe rest angle below the sole line (negative = tip down)
+  // 0.8: the probe's up-stop (rest + 0.8 = 0.4 rad above the leg normal) must clear the slopes the
+  // probe meets. With 0.6 the probe hit its stop on grades above ~15 deg plus the leg tilt, became a
+  // rigid strut 25 cm ahead of the heel and threw the hopper back down every ascent of the feet
+  // scenario (B 10 m against A 31 m in 30 s); with 0.8 it climbs them (28.5 m, seed 7, 200 terrains).
+  // 1.0 (0.6 rad above the leg normal): on the 20-28 deg hills of feet-bumper the 0.8 stop was reached
+  // again at the foot of 28 deg ramps and B bounced back down (terrain 94, seed 7: 5.9 m in 30 s);
+  // with 1.0 B's mean speed there is 0.907 m/s against 0.754 (seed 7, 100 terrains), and on the feet
+  // scenario's 14-23 deg hills nothing changes (0.952 m/s either way).
+  double probe_limit = 1.0;    ///< rad, probe hinge stops at rest ± this
+};
+
+/// Foot C: sprung toe, rubbery heel, slippery toe, crest-sensing sole and an anti-extension rope.
+struct FootCParams {
+  double length = 0.22;          ///< m, heel centre to toe centre
+  double heel_radius = 0.04;     ///< m
+  double toe_radius = 0.015;     ///< m
+  double mass = 0.1;             ///< kg
+  double heel_ahead = 0.0;       ///< m, heel centre (the foot hinge) ahead of the leg axis (negative = behind)
+  double heel_stiffness = 4.0e4; ///< N/m, rubbery heel (in series with the ground)
+  double heel_damping = 600.0;   ///< N·s/m, heel damping (in series with the ground)
+  double toe_mu = 0.2;           ///< 1, toe friction K (min with the ground's mu)
+  double toe_spring = 6.0;       ///< N·m/rad, ankle spring pushing the toe down
+  double toe_damping = 0.05;     ///< N·m·s/rad
+  double toe_preload = 0.3;      ///< rad, spring rest angle, toe down from the leg normal
+  double rope_limit = 0.45;      ///< rad, the rope stops the toe going further down than this
+  // toe-up stop 0.8 rad (was 0.6): late in an ascent stance the hip passes over the flat foot and the
+  // hinge opens toe-up; on 20-28 deg grades it reached 0.6, the heel levered up onto the slippery toe
+  // and the hopper pitched back (replay of feet-bumper terrain 4, seed 7). Falls of C, seed 7, 200
+  // terrains: feet scenario 9 (0.6) / 4 (0.8) / 4 (1.0); feet-bumper 103 / 45 / 44.
+  double heel_limit = 0.8;       ///< rad, toe-up hard stop
+  double sole_thickness = 0.01;  ///< m, crest-sensing sole box between heel and toe
+};
+
+/// Solver constants of the hopper's joints and contacts (config keys sim.*).
+struct SolverParams {
+  double joint_stop_erp = 0.3;     ///< 1, error reduction of the leg-slider and foot-hinge stops
+  double leg_stop_cfm = 1e-7;      ///< constraint force mixing of the leg-slider stops (softness)
+  double foot_stop_cfm = 1e-6;     ///< constraint force mixing of the foot-hinge stops
+  double bounce_min_speed = 0.05;  ///< m/s, contacts slower than this do not bounce (restitution off)
+};
+
+/// The three feet ([feet.A], [feet.B], [feet.C]).
+struct FeetParams {
+  FootAParams A;
+  FootBParams B;
+  FootCParams C;
+};
+
+}  // namespace hop

@@ -1,0 +1,184 @@
+// terrain_collider.cpp: sphere/box vs polyline, exact segment indices, as an ODE geom class.
+#include "model/terrain_collider.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hop {
+
+namespace {
+
+int g_class = -1;  // written once in register_terrain_geom_class, read-only afterwards
+
+struct TerrainGeomData {
+  const Terrain* terrain;
+};
+
+dContactGeom* at(dContactGeom* c, int i, int skip) {
+  return reinterpret_cast<dContactGeom*>(reinterpret_cast<char*>(c) + static_cast<std::ptrdiff_t>(i) * skip);
+}
+
+void put(dContactGeom* c, double px, double py, double nx, double ny, double depth, int seg) {
+  c->pos[0] = px; c->pos[1] = py; c->pos[2] = 0; c->pos[3] = 0;
+  c->normal[0] = nx; c->normal[1] = ny; c->normal[2] = 0; c->normal[3] = 0;
+  c->depth = depth;
+  c->g1 = nullptr; c->g2 = nullptr;
+  c->side1 = seg; c->side2 = seg;
+}
+
+// unit upward normal of segment s
+void seg_normal(const Segment& s, double* nx, double* ny) {
+  double dx = s.x1 - s.x0, dy = s.y1 - s.y0, l = std::sqrt(dx * dx + dy * dy);
+  *nx = -dy / l; *ny = dx / l;
+}
+
+// first segment index whose x1 > x (clamped), as terrain.h's segment_index_at
+int first_seg(const Terrain& t, double x) { return segment_index_at(t, x); }
+
+// ODE callbacks: the terrain geom is o1, the other geom o2; normals point from o2 into o1
+int collide_with(dGeomID o1, dGeomID o2, int flags, dContactGeom* contact, int skip) {
+  const Terrain& t = *static_cast<TerrainGeomData*>(dGeomGetClassData(o1))->terrain;
+  int max = flags & 0xffff;
+  int cls = dGeomGetClass(o2);
+  const dReal* p = dGeomGetPosition(o2);
+  int n = 0;
+  if (cls == dSphereClass) {
+    n = collide_sphere_polyline(t, p[0], p[1], dGeomSphereGetRadius(o2), max, contact, skip);
+  } else if (cls == dBoxClass) {
+    const dReal* R = dGeomGetRotation(o2);
+    dVector3 len;
+    dGeomBoxGetLengths(o2, len);
+    double angle = std::atan2(R[4], R[0]);  // rotation of the box x axis in the plane
+    n = collide_box_polyline(t, p[0], p[1], angle, 0.5 * len[0], 0.5 * len[1], max, contact, skip);
+  }
+  for (int i = 0; i < n; ++i) {
+    dContactGeom* c = at(contact, i, skip);
+    c->normal[0] = -c->normal[0];
+    c->normal[1] = -c->normal[1];
+    c->g1 = o1;
+    c->g2 = o2;
+  }
+  return n;
+}
+
+dColliderFn* get_collider(int num) {
+  return (num == dSphereClass || num == dBoxClass) ? &collide_with : nullptr;
+}
+
+void terrain_aabb(dGeomID g, dReal aabb[6]) {
+  const Terrain& t = *static_cast<TerrainGeomData*>(dGeomGetClassData(g))->terrain;
+  double ylo = 0, yhi = 0;
+  for (std::size_t i = 0; i < t.segments.size(); ++i) {
+    const Segment& s = t.segments[i];
+    if (i == 0) ylo = yhi = s.y0;
+    ylo = std::min({ylo, s.y0, s.y1});
+    yhi = std::max({yhi, s.y0, s.y1});
+  }
+  aabb[0] = -dInfinity; aabb[1] = dInfinity;  // extended beyond both ends
+  aabb[2] = -dInfinity; aabb[3] = yhi;
+  aabb[4] = -dInfinity; aabb[5] = dInfinity;
+}
+
+}  // namespace
+
+void register_terrain_geom_class() {
+  if (g_class >= 0) return;
+  dGeomClass c;
+  c.bytes = sizeof(TerrainGeomData);
+  c.collider = &get_collider;
+  c.aabb = &terrain_aabb;
+  c.aabb_test = nullptr;
+  c.dtor = nullptr;
+  g_class = dCreateGeomClass(&c);
+}
+
+int terrain_geom_class() { return g_class; }
+
+dGeomID create_terrain_geom(const Terrain* terrain) {
+  dGeomID g = dCreateGeom(g_class);
+  static_cast<TerrainGeomData*>(dGeomGetClassData(g))->terrain = terrain;
+  return g;
+}
+
+int collide_sphere_polyline(const Terrain& t, double cx, double cy, double r, int max, dContactGeom* out,
+                            int skip) {
+  if (t.segments.empty() || max <= 0) return 0;
+  int i0 = first_seg(t, cx - r), i1 = first_seg(t, cx + r);
+  int n = 0;
+  // best clamped (vertex or end) contact, used only when no segment interior touches
+  double best_d = r, bx = 0, by = 0, bnx = 0, bny = 1;
+  int bseg = -1;
+  int last = static_cast<int>(t.segments.size()) - 1;
+  for (int i = i0; i <= i1; ++i) {
+    const Segment& s = t.segments[static_cast<std::size_t>(i)];
+    double dx = s.x1 - s.x0, dy = s.y1 - s.y0;
+    double u = ((cx - s.x0) * dx + (cy - s.y0) * dy) / (dx * dx + dy * dy);
+    // the first and last segments extend beyond the profile
+    bool clamped = false;
+    if (u < 0 && i > 0) { u = 0; clamped = true; }
+    if (u > 1 && i < last) { u = 1; clamped = true; }
+    double qx = s.x0 + u * dx, qy = s.y0 + u * dy;
+    double ex = cx - qx, ey = cy - qy, d = std::sqrt(ex * ex + ey * ey);
+    double nx, ny;
+    seg_normal(s, &nx, &ny);
+    if (ex * nx + ey * ny < 0) d = -d;  // centre below the line: deep penetration
+    if (d >= r) continue;
+    if (!clamped) {
+      if (n < max) put(at(out, n++, skip), qx, qy, nx, ny, r - d, i);
+    } else if (d < best_d) {
+      best_d = d;
+      bx = qx; by = qy;
+      if (d > 1e-12) { bnx = ex / d; bny = ey / d; } else { bnx = nx; bny = ny; }
+      bseg = i;
+    }
+  }
+  if (n == 0 && bseg >= 0) put(at(out, n++, skip), bx, by, bnx, bny, r - best_d, bseg);
+  return n;
+}
+
+int collide_box_polyline(const Terrain& t, double cx, double cy, double angle, double hx, double hy, int max,
+                         dContactGeom* out, int skip) {
+  if (t.segments.empty() || max <= 0) return 0;
+  double c = std::cos(angle), s = std::sin(angle);
+  double px[4], py[4];
+  const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
+  double xmin = cx, xmax = cx;
+  for (int k = 0; k < 4; ++k) {
+    px[k] = cx + c * sx[k] * hx - s * sy[k] * hy;
+    py[k] = cy + s * sx[k] * hx + c * sy[k] * hy;
+    xmin = std::min(xmin, px[k]);
+    xmax = std::max(xmax, px[k]);
+  }
+  int n = 0;
+  // box corners below the segment under them
+  for (int k = 0; k < 4 && n < max; ++k) {
+    int i = first_seg(t, px[k]);
+    const Segment& g = t.segments[static_cast<std::size_t>(i)];
+    double nx, ny;
+    seg_normal(g, &nx, &ny);
+    double d = (px[k] - g.x0) * nx + (py[k] - g.y0) * ny;
+    if (d < 0) put(at(out, n++, skip), px[k], py[k], nx, ny, -d, i);
+  }
+  // profile vertices (crests) inside the box
+  int i0 = first_seg(t, xmin), i1 = first_seg(t, xmax);
+  for (int i = i0 + 1; i <= i1 && n < max; ++i) {
+    const Segment& a = t.segments[static_cast<std::size_t>(i - 1)];
+    const Segment& b = t.segments[static_cast<std::size_t>(i)];
+    double vx = b.x0, vy = b.y0;
+    double lx = c * (vx - cx) + s * (vy - cy), ly = -s * (vx - cx) + c * (vy - cy);
+    if (std::fabs(lx) >= hx || std::fabs(ly) >= hy) continue;
+    double ax, ay, bx, by;
+    seg_normal(a, &ax, &ay);
+    seg_normal(b, &bx, &by);
+    if (ax * (b.x1 - b.x0) + ay * (b.y1 - b.y0) > 0) continue;  // concave vertex: corners handle it
+    double nx = ax + bx, ny = ay + by, l = std::sqrt(nx * nx + ny * ny);
+    nx /= l; ny /= l;
+    double lowest = 1e300;  // support of the box against -n
+    for (int k = 0; k < 4; ++k) lowest = std::min(lowest, px[k] * nx + py[k] * ny);
+    double depth = vx * nx + vy * ny - lowest;
+    if (depth > 0) put(at(out, n++, skip), vx, vy, nx, ny, depth, i);
+  }
+  return n;
+}
+
+}  // namespace hop

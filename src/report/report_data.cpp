@@ -1,0 +1,253 @@
+// report_data.cpp: reading a batch directory for the page, and choosing its sample runs.
+#include "report/report_html.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+#include <nlohmann/json.hpp>
+
+#include "config/config.h"
+#include "eval/csv.h"
+#include "eval/summary.h"
+#include "report/svg_chart.h"
+#include "terrain/terrain_io.h"
+#include "util/units.h"
+
+namespace hop {
+
+namespace {
+
+
+bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// rows of summary.csv / comparisons.csv through the evaluator's row parsers; false on any error
+template <class Row, class Parse>
+bool read_rows(const std::string& path, const std::string& header, Parse parse, std::vector<Row>& out,
+               std::string& error) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line) || line + "\n" != header) {
+    error = path + ": unexpected header";
+    return false;
+  }
+  int n = 1;
+  try {
+    while (std::getline(in, line)) {
+      ++n;
+      if (line.empty()) continue;
+      out.push_back(parse(line, path + ":" + std::to_string(n)));
+    }
+  } catch (const std::exception& e) {
+    error = e.what();
+    out.clear();
+    return false;
+  }
+  return true;
+}
+
+// a manifest value as shown on the page
+std::string json_value(const nlohmann::json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
+  if (v.is_number_integer() || v.is_number_unsigned()) return v.dump();
+  if (v.is_number_float()) {
+    double d = v.get<double>();
+    return std::fabs(d) >= 1000 ? fmt_fixed(d, 0) : fmt_sig(d, 4);
+  }
+  if (v.is_null()) return "\xE2\x80\x93";
+  return v.dump();
+}
+
+void read_manifest(const std::string& dir, ReportData& d) {
+  const std::string path = dir + "/manifest.json";
+  if (!exists(path)) {
+    d.warnings.push_back("manifest.json: missing");
+    return;
+  }
+  nlohmann::json m = nlohmann::json::parse(slurp(path), nullptr, false);
+  if (m.is_discarded() || !m.is_object()) {
+    d.warnings.push_back("manifest.json: not valid JSON");
+    return;
+  }
+  // (manifest key, label) in display order
+  static const std::pair<const char*, const char*> kKeys[] = {
+      {"version", "version"},
+      {"git_commit", "commit"},
+      {"seed", "seed"},
+      {"runs_total", "runs"},
+      {"runs_done", "runs done"},
+      {"shard", "shard"},
+      {"threads", "threads"},
+      {"wall_seconds", "wall time (s)"},
+      {"cpu_seconds", "CPU time (s)"},
+      {"simulated_seconds", "simulated (s)"},
+      {"physics_steps", "physics steps"},
+      {"steps_per_second", "steps per second"},
+      {"peak_rss_mb", "peak memory (MB)"},
+      {"start_time", "started"},
+      {"end_time", "finished"},
+      {"complete", "complete"},
+      {"config_hash", "config hash"},
+      {"terrain_set_hash", "terrain-set hash"},
+  };
+  for (const auto& [key, label] : kKeys)
+    if (m.contains(key)) d.facts.emplace_back(label, json_value(m[key]));
+}
+
+}  // namespace
+
+
+// --- reading ------------------------------------------------------------------------------------
+
+ReportData read_report_data(const std::string& dir) {
+  ReportData d;
+  read_manifest(dir, d);
+  const std::string cfg_path = dir + "/config.toml";
+  double alpha = EvalParams{}.alpha;
+  if (exists(cfg_path)) {
+    d.config_toml = slurp(cfg_path);
+    try {
+      alpha = load_config(cfg_path).eval.alpha;
+    } catch (const std::exception& e) {
+      d.warnings.push_back(std::string("config.toml: ") + e.what());
+    }
+  }
+  d.runs = read_runs_csv(dir + "/runs.csv");  // required: throws CsvError
+  if (exists(dir + "/strides.csv")) {
+    try {
+      d.strides = read_strides_csv(dir + "/strides.csv");
+    } catch (const std::exception& e) {
+      d.warnings.push_back(e.what());
+    }
+  }
+  // published statistics when present, else computed from runs.csv the same way
+  std::string err;
+  if (!exists(dir + "/summary.csv") ||
+      !read_rows<SummaryRow>(dir + "/summary.csv", summary_csv_header(), parse_summary_row, d.summary, err)) {
+    if (!err.empty()) d.warnings.push_back(err + " (recomputed from runs.csv)");
+    d.summary = summarize(d.runs);
+  }
+  err.clear();
+  if (!exists(dir + "/comparisons.csv") ||
+      !read_rows<ComparisonRow>(dir + "/comparisons.csv", comparisons_csv_header(), parse_comparison_row,
+                                d.comparisons, err)) {
+    if (!err.empty()) d.warnings.push_back(err + " (recomputed from runs.csv)");
+    d.comparisons = compare_pairs(d.runs, alpha);
+  }
+  // fall sites on the terrain profiles of the falls
+  std::map<int, Terrain> terrains;
+  std::set<int> unreadable;
+  for (const RunRow& r : d.runs) {
+    if (!is_fall(r) || !std::isfinite(r.fall_x_m) || unreadable.count(r.terrain)) continue;
+    auto it = terrains.find(r.terrain);
+    if (it == terrains.end()) {
+      const std::string path = dir + "/terrains/" + terrain_file_name(r.terrain);
+      try {
+        it = terrains.emplace(r.terrain, read_terrain_file(path, r.terrain)).first;
+      } catch (const std::exception& e) {
+        unreadable.insert(r.terrain);
+        d.warnings.push_back(std::string("fall sites: ") + e.what());
+        continue;
+      }
+    }
+    const Terrain& t = it->second;
+    if (t.segments.empty()) continue;
+    FallSite f;
+    f.terrain = r.terrain;
+    f.terrain_class = r.terrain_class;
+    f.foot = r.foot;
+    f.variant = r.variant;
+    f.cause = r.fall_cause;
+    f.x_m = r.fall_x_m;
+    f.slope_deg = ground_slope_at(t, r.fall_x_m) * 180.0 / kPi;
+    f.mu_s = t.segments[static_cast<std::size_t>(segment_index_at(t, r.fall_x_m))].material.mu_s;
+    d.fall_sites.push_back(f);
+  }
+  return d;
+}
+
+// --- choosing sample runs -----------------------------------------------------------------------
+
+std::vector<RunRow> pick_strobe_runs(const std::vector<RunRow>& runs, int n) {
+  std::vector<RunRow> out;
+  if (n <= 0) return out;
+  // tiers: falls, sim errors, the rest; within a tier, round robin over the feet
+  auto tier = [](const RunRow& r) { return is_fall(r) ? 0 : is_sim_error(r) ? 1 : 2; };
+  for (int t = 0; t < 3 && static_cast<int>(out.size()) < n; ++t) {
+    std::map<std::string, std::vector<const RunRow*>> by_foot;
+    for (const RunRow& r : runs)
+      if (tier(r) == t) by_foot[r.foot].push_back(&r);
+    for (std::size_t k = 0; static_cast<int>(out.size()) < n; ++k) {
+      bool any = false;
+      for (auto& [foot, list] : by_foot) {
+        if (k >= list.size()) continue;
+        any = true;
+        if (static_cast<int>(out.size()) < n) out.push_back(*list[k]);
+      }
+      if (!any) break;
+    }
+  }
+  return out;
+}
+
+std::vector<ReturnMapPick> pick_return_map_runs(const std::vector<RunRow>& runs,
+                                                const std::vector<StrideRow>& strides) {
+  std::map<std::tuple<int, std::string, std::string>, int> count;
+  for (const StrideRow& s : strides) ++count[{s.terrain, s.foot, s.variant}];
+  std::map<std::string, std::vector<const RunRow*>> by_foot;
+  for (const RunRow& r : runs)
+    if (count[{r.terrain, r.foot, r.variant}] >= 3) by_foot[r.foot].push_back(&r);
+  auto cv = [](const RunRow* r) { return std::isfinite(r->stride_cv) ? r->stride_cv : 1e300; };
+  std::vector<ReturnMapPick> out;
+  for (auto& [foot, list] : by_foot) {
+    // most regular: periodic with the smallest CV, else the smallest CV
+    const RunRow* regular = nullptr;
+    for (const RunRow* r : list)
+      if (r->stride_period > 0 && (!regular || cv(r) < cv(regular))) regular = r;
+    std::string regular_kind = "periodic";
+    if (!regular) {
+      regular_kind = "most regular";
+      for (const RunRow* r : list)
+        if (!regular || cv(r) < cv(regular)) regular = r;
+    }
+    // least regular: chaotic with the largest exponent, else aperiodic or any with the largest CV
+    const RunRow* wild = nullptr;
+    std::string wild_kind = "chaotic";
+    for (const RunRow* r : list)
+      if (r != regular && r->chaotic == 1 &&
+          (!wild || std::isfinite(r->stride_lyapunov) > std::isfinite(wild->stride_lyapunov) ||
+           r->stride_lyapunov > wild->stride_lyapunov))
+        wild = r;
+    auto larger_cv = [&](const RunRow* r, const RunRow* w) {
+      double a = std::isfinite(r->stride_cv) ? r->stride_cv : -1, b = std::isfinite(w->stride_cv) ? w->stride_cv : -1;
+      return a > b;
+    };
+    if (!wild) {
+      wild_kind = "aperiodic";
+      for (const RunRow* r : list)
+        if (r != regular && r->stride_period == 0 && (!wild || larger_cv(r, wild))) wild = r;
+    }
+    if (!wild) {
+      wild_kind = "least regular";
+      for (const RunRow* r : list)
+        if (r != regular && (!wild || larger_cv(r, wild))) wild = r;
+    }
+    if (regular) out.push_back(ReturnMapPick{*regular, regular_kind});
+    if (wild) out.push_back(ReturnMapPick{*wild, wild_kind});
+  }
+  return out;
+}
+
+}  // namespace hop

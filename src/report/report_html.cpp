@@ -1,0 +1,516 @@
+// report_html.cpp: report.html — the page and its sections, drawn from ReportData.
+#include "report/report_html.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+#include <nlohmann/json.hpp>
+
+#include "config/config.h"
+#include "eval/csv.h"
+#include "eval/summary.h"
+#include "report/svg_chart.h"
+#include "terrain/terrain_io.h"
+
+namespace hop {
+
+namespace {
+
+std::string label_of(const RunRow& r) { return run_label(r.foot, r.variant); }
+
+// the (foot, variant) labels of a batch: feet sorted, variants in order of first appearance
+struct Label {
+  std::string foot, variant;
+  int variant_index = 0;
+  std::string text() const { return run_label(foot, variant); }
+  BarStyle style() const { return BarStyle{foot, variant_index}; }
+};
+
+std::vector<std::string> variants_of(const std::vector<RunRow>& runs) {
+  std::vector<std::string> v;
+  for (const RunRow& r : runs)
+    if (std::find(v.begin(), v.end(), r.variant) == v.end()) v.push_back(r.variant);
+  return v;
+}
+
+std::vector<Label> labels_of(const std::vector<RunRow>& runs) {
+  std::vector<std::string> variants = variants_of(runs);
+  std::set<std::string> feet;
+  for (const RunRow& r : runs) feet.insert(r.foot);
+  std::set<std::pair<std::string, std::string>> present;
+  for (const RunRow& r : runs) present.insert({r.foot, r.variant});
+  std::vector<Label> out;
+  for (const std::string& f : feet)
+    for (std::size_t i = 0; i < variants.size(); ++i)
+      if (present.count({f, variants[i]})) out.push_back(Label{f, variants[i], static_cast<int>(i)});
+  return out;
+}
+
+std::vector<LegendItem> label_legend(const std::vector<Label>& labels) {
+  std::vector<LegendItem> items;
+  for (const Label& l : labels) {
+    LegendItem it;
+    it.label = l.text();
+    it.kind = LegendItem::Kind::swatch;
+    it.bar = l.style();
+    items.push_back(it);
+  }
+  return items;
+}
+
+const SummaryRow* find_summary(const std::vector<SummaryRow>& rows, const std::string& foot,
+                               const std::string& variant, const std::string& cls) {
+  for (const SummaryRow& s : rows)
+    if (s.foot == foot && s.variant == variant && s.terrain_class == cls) return &s;
+  return nullptr;
+}
+
+std::string pct(double v, int decimals = 1) { return std::isfinite(v) ? fmt_fixed(100 * v, decimals) + " %" : "\xE2\x80\x93"; }
+
+std::string terrain_name(int i) {
+  char b[32];
+  std::snprintf(b, sizeof b, "T%04d", i);
+  return b;
+}
+
+Marker cause_marker(const std::string& cause) {
+  if (cause == "tilt") return Marker::circle;
+  if (cause == "body_contact") return Marker::square;
+  if (cause == "collapse") return Marker::triangle;
+  if (cause == "stall") return Marker::diamond;
+  return Marker::cross;
+}
+
+// --- page pieces --------------------------------------------------------------------------------
+
+std::string section_open(const std::string& id, const std::string& title, const std::string& how) {
+  return "<section id=\"" + id + "\">\n<h2>" + html_escape(title) + "</h2>\n<p class=\"how\">" +
+         html_escape(how) + "</p>\n";
+}
+
+std::string empty_note(const std::string& s) { return "<p class=\"empty\">" + html_escape(s) + "</p>\n"; }
+
+std::string header_html(const ReportData& d) {
+  std::string o = "<header>\n<h1>hopbench report</h1>\n";
+  // one line of batch totals from runs.csv
+  std::set<int> terrains;
+  std::set<std::string> feet;
+  int falls = 0, errors = 0;
+  for (const RunRow& r : d.runs) {
+    terrains.insert(r.terrain);
+    feet.insert(r.foot);
+    falls += is_fall(r) ? 1 : 0;
+    errors += is_sim_error(r) ? 1 : 0;
+  }
+  std::string feet_s, var_s;
+  for (const std::string& f : feet) feet_s += (feet_s.empty() ? "" : ", ") + f;
+  for (const std::string& v : variants_of(d.runs)) var_s += (var_s.empty() ? "" : ", ") + v;
+  o += "<p class=\"lead\">" + std::to_string(d.runs.size()) + " runs on " + std::to_string(terrains.size()) +
+       " terrains; feet " + html_escape(feet_s.empty() ? "none" : feet_s) + "; variants " +
+       html_escape(var_s.empty() ? "none" : var_s) + "; " + std::to_string(falls) + " falls, " +
+       std::to_string(errors) + " simulation errors.</p>\n";
+  if (!d.facts.empty()) {
+    o += "<dl class=\"facts\">\n";
+    for (const auto& [k, v] : d.facts)
+      o += "<div><dt>" + html_escape(k) + "</dt><dd>" + html_escape(v) + "</dd></div>\n";
+    o += "</dl>\n";
+  }
+  // the feet's colours, once for the whole page
+  o += "<p class=\"key\">Colours: ";
+  for (const char* f : {"A", "B", "C"})
+    o += "<span class=\"chip\" style=\"background:" + foot_colour(f) + "\"></span>foot " + std::string(f) + " ";
+  o += "&#8212; variants are told apart by fill: solid, hatched, dotted, cross-hatched.</p>\n";
+  if (!d.warnings.empty()) {
+    o += "<ul class=\"warnings\">\n";
+    for (const std::string& w : d.warnings) o += "<li>" + html_escape(w) + "</li>\n";
+    o += "</ul>\n";
+  }
+  if (!d.config_toml.empty())
+    o += "<details><summary>config.toml (the resolved config)</summary><pre>" + html_escape(d.config_toml) +
+         "</pre></details>\n";
+  o += "</header>\n";
+  return o;
+}
+
+std::vector<std::string> classes_all_first(const std::vector<SummaryRow>& rows) {
+  std::vector<std::string> cls;
+  for (const SummaryRow& s : rows)
+    if (std::find(cls.begin(), cls.end(), s.terrain_class) == cls.end()) cls.push_back(s.terrain_class);
+  std::sort(cls.begin(), cls.end(), [](const std::string& a, const std::string& b) {
+    if ((a == "all") != (b == "all")) return a == "all";
+    return a < b;
+  });
+  return cls;
+}
+
+std::string fall_rate_html(const ReportData& d, const std::vector<Label>& labels) {
+  std::string o = section_open("fall-rate", "Fall rate by terrain class",
+                               "Share of runs that fell (or stalled), per foot and variant; whiskers are the "
+                               "Wilson 95 % interval, the figure above each bar is falls/runs. Non-overlapping "
+                               "whiskers suggest a real difference; the comparisons table tests it.");
+  std::vector<std::string> classes = classes_all_first(d.summary);
+  if (classes.empty() || labels.empty()) return o + empty_note("No runs.") + "</section>\n";
+  const double W = 1180;
+  std::vector<LegendItem> legend = label_legend(labels);
+  const int rows = SvgChart::legend_rows(W, 64, legend);
+  SvgChart c("fall-rate", W, 382 + 18.0 * rows, 64, 16, 54 + 18.0 * rows, 56);
+  double ymax = 0.05;
+  for (const SummaryRow& s : d.summary)
+    if (std::isfinite(s.fall_ci_high)) ymax = std::max(ymax, s.fall_ci_high);
+  std::vector<double> ticks = covering_ticks(0, std::min(1.0, ymax * 1.08), 5);
+  double ytop = ticks.empty() ? 1.0 : std::min(1.0, ticks.back());
+  while (ticks.size() > 1 && ticks.back() > ytop + 1e-12) ticks.pop_back();
+  c.set_x(-0.5, static_cast<double>(classes.size()) - 0.5);
+  c.set_y(0, ytop);
+  c.title("Fall rate (95 % Wilson interval)");
+  c.legend(64, 44, legend);
+  c.y_axis("fall rate (% of runs)", ticks, true, 100.0);
+  const double group = 0.8, slot = group / static_cast<double>(labels.size());
+  const double slot_px = slot * (c.plot_right() - c.plot_left()) / static_cast<double>(classes.size());
+  const double bar_px = std::max(2.0, slot_px * 0.8);
+  std::vector<std::pair<double, std::string>> cats;
+  for (std::size_t g = 0; g < classes.size(); ++g) {
+    int runs_in_class = 0;
+    for (std::size_t li = 0; li < labels.size(); ++li) {
+      const SummaryRow* s = find_summary(d.summary, labels[li].foot, labels[li].variant, classes[g]);
+      if (!s) continue;
+      runs_in_class = std::max(runs_in_class, s->runs);
+      double x = static_cast<double>(g) - group / 2 + slot * (static_cast<double>(li) + 0.5);
+      std::string tip = labels[li].text() + ", " + classes[g] + ": " + std::to_string(s->falls) + " falls / " +
+                        std::to_string(s->runs - s->sim_errors) + " runs = " + pct(s->fall_rate) +
+                        " (95 % CI " + pct(s->fall_ci_low) + " to " + pct(s->fall_ci_high) + ")";
+      if (s->sim_errors > 0) tip += "; " + std::to_string(s->sim_errors) + " sim errors left out";
+      c.bar(x, bar_px, 0, s->fall_rate, labels[li].style(), tip);
+      c.whisker(x, s->fall_ci_low, s->fall_ci_high, std::min(10.0, bar_px * 0.6), "#222");
+      if (bar_px >= 16 && std::isfinite(s->fall_ci_high))
+        c.text(c.px(x), c.py(s->fall_ci_high) - 4, std::to_string(s->falls) + "/" +
+               std::to_string(s->runs - s->sim_errors), "middle", bar_px >= 26 ? 10 : 8);
+    }
+    cats.emplace_back(static_cast<double>(g), classes[g] + " \xC2\xB7 " + std::to_string(runs_in_class) + " runs each");
+  }
+  c.x_categories(cats);
+  c.x_label("terrain class");
+  return o + "<div class=\"wide\">" + c.str() + "</div>\n</section>\n";
+}
+
+// one bar per label of class "all"
+std::string label_bar_chart(const std::string& id, const std::string& title, const std::string& ylabel,
+                            const std::vector<Label>& labels, const std::vector<SummaryRow>& summary,
+                            double (*value)(const SummaryRow&), double scale, const std::string& unit) {
+  SvgChart c(id, 580, 340, 64, 16, 40, labels.size() > 6 ? 84 : 56);
+  double ymax = 0;
+  for (const Label& l : labels)
+    if (const SummaryRow* s = find_summary(summary, l.foot, l.variant, "all"))
+      if (std::isfinite(value(*s))) ymax = std::max(ymax, value(*s));
+  if (!(ymax > 0)) ymax = 1.0 / scale;
+  std::vector<double> ticks = covering_ticks(0, ymax * 1.1, 5);
+  c.set_x(-0.5, static_cast<double>(labels.size()) - 0.5);
+  c.set_y(0, ticks.empty() ? ymax : ticks.back());
+  c.title(title);
+  c.y_axis(ylabel, ticks, true, scale);
+  std::vector<std::pair<double, std::string>> cats;
+  const double bar_px = std::min(60.0, 0.7 * (c.plot_right() - c.plot_left()) / static_cast<double>(labels.size()));
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    cats.emplace_back(static_cast<double>(i), labels[i].text());
+    const SummaryRow* s = find_summary(summary, labels[i].foot, labels[i].variant, "all");
+    if (!s) continue;
+    double v = value(*s);
+    std::string shown = fmt_sig(v * scale, 3) + unit;
+    c.bar(static_cast<double>(i), bar_px, 0, v, labels[i].style(),
+          labels[i].text() + ": " + shown + " over " + std::to_string(s->hops) + " hops");
+    if (std::isfinite(v)) c.text(c.px(static_cast<double>(i)), c.py(v) - 5, shown, "middle", 11);
+    else c.text(c.px(static_cast<double>(i)), c.plot_bottom() - 6, "no hops", "middle", 11, "fill=\"#666\"");
+  }
+  c.x_categories(cats, labels.size() > 6);
+  c.x_label("foot / variant (all terrains)");
+  return c.str();
+}
+
+std::string slips_html(const ReportData& d, const std::vector<Label>& labels) {
+  std::string o = section_open("slips", "Slips and torque-limited stances",
+                               "Left: slip events per 100 hops. Right: share of stances in which the anti-slip "
+                               "constraint clipped the balance torque. Both over all terrains, sim errors left out; "
+                               "fewer slips with more clipping is the anti-slip layer doing its job.");
+  if (labels.empty()) return o + empty_note("No runs.") + "</section>\n";
+  o += "<div class=\"row\">\n";
+  o += label_bar_chart("slips-per-hop", "Slips per 100 hops", "slip events per 100 hops", labels, d.summary,
+                       [](const SummaryRow& s) { return s.slips_per_100_hops; }, 1.0, "");
+  o += "\n";
+  o += label_bar_chart("torque-limited", "Torque-limited stances", "torque-limited stances (% of hops)", labels,
+                       d.summary, [](const SummaryRow& s) { return s.torque_limited_share; }, 100.0, " %");
+  o += "\n</div>\n</section>\n";
+  return o;
+}
+
+std::string comparison_rows(const std::vector<ComparisonRow>& rows) {
+  std::string o = "<div class=\"table-wrap\"><table class=\"cmp\">\n<thead><tr><th>a</th><th>b</th><th>terrain class</th>"
+                  "<th>pairs</th><th>a fell</th><th>b fell</th><th>only a fell</th><th>only b fell</th>"
+                  "<th>p exact</th><th>p Holm</th><th>verdict</th></tr></thead>\n<tbody>\n";
+  for (const ComparisonRow& r : rows) {
+    std::string foot_a = r.a.substr(0, r.a.find('/')), foot_b = r.b.substr(0, r.b.find('/'));
+    std::string verdict_cell;
+    auto better = [&](const std::string& label, const std::string& foot) {
+      return "<td class=\"verdict better\" style=\"background:" + foot_tint(foot) + ";border-left:6px solid " +
+             foot_colour(foot) + "\">" + html_escape(label) + " falls less</td>";
+    };
+    if (r.verdict == "a_better")
+      verdict_cell = better(r.a, foot_a);
+    else if (r.verdict == "b_better")
+      verdict_cell = better(r.b, foot_b);
+    else
+      verdict_cell = "<td class=\"verdict same\">" +
+                     html_escape(r.verdict == "no_difference" ? "no difference" : r.verdict) + "</td>";
+    o += "<tr><td>" + html_escape(r.a) + "</td><td>" + html_escape(r.b) + "</td><td>" + html_escape(r.terrain_class) +
+         "</td><td>" + std::to_string(r.pairs) + "</td><td>" + std::to_string(r.a_only_falls + r.both_fall) +
+         "</td><td>" + std::to_string(r.b_only_falls + r.both_fall) + "</td><td>" + std::to_string(r.a_only_falls) +
+         "</td><td>" + std::to_string(r.b_only_falls) + "</td><td>" + fmt_sig(r.p_exact, 3) + "</td><td>" +
+         fmt_sig(r.p_holm, 3) + "</td>" + verdict_cell + "</tr>\n";
+  }
+  return o + "</tbody></table></div>\n";
+}
+
+std::string comparisons_html(const ReportData& d) {
+  std::string o = section_open("comparisons", "Paired comparisons",
+                               "Each pair of foot/variant ran on the same terrains. Terrains where only one of the "
+                               "two fell decide McNemar's exact test; p is Holm-adjusted across the pairs of a "
+                               "class. A coloured verdict names the design that fell less, in its colour.");
+  if (d.comparisons.empty())
+    return o + empty_note("Only one foot/variant in this batch: nothing to compare.") + "</section>\n";
+  std::vector<ComparisonRow> all, per_class;
+  for (const ComparisonRow& r : d.comparisons) (r.terrain_class == "all" ? all : per_class).push_back(r);
+  std::stable_sort(per_class.begin(), per_class.end(), [](const ComparisonRow& a, const ComparisonRow& b) {
+    return a.terrain_class < b.terrain_class;
+  });
+  int decided = 0;
+  for (const ComparisonRow& r : per_class) decided += r.verdict == "a_better" || r.verdict == "b_better";
+  if (!all.empty()) o += comparison_rows(all);
+  if (!per_class.empty())
+    o += "<details><summary>per terrain class (" + std::to_string(per_class.size()) + " rows, " +
+         std::to_string(decided) + " with a verdict)</summary>\n" + comparison_rows(per_class) + "</details>\n";
+  return o + "</section>\n";
+}
+
+std::string return_maps_html(const ReportData& d) {
+  std::string o = section_open("return-maps", "Stride return maps",
+                               "Each point is one stride: its length against the next one's. A periodic gait "
+                               "sits on a few points (period 1: on the dashed diagonal); a chaotic one spreads "
+                               "along a curve. Per foot, the most regular run is shown beside the least regular.");
+  std::vector<ReturnMapPick> picks = pick_return_map_runs(d.runs, d.strides);
+  if (picks.empty()) return o + empty_note("No run has enough strides (at least 3) for a return map.") + "</section>\n";
+  std::map<std::tuple<int, std::string, std::string>, std::vector<double>> lengths;
+  for (const StrideRow& s : d.strides) lengths[{s.terrain, s.foot, s.variant}].push_back(s.length_m);
+  o += "<div class=\"grid\">\n";
+  int k = 0;
+  for (const ReturnMapPick& p : picks) {
+    const RunRow& r = p.run;
+    const std::vector<double>& L = lengths[{r.terrain, r.foot, r.variant}];
+    double lo = 1e300, hi = -1e300;
+    for (double v : L)
+      if (std::isfinite(v)) { lo = std::min(lo, v); hi = std::max(hi, v); }
+    double pad = std::max(0.02, 0.08 * (hi - lo));
+    std::vector<double> ticks = nice_ticks(lo - pad, hi + pad, 4);
+    SvgChart c("return-map-" + std::to_string(k++), 300, 300, 56, 12, 34, 48);
+    c.set_x(lo - pad, hi + pad);
+    c.set_y(lo - pad, hi + pad);
+    c.title(terrain_name(r.terrain) + " " + r.terrain_class + " \xC2\xB7 " + label_of(r));
+    c.x_axis("L\xE2\x82\x99 (m)", ticks, true);
+    c.y_axis("L\xE2\x82\x99\xE2\x82\x8A\xE2\x82\x81 (m)", ticks, true);
+    c.polyline({{lo - pad, lo - pad}, {hi + pad, hi + pad}}, "#999", 1.0, true);
+    for (std::size_t i = 0; i + 1 < L.size(); ++i)
+      c.point(L[i], L[i + 1], Marker::circle, foot_colour(r.foot), 5,
+              "stride " + std::to_string(i) + ": " + fmt_fixed(L[i], 3) + " m, then " + fmt_fixed(L[i + 1], 3) + " m",
+              0.55);
+    std::string cap = p.kind;
+    if (r.stride_period > 0) cap += " (period " + std::to_string(r.stride_period) + ")";
+    cap += "; " + std::to_string(L.size()) + " strides, CV " + fmt_sig(r.stride_cv, 2);
+    if (std::isfinite(r.stride_lyapunov)) cap += ", \xCE\xBB " + fmt_sig(r.stride_lyapunov, 2) + "/stride";
+    cap += "; " + r.outcome;
+    o += "<figure>" + c.str() + "<figcaption><span class=\"chip\" style=\"background:" + foot_colour(r.foot) +
+         "\"></span>" + html_escape(cap) + "</figcaption></figure>\n";
+  }
+  o += "</div>\n</section>\n";
+  return o;
+}
+
+std::vector<LegendItem> fall_legend(const std::vector<FallSite>& sites) {
+  std::vector<LegendItem> items;
+  std::set<std::string> feet, causes;
+  for (const FallSite& f : sites) {
+    feet.insert(f.foot);
+    causes.insert(f.cause);
+  }
+  for (const std::string& f : feet) {
+    LegendItem it;
+    it.label = "foot " + f;
+    it.kind = LegendItem::Kind::marker;
+    it.colour = foot_colour(f);
+    items.push_back(it);
+  }
+  for (const std::string& c : causes) {
+    LegendItem it;
+    it.label = c.empty() ? "unknown" : c;
+    it.kind = LegendItem::Kind::marker;
+    it.colour = "#ffffff";
+    it.marker = cause_marker(c);
+    items.push_back(it);
+  }
+  return items;
+}
+
+std::string fall_sites_html(const ReportData& d) {
+  std::string o = section_open("fall-sites", "Where falls happen",
+                               "Each mark is one fall, coloured by foot, shaped by cause. Left: where along the "
+                               "terrain and on what slope (positive = uphill). Right: the slope against the static "
+                               "friction of the ground at that point; clusters show what kind of ground trips the "
+                               "hopper.");
+  if (d.fall_sites.empty()) {
+    int falls = 0;
+    for (const RunRow& r : d.runs) falls += is_fall(r) ? 1 : 0;
+    return o + empty_note(falls == 0 ? "No falls in this batch." : "No fall could be placed on its terrain profile.") +
+           "</section>\n";
+  }
+  double xmax = 1, smax = 5, mumax = 0.1;
+  for (const FallSite& f : d.fall_sites) {
+    xmax = std::max(xmax, f.x_m);
+    smax = std::max(smax, std::fabs(f.slope_deg));
+    mumax = std::max(mumax, f.mu_s);
+  }
+  double xmin = 0;
+  for (const FallSite& f : d.fall_sites) xmin = std::min(xmin, f.x_m);
+  std::vector<double> sticks = covering_ticks(-smax * 1.05, smax * 1.05, 6);
+  double slo = sticks.front(), shi = sticks.back();
+  std::vector<LegendItem> legend = fall_legend(d.fall_sites);
+  const int rows = SvgChart::legend_rows(580, 64, legend);
+  const double top = 54 + 18.0 * rows, H = 342 + 18.0 * rows;
+
+  SvgChart a("fall-x", 580, H, 64, 16, top, 56);
+  std::vector<double> xticks = covering_ticks(xmin, xmax * 1.02, 6);
+  a.set_x(xticks.front(), xticks.back());
+  a.set_y(slo, shi);
+  a.title("Falls along the terrain");
+  a.legend(64, 44, legend);
+  a.x_axis("hip x at the fall (m)", xticks, true);
+  a.y_axis("ground slope at the fall (deg)", sticks, true);
+  a.polyline({{xticks.front(), 0.0}, {xticks.back(), 0.0}}, "#666", 1.0);
+
+  SvgChart b("fall-friction", 580, H, 64, 16, top, 56);
+  std::vector<double> muticks = covering_ticks(0, mumax * 1.08, 5);
+  b.set_x(slo, shi);
+  b.set_y(0, muticks.back());
+  b.title("Slope and friction at the falls");
+  b.legend(64, 44, legend);
+  b.x_axis("ground slope at the fall (deg)", sticks, true);
+  b.y_axis("static friction \xCE\xBCs at the fall", muticks, true);
+  for (const FallSite& f : d.fall_sites) {
+    std::string tip = terrain_name(f.terrain) + " " + f.terrain_class + ", " + run_label(f.foot, f.variant) + ": " +
+                      (f.cause.empty() ? "fall" : f.cause) + " at x " + fmt_fixed(f.x_m, 2) + " m, slope " +
+                      fmt_fixed(f.slope_deg, 1) + " deg, \xCE\xBCs " + fmt_fixed(f.mu_s, 2);
+    a.point(f.x_m, f.slope_deg, cause_marker(f.cause), foot_colour(f.foot), 9, tip);
+    b.point(f.slope_deg, f.mu_s, cause_marker(f.cause), foot_colour(f.foot), 9, tip);
+  }
+  return o + "<div class=\"row\">\n" + a.str() + "\n" + b.str() + "\n</div>\n</section>\n";
+}
+
+// an <svg> document as an inline element: no XML prolog, no namespace URL (inline SVG needs none)
+std::string inline_svg(std::string svg) {
+  std::size_t p = svg.find("<svg");
+  if (p == std::string::npos) return "";
+  svg.erase(0, p);
+  for (const char* ns : {" xmlns=\"http://www.w3.org/2000/svg\"", " xmlns:xlink=\"http://www.w3.org/1999/xlink\""}) {
+    std::size_t q = svg.find(ns);
+    if (q != std::string::npos) svg.erase(q, std::char_traits<char>::length(ns));
+  }
+  return svg;
+}
+
+std::string strobe_html(const ReportData& d) {
+  std::string o = section_open("strobe", "Strobe pictures of sample runs",
+                               "The hopper's outline every 50 ms over the ground (as in Figure 2 of Nagle 1995): "
+                               "red in stance, blue in flight; ground shaded by friction. Falls come first, each "
+                               "over the seconds before it.");
+  if (d.strobes.empty()) return o + empty_note("No strobe pictures (none requested, or no runs).") + "</section>\n";
+  o += "<div class=\"strobes\">\n";
+  for (const StrobePicture& s : d.strobes) {
+    o += "<figure class=\"strobe-pic\">";
+    if (!s.svg.empty()) o += inline_svg(s.svg);
+    o += "<figcaption><span class=\"chip\" style=\"background:" + foot_colour(s.foot) + "\"></span>" +
+         html_escape(s.caption) + (s.note.empty() ? "" : " \xE2\x80\x94 " + html_escape(s.note)) + "</figcaption></figure>\n";
+  }
+  o += "</div>\n</section>\n";
+  return o;
+}
+
+const char* kCss = R"(
+:root { color-scheme: light; }
+body { font-family: system-ui, -apple-system, "Segoe UI", Roboto, sans-serif; color: #222; background: #f6f6f4;
+       margin: 0; line-height: 1.4; }
+main { max-width: 1240px; margin: 0 auto; padding: 16px 24px 48px; }
+header, section { background: #fff; border: 1px solid #ddd; border-radius: 6px; padding: 12px 20px 16px;
+                  margin: 16px 0; }
+h1 { margin: 4px 0 6px; font-size: 1.6em; }
+h2 { margin: 4px 0 4px; font-size: 1.25em; }
+p.lead { margin: 4px 0 10px; }
+p.how { margin: 0 0 8px; color: #555; font-size: 0.92em; max-width: 70em; }
+p.empty { color: #666; font-style: italic; }
+dl.facts { display: grid; grid-template-columns: repeat(auto-fill, minmax(190px, 1fr)); gap: 4px 16px; margin: 8px 0; }
+dl.facts div { border-bottom: 1px dotted #ccc; padding: 2px 0; overflow-wrap: anywhere; }
+dl.facts dt { display: inline; color: #666; font-size: 0.85em; }
+dl.facts dt::after { content: ": "; }
+dl.facts dd { display: inline; margin: 0; font-variant-numeric: tabular-nums; }
+p.key { font-size: 0.9em; color: #444; }
+.chip { display: inline-block; width: 0.9em; height: 0.9em; border-radius: 2px; margin: 0 4px 0 6px;
+        vertical-align: -0.1em; }
+ul.warnings { color: #8a3b00; font-size: 0.9em; }
+details pre { max-height: 24em; overflow: auto; background: #f4f4f4; padding: 8px; font-size: 0.8em; }
+svg.chart { width: 100%; height: auto; display: block; }
+.row { display: flex; flex-wrap: wrap; gap: 12px; }
+.row > svg { flex: 1 1 460px; min-width: 0; max-width: 700px; }
+.wide { overflow-x: auto; }
+.wide > svg { min-width: 760px; }
+.grid { display: grid; grid-template-columns: repeat(auto-fill, minmax(270px, 1fr)); gap: 12px; }
+figure { margin: 0; }
+figcaption { font-size: 0.85em; color: #444; margin-top: 2px; }
+.strobes { display: grid; grid-template-columns: repeat(auto-fill, minmax(520px, 1fr)); gap: 14px; }
+.strobe-pic svg { width: 100%; height: auto; max-height: 360px; display: block; border: 1px solid #eee; }
+.table-wrap { overflow-x: auto; }
+table.cmp { border-collapse: collapse; font-size: 0.9em; font-variant-numeric: tabular-nums; }
+table.cmp th, table.cmp td { border-bottom: 1px solid #e2e2e2; padding: 3px 10px; text-align: right; }
+table.cmp th { background: #f0f0f0; position: sticky; top: 0; }
+table.cmp td:nth-child(-n+3), table.cmp th:nth-child(-n+3) { text-align: left; }
+td.verdict { text-align: left !important; }
+td.verdict.better { font-weight: 600; }
+td.verdict.same { color: #777; }
+footer { color: #777; font-size: 0.85em; text-align: center; }
+)";
+
+}  // namespace
+
+// --- the page -----------------------------------------------------------------------------------
+
+std::string report_html(const ReportData& d) {
+  std::vector<Label> labels = labels_of(d.runs);
+  std::string o;
+  o += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+       "<title>hopbench report</title>\n<style>";
+  o += kCss;
+  o += "</style>\n</head>\n<body>\n<main>\n";
+  o += header_html(d);
+  o += fall_rate_html(d, labels);
+  o += slips_html(d, labels);
+  o += comparisons_html(d);
+  o += return_maps_html(d);
+  o += fall_sites_html(d);
+  o += strobe_html(d);
+  o += "<footer>Written by hopbench from the files of this directory (runs.csv, strides.csv, summary.csv, "
+       "comparisons.csv, terrains/); hover a mark for its numbers.</footer>\n";
+  o += "</main>\n</body>\n</html>\n";
+  return o;
+}
+
+}  // namespace hop

@@ -1,0 +1,29 @@
+// sim/params.h: [sim] — physics stepping, contact switching and the fall rules of a run.
+//
+// Every field is a config key; its range and doc are in the key table (src/config/keys_hopper.cpp).
+#pragma once
+
+namespace hop {
+
+/// Physics stepping, the solver's constants and the fall rules ([sim]; the fall thresholds are keyed eval.*).
+struct SimParams {
+  double dt = 0.001;               ///< s, physics step (dWorldStep)
+  double stick_speed = 0.01;       ///< m/s, contact tangential speed below which mu_s is used
+  double slide_speed = 0.02;       ///< m/s, above which mu_k is used (hysteresis between)
+  double arm_touch_force = 300.0;  ///< N, an arm touch above this normal force is a body-contact fall
+  double arm_touch_s = 0.3;        ///< s, an arm touch longer than this is a body-contact fall
+  double max_energy = 1.0e5;       ///< J, mechanical energy above which the run is a sim_error
+  // fall rules (config keys eval.max_tilt_deg, eval.collapse_fraction, eval.stall_s)
+  double max_tilt_deg = 60;        ///< deg, body tilt beyond which the hopper has fallen
+  double collapse_fraction = 0.3;  ///< 1, hip lower than this × leg rest length above the ground = collapse
+  double stall_s = 3.0;            ///< s without liftoff = stall
+  // solver constants
+  double gravity = 9.81;           ///< m/s², downwards
+  double world_erp = 0.2;          ///< 1, ODE world error reduction (joint drift correction per step)
+  double world_cfm = 1e-9;         ///< ODE world constraint force mixing
+  double end_margin_m = 0.5;       ///< m, the run completes when the hip is this far from the terrain's end
+  double start_margin_m = 0.1;     ///< m, ... or this far from its start (running backwards)
+  double max_turn_per_step = 2.0;  ///< rad, a body turning more per step is a diverging simulation
+};
+
+}  // namespace hop

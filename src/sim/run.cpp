@@ -1,0 +1,174 @@
+// run.cpp: a full run — start pose, the harness step (control loop, physics, sensors, recording).
+#include <cmath>
+
+#include "model/feet.h"
+#include "sim/sim_world.h"
+
+namespace hop {
+
+SimRun::SimRun(const Terrain& terrain, const SimSetup& su, const RunOptions& opt)
+    : setup(su), w(terrain, su.sim, su.solver) {
+  RunRecord& rec = result.record;
+  rec.terrain = terrain.index;
+  rec.terrain_class = terrain.terrain_class;
+  rec.foot = setup.foot;
+  rec.variant = setup.variant;
+  rec.dt = setup.sim.dt;
+  rec.samples.reserve(static_cast<std::size_t>(std::ceil(setup.duration_s / setup.sim.dt)) + 2);
+  trace_period_ = opt.trace_period_s;
+  if (trace_period_ > 0) result.trace.reserve(static_cast<std::size_t>(setup.duration_s / trace_period_) + 2);
+  ActuatorLimits lim{setup.hopper.max_hip_torque, setup.hopper.max_thrust};
+  loop_ = make_control_loop(setup.controller, lim, setup.sim.dt);
+  ctl_ = control_start(loop_);
+  act_ = idle_actuation(loop_, ctl_);
+  place_hopper(terrain);
+  double hx, hy;
+  hip_point(w.model, &hx, &hy);
+  rec.start_x = hx;
+  e0_ = energy();
+  read_sensors();
+  if (trace_period_ > 0) {
+    // the start pose is the first trace row
+    ServoSample smp;
+    smp.foot_x = static_cast<float>(hx);
+    record_trace(smp);
+  }
+}
+
+void SimRun::place_hopper(const Terrain& terrain) {
+  // start in flight over the run-up, moving at the desired speed, the leg at its neutral angle
+  const ControllerParams& cp = setup.controller;
+  const HopperParams& hp = setup.hopper;
+  HopperPose pose;
+  pose.hip_x = terrain.start_x;
+  pose.vx = cp.desired_speed;
+  SensorReadings s0;
+  s0.body_vx = cp.desired_speed;
+  s0.leg_length = hp.leg_rest_length;
+  pose.leg_angle = flight_leg_angle(cp, s0);
+  double g0 = ground_height_at(terrain, pose.hip_x);
+  pose.hip_y = g0 + hp.leg_rest_length + 0.5;
+  build_hopper(w.world, hp, setup.feet, setup.solver, setup.foot, pose, &w.model);
+  double low = lowest_foot_point(w.model);
+  translate_hopper(w.model, 0, g0 + hp.start_height - low);
+}
+
+bool SimRun::harness_step() {
+  if (ended_) return false;
+  ControlTick tick = controller_tick(loop_, ctl_, s_);
+  ctl_ = tick.state;
+  act_ = tick.out;
+  apply_actuators(act_.tb, act_.thrust);
+  w.physics_step();
+  read_contacts();
+  read_sensors();
+  record_sample();
+  return !check_end();
+}
+
+void SimRun::apply_actuators(double tb, double thrust) {
+  const HopperModel& m = w.model;
+  const HopperParams& hp = setup.hopper;
+  dBodyAddTorque(m.upper, 0, 0, tb);
+  dBodyAddTorque(m.body, 0, 0, -tb);
+  // leg spring and bumper (model physics) plus the hop actuator
+  double x = dJointGetSliderPosition(m.slider), v = dJointGetSliderPositionRate(m.slider);
+  dJointAddSliderForce(m.slider, leg_passive_force(hp, x, v) - hp.leg_damping * v + thrust);
+  apply_foot_springs(m);
+}
+
+void SimRun::run() {
+  while (harness_step()) {
+  }
+}
+
+// --- recording -------------------------------------------------------------------------------------
+
+void SimRun::record_sample() {
+  const HopperModel& m = w.model;
+  ServoSample smp;
+  smp.t = w.t;
+  double hx, hy;
+  hip_point(m, &hx, &hy);
+  smp.hip_x = static_cast<float>(hx);
+  smp.hip_y = static_cast<float>(hy);
+  smp.body_pitch = static_cast<float>(s_.body_pitch);
+  smp.leg_angle = static_cast<float>(s_.leg_angle);
+  double nx = 0, ny = 1;
+  std::uint8_t flags = 0;
+  if (contact_.main >= 0) {
+    const ContactRec& r = w.recs[contact_.main];
+    smp.foot_x = static_cast<float>(r.px);
+    smp.foot_y = static_cast<float>(r.py);
+    nx = r.nx;
+    ny = r.ny;
+    smp.segment = r.segment;
+    if (r.obstacle >= 0) flags |= kObstacle;
+    smp.slip_speed = static_cast<float>(s_.foot_slip_speed);
+  } else {
+    double ax, ay;
+    ankle_point(m, &ax, &ay);
+    smp.foot_x = static_cast<float>(ax);
+    smp.foot_y = static_cast<float>(ay);
+    smp.segment = segment_index_at(*w.terrain, hx);
+  }
+  double fn = contact_.fx * nx + contact_.fy * ny;
+  smp.fn = static_cast<float>(std::max(fn, 0.0));
+  smp.ft = static_cast<float>(contact_.fx * ny - contact_.fy * nx);
+  smp.tb_cmd = static_cast<float>(ctl_.held.tb);
+  smp.tb_applied = static_cast<float>(act_.tb);
+  smp.fh = static_cast<float>(s_.leg_force);
+  smp.ground_angle_est = static_cast<float>(s_.ground_angle);
+  if (fn > setup.controller.touchdown_load) flags |= kFootContact;
+  if (act_.clipped) flags |= kTbClipped;
+  if (contact_.arm_fn > 0) flags |= kArmTouch;
+  if (ctl_.held.law == ControlLaw::stance) flags |= kStanceLaw;
+  smp.flags = flags;
+  result.record.samples.push_back(smp);
+
+  // trace at its own period
+  if (trace_period_ > 0 && w.t + 1e-9 >= next_trace_) record_trace(smp);
+}
+
+void SimRun::record_trace(const ServoSample& smp) {
+  const HopperModel& m = w.model;
+  next_trace_ += trace_period_;
+  TraceSample tr;
+  tr.t = w.t;
+  dBodyID bodies[4] = {m.body, m.upper, m.lower, m.foot_body};
+  for (int b = 0; b < 4; ++b) {
+    const dReal* p = dBodyGetPosition(bodies[b]);
+    tr.pose[b][0] = p[0];
+    tr.pose[b][1] = p[1];
+    tr.pose[b][2] = body_angle(bodies[b]);
+  }
+  hip_point(m, &tr.hip[0], &tr.hip[1]);
+  ankle_point(m, &tr.ankle[0], &tr.ankle[1]);
+  double half = 0.5 * setup.hopper.arm_length, c = std::cos(s_.body_pitch), s = std::sin(s_.body_pitch);
+  tr.arm[0][0] = tr.pose[0][0] - half * c;
+  tr.arm[0][1] = tr.pose[0][1] - half * s;
+  tr.arm[1][0] = tr.pose[0][0] + half * c;
+  tr.arm[1][1] = tr.pose[0][1] + half * s;
+  double xs[4], ys[4];
+  tr.n_foot_pts = foot_outline(m, setup.feet, xs, ys);
+  for (int k = 0; k < tr.n_foot_pts; ++k) {
+    tr.foot_pts[k][0] = xs[k];
+    tr.foot_pts[k][1] = ys[k];
+  }
+  tr.fn = smp.fn;
+  tr.ft = smp.ft;
+  tr.arm_fn = contact_.arm_fn;
+  tr.tb_cmd = ctl_.held.tb;
+  tr.tb_applied = act_.tb;
+  tr.thrust_cmd = ctl_.held.thrust;
+  tr.leg_force = s_.leg_force;
+  tr.leg_length = s_.leg_length;
+  tr.stance_law = ctl_.held.law == ControlLaw::stance ? 1 : 0;
+  tr.ground_angle_est = s_.ground_angle;
+  tr.ground_angle_true = ground_slope_at(*w.terrain, smp.foot_x);
+  tr.k_used = act_.k_used;
+  tr.clipped = act_.clipped ? 1 : 0;
+  result.trace.push_back(tr);
+}
+
+}  // namespace hop

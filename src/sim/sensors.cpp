@@ -1,0 +1,80 @@
+// sensors.cpp: what the hopper's own sensors read after a physics step — the contact forces on the
+// foot (the 2-axis "ankle" sensor), the leg's length and force, joint angles and rates, the foot's
+// ground-angle estimate and the slip speed of its loaded part.
+#include <algorithm>
+#include <cmath>
+
+#include "model/feet.h"
+#include "sim/sim_world.h"
+
+namespace hop {
+
+double leg_passive_force(const HopperParams& hp, double x, double v) {
+  double f = -hp.leg_spring * x;
+  double depth = -x - (hp.leg_travel - hp.leg_bumper_travel);
+  if (hp.leg_bumper_travel > 0 && depth > 0)
+    f += std::max(0.0, hp.leg_bumper_stiffness * depth + hp.leg_bumper_damping * std::max(0.0, -v));
+  return f;
+}
+
+void SimRun::read_contacts() {
+  // foot total, arm normal force, the foot's main contact
+  const HopperModel& m = w.model;
+  contact_ = FootContact{};
+  double best_fn = 0;
+  for (int i = 0; i < w.n_contacts; ++i) {
+    const ContactRec& r = w.recs[i];
+    const dReal* f = w.feedback[i].f1;
+    double fn = f[0] * r.nx + f[1] * r.ny;
+    if (m.geoms[r.geom].is_foot) {
+      contact_.fx += f[0];
+      contact_.fy += f[1];
+      if (fn > best_fn) {
+        best_fn = fn;
+        contact_.main = i;
+      }
+    } else {
+      contact_.arm_fn += fn;
+    }
+  }
+}
+
+double SimRun::foot_slip_speed() const {
+  // tangential speed of the loaded foot part at its main contact point (leg and foot kinematics),
+  // relative to a moving obstacle when it stands on one
+  if (contact_.main < 0) return 0;
+  const ContactRec& r = w.recs[contact_.main];
+  dVector3 v;
+  dBodyGetPointVel(w.model.geoms[r.geom].body, r.px, r.py, 0, v);
+  double vt = v[0] * r.ny - v[1] * r.nx;
+  if (r.obstacle >= 0) {
+    const Obstacle& o = w.terrain->obstacles[static_cast<std::size_t>(r.obstacle)];
+    ObstaclePose p0 = obstacle_pose_at(*w.terrain, o, w.t - w.sim.dt), p1 = obstacle_pose_at(*w.terrain, o, w.t);
+    double ovx = (p1.x - p0.x) / w.sim.dt, ovy = (p1.y_bottom - p0.y_bottom) / w.sim.dt;
+    vt -= ovx * r.ny - ovy * r.nx;
+  }
+  return vt;
+}
+
+void SimRun::read_sensors() {
+  const HopperModel& m = w.model;
+  const HopperParams& hp = setup.hopper;
+  s_.leg_length = hp.leg_rest_length + dJointGetSliderPosition(m.slider);
+  s_.leg_length_rate = dJointGetSliderPositionRate(m.slider);
+  s_.leg_angle = body_angle(m.upper);
+  s_.leg_angle_rate = dBodyGetAngularVel(m.upper)[2];
+  s_.body_pitch = body_angle(m.body);
+  s_.body_pitch_rate = dBodyGetAngularVel(m.body)[2];
+  const dReal* v = dBodyGetLinearVel(m.body);
+  s_.body_vx = v[0];
+  s_.body_vy = v[1];
+  // the 2-axis "ankle" sensor: ground force on the foot in the leg frame
+  double ux = -std::sin(s_.leg_angle), uy = std::cos(s_.leg_angle);
+  s_.foot_axial = contact_.fx * ux + contact_.fy * uy;
+  s_.foot_lateral = contact_.fx * uy - contact_.fy * ux;
+  s_.leg_force = leg_passive_force(hp, s_.leg_length - hp.leg_rest_length, 0.0) + act_.thrust;
+  s_.ground_angle = foot_ground_angle(m, setup.feet, s_.leg_angle);
+  s_.foot_slip_speed = foot_slip_speed();
+}
+
+}  // namespace hop

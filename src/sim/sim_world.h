@@ -1,0 +1,142 @@
+// sim_world.h: internals of one run, shared by the sim's files, the physics tests and the benchmarks.
+//
+// A SimWorld owns one ODE world (with its own threading object), the terrain geom, the obstacles
+// and the hopper, and steps them: physics_step() is bare ODE stepping with contacts (what
+// BM_OdeStepOnly measures). SimRun::harness_step() adds sensors, the control loop, contact
+// bookkeeping, fall rules and recording (BM_HarnessStep).
+#pragma once
+
+#include <ode/ode.h>
+
+#include <string>
+#include <vector>
+
+#include "control/control_loop.h"
+#include "model/contact.h"
+#include "model/hopper_model.h"
+#include "sim/simulation.h"
+
+namespace hop {
+
+/// One contact created this step, with what it touched.
+struct ContactRec {
+  int geom = 0;        ///< index into HopperModel::geoms
+  int segment = -1;    ///< terrain segment (ground contacts and the segment under obstacle contacts)
+  int obstacle = -1;   ///< obstacle index, -1 = ground
+  double px = 0, py = 0, nx = 0, ny = 1;  ///< contact point and normal (ground -> robot)
+};
+
+/// The world of one run: ODE objects and the per-step contact buffers (allocated once).
+class SimWorld {
+ public:
+  static constexpr int kMaxContacts = 64;
+  static constexpr int kPerPair = 8;
+
+  SimWorld(const Terrain& terrain, const SimParams& sim, const SolverParams& solver);
+  ~SimWorld();
+  SimWorld(const SimWorld&) = delete;
+  SimWorld& operator=(const SimWorld&) = delete;
+
+  /// Collide, step (dWorldStep), remove drift, read contact forces, empty the contact group.
+  void physics_step();
+
+  dWorldID world = nullptr;
+  HopperModel model;
+  const Terrain* terrain = nullptr;
+  SimParams sim;
+  SolverParams solver;
+  double t = 0;
+  long steps = 0;
+
+  // contacts of the last step and their force on the robot (world frame)
+  int n_contacts = 0;
+  ContactRec recs[kMaxContacts];
+  dJointFeedback feedback[kMaxContacts];
+  FrictionState friction[kMaxHopperGeoms];
+
+ private:
+  void collide();
+  int collide_part(int gi, int target);
+  void add_contact(int gi, int target, const dContactGeom& g, bool first);
+  void move_obstacles();
+
+  dJointGroupID group_ = nullptr;
+  dThreadingImplementationID threading_ = nullptr;
+  dGeomID terrain_geom_ = nullptr;
+  std::vector<dGeomID> obstacle_geoms_;
+  std::vector<dBodyID> obstacle_bodies_;  ///< kinematic bodies of moving obstacles (nullptr = static)
+  dContactGeom cg_[kPerPair];
+};
+
+/// A hand-built world for physics tests: one free body with a sphere or a box geom on the terrain.
+struct TestBody {
+  dBodyID body = nullptr;
+  dGeomID geom = nullptr;
+};
+/// Adds a free body (mass kg) with a sphere (radius r) to w's hopper-less world, in the plane.
+TestBody add_test_sphere(SimWorld& w, double mass, double r, double x, double y);
+/// Adds a free box (mass kg, size lx × ly), rotated by angle, in the plane.
+TestBody add_test_box(SimWorld& w, double mass, double lx, double ly, double x, double y, double angle);
+
+/// Where the ground pushes the foot, summed over this step's contacts (sim/sensors.cpp).
+struct FootContact {
+  double fx = 0, fy = 0;   ///< N, total ground force on the foot parts (world frame)
+  double arm_fn = 0;       ///< N, normal force on the balance arm
+  int main = -1;           ///< the foot contact with the largest normal force, -1 = none
+};
+
+/// A full run in progress.
+class SimRun {
+ public:
+  SimRun(const Terrain& terrain, const SimSetup& setup, const RunOptions& opt);
+
+  /// One physics step of the full harness; false once the run has ended (see record.end).
+  bool harness_step();
+  /// Runs to the end; fills record.end.
+  void run();
+  /// Applies a balance torque and hop force plus the model's own springs (leg, foot joints);
+  /// harness_step calls it, and a benchmark replays recorded commands with it.
+  void apply_actuators(double tb, double thrust);
+  /// The commands applied in the last harness step.
+  double last_tb() const { return act_.tb; }
+  double last_thrust() const { return act_.thrust; }
+  /// Ends the run as sim_error with `msg` (an exception escaped the step).
+  void fail(const std::string& msg);
+
+  const SimSetup& setup;
+  SimWorld w;
+  RunResult result;
+
+ private:
+  void place_hopper(const Terrain& terrain);
+  // sensors.cpp
+  void read_contacts();
+  void read_sensors();
+  double foot_slip_speed() const;
+  // run.cpp
+  void record_sample();
+  void record_trace(const ServoSample& smp);
+  // falls.cpp
+  bool check_end();
+  bool diverged();
+  bool fell();
+  void end(Outcome o, FallCause c, const std::string& msg);
+  double energy() const;
+
+  ControlLoopParams loop_;
+  ControlState ctl_;
+  Actuation act_;
+  SensorReadings s_;
+  FootContact contact_;
+  double next_trace_ = 0, trace_period_ = 0;
+  double e0_ = 0;
+  double last_unloaded_t_ = 0, arm_touch_since_ = -1;
+  bool ended_ = false;
+};
+
+/// Passive axial force of the leg (N, > 0 extends it) at slider position x (m, <= 0 when
+/// compressed) and rate v: the spring, plus the rubber bumper over the last leg_bumper_travel of
+/// the travel (its damping acts only while it is being compressed further).
+double leg_passive_force(const HopperParams& hp, double x, double v);
+
+}  // namespace hop

@@ -1,0 +1,173 @@
+// world.cpp: the ODE world of one run — terrain geom, obstacles, collision, the physics step.
+#include <cstring>
+
+#include "model/terrain_collider.h"
+#include "sim/sim_world.h"
+
+namespace hop {
+
+SimWorld::SimWorld(const Terrain& terr, const SimParams& s, const SolverParams& sp)
+    : terrain(&terr), sim(s), solver(sp) {
+  world = dWorldCreate();
+  dWorldSetGravity(world, 0, -sim.gravity, 0);
+  dWorldSetERP(world, sim.world_erp);
+  dWorldSetCFM(world, sim.world_cfm);
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading_), threading_);
+  group_ = dJointGroupCreate(0);
+  terrain_geom_ = create_terrain_geom(terrain);
+  // obstacles: static boxes, or kinematic bodies when they move
+  for (const Obstacle& o : terrain->obstacles) {
+    ObstaclePose p = obstacle_pose_at(*terrain, o, 0.0);
+    dGeomID g = dCreateBox(nullptr, o.width, o.height, 0.2);
+    dBodyID b = nullptr;
+    if (o.vx != 0 && o.travel > 0) {
+      b = dBodyCreate(world);
+      dBodySetKinematic(b);
+      dGeomSetBody(g, b);
+    }
+    dGeomSetPosition(g, p.x, p.y_bottom + 0.5 * o.height, 0);
+    obstacle_geoms_.push_back(g);
+    obstacle_bodies_.push_back(b);
+  }
+  std::memset(feedback, 0, sizeof feedback);
+}
+
+SimWorld::~SimWorld() {
+  for (dGeomID g : obstacle_geoms_) dGeomDestroy(g);
+  for (int i = 0; i < model.n_geoms; ++i) dGeomDestroy(model.geoms[i].geom);
+  if (terrain_geom_) dGeomDestroy(terrain_geom_);
+  if (group_) dJointGroupDestroy(group_);
+  if (world) dWorldDestroy(world);
+  if (threading_) dThreadingFreeImplementation(threading_);
+}
+
+void SimWorld::move_obstacles() {
+  // kinematic obstacles: velocity that brings them to their pose at t + dt
+  for (std::size_t i = 0; i < obstacle_bodies_.size(); ++i) {
+    dBodyID b = obstacle_bodies_[i];
+    if (!b) continue;
+    const Obstacle& o = terrain->obstacles[i];
+    ObstaclePose p0 = obstacle_pose_at(*terrain, o, t), p1 = obstacle_pose_at(*terrain, o, t + sim.dt);
+    dBodySetPosition(b, p0.x, p0.y_bottom + 0.5 * o.height, 0);
+    dBodySetLinearVel(b, (p1.x - p0.x) / sim.dt, (p1.y_bottom - p0.y_bottom) / sim.dt, 0);
+  }
+}
+
+void SimWorld::collide() {
+  n_contacts = 0;
+  // each part: one pass for the ground, then one per obstacle whose box overlaps
+  for (int gi = 0; gi < model.n_geoms; ++gi) {
+    bool first = true;
+    for (int target = -1; target < static_cast<int>(obstacle_geoms_.size()); ++target) {
+      int n = collide_part(gi, target);
+      for (int k = 0; k < n && n_contacts < kMaxContacts; ++k) {
+        add_contact(gi, target, cg_[k], first);
+        first = false;
+      }
+    }
+  }
+}
+
+int SimWorld::collide_part(int gi, int target) {
+  const int stride = static_cast<int>(sizeof(dContactGeom));
+  dGeomID part = model.geoms[gi].geom;
+  if (target < 0) return dCollide(part, terrain_geom_, kPerPair, cg_, stride);
+  dGeomID box = obstacle_geoms_[static_cast<std::size_t>(target)];
+  dReal a[6], b[6];
+  dGeomGetAABB(part, a);
+  dGeomGetAABB(box, b);
+  if (a[1] < b[0] || b[1] < a[0] || a[3] < b[2] || b[3] < a[2]) return 0;
+  return dCollide(part, box, kPerPair, cg_, stride);
+}
+
+void SimWorld::add_contact(int gi, int target, const dContactGeom& g, bool first) {
+  const HopperGeom& hg = model.geoms[gi];
+  dBodyID other = target < 0 ? nullptr : obstacle_bodies_[static_cast<std::size_t>(target)];
+  int seg = target < 0 ? g.side1 : segment_index_at(*terrain, g.pos[0]);
+  const Material& mat = target < 0 ? terrain->segments[static_cast<std::size_t>(seg)].material
+                                   : terrain->obstacles[static_cast<std::size_t>(target)].material;
+  if (first) {
+    // stick/slip from the tangential speed of this part at its first contact
+    dVector3 v;
+    dBodyGetPointVel(hg.body, g.pos[0], g.pos[1], 0, v);
+    if (other) {
+      const dReal* vo = dBodyGetLinearVel(other);
+      v[0] -= vo[0];
+      v[1] -= vo[1];
+    }
+    update_friction_state(friction[gi], v[0] * g.normal[1] - v[1] * g.normal[0], sim.stick_speed,
+                          sim.slide_speed);
+  }
+  dContact c;
+  make_contact(c, g, mat, hg.material, friction[gi], sim.dt, solver.bounce_min_speed);
+  dJointID j = dJointCreateContact(world, group_, &c);
+  dJointAttach(j, hg.body, other);
+  dJointFeedback* fb = &feedback[n_contacts];
+  std::memset(fb, 0, sizeof *fb);
+  dJointSetFeedback(j, fb);
+  ContactRec& r = recs[n_contacts++];
+  r.geom = gi;
+  r.segment = seg;
+  r.obstacle = target;
+  r.px = g.pos[0];
+  r.py = g.pos[1];
+  r.nx = g.normal[0];
+  r.ny = g.normal[1];
+}
+
+void SimWorld::physics_step() {
+  move_obstacles();
+  collide();
+  dWorldStep(world, sim.dt);
+  if (model.body) remove_drift(model);
+  // free test bodies stay in the plane too
+  for (int gi = 0; gi < model.n_geoms; ++gi) {
+    dBodyID b = model.geoms[gi].body;
+    if (b == model.body || b == model.upper || b == model.lower || b == model.foot_body) continue;
+    HopperModel single;
+    single.foot_body = b;
+    remove_drift(single);
+  }
+  // contact forces are in `feedback` until the next step; the joints themselves go now
+  dJointGroupEmpty(group_);
+  t += sim.dt;
+  ++steps;
+}
+
+namespace {
+
+TestBody add_test_geom(SimWorld& w, double mass, dGeomID g, double x, double y, double angle, double inertia) {
+  TestBody tb;
+  tb.body = dBodyCreate(w.world);
+  dMass m;
+  dMassSetZero(&m);
+  dMassSetParameters(&m, mass, 0, 0, 0, inertia, inertia, inertia, 0, 0, 0);
+  dBodySetMass(tb.body, &m);
+  dBodySetPosition(tb.body, x, y, 0);
+  dMatrix3 R;
+  dRFromAxisAndAngle(R, 0, 0, 1, angle);
+  dBodySetRotation(tb.body, R);
+  dJointID p = dJointCreatePlane2D(w.world, nullptr);
+  dJointAttach(p, tb.body, nullptr);
+  tb.geom = g;
+  dGeomSetBody(g, tb.body);
+  HopperGeom& hg = w.model.geoms[w.model.n_geoms++];
+  hg.geom = g;
+  hg.body = tb.body;
+  hg.kind = PartKind::block;
+  hg.is_foot = true;
+  return tb;
+}
+
+}  // namespace
+
+TestBody add_test_sphere(SimWorld& w, double mass, double r, double x, double y) {
+  return add_test_geom(w, mass, dCreateSphere(nullptr, r), x, y, 0, 0.4 * mass * r * r);
+}
+
+TestBody add_test_box(SimWorld& w, double mass, double lx, double ly, double x, double y, double angle) {
+  return add_test_geom(w, mass, dCreateBox(nullptr, lx, ly, 0.1), x, y, angle, mass * (lx * lx + ly * ly) / 12);
+}
+
+}  // namespace hop

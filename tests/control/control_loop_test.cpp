@@ -1,0 +1,97 @@
+// control_loop_test.cpp: the servo step as a pure function — periods, held commands, the anti-slip
+// layer's authority and the adaptive estimate, without a physics engine.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "control/control_loop.h"
+
+using namespace hop;
+
+namespace {
+
+SensorReadings stance_sensors() {
+  SensorReadings s;
+  s.foot_axial = 300;   // loaded
+  s.leg_force = 300;
+  s.leg_length = 0.9;
+  s.body_pitch = 0.2;   // a large levelling torque
+  s.leg_angle = 0.1;
+  s.ground_angle = 0.0;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("control loop: periods are whole servo steps, at least one", "[control]") {
+  ControllerParams c;
+  c.control_period_s = 0.05;
+  c.anti_slip_period_s = 0.0;
+  ControlLoopParams p = make_control_loop(c, {}, 0.001);
+  CHECK(p.control_every == 50);
+  CHECK(p.bound_every == 1);
+  c.control_period_s = 0.0001;
+  c.anti_slip_period_s = 0.004;
+  p = make_control_loop(c, {}, 0.001);
+  CHECK(p.control_every == 1);
+  CHECK(p.bound_every == 4);
+}
+
+TEST_CASE("control loop: the locomotion controller runs at its period, commands held between", "[control]") {
+  ControllerParams c;
+  c.anti_slip = false;
+  ControlLoopParams p = make_control_loop(c, {}, 0.001);
+  ControlState st = control_start(p);
+  SensorReadings s = stance_sensors();
+  ControlTick t = controller_tick(p, st, s);
+  double tb0 = t.out.tb;
+  CHECK(tb0 == Approx(c.stance_kp * 0.2));
+  // the pitch changes, but the next 49 servo steps hold the tick's command
+  s.body_pitch = -0.2;
+  for (int i = 1; i < 50; ++i) {
+    t = controller_tick(p, t.state, s);
+    CHECK(t.out.tb == tb0);
+  }
+  t = controller_tick(p, t.state, s);  // step 50: a new tick
+  CHECK(t.out.tb == Approx(-c.stance_kp * 0.2));
+  CHECK(t.state.step == 51);
+}
+
+TEST_CASE("control loop: the anti-slip layer clips Tb only while the foot is loaded", "[control]") {
+  ControllerParams c;
+  c.friction_estimate = 0.1;
+  ControlLoopParams p = make_control_loop(c, {}, 0.001);
+  SensorReadings s = stance_sensors();
+  ControlTick t = controller_tick(p, control_start(p), s);
+  TorqueBounds b = anti_slip_bounds(s.leg_length, s.leg_force, s.leg_angle - s.ground_angle, 0.1);
+  CHECK(t.out.clipped);
+  CHECK(t.out.tb == Approx(b.hi));
+  CHECK(t.out.tb < t.state.held.tb);
+  CHECK(t.out.k_used == Approx(0.1));
+  // the state is a value: the same input state gives the same output, whatever ran in between
+  ControlTick again = controller_tick(p, control_start(p), s);
+  CHECK(again.out.tb == t.out.tb);
+  // unloaded (flight): no authority
+  s.foot_axial = 0;
+  ControlTick f = controller_tick(p, control_start(p), s);
+  CHECK_FALSE(f.out.clipped);
+  CHECK(f.out.tb == f.state.held.tb);
+}
+
+TEST_CASE("control loop: the adaptive estimate backs off on a sensed stance slip", "[control]") {
+  ControllerParams c;
+  c.friction_adaptive = true;
+  c.adaptive_initial = 0.5;
+  c.adaptive_backoff = 0.5;
+  c.adaptive_settle_s = 0.0;
+  ControlLoopParams p = make_control_loop(c, {}, 0.001);
+  SensorReadings s = stance_sensors();
+  s.foot_slip_speed = 0.3;
+  ControlTick t = controller_tick(p, control_start(p), s);
+  CHECK(t.state.adaptive.k == Approx(0.25));
+  CHECK(t.state.adaptive.slipping);
+  CHECK(t.out.k_used == Approx(0.25));
+  // still slipping: one back-off per episode
+  t = controller_tick(p, t.state, s);
+  CHECK(t.state.adaptive.k == Approx(0.25));
+}

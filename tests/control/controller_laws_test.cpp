@@ -1,0 +1,90 @@
+// controller_laws_test.cpp: the stateless controller as a pure function of (parameters, sensors).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "control/controller.h"
+
+using namespace hop;
+
+namespace {
+
+SensorReadings flight_sensors(double vx) {
+  SensorReadings s;
+  s.leg_length = 1.0;
+  s.body_vx = vx;
+  s.foot_axial = 0;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("controller: stance or flight from the foot load", "[controller]") {
+  ControllerParams p;
+  p.touchdown_load = 20;
+  SensorReadings s;
+  s.foot_axial = 19.9;
+  CHECK(choose_law(p, s) == ControlLaw::flight);
+  s.foot_axial = 20.1;
+  CHECK(choose_law(p, s) == ControlLaw::stance);
+  // the same readings always give the same law: no hidden phase state
+  CHECK(choose_law(p, s) == ControlLaw::stance);
+  s.foot_axial = 0;
+  CHECK(choose_law(p, s) == ControlLaw::flight);
+}
+
+TEST_CASE("controller: foot placement sign and speed correction", "[controller]") {
+  ControllerParams p;
+  p.desired_speed = 1.0;
+  p.stance_time = 0.3;
+  p.speed_gain = 0.1;
+  p.max_leg_angle = 0.6;
+  // at the desired speed: the neutral point v·Ts/2 ahead of the hip
+  double a = flight_leg_angle(p, flight_sensors(1.0));
+  CHECK(a == Approx(std::asin(0.15)).epsilon(1e-12));
+  CHECK(a > 0);  // foot ahead of the hip when moving forward
+  // too fast: the foot goes further ahead (to brake); too slow: less far
+  CHECK(flight_leg_angle(p, flight_sensors(1.5)) == Approx(std::asin(0.225 + 0.05)));
+  CHECK(flight_leg_angle(p, flight_sensors(0.5)) == Approx(std::asin(0.075 - 0.05)));
+  // moving backwards: foot behind
+  CHECK(flight_leg_angle(p, flight_sensors(-1.0)) < 0);
+  // clamped
+  CHECK(flight_leg_angle(p, flight_sensors(20.0)) == Approx(0.6));
+}
+
+TEST_CASE("controller: stance law levels the arm and thrusts while the leg extends", "[controller]") {
+  ControllerParams p;
+  ActuatorLimits h;
+  p.stance_kp = 300;
+  p.stance_kd = 100;
+  p.hop_thrust = 150;
+  SensorReadings s;
+  s.foot_axial = 200;
+  s.body_pitch = 0.1;  // nose up: the body needs a negative torque, so Tb on the leg is positive
+  s.body_pitch_rate = -0.2;
+  s.leg_length_rate = -0.5;  // compressing: no thrust
+  Commands c = control_step(p, h, s);
+  CHECK(c.law == ControlLaw::stance);
+  CHECK(c.tb == Approx(300 * 0.1 + 100 * -0.2));
+  CHECK(c.thrust == 0);
+  s.leg_length_rate = 0.5;  // extending: thrust
+  CHECK(control_step(p, h, s).thrust == 150);
+}
+
+TEST_CASE("controller: flight law drives the leg to the placement angle within limits", "[controller]") {
+  ControllerParams p;
+  ActuatorLimits h;
+  h.max_hip_torque = 50;
+  p.flight_kp = 100;
+  p.flight_kd = 10;
+  SensorReadings s = flight_sensors(p.desired_speed);
+  double target = flight_leg_angle(p, s);
+  s.leg_angle = target - 0.1;
+  s.leg_angle_rate = 0.5;
+  Commands c = control_step(p, h, s);
+  CHECK(c.law == ControlLaw::flight);
+  CHECK(c.tb == Approx(100 * 0.1 - 10 * 0.5));
+  CHECK(c.thrust == 0);
+  s.leg_angle = target - 2.0;  // far off: saturates at the actuator limit
+  CHECK(control_step(p, h, s).tb == Approx(50));
+}

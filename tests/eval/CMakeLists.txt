@@ -1,0 +1,5 @@
+# tests of eval/: chaos metrics, statistics, events and strides, summaries, CSV, compare
+hopbench_test(eval_tests
+  SOURCES chaos_test.cpp stats_test.cpp evaluate_test.cpp summary_test.cpp csv_test.cpp regression_test.cpp
+  LIBS hopeval
+  LABELS eval)

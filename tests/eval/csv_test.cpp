@@ -1,0 +1,154 @@
+// eval_csv_test.cpp: CSV headers, fixed precision, empty cells, round trips and strict parsing.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "eval/csv.h"
+#include "eval/summary.h"
+#include "tests/eval/synthetic.h"
+
+using namespace hop;
+
+TEST_CASE("csv: headers are the spec's columns in order", "[eval][csv]") {
+  CHECK(runs_csv_header() ==
+        "terrain,terrain_class,foot,variant,outcome,fall_cause,fall_time_s,fall_x_m,sim_time_s,distance_m,hops,"
+        "slip_events,slip_distance_m,torque_limited_stances,arm_touches,max_friction_use,stride_mean_m,stride_cv,"
+        "stride_return_slope,stride_period,stride_lyapunov,stride_sampen,chaotic\n");
+  CHECK(strides_csv_header().rfind(
+            "terrain,foot,variant,stride,t_touchdown_s,x_touchdown_m,slope_deg,ground_angle_error_deg,length_m,"
+            "period_s,apex_m,slipped,torque_limited", 0) == 0);
+  CHECK(events_csv_header() == "terrain,foot,variant,t_s,x_m,segment,type,value,detail\n");
+  CHECK(summary_csv_header().rfind(
+            "foot,variant,terrain_class,runs,falls,fall_rate,fall_ci_low,fall_ci_high,slips_per_100_hops,"
+            "torque_limited_share,arm_touches_per_100_hops,mean_distance_m,median_stride_cv,chaotic_share", 0) == 0);
+  CHECK(comparisons_csv_header() ==
+        "a,b,terrain_class,pairs,a_only_falls,b_only_falls,both_fall,neither,p_exact,p_holm,verdict\n");
+}
+
+TEST_CASE("csv: a run row with fixed precision and empty cells", "[eval][csv]") {
+  RunRow r = synth::run_row(7, "hills", "C", "base", "completed");
+  r.distance_m = 31.123456;
+  r.stride_return_slope = -0.00001;  // rounds to zero: no sign
+  CHECK(format_csv(r) ==
+        "7,hills,C,base,completed,,,,40.0000,31.1235,40,2,0.01250,4,1,0.6100,0.5000,0.03000,0.0000,0,,,\n");
+}
+
+TEST_CASE("csv: round trips are identical", "[eval][csv]") {
+  RunRow r = synth::run_row(12, "slippery", "A", "k008", "fell");
+  r.stride_lyapunov = 0.6931;
+  r.stride_sampen = 1.25;
+  r.chaotic = 1;
+  r.stride_period = 4;
+  std::string line = format_csv(r);
+  CHECK(format_csv(parse_run_row(line, "runs.csv:2")) == line);
+
+  StrideRow s;
+  s.terrain = 1, s.foot = "B", s.variant = "base", s.stride = 3;
+  s.t_touchdown_s = 3.141, s.x_touchdown_m = 2.5, s.slope_deg = -4.25, s.ground_angle_error_deg = NAN;
+  s.length_m = 0.51234, s.period_s = 0.8, s.apex_m = 1.2, s.slipped = 1, s.torque_limited = 0, s.friction_use = 0.4;
+  std::string sl = format_csv(s);
+  CHECK(sl == "1,B,base,3,3.1410,2.5000,-4.250,,0.5123,0.8000,1.2000,1,0,0.4000\n");
+  CHECK(format_csv(parse_stride_row(sl, "x")) == sl);
+
+  EventRow e{4, "C", "base", 1.25, 3.5, 17, "slip", 0.0042, ""};
+  std::string el = format_csv(e);
+  CHECK(el == "4,C,base,1.2500,3.5000,17,slip,0.00420,\n");
+  CHECK(format_csv(parse_event_row(el, "x")) == el);
+  EventRow err{4, "C", "base", 2.0, 3.5, 17, "sim_error", 5, csv_safe_text("ODE: \"bad\", NaN\nhere")};
+  std::string errl = format_csv(err);
+  CHECK(errl == "4,C,base,2.0000,3.5000,17,sim_error,5.00000,ODE: 'bad'; NaN here\n");
+  CHECK(format_csv(parse_event_row(errl, "x")) == errl);
+
+  std::vector<RunRow> runs;
+  for (int t = 0; t < 6; ++t) {
+    runs.push_back(synth::run_row(t, "flat", "A", "base", t < 3 ? "fell" : "completed"));
+    runs.push_back(synth::run_row(t, "flat", "B", "base", "completed"));
+  }
+  for (const SummaryRow& sr : summarize(runs)) CHECK(format_csv(parse_summary_row(format_csv(sr), "x")) == format_csv(sr));
+  for (const ComparisonRow& cr : compare_pairs(runs, 0.05))
+    CHECK(format_csv(parse_comparison_row(format_csv(cr), "x")) == format_csv(cr));
+}
+
+TEST_CASE("csv: strict parsing names where and which column", "[eval][csv]") {
+  std::string good = format_csv(synth::run_row(1, "flat", "A", "base", "completed"));
+  good.pop_back();
+  auto msg = [](const std::string& line) {
+    try {
+      parse_run_row(line, "out/runs.csv:5");
+    } catch (const CsvError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK(msg(good) == "no error");
+  CHECK(msg(good + ",1") == "out/runs.csv:5: expected 23 columns, found 24");
+  std::string bad_hops = good;
+  bad_hops.replace(bad_hops.find(",40,2,"), 6, ",4x,2,");
+  CHECK(msg(bad_hops) == "out/runs.csv:5: column hops: not an integer: '4x'");
+  std::string bad_outcome = good;
+  bad_outcome.replace(bad_outcome.find("completed"), 9, "crashed");
+  CHECK(msg(bad_outcome) == "out/runs.csv:5: column outcome: unknown value 'crashed'");
+  std::string nan_time = good;
+  nan_time.replace(nan_time.find(",40.0000,"), 9, ",nan,");
+  CHECK(msg(nan_time) == "out/runs.csv:5: column sim_time_s: not a number: 'nan'");
+  std::string empty_required = good;
+  empty_required.replace(empty_required.find(",40.0000,"), 9, ",,");
+  CHECK(msg(empty_required) == "out/runs.csv:5: column sim_time_s: empty");
+  std::string spaced = good;
+  spaced.replace(spaced.find(",40.0000,"), 9, ", 40.0,");
+  CHECK(msg(spaced).find("column sim_time_s") != std::string::npos);
+  CHECK(msg(good + "\r").find("column chaotic") != std::string::npos);
+}
+
+TEST_CASE("csv: names with commas are refused when writing", "[eval][csv]") {
+  RunRow r = synth::run_row(1, "flat", "A", "a,b", "completed");
+  CHECK_THROWS_AS(format_csv(r), CsvError);
+}
+
+TEST_CASE("csv: whole files check the header and line ends", "[eval][csv]") {
+  const std::string path = std::string(HOPBENCH_BINARY_DIR) + "/eval_csv_test_runs.csv";
+  std::vector<RunRow> rows = {synth::run_row(0, "flat", "A", "base", "completed"),
+                              synth::run_row(1, "hills", "A", "base", "fell")};
+  {
+    std::ofstream f(path, std::ios::binary);
+    f << runs_csv_header();
+    for (const RunRow& r : rows) f << format_csv(r);
+  }
+  std::vector<RunRow> back = read_runs_csv(path);
+  REQUIRE(back.size() == 2);
+  CHECK(format_csv(back[1]) == format_csv(rows[1]));
+  {
+    std::ofstream f(path, std::ios::binary);
+    f << "terrain,class\n";
+  }
+  CHECK_THROWS_WITH(read_runs_csv(path), Catch::Contains(":1: header differs"));
+  {
+    std::ofstream f(path, std::ios::binary);
+    std::string last = format_csv(rows[1]);
+    last.pop_back();
+    f << runs_csv_header() << format_csv(rows[0]) << last;
+  }
+  CHECK_THROWS_WITH(read_runs_csv(path), Catch::Contains(":3: last line does not end with a newline"));
+  {
+    std::ofstream f(path, std::ios::binary);
+    f << runs_csv_header() << format_csv(rows[0]) << "1,hills\n";
+  }
+  CHECK_THROWS_WITH(read_runs_csv(path), Catch::Contains("eval_csv_test_runs.csv:3: expected 23 columns"));
+  std::remove(path.c_str());
+  CHECK_THROWS_WITH(read_runs_csv(path), Catch::Contains("cannot open"));
+}
+
+TEST_CASE("csv: csv_rounded is the value as written", "[eval][csv]") {
+  CHECK(csv_rounded(0.51236, 4) == 0.5124);
+  CHECK(csv_rounded(-0.00004, 4) == 0.0);
+  CHECK(std::isnan(csv_rounded(NAN, 4)));
+}
+
+TEST_CASE("csv: sort orders", "[eval][csv]") {
+  RunRow a = synth::run_row(2, "flat", "A", "base", "completed"), b = synth::run_row(10, "flat", "A", "base", "completed");
+  CHECK(run_order(a, b));  // numeric terrain order, not text
+  EventRow e1{1, "A", "base", 2.0, 0, 0, "slip", 0, ""}, e2{1, "A", "base", 10.0, 0, 0, "arm_touch", 0, ""};
+  CHECK(event_order(e1, e2));
+}

@@ -1,0 +1,12 @@
+# hardening: fuzz replay, bad-input table, kill and fault tests (docs/hardening.md)
+hopbench_test(hardening_fuzz_replay_test SOURCES fuzz_replay_test.cpp LIBS hopbatch LABELS hardening)
+hopbench_test(hardening_bad_input_test SOURCES bad_input_test.cpp LIBS LABELS hardening)
+add_dependencies(hardening_bad_input_test hopbench)
+hopbench_test(hardening_kill_test SOURCES kill_test.cpp LIBS LABELS kill)
+add_dependencies(hardening_kill_test hopbench)
+hopbench_test(hardening_sim_fault_test SOURCES sim_fault_test.cpp LIBS LABELS hardening)
+add_dependencies(hardening_sim_fault_test hopbench)
+# fuzz smoke: its own clang build directory (libFuzzer), 30 s per target after replaying the saved
+# crash inputs; label fuzz. Needs clang and libclang-rt-14-dev (scripts/setup installs them).
+add_test(NAME fuzz_smoke COMMAND ${CMAKE_SOURCE_DIR}/tests/fuzz/run_smoke.sh 30 ${CMAKE_BINARY_DIR}/fuzz-clang)
+set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 1800 ENVIRONMENT HOPBENCH_FUZZ_JOBS=2)

@@ -1,0 +1,370 @@
+"""Unit tests of scripts/reproduce_table.py: its statistics helpers, crest detection, and its claims on
+small synthetic run directories (no hopbench binary needed). Run with `python3 -m pytest -q` on this file."""
+import csv
+import math
+import os
+import sys
+
+import pytest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import reproduce_table as R  # noqa: E402
+
+
+# statistics helpers ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("k, n, lo, hi", [
+    (0, 10, 0.0, 0.2775),
+    (5, 10, 0.2366, 0.7634),
+    (81, 263, 0.2553, 0.3662),
+    (10, 10, 0.7225, 1.0),
+])
+def test_wilson_matches_published_intervals(k, n, lo, hi):
+    got = R.wilson(k, n)
+    assert got == pytest.approx((lo, hi), abs=5e-5)
+
+
+def test_wilson_of_nothing_is_undefined():
+    assert all(math.isnan(x) for x in R.wilson(0, 0))
+
+
+def _mcnemar_log_space(b, c):
+    """An independent reference: the binomial tail summed in log space (as eval/stats.cpp does)."""
+    n, k = b + c, min(b, c)
+    terms = [math.lgamma(n + 1) - math.lgamma(i + 1) - math.lgamma(n - i + 1) - n * math.log(2)
+             for i in range(k + 1)]
+    top = max(terms)
+    return min(1.0, 2 * math.exp(top) * sum(math.exp(t - top) for t in terms))
+
+
+@pytest.mark.parametrize("b, c, p", [(10, 2, 0.038574), (2, 10, 0.038574), (6, 0, 0.03125), (0, 0, 1.0),
+                                     (7, 7, 1.0), (1, 0, 1.0)])
+def test_mcnemar_exact_small(b, c, p):
+    assert R.mcnemar_exact(b, c) == pytest.approx(p, abs=5e-7)
+
+
+@pytest.mark.parametrize("b, c", [(600, 520), (560, 560), (1000, 300), (700, 1400)])
+def test_mcnemar_exact_past_1023_discordant_pairs(b, c):
+    # 2.0 ** n overflows a double past n = 1023; the p must still be right
+    assert b + c > 1100
+    p = R.mcnemar_exact(b, c)
+    assert 0.0 <= p <= 1.0
+    assert p == pytest.approx(_mcnemar_log_space(b, c), rel=1e-9, abs=1e-300)
+
+
+def test_mcnemar_exact_far_tail_underflows_to_zero_without_error():
+    assert R.mcnemar_exact(2000, 0) == 0.0
+    # normal approximation with continuity correction: z = (80 - 1) / sqrt(1120) = 2.36, p ~ 0.018
+    assert R.mcnemar_exact(600, 520) == pytest.approx(0.018, abs=0.002)
+
+
+def test_mean_ci_and_diff_ci():
+    m, lo, hi = R.mean_ci([1.0, 2.0, 3.0, 4.0])
+    h = 1.959964 * math.sqrt(5.0 / 3.0) / 2.0
+    assert (m, lo, hi) == pytest.approx((2.5, 2.5 - h, 2.5 + h))
+    d, dlo, dhi = R.diff_ci([3.0, 5.0], [1.0, 1.0, 1.0])
+    assert (d, dlo, dhi) == pytest.approx((3.0, 3.0 - 1.959964, 3.0 + 1.959964))
+    assert all(math.isnan(x) for x in R.mean_ci([1.0]) + R.diff_ci([1.0], [1.0, 2.0]))
+
+
+def test_discordant_and_upper_median():
+    assert R.discordant([(True, False), (True, True), (False, True), (True, False), (False, False)]) == (2, 1)
+    assert R.upper_median([5, 1, 3, 2]) == 3
+    assert R.upper_median([4]) == 4
+
+
+# reading the tool's figures -------------------------------------------------------------------
+
+def test_fall_rates_are_the_summary_csv_figures_not_recomputed():
+    # values that no Wilson interval of 3/8 gives: the formatter must show the columns as written
+    row = dict(runs="10", sim_errors="2", falls="3", fall_rate="0.3750", fall_ci_low="0.1111", fall_ci_high="0.6666")
+    assert R.fall_counts(row) == (3, 8)
+    assert R.fmt_falls(row) == "3/8 = 0.38 [0.11, 0.67]"
+    empty = dict(runs="1", sim_errors="1", falls="0", fall_rate="", fall_ci_low="", fall_ci_high="")
+    assert R.fmt_falls(empty) == "0/0 = nan [nan, nan]"
+
+
+def test_paired_falls_reads_a_comparisons_row_from_either_side():
+    row = dict(a="A/base", b="C/base", terrain_class="all", a_only_falls="6", b_only_falls="1",
+               p_exact="0.125000", p_holm="0.250000", verdict="b_better")
+    run = R.Run("x", comparisons=[dict(row, terrain_class="hills"), row])
+    c_vs_a = R.paired_falls(run, "C/base", "A/base")
+    assert (c_vs_a.x_only, c_vs_a.y_only, c_vs_a.p_exact, c_vs_a.p_holm, c_vs_a.x_better) == (1, 6, 0.125, 0.25, True)
+    a_vs_c = R.paired_falls(run, "A/base", "C/base")
+    assert (a_vs_c.x_only, a_vs_c.y_only, a_vs_c.x_better) == (6, 1, False)
+    with pytest.raises(KeyError):
+        R.paired_falls(run, "A/base", "B/base")
+
+
+# crest detection ------------------------------------------------------------------------------
+
+def _profile(*points):
+    """Segments (x0, y0, x1, y1) through the given (x, y) points."""
+    return [(x0, y0, x1, y1) for (x0, y0), (x1, y1) in zip(points, points[1:])]
+
+
+def _rise(run_m, deg):
+    return run_m * math.tan(math.radians(deg))
+
+
+def test_crest_at_the_top_of_a_ramp():
+    segs = _profile((0, 0), (8, 0), (14, _rise(6, 15)), (20, 0), (30, 0))
+    assert R.crests(segs) == [14]
+
+
+def test_no_crest_where_the_slope_drops_less_than_the_threshold_or_on_a_descent():
+    gentle = _profile((0, 0), (5, _rise(5, 10)), (10, _rise(5, 10) + _rise(5, 6)))  # 10 -> 6 deg
+    assert R.crests(gentle) == []
+    steepening_descent = _profile((0, 0), (5, -_rise(5, 2)), (10, -_rise(5, 2) - _rise(5, 20)))
+    assert R.crests(steepening_descent) == []
+    # a drop from 12 to 6 deg is a crest (ascent -> less ascent)
+    assert R.crests(_profile((0, 0), (5, _rise(5, 12)), (10, _rise(5, 12) + _rise(5, 6)))) == [5]
+
+
+def test_crest_offset_is_signed_and_infinite_without_crests():
+    run = R.Run("x", crests={0: [14.0, 40.0], 1: []})
+    assert R.crest_offset(run, {"terrain": "0", "x_touchdown_m": "13.8"}) == pytest.approx(-0.2)
+    assert R.crest_offset(run, {"terrain": "0", "x_touchdown_m": "38.0"}) == pytest.approx(-2.0)
+    assert R.crest_offset(run, {"terrain": "0", "x_touchdown_m": "14.1"}) == pytest.approx(0.1)
+    assert R.crest_offset(run, {"terrain": "1", "x_touchdown_m": "3.0"}) == float("inf")
+
+
+# synthetic run directories --------------------------------------------------------------------
+
+RUN_COLS = ["terrain", "terrain_class", "foot", "variant", "outcome", "fall_cause", "fall_time_s", "fall_x_m",
+            "sim_time_s", "distance_m", "hops", "slip_events", "slip_distance_m", "torque_limited_stances",
+            "arm_touches", "max_friction_use", "stride_mean_m", "stride_cv", "stride_return_slope",
+            "stride_period", "stride_lyapunov", "stride_sampen", "chaotic"]
+STRIDE_COLS = ["terrain", "foot", "variant", "stride", "t_touchdown_s", "x_touchdown_m", "slope_deg",
+               "ground_angle_error_deg", "length_m", "period_s", "apex_m", "slipped", "torque_limited"]
+SUMMARY_COLS = ["foot", "variant", "terrain_class", "runs", "falls", "fall_rate", "fall_ci_low", "fall_ci_high",
+                "slips_per_100_hops", "torque_limited_share", "arm_touches_per_100_hops", "mean_distance_m",
+                "median_stride_cv", "chaotic_share", "sim_errors", "hops"]
+COMPARISON_COLS = ["a", "b", "terrain_class", "pairs", "a_only_falls", "b_only_falls", "both_fall", "neither",
+                   "p_exact", "p_holm", "verdict"]
+# flat run-up, a 15 deg ramp to a crest at x = 14, a 15 deg descent, flat again
+HILL = _profile((0, 0), (8, 0), (14, _rise(6, 15)), (20, 0), (30, 0))
+
+
+def _write_csv(path, cols, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, cols, restval="")
+        w.writeheader()
+        w.writerows(rows)
+
+
+def run_row(terrain, foot, variant, outcome="completed", **cells):
+    """A runs.csv row with plausible defaults."""
+    row = dict(terrain=terrain, terrain_class="hills", foot=foot, variant=variant, outcome=outcome,
+               sim_time_s="40.0000", distance_m="30.0000", hops="40", slip_distance_m="0.10000")
+    row.update(cells)
+    return row
+
+
+def stride_row(terrain, foot, variant, x, slope, length, error="0.500", slipped=0, torque_limited=0):
+    """A strides.csv row."""
+    return dict(terrain=terrain, foot=foot, variant=variant, x_touchdown_m="%.4f" % x, slope_deg="%.3f" % slope,
+                ground_angle_error_deg=error, length_m="%.4f" % length, slipped=slipped,
+                torque_limited=torque_limited)
+
+
+def summary_row(foot, variant, runs, falls, lo, hi, **cells):
+    """A summary.csv row (class all) with the given falls and interval, as the tool would write it."""
+    row = dict(foot=foot, variant=variant, terrain_class="all", runs=runs, falls=falls,
+               fall_rate="%.4f" % (falls / runs), fall_ci_low="%.4f" % lo, fall_ci_high="%.4f" % hi,
+               slips_per_100_hops="5.000", torque_limited_share="0.5000", arm_touches_per_100_hops="0.000",
+               mean_distance_m="30.000", median_stride_cv="0.05000", sim_errors=0, hops=40 * runs)
+    row.update(cells)
+    return row
+
+
+def comparison_row(a, b, a_only, b_only, p_exact, p_holm, verdict, pairs=8):
+    """A comparisons.csv row (class all)."""
+    return dict(a=a, b=b, terrain_class="all", pairs=pairs, a_only_falls=a_only, b_only_falls=b_only,
+                both_fall=0, neither=pairs - a_only - b_only, p_exact=p_exact, p_holm=p_holm, verdict=verdict)
+
+
+def write_run_dir(path, runs, strides, summary, comparisons, terrains=None, config=None):
+    """A run directory as `hopbench run` writes it, with only the columns the script reads filled in."""
+    terrains = terrains or {int(r["terrain"]): HILL for r in runs}
+    os.makedirs(os.path.join(path, "terrains"), exist_ok=True)
+    _write_csv(os.path.join(path, "runs.csv"), RUN_COLS, runs)
+    _write_csv(os.path.join(path, "strides.csv"), STRIDE_COLS, strides)
+    _write_csv(os.path.join(path, "summary.csv"), SUMMARY_COLS, summary)
+    _write_csv(os.path.join(path, "comparisons.csv"), COMPARISON_COLS, comparisons)
+    _write_csv(os.path.join(path, "terrains.csv"), ["terrain", "class"],
+               [dict(terrain=t, **{"class": "hills"}) for t in sorted(terrains)])
+    for t, segs in terrains.items():
+        _write_csv(os.path.join(path, "terrains", "T%04d.csv" % t), ["x0", "y0", "x1", "y1"],
+                   [dict(x0=s[0], y0=s[1], x1=s[2], y1=s[3]) for s in segs])
+    with open(os.path.join(path, "config.toml"), "w") as f:
+        f.write(config or "[controller]\ndesired_speed = 1.0\n[eval]\nground_angle_window_s = 0.01\n")
+    return R.load(path)
+
+
+def claims_by_key(claims):
+    return {c.key: c for c in claims}
+
+
+# hill climb -----------------------------------------------------------------------------------
+
+TERRAINS = range(8)
+
+
+def hill_dir(path, off_fall_x="12.0", ascent_on=0.80):
+    """Foot C on 8 hills: no_anti_slip falls at off_fall_x in 7 of them, anti_slip and anti_slip_3d never.
+    Each run has 4 flat strides of 0.9 m and 4 ascent strides (anti_slip: ascent_on m, no_anti_slip 0.85 m)."""
+    runs, strides = [], []
+    for t in TERRAINS:
+        fell = t < 7
+        runs.append(run_row(t, "C", "anti_slip", slip_distance_m="%.5f" % (0.10 + 0.01 * t)))
+        runs.append(run_row(t, "C", "anti_slip_3d"))
+        runs.append(run_row(t, "C", "no_anti_slip", "fell" if fell else "completed",
+                            fall_x_m=off_fall_x if fell else "", slip_distance_m="%.5f" % (0.9 + 0.02 * t)))
+        for variant, ascent in (("anti_slip", ascent_on), ("no_anti_slip", 0.85)):
+            strides += [stride_row(t, "C", variant, 1.0 + i, 0.0, 0.90) for i in range(4)]
+            strides += [stride_row(t, "C", variant, 9.0 + i, 15.0, ascent) for i in range(4)]
+    summary = [summary_row("C", "anti_slip", 8, 0, 0.0, 0.3244),
+               summary_row("C", "anti_slip_3d", 8, 0, 0.0, 0.3244),
+               summary_row("C", "no_anti_slip", 8, 7, 0.5293, 0.9776)]
+    comparisons = [comparison_row("C/anti_slip", "C/no_anti_slip", 0, 7, "0.015625", "0.031250", "a_better")]
+    return write_run_dir(path, runs, strides, summary, comparisons)
+
+
+def test_hill_falls_on_climb_holds_when_no_anti_slip_falls_on_the_ramp(tmp_path):
+    c = claims_by_key(R.hill_climb(hill_dir(str(tmp_path))))["hill.no_anti_slip_falls_on_climb"]
+    assert c.holds
+    assert "no_anti_slip 7/8 = 0.88" in c.measured and "discordant 7 vs 0, McNemar exact p = 0.0156" in c.measured
+    # the all-falls figures are summary.csv's, not recomputed
+    assert "All falls: no_anti_slip 7/8 = 0.88 [0.53, 0.98], anti_slip 0/8 = 0.00 [0.00, 0.32]" in c.measured
+
+
+def test_hill_falls_on_climb_does_not_hold_when_the_falls_are_on_the_flat(tmp_path):
+    c = claims_by_key(R.hill_climb(hill_dir(str(tmp_path), off_fall_x="25.0")))["hill.no_anti_slip_falls_on_climb"]
+    assert not c.holds
+    assert "no_anti_slip 0/8 = 0.00" in c.measured
+
+
+def test_hill_slips_and_falls_reads_the_paired_test_from_comparisons_csv(tmp_path):
+    run = hill_dir(str(tmp_path))
+    c = claims_by_key(R.hill_climb(run))["hill.no_anti_slip_slips_and_falls"]
+    assert c.holds
+    assert "discordant 7 vs 0, McNemar exact p = 0.0156" in c.measured
+    # the same runs, but the tool's comparison says the difference is not significant
+    run.comparisons = [comparison_row("C/anti_slip", "C/no_anti_slip", 0, 7, "0.200000", "0.400000",
+                                      "no_difference")]
+    assert not claims_by_key(R.hill_climb(run))["hill.no_anti_slip_slips_and_falls"].holds
+
+
+def test_hill_shorter_strides_on_slope_flips_with_the_ascent_stride(tmp_path):
+    short = claims_by_key(R.hill_climb(hill_dir(str(tmp_path / "short"))))
+    assert short["hill.shorter_strides_on_slope"].holds
+    assert "per-run difference ascent − flat -0.100 [-0.100, -0.100] m over 8 runs" in \
+        short["hill.shorter_strides_on_slope"].measured
+    # anti_slip's ascent strides (0.80 m) are shorter than no_anti_slip's (0.85 m)
+    assert short["hill.constraint_shortens_slope_strides"].holds
+    long = claims_by_key(R.hill_climb(hill_dir(str(tmp_path / "long"), ascent_on=0.95)))
+    assert not long["hill.shorter_strides_on_slope"].holds
+
+
+def test_hill_penalty_3d_does_not_hold_when_the_3d_variant_never_falls(tmp_path):
+    c = claims_by_key(R.hill_climb(hill_dir(str(tmp_path))))["hill.penalty_3d_costs_slope"]
+    assert not c.holds
+    assert "max grade ≥ 15.0 deg, 8 terrains" in c.measured
+
+
+# slippery -------------------------------------------------------------------------------------
+
+def slippery_dir(path, k008_falls=0, k010_hops="6", chaotic_share="0.8000"):
+    """Foot A on 20 flat terrains: k008 falls in k008_falls runs, 16 of its runs are flagged chaotic;
+    k010 falls in every run after k010_hops hops."""
+    runs = []
+    for t in range(20):
+        runs.append(run_row(t, "A", "k008", "fell" if t < k008_falls else "completed", stride_cv="0.30000",
+                            stride_period="0", stride_lyapunov="%.4f" % (0.3 + 0.01 * t), stride_sampen="1.0000",
+                            chaotic="1" if t < 16 else "0"))
+        runs.append(run_row(t, "A", "k010", "fell", hops=k010_hops, fall_x_m="5.0"))
+    lo, hi = R.wilson(k008_falls, 20)
+    summary = [summary_row("A", "k008", 20, k008_falls, lo, hi, torque_limited_share="0.9800",
+                           median_stride_cv="0.30000", chaotic_share=chaotic_share),
+               summary_row("A", "k010", 20, 20, 0.8389, 1.0)]
+    comparisons = [comparison_row("A/k008", "A/k010", 0, 20, "0.000002", "0.000002", "a_better", pairs=20)]
+    flat = {t: _profile((0, 0), (30, 0)) for t in range(20)}
+    return write_run_dir(path, runs, [], summary, comparisons, terrains=flat)
+
+
+def test_slippery_claims_hold_on_a_chaotic_k008_that_does_not_fall(tmp_path):
+    claims = claims_by_key(R.slippery(slippery_dir(str(tmp_path)), "A"))
+    assert all(c.holds for c in claims.values()), [c.key for c in claims.values() if not c.holds]
+    assert "falls 0/20 = 0.00 [0.00, 0.16]" in claims["slippery.k008_no_fall"].measured
+    assert "chaotic flag 16/20 = 0.80 [0.58, 0.92]" in claims["slippery.k008_chaotic"].measured
+    assert "hops before the fall median 6, range 6–6" in claims["slippery.k010_falls_after_strides"].measured
+
+
+def test_slippery_k008_no_fall_flips_when_k008_falls(tmp_path):
+    c = claims_by_key(R.slippery(slippery_dir(str(tmp_path), k008_falls=3), "A"))["slippery.k008_no_fall"]
+    assert not c.holds
+    assert "falls 3/20 = 0.15 [0.05, 0.36]" in c.measured
+
+
+def test_slippery_chaotic_reads_the_share_from_summary_csv(tmp_path):
+    c = claims_by_key(R.slippery(slippery_dir(str(tmp_path), chaotic_share="0.4000"), "A"))["slippery.k008_chaotic"]
+    assert not c.holds
+
+
+def test_slippery_k010_does_not_hold_when_it_falls_at_once(tmp_path):
+    c = claims_by_key(R.slippery(slippery_dir(str(tmp_path), k010_hops="1"), "A"))["slippery.k010_falls_after_strides"]
+    assert not c.holds
+
+
+# feet -----------------------------------------------------------------------------------------
+
+def feet_dir(path, b_crest_error=-10.0, c_verdict="b_better"):
+    """Feet A, B, C on 8 hills with a crest at x = 14. B's touchdowns just before the crest have a ground-angle
+    error of about b_crest_error deg, C's of about -1; elsewhere every foot's error is about +-1 deg."""
+    runs, strides = [], []
+    for t in TERRAINS:
+        for foot in "ABC":
+            runs.append(run_row(t, foot, "base", "fell" if foot == "A" and t < 6 else "completed",
+                                distance_m="%.4f" % (36 + t)))
+            crest_error = b_crest_error if foot == "B" else -1.0
+            for i in range(4):
+                wobble = 0.2 * (i - 1.5)
+                strides.append(stride_row(t, foot, "base", 10.0 + i, 15.0, 0.8, error="%.3f" % (1.0 + wobble),
+                                          slipped=int(foot == "A" and i == 0)))
+                strides.append(stride_row(t, foot, "base", 13.75 + 0.05 * i, 15.0, 0.8,
+                                          error="%.3f" % (crest_error + wobble)))
+    summary = [summary_row("A", "base", 8, 6, 0.4093, 0.9285, slips_per_100_hops="12.000"),
+               summary_row("B", "base", 8, 0, 0.0, 0.3244, slips_per_100_hops="3.000"),
+               summary_row("C", "base", 8, 0, 0.0, 0.3244, slips_per_100_hops="2.000")]
+    comparisons = [comparison_row("A/base", "B/base", 6, 0, "0.031250", "0.062500", "no_difference"),
+                   comparison_row("A/base", "C/base", 6, 0, "0.031250", "0.031250", c_verdict)]
+    return write_run_dir(path, runs, strides, summary, comparisons)
+
+
+def test_feet_b_error_at_crests_flips_with_b_s_error_before_the_crest(tmp_path):
+    big = claims_by_key(R.feet(feet_dir(str(tmp_path / "big"))))
+    assert big["feet.b_error_at_crests"].holds
+    assert big["feet.c_fixes_crest_error"].holds
+    small = claims_by_key(R.feet(feet_dir(str(tmp_path / "small"), b_crest_error=-1.0)))
+    assert not small["feet.b_error_at_crests"].holds
+    assert not small["feet.c_fixes_crest_error"].holds
+
+
+def test_feet_comparisons_are_read_from_either_order(tmp_path):
+    claims = claims_by_key(R.feet(feet_dir(str(tmp_path / "sig"))))
+    # comparisons.csv has A/base before C/base: C's "only falls" are the row's b_only_falls
+    assert claims["feet.c_below_a"].holds
+    assert "C/base only falls 0, A/base only falls 6" in claims["feet.c_below_a"].measured
+    assert not claims["feet.b_better_than_a"].holds  # Holm-adjusted p 0.0625
+    ns = claims_by_key(R.feet(feet_dir(str(tmp_path / "ns"), c_verdict="no_difference")))
+    assert not ns["feet.c_below_a"].holds
+
+
+def test_feet_order_and_progress_use_summary_and_runs(tmp_path):
+    claims = claims_by_key(R.feet(feet_dir(str(tmp_path))))
+    # B and C both 0.0000: C < B does not hold
+    assert not claims["feet.order_c_b_a"].holds
+    assert "falls: A 6/8 = 0.75 [0.41, 0.93]" in claims["feet.order_c_b_a"].measured
+    assert claims["feet.b_progress_like_a"].holds  # about 0.98 m/s against 1.0 commanded
+    assert claims["feet.a_slips_most"].holds is False  # A's slipped touchdowns have the smaller error

@@ -1,0 +1,298 @@
+// run_test.cpp: whole runs through simulate_run — hopping on flat clay with each foot, speed
+// tracking, the anti-slip bound, determinism across threads, divergence as sim_error, trace output.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <sstream>
+#include <thread>
+
+#include "batch/batch.h"
+#include "report/strobe_svg.h"
+#include "sim/simulation.h"
+
+using namespace hop;
+
+namespace {
+
+Terrain flat_clay(double length = 200) {
+  Terrain t;
+  t.terrain_class = "flat";
+  Segment s;
+  s.x0 = -5;
+  s.x1 = length;
+  s.material.mu_s = 0.9;
+  s.material.mu_k = 0.7;
+  t.segments.push_back(s);
+  t.start_x = 0;
+  return t;
+}
+
+Config config(double duration) {
+  Config c = default_config();
+  c.batch.duration_s = duration;
+  return c;
+}
+
+// mean hip speed between t0 and the end of the run
+double mean_speed(const RunRecord& r, double t0) {
+  const ServoSample* a = nullptr;
+  for (const ServoSample& s : r.samples)
+    if (s.t >= t0) { a = &s; break; }
+  if (!a) return 0;
+  const ServoSample& b = r.samples.back();
+  return (b.hip_x - a->hip_x) / (b.t - a->t);
+}
+
+int liftoffs(const RunRecord& r) {
+  int n = 0;
+  bool prev = false;
+  for (const ServoSample& s : r.samples) {
+    bool on = s.flags & kFootContact;
+    if (prev && !on) ++n;
+    prev = on;
+  }
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("sim: each foot hops 60 s on flat clay without falling", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  Terrain t = flat_clay();
+  for (char foot : {'A', 'B', 'C'}) {
+    INFO("foot " << foot);
+    RunResult r = simulate_run(t, sim_setup(config(60), foot), RunOptions{});
+    CHECK(r.record.end.outcome == Outcome::completed);
+    CHECK(r.record.end.sim_time_s == Approx(60.0).margin(0.002));
+    CHECK(r.record.samples.size() == 60000);
+    CHECK(r.record.foot == foot);
+    // about one hop a second, moving forward
+    CHECK(liftoffs(r.record) >= 40);
+    CHECK(mean_speed(r.record, 5) > 0.7);
+  }
+}
+
+TEST_CASE("sim: the mean speed follows the desired speed", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  Terrain t = flat_clay();
+  for (double v : {0.5, 1.5}) {
+    for (char foot : {'A', 'C'}) {
+      INFO("foot " << foot << " desired " << v);
+      Config c = config(40);
+      c.controller.desired_speed = v;
+      RunResult r = simulate_run(t, sim_setup(c, foot), RunOptions{});
+      REQUIRE(r.record.end.outcome == Outcome::completed);
+      CHECK(mean_speed(r.record, 5) == Approx(v).epsilon(0.2));
+    }
+  }
+}
+
+TEST_CASE("sim: with anti-slip on, no stance on flat clay exceeds |Ft|/Fn = K", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  Terrain t = flat_clay();
+  for (char foot : {'B', 'C'}) {
+    Config c = config(30);
+    RunResult r = simulate_run(t, sim_setup(c, foot), RunOptions{});
+    REQUIRE(r.record.end.outcome == Outcome::completed);
+    double K = c.controller.friction_estimate * c.controller.friction_share;
+    int stance = 0, over = 0;
+    for (const ServoSample& s : r.record.samples) {
+      if (!(s.flags & kFootContact)) continue;
+      ++stance;
+      if (std::fabs(s.ft) > K * s.fn) ++over;
+    }
+    INFO("foot " << foot << " stance samples " << stance);
+    CHECK(stance > 1000);
+    CHECK(over == 0);
+  }
+}
+
+TEST_CASE("sim: the anti-slip layer clips Tb only when on and the foot is loaded", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  Terrain t = flat_clay();
+  Config c = config(20);
+  c.controller.friction_estimate = 0.1;  // a timid estimate: the layer has to act
+  RunResult on = simulate_run(t, sim_setup(c, 'C'), RunOptions{});
+  c.controller.anti_slip = false;
+  RunResult off = simulate_run(t, sim_setup(c, 'C'), RunOptions{});
+  int clipped_on = 0, clipped_off = 0;
+  for (const ServoSample& s : on.record.samples) {
+    // clipped: the applied torque differs from the command (the bounds may even force a torque
+    // of the other sign when the leg leans beyond the cone); unclipped: identical
+    if (s.flags & kTbClipped) {
+      ++clipped_on;
+      CHECK(s.tb_applied != s.tb_cmd);
+    } else {
+      CHECK(s.tb_applied == s.tb_cmd);
+    }
+  }
+  for (const ServoSample& s : off.record.samples) {
+    if (s.flags & kTbClipped) ++clipped_off;
+    CHECK(s.tb_applied == s.tb_cmd);
+  }
+  CHECK(clipped_on > 100);
+  CHECK(clipped_off == 0);
+}
+
+TEST_CASE("sim: a run is deterministic sequentially and in 4 threads", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  Terrain t = flat_clay();
+  Config c = config(8);
+  const char feet[4] = {'A', 'B', 'C', 'C'};
+  std::uint64_t seq[4];
+  for (int i = 0; i < 4; ++i) seq[i] = record_hash(simulate_run(t, sim_setup(c, feet[i]), RunOptions{}).record);
+  // twice in a row
+  CHECK(record_hash(simulate_run(t, sim_setup(c, 'A'), RunOptions{}).record) == seq[0]);
+  CHECK(seq[0] != seq[1]);
+  // four at once
+  std::uint64_t par[4] = {0, 0, 0, 0};
+  std::thread th[4];
+  for (int i = 0; i < 4; ++i)
+    th[i] = std::thread([&, i] {
+      ode_init_thread();
+      par[i] = record_hash(simulate_run(t, sim_setup(c, feet[i]), RunOptions{}).record);
+    });
+  for (auto& x : th) x.join();
+  for (int i = 0; i < 4; ++i) CHECK(par[i] == seq[i]);
+}
+
+TEST_CASE("sim: a diverging run ends as sim_error with a message", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  Terrain t = flat_clay();
+  Config c = config(5);
+  c.hopper.leg_spring = 1e6;  // absurd stiffness on a near-massless leg, huge thrust
+  c.hopper.leg_mass = 0.01;
+  c.hopper.leg_inertia = 0.001;
+  c.controller.hop_thrust = 1e5;
+  c.hopper.max_thrust = 1e6;
+  RunResult r = simulate_run(t, sim_setup(c, 'C'), RunOptions{});
+  CHECK(r.record.end.outcome == Outcome::sim_error);
+  CHECK(r.record.end.cause == FallCause::sim_error);
+  CHECK_FALSE(r.record.end.message.empty());
+  CHECK(r.record.end.sim_time_s < 5.0);
+}
+
+TEST_CASE("sim: trace CSV and strobe SVG of a run", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  Terrain t = flat_clay(30);
+  RunOptions o;
+  o.trace_period_s = 0.01;
+  RunResult r = simulate_run(t, sim_setup(config(3), 'B'), o);
+  REQUIRE(r.trace.size() == 301);
+  CHECK(r.trace[0].t == 0.0);
+  CHECK(r.trace[1].t == Approx(0.01).margin(1e-9));
+  std::ostringstream csv;
+  write_trace_csv(csv, r.trace);
+  std::string s = csv.str();
+  CHECK(s.rfind("t,body_x,body_y,body_angle,", 0) == 0);
+  CHECK(std::count(s.begin(), s.end(), '\n') == static_cast<long>(r.trace.size()) + 1);
+  std::string svg = strobe_svg(t, r.trace, 0.05, "B on clay");
+  CHECK(svg.rfind("<svg", 0) == 0);
+  CHECK(svg.find("</svg>") != std::string::npos);
+  // one arm line per strobe frame (3 s / 50 ms)
+  std::size_t lines = 0;
+  for (std::size_t p = svg.find("stroke-width=\"2\"/>"); p != std::string::npos;
+       p = svg.find("stroke-width=\"2\"/>", p + 1))
+    ++lines;
+  CHECK(lines >= 59);
+  CHECK(lines <= 61);
+}
+
+TEST_CASE("sim: falls are detected (tilt with the balance loop off)", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  Terrain t = flat_clay();
+  Config c = config(20);
+  c.controller.stance_kp = 0;
+  c.controller.stance_kd = 0;
+  RunResult r = simulate_run(t, sim_setup(c, 'C'), RunOptions{});
+  CHECK(r.record.end.outcome == Outcome::fell);
+  CHECK(r.record.end.fall_time_s > 0);
+  CHECK(r.record.end.fall_time_s < 20);
+}
+
+TEST_CASE("sim: adaptive K rises on clay and backs off when the foot slips", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  Config c = config(20);
+  c.controller.friction_adaptive = true;
+  c.controller.adaptive_initial = 0.6;
+  c.controller.adaptive_rate = 0.05;
+  c.controller.adaptive_ceiling = 1.2;
+  RunOptions o;
+  o.trace_period_s = 0.01;
+  // foot A barely slips on clay: K climbs (about rate × stance time)
+  RunResult clay = simulate_run(flat_clay(), sim_setup(c, 'A'), o);
+  REQUIRE(clay.trace.size() > 100);
+  CHECK(clay.record.end.outcome == Outcome::completed);
+  CHECK(clay.trace.front().k_used == Approx(0.6));
+  CHECK(clay.trace.back().k_used > 0.7);
+  for (const TraceSample& s : clay.trace) CHECK(s.k_used <= 1.2 + 1e-12);
+  // on ice the estimate is too high at first: the first slips cut it by the back-off factor
+  Terrain ice = flat_clay();
+  ice.segments[0].material.mu_s = 0.25;
+  ice.segments[0].material.mu_k = 0.12;
+  c.controller.adaptive_initial = 0.8;
+  RunResult r = simulate_run(ice, sim_setup(c, 'C'), o);
+  bool backed_off = false;
+  for (std::size_t i = 1; i < r.trace.size(); ++i)
+    if (r.trace[i].k_used < r.trace[i - 1].k_used * 0.9) backed_off = true;
+  CHECK(backed_off);
+}
+
+TEST_CASE("sim: an ODE error becomes sim_error and not an abort", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  Config c = config(2);
+  c.hopper.leg_inertia = 0;  // outside the key range: ODE's mass check fails in dBodySetMass
+  RunResult r = simulate_run(flat_clay(), sim_setup(c, 'A'), RunOptions{});
+  CHECK(r.record.end.outcome == Outcome::sim_error);
+  CHECK(r.record.end.message.find("ODE") != std::string::npos);
+  // the process goes on: a normal run still works
+  RunResult ok = simulate_run(flat_clay(), sim_setup(config(2), 'A'), RunOptions{});
+  CHECK(ok.record.end.outcome == Outcome::completed);
+}
+
+TEST_CASE("sim: the leg bumper keeps stances off the hard stop and lowers the peak force", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  Terrain t = flat_clay(30);
+  RunOptions o;
+  o.trace_period_s = 0.001;  // every physics step: the stop impact lasts a few ms
+  // share of traced contact samples with the leg within 5 mm of the lower stop, and the peak force
+  auto measure = [&](const Config& c, double* at_stop, double* peak) {
+    RunResult r = simulate_run(t, sim_setup(c, 'A'), o);
+    double stop = c.hopper.leg_rest_length - c.hopper.leg_travel;
+    int loaded = 0, near = 0;
+    *peak = 0;
+    for (const TraceSample& s : r.trace) {
+      if (s.fn <= c.controller.touchdown_load) continue;
+      ++loaded;
+      near += s.leg_length < stop + 0.005;
+      *peak = std::max(*peak, s.fn);
+    }
+    REQUIRE(loaded > 100);
+    *at_stop = static_cast<double>(near) / loaded;
+  };
+  Config rigid = config(8);
+  Config bumper = rigid;
+  bumper.hopper.leg_bumper_travel = 0.08;
+  bumper.hopper.leg_bumper_stiffness = 12500;
+  bumper.hopper.leg_bumper_damping = 200;
+  double stop_rigid, peak_rigid, stop_bumper, peak_bumper;
+  measure(rigid, &stop_rigid, &peak_rigid);
+  measure(bumper, &stop_bumper, &peak_bumper);
+  // without a bumper the leg lands on the stop (docs/controller.md, known limits)
+  CHECK(stop_rigid > 0.05);
+  CHECK(peak_rigid > 3000);
+  // the bumper absorbs the landing before the stop: a fifth of the contact samples or fewer at it
+  CHECK(stop_bumper < 0.2 * stop_rigid);
+  CHECK(peak_bumper < 0.5 * peak_rigid);
+}
