@@ -1,4 +1,4 @@
-// chaos.cpp: CV, return map, period, sample entropy, Rosenstein exponent, surrogates.
+// chaos.cpp: CV, return map, period, sample entropy, Rosenstein exponent, AR fit, surrogates.
 #include "chaos.h"
 
 #include <algorithm>
@@ -6,11 +6,15 @@
 #include <limits>
 #include <random>
 
+#include <Eigen/Dense>
+
 namespace hop {
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// smallest LDLT pivot magnitude of an AR fit's normal equations that still counts as regular
+constexpr double kSingularPivot = 1e-300;
 
 double mean_of(const std::vector<double>& x) {
   double s = 0;
@@ -42,34 +46,38 @@ void shuffle_series(std::vector<double>& x, std::uint64_t seed) {
   for (std::size_t i = x.size(); i > 1; --i) std::swap(x[i - 1], x[uniform_below(g, i)]);
 }
 
+std::vector<double> ar_coefficients(const std::vector<double>& y, int order) {
+  if (order < 1 || y.size() <= static_cast<std::size_t>(order)) return {};
+  const Eigen::Index n = static_cast<Eigen::Index>(y.size()), q = order;
+  auto at = [&](Eigen::Index i) { return y[static_cast<std::size_t>(i)]; };
+  // normal equations of y[t] = sum_k a[k] y[t - 1 - k] over t = q .. n - 1, summed term by term
+  // in t order (not as a product X^T X, whose rounding would depend on Eigen's blocking)
+  Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(q, q);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(q);
+  for (Eigen::Index t = q; t < n; ++t)
+    for (Eigen::Index j = 0; j < q; ++j) {
+      rhs(j) += at(t) * at(t - 1 - j);
+      for (Eigen::Index k = 0; k < q; ++k) gram(j, k) += at(t - 1 - j) * at(t - 1 - k);
+    }
+  // the Gram matrix is symmetric positive semi-definite: pivoted LDLT; a vanishing (or
+  // non-finite) pivot means there is no unique fit
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(gram);
+  if (ldlt.info() != Eigen::Success) return {};
+  for (Eigen::Index i = 0; i < q; ++i)
+    if (!(std::fabs(ldlt.vectorD()(i)) > kSingularPivot)) return {};
+  const Eigen::VectorXd a = ldlt.solve(rhs);
+  return std::vector<double>(a.data(), a.data() + q);
+}
+
 std::vector<double> linear_surrogate(const std::vector<double>& x, int order, std::uint64_t seed) {
   const std::size_t n = x.size(), q = static_cast<std::size_t>(std::max(order, 1));
   if (n <= 2 * q + 2) return x;
   const double m = mean_of(x);
   std::vector<double> y(n);
   for (std::size_t i = 0; i < n; ++i) y[i] = x[i] - m;
-  // least squares: y[t] = sum_k a[k] y[t - 1 - k], normal equations solved by Gauss-Jordan
-  std::vector<double> A(q * q, 0.0), b(q, 0.0), a(q, 0.0);
-  for (std::size_t t = q; t < n; ++t)
-    for (std::size_t j = 0; j < q; ++j) {
-      b[j] += y[t] * y[t - 1 - j];
-      for (std::size_t k = 0; k < q; ++k) A[j * q + k] += y[t - 1 - j] * y[t - 1 - k];
-    }
-  for (std::size_t c = 0; c < q; ++c) {
-    std::size_t piv = c;
-    for (std::size_t r = c + 1; r < q; ++r)
-      if (std::fabs(A[r * q + c]) > std::fabs(A[piv * q + c])) piv = r;
-    if (!(std::fabs(A[piv * q + c]) > 1e-300)) return x;
-    for (std::size_t k = 0; k < q; ++k) std::swap(A[c * q + k], A[piv * q + k]);
-    std::swap(b[c], b[piv]);
-    for (std::size_t r = 0; r < q; ++r) {
-      if (r == c) continue;
-      double f = A[r * q + c] / A[c * q + c];
-      for (std::size_t k = 0; k < q; ++k) A[r * q + k] -= f * A[c * q + k];
-      b[r] -= f * b[c];
-    }
-  }
-  for (std::size_t c = 0; c < q; ++c) a[c] = b[c] / A[c * q + c];
+  // least-squares AR(q) fit about the mean
+  const std::vector<double> a = ar_coefficients(y, static_cast<int>(q));
+  if (a.empty()) return x;
   // residuals, shuffled, drive the model from the series' own first values
   std::vector<double> e;
   for (std::size_t t = q; t < n; ++t) {
@@ -186,6 +194,51 @@ double lyapunov_rosenstein(const std::vector<double>& x, const LyapunovOptions& 
   return den > 0 ? (n * sky - sk * sy) / den : kNaN;
 }
 
+namespace {
+
+// mean and sample SD of the values into mean and sd; left as they are for fewer than two
+void set_mean_sd(const std::vector<double>& v, double& mean, double& sd) {
+  if (v.size() < 2) return;
+  mean = mean_of(v);
+  sd = sd_of(v, true);
+}
+
+// exponents of `surrogates` shuffled and (when on) linear surrogates of the series into c
+void compare_surrogates(const std::vector<double>& lengths, const EvalParams& p, const LyapunovOptions& o,
+                        std::uint64_t seed, ChaosMetrics& c) {
+  std::vector<double> s, ex, lin;
+  std::mt19937_64 seeds(seed);
+  for (int k = 0; k < p.surrogates; ++k) {
+    // shuffled: same values, no order
+    s = lengths;
+    shuffle_series(s, seeds());
+    double l = lyapunov_rosenstein(s, o);
+    if (std::isfinite(l)) ex.push_back(l);
+    // linear: same values and autocorrelation, no nonlinear structure
+    std::uint64_t lin_seed = seeds();
+    if (p.linear_surrogate_order > 0) {
+      double ll = lyapunov_rosenstein(linear_surrogate(lengths, p.linear_surrogate_order, lin_seed), o);
+      if (std::isfinite(ll)) lin.push_back(ll);
+    }
+  }
+  set_mean_sd(ex, c.surrogate_mean, c.surrogate_sd);
+  set_mean_sd(lin, c.linear_mean, c.linear_sd);
+}
+
+// chaotic: aperiodic and an exponent positive and above both kinds of surrogates; -1 undefined
+int chaotic_verdict(const ChaosMetrics& c, const EvalParams& p) {
+  const bool linear_on = p.linear_surrogate_order > 0;
+  if (c.period > 0) return 0;
+  if (!(c.period == 0 && std::isfinite(c.lyapunov) && std::isfinite(c.surrogate_mean) &&
+        (!linear_on || std::isfinite(c.linear_mean))))
+    return -1;
+  bool above = c.lyapunov > 0 && c.lyapunov > c.surrogate_mean + p.surrogate_sigma * c.surrogate_sd;
+  if (linear_on) above = above && c.lyapunov > c.linear_mean + p.surrogate_sigma * c.linear_sd;
+  return above ? 1 : 0;
+}
+
+}  // namespace
+
 ChaosMetrics stride_chaos(const std::vector<double>& lengths, const EvalParams& p, std::uint64_t seed) {
   ChaosMetrics c;
   c.mean = c.cv = c.return_slope = c.sampen = c.lyapunov = c.surrogate_mean = c.surrogate_sd = kNaN;
@@ -208,48 +261,14 @@ ChaosMetrics stride_chaos(const std::vector<double>& lengths, const EvalParams& 
   // sample entropy
   if (n >= static_cast<std::size_t>(p.sampen_min_n)) c.sampen = sample_entropy(lengths, p.sampen_m, p.sampen_r * sd);
 
-  // Lyapunov exponent against shuffled surrogates
+  // Lyapunov exponent against shuffled and linear surrogates
   if (n >= static_cast<std::size_t>(p.lyapunov_min_n)) {
     LyapunovOptions o{p.lyapunov_dim, p.lyapunov_delay, p.lyapunov_theiler, p.lyapunov_fit_start,
                       p.lyapunov_fit_end};
     c.lyapunov = lyapunov_rosenstein(lengths, o);
-    if (std::isfinite(c.lyapunov) && p.surrogates >= 2) {
-      std::vector<double> s, ex, lin;
-      std::mt19937_64 seeds(seed);
-      for (int k = 0; k < p.surrogates; ++k) {
-        // shuffled: same values, no order
-        s = lengths;
-        shuffle_series(s, seeds());
-        double l = lyapunov_rosenstein(s, o);
-        if (std::isfinite(l)) ex.push_back(l);
-        // linear: same values and autocorrelation, no nonlinear structure
-        std::uint64_t lin_seed = seeds();
-        if (p.linear_surrogate_order > 0) {
-          double ll = lyapunov_rosenstein(linear_surrogate(lengths, p.linear_surrogate_order, lin_seed), o);
-          if (std::isfinite(ll)) lin.push_back(ll);
-        }
-      }
-      if (ex.size() >= 2) {
-        c.surrogate_mean = mean_of(ex);
-        c.surrogate_sd = sd_of(ex, true);
-      }
-      if (lin.size() >= 2) {
-        c.linear_mean = mean_of(lin);
-        c.linear_sd = sd_of(lin, true);
-      }
-    }
+    if (std::isfinite(c.lyapunov) && p.surrogates >= 2) compare_surrogates(lengths, p, o, seed, c);
   }
-
-  // chaotic: aperiodic and an exponent positive and above both kinds of surrogates
-  const bool linear_on = p.linear_surrogate_order > 0;
-  if (c.period > 0) {
-    c.chaotic = 0;
-  } else if (c.period == 0 && std::isfinite(c.lyapunov) && std::isfinite(c.surrogate_mean) &&
-             (!linear_on || std::isfinite(c.linear_mean))) {
-    bool above = c.lyapunov > 0 && c.lyapunov > c.surrogate_mean + p.surrogate_sigma * c.surrogate_sd;
-    if (linear_on) above = above && c.lyapunov > c.linear_mean + p.surrogate_sigma * c.linear_sd;
-    c.chaotic = above ? 1 : 0;
-  }
+  c.chaotic = chaotic_verdict(c, p);
   return c;
 }
 

@@ -57,6 +57,12 @@ int smallest_period(const std::vector<double>& x, int kmax, double tol);
 /// N < 3 or zero variance.
 double return_map_slope(const std::vector<double>& x);
 
+/// Least-squares AR(order) coefficients a of y, taken as zero-mean (no intercept): the a that
+/// minimise sum over t = order .. N - 1 of (y[t] - sum_k a[k] y[t - 1 - k])^2, k = 0 .. order - 1
+/// (a[0] is the lag-1 coefficient). Solved from the normal equations by Eigen's pivoted LDLT.
+/// Empty when order < 1, N <= order, or the normal equations are singular (a pivot <= 1e-300).
+std::vector<double> ar_coefficients(const std::vector<double>& y, int order);
+
 /// A linear surrogate of x: an AR(order) model fitted to x by least squares, driven by its own
 /// residuals shuffled with `seed`, then rank-remapped onto the values of x (so it has exactly the
 /// distribution of x and about its autocorrelation up to lag `order`, but no nonlinear structure).

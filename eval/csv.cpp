@@ -12,16 +12,41 @@
 
 namespace hop {
 
+namespace {
+
+// an error of writing a cell of `column`
+[[noreturn]] void format_error(const char* column, const std::string& what) {
+  throw CsvError(std::string("format: column ") + column + ": " + what);
+}
+
+// a whole cell as a T; an empty optional cell gives `missing`, and a value that `allowed` rejects
+// is an error like a malformed one (`expected` names the kind of cell wanted)
+template <class T, class Allowed>
+T parse_number_cell(const std::string& cell, bool optional, T missing, Allowed allowed, const char* expected,
+                    const std::string& where, const char* column) {
+  if (cell.empty()) {
+    if (optional) return missing;
+    throw CsvError(where + ": column " + column + ": empty");
+  }
+  T v = 0;
+  auto res = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+  if (res.ec != std::errc() || res.ptr != cell.data() + cell.size() || !allowed(v))
+    throw CsvError(where + ": column " + column + ": " + expected + ": '" + cell + "'");
+  return v;
+}
+
+}  // namespace
+
 namespace csv_detail {
 
 void append_real(std::string& out, double v, int precision, bool optional, const char* column) {
   if (!std::isfinite(v)) {
     if (optional) return;  // empty cell
-    throw CsvError(std::string("format: column ") + column + ": value is not finite");
+    format_error(column, "value is not finite");
   }
   char buf[64];
   auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, precision);
-  if (res.ec != std::errc()) throw CsvError(std::string("format: column ") + column + ": value out of range");
+  if (res.ec != std::errc()) format_error(column, "value out of range");
   std::string s(buf, res.ptr);
   // "-0.000" -> "0.000": a sign on a rounded zero is noise
   if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
@@ -37,33 +62,20 @@ void append_int(std::string& out, int v, bool optional) {
 
 void append_str(std::string& out, const std::string& v, const char* column) {
   if (v.find_first_of(",\"\r\n") != std::string::npos)
-    throw CsvError(std::string("format: column ") + column + ": '" + v +
-                   "' contains a comma, quote or line break");
+    format_error(column, "'" + v + "' contains a comma, quote or line break");
   out += v;
 }
 
 int parse_int_cell(const std::string& cell, bool optional, const std::string& where, const char* column) {
-  if (cell.empty()) {
-    if (optional) return -1;
-    throw CsvError(where + ": column " + column + ": empty");
-  }
-  int v = 0;
-  auto res = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-  if (res.ec != std::errc() || res.ptr != cell.data() + cell.size() || (optional && v < 0))
-    throw CsvError(where + ": column " + column + ": not an integer: '" + cell + "'");
-  return v;
+  // an optional integer column (stride_period, chaotic) writes -1 as an empty cell: never negative
+  auto allowed = [optional](int v) { return !(optional && v < 0); };
+  return parse_number_cell(cell, optional, -1, allowed, "not an integer", where, column);
 }
 
 double parse_real_cell(const std::string& cell, bool optional, const std::string& where, const char* column) {
-  if (cell.empty()) {
-    if (optional) return std::numeric_limits<double>::quiet_NaN();
-    throw CsvError(where + ": column " + column + ": empty");
-  }
-  double v = 0;
-  auto res = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-  if (res.ec != std::errc() || res.ptr != cell.data() + cell.size() || !std::isfinite(v))
-    throw CsvError(where + ": column " + column + ": not a number: '" + cell + "'");
-  return v;
+  auto allowed = [](double v) { return std::isfinite(v); };
+  return parse_number_cell(cell, optional, std::numeric_limits<double>::quiet_NaN(), allowed, "not a number", where,
+                           column);
 }
 
 }  // namespace csv_detail

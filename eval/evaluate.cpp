@@ -4,16 +4,18 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "chaos.h"
 #include "csv.h"
+#include "util/hash.h"
+#include "util/units.h"
 
 namespace hop {
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
 bool in_contact(const ServoSample& s) { return (s.flags & kFootContact) != 0; }
 
@@ -33,16 +35,240 @@ void set_stride_metrics(RunRow& run, const std::vector<double>& lengths, const E
   run.chaotic = c.chaotic;
 }
 
+/// What one stance contributes to its stride row.
+struct StanceInfo {
+  bool slipped = false;     ///< a slip event in the stance
+  bool clipped = false;     ///< the balance torque was clipped in the stance
+  double friction = kNaN;   ///< largest friction use |ft| / fn where loaded
+  double angle_est = kNaN;  ///< the foot's mean ground-angle estimate over early stance, rad
+};
+
+/// A run of consecutive samples with some property (slipping, torque clipped) within a stance.
+struct Episode {
+  std::size_t start = 0, samples = 0;
+  double slip_m = 0;  ///< distance slid, for a slip episode
+};
+
+/// One run under evaluation: the record, its terrain and thresholds, and what has been found so far.
+/// The stages run in the order of evaluate(); events are collected in that order, then sorted.
+class RunEvaluator {
+ public:
+  RunEvaluator(const RunRecord& rec, const Terrain& terrain, const EvalParams& p)
+      : rec_(rec), terrain_(terrain), p_(p), s_(rec.samples), dt_(rec.dt > 0 ? rec.dt : 0.001),
+        foot_(1, rec.foot),
+        min_slip_samples_(p.slip_min_s / dt_ - 1e-9),
+        angle_window_(static_cast<std::size_t>(std::max(1LL, std::llround(p.ground_angle_window_s / dt_)))) {}
+
+  /// Every stage in order; call once.
+  RunEvaluation evaluate() {
+    fill_run_columns();
+    const std::vector<Stance> stances = debounced_stances();
+    // a stance that begins with the record had no flight before it: not a touchdown
+    const std::size_t first_td = (!stances.empty() && stances.front().touchdown == 0) ? 1 : 0;
+    std::vector<StanceInfo> info;
+    info.reserve(stances.size());
+    for (const Stance& st : stances) info.push_back(scan_stance(st));
+    ev_.run.hops = static_cast<int>(stances.size() - first_td);
+    set_stride_metrics(ev_.run, add_strides(stances, first_td, info), p_);
+    add_arm_touches();
+    add_end_event();
+    std::stable_sort(ev_.events.begin(), ev_.events.end(), event_order);
+    return std::move(ev_);
+  }
+
+ private:
+  // one events.csv row; x may be unknown (NaN: an empty cell) once the state diverged
+  void event(double t, double x, int segment, const char* type, double value,
+             const std::string& detail = std::string()) {
+    if (!std::isfinite(x)) segment = -1;
+    ev_.events.push_back({rec_.terrain, foot_, rec_.variant, t, x, segment, type,
+                          std::isfinite(value) ? value : 0.0, csv_safe_text(detail)});
+  }
+
+  // the run's identity and how it ended; the event counts start at zero
+  void fill_run_columns() {
+    RunRow& run = ev_.run;
+    run.terrain = rec_.terrain;
+    run.terrain_class = rec_.terrain_class;
+    run.foot = foot_;
+    run.variant = rec_.variant;
+    run.outcome = to_string(rec_.end.outcome);
+    run.fall_cause = to_string(rec_.end.cause);
+    const bool ended_badly = rec_.end.outcome != Outcome::completed;
+    run.fall_time_s = ended_badly ? rec_.end.fall_time_s : kNaN;
+    run.fall_x_m = ended_badly ? rec_.end.fall_x_m : kNaN;
+    run.sim_time_s = std::isfinite(rec_.end.sim_time_s) ? rec_.end.sim_time_s : s_.empty() ? 0.0 : s_.back().t;
+    run.distance_m = s_.empty() ? kNaN : static_cast<double>(s_.back().hip_x) - rec_.start_x;
+    run.max_friction_use = kNaN;
+  }
+
+  // stances of the contact flag, debounced; liftoff also needs the shortest flight
+  std::vector<Stance> debounced_stances() const {
+    const int debounce = static_cast<int>(std::llround(p_.contact_debounce_s / dt_));
+    const int min_flight = static_cast<int>(std::llround(p_.min_flight_s / dt_));
+    return find_stances(s_, debounce, std::max(debounce, min_flight));
+  }
+
+  // one stance: slip and torque-limit events, friction use, ground-angle estimate
+  StanceInfo scan_stance(const Stance& st) {
+    StanceInfo in;
+    Episode slip, clip;
+    double angle_sum = 0;
+    int angle_n = 0;
+    for (std::size_t i = st.touchdown; i < st.liftoff; ++i) {
+      const ServoSample& a = s_[i];
+      const bool contact = in_contact(a);
+      // slip episode: in contact and faster than the threshold
+      const double v = std::fabs(static_cast<double>(a.slip_speed));
+      if (contact && v > p_.slip_speed) {
+        if (slip.samples++ == 0) slip.start = i;
+        slip.slip_m += v * dt_;
+      } else {
+        close_slip(slip, in);
+      }
+      // clipping of the balance torque
+      if (a.flags & kTbClipped) {
+        if (clip.samples++ == 0) clip.start = i;
+      }
+      // friction use where the foot is loaded
+      if (contact && a.fn > p_.friction_fn_floor && std::isfinite(a.ft)) {
+        double use = std::fabs(static_cast<double>(a.ft)) / a.fn;
+        if (!(in.friction >= use)) in.friction = use;
+      }
+      // the foot's ground-angle estimate over early stance
+      if (contact && i - st.touchdown < angle_window_ && std::isfinite(a.ground_angle_est)) {
+        angle_sum += a.ground_angle_est;
+        ++angle_n;
+      }
+    }
+    close_slip(slip, in);
+    close_clip(clip, in);
+    if (angle_n > 0) in.angle_est = angle_sum / angle_n;
+    if (std::isfinite(in.friction) && !(ev_.run.max_friction_use >= in.friction)) ev_.run.max_friction_use = in.friction;
+    return in;
+  }
+
+  // a slip episode that lasted long enough is a slip event; the episode starts over
+  void close_slip(Episode& slip, StanceInfo& in) {
+    if (slip.samples > 0 && static_cast<double>(slip.samples) >= min_slip_samples_) {
+      const ServoSample& a = s_[slip.start];
+      event(a.t, a.foot_x, segment_of(a, terrain_, a.foot_x), "slip", slip.slip_m);
+      ++ev_.run.slip_events;
+      ev_.run.slip_distance_m += slip.slip_m;
+      in.slipped = true;
+    }
+    slip = Episode{};
+  }
+
+  // a stance with any clipped sample has one torque-limit event, valued by the clipped time
+  void close_clip(const Episode& clip, StanceInfo& in) {
+    if (clip.samples == 0) return;
+    const ServoSample& a = s_[clip.start];
+    event(a.t, a.foot_x, segment_of(a, terrain_, a.foot_x), "torque_limit", static_cast<double>(clip.samples) * dt_);
+    ++ev_.run.torque_limited_stances;
+    in.clipped = true;
+  }
+
+  // strides: touchdown k to touchdown k + 1; a diverged state (non-finite touchdown) ends the
+  // series. Returns the lengths as rounded in strides.csv.
+  std::vector<double> add_strides(const std::vector<Stance>& stances, std::size_t first_td,
+                                  const std::vector<StanceInfo>& info) {
+    std::vector<double> lengths;
+    for (std::size_t k = first_td; k + 1 < stances.size(); ++k) {
+      const ServoSample& a = s_[stances[k].touchdown];
+      const ServoSample& b = s_[stances[k + 1].touchdown];
+      if (!std::isfinite(a.foot_x) || !std::isfinite(b.foot_x) || !std::isfinite(a.t) || !std::isfinite(b.t)) break;
+      StrideRow r = stride_row(static_cast<int>(k - first_td), stances[k], stances[k + 1], info[k]);
+      lengths.push_back(csv_rounded(r.length_m, kStrideLengthPrecision));
+      ev_.strides.push_back(r);
+    }
+    return lengths;
+  }
+
+  // one strides.csv row: from this stance's touchdown to the next one's
+  StrideRow stride_row(int index, const Stance& st, const Stance& next, const StanceInfo& in) const {
+    const ServoSample& a = s_[st.touchdown];
+    const ServoSample& b = s_[next.touchdown];
+    StrideRow r;
+    r.terrain = rec_.terrain;
+    r.foot = foot_;
+    r.variant = rec_.variant;
+    r.stride = index;
+    r.t_touchdown_s = a.t;
+    r.x_touchdown_m = a.foot_x;
+    // an obstacle is an axis-aligned box: its top is level
+    const double slope = (a.flags & kObstacle) ? 0.0 : ground_slope_at(terrain_, a.foot_x);
+    r.slope_deg = slope * kDegPerRad;
+    r.ground_angle_error_deg = (in.angle_est - slope) * kDegPerRad;  // NaN when no estimate
+    r.length_m = static_cast<double>(b.foot_x) - a.foot_x;
+    r.period_s = b.t - a.t;
+    r.apex_m = apex_between(st.liftoff, next.touchdown);
+    r.slipped = in.slipped ? 1 : 0;
+    r.torque_limited = in.clipped ? 1 : 0;
+    r.friction_use = in.friction;
+    return r;
+  }
+
+  // apex: highest hip above the ground over samples [from, to); NaN when none is finite
+  double apex_between(std::size_t from, std::size_t to) const {
+    double apex = kNaN;
+    for (std::size_t i = from; i < to; ++i) {
+      double h = static_cast<double>(s_[i].hip_y) - ground_height_at(terrain_, s_[i].hip_x);
+      if (std::isfinite(h) && !(apex >= h)) apex = h;
+    }
+    return apex;
+  }
+
+  // arm touches: one event per episode of the flag, valued by its duration
+  void add_arm_touches() {
+    for (std::size_t i = 0; i < s_.size();) {
+      if (!(s_[i].flags & kArmTouch)) {
+        ++i;
+        continue;
+      }
+      std::size_t j = i;
+      while (j < s_.size() && (s_[j].flags & kArmTouch)) ++j;
+      event(s_[i].t, s_[i].hip_x, segment_index_at(terrain_, s_[i].hip_x), "arm_touch",
+            static_cast<double>(j - i) * dt_);
+      ++ev_.run.arm_touches;
+      i = j;
+    }
+  }
+
+  // the end of the run: a fall or sim_error event unless it completed
+  void add_end_event() {
+    const RunEnd& end = rec_.end;
+    if (end.outcome == Outcome::completed) return;
+    // a diverged run may have no finite fall time or place: fall back to its end time / last hip x
+    double t = std::isfinite(end.fall_time_s) ? end.fall_time_s : end.sim_time_s;
+    double x = std::isfinite(end.fall_x_m) ? end.fall_x_m
+               : (!s_.empty() && std::isfinite(s_.back().hip_x)) ? s_.back().hip_x : rec_.start_x;
+    if (!std::isfinite(t)) t = s_.empty() ? 0.0 : s_.back().t;
+    if (end.outcome == Outcome::sim_error)
+      event(t, x, segment_index_at(terrain_, x), "sim_error", fall_cause_code(FallCause::sim_error),
+            end.message.empty() ? std::string("sim_error") : end.message);
+    else
+      event(t, x, segment_index_at(terrain_, x), "fall", fall_cause_code(end.cause), to_string(end.cause));
+  }
+
+  const RunRecord& rec_;
+  const Terrain& terrain_;
+  const EvalParams& p_;
+  const std::vector<ServoSample>& s_;
+  const double dt_;                 ///< sample period, s (0.001 when the record has none)
+  const std::string foot_;          ///< the foot letter as a string
+  const double min_slip_samples_;   ///< shortest slip episode that is a slip event, samples
+  const std::size_t angle_window_;  ///< early-stance samples of the ground-angle estimate
+  RunEvaluation ev_;
+};
+
 }  // namespace
 
 int fall_cause_code(FallCause c) { return static_cast<int>(c); }
 
 std::uint64_t chaos_seed(int terrain, const std::string& foot, const std::string& variant) {
   // FNV-1a over "terrain/foot/variant"
-  std::string key = std::to_string(terrain) + "/" + foot + "/" + variant;
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char ch : key) h = (h ^ ch) * 1099511628211ull;
-  return h;
+  return fnv1a(std::to_string(terrain) + "/" + foot + "/" + variant);
 }
 
 std::vector<Stance> find_stances(const std::vector<ServoSample>& s, int touchdown_samples, int liftoff_samples) {
@@ -70,163 +296,7 @@ std::vector<Stance> find_stances(const std::vector<ServoSample>& s, int touchdow
 }
 
 RunEvaluation evaluate_run(const RunRecord& rec, const Terrain& terrain, const EvalParams& p) {
-  RunEvaluation ev;
-  const std::vector<ServoSample>& s = rec.samples;
-  const double dt = rec.dt > 0 ? rec.dt : 0.001;
-  const std::string foot(1, rec.foot);
-  RunRow& run = ev.run;
-  run.terrain = rec.terrain;
-  run.terrain_class = rec.terrain_class;
-  run.foot = foot;
-  run.variant = rec.variant;
-  run.outcome = to_string(rec.end.outcome);
-  run.fall_cause = to_string(rec.end.cause);
-  const bool ended_badly = rec.end.outcome != Outcome::completed;
-  run.fall_time_s = ended_badly ? rec.end.fall_time_s : kNaN;
-  run.fall_x_m = ended_badly ? rec.end.fall_x_m : kNaN;
-  run.sim_time_s = std::isfinite(rec.end.sim_time_s) ? rec.end.sim_time_s : s.empty() ? 0.0 : s.back().t;
-  run.distance_m = s.empty() ? kNaN : static_cast<double>(s.back().hip_x) - rec.start_x;
-  run.max_friction_use = kNaN;
-
-  // x may be unknown (NaN: an empty cell) once the state diverged
-  auto event = [&](double t, double x, int segment, const char* type, double value,
-                   const std::string& detail = std::string()) {
-    if (!std::isfinite(x)) segment = -1;
-    ev.events.push_back({rec.terrain, foot, rec.variant, t, x, segment, type, std::isfinite(value) ? value : 0.0,
-                         csv_safe_text(detail)});
-  };
-
-  // stances; one that begins with the record had no flight before it: not a touchdown
-  const int debounce = static_cast<int>(std::llround(p.contact_debounce_s / dt));
-  const int min_flight = static_cast<int>(std::llround(p.min_flight_s / dt));
-  std::vector<Stance> stances = find_stances(s, debounce, std::max(debounce, min_flight));
-  const std::size_t first_td = (!stances.empty() && stances.front().touchdown == 0) ? 1 : 0;
-
-  // per stance: slips, clipping, friction use, ground-angle estimate
-  struct StanceInfo {
-    bool slipped = false, clipped = false;
-    double friction = kNaN, angle_est = kNaN;
-  };
-  std::vector<StanceInfo> info(stances.size());
-  const double min_slip_samples = p.slip_min_s / dt - 1e-9;
-  const std::size_t window_n = static_cast<std::size_t>(std::max(1LL, std::llround(p.ground_angle_window_s / dt)));
-  for (std::size_t k = 0; k < stances.size(); ++k) {
-    const Stance& st = stances[k];
-    StanceInfo& in = info[k];
-    double angle_sum = 0;
-    int angle_n = 0;
-    std::size_t slip_start = 0, slip_n = 0, clip_start = 0, clip_n = 0;
-    double slip_dist = 0;
-    auto close_slip = [&]() {
-      if (slip_n > 0 && static_cast<double>(slip_n) >= min_slip_samples) {
-        const ServoSample& a = s[slip_start];
-        event(a.t, a.foot_x, segment_of(a, terrain, a.foot_x), "slip", slip_dist);
-        ++run.slip_events;
-        run.slip_distance_m += slip_dist;
-        in.slipped = true;
-      }
-      slip_n = 0;
-      slip_dist = 0;
-    };
-    for (std::size_t i = st.touchdown; i < st.liftoff; ++i) {
-      const ServoSample& a = s[i];
-      const bool contact = in_contact(a);
-      // slip episode: in contact and faster than the threshold
-      const double v = std::fabs(static_cast<double>(a.slip_speed));
-      if (contact && v > p.slip_speed) {
-        if (slip_n++ == 0) slip_start = i;
-        slip_dist += v * dt;
-      } else {
-        close_slip();
-      }
-      // clipping of the balance torque
-      if (a.flags & kTbClipped) {
-        if (clip_n++ == 0) clip_start = i;
-      }
-      // friction use where the foot is loaded
-      if (contact && a.fn > p.friction_fn_floor && std::isfinite(a.ft)) {
-        double use = std::fabs(static_cast<double>(a.ft)) / a.fn;
-        if (!(in.friction >= use)) in.friction = use;
-      }
-      // the foot's ground-angle estimate over early stance
-      if (contact && i - st.touchdown < window_n && std::isfinite(a.ground_angle_est)) {
-        angle_sum += a.ground_angle_est;
-        ++angle_n;
-      }
-    }
-    close_slip();
-    if (clip_n > 0) {
-      const ServoSample& a = s[clip_start];
-      event(a.t, a.foot_x, segment_of(a, terrain, a.foot_x), "torque_limit", static_cast<double>(clip_n) * dt);
-      ++run.torque_limited_stances;
-      in.clipped = true;
-    }
-    if (angle_n > 0) in.angle_est = angle_sum / angle_n;
-    if (std::isfinite(in.friction) && !(run.max_friction_use >= in.friction)) run.max_friction_use = in.friction;
-  }
-  run.hops = static_cast<int>(stances.size() - first_td);
-
-  // strides: touchdown k to touchdown k + 1; a diverged state (non-finite touchdown) ends the series
-  std::vector<double> lengths;
-  for (std::size_t k = first_td; k + 1 < stances.size(); ++k) {
-    const ServoSample& a = s[stances[k].touchdown];
-    const ServoSample& b = s[stances[k + 1].touchdown];
-    if (!std::isfinite(a.foot_x) || !std::isfinite(b.foot_x) || !std::isfinite(a.t) || !std::isfinite(b.t)) break;
-    StrideRow r;
-    r.terrain = rec.terrain;
-    r.foot = foot;
-    r.variant = rec.variant;
-    r.stride = static_cast<int>(k - first_td);
-    r.t_touchdown_s = a.t;
-    r.x_touchdown_m = a.foot_x;
-    // an obstacle is an axis-aligned box: its top is level
-    const double slope = (a.flags & kObstacle) ? 0.0 : ground_slope_at(terrain, a.foot_x);
-    r.slope_deg = slope * kDeg;
-    r.ground_angle_error_deg = (info[k].angle_est - slope) * kDeg;  // NaN when no estimate
-    r.length_m = static_cast<double>(b.foot_x) - a.foot_x;
-    r.period_s = b.t - a.t;
-    // apex: highest hip above the ground between liftoff and the next touchdown
-    r.apex_m = kNaN;
-    for (std::size_t i = stances[k].liftoff; i < stances[k + 1].touchdown; ++i) {
-      double h = static_cast<double>(s[i].hip_y) - ground_height_at(terrain, s[i].hip_x);
-      if (std::isfinite(h) && !(r.apex_m >= h)) r.apex_m = h;
-    }
-    r.slipped = info[k].slipped ? 1 : 0;
-    r.torque_limited = info[k].clipped ? 1 : 0;
-    r.friction_use = info[k].friction;
-    lengths.push_back(csv_rounded(r.length_m, kStrideLengthPrecision));
-    ev.strides.push_back(r);
-  }
-  set_stride_metrics(run, lengths, p);
-
-  // arm touches: episodes of the flag
-  for (std::size_t i = 0; i < s.size();) {
-    if (!(s[i].flags & kArmTouch)) {
-      ++i;
-      continue;
-    }
-    std::size_t j = i;
-    while (j < s.size() && (s[j].flags & kArmTouch)) ++j;
-    event(s[i].t, s[i].hip_x, segment_index_at(terrain, s[i].hip_x), "arm_touch", static_cast<double>(j - i) * dt);
-    ++run.arm_touches;
-    i = j;
-  }
-
-  // the end of the run
-  if (ended_badly) {
-    // a diverged run may have no finite fall time or place: fall back to its end time / last hip x
-    double t = std::isfinite(rec.end.fall_time_s) ? rec.end.fall_time_s : rec.end.sim_time_s;
-    double x = std::isfinite(rec.end.fall_x_m) ? rec.end.fall_x_m
-               : (!s.empty() && std::isfinite(s.back().hip_x)) ? s.back().hip_x : rec.start_x;
-    if (!std::isfinite(t)) t = s.empty() ? 0.0 : s.back().t;
-    if (rec.end.outcome == Outcome::sim_error)
-      event(t, x, segment_index_at(terrain, x), "sim_error", fall_cause_code(FallCause::sim_error),
-            rec.end.message.empty() ? std::string("sim_error") : rec.end.message);
-    else
-      event(t, x, segment_index_at(terrain, x), "fall", fall_cause_code(rec.end.cause), to_string(rec.end.cause));
-  }
-  std::stable_sort(ev.events.begin(), ev.events.end(), event_order);
-  return ev;
+  return RunEvaluator(rec, terrain, p).evaluate();
 }
 
 void recompute_stride_metrics(RunRow& run, const std::vector<StrideRow>& its_strides, const EvalParams& p) {

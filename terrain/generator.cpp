@@ -10,12 +10,12 @@
 
 #include "geometry.h"
 #include "rng.h"
+#include "util/units.h"
 
 namespace hop {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kMinVertexGap = 0.005;  // m, no breakpoint closer than this to a vertex (no sliver segments)
 
 struct Vertex {

@@ -45,6 +45,53 @@ double tick_step(double range, int n) {
   return 10 * p;
 }
 
+/// A <line> from (x1, y1) to (x2, y2), pixels; `style` holds its other attributes.
+std::string svg_line(double x1, double y1, double x2, double y2, const std::string& style) {
+  return "<line x1=\"" + f2(x1) + "\" y1=\"" + f2(y1) + "\" x2=\"" + f2(x2) + "\" y2=\"" + f2(y2) + "\" " +
+         style + "/>";
+}
+
+/// A <text> at (x, y), pixels; `attrs` (may be empty) holds its other attributes.
+std::string svg_text(double x, double y, const std::string& attrs, const std::string& content) {
+  return "<text x=\"" + f2(x) + "\" y=\"" + f2(y) + "\"" + (attrs.empty() ? "" : " " + attrs) + ">" + content +
+         "</text>";
+}
+
+/// The axes with ticks and labels in metres, below and left of the drawing area.
+std::string svg_axes(const SvgView& v) {
+  const double xb = v.py(v.y_min), xl = v.px(v.x_min);
+  std::string s = svg_line(xl, xb, v.px(v.x_max), xb, "stroke=\"black\"") + "\n";
+  s += svg_line(xl, xb, xl, v.py(v.y_max), "stroke=\"black\"") + "\n";
+  // x ticks
+  const double dx = tick_step(v.x_max - v.x_min, 10);
+  for (double x = std::ceil(v.x_min / dx) * dx; x <= v.x_max + 1e-9; x += dx)
+    s += svg_line(v.px(x), xb, v.px(x), xb + 4, "stroke=\"black\"") +
+         svg_text(v.px(x), xb + 16, "text-anchor=\"middle\"", tick_label(x, dx)) + "\n";
+  // y ticks
+  const double dy = tick_step(v.y_max - v.y_min, 5);
+  for (double y = std::ceil(v.y_min / dy) * dy; y <= v.y_max + 1e-9; y += dy)
+    s += svg_line(xl - 4, v.py(y), xl, v.py(y), "stroke=\"black\"") +
+         svg_text(xl - 6, v.py(y) + 4, "text-anchor=\"end\"", tick_label(y, dy)) + "\n";
+  // axis names
+  s += svg_text(v.px(0.5 * (v.x_min + v.x_max)), xb + 32, "text-anchor=\"middle\"", "x (m)") + "\n";
+  s += "<text x=\"12\" y=\"" + f2(v.py(0.5 * (v.y_min + v.y_max))) + "\" transform=\"rotate(-90 12 " +
+       f2(v.py(0.5 * (v.y_min + v.y_max))) + ")\" text-anchor=\"middle\">y (m)</text>\n";
+  return s;
+}
+
+/// The friction colour legend, mu_s 0 .. 1+, under the right end of the x axis.
+std::string friction_legend(const SvgView& v) {
+  const double lx = v.px(v.x_max) - 330, ly = v.py(v.y_min) + 44;
+  std::string s = svg_text(lx - 6, ly + 4, "text-anchor=\"end\"", "mu_s") + "\n";
+  for (int i = 0; i <= 5; ++i) {
+    double mu = 0.2 * i;
+    s += "<rect x=\"" + f2(lx + 55 * i) + "\" y=\"" + f2(ly - 4) + "\" width=\"18\" height=\"8\" fill=\"" +
+         friction_colour(mu) + "\"/>" + svg_text(lx + 55 * i + 22, ly + 4, "", tick_label(mu, 0.1) + (i == 5 ? "+" : "")) +
+         "\n";
+  }
+  return s;
+}
+
 }  // namespace
 
 SvgView terrain_view(const Terrain& t, double width_px, double height_px) {
@@ -74,8 +121,8 @@ std::string terrain_svg_body(const Terrain& t, const SvgView& v) {
   }
   // segments coloured by static friction
   for (const Segment& g : t.segments)
-    s += "<line x1=\"" + f2(v.px(g.x0)) + "\" y1=\"" + f2(v.py(g.y0)) + "\" x2=\"" + f2(v.px(g.x1)) + "\" y2=\"" +
-         f2(v.py(g.y1)) + "\" stroke=\"" + friction_colour(g.material.mu_s) + "\" stroke-width=\"3\"/>\n";
+    s += svg_line(v.px(g.x0), v.py(g.y0), v.px(g.x1), v.py(g.y1),
+                  "stroke=\"" + friction_colour(g.material.mu_s) + "\" stroke-width=\"3\"") + "\n";
   // obstacles at t = 0; moving ones dashed with their range of motion
   for (const Obstacle& o : t.obstacles) {
     ObstaclePose pose = obstacle_pose_at(t, o, 0.0);
@@ -86,8 +133,8 @@ std::string terrain_svg_body(const Terrain& t, const SvgView& v) {
          f2(std::max(1.0, v.py(pose.y_bottom) - v.py(y1))) + "\" fill=\"#7a5230\" stroke=\"#3b2410\"" +
          (moving ? " stroke-dasharray=\"3,2\" fill-opacity=\"0.6\"" : "") + "/>\n";
     if (moving)
-      s += "<line x1=\"" + f2(v.px(o.x - o.travel)) + "\" y1=\"" + f2(v.py(y1) - 4) + "\" x2=\"" +
-           f2(v.px(o.x + o.travel)) + "\" y2=\"" + f2(v.py(y1) - 4) + "\" stroke=\"#3b2410\" stroke-width=\"1\"/>\n";
+      s += svg_line(v.px(o.x - o.travel), v.py(y1) - 4, v.px(o.x + o.travel), v.py(y1) - 4,
+                    "stroke=\"#3b2410\" stroke-width=\"1\"") + "\n";
   }
   return s;
 }
@@ -101,35 +148,8 @@ std::string terrain_svg(const Terrain& t) {
   s += "<text x=\"" + f2(v.left_px) + "\" y=\"14\">terrain " + std::to_string(t.index) + " (" + t.terrain_class +
        "), vertical scale exaggerated</text>\n";
   s += terrain_svg_body(t, v);
-  // axes with ticks in metres
-  double xb = v.py(v.y_min), xl = v.px(v.x_min);
-  s += "<line x1=\"" + f2(xl) + "\" y1=\"" + f2(xb) + "\" x2=\"" + f2(v.px(v.x_max)) + "\" y2=\"" + f2(xb) +
-       "\" stroke=\"black\"/>\n";
-  s += "<line x1=\"" + f2(xl) + "\" y1=\"" + f2(xb) + "\" x2=\"" + f2(xl) + "\" y2=\"" + f2(v.py(v.y_max)) +
-       "\" stroke=\"black\"/>\n";
-  double dx = tick_step(v.x_max - v.x_min, 10);
-  for (double x = std::ceil(v.x_min / dx) * dx; x <= v.x_max + 1e-9; x += dx)
-    s += "<line x1=\"" + f2(v.px(x)) + "\" y1=\"" + f2(xb) + "\" x2=\"" + f2(v.px(x)) + "\" y2=\"" + f2(xb + 4) +
-         "\" stroke=\"black\"/><text x=\"" + f2(v.px(x)) + "\" y=\"" + f2(xb + 16) + "\" text-anchor=\"middle\">" +
-         tick_label(x, dx) + "</text>\n";
-  double dy = tick_step(v.y_max - v.y_min, 5);
-  for (double y = std::ceil(v.y_min / dy) * dy; y <= v.y_max + 1e-9; y += dy)
-    s += "<line x1=\"" + f2(xl - 4) + "\" y1=\"" + f2(v.py(y)) + "\" x2=\"" + f2(xl) + "\" y2=\"" + f2(v.py(y)) +
-         "\" stroke=\"black\"/><text x=\"" + f2(xl - 6) + "\" y=\"" + f2(v.py(y) + 4) + "\" text-anchor=\"end\">" +
-         tick_label(y, dy) + "</text>\n";
-  s += "<text x=\"" + f2(v.px(0.5 * (v.x_min + v.x_max))) + "\" y=\"" + f2(xb + 32) +
-       "\" text-anchor=\"middle\">x (m)</text>\n";
-  s += "<text x=\"12\" y=\"" + f2(v.py(0.5 * (v.y_min + v.y_max))) + "\" transform=\"rotate(-90 12 " +
-       f2(v.py(0.5 * (v.y_min + v.y_max))) + ")\" text-anchor=\"middle\">y (m)</text>\n";
-  // friction legend
-  double lx = v.px(v.x_max) - 330, ly = xb + 44;
-  s += "<text x=\"" + f2(lx - 6) + "\" y=\"" + f2(ly + 4) + "\" text-anchor=\"end\">mu_s</text>\n";
-  for (int i = 0; i <= 5; ++i) {
-    double mu = 0.2 * i;
-    s += "<rect x=\"" + f2(lx + 55 * i) + "\" y=\"" + f2(ly - 4) + "\" width=\"18\" height=\"8\" fill=\"" +
-         friction_colour(mu) + "\"/><text x=\"" + f2(lx + 55 * i + 22) + "\" y=\"" + f2(ly + 4) + "\">" +
-         tick_label(mu, 0.1) + (i == 5 ? "+" : "") + "</text>\n";
-  }
+  s += svg_axes(v);
+  s += friction_legend(v);
   s += "</svg>\n";
   return s;
 }

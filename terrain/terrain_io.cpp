@@ -6,16 +6,16 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 
 #include "generator.h"
 #include "geometry.h"
+#include "util/units.h"
 
 namespace hop {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 const std::vector<std::string> kSegmentColumns = {"x0",   "y0",          "x1",        "y1",     "mu_s",
                                                   "mu_k", "restitution", "stiffness", "damping"};
@@ -24,30 +24,32 @@ const std::vector<std::string> kObstacleColumns = {"x",    "width",       "heigh
 
 // --- writing ------------------------------------------------------------------------------------
 
-/// "%.6f" of v, with -0.000000 written as 0.000000
-void put6(std::string& line, double v) {
+/// v with `decimals` decimals ("%.*f"); a rounded negative zero ("-0.000000") loses its sign
+void put_fixed(std::string& line, double v, int decimals) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6f", v);
-  if (std::string(buf) == "-0.000000") std::snprintf(buf, sizeof buf, "0.000000");
-  line += buf;
-}
-void put1(std::string& line, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
-  if (std::string(buf) == "-0.0") std::snprintf(buf, sizeof buf, "0.0");
-  line += buf;
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  std::string text(buf);
+  if (text[0] == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
+  line += text;
 }
 
-void put_material(std::string& line, const Material& m) {
-  put6(line, m.mu_s);
+/// One row: the numbers at 6 decimals, then the material columns, then '\n'.
+void put_row(std::string& line, std::initializer_list<double> numbers, const Material& m) {
+  for (double v : numbers) {
+    put_fixed(line, v, 6);
+    line += ',';
+  }
+  // friction and restitution at 6 decimals, stiffness and damping at 1
+  put_fixed(line, m.mu_s, 6);
   line += ',';
-  put6(line, m.mu_k);
+  put_fixed(line, m.mu_k, 6);
   line += ',';
-  put6(line, m.restitution);
+  put_fixed(line, m.restitution, 6);
   line += ',';
-  put1(line, m.stiffness);
+  put_fixed(line, m.stiffness, 1);
   line += ',';
-  put1(line, m.damping);
+  put_fixed(line, m.damping, 1);
+  line += '\n';
 }
 
 std::string join(const std::vector<std::string>& cols) {
@@ -58,13 +60,19 @@ std::string join(const std::vector<std::string>& cols) {
 
 // --- reading ------------------------------------------------------------------------------------
 
+/// One data row of a terrain CSV file and the line it was on.
+struct CsvRow {
+  int line = 0;
+  std::vector<double> v;
+};
+
 /// Reads one CSV file of numbers with a fixed header; every error names file, line and column.
 class CsvReader {
  public:
   CsvReader(const std::string& path, const std::vector<std::string>& columns) : path_(path), cols_(columns) {}
 
-  /// All data rows; each has exactly cols_.size() finite numbers. `lines` gets their line numbers.
-  std::vector<std::vector<double>> read(std::vector<int>& lines) {
+  /// All data rows; each has exactly cols_.size() finite numbers.
+  std::vector<CsvRow> read() {
     std::ifstream in(path_, std::ios::binary);
     if (!in) throw TerrainFileError(path_ + ": cannot open file");
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -72,15 +80,14 @@ class CsvReader {
     if (rows.empty() || (rows.size() == 1 && rows[0].empty()))
       fail(1, "", "empty file (expected the header '" + join(cols_) + "')");
     check_header(rows[0]);
-    std::vector<std::vector<double>> out;
+    std::vector<CsvRow> out;
     for (std::size_t i = 1; i < rows.size(); ++i) {
       int line = static_cast<int>(i) + 1;
       if (rows[i].empty()) {
         if (i + 1 == rows.size()) break;  // final newline
         fail(line, "", "empty line");
       }
-      out.push_back(parse_row(rows[i], line));
-      lines.push_back(line);
+      out.push_back({line, parse_row(rows[i], line)});
     }
     return out;
   }
@@ -180,37 +187,65 @@ Material read_material(const CsvReader& r, const std::vector<double>& v, std::si
   return m;
 }
 
+/// Reads the segment file into t.segments: numbers, ranges, monotone, contiguous.
+void read_segments(const std::string& path, Terrain& t) {
+  CsvReader reader(path, kSegmentColumns);
+  const std::vector<CsvRow> rows = reader.read();
+  if (rows.empty()) reader.fail(2, "", "no segments after the header");
+  for (const auto& [line, v] : rows) {
+    for (std::size_t c = 0; c < 4; ++c)
+      if (std::fabs(v[c]) > 1e6) reader.fail(line, kSegmentColumns[c], num(v[c]) + " is out of range [-1e6, 1e6]");
+    Segment s;
+    s.x0 = v[0], s.y0 = v[1], s.x1 = v[2], s.y1 = v[3];
+    if (!(s.x1 > s.x0)) reader.fail(line, "x1", num(s.x1) + " is not greater than x0 " + num(s.x0));
+    if (!t.segments.empty()) {
+      const Segment& p = t.segments.back();
+      if (s.x0 != p.x1)
+        reader.fail(line, "x0", num(s.x0) + " does not continue the previous segment's x1 " + num(p.x1));
+      if (s.y0 != p.y1)
+        reader.fail(line, "y0", num(s.y0) + " does not continue the previous segment's y1 " + num(p.y1));
+    }
+    s.material = read_material(reader, v, 4, line, kSegmentColumns);
+    t.segments.push_back(s);
+  }
+}
+
+/// Reads an obstacle file into t.obstacles: ranges, swept footprints inside the profile and apart.
+void read_obstacles(const std::string& path, Terrain& t) {
+  CsvReader reader(path, kObstacleColumns);
+  double prev_hi = t.x_min();
+  for (const auto& [line, v] : reader.read()) {
+    Obstacle o;
+    o.x = v[0], o.width = v[1], o.height = v[2], o.vx = v[3], o.travel = v[4];
+    if (!(o.width > 0 && o.width <= 100)) reader.fail(line, "width", num(o.width) + " is out of range (0, 100]");
+    if (!(o.height > 0 && o.height <= 10)) reader.fail(line, "height", num(o.height) + " is out of range (0, 10]");
+    if (std::fabs(o.vx) > 100) reader.fail(line, "vx", num(o.vx) + " is out of range [-100, 100]");
+    if (o.travel < 0 || o.travel > 1e4) reader.fail(line, "travel", num(o.travel) + " is out of range [0, 10000]");
+    double lo = o.x - 0.5 * o.width - o.travel, hi = o.x + 0.5 * o.width + o.travel;
+    if (lo < t.x_min() || hi > t.x_max())
+      reader.fail(line, "x", num(o.x) + ": the obstacle's swept footprint [" + num(lo) + ", " + num(hi) +
+                                 "] is outside the profile [" + num(t.x_min()) + ", " + num(t.x_max()) + "]");
+    if (!t.obstacles.empty() && lo < prev_hi)
+      reader.fail(line, "x", num(o.x) + ": the obstacle's swept footprint overlaps the previous obstacle's");
+    prev_hi = hi;
+    o.material = read_material(reader, v, 5, line, kObstacleColumns);
+    t.obstacles.push_back(o);
+  }
+}
+
 }  // namespace
 
 // --- public -------------------------------------------------------------------------------------
 
 void write_segments_csv(const Terrain& t, std::ostream& out) {
   std::string s = join(kSegmentColumns) + "\n";
-  for (const Segment& g : t.segments) {
-    put6(s, g.x0);
-    s += ',';
-    put6(s, g.y0);
-    s += ',';
-    put6(s, g.x1);
-    s += ',';
-    put6(s, g.y1);
-    s += ',';
-    put_material(s, g.material);
-    s += '\n';
-  }
+  for (const Segment& g : t.segments) put_row(s, {g.x0, g.y0, g.x1, g.y1}, g.material);
   out << s;
 }
 
 void write_obstacles_csv(const Terrain& t, std::ostream& out) {
   std::string s = join(kObstacleColumns) + "\n";
-  for (const Obstacle& o : t.obstacles) {
-    for (double v : {o.x, o.width, o.height, o.vx, o.travel}) {
-      put6(s, v);
-      s += ',';
-    }
-    put_material(s, o.material);
-    s += '\n';
-  }
+  for (const Obstacle& o : t.obstacles) put_row(s, {o.x, o.width, o.height, o.vx, o.travel}, o.material);
   out << s;
 }
 
@@ -225,58 +260,10 @@ Terrain read_terrain_file(const std::string& path, int index) {
   t.index = index;
   t.terrain_class = "file";
   t.seed = 0;
-
-  // segments: numbers, ranges, monotone, contiguous
-  CsvReader seg_reader(path, kSegmentColumns);
-  std::vector<int> lines;
-  std::vector<std::vector<double>> rows = seg_reader.read(lines);
-  if (rows.empty()) seg_reader.fail(2, "", "no segments after the header");
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const std::vector<double>& v = rows[i];
-    int line = lines[i];
-    for (std::size_t c = 0; c < 4; ++c)
-      if (std::fabs(v[c]) > 1e6) seg_reader.fail(line, kSegmentColumns[c], num(v[c]) + " is out of range [-1e6, 1e6]");
-    Segment s;
-    s.x0 = v[0], s.y0 = v[1], s.x1 = v[2], s.y1 = v[3];
-    if (!(s.x1 > s.x0)) seg_reader.fail(line, "x1", num(s.x1) + " is not greater than x0 " + num(s.x0));
-    if (!t.segments.empty()) {
-      const Segment& p = t.segments.back();
-      if (s.x0 != p.x1)
-        seg_reader.fail(line, "x0", num(s.x0) + " does not continue the previous segment's x1 " + num(p.x1));
-      if (s.y0 != p.y1)
-        seg_reader.fail(line, "y0", num(s.y0) + " does not continue the previous segment's y1 " + num(p.y1));
-    }
-    s.material = read_material(seg_reader, v, 4, line, kSegmentColumns);
-    t.segments.push_back(s);
-  }
-
+  read_segments(path, t);
   // obstacles, when the companion file exists
-  std::string opath = obstacles_path_for(path);
-  if (std::ifstream(opath).good()) {
-    CsvReader ob_reader(opath, kObstacleColumns);
-    std::vector<int> olines;
-    std::vector<std::vector<double>> orows = ob_reader.read(olines);
-    double prev_hi = t.x_min();
-    for (std::size_t i = 0; i < orows.size(); ++i) {
-      const std::vector<double>& v = orows[i];
-      int line = olines[i];
-      Obstacle o;
-      o.x = v[0], o.width = v[1], o.height = v[2], o.vx = v[3], o.travel = v[4];
-      if (!(o.width > 0 && o.width <= 100)) ob_reader.fail(line, "width", num(o.width) + " is out of range (0, 100]");
-      if (!(o.height > 0 && o.height <= 10)) ob_reader.fail(line, "height", num(o.height) + " is out of range (0, 10]");
-      if (std::fabs(o.vx) > 100) ob_reader.fail(line, "vx", num(o.vx) + " is out of range [-100, 100]");
-      if (o.travel < 0 || o.travel > 1e4) ob_reader.fail(line, "travel", num(o.travel) + " is out of range [0, 10000]");
-      double lo = o.x - 0.5 * o.width - o.travel, hi = o.x + 0.5 * o.width + o.travel;
-      if (lo < t.x_min() || hi > t.x_max())
-        ob_reader.fail(line, "x", num(o.x) + ": the obstacle's swept footprint [" + num(lo) + ", " + num(hi) +
-                                      "] is outside the profile [" + num(t.x_min()) + ", " + num(t.x_max()) + "]");
-      if (i > 0 && lo < prev_hi)
-        ob_reader.fail(line, "x", num(o.x) + ": the obstacle's swept footprint overlaps the previous obstacle's");
-      prev_hi = hi;
-      o.material = read_material(ob_reader, v, 5, line, kObstacleColumns);
-      t.obstacles.push_back(o);
-    }
-  }
+  const std::string opath = obstacles_path_for(path);
+  if (std::ifstream(opath).good()) read_obstacles(opath, t);
 
   // exact check (CGAL) of what the row checks cannot see
   try {

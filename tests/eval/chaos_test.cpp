@@ -1,10 +1,11 @@
-// eval_chaos_test.cpp: stride chaos metrics against known maps and series.
+// chaos_test.cpp: stride chaos metrics against known maps and series.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <random>
 
 #include "eval/chaos.h"
+#include "util/units.h"
 
 using namespace hop;
 
@@ -125,7 +126,7 @@ TEST_CASE("chaos: sample entropy of the reference series is ln 2", "[eval][chaos
 
 TEST_CASE("chaos: sample entropy of a periodic series is 0, of noise about 2.19", "[eval][chaos]") {
   std::vector<double> per;
-  for (int i = 0; i < 200; ++i) per.push_back(std::sin(2 * M_PI * i / 10.0));
+  for (int i = 0; i < 200; ++i) per.push_back(std::sin(2 * kPi * i / 10.0));
   CHECK(sample_entropy(per, 2, 0.1) == Approx(0.0).margin(1e-12));
   auto wn = white_noise(3000, 9);
   double mean = 0, ss = 0;
@@ -255,4 +256,55 @@ TEST_CASE("chaos: the Henon map is chaotic against both surrogates", "[eval][cha
   CHECK(c.chaotic == 1);
   CHECK(std::isfinite(c.linear_mean));
   CHECK(c.lyapunov > c.linear_mean + 2 * c.linear_sd);
+}
+
+namespace {
+
+// AR(2) noise: y[t] = a1 y[t-1] + a2 y[t-2] + e, zero mean
+std::vector<double> ar2(double a1, double a2, int n, std::uint64_t seed) {
+  std::mt19937_64 g(seed);
+  std::normal_distribution<double> d(0, 1);
+  std::vector<double> y;
+  double y1 = 0, y2 = 0;
+  for (int i = 0; i < n + 200; ++i) {
+    double v = a1 * y1 + a2 * y2 + d(g);
+    y2 = y1;
+    y1 = v;
+    if (i >= 200) y.push_back(v);
+  }
+  return y;
+}
+
+}  // namespace
+
+TEST_CASE("chaos: the AR fit recovers the coefficients of a noise-free AR(2) series", "[eval][chaos]") {
+  // a sampled sine obeys y[t] = 2 cos(w) y[t-1] - y[t-2] exactly
+  const double w = 0.7;
+  std::vector<double> y;
+  for (int i = 0; i < 60; ++i) y.push_back(std::sin(w * i + 0.3));
+  std::vector<double> a = ar_coefficients(y, 2);
+  REQUIRE(a.size() == 2);
+  CHECK(a[0] == Approx(2 * std::cos(w)).margin(1e-9));
+  CHECK(a[1] == Approx(-1.0).margin(1e-9));
+}
+
+TEST_CASE("chaos: the AR fit recovers known AR(2) coefficients from noise", "[eval][chaos]") {
+  // standard error of each coefficient about sqrt((1 - a2^2) / n) = 0.007 here
+  std::vector<double> y = ar2(0.6, -0.3, 20000, 17);
+  std::vector<double> a = ar_coefficients(y, 2);
+  REQUIRE(a.size() == 2);
+  CHECK(a[0] == Approx(0.6).margin(0.03));
+  CHECK(a[1] == Approx(-0.3).margin(0.03));
+  // an AR(3) fit of the same series finds no third lag
+  std::vector<double> a3 = ar_coefficients(y, 3);
+  REQUIRE(a3.size() == 3);
+  CHECK(a3[0] == Approx(0.6).margin(0.03));
+  CHECK(a3[1] == Approx(-0.3).margin(0.03));
+  CHECK(a3[2] == Approx(0.0).margin(0.03));
+}
+
+TEST_CASE("chaos: the AR fit is empty when it is impossible", "[eval][chaos]") {
+  CHECK(ar_coefficients(std::vector<double>(50, 0.0), 2).empty());  // singular normal equations
+  CHECK(ar_coefficients({1, 2}, 2).empty());                         // N <= order
+  CHECK(ar_coefficients({1, 2, 3, 4}, 0).empty());                   // no order
 }

@@ -1,4 +1,4 @@
-// eval_csv_test.cpp: CSV headers, fixed precision, empty cells, round trips and strict parsing.
+// csv_test.cpp: CSV headers, fixed precision, empty cells, round trips and strict parsing.
 #include <catch2/catch.hpp>
 
 #include <cmath>

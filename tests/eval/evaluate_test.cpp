@@ -1,4 +1,4 @@
-// eval_evaluate_test.cpp: events and strides from synthetic run records.
+// evaluate_test.cpp: events and strides from synthetic run records.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -6,6 +6,7 @@
 #include "eval/csv.h"
 #include "eval/evaluate.h"
 #include "tests/eval/synthetic.h"
+#include "util/units.h"
 
 using namespace hop;
 
@@ -195,14 +196,14 @@ TEST_CASE("evaluate: friction use ignores unloaded samples", "[eval][evaluate]")
 }
 
 TEST_CASE("evaluate: true slope and the foot's ground-angle error", "[eval][evaluate]") {
-  const double slope = 10 * M_PI / 180;
+  const double slope = 10 * kPi / 180;
   Terrain t = synth::sloped_terrain(slope);
   RunRecord rec = synth::hopping_run({0.5, 0.5, 0.5}, t);
   // estimate 12 deg over the first 50 ms of each stance, garbage later (not averaged)
-  for (ServoSample& s : rec.samples) s.ground_angle_est = static_cast<float>(50 * M_PI / 180);
+  for (ServoSample& s : rec.samples) s.ground_angle_est = static_cast<float>(50 * kPi / 180);
   for (double td : {0.6, 1.4, 2.2})
     for (std::size_t i = synth::at(rec, td); i < synth::at(rec, td + 0.05); ++i)
-      rec.samples[i].ground_angle_est = static_cast<float>(12 * M_PI / 180);
+      rec.samples[i].ground_angle_est = static_cast<float>(12 * kPi / 180);
   RunEvaluation ev = evaluate_run(rec, t, EvalParams{});
   REQUIRE(ev.strides.size() == 3);
   for (const StrideRow& s : ev.strides) {
@@ -331,7 +332,7 @@ TEST_CASE("evaluate: a touchdown on an obstacle has a level slope", "[eval][eval
   for (std::size_t i = synth::at(rec, 1.4); i < synth::at(rec, 1.6); ++i) rec.samples[i].flags |= kObstacle;
   RunEvaluation ev = evaluate_run(rec, t, EvalParams{});
   REQUIRE(ev.strides.size() == 2);
-  CHECK(ev.strides[0].slope_deg == Approx(0.1 * 180 / M_PI));
+  CHECK(ev.strides[0].slope_deg == Approx(0.1 * 180 / kPi));
   CHECK(ev.strides[1].slope_deg == 0.0);
 }
 

@@ -1,4 +1,4 @@
-// eval_regression_test.cpp: compare_batches on a constructed regression and non-comparable pairs.
+// regression_test.cpp: compare_batches on a constructed regression and non-comparable pairs.
 #include <catch2/catch.hpp>
 
 #include "eval/regression.h"

@@ -1,4 +1,4 @@
-// eval_stats_test.cpp: Wilson interval, McNemar exact test, Holm adjustment.
+// stats_test.cpp: Wilson interval, McNemar exact test, Holm adjustment.
 #include <catch2/catch.hpp>
 
 #include <cmath>

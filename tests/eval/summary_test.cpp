@@ -1,4 +1,4 @@
-// eval_summary_test.cpp: summary rows and paired comparisons on hand-built run rows.
+// summary_test.cpp: summary rows and paired comparisons on hand-built run rows.
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// terrain_determinism_test.cpp: terrain i depends only on (seed, i, params).
+// determinism_test.cpp: terrain i depends only on (seed, i, params).
 #include <catch2/catch.hpp>
 
 #include <fstream>

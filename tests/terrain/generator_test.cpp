@@ -1,4 +1,4 @@
-// terrain_generator_test.cpp: properties of generated terrains over many seeds.
+// generator_test.cpp: properties of generated terrains over many seeds.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -9,12 +9,12 @@
 #include "terrain/generator.h"
 #include "terrain/geometry.h"
 #include "tests/terrain/test_util.h"
+#include "util/units.h"
 
 using namespace hop;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 double deg(double rad) { return rad * 180.0 / kPi; }
 
 /// Checks one generated terrain against the params it came from; returns its class.

@@ -1,4 +1,4 @@
-// terrain_geometry_test.cpp: GroundGeometry, exact validation and simplification on hand-built terrains.
+// geometry_test.cpp: GroundGeometry, exact validation and simplification on hand-built terrains.
 #include <catch2/catch.hpp>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// terrain_io_test.cpp: terrain CSV files — round trip, byte stability, and every bad input.
+// io_test.cpp: terrain CSV files — round trip, byte stability, and every bad input.
 #include <catch2/catch.hpp>
 
 #include <cstdio>
