@@ -135,7 +135,7 @@ namespace {
 
 const std::vector<std::string> kOutcomes = {"completed", "fell", "stalled", "sim_error"};
 const std::vector<std::string> kCauses = {"", "body_contact", "tilt", "collapse", "stall", "sim_error"};
-const std::vector<std::string> kEventTypes = {"slip", "arm_touch", "torque_limit", "fall", "sim_error"};
+const std::vector<std::string> kEventTypes = {"slip", "skid", "arm_touch", "torque_limit", "fall", "sim_error"};
 const std::vector<std::string> kVerdicts = {"a_better", "b_better", "no_difference"};
 
 const std::vector<Column<RunRow>>& run_cols() {
@@ -164,6 +164,10 @@ const std::vector<Column<RunRow>>& run_cols() {
       opt_real_col<R>("stride_lyapunov", 4, &R::stride_lyapunov),
       opt_real_col<R>("stride_sampen", 4, &R::stride_sampen),
       opt_int_col<R>("chaotic", &R::chaotic),
+      // model health and touchdown skids (issue 14), after the spec's key columns
+      int_col<R>("skid_events", &R::skid_events),
+      int_col<R>("stop_stances", &R::stop_stances),
+      opt_real_col<R>("peak_force_bw", 3, &R::peak_force_bw),
   };
   return c;
 }
@@ -224,6 +228,9 @@ const std::vector<Column<SummaryRow>>& summary_cols() {
       opt_real_col<R>("chaotic_share", 4, &R::chaotic_share),
       int_col<R>("sim_errors", &R::sim_errors),
       int_col<R>("hops", &R::hops),
+      opt_real_col<R>("skids_per_100_hops", 3, &R::skids_per_100_hops),
+      opt_real_col<R>("stop_stance_share", 4, &R::stop_stance_share),
+      opt_real_col<R>("peak_force_bw", 3, &R::peak_force_bw),
   };
   return c;
 }

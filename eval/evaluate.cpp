@@ -1,4 +1,5 @@
-// evaluate.cpp: stances, slip / torque-limit / arm-touch / fall events, strides, run row.
+// evaluate.cpp: stances, slip / skid / torque-limit / arm-touch / fall events, model health,
+// strides, run row.
 #include "evaluate.h"
 
 #include <algorithm>
@@ -16,6 +17,8 @@ namespace hop {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// a peak force beyond this many body weights is a diverged run, not a number to write
+constexpr double kMaxPeakForceBw = 1e12;
 
 bool in_contact(const ServoSample& s) { return (s.flags & kFootContact) != 0; }
 
@@ -37,7 +40,7 @@ void set_stride_metrics(RunRow& run, const std::vector<double>& lengths, const E
 
 /// What one stance contributes to its stride row.
 struct StanceInfo {
-  bool slipped = false;     ///< a slip event in the stance
+  bool slipped = false;     ///< a stance slip event in the stance (a touchdown skid is not one)
   bool clipped = false;     ///< the balance torque was clipped in the stance
   double friction = kNaN;   ///< largest friction use |ft| / fn where loaded
   double angle_est = kNaN;  ///< the foot's mean ground-angle estimate over early stance, rad
@@ -57,7 +60,9 @@ class RunEvaluator {
       : rec_(rec), terrain_(terrain), p_(p), s_(rec.samples), dt_(rec.dt > 0 ? rec.dt : 0.001),
         foot_(1, rec.foot),
         min_slip_samples_(p.slip_min_s / dt_ - 1e-9),
-        angle_window_(static_cast<std::size_t>(std::max(1LL, std::llround(p.ground_angle_window_s / dt_)))) {}
+        angle_window_(static_cast<std::size_t>(std::max(1LL, std::llround(p.ground_angle_window_s / dt_)))),
+        skid_window_(static_cast<std::size_t>(std::max(0LL, std::llround(p.skid_window_s / dt_)))),
+        load_n_(rec.weight_n > 0 ? p.skid_load_fraction * rec.weight_n : kNaN) {}
 
   /// Every stage in order; call once.
   RunEvaluation evaluate() {
@@ -67,9 +72,10 @@ class RunEvaluator {
     const std::size_t first_td = (!stances.empty() && stances.front().touchdown == 0) ? 1 : 0;
     std::vector<StanceInfo> info;
     info.reserve(stances.size());
-    for (const Stance& st : stances) info.push_back(scan_stance(st));
+    for (std::size_t k = 0; k < stances.size(); ++k) info.push_back(scan_stance(stances[k], k >= first_td));
     ev_.run.hops = static_cast<int>(stances.size() - first_td);
     set_stride_metrics(ev_.run, add_strides(stances, first_td, info), p_);
+    set_peak_force();
     add_arm_touches();
     add_end_event();
     std::stable_sort(ev_.events.begin(), ev_.events.end(), event_order);
@@ -109,10 +115,24 @@ class RunEvaluator {
     return find_stances(s_, debounce, std::max(debounce, min_flight));
   }
 
-  // one stance: slip and torque-limit events, friction use, ground-angle estimate
-  StanceInfo scan_stance(const Stance& st) {
+  // the first sample of a stance at which the leg is loaded: its axial force reaches
+  // eval.skid_load_fraction of the weight, at the latest eval.skid_window_s after touchdown
+  // (the window alone for a record without the weight)
+  std::size_t loaded_sample(const Stance& st) const {
+    const std::size_t end = std::min(st.liftoff, st.touchdown + skid_window_);
+    if (!(load_n_ >= 0)) return end;
+    for (std::size_t i = st.touchdown; i < end; ++i)
+      if (s_[i].fh >= load_n_) return i;
+    return end;
+  }
+
+  // one stance: slip, skid and torque-limit events, end of travel, friction use, ground-angle
+  // estimate; a stance that is no touchdown (it begins with the record) has no touchdown skid
+  StanceInfo scan_stance(const Stance& st, bool touchdown) {
     StanceInfo in;
     Episode slip, clip;
+    const std::size_t loaded = touchdown ? loaded_sample(st) : st.touchdown;
+    bool end_of_travel = false;
     double angle_sum = 0;
     int angle_n = 0;
     for (std::size_t i = st.touchdown; i < st.liftoff; ++i) {
@@ -124,8 +144,9 @@ class RunEvaluator {
         if (slip.samples++ == 0) slip.start = i;
         slip.slip_m += v * dt_;
       } else {
-        close_slip(slip, in);
+        close_slip(slip, in, loaded);
       }
+      if (a.flags & kLegEndOfTravel) end_of_travel = true;
       // clipping of the balance torque
       if (a.flags & kTbClipped) {
         if (clip.samples++ == 0) clip.start = i;
@@ -141,23 +162,40 @@ class RunEvaluator {
         ++angle_n;
       }
     }
-    close_slip(slip, in);
+    close_slip(slip, in, loaded);
     close_clip(clip, in);
+    if (end_of_travel) ++ev_.run.stop_stances;
     if (angle_n > 0) in.angle_est = angle_sum / angle_n;
     if (std::isfinite(in.friction) && !(ev_.run.max_friction_use >= in.friction)) ev_.run.max_friction_use = in.friction;
     return in;
   }
 
-  // a slip episode that lasted long enough is a slip event; the episode starts over
-  void close_slip(Episode& slip, StanceInfo& in) {
+  // a slip episode that lasted long enough is an event: a touchdown skid when it started before
+  // the leg was loaded (sample `loaded`), else a stance slip; the episode starts over
+  void close_slip(Episode& slip, StanceInfo& in, std::size_t loaded) {
     if (slip.samples > 0 && static_cast<double>(slip.samples) >= min_slip_samples_) {
       const ServoSample& a = s_[slip.start];
-      event(a.t, a.foot_x, segment_of(a, terrain_, a.foot_x), "slip", slip.slip_m);
-      ++ev_.run.slip_events;
-      ev_.run.slip_distance_m += slip.slip_m;
-      in.slipped = true;
+      const bool skid = slip.start < loaded;
+      event(a.t, a.foot_x, segment_of(a, terrain_, a.foot_x), skid ? "skid" : "slip", slip.slip_m);
+      if (skid) {
+        ++ev_.run.skid_events;
+      } else {
+        ++ev_.run.slip_events;
+        ev_.run.slip_distance_m += slip.slip_m;
+        in.slipped = true;
+      }
     }
     slip = Episode{};
+  }
+
+  // peak ground normal force on the foot over the run, in body weights; NaN without the weight
+  // (or for a diverged run whose forces are not numbers any more)
+  void set_peak_force() {
+    double peak = kNaN;
+    for (const ServoSample& a : s_)
+      if (std::isfinite(a.fn) && !(peak >= a.fn)) peak = a.fn;
+    const double bw = rec_.weight_n > 0 ? peak / rec_.weight_n : kNaN;
+    ev_.run.peak_force_bw = std::isfinite(bw) && bw < kMaxPeakForceBw ? bw : kNaN;
   }
 
   // a stance with any clipped sample has one torque-limit event, valued by the clipped time
@@ -259,6 +297,8 @@ class RunEvaluator {
   const std::string foot_;          ///< the foot letter as a string
   const double min_slip_samples_;   ///< shortest slip episode that is a slip event, samples
   const std::size_t angle_window_;  ///< early-stance samples of the ground-angle estimate
+  const std::size_t skid_window_;   ///< samples after touchdown by which the leg counts as loaded
+  const double load_n_;             ///< N, leg axial force that loads the leg; NaN without the weight
   RunEvaluation ev_;
 };
 

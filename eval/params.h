@@ -11,6 +11,9 @@ struct EvalParams {
   // --- slips (the fall thresholds keyed eval.* live in the simulator's SimParams) ---
   double slip_speed = 0.05;   ///< m/s, tangential speed above which a stance foot slips
   double slip_min_s = 0.01;   ///< s, shortest slip that counts as a slip event
+  // an episode that starts before the leg is loaded is a touchdown skid, not a stance slip
+  double skid_load_fraction = 1.0;  ///< the leg is loaded once its axial force Fh reaches this fraction of the weight
+  double skid_window_s = 0.06;      ///< s, the leg counts as loaded at the latest this long after touchdown
 
   // --- events and strides ---
   double contact_debounce_s = 0.005;  ///< s, the contact flag must hold this long to make a touchdown or liftoff

@@ -23,6 +23,7 @@ enum SampleFlag : std::uint8_t {
   kArmTouch = 1u << 2,     ///< the balance arm (body) touches the ground or an obstacle
   kStanceLaw = 1u << 3,    ///< the controller's stance PD law is the one in force
   kObstacle = 1u << 4,     ///< the foot's main contact is on an obstacle, not the ground
+  kLegEndOfTravel = 1u << 5,  ///< the leg is at the end of its travel (on the bumper, or the stop without one)
 };
 
 /// One physics step (the servo rate). Positions in metres, angles in radians, forces in newtons.
@@ -39,8 +40,9 @@ struct ServoSample {
   float slip_speed = 0;     ///< tangential speed of the main contact point relative to the ground, signed
   float tb_cmd = 0;         ///< balance torque the locomotion controller asked for, N·m
   float tb_applied = 0;     ///< balance torque applied after the anti-slip constraint, N·m
-  float fh = 0;             ///< leg axial force (spring + hop actuator), N
+  float fh = 0;             ///< leg axial force as a load cell in the leg reads it (compression positive), N
   float ground_angle_est = 0;  ///< the foot's own estimate of the ground slope, rad
+  float penetration = 0;    ///< deepest penetration of a foot part into the ground, m
   std::int32_t segment = -1;   ///< terrain segment under the main contact (or under the hip), -1 none
   std::uint8_t flags = 0;      ///< SampleFlag bits
 };
@@ -63,6 +65,7 @@ struct RunRecord {
   std::string variant = "base";
   double dt = 0.001;                 ///< physics step, s
   double start_x = 0;                ///< hip x at t = 0, m
+  double weight_n = 0;               ///< N, the hopper's total weight (for forces in body weights)
   std::vector<ServoSample> samples;  ///< one per physics step, in time order
   RunEnd end;
 };

@@ -21,8 +21,8 @@ struct RunRow {
   double sim_time_s = 0;           ///< s
   double distance_m = 0;           ///< hip x at end minus at start, m; NaN without samples
   int hops = 0;                    ///< touchdowns
-  int slip_events = 0;
-  double slip_distance_m = 0;      ///< total slip distance over all slip events, m
+  int slip_events = 0;             ///< stance slips (episodes that start once the leg is loaded)
+  double slip_distance_m = 0;      ///< total slip distance over the stance slips, m
   int torque_limited_stances = 0;
   int arm_touches = 0;             ///< episodes of the arm-touch flag
   double max_friction_use = 0;     ///< max over stances of peak |Ft|/Fn; NaN without a loaded stance
@@ -33,6 +33,10 @@ struct RunRow {
   double stride_lyapunov = 0;      ///< per stride; NaN when too few strides (eval.lyapunov_min_n)
   double stride_sampen = 0;        ///< NaN when too few strides (eval.sampen_min_n) or undefined
   int chaotic = -1;                ///< 1 / 0, -1 undefined
+  // --- columns after the spec's key columns (issue 14) ---
+  int skid_events = 0;             ///< touchdown skids (slip episodes that start before the leg is loaded)
+  int stop_stances = 0;            ///< stances in which the leg reached the end of its travel
+  double peak_force_bw = 0;        ///< peak ground normal force on the foot / the hopper's weight; NaN without a weight
 };
 
 /// strides.csv: one stride, from one touchdown to the next.
@@ -48,7 +52,7 @@ struct StrideRow {
   double length_m = 0;                 ///< x of the next touchdown minus this one, m (signed)
   double period_s = 0;                 ///< time to the next touchdown, s
   double apex_m = 0;                   ///< max hip height above the ground in the stride's flight, m; NaN if no flight sample
-  int slipped = 0;                     ///< 1 when the stride's stance had a slip event
+  int slipped = 0;                     ///< 1 when the stride's stance had a stance slip (skids do not count)
   int torque_limited = 0;              ///< 1 when Tb was clipped in the stride's stance
   // --- extra columns ---
   double friction_use = 0;             ///< peak |Ft|/Fn in the stance (Fn above eval.friction_fn_floor); NaN if none
@@ -62,8 +66,8 @@ struct EventRow {
   double t_s = 0;      ///< s, start of the episode
   double x_m = 0;      ///< m, foot x (slip, torque_limit) or hip x (arm_touch, fall, sim_error); NaN if unknown
   int segment = -1;    ///< terrain segment, -1 none
-  std::string type;    ///< slip, arm_touch, torque_limit, fall, sim_error
-  double value = 0;    ///< slip: distance m; arm_touch, torque_limit: duration s; fall, sim_error: cause code
+  std::string type;    ///< slip, skid, arm_touch, torque_limit, fall, sim_error
+  double value = 0;    ///< slip, skid: distance m; arm_touch, torque_limit: duration s; fall, sim_error: cause code
   // --- extra columns ---
   std::string detail;  ///< fall: the cause; sim_error: what went wrong (commas and quotes replaced); else empty
 };
@@ -78,7 +82,7 @@ struct SummaryRow {
   double fall_rate = 0;               ///< falls / (runs - sim_errors); NaN when no such run
   double fall_ci_low = 0;             ///< Wilson 95 %
   double fall_ci_high = 0;
-  double slips_per_100_hops = 0;      ///< over runs that are not sim_error; NaN without hops
+  double slips_per_100_hops = 0;      ///< stance slips, over runs that are not sim_error; NaN without hops
   double torque_limited_share = 0;    ///< torque-limited stances / hops
   double arm_touches_per_100_hops = 0;
   double mean_distance_m = 0;
@@ -87,6 +91,9 @@ struct SummaryRow {
   // --- extra columns ---
   int sim_errors = 0;                 ///< runs with outcome sim_error (left out of every rate)
   int hops = 0;                       ///< total hops of the non-sim_error runs
+  double skids_per_100_hops = 0;      ///< touchdown skids; NaN without hops
+  double stop_stance_share = 0;       ///< stances that reached the end of leg travel / hops; NaN without hops
+  double peak_force_bw = 0;           ///< median over the runs of their peak_force_bw; NaN when no run has one
 };
 
 /// comparisons.csv: one pair of (foot, variant) labels on one terrain class, paired by terrain.

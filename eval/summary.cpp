@@ -27,10 +27,10 @@ double median(std::vector<double> v) {
 // running totals of one summary group
 struct Acc {
   int runs = 0, falls = 0, sim_errors = 0, valid = 0;
-  long long hops = 0, slips = 0, limited = 0, touches = 0;
+  long long hops = 0, slips = 0, skids = 0, limited = 0, touches = 0, stops = 0;
   double distance = 0;
   int distance_n = 0, chaotic = 0, chaotic_n = 0;
-  std::vector<double> cvs;
+  std::vector<double> cvs, peaks;
 
   void add(const RunRow& r) {
     ++runs;
@@ -42,10 +42,13 @@ struct Acc {
     if (is_fall(r)) ++falls;
     hops += r.hops;
     slips += r.slip_events;
+    skids += r.skid_events;
+    stops += r.stop_stances;
     limited += r.torque_limited_stances;
     touches += r.arm_touches;
     if (std::isfinite(r.distance_m)) distance += r.distance_m, ++distance_n;
     if (std::isfinite(r.stride_cv)) cvs.push_back(r.stride_cv);
+    if (std::isfinite(r.peak_force_bw)) peaks.push_back(r.peak_force_bw);
     if (r.chaotic >= 0) chaotic += r.chaotic, ++chaotic_n;
   }
 };
@@ -96,6 +99,10 @@ std::vector<SummaryRow> summarize(const std::vector<RunRow>& runs) {
       s.mean_distance_m = a.distance_n > 0 ? a.distance / a.distance_n : kNaN;
       s.median_stride_cv = median(a.cvs);
       s.chaotic_share = a.chaotic_n > 0 ? static_cast<double>(a.chaotic) / a.chaotic_n : kNaN;
+      // model health: touchdown skids, stances on the end of travel, the typical run's peak force
+      s.skids_per_100_hops = a.hops > 0 ? 100.0 * a.skids / hops : kNaN;
+      s.stop_stance_share = a.hops > 0 ? a.stops / hops : kNaN;
+      s.peak_force_bw = median(a.peaks);
       out.push_back(s);
     }
   }

@@ -11,6 +11,15 @@ void add_eval_keys(std::vector<KeyDef>& k) {
                        [](Config& c) -> double& { return c.eval.slip_speed; }));
   k.push_back(real_key("eval.slip_min_s", "s", 0, 1, "shortest slipping that counts as a slip event",
                        [](Config& c) -> double& { return c.eval.slip_min_s; }));
+  // touchdown skid vs stance slip (docs/evaluation.md: why the leg's force and why these defaults)
+  k.push_back(real_key("eval.skid_load_fraction", "1", 0, 100,
+                       "the leg is loaded once its axial force reaches this fraction of the hopper's weight; "
+                       "a slip that starts before is a touchdown skid",
+                       [](Config& c) -> double& { return c.eval.skid_load_fraction; }));
+  k.push_back(real_key("eval.skid_window_s", "s", 0, 1,
+                       "the leg counts as loaded at the latest this long after touchdown (the whole rule for "
+                       "records without the hopper's weight)",
+                       [](Config& c) -> double& { return c.eval.skid_window_s; }));
   k.push_back(real_key("eval.max_tilt_deg", "deg", 5, 180, "body tilt beyond which the hopper has fallen",
                        [](Config& c) -> double& { return c.sim.max_tilt_deg; }));
   k.push_back(real_key("eval.collapse_fraction", "1", 0, 1,

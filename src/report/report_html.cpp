@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -20,6 +21,10 @@
 namespace hop {
 
 namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// peak ground force the leg, spring and thrust are sized to stay under (issue 14), body weights
+constexpr double kPeakForceBoundBw = 6.0;
 
 std::string label_of(const RunRow& r) { return run_label(r.foot, r.variant); }
 
@@ -232,19 +237,121 @@ std::string label_bar_chart(const std::string& id, const std::string& title, con
 }
 
 std::string slips_html(const ReportData& d, const std::vector<Label>& labels) {
-  std::string o = section_open("slips", "Slips and torque-limited stances",
-                               "Left: slip events per 100 hops. Right: share of stances in which the anti-slip "
-                               "constraint clipped the balance torque. Both over all terrains, sim errors left out; "
-                               "fewer slips with more clipping is the anti-slip layer doing its job.");
+  std::string o = section_open("slips", "Slips, touchdown skids and torque-limited stances",
+                               "Left: stance slips per 100 hops — slipping that starts once the leg carries the "
+                               "body's weight, what the anti-slip constraint is about. Middle: touchdown skids per "
+                               "100 hops — slipping that starts before, as the foot lands moving and the leg "
+                               "force builds up. Right: share of stances in which the anti-slip constraint "
+                               "clipped the balance torque. All over all terrains, sim errors left out; fewer "
+                               "slips with more clipping is the anti-slip layer doing its job.");
   if (labels.empty()) return o + empty_note("No runs.") + "</section>\n";
   o += "<div class=\"row\">\n";
-  o += label_bar_chart("slips-per-hop", "Slips per 100 hops", "slip events per 100 hops", labels, d.summary,
+  o += label_bar_chart("slips-per-hop", "Stance slips per 100 hops", "slip events per 100 hops", labels, d.summary,
                        [](const SummaryRow& s) { return s.slips_per_100_hops; }, 1.0, "");
+  o += "\n";
+  o += label_bar_chart("skids-per-hop", "Touchdown skids per 100 hops", "skid events per 100 hops", labels,
+                       d.summary, [](const SummaryRow& s) { return s.skids_per_100_hops; }, 1.0, "");
   o += "\n";
   o += label_bar_chart("torque-limited", "Torque-limited stances", "torque-limited stances (% of hops)", labels,
                        d.summary, [](const SummaryRow& s) { return s.torque_limited_share; }, 100.0, " %");
   o += "\n</div>\n</section>\n";
   return o;
+}
+
+// the peak ground force of one label's runs (sim errors left out): lowest and highest run
+struct PeakRange {
+  double low = kNaN, high = kNaN;
+  int runs = 0;              ///< runs with a peak
+  const RunRow* top = nullptr;  ///< the run of the highest peak
+};
+
+PeakRange peak_range(const std::vector<RunRow>& runs, const Label& l) {
+  PeakRange p;
+  for (const RunRow& r : runs) {
+    if (r.foot != l.foot || r.variant != l.variant || is_sim_error(r) || !std::isfinite(r.peak_force_bw)) continue;
+    ++p.runs;
+    if (!(p.low <= r.peak_force_bw)) p.low = r.peak_force_bw;
+    if (!(p.high >= r.peak_force_bw)) p.high = r.peak_force_bw, p.top = &r;
+  }
+  return p;
+}
+
+// peak ground force per label: bar = median run, whisker = lowest to highest run, dashed = the
+// model's design bound
+std::string peak_force_chart(const ReportData& d, const std::vector<Label>& labels) {
+  SvgChart c("peak-force", 580, 340, 64, 16, 40, labels.size() > 6 ? 84 : 56);
+  double ymax = kPeakForceBoundBw;
+  for (const Label& l : labels) {
+    PeakRange p = peak_range(d.runs, l);
+    if (std::isfinite(p.high)) ymax = std::max(ymax, p.high);
+  }
+  std::vector<double> ticks = covering_ticks(0, ymax * 1.08, 5);
+  c.set_x(-0.5, static_cast<double>(labels.size()) - 0.5);
+  c.set_y(0, ticks.back());
+  c.title("Peak ground force (dashed: " + fmt_fixed(kPeakForceBoundBw, 0) + " \xC3\x97 weight)");
+  c.y_axis("peak normal force / weight", ticks, true);
+  c.polyline({{-0.5, kPeakForceBoundBw}, {static_cast<double>(labels.size()) - 0.5, kPeakForceBoundBw}}, "#b00000",
+             1.2, true);
+  std::vector<std::pair<double, std::string>> cats;
+  const double bar_px = std::min(60.0, 0.7 * (c.plot_right() - c.plot_left()) / static_cast<double>(labels.size()));
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const double x = static_cast<double>(i);
+    cats.emplace_back(x, labels[i].text());
+    const SummaryRow* s = find_summary(d.summary, labels[i].foot, labels[i].variant, "all");
+    const PeakRange p = peak_range(d.runs, labels[i]);
+    if (!s || !std::isfinite(s->peak_force_bw)) {
+      c.text(c.px(x), c.plot_bottom() - 6, "no data", "middle", 11, "fill=\"#666\"");
+      continue;
+    }
+    c.bar(x, bar_px, 0, s->peak_force_bw, labels[i].style(),
+          labels[i].text() + ": median run " + fmt_sig(s->peak_force_bw, 3) + " weights; runs " +
+              fmt_sig(p.low, 3) + " to " + fmt_sig(p.high, 3) + " (" + std::to_string(p.runs) + " runs)");
+    if (std::isfinite(p.low)) c.whisker(x, p.low, p.high, std::min(10.0, bar_px * 0.6), "#222");
+    c.text(c.px(x) + bar_px / 2 + 2, c.py(s->peak_force_bw) + 4, fmt_sig(s->peak_force_bw, 3), "start", 10);
+  }
+  c.x_categories(cats, labels.size() > 6);
+  c.x_label("foot / variant (all terrains)");
+  return c.str();
+}
+
+// the exact numbers of the health charts, one row per label
+std::string health_table(const ReportData& d, const std::vector<Label>& labels) {
+  std::string o = "<div class=\"table-wrap\"><table class=\"cmp health\">\n<thead><tr><th>foot / variant</th>"
+                  "<th>runs</th><th>hops</th><th>stop stances</th><th>stop-stance share</th>"
+                  "<th>peak force, median run</th><th>peak force, highest run</th><th>highest in</th></tr></thead>\n"
+                  "<tbody>\n";
+  for (const Label& l : labels) {
+    const SummaryRow* s = find_summary(d.summary, l.foot, l.variant, "all");
+    if (!s) continue;
+    long long stops = 0;
+    for (const RunRow& r : d.runs)
+      if (r.foot == l.foot && r.variant == l.variant && !is_sim_error(r)) stops += r.stop_stances;
+    const PeakRange p = peak_range(d.runs, l);
+    std::string where = p.top ? terrain_name(p.top->terrain) + " " + p.top->terrain_class + " (" + p.top->outcome + ")"
+                              : "\xE2\x80\x93";
+    o += "<tr><td>" + html_escape(l.text()) + "</td><td>" + std::to_string(s->runs - s->sim_errors) + "</td><td>" +
+         std::to_string(s->hops) + "</td><td>" + std::to_string(stops) + "</td><td>" + pct(s->stop_stance_share) +
+         "</td><td>" + fmt_fixed(s->peak_force_bw, 2) + "</td><td>" + fmt_fixed(p.high, 2) + "</td><td>" +
+         html_escape(where) + "</td></tr>\n";
+  }
+  return o + "</tbody></table></div>\n";
+}
+
+std::string model_health_html(const ReportData& d, const std::vector<Label>& labels) {
+  std::string o = section_open("model-health", "Model health",
+                               "Left: share of stances in which the leg reached the end of its travel (the bumper, "
+                               "or the stop without one); a leg sized for the hopper stays well inside its travel, "
+                               "so this should be a few per cent at most. Right: peak ground normal force on the "
+                               "foot in body weights — bar: the median run's peak, whisker: lowest to highest run, "
+                               "dashed: the bound the model is sized for. Sim errors left out; the table has the "
+                               "exact numbers.");
+  if (labels.empty()) return o + empty_note("No runs.") + "</section>\n";
+  o += "<div class=\"row\">\n";
+  o += label_bar_chart("stop-stances", "Stances at the end of leg travel", "stop stances (% of hops)", labels,
+                       d.summary, [](const SummaryRow& s) { return s.stop_stance_share; }, 100.0, " %");
+  o += "\n" + peak_force_chart(d, labels) + "\n</div>\n";
+  o += health_table(d, labels);
+  return o + "</section>\n";
 }
 
 std::string comparison_rows(const std::vector<ComparisonRow>& rows) {
@@ -445,48 +552,6 @@ std::string strobe_html(const ReportData& d) {
   return o;
 }
 
-const char* kCss = R"(
-:root { color-scheme: light; }
-body { font-family: system-ui, -apple-system, "Segoe UI", Roboto, sans-serif; color: #222; background: #f6f6f4;
-       margin: 0; line-height: 1.4; }
-main { max-width: 1240px; margin: 0 auto; padding: 16px 24px 48px; }
-header, section { background: #fff; border: 1px solid #ddd; border-radius: 6px; padding: 12px 20px 16px;
-                  margin: 16px 0; }
-h1 { margin: 4px 0 6px; font-size: 1.6em; }
-h2 { margin: 4px 0 4px; font-size: 1.25em; }
-p.lead { margin: 4px 0 10px; }
-p.how { margin: 0 0 8px; color: #555; font-size: 0.92em; max-width: 70em; }
-p.empty { color: #666; font-style: italic; }
-dl.facts { display: grid; grid-template-columns: repeat(auto-fill, minmax(190px, 1fr)); gap: 4px 16px; margin: 8px 0; }
-dl.facts div { border-bottom: 1px dotted #ccc; padding: 2px 0; overflow-wrap: anywhere; }
-dl.facts dt { display: inline; color: #666; font-size: 0.85em; }
-dl.facts dt::after { content: ": "; }
-dl.facts dd { display: inline; margin: 0; font-variant-numeric: tabular-nums; }
-p.key { font-size: 0.9em; color: #444; }
-.chip { display: inline-block; width: 0.9em; height: 0.9em; border-radius: 2px; margin: 0 4px 0 6px;
-        vertical-align: -0.1em; }
-ul.warnings { color: #8a3b00; font-size: 0.9em; }
-details pre { max-height: 24em; overflow: auto; background: #f4f4f4; padding: 8px; font-size: 0.8em; }
-svg.chart { width: 100%; height: auto; display: block; }
-.row { display: flex; flex-wrap: wrap; gap: 12px; }
-.row > svg { flex: 1 1 460px; min-width: 0; max-width: 700px; }
-.wide { overflow-x: auto; }
-.wide > svg { min-width: 760px; }
-.grid { display: grid; grid-template-columns: repeat(auto-fill, minmax(270px, 1fr)); gap: 12px; }
-figure { margin: 0; }
-figcaption { font-size: 0.85em; color: #444; margin-top: 2px; }
-.strobes { display: grid; grid-template-columns: repeat(auto-fill, minmax(520px, 1fr)); gap: 14px; }
-.strobe-pic svg { width: 100%; height: auto; max-height: 360px; display: block; border: 1px solid #eee; }
-.table-wrap { overflow-x: auto; }
-table.cmp { border-collapse: collapse; font-size: 0.9em; font-variant-numeric: tabular-nums; }
-table.cmp th, table.cmp td { border-bottom: 1px solid #e2e2e2; padding: 3px 10px; text-align: right; }
-table.cmp th { background: #f0f0f0; position: sticky; top: 0; }
-table.cmp td:nth-child(-n+3), table.cmp th:nth-child(-n+3) { text-align: left; }
-td.verdict { text-align: left !important; }
-td.verdict.better { font-weight: 600; }
-td.verdict.same { color: #777; }
-footer { color: #777; font-size: 0.85em; text-align: center; }
-)";
 
 }  // namespace
 
@@ -498,11 +563,12 @@ std::string report_html(const ReportData& d) {
   o += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
        "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
        "<title>hopbench report</title>\n<style>";
-  o += kCss;
+  o += report_css();
   o += "</style>\n</head>\n<body>\n<main>\n";
   o += header_html(d);
   o += fall_rate_html(d, labels);
   o += slips_html(d, labels);
+  o += model_health_html(d, labels);
   o += comparisons_html(d);
   o += return_maps_html(d);
   o += fall_sites_html(d);

@@ -1,6 +1,8 @@
 // report_html.h: DIR/report.html — one self-contained page of plots over a batch directory
-// (spec section 8, issue 8): fall rates with Wilson intervals, slips and torque-limited stances,
-// the paired comparisons, stride return maps, where falls happen, and strobe pictures.
+// (spec section 8, issue 8): fall rates with Wilson intervals, stance slips, touchdown skids and
+// torque-limited stances, model health (stances at the end of leg travel, peak ground force in body
+// weights; issue 14), the paired comparisons, stride return maps, where falls happen, and strobe
+// pictures.
 //
 // Reading and drawing are pure functions over the batch's files and eval/; the report never
 // simulates: the strobe pictures of sample runs are drawn by the batch layer (src/batch/strobes.cpp)
@@ -54,6 +56,9 @@ struct ReportData {
 /// Reads DIR: manifest.json, config.toml, runs.csv (required), strides.csv, summary.csv,
 /// comparisons.csv (each computed from runs.csv when absent) and terrains/T*.csv of the falls.
 ReportData read_report_data(const std::string& dir);
+
+/// The page's style sheet (inlined into it).
+const char* report_css();
 
 /// The page as a string: deterministic, self-contained (inline SVG and CSS, no script, no network).
 std::string report_html(const ReportData& d);

@@ -1,5 +1,6 @@
-# tests of eval/: chaos metrics, statistics, events and strides, summaries, CSV, compare
+# tests of eval/: chaos metrics, statistics, events and strides, summaries, CSV, compare, model health
 hopbench_test(eval_tests
   SOURCES chaos_test.cpp stats_test.cpp evaluate_test.cpp summary_test.cpp csv_test.cpp regression_test.cpp
+          health_test.cpp
   LIBS hopeval
   LABELS eval)

@@ -15,7 +15,8 @@ TEST_CASE("csv: headers are the spec's columns in order", "[eval][csv]") {
   CHECK(runs_csv_header() ==
         "terrain,terrain_class,foot,variant,outcome,fall_cause,fall_time_s,fall_x_m,sim_time_s,distance_m,hops,"
         "slip_events,slip_distance_m,torque_limited_stances,arm_touches,max_friction_use,stride_mean_m,stride_cv,"
-        "stride_return_slope,stride_period,stride_lyapunov,stride_sampen,chaotic\n");
+        "stride_return_slope,stride_period,stride_lyapunov,stride_sampen,chaotic,"
+        "skid_events,stop_stances,peak_force_bw\n");
   CHECK(strides_csv_header().rfind(
             "terrain,foot,variant,stride,t_touchdown_s,x_touchdown_m,slope_deg,ground_angle_error_deg,length_m,"
             "period_s,apex_m,slipped,torque_limited", 0) == 0);
@@ -23,6 +24,9 @@ TEST_CASE("csv: headers are the spec's columns in order", "[eval][csv]") {
   CHECK(summary_csv_header().rfind(
             "foot,variant,terrain_class,runs,falls,fall_rate,fall_ci_low,fall_ci_high,slips_per_100_hops,"
             "torque_limited_share,arm_touches_per_100_hops,mean_distance_m,median_stride_cv,chaotic_share", 0) == 0);
+  // issue 14's columns come after the spec's key columns and the earlier extra ones
+  const std::string sh = summary_csv_header(), tail = ",sim_errors,hops,skids_per_100_hops,stop_stance_share,peak_force_bw\n";
+  CHECK(sh.substr(sh.size() - tail.size()) == tail);
   CHECK(comparisons_csv_header() ==
         "a,b,terrain_class,pairs,a_only_falls,b_only_falls,both_fall,neither,p_exact,p_holm,verdict\n");
 }
@@ -32,7 +36,9 @@ TEST_CASE("csv: a run row with fixed precision and empty cells", "[eval][csv]") 
   r.distance_m = 31.123456;
   r.stride_return_slope = -0.00001;  // rounds to zero: no sign
   CHECK(format_csv(r) ==
-        "7,hills,C,base,completed,,,,40.0000,31.1235,40,2,0.01250,4,1,0.6100,0.5000,0.03000,0.0000,0,,,\n");
+        "7,hills,C,base,completed,,,,40.0000,31.1235,40,2,0.01250,4,1,0.6100,0.5000,0.03000,0.0000,0,,,,30,1,3.625\n");
+  r.peak_force_bw = NAN;  // a record without the hopper's weight
+  CHECK(format_csv(r).substr(format_csv(r).size() - 7) == ",30,1,\n");
 }
 
 TEST_CASE("csv: round trips are identical", "[eval][csv]") {
@@ -41,8 +47,16 @@ TEST_CASE("csv: round trips are identical", "[eval][csv]") {
   r.stride_sampen = 1.25;
   r.chaotic = 1;
   r.stride_period = 4;
+  r.skid_events = 17;
+  r.stop_stances = 3;
+  r.peak_force_bw = 4.56789;
   std::string line = format_csv(r);
-  CHECK(format_csv(parse_run_row(line, "runs.csv:2")) == line);
+  CHECK(line.substr(line.size() - 12) == ",17,3,4.568\n");
+  RunRow back = parse_run_row(line, "runs.csv:2");
+  CHECK(back.skid_events == 17);
+  CHECK(back.stop_stances == 3);
+  CHECK(back.peak_force_bw == 4.568);
+  CHECK(format_csv(back) == line);
 
   StrideRow s;
   s.terrain = 1, s.foot = "B", s.variant = "base", s.stride = 3;
@@ -56,6 +70,8 @@ TEST_CASE("csv: round trips are identical", "[eval][csv]") {
   std::string el = format_csv(e);
   CHECK(el == "4,C,base,1.2500,3.5000,17,slip,0.00420,\n");
   CHECK(format_csv(parse_event_row(el, "x")) == el);
+  EventRow skid{4, "C", "base", 0.75, 3.25, 17, "skid", 0.0125, ""};
+  CHECK(format_csv(parse_event_row(format_csv(skid), "x")) == "4,C,base,0.7500,3.2500,17,skid,0.01250,\n");
   EventRow err{4, "C", "base", 2.0, 3.5, 17, "sim_error", 5, csv_safe_text("ODE: \"bad\", NaN\nhere")};
   std::string errl = format_csv(err);
   CHECK(errl == "4,C,base,2.0000,3.5000,17,sim_error,5.00000,ODE: 'bad'; NaN here\n");
@@ -66,7 +82,13 @@ TEST_CASE("csv: round trips are identical", "[eval][csv]") {
     runs.push_back(synth::run_row(t, "flat", "A", "base", t < 3 ? "fell" : "completed"));
     runs.push_back(synth::run_row(t, "flat", "B", "base", "completed"));
   }
-  for (const SummaryRow& sr : summarize(runs)) CHECK(format_csv(parse_summary_row(format_csv(sr), "x")) == format_csv(sr));
+  for (const SummaryRow& sr : summarize(runs)) {
+    CHECK(format_csv(parse_summary_row(format_csv(sr), "x")) == format_csv(sr));
+    SummaryRow back = parse_summary_row(format_csv(sr), "x");
+    CHECK(back.skids_per_100_hops == Approx(75.0));  // 30 skids in 40 hops each
+    CHECK(back.stop_stance_share == Approx(0.025));
+    CHECK(back.peak_force_bw == Approx(sr.peak_force_bw).margin(5e-4));
+  }
   for (const ComparisonRow& cr : compare_pairs(runs, 0.05))
     CHECK(format_csv(parse_comparison_row(format_csv(cr), "x")) == format_csv(cr));
 }
@@ -83,7 +105,7 @@ TEST_CASE("csv: strict parsing names where and which column", "[eval][csv]") {
     return std::string("no error");
   };
   CHECK(msg(good) == "no error");
-  CHECK(msg(good + ",1") == "out/runs.csv:5: expected 23 columns, found 24");
+  CHECK(msg(good + ",1") == "out/runs.csv:5: expected 26 columns, found 27");
   std::string bad_hops = good;
   bad_hops.replace(bad_hops.find(",40,2,"), 6, ",4x,2,");
   CHECK(msg(bad_hops) == "out/runs.csv:5: column hops: not an integer: '4x'");
@@ -99,7 +121,10 @@ TEST_CASE("csv: strict parsing names where and which column", "[eval][csv]") {
   std::string spaced = good;
   spaced.replace(spaced.find(",40.0000,"), 9, ", 40.0,");
   CHECK(msg(spaced).find("column sim_time_s") != std::string::npos);
-  CHECK(msg(good + "\r").find("column chaotic") != std::string::npos);
+  CHECK(msg(good + "\r").find("column peak_force_bw") != std::string::npos);
+  std::string bad_skids = good;
+  bad_skids.replace(bad_skids.rfind(",30,1,"), 6, ",-x,1,");
+  CHECK(msg(bad_skids) == "out/runs.csv:5: column skid_events: not an integer: '-x'");
 }
 
 TEST_CASE("csv: names with commas are refused when writing", "[eval][csv]") {
@@ -135,7 +160,17 @@ TEST_CASE("csv: whole files check the header and line ends", "[eval][csv]") {
     std::ofstream f(path, std::ios::binary);
     f << runs_csv_header() << format_csv(rows[0]) << "1,hills\n";
   }
-  CHECK_THROWS_WITH(read_runs_csv(path), Catch::Contains("eval_csv_test_runs.csv:3: expected 23 columns"));
+  CHECK_THROWS_WITH(read_runs_csv(path), Catch::Contains("eval_csv_test_runs.csv:3: expected 26 columns"));
+  {
+    // runs.csv of a version before issue 14 (no skid_events, stop_stances, peak_force_bw): refused
+    std::ofstream f(path, std::ios::binary);
+    std::string old = runs_csv_header();
+    old.erase(old.find(",skid_events"));
+    std::string row = format_csv(rows[0]);
+    for (int k = 0; k < 3; ++k) row.erase(row.rfind(','));
+    f << old << "\n" << row << "\n";
+  }
+  CHECK_THROWS_WITH(read_runs_csv(path), Catch::Contains(":1: header differs"));
   std::remove(path.c_str());
   CHECK_THROWS_WITH(read_runs_csv(path), Catch::Contains("cannot open"));
 }

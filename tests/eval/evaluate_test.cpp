@@ -76,8 +76,9 @@ TEST_CASE("evaluate: a 0.2 s slip at a known speed is one event with its distanc
   synth::Gait g;
   g.stance_s = 0.3;  // stances start at 0.6 + 0.9 k s
   RunRecord rec = synth::hopping_run({0.5, 0.5, 0.5}, t, g);
-  // slip in the second stance from 1.55 s for 0.2 s at -0.3 m/s
-  std::size_t i0 = synth::at(rec, 1.55);
+  // slip in the second stance (from 1.5 s) from 1.57 s for 0.2 s at -0.3 m/s: after the 60 ms
+  // touchdown window, so a stance slip, not a skid
+  std::size_t i0 = synth::at(rec, 1.57);
   for (std::size_t i = i0; i < i0 + 200; ++i) rec.samples[i].slip_speed = -0.3f;
   // a too-short slip (5 ms) in the third stance, a slip in flight: neither counts
   std::size_t j0 = synth::at(rec, 2.45);
@@ -88,7 +89,7 @@ TEST_CASE("evaluate: a 0.2 s slip at a known speed is one event with its distanc
   RunEvaluation ev = evaluate_run(rec, t, EvalParams{});
   REQUIRE(count_type(ev, "slip") == 1);
   const EventRow* e = first_of(ev, "slip");
-  CHECK(e->t_s == Approx(1.55).margin(1e-9));
+  CHECK(e->t_s == Approx(1.57).margin(1e-9));
   CHECK(e->value == Approx(0.2 * 0.3).margin(1e-6));
   CHECK(e->x_m == Approx(1.5).margin(1e-6));
   CHECK(e->segment == 0);
@@ -102,10 +103,11 @@ TEST_CASE("evaluate: a 0.2 s slip at a known speed is one event with its distanc
 TEST_CASE("evaluate: slip_min_s is the shortest slip that counts", "[eval][evaluate]") {
   Terrain t = synth::flat_terrain();
   RunRecord rec = synth::hopping_run({0.5, 0.5}, t);
-  std::size_t i0 = synth::at(rec, 0.65);
+  // stances from 0.6 and 1.4 s; every slip starts after the 60 ms touchdown window
+  std::size_t i0 = synth::at(rec, 0.7);
   for (std::size_t i = i0; i < i0 + 10; ++i) rec.samples[i].slip_speed = 0.1f;  // exactly 10 ms
   // two slips in one stance separated by a sticking sample are two events
-  std::size_t j0 = synth::at(rec, 1.45);
+  std::size_t j0 = synth::at(rec, 1.5);
   for (std::size_t i = j0; i < j0 + 30; ++i) rec.samples[i].slip_speed = i == j0 + 15 ? 0.0f : 0.2f;
   EvalParams p;
   RunEvaluation ev = evaluate_run(rec, t, p);

@@ -1,6 +1,7 @@
 // synthetic.h: synthetic run records and run rows for the evaluator tests and benchmarks.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -41,10 +42,13 @@ struct Gait {
   double leg = 0.9;         ///< hip height above the ground in stance, m
   double hop = 0.3;         ///< extra hip height at the flight apex, m
   double x0 = 1.0;          ///< first touchdown x, m
+  double weight_n = 0;      ///< N, RunRecord::weight_n (0: an old record without it)
+  double load_s = 0.03;     ///< s, with a weight: the leg force Fh ramps from 0 to 2 weights over this after touchdown
 };
 
 /// A run that starts in flight, touches down at x0 and then at x0 + cumulative `lengths`, and ends
-/// in the stance after the last touchdown. Foot force 200 N normal, 0 tangential in stance.
+/// in the stance after the last touchdown. Foot force 200 N normal, 0 tangential in stance; with
+/// `g.weight_n` the leg force Fh ramps up after each touchdown (else it stays 0).
 inline RunRecord hopping_run(const std::vector<double>& lengths, const Terrain& terrain, const Gait& g = {}) {
   RunRecord r;
   r.terrain = 3;
@@ -52,12 +56,13 @@ inline RunRecord hopping_run(const std::vector<double>& lengths, const Terrain& 
   r.foot = 'B';
   r.variant = "base";
   r.dt = g.dt;
+  r.weight_n = g.weight_n;
   const long stance_n = std::lround(g.stance_s / g.dt), flight_n = std::lround(g.flight_s / g.dt);
   std::vector<double> xs = {g.x0};
   for (double l : lengths) xs.push_back(xs.back() + l);
   r.start_x = g.x0 - lengths.front();
   long step = 0;
-  auto push = [&](double hip_x, double hip_y, double foot_x, double foot_y, bool contact) {
+  auto push = [&](double hip_x, double hip_y, double foot_x, double foot_y, bool contact, double fh = 0) {
     ServoSample s;
     s.t = static_cast<double>(step++) * g.dt;
     s.hip_x = static_cast<float>(hip_x);
@@ -67,6 +72,7 @@ inline RunRecord hopping_run(const std::vector<double>& lengths, const Terrain& 
     if (contact) {
       s.flags = kFootContact | kStanceLaw;
       s.fn = 200;
+      s.fh = static_cast<float>(fh);
       s.segment = segment_index_at(terrain, foot_x);
     }
     r.samples.push_back(s);
@@ -83,7 +89,10 @@ inline RunRecord hopping_run(const std::vector<double>& lengths, const Terrain& 
   flight(r.start_x, xs[0]);
   for (std::size_t k = 0; k < xs.size(); ++k) {
     double ground = ground_height_at(terrain, xs[k]);
-    for (long j = 0; j < stance_n; ++j) push(xs[k], ground + g.leg, xs[k], ground, true);
+    for (long j = 0; j < stance_n; ++j) {
+      double u = g.load_s > 0 ? std::min(1.0, static_cast<double>(j) * g.dt / g.load_s) : 1.0;
+      push(xs[k], ground + g.leg, xs[k], ground, true, 2 * g.weight_n * u);
+    }
     if (k + 1 < xs.size()) flight(xs[k], xs[k + 1]);
   }
   r.end.outcome = Outcome::completed;
@@ -122,6 +131,9 @@ inline RunRow run_row(int terrain, const std::string& cls, const std::string& fo
   r.stride_lyapunov = NAN;
   r.stride_sampen = NAN;
   r.chaotic = -1;
+  r.skid_events = 30;
+  r.stop_stances = 1;
+  r.peak_force_bw = 3.25 + 0.125 * (terrain % 4);
   return r;
 }
 

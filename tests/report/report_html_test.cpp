@@ -1,11 +1,13 @@
 // report_html_test.cpp: report.html on small hand-made batch directories.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "tests/report/browser/report_sample.h"
+#include "eval/csv.h"
 #include "eval/summary.h"
 #include "config/config.h"
 #include "report/report_html.h"
@@ -39,7 +41,7 @@ TEST_CASE("report: page is self-contained and has every chart", "[report]") {
   CHECK(html.find("<script") == std::string::npos);
   CHECK(html.find("<link") == std::string::npos);
   CHECK(html.find("url(http") == std::string::npos);
-  for (const char* id : {"fall-rate", "slips", "comparisons", "return-maps", "fall-sites", "strobe"})
+  for (const char* id : {"fall-rate", "slips", "model-health", "comparisons", "return-maps", "fall-sites", "strobe"})
     CHECK(html.find(std::string("<section id=\"") + id + "\"") != std::string::npos);
   // the batch facts from manifest.json
   CHECK(html.find("abc123def456") != std::string::npos);
@@ -76,6 +78,83 @@ TEST_CASE("report: numbers on the page match the runs", "[report]") {
     CHECK(f.slope_deg == Approx(hop::ground_slope_at(t, f.x_m) * 180 / M_PI).margin(1e-9));
     CHECK(f.mu_s == t.segments[static_cast<std::size_t>(hop::segment_index_at(t, f.x_m))].material.mu_s);
   }
+}
+
+TEST_CASE("report: skids next to slips, and the model health per foot and variant", "[report]") {
+  TempDir d;
+  std::vector<hop::RunRow> runs = hoptest::write_sample_batch(d.path);
+  hop::ReportData data = hop::read_report_data(d.path);
+  std::string html = hop::report_html(data);
+  auto section = [&](const std::string& id) {
+    std::size_t s = html.find("<section id=\"" + id + "\""), e = html.find("</section>", s);
+    REQUIRE(s != std::string::npos);
+    return html.substr(s, e - s);
+  };
+  const std::string slips = section("slips"), health = section("model-health");
+  // slips and skids side by side, then the clipping
+  std::size_t sl = slips.find("id=\"slips-per-hop-svg\""), sk = slips.find("id=\"skids-per-hop-svg\""),
+              tl = slips.find("id=\"torque-limited-svg\"");
+  CHECK(sl < sk);
+  CHECK(sk < tl);
+  CHECK(tl != std::string::npos);
+  CHECK(health.find("id=\"stop-stances-svg\"") != std::string::npos);
+  CHECK(health.find("id=\"peak-force-svg\"") != std::string::npos);
+  // (the numbers as summary.csv holds them)
+  REQUIRE(data.summary.size() == hop::summarize(runs).size());
+  for (const hop::SummaryRow& r : data.summary) {
+    if (r.terrain_class != "all") continue;
+    const std::string label = hop::run_label(r.foot, r.variant);
+    // the bars' numbers are the summary's
+    CHECK(slips.find(label + ": " + hop::fmt_sig(r.skids_per_100_hops, 3) + " over " + std::to_string(r.hops) +
+                     " hops") != std::string::npos);
+    CHECK(health.find(label + ": " + hop::fmt_sig(r.stop_stance_share * 100, 3) + " % over " +
+                      std::to_string(r.hops) + " hops") != std::string::npos);
+    CHECK(health.find(label + ": median run " + hop::fmt_sig(r.peak_force_bw, 3) + " weights") != std::string::npos);
+    // the table: stop stances and peak force of the median and the highest run
+    long long stops = 0;
+    double high = 0;
+    for (const hop::RunRow& x : runs)
+      if (x.foot == r.foot && x.variant == r.variant) stops += x.stop_stances, high = std::max(high, x.peak_force_bw);
+    CHECK(health.find("<tr><td>" + label + "</td><td>" + std::to_string(r.runs) + "</td><td>" +
+                      std::to_string(r.hops) + "</td><td>" + std::to_string(stops) + "</td>") != std::string::npos);
+    CHECK(health.find("<td>" + hop::fmt_fixed(r.peak_force_bw, 2) + "</td><td>" + hop::fmt_fixed(high, 2) + "</td>") !=
+          std::string::npos);
+  }
+  // the design bound of 6 body weights is drawn
+  CHECK(health.find("6 \xC3\x97 weight") != std::string::npos);
+}
+
+TEST_CASE("report: runs without the hopper's weight have no peak force, and no made-up one", "[report]") {
+  TempDir d;
+  SampleBatch b;
+  b.weights = false;
+  hoptest::write_sample_batch(d.path, b);
+  std::string html = page_of(d.path);
+  std::size_t s = html.find("<section id=\"model-health\""), e = html.find("</section>", s);
+  std::string health = html.substr(s, e - s);
+  CHECK(health.find("no data") != std::string::npos);
+  CHECK(health.find(": median run ") == std::string::npos);
+  CHECK(html.find("nan") == std::string::npos);
+  CHECK(html.find("inf") == std::string::npos);
+}
+
+TEST_CASE("report: a summary.csv of an older version is recomputed; an older runs.csv is refused", "[report]") {
+  TempDir d;
+  std::vector<hop::RunRow> runs = hoptest::write_sample_batch(d.path);
+  // summary.csv without the skid and health columns
+  std::string text = hop::summary_csv_header();
+  text.erase(text.find(",skids_per_100_hops"));
+  hoptest::write_file(d.path + "/summary.csv", text + "\n");
+  hop::ReportData data = hop::read_report_data(d.path);
+  REQUIRE(data.warnings.size() == 1);
+  CHECK(data.warnings[0].find("recomputed from runs.csv") != std::string::npos);
+  REQUIRE(data.summary.size() == hop::summarize(runs).size());
+  CHECK(data.summary.back().skids_per_100_hops == hop::summarize(runs).back().skids_per_100_hops);
+  // runs.csv without them: the page cannot be made from it
+  std::string old = hop::runs_csv_header();
+  old.erase(old.find(",skid_events"));
+  hoptest::write_file(d.path + "/runs.csv", old + "\n");
+  CHECK_THROWS_AS(hop::read_report_data(d.path), hop::CsvError);
 }
 
 TEST_CASE("report: summary and comparisons are recomputed when their files are missing", "[report]") {
@@ -117,7 +196,7 @@ TEST_CASE("report: survives a batch with no falls, no strides and one foot", "[r
   CHECK(data.strides.empty());
   CHECK(data.comparisons.empty());
   std::string html = hop::report_html(data);
-  for (const char* id : {"fall-rate", "slips", "comparisons", "return-maps", "fall-sites", "strobe"})
+  for (const char* id : {"fall-rate", "slips", "model-health", "comparisons", "return-maps", "fall-sites", "strobe"})
     CHECK(html.find(std::string("<section id=\"") + id + "\"") != std::string::npos);
   CHECK(html.find("No falls in this batch.") != std::string::npos);
   CHECK(html.find("nothing to compare") != std::string::npos);

@@ -25,6 +25,7 @@ struct SampleBatch {
   bool falls = true;    ///< some runs fall
   bool strides = true;  ///< strides.csv has rows
   bool manifest = true;
+  bool weights = true;  ///< runs know the hopper's weight (peak_force_bw has values)
 };
 
 /// Terrain i: hills with a crest every 10 m; odd terrains have a slippery patch at 12..16 m.
@@ -135,6 +136,10 @@ inline std::vector<hop::RunRow> write_sample_batch(const std::string& dir, const
         r.stride_lyapunov = periodic ? NAN : 0.45;
         r.stride_sampen = NAN;
         r.chaotic = periodic ? 0 : 1;
+        // model health: most touchdowns skid, the leg rarely reaches its stop, falls hit hard
+        r.skid_events = n - n / 5 - static_cast<int>(f);
+        r.stop_stances = (i + static_cast<int>(f)) % 4 == 0 ? 1 + static_cast<int>(v) : 0;
+        r.peak_force_bw = !b.weights ? NAN : fell ? 9.5 + 0.5 * static_cast<double>(f) : 3.5 + 0.25 * static_cast<double>(f) + 0.05 * i;
         runs.push_back(r);
       }
   std::string text = hop::runs_csv_header();
