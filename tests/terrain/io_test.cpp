@@ -18,6 +18,8 @@ using namespace hop;
 namespace {
 
 const std::string kData = std::string(HOPBENCH_SOURCE_DIR) + "/tests/data/terrain/";
+// the one tree of bad inputs (also the rows of tests/data/bad/cases.tsv)
+const std::string kBad = std::string(HOPBENCH_SOURCE_DIR) + "/tests/data/bad/terrain/";
 
 /// A fresh empty directory under the build tree.
 std::string temp_dir(const std::string& name) {
@@ -28,10 +30,10 @@ std::string temp_dir(const std::string& name) {
 
 void write_text(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
-/// The message of the TerrainFileError thrown when reading kData + name.
+/// The message of the TerrainFileError thrown when reading kBad + name.
 std::string read_error(const std::string& name) {
   try {
-    read_terrain_file(kData + name, 0);
+    read_terrain_file(kBad + name, 0);
   } catch (const TerrainFileError& e) {
     return e.what();
   }
@@ -114,8 +116,8 @@ TEST_CASE("terrain: each bad input gives one line naming file, line and column",
       {"bad_misnamed_column.csv", "bad_misnamed_column.csv:1: column 'mu_k'", "'mu_d'"},
       {"bad_short_row.csv", "bad_short_row.csv:3: column 'damping'", "missing value"},
       {"bad_long_row.csv", "bad_long_row.csv:2: ", "extra value '1.0'"},
-      {"bad_empty.csv", "bad_empty.csv:1: ", "empty file"},
-      {"bad_header_only.csv", "bad_header_only.csv:2: ", "no segments"},
+      {"empty.csv", "empty.csv:1: ", "empty file"},
+      {"header_only.csv", "header_only.csv:2: ", "no segments"},
       {"bad_obstacle.csv", "bad_obstacle.obstacles.csv:3: column 'width'", "-0.2 is out of range"},
       {"bad_obstacle_mu.csv", "bad_obstacle_mu.obstacles.csv:2: column 'mu_k'", "greater than mu_s 0.6"},
       {"bad_obstacle_outside.csv", "bad_obstacle_outside.obstacles.csv:2: column 'x'", "outside the profile"},
@@ -123,7 +125,7 @@ TEST_CASE("terrain: each bad input gives one line naming file, line and column",
   for (const Case& c : cases) {
     std::string msg = read_error(c.file);
     INFO(c.file << " -> " << msg);
-    CHECK(msg.find(kData + c.where) == 0);
+    CHECK(msg.find(kBad + c.where) == 0);
     CHECK(msg.find(c.what) != std::string::npos);
     CHECK(msg.find('\n') == std::string::npos);
   }
