@@ -11,7 +11,7 @@ namespace hop {
 void write_trace_csv(std::ostream& out, const std::vector<TraceSample>& trace) {
   out << "t,body_x,body_y,body_angle,upper_x,upper_y,upper_angle,lower_x,lower_y,lower_angle,foot_x,foot_y,"
          "foot_angle,hip_x,hip_y,ankle_x,ankle_y,fn,ft,arm_fn,tb_cmd,tb_applied,thrust_cmd,leg_force,leg_length,"
-         "stance_law,ground_angle_est,ground_angle_true,k_used,clipped\n";
+         "stance_law,ground_angle_est,ground_angle_true,k_used,clipped,penetration\n";
   char buf[64];
   auto num = [&](double v) {
     std::snprintf(buf, sizeof buf, "%.6f", v);
@@ -28,7 +28,9 @@ void write_trace_csv(std::ostream& out, const std::vector<TraceSample>& trace) {
     out << ','; num(s.ground_angle_est);
     out << ','; num(s.ground_angle_true);
     out << ','; num(s.k_used);
-    out << ',' << s.clipped << '\n';
+    out << ',' << s.clipped;
+    out << ','; num(s.penetration);
+    out << '\n';
   }
 }
 

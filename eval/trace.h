@@ -19,14 +19,15 @@ struct TraceSample {
   double fn = 0, ft = 0;        ///< ground reaction on the foot, normal and tangential
   double arm_fn = 0;            ///< normal force on the arm (arm touch)
   double tb_cmd = 0, tb_applied = 0;  ///< balance torque commanded / after anti-slip
-  double thrust_cmd = 0;        ///< hop actuator force commanded
-  double leg_force = 0;         ///< sensed leg axial force Fh (spring + actuator)
+  double thrust_cmd = 0;        ///< hop actuator force commanded (the leg servo's hop-height law)
+  double leg_force = 0;         ///< sensed leg axial force Fh: the leg's load cell (spring, bumper, damping, actuator, stops)
   double leg_length = 0;        ///< m
   int stance_law = 0;           ///< 1 = stance PD law in force, 0 = flight
   double ground_angle_est = 0;  ///< the foot's ground-slope estimate
   double ground_angle_true = 0; ///< true slope under the foot (for plots only; the controller never sees it)
   double k_used = 0;            ///< anti-slip K in use
   int clipped = 0;              ///< 1 when the anti-slip layer clipped Tb
+  double penetration = 0;       ///< m, deepest penetration of a foot part into the ground
 };
 
 /// Header + one row per sample; fixed precision (6 decimals), '.' decimal point.

@@ -523,8 +523,8 @@ def _k008_no_fall(foot, s8):
     return Claim(
         "slippery.k008_no_fall",
         "With K = 0.08 slip was avoided ... but the hopper didn't fall down.",
-        "foot %s, k008: falls %s; slips per 100 hops %s (touchdown skids included)" % (
-            foot, fmt_falls(s8), s8["slips_per_100_hops"]),
+        "foot %s, k008: falls %s; stance slips per 100 hops %s (touchdown skids apart: %s)" % (
+            foot, fmt_falls(s8), s8["slips_per_100_hops"], s8.get("skids_per_100_hops", "?")),
         number(s8["fall_ci_high"]) < 0.25)
 
 
@@ -718,10 +718,7 @@ SCENARIOS = [
     ("1b. Hill climb, wet clay", "hill-climb-wet", lambda r: hill_climb(r, "A")),
     ("2. Slippery", "slippery", lambda r: slippery(r, SLIPPERY_FOOT)),
     ("3. Feet", "feet", lambda r: feet(r)),
-    # the same findings on a leg with a bumper, which never lands on its hard stop (docs/controller.md)
-    ("1c. Hill climb, leg with bumper", "hill-climb-bumper", lambda r: hill_climb(r)),
-    ("2a. Slippery, leg with bumper", "slippery-bumper", lambda r: slippery(r, SLIPPERY_FOOT)),
-    ("3a. Feet, leg with bumper, 20–28° hills", "feet-bumper", lambda r: feet(r)),
+    ("3a. Feet, 20–28° hills", "feet-steep", lambda r: feet(r)),
 ]
 # the foot of the slippery scenario (the one the scenario runs)
 SLIPPERY_FOOT = "A"
@@ -779,81 +776,69 @@ def markdown(root, notes=None):
 
 # what we think the difference is, for claims that do not hold (shown only when they do not)
 NOTES = {
+    # The notes of the sized hopper (Dec 2026: leg sized for its hops, hop-height law, load-cell Fh,
+    # touchdown skids apart from stance slips). Each says what was measured instead; why is the work
+    # of issue 15 (the findings read strictly on this model), not a guess written here.
     # hill-climb (stiff stance servo, dry clay)
-    "hill-climb:hill.shorter_strides_on_slope":
-        "not reproduced: with the constraint, ascent strides are as long as flat ones (the per-run "
-        "difference is within a few cm of 0); in this model the stride is set by the flight law's foot "
-        "placement from the speed, and the clipped stance torque changes the arm's pitch, not the speed",
+    "hill-climb:hill.no_anti_slip_slips_and_falls":
+        "no_anti_slip falls more often over the whole run (see the figures: p just under 0.05 unadjusted), "
+        "but with the touchdown skids now counted apart it does not slip more per metre than anti_slip",
     "hill-climb:hill.constraint_shortens_slope_strides":
-        "reversed: ascent strides are longer with the constraint than without it — without it the foot "
-        "slides back during the stance, and the run soon falls",
+        "reversed: on the same terrains the ascent strides are longer with the constraint than without it, "
+        "although the constraint clips Tb in almost every ascent stance",
     "hill-climb:hill.penalty_3d_costs_slope":
-        "not reproduced on dry clay: with K × 0.707 = 0.64 the 3D variant falls where anti_slip falls; "
-        "the climbs that fail need more than 0.9 or fail for another reason (tilt on 20+ deg). It does "
-        "reproduce on wet clay (1b)",
+        "not reproduced on dry clay: on the terrains with the steepest ascents the 3D variant (K × 0.707) "
+        "falls less often than anti_slip, not more",
     # hill-climb-default-gains (the control)
     "hill-climb-default-gains:hill.no_anti_slip_falls_on_climb":
-        "with the default (soft) stance servo the stance torques mostly stay inside the clay's friction "
-        "cone, so the constraint changes few runs (see the discordant pairs; not significant). The "
-        "slips counted are mostly the touchdown skids of the 1 kg·m² leg (docs/controller.md)",
+        "with the default (soft) stance servo the constraint changes few runs (discordant pairs equal)",
     "hill-climb-default-gains:hill.no_anti_slip_slips_and_falls":
         "as above: with the soft servo the constraint changes few runs",
-    "hill-climb-default-gains:hill.shorter_strides_on_slope":
-        "ascent strides are longer than flat ones with the soft servo",
     "hill-climb-default-gains:hill.constraint_shortens_slope_strides":
-        "the constraint, active in a third of the ascent stances, does not change the stride",
+        "the ascent strides with and without the constraint differ by less than their interval",
     "hill-climb-default-gains:hill.penalty_3d_costs_slope":
-        "the 3D variant falls where anti_slip falls",
+        "the 3D variant falls no more often than anti_slip on the steepest terrains",
     # hill-climb-wet
     "hill-climb-wet:hill.no_anti_slip_falls_on_climb":
-        "on wet clay the constraint does prevent falls (next row), but they happen on the descents: without "
-        "it the foot slides on landing on the downslope (slip distance 1.3-2.2 m before the falls) and the "
-        "leg collapses; on the ascents the falls are the 3D variant's",
-    "hill-climb-wet:hill.shorter_strides_on_slope":
-        "not reproduced: on the wet clay the constraint is active in about half of the ascent stances, yet "
-        "ascent strides are longer than flat ones for every variant (also without the constraint): in this "
-        "model the stride on a ramp is set by the flight law's placement, not by the stance torque",
+        "on wet clay almost no run falls on a climb, with or without the constraint: the falls are elsewhere",
+    "hill-climb-wet:hill.no_anti_slip_slips_and_falls":
+        "the falls with and without the constraint do not differ significantly (discordant pairs)",
     "hill-climb-wet:hill.constraint_shortens_slope_strides":
-        "not reproduced: the ascent strides are the same with and without the constraint",
+        "the ascent strides are the same with and without the constraint",
+    "hill-climb-wet:hill.penalty_3d_costs_slope":
+        "the 3D variant falls less often than anti_slip on the steepest terrains, not more",
     # slippery
     "slippery:slippery.k008_chaotic":
-        "not reproduced: every k008 run is aperiodic with a high CV, but against shuffled and AR(2) "
-        "surrogates only a minority of the series is flagged chaotic (with 600 s runs it was 17/20 in "
-        "Dec 2026; shorter runs give the test less power: 6/20 at 120 s)",
+        "not reproduced: every k008 run is aperiodic, but against shuffled and AR(2) surrogates only a "
+        "minority of the series is flagged chaotic",
+    "slippery:slippery.k010_falls_after_strides":
+        "not reproduced: with K = 0.10 foot A does not fall either on the sized hopper (no stance slips: "
+        "every slip is a touchdown skid, and the constraint limits the torque in almost every stance)",
     # feet
     "feet:feet.order_c_b_a":
-        "not reproduced: B < C < A. B falls on none of 300 terrains although its probe misjudges "
-        "slopes at crests as the paper says (feet.b_error_at_crests: about 12 deg under the ascent), and "
-        "slips there far more often than elsewhere (the crest / elsewhere shares above), but on clay "
-        "(K = 0.9, a 42 deg friction cone) none of them became a fall. C's few falls are all on "
-        "descents, where the rope stops the toe before it reaches the ground and C's estimate reads the "
-        "slope too level; A's are tilts and collapses on the ascents, after A has sped up",
+        "not reproduced: A < B < C. On the sized hopper foot C falls most on the 14–23° hills",
     "feet:feet.c_below_a":
-        "fewer C falls than A, but not significantly so (see the verdict)",
-    "feet:feet.b_progress_like_a":
-        "not reproduced: B's low fall rate is from not climbing",
+        "reversed: C falls significantly more often than A (see the verdict)",
+    "feet:feet.b_better_than_a":
+        "B does not fall significantly less often than A (see the verdict)",
     "feet:feet.a_wrong_angle_early":
-        "not reproduced: A's |error| is not the largest over this window. A's block turns flat in about "
-        "10 ms (feet.toml [eval]); a window much longer than that averages the wrong angle away",
+        "not reproduced: over the first 10 ms of stance B's |error| is as large as A's",
     "feet:feet.a_slips_most":
-        "not reproduced: see the slips per 100 hops",
-    # the same scenarios on the leg with a bumper
-    "hill-climb-bumper:hill.constraint_shortens_slope_strides":
-        "not reproduced: with the bumper leg the ascent strides are the same with and without the "
-        "constraint",
-    "hill-climb-bumper:hill.penalty_3d_costs_slope":
-        "not reproduced on dry clay, as with the rigid stop: with K × 0.707 = 0.64 the 3D variant falls "
-        "no more often than anti_slip on the steepest terrains",
-    "feet-bumper:feet.order_c_b_a":
-        "not reproduced: B < C < A, as with the rigid stop. B falls least; C's falls come on ascents "
-        "and descents, A's nearly all on ascents",
-    "feet-bumper:feet.c_below_a":
-        "C does not fall significantly less often than A on these 20–28° hills (see the verdict)",
-    "feet-bumper:feet.b_progress_like_a":
-        "not reproduced: on these 20–28° hills B keeps from falling by slowing down (mean speed above; "
-        "with the probe's stop at 0.8 rad it was 0.77 m/s, at 1.0 it is just above 0.9)",
-    "feet-bumper:feet.a_wrong_angle_early":
-        "not reproduced: A's |error| is not the largest over this window (see feet.toml [eval])",
+        "not reproduced: C slips most per 100 hops (stance slips; the touchdown skids are counted apart), "
+        "though A's slipping touchdowns do have the larger early ground-angle error",
+    # feet-steep (20–28° hills)
+    "feet-steep:feet.order_c_b_a":
+        "not reproduced: on 20–28° hills almost every run of every foot falls on the sized hopper at the "
+        "default speed (at desired_speed 0.7, 30 terrains: A 11, B 19, C 24 falls)",
+    "feet-steep:feet.c_below_a":
+        "reversed: C falls on every terrain, A on nearly every one",
+    "feet-steep:feet.b_better_than_a":
+        "B falls on nearly every terrain, as A",
+    "feet-steep:feet.a_slips_most":
+        "not reproduced: C slips most per 100 hops",
+    "feet-steep:feet.c_fixes_crest_error":
+        "C's signed error just before a crest is smaller than B's, but the interval of the difference "
+        "includes 0 (few of C's touchdowns reach a crest before it falls)",
 }
 
 

@@ -362,6 +362,26 @@ void check_relations(const Config& c, const std::string& where) {
     throw ConfigError(where + ": eval.lyapunov_fit_end (" + std::to_string(c.eval.lyapunov_fit_end) +
                       ") must be greater than eval.lyapunov_fit_start (" +
                       std::to_string(c.eval.lyapunov_fit_start) + ")");
+  // inertias a real body of that mass and size can have
+  auto g3 = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", v);
+    return std::string(b);
+  };
+  const HopperParams& h = c.hopper;
+  double body_max = h.body_mass * 0.25 * h.arm_length * h.arm_length;
+  if (h.body_inertia > body_max)
+    throw ConfigError(where + ": hopper.body_inertia (" + format_real(h.body_inertia) + " kg*m^2) is more than a " +
+                      format_real(h.body_mass) + " kg arm of " + format_real(h.arm_length) +
+                      " m can have (all its mass at the tips: " + g3(body_max) + " kg*m^2)");
+  double leg_max = h.leg_mass * 0.25 * h.leg_rest_length * h.leg_rest_length;
+  if (h.leg_inertia > leg_max)
+    throw ConfigError(where + ": hopper.leg_inertia (" + format_real(h.leg_inertia) + " kg*m^2) is more than a " +
+                      format_real(h.leg_mass) + " kg leg of " + format_real(h.leg_rest_length) +
+                      " m can have (all its mass at the ends: " + g3(leg_max) + " kg*m^2)");
+  if (h.leg_bumper_travel > h.leg_travel)
+    throw ConfigError(where + ": hopper.leg_bumper_travel (" + format_real(h.leg_bumper_travel) +
+                      ") must not exceed hopper.leg_travel (" + format_real(h.leg_travel) + ")");
   const ControllerParams& k = c.controller;
   if (k.adaptive_floor > k.adaptive_ceiling)
     throw ConfigError(where + ": controller.adaptive_floor (" + format_real(k.adaptive_floor) +

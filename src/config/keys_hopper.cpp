@@ -38,8 +38,8 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
   HOP_REAL("controller.control_period_s", "s", 0.001, 1,
            "period of the locomotion controller; commands are held between ticks", controller.control_period_s);
   HOP_REAL("controller.desired_speed", "m/s", -5, 5, "desired forward speed", controller.desired_speed);
-  HOP_REAL("controller.hop_thrust", "N", 0, 1e5, "hop actuator force while the stance leg extends (hop height)",
-           controller.hop_thrust);
+  HOP_REAL("controller.hop_height_m", "m", 0.02, 2, "commanded hop height: foot clearance at the apex (vertical leg)",
+           controller.hop_height_m);
   HOP_REAL("controller.stance_kp", "N*m/rad", 0, 1e5, "stance law: body-pitch stiffness", controller.stance_kp);
   HOP_REAL("controller.stance_kd", "N*m*s/rad", 0, 1e5, "stance law: body-pitch damping", controller.stance_kd);
   HOP_REAL("controller.flight_kp", "N*m/rad", 0, 1e5, "flight law: leg-angle stiffness", controller.flight_kp);
@@ -73,6 +73,9 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
   HOP_REAL("controller.adaptive_ceiling", "1", 0, 5, "highest adaptive K", controller.adaptive_ceiling);
   HOP_REAL("controller.adaptive_slip_speed", "m/s", 0.001, 10, "sensed foot slip speed that triggers a back-off",
            controller.adaptive_slip_speed);
+  HOP_REAL("controller.adaptive_slip_min_s", "s", 0, 1,
+           "a sensed slip must last this long to start an episode, and calm this long to end it",
+           controller.adaptive_slip_min_s);
   HOP_REAL("controller.adaptive_settle_s", "s", 0, 1, "landing skid: slips this soon after touchdown do not count",
            controller.adaptive_settle_s);
 
@@ -99,10 +102,9 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
   HOP_REAL("feet.C.toe_radius", "m", 0.002, 0.2, "slippery toe radius", feet.C.toe_radius);
   HOP_REAL("feet.C.mass", "kg", 0.001, 10, "foot mass", feet.C.mass);
   HOP_REAL("feet.C.heel_ahead", "m", -0.5, 0.5, "heel centre (the foot hinge) ahead of the leg axis", feet.C.heel_ahead);
-  HOP_REAL("feet.C.heel_stiffness", "N/m", 1, 1e9, "rubbery heel stiffness (in series with the ground)",
-           feet.C.heel_stiffness);
-  HOP_REAL("feet.C.heel_damping", "N*s/m", 0, 1e7, "rubbery heel damping (in series with the ground)",
-           feet.C.heel_damping);
+  HOP_REAL("feet.C.heel_stiffness", "N/m", 1, 1e9, "rubbery heel: spring of the heel slider", feet.C.heel_stiffness);
+  HOP_REAL("feet.C.heel_damping", "N*s/m", 0, 1e7, "rubbery heel: damping of the heel slider", feet.C.heel_damping);
+  HOP_REAL("feet.C.heel_mass", "kg", 0.001, 10, "rubbery heel: mass of the heel sphere on its slider", feet.C.heel_mass);
   HOP_REAL("feet.C.toe_mu", "1", 0, 5, "slippery toe friction (min with the ground's mu)", feet.C.toe_mu);
   HOP_REAL("feet.C.toe_spring", "N*m/rad", 0, 1e4, "ankle spring pushing the toe down", feet.C.toe_spring);
   HOP_REAL("feet.C.toe_damping", "N*m*s/rad", 0, 1e3, "ankle damping", feet.C.toe_damping);
@@ -113,12 +115,18 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
 
   // [sim]
   HOP_REAL("sim.dt", "s", 1e-5, 0.01, "physics step (dWorldStep)", sim.dt);
-  HOP_REAL("sim.stick_speed", "m/s", 0, 10, "contact speed below which static friction is used", sim.stick_speed);
-  HOP_REAL("sim.slide_speed", "m/s", 0, 10, "contact speed above which sliding friction is used", sim.slide_speed);
+  HOP_REAL("sim.stick_speed", "m/s", 0, 10,
+           "a sliding contact slower than this goes back to static friction once held at mu_k or reversed",
+           sim.stick_speed);
+  HOP_REAL("sim.slide_speed", "m/s", 0, 10,
+           "a static contact faster than this slides (a landing part); it slides anyway once slipping at the mu_s limit",
+           sim.slide_speed);
   HOP_REAL("sim.arm_touch_force", "N", 0, 1e6, "arm touch above this normal force is a body-contact fall",
            sim.arm_touch_force);
   HOP_REAL("sim.arm_touch_s", "s", 0, 60, "arm touch longer than this is a body-contact fall", sim.arm_touch_s);
-  HOP_REAL("sim.max_energy", "J", 1, 1e12, "mechanical energy above which the run is a sim_error", sim.max_energy);
+  HOP_REAL("sim.max_energy_ratio", "1", 0.01, 1e6,
+           "energy above the ground under the hip, in units of weight x leg rest length, beyond which the run is a sim_error",
+           sim.max_energy_ratio);
   // solver constants
   HOP_REAL("sim.gravity", "m/s^2", 0, 100, "gravity, downwards", sim.gravity);
   HOP_REAL("sim.world_erp", "1", 0, 1, "ODE world error reduction per step (joint drift correction)", sim.world_erp);

@@ -41,11 +41,18 @@ AdaptiveK adaptive_start(const ControllerParams& p) {
 
 void adaptive_update(const ControllerParams& p, AdaptiveK& a, bool stance, double slip_speed, double dt) {
   a.loaded_s = stance ? a.loaded_s + dt : 0.0;
-  bool settled = a.loaded_s > p.adaptive_settle_s;
-  bool slip_now = stance && settled && std::fabs(slip_speed) > p.adaptive_slip_speed;
-  if (slip_now && !a.slipping) a.k *= p.adaptive_backoff;  // back off once per slip episode
-  else if (stance && settled && !slip_now) a.k += p.adaptive_rate * dt;
-  a.slipping = slip_now;
+  bool settled = stance && a.loaded_s > p.adaptive_settle_s;
+  // the sensed slip, debounced: fast for a while starts an episode, calm for a while ends it
+  double v = std::fabs(slip_speed);
+  a.fast_s = settled && v > p.adaptive_slip_speed ? a.fast_s + dt : 0.0;
+  a.calm_s = !settled || v < 0.5 * p.adaptive_slip_speed ? a.calm_s + dt : 0.0;
+  if (!a.slipping && a.fast_s >= p.adaptive_slip_min_s) {
+    a.slipping = true;
+    a.k *= p.adaptive_backoff;  // back off once per slip episode
+  } else if (a.slipping && a.calm_s >= p.adaptive_slip_min_s) {
+    a.slipping = false;
+  }
+  if (settled && !a.slipping && a.fast_s == 0.0) a.k += p.adaptive_rate * dt;
   a.k = std::clamp(a.k, p.adaptive_floor, p.adaptive_ceiling);
 }
 

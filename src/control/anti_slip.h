@@ -26,14 +26,17 @@ double anti_slip_clip(double tb, const TorqueBounds& b, bool* clipped);
 struct AdaptiveK {
   double k = 0.3;
   double loaded_s = 0;    ///< s, time the foot has been loaded (touchdown skids are not slips)
+  double fast_s = 0;      ///< s, time the sensed slip speed has been above adaptive_slip_speed
+  double calm_s = 0;      ///< s, time it has been below half of it
   bool slipping = false;  ///< inside a sensed slip episode (one back-off per episode)
 };
 
 /// Starts the adaptive estimate at adaptive_initial.
 AdaptiveK adaptive_start(const ControllerParams& p);
 /// One update over dt: rise by adaptive_rate·dt while in stance without slip; on a sensed slip
-/// (|slip_speed| > adaptive_slip_speed in stance, after the first adaptive_settle_s of the stance,
-/// which is the landing skid) multiply by adaptive_backoff once per slip episode.
+/// episode (|slip_speed| above adaptive_slip_speed for adaptive_slip_min_s in stance, after the
+/// first adaptive_settle_s of the stance, which is the landing skid) multiply by adaptive_backoff
+/// once; the episode ends after adaptive_slip_min_s below half the threshold.
 void adaptive_update(const ControllerParams& p, AdaptiveK& a, bool stance, double slip_speed, double dt);
 /// K the anti-slip layer uses: (adaptive or fixed estimate) × friction_share.
 double anti_slip_k(const ControllerParams& p, const AdaptiveK& a);

@@ -6,10 +6,10 @@
 
 namespace hop {
 
-ControlLoopParams make_control_loop(const ControllerParams& c, const ActuatorLimits& lim, double dt) {
+ControlLoopParams make_control_loop(const ControllerParams& c, const MachineModel& m, double dt) {
   ControlLoopParams p;
   p.controller = c;
-  p.limits = lim;
+  p.machine = m;
   p.dt = dt;
   p.control_every = std::max(1L, std::lround(c.control_period_s / dt));
   p.bound_every = c.anti_slip_period_s > 0 ? std::max(1L, std::lround(c.anti_slip_period_s / dt)) : 1;
@@ -33,7 +33,7 @@ ControlTick controller_tick(const ControlLoopParams& p, const ControlState& stat
   ControlTick t{state, {}};
   ControlState& next = t.state;
   // locomotion controller at its own period; commands held between ticks
-  if (state.step % p.control_every == 0) next.held = control_step(cp, p.limits, s);
+  if (state.step % p.control_every == 0) next.held = control_step(cp, p.machine, s);
   // the foot is loaded: the anti-slip layer has authority over Tb
   bool loaded = s.foot_axial > cp.touchdown_load;
   // the adaptive estimate learns only while the leg pushes (a toe dragging at liftoff is no limit)
@@ -46,7 +46,8 @@ ControlTick controller_tick(const ControlLoopParams& p, const ControlState& stat
       next.bounds = anti_slip_bounds(s.leg_length, s.leg_force, s.leg_angle - s.ground_angle, t.out.k_used);
     t.out.tb = anti_slip_clip(next.held.tb, next.bounds, &t.out.clipped);
   }
-  t.out.thrust = next.held.thrust;
+  // the leg servo: thrust toward the commanded hop height while the stance law is in force
+  if (next.held.law == ControlLaw::stance) t.out.thrust = hop_thrust(cp, p.machine, s);
   ++next.step;
   return t;
 }

@@ -1,9 +1,10 @@
 // control_loop.h: everything the hopper's computer does in one servo step, as a pure function.
 //
 // Each servo (physics) step: the locomotion controller runs when its period has come round and its
-// commands are held in between; the adaptive friction estimate (when on) is updated from the sensed
-// foot slip; the anti-slip layer, with the final authority, clips the balance torque to the friction
-// cone while the foot is loaded. The loop's memory is a value (ControlState) that goes in and comes
+// commands (the law, the balance torque) are held in between; while the stance law is in force the
+// leg servo sets the hop thrust from the sensed hop energy (hop_thrust); the adaptive friction
+// estimate (when on) is updated from the sensed foot slip; the anti-slip layer, with the final
+// authority, clips the balance torque to the friction cone while the foot is loaded. The loop's memory is a value (ControlState) that goes in and comes
 // out: nothing is hidden, and the loop runs without a physics engine (tests/control/).
 #pragma once
 
@@ -13,17 +14,17 @@
 
 namespace hop {
 
-/// The loop's fixed parameters: the controller, the actuator limits and the servo timing.
+/// The loop's fixed parameters: the controller, what it knows of the machine, the servo timing.
 struct ControlLoopParams {
   ControllerParams controller;
-  ActuatorLimits limits;
+  MachineModel machine;
   double dt = 0.001;       ///< s, servo step (the physics step)
   long control_every = 50; ///< servo steps per locomotion-controller tick
   long bound_every = 1;    ///< servo steps per anti-slip bound update
 };
 
 /// Builds the loop parameters; the periods are rounded to whole servo steps (at least one).
-ControlLoopParams make_control_loop(const ControllerParams& c, const ActuatorLimits& lim, double dt);
+ControlLoopParams make_control_loop(const ControllerParams& c, const MachineModel& m, double dt);
 
 /// What the loop remembers from one servo step to the next.
 struct ControlState {

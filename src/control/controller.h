@@ -29,27 +29,45 @@ struct SensorReadings {
   double foot_slip_speed = 0;    ///< m/s, sensed tangential speed of the loaded foot part at its contact
 };
 
-/// The actuators' limits ([hopper] max_hip_torque, max_thrust).
-struct ActuatorLimits {
+/// What the controller knows of the machine it drives: its actuator limits and, for the hop-height
+/// law, its mass, leg spring and leg length (from [hopper]).
+struct MachineModel {
   double max_hip_torque = 200.0;  ///< N·m, |Tb|
-  double max_thrust = 800.0;      ///< N, |Fh| of the hop actuator beyond the spring
+  double max_thrust = 400.0;      ///< N, |Fh| of the hop actuator beyond the spring
+  double mass = 11.1;             ///< kg, the whole hopper
+  double leg_spring = 2200.0;     ///< N/m
+  double leg_rest_length = 1.0;   ///< m
+  double gravity = 9.81;          ///< m/s²
 };
 
 /// Which PD law the controller chose.
 enum class ControlLaw : unsigned char { flight, stance };
 
-/// Actuator commands (held between control ticks).
+/// The locomotion controller's commands (held between control ticks): the law in force and the
+/// balance torque. The hop actuator's thrust is the leg servo's (hop_thrust, every servo step
+/// while the stance law is in force).
 struct Commands {
   ControlLaw law = ControlLaw::flight;
   double tb = 0;      ///< N·m, balance torque on the leg
-  double thrust = 0;  ///< N, hop actuator force along the leg (added to the spring)
 };
 
 /// Stance or flight: the stance law when the foot carries more than touchdown_load.
 ControlLaw choose_law(const ControllerParams& p, const SensorReadings& s);
 /// Raibert foot placement: leg angle from vertical to aim for in flight, clamped to max_leg_angle.
 double flight_leg_angle(const ControllerParams& p, const SensorReadings& s);
-/// One locomotion-controller tick: the law and its commands, clamped to the actuator limits.
-Commands control_step(const ControllerParams& p, const ActuatorLimits& lim, const SensorReadings& s);
+/// Vertical energy of the hop as the sensors see it in stance, J: ½·m·vy² + m·g·y + ½·k·(L0 − L)²,
+/// with y = L·cos(leg angle) the hip above the foot and vy its rate (leg kinematics only).
+double stance_energy(const MachineModel& m, const SensorReadings& s);
+/// The energy of an apex at the commanded hop height, J: m·g·(L0 + hop_height_m).
+double apex_energy(const ControllerParams& p, const MachineModel& m);
+/// m, the hop-height law acts only while the leg is compressed more than this.
+constexpr double kThrustMinCompression = 0.02;
+/// The hop-height law: while the stance leg extends, the thrust that puts back over the remaining
+/// extension (L0 − L) the energy the hop lacks, (E* − E)/(L0 − L); no thrust while it compresses
+/// or within kThrustMinCompression of full extension. Clamped to ±max_thrust, and never below half
+/// the spring force (the leg keeps pushing).
+double hop_thrust(const ControllerParams& p, const MachineModel& m, const SensorReadings& s);
+/// One locomotion-controller tick: the law and its balance torque, clamped to the actuator limit.
+Commands control_step(const ControllerParams& p, const MachineModel& m, const SensorReadings& s);
 
 }  // namespace hop

@@ -11,13 +11,15 @@ struct ControllerParams {
   double control_period_s = 0.05;  ///< s, locomotion controller period; commands held between ticks
   // the ten tuning parameters
   double desired_speed = 1.0;      ///< m/s, desired forward speed
-  double hop_thrust = 180.0;       ///< N, hop actuator force while the stance leg extends
-  double stance_kp = 300.0;        ///< N·m/rad, stance law: body-pitch stiffness
-  double stance_kd = 150.0;        ///< N·m·s/rad, stance law: body-pitch damping
-  double flight_kp = 150.0;        ///< N·m/rad, flight law: leg-angle stiffness
-  double flight_kd = 15.0;         ///< N·m·s/rad, flight law: leg-angle damping
-  double stance_time = 0.26;       ///< s, expected stance duration Ts for the neutral point v·Ts/2
-  double speed_gain = 0.12;        ///< m per m/s, foot placement correction per speed error
+  // 0.3 m: on the feet scenario's 14-23 deg hills a lower hop stubs the foot on the rising slope
+  // (30 terrains, falls A/B/C: 0.2 m 23/20/26, 0.3 m 9/6/17, 0.35 m 10/17/23)
+  double hop_height_m = 0.3;       ///< m, commanded hop height: foot clearance at the apex under a vertical leg
+  double stance_kp = 150.0;       ///< N·m/rad, stance law: body-pitch stiffness
+  double stance_kd = 75.0;        ///< N·m·s/rad, stance law: body-pitch damping
+  double flight_kp = 40.0;        ///< N·m/rad, flight law: leg-angle stiffness
+  double flight_kd = 4.0;         ///< N·m·s/rad, flight law: leg-angle damping
+  double stance_time = 0.23;       ///< s, expected stance duration Ts for the neutral point v·Ts/2
+  double speed_gain = 0.20;        ///< m per m/s, foot placement correction per speed error
   double touchdown_load = 20.0;    ///< N, foot axial load above which the stance law is chosen
   double max_leg_angle = 0.5;      ///< rad, largest commanded leg angle from vertical in flight
   // anti-slip
@@ -31,6 +33,10 @@ struct ControllerParams {
   double adaptive_backoff = 0.6;   ///< 1, factor applied to K on a sensed slip (< mu_k/mu_s)
   double adaptive_floor = 0.05;    ///< 1, lowest adaptive K
   double adaptive_ceiling = 1.5;   ///< 1, highest adaptive K
+  // a slip episode must last adaptive_slip_min_s above adaptive_slip_speed and ends after as long
+  // below half of it: a foot rocking on its contact, whose sensed speed flickers around the
+  // threshold, is one episode or none, not one back-off every few milliseconds
+  double adaptive_slip_min_s = 0.01;  ///< s
   double adaptive_slip_speed = 0.05;  ///< m/s, sensed foot slip speed that triggers a back-off
   double adaptive_settle_s = 0.08;    ///< s, landing skid: slips this soon after touchdown do not count
 };

@@ -6,10 +6,23 @@
 
 namespace hop {
 
-void update_friction_state(FrictionState& f, double tangential_speed, double stick_speed, double slide_speed) {
-  double v = std::fabs(tangential_speed);
-  if (v > slide_speed) f.sliding = true;
-  else if (v < stick_speed) f.sliding = false;
+bool friction_at_limit(double ft, double limit, double slip_speed) {
+  return limit > 0 && std::fabs(ft) >= (1.0 - kFrictionLimitTol) * limit && std::fabs(slip_speed) > kHoldSpeed;
+}
+
+void update_friction_state(FrictionState& f, double stick_speed, double slide_speed) {
+  double v = std::fabs(f.speed);
+  if (!f.sliding) {
+    if (f.at_limit || v > slide_speed) f.sliding = true;
+  } else if (v < stick_speed) {
+    bool reversed = f.had_contact && f.speed * f.last_speed < 0;
+    if (!f.at_limit || reversed) f.sliding = false;
+  }
+  f.last_speed = f.speed;
+}
+
+double contact_mu(const Material& m, const PartMaterial& part, const FrictionState& f) {
+  return std::min(f.sliding ? m.mu_k : m.mu_s, part.mu_cap);
 }
 
 void soft_contact(double h, double kp, double kd, double* erp, double* cfm) {
@@ -28,9 +41,8 @@ void make_contact(dContact& c, const dContactGeom& g, const Material& m, const P
                   const FrictionState& f, double h, double bounce_min_speed) {
   c = dContact{};
   c.geom = g;
-  double mu = f.sliding ? m.mu_k : m.mu_s;
   c.surface.mode = dContactApprox1 | dContactMu2 | dContactFDir1 | dContactSoftERP | dContactSoftCFM;
-  c.surface.mu = std::min(mu, part.mu_cap);
+  c.surface.mu = contact_mu(m, part, f);
   c.surface.mu2 = 0;  // no out-of-plane friction row
   if (m.restitution > 0) {
     c.surface.mode |= dContactBounce;

@@ -16,12 +16,45 @@ struct PartMaterial {
 
 /// Stick/slip state of one robot part, kept across steps (hysteresis).
 struct FrictionState {
-  bool sliding = false;
+  bool sliding = false;      ///< mu_k in use (else mu_s)
+  // set by the world before the part's first contact of a step (sim/world.cpp):
+  bool had_contact = false;  ///< the part touched something in the last step
+  bool at_limit = false;     ///< ... and ODE did not hold it: friction at its Coulomb bound, slipping
+  double speed = 0;          ///< m/s, slip speed along the ground now: at the last step's most loaded
+                             ///< contact, or at this step's first contact for a part that was not touching
+  double last_speed = 0;     ///< m/s, `speed` at the previous update
 };
 
-/// Updates the stick/slip state from the tangential speed: sliding above slide_speed, sticking
-/// below stick_speed, unchanged between.
-void update_friction_state(FrictionState& f, double tangential_speed, double stick_speed, double slide_speed);
+/// Relative margin for "at the bound": |sum Ft| >= (1 - kFrictionLimitTol) · sum(mu · Fn).
+constexpr double kFrictionLimitTol = 1e-6;
+/// m/s: a contact point slower than this after a step was held by ODE (a held contact creeps at
+/// world_cfm × its friction force, 1e-9 m/s per N, plus the contact point's own shift in a step).
+constexpr double kHoldSpeed = 1e-4;
+
+/// Whether a part's contacts were at their friction limit in the last step and slipped: the summed
+/// friction force ft (N, along the ground) at the summed bound `limit` (N, sum of mu·Fn; false for
+/// an unloaded part) and the slip speed above kHoldSpeed. ODE's Dantzig solver computes the bound
+/// from the normal forces before the friction rows are solved, so the final forces alone can read
+/// a little above or below the bound; the slip speed confirms that the contact did not hold.
+bool friction_at_limit(double ft, double limit, double slip_speed);
+
+/// Updates the stick/slip state at the part's first contact of a step, from f.had_contact,
+/// f.at_limit and f.speed (Coulomb friction with hysteresis):
+/// - sticking -> sliding when the last step's friction was at the mu_s limit and the part slipped
+///   (the static force it needed exceeded mu_s·Fn: friction demand, not speed), or when its speed
+///   exceeds slide_speed (a part landing while moving);
+/// - sliding -> sticking when its speed is below stick_speed and either ODE held it under mu_k in
+///   the last step (friction below the mu_k limit, or no slip) or its velocity reversed since the
+///   last step (it passed through rest: mu_s applies at the turning point).
+/// Under a steady load the state changes at most once per start or stop: a part that keeps
+/// slipping stays at the mu_k limit and its speed moves away from zero without reversing; one that
+/// mu_s cannot hold at a turning point goes back to mu_k after one step and then speeds up the
+/// other way. Deterministic (no clock, no random numbers).
+void update_friction_state(FrictionState& f, double stick_speed, double slide_speed);
+
+/// The friction coefficient of a contact of part `part` on material m in state f (mu_s or mu_k,
+/// capped by the part's mu_cap).
+double contact_mu(const Material& m, const PartMaterial& part, const FrictionState& f);
 
 /// ERP and CFM giving a contact spring kp and damper kd at step h: erp = h·kp/(h·kp+kd),
 /// cfm = 1/(h·kp+kd).

@@ -52,82 +52,104 @@ void rot(double x, double y, double a, double lx, double ly, double* ox, double*
   *oy = y + std::sin(a) * lx + std::cos(a) * ly;
 }
 
+// foot A: a block hanging from the ankle hinge, its top face at the ankle
+void build_foot_a(dWorldID w, const FootAParams& p, const SolverParams& sp, double ax, double ay, double psi,
+                  HopperModel* m) {
+  double cx, cy;
+  rot(ax, ay, psi, -p.toe_ahead, -0.5 * p.height, &cx, &cy);
+  m->foot_body = make_body(w, cx, cy, psi, p.mass, p.mass * (p.length * p.length + p.height * p.height) / 12);
+  m->ankle = make_hinge(w, sp, m->lower, m->foot_body, ax, ay, -p.ankle_limit, p.ankle_limit);
+  m->joint_spring = p.ankle_spring;
+  m->joint_damping = p.ankle_damping;
+  m->joint_rest = 0;
+  m->joint_offset = 0;
+  add_geom(m, dCreateBox(nullptr, p.length, p.height, 0.1), m->foot_body, PartKind::block, 0, 0);
+}
+
+// foot B: a round heel fixed to the lower leg; a probe hinged at the heel centre, sprung tip-down
+void build_foot_b(dWorldID w, const FootBParams& p, const SolverParams& sp, double ax, double ay, double psi,
+                  HopperModel* m) {
+  double lower_ankle = m->ankle_in_lower_y;
+  add_geom(m, dCreateSphere(nullptr, p.heel_radius), m->lower, PartKind::heel, 0, lower_ankle - p.heel_radius);
+  double hx, hy;
+  rot(ax, ay, psi, 0, -p.heel_radius, &hx, &hy);
+  double a = psi + p.probe_rest, l = p.probe_length;
+  m->foot_body = make_body(w, hx + 0.5 * l * std::cos(a), hy + 0.5 * l * std::sin(a), a, p.probe_mass,
+                           p.probe_mass * l * l / 12);
+  m->ankle = make_hinge(w, sp, m->lower, m->foot_body, hx, hy, -p.probe_limit, p.probe_limit);
+  m->joint_spring = p.probe_spring;
+  m->joint_damping = p.probe_damping;
+  m->joint_rest = p.probe_rest;
+  m->joint_offset = p.probe_rest;
+  add_geom(m, dCreateSphere(nullptr, p.probe_radius), m->foot_body, PartKind::probe, 0.5 * l, 0);
+}
+
+// foot C: sprung toe, rubbery heel, slippery toe, crest-sensing sole and the rope
+void build_foot_c(dWorldID w, const FootCParams& p, const SolverParams& sp, double dt, double ax, double ay,
+                  double psi, HopperModel* m) {
+  // C: a round rubbery heel on a sprung slider under the lower leg (it bears the leg's load, as B's
+  // heel), and a foot carrying the slippery toe and the sole, hinged at the heel centre and sprung
+  // toe-down, hanging on the rope. The hinge at the heel centre means the leg force goes into the heel,
+  // whatever the leg tilt: the toe carries only the spring's torque over the foot length. (With
+  // the hinge at the ankle, 2 heel radii above the sole, the leg force crossed the sole up to
+  // ±5 cm from the ankle with the leg tilt, and the toe took a large share of the load.)
+  double d0 = -std::min(p.toe_preload, p.rope_limit);
+  double a = psi + d0, rh = p.heel_radius, len = p.length;
+  double hx, hy;
+  rot(ax, ay, psi, p.heel_ahead, -rh, &hx, &hy);
+  // the rubbery heel: a sphere on its own body, on a short slider along the leg axis whose stops
+  // coincide at 0 — ODE then makes the slider a two-sided soft constraint, an implicit spring and
+  // damper (stop ERP and CFM from stiffness and damping, as soft contacts are): stable for a light
+  // heel at any stiffness, where an explicit spring force would not be
+  m->heel_body = make_body(w, hx, hy, psi, p.heel_mass, 0.4 * p.heel_mass * rh * rh);
+  m->heel_slider = dJointCreateSlider(w, nullptr);
+  dJointAttach(m->heel_slider, m->lower, m->heel_body);
+  dJointSetSliderAxis(m->heel_slider, -std::sin(psi), std::cos(psi), 0);
+  double erp, cfm;
+  soft_contact(dt, p.heel_stiffness, p.heel_damping, &erp, &cfm);
+  dJointSetSliderParam(m->heel_slider, dParamLoStop, 0.0);
+  dJointSetSliderParam(m->heel_slider, dParamHiStop, 0.0);
+  dJointSetSliderParam(m->heel_slider, dParamStopERP, erp);
+  dJointSetSliderParam(m->heel_slider, dParamStopCFM, cfm);
+  m->foot_parent = m->heel_body;
+  add_geom(m, dCreateSphere(nullptr, rh), m->heel_body, PartKind::heel, 0, 0);
+  double cx, cy;
+  rot(hx, hy, a, 0.5 * len, 0, &cx, &cy);
+  m->foot_body = make_body(w, cx, cy, a, p.mass, p.mass * len * len / 12);
+  m->ankle = make_hinge(w, sp, m->heel_body, m->foot_body, hx, hy, -p.rope_limit - d0, p.heel_limit - d0);
+  m->joint_spring = p.toe_spring;
+  m->joint_damping = p.toe_damping;
+  m->joint_rest = -p.toe_preload;
+  m->joint_offset = d0;
+  HopperGeom& toe = add_geom(m, dCreateSphere(nullptr, p.toe_radius), m->foot_body, PartKind::toe, 0.5 * len,
+                             -rh + p.toe_radius);
+  toe.material.mu_cap = p.toe_mu;
+  // sole between heel and toe, recessed by half a heel radius: it touches only a crest
+  double sole_len = std::max(len - rh - p.toe_radius, 0.01);
+  double sole_x = 0.5 * (rh - p.toe_radius);
+  add_geom(m, dCreateBox(nullptr, sole_len, p.sole_thickness, 0.1), m->foot_body, PartKind::sole, sole_x,
+           -0.5 * rh + 0.5 * p.sole_thickness);
+}
+
 }  // namespace
 
-void build_foot(dWorldID w, const FeetParams& f, const SolverParams& sp, double ax, double ay, double psi,
-                HopperModel* m) {
-  if (m->foot == 'A') {
-    // a block hanging from the ankle hinge; its top face at the ankle
-    const FootAParams& p = f.A;
-    double cx, cy;
-    rot(ax, ay, psi, -p.toe_ahead, -0.5 * p.height, &cx, &cy);
-    m->foot_body = make_body(w, cx, cy, psi, p.mass, p.mass * (p.length * p.length + p.height * p.height) / 12);
-    m->ankle = make_hinge(w, sp, m->lower, m->foot_body, ax, ay, -p.ankle_limit, p.ankle_limit);
-    m->joint_spring = p.ankle_spring;
-    m->joint_damping = p.ankle_damping;
-    m->joint_rest = 0;
-    m->joint_offset = 0;
-    add_geom(m, dCreateBox(nullptr, p.length, p.height, 0.1), m->foot_body, PartKind::block, 0, 0);
-  } else if (m->foot == 'B') {
-    // round heel fixed to the lower leg; probe hinged at the heel centre, sprung tip-down
-    const FootBParams& p = f.B;
-    double lower_ankle = m->ankle_in_lower_y;
-    add_geom(m, dCreateSphere(nullptr, p.heel_radius), m->lower, PartKind::heel, 0, lower_ankle - p.heel_radius);
-    double hx, hy;
-    rot(ax, ay, psi, 0, -p.heel_radius, &hx, &hy);
-    double a = psi + p.probe_rest, l = p.probe_length;
-    m->foot_body = make_body(w, hx + 0.5 * l * std::cos(a), hy + 0.5 * l * std::sin(a), a, p.probe_mass,
-                             p.probe_mass * l * l / 12);
-    m->ankle = make_hinge(w, sp, m->lower, m->foot_body, hx, hy, -p.probe_limit, p.probe_limit);
-    m->joint_spring = p.probe_spring;
-    m->joint_damping = p.probe_damping;
-    m->joint_rest = p.probe_rest;
-    m->joint_offset = p.probe_rest;
-    add_geom(m, dCreateSphere(nullptr, p.probe_radius), m->foot_body, PartKind::probe, 0.5 * l, 0);
-  } else {
-    // C: a round rubbery heel fixed to the lower leg (it bears the leg's load, as B's heel), and a
-    // foot carrying the slippery toe and the sole, hinged at the heel centre and sprung toe-down,
-    // hanging on the rope. The hinge at the heel centre means the leg force goes into the heel,
-    // whatever the leg tilt: the toe carries only the spring's torque over the foot length. (With
-    // the hinge at the ankle, 2 heel radii above the sole, the leg force crossed the sole up to
-    // ±5 cm from the ankle with the leg tilt, and the toe took a large share of the load.)
-    const FootCParams& p = f.C;
-    double d0 = -std::min(p.toe_preload, p.rope_limit);
-    double a = psi + d0, rh = p.heel_radius, len = p.length;
-    double lower_ankle = m->ankle_in_lower_y;
-    HopperGeom& heel =
-        add_geom(m, dCreateSphere(nullptr, rh), m->lower, PartKind::heel, p.heel_ahead, lower_ankle - rh);
-    heel.material.stiffness = p.heel_stiffness;
-    heel.material.damping = p.heel_damping;
-    double hx, hy;
-    rot(ax, ay, psi, p.heel_ahead, -rh, &hx, &hy);
-    double cx, cy;
-    rot(hx, hy, a, 0.5 * len, 0, &cx, &cy);
-    m->foot_body = make_body(w, cx, cy, a, p.mass, p.mass * len * len / 12);
-    m->ankle = make_hinge(w, sp, m->lower, m->foot_body, hx, hy, -p.rope_limit - d0, p.heel_limit - d0);
-    m->joint_spring = p.toe_spring;
-    m->joint_damping = p.toe_damping;
-    m->joint_rest = -p.toe_preload;
-    m->joint_offset = d0;
-    HopperGeom& toe = add_geom(m, dCreateSphere(nullptr, p.toe_radius), m->foot_body, PartKind::toe, 0.5 * len,
-                               -rh + p.toe_radius);
-    toe.material.mu_cap = p.toe_mu;
-    // sole between heel and toe, recessed by half a heel radius: it touches only a crest
-    double sole_len = std::max(len - rh - p.toe_radius, 0.01);
-    double sole_x = 0.5 * (rh - p.toe_radius);
-    add_geom(m, dCreateBox(nullptr, sole_len, p.sole_thickness, 0.1), m->foot_body, PartKind::sole, sole_x,
-             -0.5 * rh + 0.5 * p.sole_thickness);
-  }
+void build_foot(dWorldID w, const FeetParams& f, const SolverParams& sp, double dt, double ax, double ay,
+                double psi, HopperModel* m) {
+  m->foot_parent = m->lower;
+  if (m->foot == 'A') build_foot_a(w, f.A, sp, ax, ay, psi, m);
+  else if (m->foot == 'B') build_foot_b(w, f.B, sp, ax, ay, psi, m);
+  else build_foot_c(w, f.C, sp, dt, ax, ay, psi, m);
 }
 
 double foot_joint_angle(const HopperModel& m) { return dJointGetHingeAngle(m.ankle) + m.joint_offset; }
 
 void apply_foot_springs(const HopperModel& m) {
   double d = foot_joint_angle(m);
-  double rate = dBodyGetAngularVel(m.foot_body)[2] - dBodyGetAngularVel(m.lower)[2];
+  double rate = dBodyGetAngularVel(m.foot_body)[2] - dBodyGetAngularVel(m.foot_parent)[2];
   double tau = -m.joint_spring * (d - m.joint_rest) - m.joint_damping * rate;
   dBodyAddTorque(m.foot_body, 0, 0, tau);
-  dBodyAddTorque(m.lower, 0, 0, -tau);
+  dBodyAddTorque(m.foot_parent, 0, 0, -tau);
+
 }
 
 double foot_ground_angle(const HopperModel& m, const FeetParams& f, double leg_angle) {

@@ -8,8 +8,9 @@
 namespace hop {
 
 /// Adds foot `m->foot` to the hopper below the ankle (ax, ay) with leg angle psi.
-void build_foot(dWorldID w, const FeetParams& f, const SolverParams& sp, double ax, double ay, double psi,
-                HopperModel* m);
+/// dt: the physics step (C's heel spring is an implicit soft constraint, tuned to it).
+void build_foot(dWorldID w, const FeetParams& f, const SolverParams& sp, double dt, double ax, double ay,
+                double psi, HopperModel* m);
 /// Deflection of the foot joint (A, C: foot angle minus leg angle; B: probe angle from the leg normal), rad.
 double foot_joint_angle(const HopperModel& m);
 /// Applies the foot joint's spring and damper torques (call every physics step).

@@ -31,8 +31,8 @@ double body_angle(dBodyID b) {
   return std::atan2(R[4], R[0]);
 }
 
-void build_hopper(dWorldID w, const HopperParams& h, const FeetParams& f, const SolverParams& sp, char foot,
-                  const HopperPose& p, HopperModel* m) {
+void build_hopper(dWorldID w, const HopperParams& h, const FeetParams& f, const SolverParams& sp, double dt,
+                  char foot, const HopperPose& p, HopperModel* m) {
   if (foot != 'A' && foot != 'B' && foot != 'C') throw std::invalid_argument("unknown foot design");
   *m = HopperModel{};
   m->foot = foot;
@@ -82,18 +82,35 @@ void build_hopper(dWorldID w, const HopperParams& h, const FeetParams& f, const 
   arm.body = m->body;
   arm.kind = PartKind::arm;
 
-  build_foot(w, f, sp, ax, ay, p.leg_angle, m);
+  build_foot(w, f, sp, dt, ax, ay, p.leg_angle, m);
 
   // every body starts with the same velocity
-  dBodyID bodies[] = {m->body, m->upper, m->lower, m->foot_body};
-  for (dBodyID b : bodies)
-    if (b) dBodySetLinearVel(b, p.vx, p.vy, 0);
+  dBodyID bodies[kMaxHopperBodies];
+  for (int i = 0, n = hopper_bodies(*m, bodies); i < n; ++i) dBodySetLinearVel(bodies[i], p.vx, p.vy, 0);
+}
+
+int hopper_bodies(const HopperModel& m, dBodyID out[kMaxHopperBodies]) {
+  int n = 0;
+  for (dBodyID b : {m.body, m.upper, m.lower, m.foot_body, m.heel_body})
+    if (b) out[n++] = b;
+  return n;
+}
+
+double hopper_mass(const HopperModel& m) {
+  dBodyID bodies[kMaxHopperBodies];
+  double total = 0;
+  for (int i = 0, n = hopper_bodies(m, bodies); i < n; ++i) {
+    dMass dm;
+    dBodyGetMass(bodies[i], &dm);
+    total += dm.mass;
+  }
+  return total;
 }
 
 void remove_drift(const HopperModel& m) {
-  dBodyID bodies[] = {m.body, m.upper, m.lower, m.foot_body};
-  for (dBodyID b : bodies) {
-    if (!b) continue;
+  dBodyID bodies[kMaxHopperBodies];
+  for (int i = 0, n = hopper_bodies(m, bodies); i < n; ++i) {
+    dBodyID b = bodies[i];
     const dReal* p = dBodyGetPosition(b);
     const dReal* v = dBodyGetLinearVel(b);
     const dReal* wv = dBodyGetAngularVel(b);
@@ -108,9 +125,9 @@ void remove_drift(const HopperModel& m) {
 }
 
 void translate_hopper(const HopperModel& m, double dx, double dy) {
-  dBodyID bodies[] = {m.body, m.upper, m.lower, m.foot_body};
-  for (dBodyID b : bodies) {
-    if (!b) continue;
+  dBodyID bodies[kMaxHopperBodies];
+  for (int i = 0, n = hopper_bodies(m, bodies); i < n; ++i) {
+    dBodyID b = bodies[i];
     const dReal* p = dBodyGetPosition(b);
     dBodySetPosition(b, p[0] + dx, p[1] + dy, 0);
   }

@@ -39,8 +39,11 @@ constexpr int kMaxHopperGeoms = 6;
 struct HopperModel {
   char foot = 'C';
   dBodyID body = nullptr, upper = nullptr, lower = nullptr;
-  dBodyID foot_body = nullptr;  ///< A: block, B: probe, C: foot
+  dBodyID foot_body = nullptr;  ///< A: block, B: probe, C: foot (toe and sole)
+  dBodyID heel_body = nullptr;  ///< C: the rubbery heel on its sprung slider (nullptr for A, B)
+  dBodyID foot_parent = nullptr;  ///< the body the foot joint hangs from (lower leg; C: the heel)
   dJointID plane = nullptr, hip = nullptr, slider = nullptr, ankle = nullptr;
+  dJointID heel_slider = nullptr;  ///< C: heel slider along the leg axis
   HopperGeom geoms[kMaxHopperGeoms];
   int n_geoms = 0;
   double hip_in_body_y = -0.4;  ///< hip in the body frame (0, this)
@@ -51,10 +54,17 @@ struct HopperModel {
   double joint_offset = 0;  ///< rad, foot joint deflection when the hinge angle reads 0
 };
 
+constexpr int kMaxHopperBodies = 5;
+/// The hopper's bodies (body, upper leg, lower leg, foot body, and C's heel); returns the count.
+int hopper_bodies(const HopperModel& m, dBodyID out[kMaxHopperBodies]);
+/// Total mass of the hopper's bodies, kg.
+double hopper_mass(const HopperModel& m);
+
 /// Builds the hopper with foot `foot` ('A', 'B', 'C') at pose `p` in world w.
 /// Geoms are created in no space. Throws std::invalid_argument on an unknown foot.
-void build_hopper(dWorldID w, const HopperParams& h, const FeetParams& f, const SolverParams& sp, char foot,
-                  const HopperPose& p, HopperModel* m);
+/// dt: the physics step the soft elements are tuned to.
+void build_hopper(dWorldID w, const HopperParams& h, const FeetParams& f, const SolverParams& sp, double dt,
+                  char foot, const HopperPose& p, HopperModel* m);
 
 /// Planar angle of a body about z, rad.
 double body_angle(dBodyID b);

@@ -6,25 +6,33 @@
 
 namespace hop {
 
-/// The hopper's mechanics ([hopper]).
+/// The hopper's mechanics ([hopper]). docs/controller.md ("Sizing") derives the leg from the
+/// regulated hop: a landing from the commanded apex stops well inside the travel, at a few body
+/// weights; the bumper at the end of the travel is reached in at most a few per cent of stances.
 struct HopperParams {
   double body_mass = 10.0;       ///< kg, balance arm (body, the reaction mass)
-  double body_inertia = 10.0;    ///< kg·m², body about z
+  // a 10 kg arm 1.6 m long has 2.13 kg·m² as a uniform bar and at most 6.4 with all its mass at the
+  // tips; 5.0 is a balance arm whose end weights carry about three quarters of its mass, a reaction
+  // mass (Raibert's simulation used 10, which no 1.6 m arm of 10 kg can have). With 3.0 the slippery
+  // scenario's hopper fell within 5 s at K = 0.08 (6 of 6 terrains); with 5.0 none did.
+  double body_inertia = 5.0;     ///< kg·m², body about z (at most body_mass·(arm_length/2)²)
   double arm_length = 1.6;       ///< m, collision length of the balance arm (thin box)
   double arm_thickness = 0.06;   ///< m, collision thickness of the arm
   double leg_mass = 1.0;         ///< kg, whole leg (upper + lower)
-  double leg_inertia = 1.0;      ///< kg·m², whole leg about its centre
-  double lower_leg_fraction = 0.3;  ///< 1, share of leg mass and inertia in the sliding lower leg
-  double leg_rest_length = 1.0;  ///< m, hip to ankle at full extension (hard stop)
-  double leg_travel = 0.3;       ///< m, spring travel from full extension to the lower hard stop
-  double leg_spring = 1000.0;    ///< N/m, leg spring
+  // a 1 kg rod of 1 m has 0.083 kg·m² about its centre (at most 0.25 with all mass at the ends)
+  double leg_inertia = 0.08;     ///< kg·m², whole leg about its centre (at most leg_mass·(rest length/2)²)
+  // the sliding lower leg is light (0.15 kg): its impact at touchdown is part of the peak ground force
+  double lower_leg_fraction = 0.15;  ///< 1, share of leg mass and inertia in the sliding lower leg
+  double leg_rest_length = 1.0;  ///< m, hip to ankle at full extension (upper stop)
+  double leg_travel = 0.40;      ///< m, spring travel from full extension to the end of travel
+  double leg_spring = 2200.0;    ///< N/m, leg spring (sizing: docs/controller.md)
   double leg_damping = 2.0;      ///< N·s/m, viscous damping of the leg slider
-  double leg_bumper_travel = 0.0;     ///< m, last part of the travel where a rubber bumper engages (0 = none)
-  double leg_bumper_stiffness = 1e4;  ///< N/m, bumper stiffness
-  double leg_bumper_damping = 100.0;  ///< N·s/m, bumper damping (only while compressing it)
+  double leg_bumper_travel = 0.05;      ///< m, last part of the travel where a rubber bumper engages (0 = none)
+  double leg_bumper_stiffness = 2.0e4;  ///< N/m, bumper stiffness
+  double leg_bumper_damping = 300.0;    ///< N·s/m, bumper damping (only while compressing it)
   double hip_offset = 0.4;       ///< m, hip below the body's centre of mass
   double max_hip_torque = 200.0; ///< N·m, balance actuator limit |Tb|
-  double max_thrust = 800.0;     ///< N, hop actuator limit |Fh| beyond the spring
+  double max_thrust = 400.0;     ///< N, hop actuator limit |Fh| beyond the spring
   double start_height = 0.05;    ///< m, foot clearance above the ground at the start
 };
 
@@ -66,8 +74,11 @@ struct FootCParams {
   double toe_radius = 0.015;     ///< m
   double mass = 0.1;             ///< kg
   double heel_ahead = 0.0;       ///< m, heel centre (the foot hinge) ahead of the leg axis (negative = behind)
-  double heel_stiffness = 4.0e4; ///< N/m, rubbery heel (in series with the ground)
-  double heel_damping = 600.0;   ///< N·s/m, heel damping (in series with the ground)
+  // the rubbery heel is a compliant element of its own: the heel sphere rides on a sprung slider
+  // along the leg, so that the ground contact stays stiff (millimetres of penetration)
+  double heel_stiffness = 1.5e5; ///< N/m, rubbery heel: spring of the heel slider (3 mm at 4 body weights)
+  double heel_damping = 300.0;   ///< N·s/m, heel damping (heel slider)
+  double heel_mass = 0.05;       ///< kg, the heel sphere on its slider
   double toe_mu = 0.2;           ///< 1, toe friction K (min with the ground's mu)
   double toe_spring = 6.0;       ///< N·m/rad, ankle spring pushing the toe down
   double toe_damping = 0.05;     ///< N·m·s/rad

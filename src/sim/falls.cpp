@@ -13,16 +13,21 @@ bool finite3(const dReal* v) { return std::isfinite(v[0]) && std::isfinite(v[1])
 
 }  // namespace
 
-double SimRun::energy() const {
+double SimRun::energy_above_ground() const {
+  // kinetic energy plus potential energy above the ground under the hip: a climb does not count
+  double hx, hy;
+  hip_point(w.model, &hx, &hy);
+  double ground = ground_height_at(*w.terrain, hx);
+  dBodyID bodies[kMaxHopperBodies];
   double e = 0;
-  dBodyID bodies[] = {w.model.body, w.model.upper, w.model.lower, w.model.foot_body};
-  for (dBodyID b : bodies) {
+  for (int i = 0, n = hopper_bodies(w.model, bodies); i < n; ++i) {
     dMass m;
-    dBodyGetMass(b, &m);
-    const dReal* v = dBodyGetLinearVel(b);
-    const dReal* a = dBodyGetAngularVel(b);
-    const dReal* p = dBodyGetPosition(b);
-    e += 0.5 * m.mass * (v[0] * v[0] + v[1] * v[1]) + 0.5 * m.I[10] * a[2] * a[2] + m.mass * setup.sim.gravity * p[1];
+    dBodyGetMass(bodies[i], &m);
+    const dReal* v = dBodyGetLinearVel(bodies[i]);
+    const dReal* a = dBodyGetAngularVel(bodies[i]);
+    const dReal* p = dBodyGetPosition(bodies[i]);
+    e += 0.5 * m.mass * (v[0] * v[0] + v[1] * v[1]) + 0.5 * m.I[10] * a[2] * a[2] +
+         m.mass * setup.sim.gravity * (p[1] - ground);
   }
   return e;
 }
@@ -55,9 +60,10 @@ void SimRun::fail(const std::string& msg) {
 }
 
 bool SimRun::diverged() {
-  const HopperModel& m = w.model;
-  dBodyID bodies[] = {m.body, m.upper, m.lower, m.foot_body};
-  for (dBodyID b : bodies) {
+  dBodyID bodies[kMaxHopperBodies];
+  const int n = hopper_bodies(w.model, bodies);
+  for (int i = 0; i < n; ++i) {
+    dBodyID b = bodies[i];
     if (!finite3(dBodyGetPosition(b)) || !finite3(dBodyGetLinearVel(b)) || !finite3(dBodyGetAngularVel(b))) {
       end(Outcome::sim_error, FallCause::sim_error, "non-finite body state (NaN or infinity)");
       return true;
@@ -66,8 +72,8 @@ bool SimRun::diverged() {
   // a body turning more than max_turn_per_step: the integration is meaningless, and the next step
   // may reach NaN inside dWorldStep, where ODE's error (dNormalize4) aborts the process instead of
   // ending the run (the exception cannot unwind through ODE's stepper jobs)
-  for (dBodyID b : bodies) {
-    const dReal* av = dBodyGetAngularVel(b);
+  for (int i = 0; i < n; ++i) {
+    const dReal* av = dBodyGetAngularVel(bodies[i]);
     if (std::sqrt(av[0] * av[0] + av[1] * av[1] + av[2] * av[2]) * setup.sim.dt > setup.sim.max_turn_per_step) {
       char buf[120];
       std::snprintf(buf, sizeof buf, "runaway rotation: a body turns more than %.3g rad per step",
@@ -76,10 +82,10 @@ bool SimRun::diverged() {
       return true;
     }
   }
-  double e = energy() - e0_;
-  if (e > setup.sim.max_energy) {
+  double e = energy_above_ground();
+  if (e > energy_limit_) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "runaway energy: %.3g J above the start (limit %.3g J)", e, setup.sim.max_energy);
+    std::snprintf(buf, sizeof buf, "runaway energy: %.3g J above the ground (limit %.3g J = sim.max_energy_ratio x weight x leg length)", e, energy_limit_);
     end(Outcome::sim_error, FallCause::sim_error, buf);
     return true;
   }

@@ -8,11 +8,13 @@ namespace hop {
 /// Physics stepping, the solver's constants and the fall rules ([sim]; the fall thresholds are keyed eval.*).
 struct SimParams {
   double dt = 0.001;               ///< s, physics step (dWorldStep)
-  double stick_speed = 0.01;       ///< m/s, contact tangential speed below which mu_s is used
-  double slide_speed = 0.02;       ///< m/s, above which mu_k is used (hysteresis between)
+  double stick_speed = 0.01;       ///< m/s, a sliding part sticks again below this (docs/controller.md, contact friction)
+  double slide_speed = 0.02;       ///< m/s, a part faster than this slides (also: static friction at its limit)
   double arm_touch_force = 300.0;  ///< N, an arm touch above this normal force is a body-contact fall
   double arm_touch_s = 0.3;        ///< s, an arm touch longer than this is a body-contact fall
-  double max_energy = 1.0e5;       ///< J, mechanical energy above which the run is a sim_error
+  // a hop at the commanded height has about 1.2 × M·g·L0 above the ground (kinetic plus potential);
+  // 20 × is a 20 m hop or 20 m/s: reached only by a diverging simulation, and reachable by one
+  double max_energy_ratio = 20.0;  ///< 1, energy above the local ground / (M·g·L0) beyond which the run is a sim_error
   // fall rules (config keys eval.max_tilt_deg, eval.collapse_fraction, eval.stall_s)
   double max_tilt_deg = 60;        ///< deg, body tilt beyond which the hopper has fallen
   double collapse_fraction = 0.3;  ///< 1, hip lower than this × leg rest length above the ground = collapse

@@ -17,15 +17,24 @@ SimRun::SimRun(const Terrain& terrain, const SimSetup& su, const RunOptions& opt
   rec.samples.reserve(static_cast<std::size_t>(std::ceil(setup.duration_s / setup.sim.dt)) + 2);
   trace_period_ = opt.trace_period_s;
   if (trace_period_ > 0) result.trace.reserve(static_cast<std::size_t>(setup.duration_s / trace_period_) + 2);
-  ActuatorLimits lim{setup.hopper.max_hip_torque, setup.hopper.max_thrust};
-  loop_ = make_control_loop(setup.controller, lim, setup.sim.dt);
+  place_hopper(terrain);
+  const HopperParams& hp = setup.hopper;
+  MachineModel mm;
+  mm.max_hip_torque = hp.max_hip_torque;
+  mm.max_thrust = hp.max_thrust;
+  mm.mass = hopper_mass(w.model);
+  mm.leg_spring = hp.leg_spring;
+  mm.leg_rest_length = hp.leg_rest_length;
+  mm.gravity = setup.sim.gravity;
+  loop_ = make_control_loop(setup.controller, mm, setup.sim.dt);
   ctl_ = control_start(loop_);
   act_ = idle_actuation(loop_, ctl_);
-  place_hopper(terrain);
+  rec.weight_n = mm.mass * mm.gravity;
+  energy_limit_ = setup.sim.max_energy_ratio * rec.weight_n * hp.leg_rest_length;
+  end_of_travel_x_ = -(hp.leg_bumper_travel > 0 ? hp.leg_travel - hp.leg_bumper_travel : hp.leg_travel - 1e-3);
   double hx, hy;
   hip_point(w.model, &hx, &hy);
   rec.start_x = hx;
-  e0_ = energy();
   read_sensors();
   if (trace_period_ > 0) {
     // the start pose is the first trace row
@@ -48,7 +57,8 @@ void SimRun::place_hopper(const Terrain& terrain) {
   pose.leg_angle = flight_leg_angle(cp, s0);
   double g0 = ground_height_at(terrain, pose.hip_x);
   pose.hip_y = g0 + hp.leg_rest_length + 0.5;
-  build_hopper(w.world, hp, setup.feet, setup.solver, setup.foot, pose, &w.model);
+  build_hopper(w.world, hp, setup.feet, setup.solver, setup.sim.dt, setup.foot, pose, &w.model);
+  dJointSetFeedback(w.model.slider, &w.leg_feedback);  // the leg's load cell reads the stops too
   double low = lowest_foot_point(w.model);
   translate_hopper(w.model, 0, g0 + hp.start_height - low);
 }
@@ -73,7 +83,8 @@ void SimRun::apply_actuators(double tb, double thrust) {
   dBodyAddTorque(m.body, 0, 0, -tb);
   // leg spring and bumper (model physics) plus the hop actuator
   double x = dJointGetSliderPosition(m.slider), v = dJointGetSliderPositionRate(m.slider);
-  dJointAddSliderForce(m.slider, leg_passive_force(hp, x, v) - hp.leg_damping * v + thrust);
+  leg_axial_applied_ = leg_passive_force(hp, x, v) - hp.leg_damping * v + thrust;
+  dJointAddSliderForce(m.slider, leg_axial_applied_);
   apply_foot_springs(m);
 }
 
@@ -119,10 +130,12 @@ void SimRun::record_sample() {
   smp.tb_applied = static_cast<float>(act_.tb);
   smp.fh = static_cast<float>(s_.leg_force);
   smp.ground_angle_est = static_cast<float>(s_.ground_angle);
+  smp.penetration = static_cast<float>(contact_.max_depth);
   if (fn > setup.controller.touchdown_load) flags |= kFootContact;
   if (act_.clipped) flags |= kTbClipped;
   if (contact_.arm_fn > 0) flags |= kArmTouch;
   if (ctl_.held.law == ControlLaw::stance) flags |= kStanceLaw;
+  if (dJointGetSliderPosition(m.slider) <= end_of_travel_x_) flags |= kLegEndOfTravel;
   smp.flags = flags;
   result.record.samples.push_back(smp);
 
@@ -160,7 +173,7 @@ void SimRun::record_trace(const ServoSample& smp) {
   tr.arm_fn = contact_.arm_fn;
   tr.tb_cmd = ctl_.held.tb;
   tr.tb_applied = act_.tb;
-  tr.thrust_cmd = ctl_.held.thrust;
+  tr.thrust_cmd = act_.thrust;
   tr.leg_force = s_.leg_force;
   tr.leg_length = s_.leg_length;
   tr.stance_law = ctl_.held.law == ControlLaw::stance ? 1 : 0;
@@ -168,6 +181,7 @@ void SimRun::record_trace(const ServoSample& smp) {
   tr.ground_angle_true = ground_slope_at(*w.terrain, smp.foot_x);
   tr.k_used = act_.k_used;
   tr.clipped = act_.clipped ? 1 : 0;
+  tr.penetration = contact_.max_depth;
   result.trace.push_back(tr);
 }
 

@@ -29,6 +29,7 @@ void SimRun::read_contacts() {
     if (m.geoms[r.geom].is_foot) {
       contact_.fx += f[0];
       contact_.fy += f[1];
+      contact_.max_depth = std::max(contact_.max_depth, r.depth);
       if (fn > best_fn) {
         best_fn = fn;
         contact_.main = i;
@@ -72,7 +73,10 @@ void SimRun::read_sensors() {
   double ux = -std::sin(s_.leg_angle), uy = std::cos(s_.leg_angle);
   s_.foot_axial = contact_.fx * ux + contact_.fy * uy;
   s_.foot_lateral = contact_.fx * uy - contact_.fy * ux;
-  s_.leg_force = leg_passive_force(hp, s_.leg_length - hp.leg_rest_length, 0.0) + act_.thrust;
+  // the leg's load cell (compression positive): the forces the leg applied in the last step —
+  // spring, bumper, damping and hop actuator — and the stops' constraint force on the lower leg
+  const dReal* fs = w.leg_feedback.f2;
+  s_.leg_force = leg_axial_applied_ - (fs[0] * ux + fs[1] * uy);
   s_.ground_angle = foot_ground_angle(m, setup.feet, s_.leg_angle);
   s_.foot_slip_speed = foot_slip_speed();
 }

@@ -24,6 +24,7 @@ struct ContactRec {
   int segment = -1;    ///< terrain segment (ground contacts and the segment under obstacle contacts)
   int obstacle = -1;   ///< obstacle index, -1 = ground
   double px = 0, py = 0, nx = 0, ny = 1;  ///< contact point and normal (ground -> robot)
+  double depth = 0;    ///< m, penetration of the part into the ground (or obstacle)
 };
 
 /// The world of one run: ODE objects and the per-step contact buffers (allocated once).
@@ -53,6 +54,7 @@ class SimWorld {
   ContactRec recs[kMaxContacts];
   dJointFeedback feedback[kMaxContacts];
   FrictionState friction[kMaxHopperGeoms];
+  dJointFeedback leg_feedback;  ///< the leg slider's constraint force (its stops) in the last step
 
  private:
   void collide();
@@ -83,6 +85,7 @@ struct FootContact {
   double fx = 0, fy = 0;   ///< N, total ground force on the foot parts (world frame)
   double arm_fn = 0;       ///< N, normal force on the balance arm
   int main = -1;           ///< the foot contact with the largest normal force, -1 = none
+  double max_depth = 0;    ///< m, deepest penetration of a foot part
 };
 
 /// A full run in progress.
@@ -121,15 +124,17 @@ class SimRun {
   bool diverged();
   bool fell();
   void end(Outcome o, FallCause c, const std::string& msg);
-  double energy() const;
+  double energy_above_ground() const;
 
+  double leg_axial_applied_ = 0;  ///< N, spring + bumper + damping + thrust applied in the last step
+  double end_of_travel_x_ = 0;    ///< slider position at which the leg is at the end of its travel
+  double energy_limit_ = 0;       ///< J, above the local ground: beyond it the run is a sim_error
   ControlLoopParams loop_;
   ControlState ctl_;
   Actuation act_;
   SensorReadings s_;
   FootContact contact_;
   double next_trace_ = 0, trace_period_ = 0;
-  double e0_ = 0;
   double last_unloaded_t_ = 0, arm_touch_since_ = -1;
   bool ended_ = false;
 };

@@ -66,7 +66,7 @@ std::uint64_t record_hash(const RunRecord& r) {
     f.add(s.t); f.add(s.hip_x); f.add(s.hip_y); f.add(s.body_pitch); f.add(s.leg_angle);
     f.add(s.foot_x); f.add(s.foot_y); f.add(s.fn); f.add(s.ft); f.add(s.slip_speed);
     f.add(s.tb_cmd); f.add(s.tb_applied); f.add(s.fh); f.add(s.ground_angle_est);
-    f.add(s.segment); f.add(s.flags);
+    f.add(s.penetration); f.add(s.segment); f.add(s.flags);
   }
   f.add(static_cast<int>(r.end.outcome));
   f.add(static_cast<int>(r.end.cause));

@@ -1,4 +1,5 @@
 // world.cpp: the ODE world of one run — terrain geom, obstacles, collision, the physics step.
+#include <algorithm>
 #include <cstring>
 
 #include "model/terrain_collider.h"
@@ -31,6 +32,7 @@ SimWorld::SimWorld(const Terrain& terr, const SimParams& s, const SolverParams& 
     obstacle_bodies_.push_back(b);
   }
   std::memset(feedback, 0, sizeof feedback);
+  std::memset(&leg_feedback, 0, sizeof leg_feedback);
 }
 
 SimWorld::~SimWorld() {
@@ -54,7 +56,59 @@ void SimWorld::move_obstacles() {
   }
 }
 
+namespace {
+
+// the material a contact of this step or the last one meets: its segment's, or its obstacle's
+const Material& contact_material(const Terrain& terrain, int segment, int obstacle) {
+  return obstacle < 0 ? terrain.segments[static_cast<std::size_t>(segment)].material
+                      : terrain.obstacles[static_cast<std::size_t>(obstacle)].material;
+}
+
+// velocity of `body` at (px, py) relative to `other` (nullptr = the ground), along the contact's
+// fdir1 (the in-plane tangent of normal (nx, ny))
+double tangential_speed(dBodyID body, dBodyID other, double px, double py, double nx, double ny) {
+  dVector3 v;
+  dBodyGetPointVel(body, px, py, 0, v);
+  if (other) {
+    const dReal* vo = dBodyGetLinearVel(other);
+    v[0] -= vo[0];
+    v[1] -= vo[1];
+  }
+  return v[0] * ny - v[1] * nx;
+}
+
+}  // namespace
+
 void SimWorld::collide() {
+  // What each part's contacts did in the last step, read before this step's contacts overwrite
+  // them (model/contact.h): the summed friction force along the ground against the summed mu·Fn
+  // (with the mu each contact had: friction[] is still the state they were made with), and the
+  // slip speed now at the most loaded of those contacts.
+  double ft[kMaxHopperGeoms] = {}, limit[kMaxHopperGeoms] = {}, fn_max[kMaxHopperGeoms] = {};
+  int loaded[kMaxHopperGeoms];
+  for (int gi = 0; gi < kMaxHopperGeoms; ++gi) loaded[gi] = -1;
+  for (int i = 0; i < n_contacts; ++i) {
+    const ContactRec& r = recs[i];
+    const dReal* f = feedback[i].f1;
+    double fn = f[0] * r.nx + f[1] * r.ny;
+    ft[r.geom] += f[0] * r.ny - f[1] * r.nx;  // along fdir1
+    limit[r.geom] += contact_mu(contact_material(*terrain, r.segment, r.obstacle), model.geoms[r.geom].material,
+                                friction[r.geom]) *
+                     std::max(fn, 0.0);
+    if (loaded[r.geom] < 0 || fn > fn_max[r.geom]) {
+      loaded[r.geom] = i;
+      fn_max[r.geom] = fn;
+    }
+  }
+  for (int gi = 0; gi < model.n_geoms; ++gi) {
+    FrictionState& f = friction[gi];
+    f.had_contact = loaded[gi] >= 0;
+    if (!f.had_contact) continue;
+    const ContactRec& r = recs[loaded[gi]];
+    dBodyID other = r.obstacle < 0 ? nullptr : obstacle_bodies_[static_cast<std::size_t>(r.obstacle)];
+    f.speed = tangential_speed(model.geoms[gi].body, other, r.px, r.py, r.nx, r.ny);
+    f.at_limit = friction_at_limit(ft[gi], limit[gi], f.speed);
+  }
   n_contacts = 0;
   // each part: one pass for the ground, then one per obstacle whose box overlaps
   for (int gi = 0; gi < model.n_geoms; ++gi) {
@@ -85,19 +139,16 @@ void SimWorld::add_contact(int gi, int target, const dContactGeom& g, bool first
   const HopperGeom& hg = model.geoms[gi];
   dBodyID other = target < 0 ? nullptr : obstacle_bodies_[static_cast<std::size_t>(target)];
   int seg = target < 0 ? g.side1 : segment_index_at(*terrain, g.pos[0]);
-  const Material& mat = target < 0 ? terrain->segments[static_cast<std::size_t>(seg)].material
-                                   : terrain->obstacles[static_cast<std::size_t>(target)].material;
+  const Material& mat = contact_material(*terrain, seg, target);
   if (first) {
-    // stick/slip from the tangential speed of this part at its first contact
-    dVector3 v;
-    dBodyGetPointVel(hg.body, g.pos[0], g.pos[1], 0, v);
-    if (other) {
-      const dReal* vo = dBodyGetLinearVel(other);
-      v[0] -= vo[0];
-      v[1] -= vo[1];
+    // stick/slip (model/contact.h): from the last step's contacts of this part, or, for a part
+    // that was not touching, from its speed at this first contact
+    FrictionState& f = friction[gi];
+    if (!f.had_contact) {
+      f.speed = tangential_speed(hg.body, other, g.pos[0], g.pos[1], g.normal[0], g.normal[1]);
+      f.at_limit = false;
     }
-    update_friction_state(friction[gi], v[0] * g.normal[1] - v[1] * g.normal[0], sim.stick_speed,
-                          sim.slide_speed);
+    update_friction_state(f, sim.stick_speed, sim.slide_speed);
   }
   dContact c;
   make_contact(c, g, mat, hg.material, friction[gi], sim.dt, solver.bounce_min_speed);
@@ -114,6 +165,7 @@ void SimWorld::add_contact(int gi, int target, const dContactGeom& g, bool first
   r.py = g.pos[1];
   r.nx = g.normal[0];
   r.ny = g.normal[1];
+  r.depth = g.depth;
 }
 
 void SimWorld::physics_step() {
@@ -124,7 +176,8 @@ void SimWorld::physics_step() {
   // free test bodies stay in the plane too
   for (int gi = 0; gi < model.n_geoms; ++gi) {
     dBodyID b = model.geoms[gi].body;
-    if (b == model.body || b == model.upper || b == model.lower || b == model.foot_body) continue;
+    if (b == model.body || b == model.upper || b == model.lower || b == model.foot_body || b == model.heel_body)
+      continue;
     HopperModel single;
     single.foot_body = b;
     remove_drift(single);

@@ -105,6 +105,12 @@ TEST_CASE("config: errors name file, line and key", "[config]") {
     std::string e = load_error("[controller]\nadaptive_floor = 0.8\nadaptive_ceiling = 0.5\n");
     CHECK_THAT(e, Catch::Contains("controller.adaptive_floor") && Catch::Contains("adaptive_ceiling"));
   }
+  SECTION("an inertia no body of that mass and size can have") {
+    std::string e = load_error("[hopper]\nleg_inertia = 1.0\n");  // Raibert's simulation: 1 kg, 1 m
+    CHECK_THAT(e, Catch::Contains("hopper.leg_inertia") && Catch::Contains("0.25"));
+    e = load_error("[hopper]\nbody_inertia = 10.0\n");  // 10 kg, 1.6 m arm: at most 6.4
+    CHECK_THAT(e, Catch::Contains("hopper.body_inertia") && Catch::Contains("6.4"));
+  }
   SECTION("a variant whose overrides contradict each other") {
     std::string e = load_error("[[variants]]\nname = \"low\"\ncontroller.adaptive_ceiling = 0.01\n");
     CHECK_THAT(e, Catch::Contains("variant 'low'") && Catch::Contains("controller.adaptive_floor"));

@@ -59,6 +59,22 @@ TEST_CASE("controller: clipping reports whether Tb changed", "[controller]") {
   CHECK(clipped);
 }
 
+TEST_CASE("controller: adaptive K ignores a sensed slip speed that flickers around the threshold", "[controller]") {
+  // a foot rocking on its contact: the sensed speed crosses the threshold every millisecond
+  ControllerParams p;
+  p.friction_adaptive = true;
+  p.adaptive_initial = 0.8;
+  p.adaptive_settle_s = 0.0;
+  AdaptiveK a = adaptive_start(p);
+  for (int i = 0; i < 300; ++i) adaptive_update(p, a, true, i % 2 ? 0.08 : 0.02, 0.001);
+  CHECK_FALSE(a.slipping);
+  CHECK(a.k >= 0.8);
+  // a sustained slip of the same speed is one episode and one back-off
+  for (int i = 0; i < 300; ++i) adaptive_update(p, a, true, 0.08, 0.001);
+  CHECK(a.slipping);
+  CHECK(a.k == Approx(0.8 * p.adaptive_backoff).margin(0.01));
+}
+
 TEST_CASE("controller: adaptive K rises slowly and backs off on slip", "[controller]") {
   ControllerParams p;
   p.friction_adaptive = true;
@@ -88,20 +104,20 @@ TEST_CASE("controller: adaptive K rises slowly and backs off on slip", "[control
   double before = a.k;
   for (int i = 0; i < 40; ++i) adaptive_update(p, a, true, 0.5, 0.001);
   CHECK(a.k == before);
-  for (int i = 0; i < 20; ++i) adaptive_update(p, a, true, 0.5, 0.001);
+  for (int i = 0; i < 25; ++i) adaptive_update(p, a, true, 0.5, 0.001);
   CHECK(a.k == Approx(before * 0.6));
   p.adaptive_settle_s = 0.0;
   // the ceiling and the floor hold
   for (int i = 0; i < 100000; ++i) adaptive_update(p, a, true, 0.0, 0.001);
   CHECK(a.k == Approx(1.0));
   for (int i = 0; i < 40; ++i) {
-    adaptive_update(p, a, true, 0.5, 0.001);
-    adaptive_update(p, a, true, 0.0, 0.0);
+    for (int j = 0; j < 20; ++j) adaptive_update(p, a, true, 0.5, 0.001);  // an episode
+    for (int j = 0; j < 20; ++j) adaptive_update(p, a, true, 0.0, 0.001);  // calm: it ends
   }
-  CHECK(a.k == Approx(0.05));
+  CHECK(a.k == Approx(0.05).margin(0.002));
   // the K used includes the 3D penalty
   p.friction_share = 0.707;
-  CHECK(anti_slip_k(p, a) == Approx(0.05 * 0.707));
+  CHECK(anti_slip_k(p, a) == Approx(a.k * 0.707));
   p.friction_adaptive = false;
   p.friction_estimate = 0.9;
   CHECK(anti_slip_k(p, a) == Approx(0.9 * 0.707));

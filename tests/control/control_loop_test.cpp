@@ -87,7 +87,9 @@ TEST_CASE("control loop: the adaptive estimate backs off on a sensed stance slip
   ControlLoopParams p = make_control_loop(c, {}, 0.001);
   SensorReadings s = stance_sensors();
   s.foot_slip_speed = 0.3;
-  ControlTick t = controller_tick(p, control_start(p), s);
+  // the sensed slip must last adaptive_slip_min_s (10 servo steps) to count
+  ControlTick t{control_start(p), {}};
+  for (int i = 0; i < 10; ++i) t = controller_tick(p, t.state, s);
   CHECK(t.state.adaptive.k == Approx(0.25));
   CHECK(t.state.adaptive.slipping);
   CHECK(t.out.k_used == Approx(0.25));

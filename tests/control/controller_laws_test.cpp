@@ -54,11 +54,11 @@ TEST_CASE("controller: foot placement sign and speed correction", "[controller]"
 
 TEST_CASE("controller: stance law levels the arm and thrusts while the leg extends", "[controller]") {
   ControllerParams p;
-  ActuatorLimits h;
+  MachineModel h;
   p.stance_kp = 300;
   p.stance_kd = 100;
-  p.hop_thrust = 150;
   SensorReadings s;
+  s.leg_length = 0.85;
   s.foot_axial = 200;
   s.body_pitch = 0.1;  // nose up: the body needs a negative torque, so Tb on the leg is positive
   s.body_pitch_rate = -0.2;
@@ -66,14 +66,14 @@ TEST_CASE("controller: stance law levels the arm and thrusts while the leg exten
   Commands c = control_step(p, h, s);
   CHECK(c.law == ControlLaw::stance);
   CHECK(c.tb == Approx(300 * 0.1 + 100 * -0.2));
-  CHECK(c.thrust == 0);
-  s.leg_length_rate = 0.5;  // extending: thrust
-  CHECK(control_step(p, h, s).thrust == 150);
+  CHECK(hop_thrust(p, h, s) == 0);  // compressing: the leg servo does not thrust
+  s.leg_length_rate = 0.5;  // extending below the apex energy: the hop-height law thrusts
+  CHECK(hop_thrust(p, h, s) > 0);
 }
 
 TEST_CASE("controller: flight law drives the leg to the placement angle within limits", "[controller]") {
   ControllerParams p;
-  ActuatorLimits h;
+  MachineModel h;
   h.max_hip_torque = 50;
   p.flight_kp = 100;
   p.flight_kd = 10;
@@ -84,7 +84,42 @@ TEST_CASE("controller: flight law drives the leg to the placement angle within l
   Commands c = control_step(p, h, s);
   CHECK(c.law == ControlLaw::flight);
   CHECK(c.tb == Approx(100 * 0.1 - 10 * 0.5));
-  CHECK(c.thrust == 0);
   s.leg_angle = target - 2.0;  // far off: saturates at the actuator limit
   CHECK(control_step(p, h, s).tb == Approx(50));
+}
+
+TEST_CASE("controller: the hop-height law puts back what the hop lacks over the rest of the extension", "[controller]") {
+  ControllerParams p;
+  p.hop_height_m = 0.2;
+  MachineModel m;
+  m.mass = 10;
+  m.leg_spring = 2000;
+  m.leg_rest_length = 1.0;
+  m.gravity = 10;
+  m.max_thrust = 1000;
+  SensorReadings s;
+  s.leg_angle = 0;
+  s.leg_length = 0.9;
+  s.leg_length_rate = 1.0;
+  // E = ½·10·1² + 10·10·0.9 + ½·2000·0.1² = 5 + 90 + 10 = 105 J; E* = 10·10·1.2 = 120 J
+  CHECK(stance_energy(m, s) == Approx(105));
+  CHECK(apex_energy(p, m) == Approx(120));
+  CHECK(hop_thrust(p, m, s) == Approx(15 / 0.1));
+  // a hop with too much energy brakes, but never below half the spring force
+  s.leg_length_rate = 3.0;  // E = 45 + 90 + 10 = 145 J: 25 J too much
+  CHECK(hop_thrust(p, m, s) == Approx(-100));  // -250 N asked, floor -½·2000·0.1
+  // compressing: no thrust; the limit holds
+  s.leg_length_rate = -1.0;
+  CHECK(hop_thrust(p, m, s) == 0);
+  s.leg_length_rate = 0.1;
+  s.leg_length = 0.95;  // E = 0.05 + 95 + 2.5 J: 22 J short over 5 cm asks for 449 N
+  m.max_thrust = 50;
+  CHECK(hop_thrust(p, m, s) == Approx(50));
+  // the vertical rate comes from leg kinematics: a tilted leg sweeping forward rises too
+  s.leg_length = 1.0;
+  s.leg_length_rate = 0;
+  s.leg_angle = 0.2;
+  s.leg_angle_rate = -1.0;  // the hip moves over the foot
+  double vy = -1.0 * -1.0 * std::sin(0.2);
+  CHECK(stance_energy(m, s) == Approx(0.5 * 10 * vy * vy + 10 * 10 * std::cos(0.2)));
 }

@@ -58,21 +58,22 @@ TEST_CASE("hardening: diverging simulations end as sim_error, the batch goes on"
   const std::vector<Fault> faults = {
       // a 1e6 N/m leg spring on a 10 g leg at a 10 ms step: the explicit spring force diverges in
       // every run (exit 3: every run failed)
-      {"stiff_leg_coarse_step", {"--set", "sim.dt=0.01", "--set", "hopper.leg_spring=1e6", "--set", "hopper.leg_mass=0.01"},
+      {"stiff_leg_coarse_step", {"--set", "sim.dt=0.01", "--set", "hopper.leg_spring=1e6", "--set", "hopper.leg_mass=0.01",
+                                 "--set", "hopper.leg_inertia=0.001"},
        nullptr, -1},
       // stiff ankle and toe springs on a light leg at a 10 ms step: feet A and C diverge, foot B
       // (no such spring) runs on: the batch goes on, exit 0
       {"stiff_feet_coarse_step", {"--set", "sim.dt=0.01", "--set", "feet.A.ankle_spring=1e4", "--set",
                                   "feet.C.toe_spring=1e4", "--set", "hopper.leg_inertia=0.001"}, nullptr, 1},
-      // an energy cap below the hopper's own energy: every run is a sim_error
-      {"energy_cap", {"--set", "sim.max_energy=1"}, nullptr, -1},
+      // an energy cap below the hopper's own energy above the ground: every run is a sim_error
+      {"energy_cap", {"--set", "sim.max_energy_ratio=0.5"}, nullptr, -1},
       // absurdly stiff, undamped, bouncy ground with a 1 m step, coarse step; tiny masses; huge
       // thrust on a light body: whatever the outcome, no crash and a consistent report
       {"stiff_ground", {"--set", "sim.dt=0.01"}, kStiffGround, 0},
-      {"tiny_masses", {"--set", "hopper.leg_mass=0.01", "--set", "feet.A.mass=0.01", "--set", "feet.B.probe_mass=0.01",
+      {"tiny_masses", {"--set", "hopper.leg_mass=0.01", "--set", "hopper.leg_inertia=0.001", "--set", "feet.A.mass=0.01", "--set", "feet.B.probe_mass=0.01",
                        "--set", "feet.C.mass=0.01", "--set", "hopper.body_inertia=0.01"}, nullptr, 0},
-      {"huge_thrust", {"--set", "hopper.max_thrust=1000000", "--set", "controller.hop_thrust=100000",
-                       "--set", "hopper.body_mass=0.1"}, nullptr, 0},
+      {"huge_thrust", {"--set", "hopper.max_thrust=1000000", "--set", "controller.hop_height_m=2",
+                       "--set", "hopper.body_mass=0.1", "--set", "hopper.body_inertia=0.05"}, nullptr, 0},
   };
   for (const Fault& f : faults) {
     DYNAMIC_SECTION(f.name) {

@@ -14,70 +14,56 @@ import sys
 
 # the measured state of each claim (True = reproduces the paper, False = known deviation)
 EXPECTED = {
+    # measured on the sized hopper (Dec 2026: the leg sized for its hops, the hop-height law, the
+    # load-cell Fh, touchdown skids counted apart from stance slips); docs/reproduction.md says what was
+    # measured for every False. Issue 15 reads these findings strictly on this model.
     "hill-climb": {
         "hill.no_anti_slip_falls_on_climb": True,
-        "hill.no_anti_slip_slips_and_falls": True,
+        "hill.no_anti_slip_slips_and_falls": False,
         "hill.shorter_strides_on_slope": True,
         "hill.constraint_shortens_slope_strides": False,
         "hill.penalty_3d_costs_slope": False,
     },
-    # the control: the default (soft) gains, where the constraint changes few runs (with foot C's
-    # toe-up stop at 0.8 rad, Dec 2026, they barely fall at all: no_anti_slip 2/48, anti_slip 1/48)
     "hill-climb-default-gains": {
         "hill.no_anti_slip_falls_on_climb": False,
         "hill.no_anti_slip_slips_and_falls": False,
-        "hill.shorter_strides_on_slope": False,
+        "hill.shorter_strides_on_slope": True,
         "hill.constraint_shortens_slope_strides": False,
         "hill.penalty_3d_costs_slope": False,
     },
     "hill-climb-wet": {
         "hill.no_anti_slip_falls_on_climb": False,
-        "hill.no_anti_slip_slips_and_falls": True,
-        "hill.shorter_strides_on_slope": False,
+        "hill.no_anti_slip_slips_and_falls": False,
+        "hill.shorter_strides_on_slope": True,
         "hill.constraint_shortens_slope_strides": False,
-        "hill.penalty_3d_costs_slope": True,
+        "hill.penalty_3d_costs_slope": False,
     },
     "slippery": {
         "slippery.k008_no_fall": True,
         "slippery.k008_torque_limited": True,
         "slippery.k008_irregular_strides": True,
-        "slippery.k008_chaotic": True,
-        "slippery.k010_falls_after_strides": True,
+        "slippery.k008_chaotic": False,
+        "slippery.k010_falls_after_strides": False,
     },
     "feet": {
         "feet.order_c_b_a": False,
-        "feet.c_below_a": True,
-        "feet.b_better_than_a": True,
+        "feet.c_below_a": False,
+        "feet.b_better_than_a": False,
+        "feet.b_progress_like_a": True,
+        "feet.a_wrong_angle_early": False,
+        "feet.a_slips_most": False,
+        "feet.b_error_at_crests": True,
+        "feet.c_fixes_crest_error": True,
+    },
+    "feet-steep": {
+        "feet.order_c_b_a": False,
+        "feet.c_below_a": False,
+        "feet.b_better_than_a": False,
         "feet.b_progress_like_a": True,
         "feet.a_wrong_angle_early": True,
-        "feet.a_slips_most": True,
+        "feet.a_slips_most": False,
         "feet.b_error_at_crests": True,
-        "feet.c_fixes_crest_error": True,
-    },
-    # the same findings on the leg with a bumper (it never lands on the hard stop)
-    "hill-climb-bumper": {
-        "hill.no_anti_slip_falls_on_climb": True,
-        "hill.no_anti_slip_slips_and_falls": True,
-        "hill.shorter_strides_on_slope": True,
-        "hill.constraint_shortens_slope_strides": False,
-        "hill.penalty_3d_costs_slope": False,
-    },
-    "slippery-bumper": {
-        "slippery.k008_no_fall": True,
-        "slippery.k008_torque_limited": True,
-        "slippery.k008_irregular_strides": True,
-        "slippery.k008_chaotic": True,
-        "slippery.k010_falls_after_strides": True,
-    },
-    "feet-bumper": {
-        "feet.order_c_b_a": False,
-        "feet.c_below_a": True,
-        "feet.b_better_than_a": True,
-        "feet.b_progress_like_a": True,  # 0.904 m/s against the 0.9 bar (Dec 2026): close
-        "feet.a_wrong_angle_early": True,
-        "feet.a_slips_most": True,
-        "feet.b_error_at_crests": True,
-        "feet.c_fixes_crest_error": True,
+        "feet.c_fixes_crest_error": False,
     },
 }
 

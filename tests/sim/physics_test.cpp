@@ -1,8 +1,11 @@
-// sim_physics_test.cpp: the polyline collider and contact materials against mechanics — a block
-// sticks/slides on a slope, a ball bounces to e² of its height, a body sinks mg/kp, free flight.
+// physics_test.cpp: the polyline collider and contact materials against mechanics — a block
+// sticks/slides on a slope (also 0.5° either side of atan μs), sliding decelerates at
+// g(μk cos θ − sin θ), a ball bounces to e² of its height, a body sinks mg/kp, free flight.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "sim/sim_world.h"
 #include "sim/simulation.h"
@@ -71,7 +74,7 @@ SlideResult slide(double theta, const Material& m, double t0, double t1, double*
 
 }  // namespace
 
-TEST_CASE("sim: a block sticks on a slope below atan mu_s", "[sim]") {
+TEST_CASE("sim: a block sticks on a slope below atan mu_s", "[sim][physics]") {
   Material m = mat(0.6, 0.4, 0, 1e7, 1e4);
   double theta = std::atan(0.8 * 0.6);
   double s0, v0;
@@ -81,7 +84,7 @@ TEST_CASE("sim: a block sticks on a slope below atan mu_s", "[sim]") {
   CHECK(r.segment == 1);
 }
 
-TEST_CASE("sim: a block slides above atan mu_s with g(sin - mu_k cos) per segment material", "[sim]") {
+TEST_CASE("sim: a block slides above atan mu_s with g(sin - mu_k cos) per segment material", "[sim][physics]") {
   for (auto mk : {std::pair<double, double>{0.5, 0.3}, std::pair<double, double>{0.3, 0.15}}) {
     Material m = mat(mk.first, mk.second, 0, 1e7, 1e4);
     double theta = 35.0 * M_PI / 180.0;  // tan 35° = 0.70 > mu_s
@@ -99,7 +102,7 @@ TEST_CASE("sim: a block slides above atan mu_s with g(sin - mu_k cos) per segmen
   }
 }
 
-TEST_CASE("sim: a ball dropped on a hard segment returns to e^2 of its height", "[sim]") {
+TEST_CASE("sim: a ball dropped on a hard segment returns to e^2 of its height", "[sim][physics]") {
   ode_init_process();
   ode_init_thread();
   for (double e : {0.5, 0.8}) {
@@ -122,7 +125,7 @@ TEST_CASE("sim: a ball dropped on a hard segment returns to e^2 of its height", 
   }
 }
 
-TEST_CASE("sim: a resting body sinks mg/kp into a soft segment on the right segment", "[sim]") {
+TEST_CASE("sim: a resting body sinks mg/kp into a soft segment on the right segment", "[sim][physics]") {
   ode_init_process();
   ode_init_thread();
   Terrain t = slope_terrain(0.0, mat(0.9, 0.7, 0, 2e4, 2e3), mat(0.9, 0.7, 0, 1e8, 1e4));
@@ -139,7 +142,7 @@ TEST_CASE("sim: a resting body sinks mg/kp into a soft segment on the right segm
   CHECK(w.feedback[0].f1[1] == Approx(m * g).epsilon(0.01));
 }
 
-TEST_CASE("sim: free flight is a parabola", "[sim]") {
+TEST_CASE("sim: free flight is a parabola", "[sim][physics]") {
   ode_init_process();
   ode_init_thread();
   Terrain t = slope_terrain(0.0, Material{}, Material{});
@@ -158,7 +161,7 @@ TEST_CASE("sim: free flight is a parabola", "[sim]") {
   CHECK(p[2] == 0);
 }
 
-TEST_CASE("sim: sphere and box colliders against a crest", "[sim]") {
+TEST_CASE("sim: sphere and box colliders against a crest", "[sim][physics]") {
   // a crest at x = 0: up at 20 degrees, then down at 20 degrees
   Terrain t;
   Segment a, b;
@@ -184,4 +187,188 @@ TEST_CASE("sim: sphere and box colliders against a crest", "[sim]") {
   CHECK(c[0].pos[0] == 0.0);
   CHECK(c[0].depth == Approx(0.01));
   CHECK(c[0].side1 == 1);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Friction near the threshold: a box resting flat on one inclined segment (model/contact.h has the
+// stick/slide rule). The box starts at rest at its static sink (m·g·cos θ shared by its two corner
+// contacts), so the run begins in equilibrium: a box released at zero depth lands, its normal force
+// dips below the weight for ~20 ms and its friction saturates; between atan μk and atan μs that
+// slip, Coulomb-correctly, goes on at μk (docs/controller.md, "Contact friction").
+
+namespace {
+
+struct Pair {
+  double mu_s, mu_k, kp, kd;
+};
+// hard contacts (overdamped for the box's 0.5 kg per corner: no bounce), and three pairs
+const Pair kPairs[] = {{0.6, 0.4, 1e7, 1e4}, {0.3, 0.2, 1e7, 1e4}, {1.0, 0.8, 1e6, 3e3}};
+
+// a polyline of one segment of slope theta through the origin
+Terrain incline(double theta, const Material& m) {
+  Terrain t;
+  Segment s;
+  s.x0 = -20;
+  s.x1 = 20;
+  s.y0 = s.x0 * std::tan(theta);
+  s.y1 = s.x1 * std::tan(theta);
+  s.material = m;
+  t.segments.push_back(s);
+  return t;
+}
+
+// one step of a box run: time, position and velocity along the slope (+ uphill), friction state
+struct BlockSample {
+  double t, s, v;
+  bool sliding;
+};
+
+// a 1 kg, 0.2 × 0.1 m box flat on the incline, started with speed v0 along it (+ uphill), dt 1 ms
+std::vector<BlockSample> block_run(const Pair& p, double theta, double v0, double seconds) {
+  ode_init_process();
+  ode_init_thread();
+  Terrain t = incline(theta, mat(p.mu_s, p.mu_k, 0, p.kp, p.kd));
+  SimParams sp;
+  sp.dt = 0.001;
+  SimWorld w(t, sp, SolverParams{});
+  double mass = 1.0, lx = 0.2, ly = 0.1;
+  double sink = mass * g * std::cos(theta) / (2 * p.kp);
+  double nx = -std::sin(theta), ny = std::cos(theta), tx = std::cos(theta), ty = std::sin(theta);
+  double h = 0.5 * ly - sink;  // centre above the ground
+  TestBody b = add_test_box(w, mass, lx, ly, nx * h, ny * h, theta);
+  dBodySetLinearVel(b.body, v0 * tx, v0 * ty, 0);
+  const dReal* pos = dBodyGetPosition(b.body);
+  const dReal* vel = dBodyGetLinearVel(b.body);
+  std::vector<BlockSample> out;
+  out.push_back({0.0, 0.0, v0, false});
+  while (w.t < seconds - 1e-9) {
+    w.physics_step();
+    out.push_back({w.t, pos[0] * tx + pos[1] * ty, vel[0] * tx + vel[1] * ty, w.friction[0].sliding});
+  }
+  return out;
+}
+
+const BlockSample& at(const std::vector<BlockSample>& r, double t) {
+  return r[static_cast<std::size_t>(std::lround(t / 0.001))];
+}
+
+double deg(double d) { return d * M_PI / 180.0; }
+
+}  // namespace
+
+TEST_CASE("physics: a block sticks at atan(mu_s) - 0.5 deg", "[sim][physics]") {
+  for (const Pair& p : kPairs) {
+    double theta = std::atan(p.mu_s) - deg(0.5);
+    std::vector<BlockSample> r = block_run(p, theta, 0.0, 2.2);
+    // after 0.2 s of settling, 2 s at rest
+    double ds = at(r, 2.2).s - at(r, 0.2).s, vmax = 0;
+    bool slid = false;
+    for (const BlockSample& x : r) {
+      slid = slid || x.sliding;
+      if (x.t >= 0.2) vmax = std::max(vmax, std::fabs(x.v));
+    }
+    INFO("mu_s " << p.mu_s << " mu_k " << p.mu_k << " theta " << theta * 180 / M_PI << " deg: moved " << ds
+                 << " m in 2 s, max speed " << vmax << " m/s");
+    CHECK(std::fabs(ds) < 1e-6);
+    CHECK(vmax < 1e-5);
+    CHECK_FALSE(slid);
+  }
+}
+
+TEST_CASE("physics: a block slides at atan(mu_s) + 0.5 deg from the first steps, at mu_k", "[sim][physics]") {
+  for (const Pair& p : kPairs) {
+    double theta = std::atan(p.mu_s) + deg(0.5);
+    std::vector<BlockSample> r = block_run(p, theta, 0.0, 2.0);
+    double a_k = g * (std::sin(theta) - p.mu_k * std::cos(theta));  // downhill
+    // onset: the first step in the mu_k state, and the time to 1 cm/s downhill (at mu_k 6–9 ms
+    // here; held at the mu_s limit it would take 0.1–0.5 s)
+    double onset = -1, to_1cm = -1;
+    int switches = 0;
+    for (std::size_t i = 1; i < r.size(); ++i) {
+      if (r[i].sliding != r[i - 1].sliding) ++switches;
+      if (onset < 0 && r[i].sliding) onset = r[i].t;
+      if (to_1cm < 0 && r[i].v < -0.01) to_1cm = r[i].t;
+    }
+    // it keeps going: speeding up every step after the onset, and at the mu_k rate
+    bool monotone = true;
+    for (std::size_t i = 1; i < r.size(); ++i)
+      if (r[i].t > onset && r[i].v >= r[i - 1].v) monotone = false;
+    double a = -(at(r, 2.0).v - at(r, 0.5).v) / 1.5;
+    INFO("mu_s " << p.mu_s << " mu_k " << p.mu_k << " theta " << theta * 180 / M_PI << " deg: mu_k from " << onset
+                 << " s, 1 cm/s at " << to_1cm << " s, acceleration " << a << " m/s^2, expected " << a_k
+                 << " (error " << 100 * (a / a_k - 1) << " %)");
+    CHECK(onset > 0);
+    CHECK(onset <= 0.005);
+    CHECK(to_1cm > 0);
+    CHECK(to_1cm <= 0.015);
+    CHECK(switches == 1);
+    CHECK(monotone);
+    CHECK(a == Approx(a_k).epsilon(0.02));
+    // the distance over 2 s is the mu_k one, from the start
+    CHECK(-at(r, 2.0).s == Approx(0.5 * a_k * 2.0 * 2.0).epsilon(0.02));
+  }
+}
+
+TEST_CASE("physics: sliding deceleration and acceleration are g(mu_k cos - sin) within 2 %", "[sim][physics]") {
+  for (const Pair& p : kPairs) {
+    double tk = std::atan(p.mu_k), ts = std::atan(p.mu_s);
+    struct Case {
+      double theta, v0;  // v0 along the slope, + uphill
+      const char* what;
+    };
+    const Case cases[] = {
+        {0.0, -2.0, "flat, pushed"},
+        {tk - deg(5), -2.0, "below atan mu_k, pushed downhill: decelerates"},
+        {0.5 * (tk + ts), -0.5, "between atan mu_k and atan mu_s, pushed downhill: accelerates"},
+        {ts + deg(5), 0.0, "above atan mu_s, released: accelerates"},
+    };
+    for (const Case& c : cases) {
+      // downhill motion: acceleration along the motion = g(sin - mu_k cos), i.e. a deceleration
+      // of g(mu_k cos - sin)
+      double decel = g * (p.mu_k * std::cos(c.theta) - std::sin(c.theta));
+      double seconds = decel > 0 ? -c.v0 / decel : 1.5;  // to the stop, or 1.5 s
+      std::vector<BlockSample> r = block_run(p, c.theta, c.v0, seconds + 0.3);
+      // a window once the slide is established, ending 50 ms before the stop
+      const BlockSample &a0 = at(r, 0.05), &a1 = at(r, seconds - 0.05);
+      double t0 = a0.t, t1 = a1.t;
+      double measured = (a1.v - a0.v) / (t1 - t0);  // + uphill = decelerating a downhill slide
+      INFO("mu_s " << p.mu_s << " mu_k " << p.mu_k << " theta " << c.theta * 180 / M_PI << " deg, " << c.what
+                   << ": deceleration " << measured << " m/s^2 over [" << t0 << ", " << t1 << "] s, expected " << decel
+                   << " (error " << 100 * (measured / decel - 1) << " %)");
+      CHECK(measured == Approx(decel).epsilon(0.02));
+      if (decel > 0) {
+        // it comes to rest and stays (mu_s holds it)
+        CHECK(std::fabs(r.back().v) < 1e-4);
+        CHECK_FALSE(r.back().sliding);
+        // where kinematics says
+        CHECK(-r.back().s == Approx(c.v0 * c.v0 / (2 * decel)).epsilon(0.02));
+      }
+    }
+  }
+}
+
+TEST_CASE("physics: a block pushed uphill between atan mu_k and atan mu_s stops and stays", "[sim][physics]") {
+  // At the turning point static friction applies: it holds the block (tan θ < μs), although μk
+  // alone could not (tan θ > μk). Ten start speeds a tenth of a step's speed change apart: in
+  // some the step that reaches rest ends at zero under μk, in others the speed reverses within
+  // the step (the rule's `reversed` case).
+  for (const Pair& p : kPairs) {
+    double theta = 0.5 * (std::atan(p.mu_k) + std::atan(p.mu_s));
+    double decel = g * (std::sin(theta) + p.mu_k * std::cos(theta));
+    for (int k = 0; k < 10; ++k) {
+      double v0 = 1.0 + 0.1 * k * decel * 0.001;
+      double t_stop = v0 / decel;
+      std::vector<BlockSample> r = block_run(p, theta, v0, t_stop + 1.0);
+      const BlockSample &a0 = at(r, 0.02), &a1 = at(r, t_stop - 0.02);
+      double measured = -(a1.v - a0.v) / (a1.t - a0.t);
+      double s_stop = at(r, t_stop + 0.05).s, ds = r.back().s - s_stop;
+      INFO("mu_s " << p.mu_s << " mu_k " << p.mu_k << " theta " << theta * 180 / M_PI << " deg, v0 " << v0
+                   << " m/s: deceleration " << measured << " m/s^2, expected " << decel << " (error "
+                   << 100 * (measured / decel - 1) << " %); moved " << ds << " m in the 0.95 s after the stop");
+      CHECK(measured == Approx(decel).epsilon(0.02));
+      CHECK(s_stop == Approx(v0 * v0 / (2 * decel)).epsilon(0.02));
+      CHECK(std::fabs(ds) < 1e-6);
+      CHECK_FALSE(r.back().sliding);
+    }
+  }
 }

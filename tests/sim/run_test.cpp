@@ -2,12 +2,14 @@
 // tracking, the anti-slip bound, determinism across threads, divergence as sim_error, trace output.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <thread>
 
 #include "batch/batch.h"
 #include "report/strobe_svg.h"
+#include "sim/sim_world.h"
 #include "sim/simulation.h"
 
 using namespace hop;
@@ -169,7 +171,7 @@ TEST_CASE("sim: a diverging run ends as sim_error with a message", "[sim]") {
   c.hopper.leg_spring = 1e6;  // absurd stiffness on a near-massless leg, huge thrust
   c.hopper.leg_mass = 0.01;
   c.hopper.leg_inertia = 0.001;
-  c.controller.hop_thrust = 1e5;
+  c.controller.hop_height_m = 2.0;
   c.hopper.max_thrust = 1e6;
   RunResult r = simulate_run(t, sim_setup(c, 'C'), RunOptions{});
   CHECK(r.record.end.outcome == Outcome::sim_error);
@@ -260,39 +262,158 @@ TEST_CASE("sim: an ODE error becomes sim_error and not an abort", "[sim]") {
   CHECK(ok.record.end.outcome == Outcome::completed);
 }
 
-TEST_CASE("sim: the leg bumper keeps stances off the hard stop and lowers the peak force", "[sim]") {
+namespace {
+
+// per-stance figures of a traced run (trace every physics step)
+struct StanceFigures {
+  int stances = 0, at_end_of_travel = 0;
+  double peak_fn = 0;             ///< N, over the run
+  std::vector<double> apex_hip;   ///< m, the hip's highest point in each flight
+  std::vector<double> touchdowns; ///< s
+};
+
+StanceFigures stance_figures(const RunResult& r, double min_flight_s) {
+  // a stance begins at the first loaded sample after at least min_flight_s unloaded (a bounce
+  // within the stance is not a new stance); the apex is the hip's highest point in between
+  StanceFigures f;
+  bool in_stance = false, at_end = false;
+  double last_loaded = -1e9, apex = 0;
+  for (std::size_t i = 1; i < r.trace.size(); ++i) {
+    const TraceSample& s = r.trace[i];
+    const ServoSample& smp = r.record.samples[i - 1];
+    bool loaded = smp.flags & kFootContact;
+    f.peak_fn = std::max(f.peak_fn, s.fn);
+    if (loaded) {
+      if (!in_stance && s.t - last_loaded >= min_flight_s) {
+        ++f.stances;
+        f.touchdowns.push_back(s.t);
+        if (f.stances > 1) f.apex_hip.push_back(apex);
+        at_end = false;
+      }
+      in_stance = true;
+      last_loaded = s.t;
+      if ((smp.flags & kLegEndOfTravel) && !at_end) {
+        at_end = true;
+        ++f.at_end_of_travel;
+      }
+      apex = s.hip[1];
+    } else {
+      in_stance = in_stance && s.t - last_loaded < min_flight_s;
+      apex = std::max(apex, s.hip[1]);
+    }
+  }
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("sim: the sized leg regulates the hop on flat clay, off its end of travel, at a few body weights",
+          "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  Terrain t = flat_clay(60);
+  RunOptions o;
+  o.trace_period_s = 0.001;  // every physics step
+  Config c = config(20);
+  // the height of the ankle above the ground in stance: the apex clearance is hip - L0 - this
+  const double foot_height[3] = {c.feet.A.height, 2 * c.feet.B.heel_radius, 2 * c.feet.C.heel_radius};
+  for (char foot : {'A', 'B', 'C'}) {
+    INFO("foot " << foot);
+    RunResult r = simulate_run(t, sim_setup(c, foot), o);
+    REQUIRE(r.record.end.outcome == Outcome::completed);
+    StanceFigures f = stance_figures(r, 0.1);
+    REQUIRE(f.stances > 20);
+    // the end of the travel (the bumper) in at most 5 % of stances; peak ground force <= 6 body weights
+    CHECK(f.at_end_of_travel <= 0.05 * f.stances);
+    CHECK(f.peak_fn <= 6.0 * r.record.weight_n);
+    // contact penetration of every foot part under 10 % of foot C's heel radius (4 mm)
+    double depth = 0;
+    for (const ServoSample& smp : r.record.samples) depth = std::max(depth, static_cast<double>(smp.penetration));
+    CHECK(depth < 0.1 * c.feet.C.heel_radius);
+    // apex within 5 % of the commanded hop height after the third hop
+    for (std::size_t k = 3; k < f.apex_hip.size(); ++k) {
+      double clearance = f.apex_hip[k] - c.hopper.leg_rest_length - foot_height[foot - 'A'];
+      CHECK(clearance == Approx(c.controller.hop_height_m).epsilon(0.05));
+    }
+    // hop period 0.5-1.1 s; mean speed within 10 % of the desired speed
+    double period = (f.touchdowns.back() - f.touchdowns[3]) / static_cast<double>(f.touchdowns.size() - 4);
+    CHECK(period > 0.5);
+    CHECK(period < 1.1);
+    CHECK(mean_speed(r.record, 3) == Approx(c.controller.desired_speed).epsilon(0.10));
+  }
+}
+
+TEST_CASE("sim: the sensed leg force follows the real force through a hard landing", "[sim]") {
   ode_init_process();
   ode_init_thread();
   Terrain t = flat_clay(30);
   RunOptions o;
-  o.trace_period_s = 0.001;  // every physics step: the stop impact lasts a few ms
-  // share of traced contact samples with the leg within 5 mm of the lower stop, and the peak force
-  auto measure = [&](const Config& c, double* at_stop, double* peak) {
-    RunResult r = simulate_run(t, sim_setup(c, 'A'), o);
-    double stop = c.hopper.leg_rest_length - c.hopper.leg_travel;
-    int loaded = 0, near = 0;
-    *peak = 0;
-    for (const TraceSample& s : r.trace) {
-      if (s.fn <= c.controller.touchdown_load) continue;
-      ++loaded;
-      near += s.leg_length < stop + 0.005;
-      *peak = std::max(*peak, s.fn);
+  o.trace_period_s = 0.001;
+  Config c = config(1.5);
+  c.hopper.start_height = 1.2;  // lands at 4.9 m/s: onto the bumper
+  c.controller.desired_speed = 0;
+  RunResult r = simulate_run(t, sim_setup(c, 'B'), o);
+  double peak_fn = 0, peak_err = 0, peak_fh = 0, touchdown = -1, t_err = 0;
+  bool end_of_travel = false;
+  for (std::size_t i = 1; i < r.trace.size(); ++i) {
+    const TraceSample& s = r.trace[i];
+    const ServoSample& smp = r.record.samples[i - 1];
+    if (s.fn <= c.controller.touchdown_load) {
+      if (touchdown >= 0 && s.t - touchdown > 0.05) break;  // the first stance only
+      continue;
     }
-    REQUIRE(loaded > 100);
-    *at_stop = static_cast<double>(near) / loaded;
+    if (touchdown < 0) touchdown = s.t;
+    end_of_travel = end_of_travel || (smp.flags & kLegEndOfTravel);
+    // the load along the leg: the ground force projected on the leg axis
+    double psi = s.pose[1][2], ux = -std::sin(psi), uy = std::cos(psi);
+    double along = s.fn * uy + s.ft * ux;  // flat ground: normal = +y, tangent = +x
+    peak_fn = std::max(peak_fn, s.fn);
+    peak_fh = std::max(peak_fh, s.leg_force);
+    // the sensor (one step late) against the ground force: the light lower leg and foot between
+    // them, whose own impact the leg does not carry (B's probe touches first: the heel lands ~16 ms
+    // after the first contact, so the first 30 ms are left out)
+    if (s.t - touchdown > 0.03 && std::fabs(s.leg_force - along) > peak_err) {
+      peak_err = std::fabs(s.leg_force - along);
+      t_err = s.t;
+    }
+  }
+  INFO("peak ground force " << peak_fn << " N, peak sensed " << peak_fh << " N, largest gap " << peak_err << " N at " << t_err << " s (touchdown " << touchdown << " s)");
+  CHECK(end_of_travel);             // the landing reached the bumper
+  CHECK(peak_fh > 0.8 * peak_fn);   // the sensor saw the peak
+  CHECK(peak_err < 0.15 * peak_fn); // and followed it
+}
+
+TEST_CASE("sim: passive flight conserves energy to integration error", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  Terrain t = flat_clay(30);
+  Config c = config(2);
+  c.hopper.start_height = 20;  // far above the ground: one second of flight, no contact
+  SimRun run(t, sim_setup(c, 'C'), RunOptions{});
+  // a swing of the leg, then nothing: only the passive springs act
+  auto energy = [&run] {
+    dBodyID b[kMaxHopperBodies];
+    double e = 0;
+    for (int i = 0, n = hopper_bodies(run.w.model, b); i < n; ++i) {
+      dMass m;
+      dBodyGetMass(b[i], &m);
+      const dReal* v = dBodyGetLinearVel(b[i]);
+      const dReal* a = dBodyGetAngularVel(b[i]);
+      e += 0.5 * m.mass * (v[0] * v[0] + v[1] * v[1]) + 0.5 * m.I[10] * a[2] * a[2] +
+           m.mass * 9.81 * dBodyGetPosition(b[i])[1];
+    }
+    return e;
   };
-  Config rigid = config(8);
-  Config bumper = rigid;
-  bumper.hopper.leg_bumper_travel = 0.08;
-  bumper.hopper.leg_bumper_stiffness = 12500;
-  bumper.hopper.leg_bumper_damping = 200;
-  double stop_rigid, peak_rigid, stop_bumper, peak_bumper;
-  measure(rigid, &stop_rigid, &peak_rigid);
-  measure(bumper, &stop_bumper, &peak_bumper);
-  // without a bumper the leg lands on the stop (docs/controller.md, known limits)
-  CHECK(stop_rigid > 0.05);
-  CHECK(peak_rigid > 3000);
-  // the bumper absorbs the landing before the stop: a fifth of the contact samples or fewer at it
-  CHECK(stop_bumper < 0.2 * stop_rigid);
-  CHECK(peak_bumper < 0.5 * peak_rigid);
+  for (int i = 0; i < 100; ++i) {
+    run.apply_actuators(5.0, 0.0);
+    run.w.physics_step();
+  }
+  double e0 = energy();
+  for (int i = 0; i < 900; ++i) {
+    run.apply_actuators(0.0, 0.0);
+    run.w.physics_step();
+  }
+  REQUIRE(run.w.n_contacts == 0);
+  // no energy gain beyond integration error (the joint dampers may only take energy out)
+  CHECK(energy() - e0 < 1e-3 * std::fabs(e0));
 }
