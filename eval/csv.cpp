@@ -133,8 +133,6 @@ using namespace csv_detail;
 
 namespace {
 
-const std::vector<std::string> kOutcomes = {"completed", "fell", "stalled", "sim_error"};
-const std::vector<std::string> kCauses = {"", "body_contact", "tilt", "collapse", "stall", "sim_error"};
 const std::vector<std::string> kEventTypes = {"slip", "skid", "arm_touch", "torque_limit", "fall", "sim_error"};
 const std::vector<std::string> kVerdicts = {"a_better", "b_better", "no_difference"};
 
@@ -145,8 +143,8 @@ const std::vector<Column<RunRow>>& run_cols() {
       str_col<R>("terrain_class", &R::terrain_class),
       str_col<R>("foot", &R::foot),
       str_col<R>("variant", &R::variant),
-      str_col<R>("outcome", &R::outcome, kOutcomes),
-      str_col<R>("fall_cause", &R::fall_cause, kCauses, true),
+      outcome_col<R>("outcome", &R::outcome),
+      cause_col<R>("fall_cause", &R::fall_cause),
       opt_real_col<R>("fall_time_s", 4, &R::fall_time_s),
       opt_real_col<R>("fall_x_m", 4, &R::fall_x_m),
       real_col<R>("sim_time_s", 4, &R::sim_time_s),

@@ -12,7 +12,7 @@
 namespace hop {
 namespace csv_detail {
 
-enum class Kind { Int, OptInt, Real, OptReal, Str };
+enum class Kind { Int, OptInt, Real, OptReal, Str, Outcome, Cause };
 
 /// One column of a row type.
 template <class Row>
@@ -23,6 +23,8 @@ struct Column {
   int Row::*i = nullptr;
   double Row::*d = nullptr;
   std::string Row::*s = nullptr;
+  Outcome Row::*o = nullptr;
+  FallCause Row::*fc = nullptr;
   std::vector<std::string> choices = {};    ///< allowed strings; empty = any non-empty name
   bool may_be_empty = false;                ///< Str: empty allowed
 };
@@ -43,6 +45,11 @@ Column<Row> str_col(const char* n, std::string Row::*f, std::vector<std::string>
   c.may_be_empty = may_be_empty;
   return c;
 }
+
+template <class Row>
+Column<Row> outcome_col(const char* n, Outcome Row::*f) { Column<Row> c{n, Kind::Outcome}; c.o = f; return c; }
+template <class Row>
+Column<Row> cause_col(const char* n, FallCause Row::*f) { Column<Row> c{n, Kind::Cause}; c.fc = f; return c; }
 
 // cell-level helpers (csv.cpp)
 void append_real(std::string& out, double v, int precision, bool optional, const char* column);
@@ -76,6 +83,8 @@ std::string format(const std::vector<Column<Row>>& cols, const Row& r) {
       case Kind::Real: append_real(out, r.*(c.d), c.precision, false, c.name); break;
       case Kind::OptReal: append_real(out, r.*(c.d), c.precision, true, c.name); break;
       case Kind::Str: append_str(out, r.*(c.s), c.name); break;
+      case Kind::Outcome: append_str(out, to_string(r.*(c.o)), c.name); break;
+      case Kind::Cause: append_str(out, to_string(r.*(c.fc)), c.name); break;
     }
   }
   out += '\n';
@@ -107,6 +116,14 @@ Row parse(const std::vector<Column<Row>>& cols, const std::string& line, const s
         r.*(c.s) = cell;
         break;
       }
+      case Kind::Outcome:
+        if (!parse_outcome(cell, &(r.*(c.o))))
+          throw CsvError(where + ": column " + c.name + ": unknown value '" + cell + "'");
+        break;
+      case Kind::Cause:
+        if (!parse_fall_cause(cell, &(r.*(c.fc))))
+          throw CsvError(where + ": column " + c.name + ": unknown value '" + cell + "'");
+        break;
     }
   }
   return r;

@@ -98,8 +98,8 @@ class RunEvaluator {
     run.terrain_class = rec_.terrain_class;
     run.foot = foot_;
     run.variant = rec_.variant;
-    run.outcome = to_string(rec_.end.outcome);
-    run.fall_cause = to_string(rec_.end.cause);
+    run.outcome = rec_.end.outcome;
+    run.fall_cause = rec_.end.cause;
     const bool ended_badly = rec_.end.outcome != Outcome::completed;
     run.fall_time_s = ended_badly ? rec_.end.fall_time_s : kNaN;
     run.fall_x_m = ended_badly ? rec_.end.fall_x_m : kNaN;

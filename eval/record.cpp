@@ -25,6 +25,19 @@ const char* to_string(FallCause c) {
   return "?";
 }
 
+bool parse_outcome(const std::string& s, Outcome* out) {
+  for (Outcome o : {Outcome::completed, Outcome::fell, Outcome::stalled, Outcome::sim_error})
+    if (s == to_string(o)) return *out = o, true;
+  return false;
+}
+
+bool parse_fall_cause(const std::string& s, FallCause* out) {
+  for (FallCause c : {FallCause::none, FallCause::body_contact, FallCause::tilt, FallCause::collapse,
+                      FallCause::stall, FallCause::sim_error})
+    if (s == to_string(c)) return *out = c, true;
+  return false;
+}
+
 RunRecord sim_error_record(int terrain, const std::string& terrain_class, char foot, const std::string& variant,
                            double dt, const std::string& message) {
   RunRecord r;

@@ -15,6 +15,9 @@ enum class FallCause : std::uint8_t { none, body_contact, tilt, collapse, stall,
 
 const char* to_string(Outcome o);    ///< "completed", "fell", "stalled", "sim_error"
 const char* to_string(FallCause c);  ///< "", "body_contact", "tilt", "collapse", "stall", "sim_error"
+/// The value whose name is s (as to_string writes it); false when there is none.
+bool parse_outcome(const std::string& s, Outcome* out);
+bool parse_fall_cause(const std::string& s, FallCause* out);
 
 /// Bits of ServoSample::flags.
 enum SampleFlag : std::uint8_t {

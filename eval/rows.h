@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "eval/record.h"
+
 namespace hop {
 
 /// runs.csv: one (terrain, foot, variant) run.
@@ -14,8 +16,8 @@ struct RunRow {
   std::string terrain_class;
   std::string foot;
   std::string variant;
-  std::string outcome;             ///< completed, fell, stalled, sim_error
-  std::string fall_cause;          ///< "", body_contact, tilt, collapse, stall, sim_error
+  Outcome outcome = Outcome::completed;  ///< written as completed, fell, stalled, sim_error
+  FallCause fall_cause = FallCause::none; ///< written as "", body_contact, tilt, collapse, stall, sim_error
   double fall_time_s = 0;          ///< s; NaN when the run did not end by a fall or sim_error
   double fall_x_m = 0;             ///< hip x at the fall, m; NaN when none
   double sim_time_s = 0;           ///< s

@@ -56,8 +56,8 @@ struct Acc {
 }  // namespace
 
 std::string run_label(const std::string& foot, const std::string& variant) { return foot + "/" + variant; }
-bool is_fall(const RunRow& r) { return r.outcome == "fell" || r.outcome == "stalled"; }
-bool is_sim_error(const RunRow& r) { return r.outcome == "sim_error"; }
+bool is_fall(const RunRow& r) { return r.outcome == Outcome::fell || r.outcome == Outcome::stalled; }
+bool is_sim_error(const RunRow& r) { return r.outcome == Outcome::sim_error; }
 
 bool class_order(const std::string& a, const std::string& b) {
   bool aa = a == kAll, ba = b == kAll;

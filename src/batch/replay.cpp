@@ -73,7 +73,7 @@ int replay_run(const ReplayOptions& opt) {
   }
   if (!opt.svg_file.empty()) {
     std::string title = "terrain " + std::to_string(terrain.index) + " (" + terrain.terrain_class + "), foot " +
-                        opt.foot + ", variant " + var.name + ": " + ev.run.outcome;
+                        opt.foot + ", variant " + var.name + ": " + to_string(ev.run.outcome);
     write_file_atomic(opt.svg_file, strobe_svg(terrain, rr.trace, opt.strobe_ms / 1000.0, title));
   }
   std::fputs(runs_csv_header().c_str(), stdout);

@@ -17,9 +17,10 @@ namespace {
 std::string caption_of(const RunRow& r) {
   char name[32];
   std::snprintf(name, sizeof name, "T%04d", r.terrain);
+  const std::string outcome = to_string(r.outcome), cause = to_string(r.fall_cause);
   std::string c = std::string(name) + " (" + r.terrain_class + "), foot " + r.foot + ", variant " + r.variant + ": " +
-                  r.outcome;
-  if (!r.fall_cause.empty() && r.fall_cause != r.outcome) c += " (" + r.fall_cause + ")";
+                  outcome;
+  if (!cause.empty() && cause != outcome) c += " (" + cause + ")";
   if (std::isfinite(r.fall_time_s) && (is_fall(r) || is_sim_error(r))) {
     char b[64];
     std::snprintf(b, sizeof b, " at %.2f s, x %.2f m", r.fall_time_s, r.fall_x_m);

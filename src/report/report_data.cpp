@@ -169,7 +169,7 @@ ReportData read_report_data(const std::string& dir) {
     f.terrain_class = r.terrain_class;
     f.foot = r.foot;
     f.variant = r.variant;
-    f.cause = r.fall_cause;
+    f.cause = to_string(r.fall_cause);
     f.x_m = r.fall_x_m;
     f.slope_deg = ground_slope_at(t, r.fall_x_m) * 180.0 / kPi;
     f.mu_s = t.segments[static_cast<std::size_t>(segment_index_at(t, r.fall_x_m))].material.mu_s;

@@ -327,7 +327,7 @@ std::string health_table(const ReportData& d, const std::vector<Label>& labels) 
     for (const RunRow& r : d.runs)
       if (r.foot == l.foot && r.variant == l.variant && !is_sim_error(r)) stops += r.stop_stances;
     const PeakRange p = peak_range(d.runs, l);
-    std::string where = p.top ? terrain_name(p.top->terrain) + " " + p.top->terrain_class + " (" + p.top->outcome + ")"
+    std::string where = p.top ? terrain_name(p.top->terrain) + " " + p.top->terrain_class + " (" + to_string(p.top->outcome) + ")"
                               : "\xE2\x80\x93";
     o += "<tr><td>" + html_escape(l.text()) + "</td><td>" + std::to_string(s->runs - s->sim_errors) + "</td><td>" +
          std::to_string(s->hops) + "</td><td>" + std::to_string(stops) + "</td><td>" + pct(s->stop_stance_share) +
@@ -436,7 +436,7 @@ std::string return_maps_html(const ReportData& d) {
     if (r.stride_period > 0) cap += " (period " + std::to_string(r.stride_period) + ")";
     cap += "; " + std::to_string(L.size()) + " strides, CV " + fmt_sig(r.stride_cv, 2);
     if (std::isfinite(r.stride_lyapunov)) cap += ", \xCE\xBB " + fmt_sig(r.stride_lyapunov, 2) + "/stride";
-    cap += "; " + r.outcome;
+    cap += std::string("; ") + to_string(r.outcome);
     o += "<figure>" + c.str() + "<figcaption><span class=\"chip\" style=\"background:" + foot_colour(r.foot) +
          "\"></span>" + html_escape(cap) + "</figcaption></figure>\n";
   }

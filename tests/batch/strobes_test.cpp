@@ -49,7 +49,7 @@ TEST_CASE("batch: strobe pictures re-simulate a run of the batch's config", "[ba
   r.terrain_class = "hills";
   r.foot = "A";
   r.variant = "base";
-  r.outcome = "completed";
+  r.outcome = hop::Outcome::completed;
   r.fall_time_s = NAN;
   r.fall_x_m = NAN;
   r.sim_time_s = 3.0;

@@ -74,7 +74,7 @@ BENCHMARK(BM_ComparePairs10k)->Unit(benchmark::kMillisecond);
 
 static void BM_CompareBatches10k(benchmark::State& state) {
   std::vector<RunRow> base = many_runs(10000), cand = base;
-  for (std::size_t k = 0; k < cand.size(); k += 17) cand[k].outcome = "fell";
+  for (std::size_t k = 0; k < cand.size(); k += 17) cand[k].outcome = hop::Outcome::fell;
   for (auto _ : state) benchmark::DoNotOptimize(compare_batches(base, cand, 0.05, 0.02));
 }
 BENCHMARK(BM_CompareBatches10k)->Unit(benchmark::kMillisecond);

@@ -187,3 +187,20 @@ TEST_CASE("csv: sort orders", "[eval][csv]") {
   EventRow e1{1, "A", "base", 2.0, 0, 0, "slip", 0, ""}, e2{1, "A", "base", 10.0, 0, 0, "arm_touch", 0, ""};
   CHECK(event_order(e1, e2));
 }
+
+TEST_CASE("csv: outcomes and fall causes are enums that round-trip through their names", "[eval]") {
+  for (Outcome o : {Outcome::completed, Outcome::fell, Outcome::stalled, Outcome::sim_error}) {
+    Outcome back = Outcome::completed;
+    REQUIRE(parse_outcome(to_string(o), &back));
+    CHECK(back == o);
+  }
+  for (FallCause c : {FallCause::none, FallCause::body_contact, FallCause::tilt, FallCause::collapse,
+                      FallCause::stall, FallCause::sim_error}) {
+    FallCause back = FallCause::sim_error;
+    REQUIRE(parse_fall_cause(to_string(c), &back));
+    CHECK(back == c);
+  }
+  Outcome o = Outcome::fell;
+  CHECK_FALSE(parse_outcome("Fell", &o));
+  CHECK(o == Outcome::fell);  // unchanged on failure
+}

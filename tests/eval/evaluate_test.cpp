@@ -54,7 +54,7 @@ TEST_CASE("evaluate: a known stride sequence gives its lengths, periods and apex
   CHECK(std::isnan(ev.run.stride_cv));  // 5 strides < eval.stride_min_n
   CHECK(ev.run.slip_events == 0);
   CHECK(ev.events.empty());
-  CHECK(ev.run.outcome == "completed");
+  CHECK(ev.run.outcome == Outcome::completed);
   CHECK(std::isnan(ev.run.fall_time_s));
   CHECK(ev.run.max_friction_use == Approx(0.0));
 }
@@ -224,8 +224,8 @@ TEST_CASE("evaluate: a fall gives a fall event with its cause code", "[eval][eva
   rec.end.fall_x_m = 2.0;
   rec.end.sim_time_s = 2.1;
   RunEvaluation ev = evaluate_run(rec, t, EvalParams{});
-  CHECK(ev.run.outcome == "fell");
-  CHECK(ev.run.fall_cause == "tilt");
+  CHECK(ev.run.outcome == Outcome::fell);
+  CHECK(ev.run.fall_cause == FallCause::tilt);
   CHECK(ev.run.fall_time_s == 2.1);
   REQUIRE(count_type(ev, "fall") == 1);
   const EventRow* f = first_of(ev, "fall");

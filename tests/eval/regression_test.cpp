@@ -89,7 +89,7 @@ TEST_CASE("regression: class rows are diagnosis only", "[eval][regression]") {
   std::vector<RunRow> base = batch(0, 0), cand = base;
   int added = 0;
   for (RunRow& r : cand)
-    if (r.foot == "A" && r.terrain_class == "hills" && added < 10) r.outcome = "fell", ++added;
+    if (r.foot == "A" && r.terrain_class == "hills" && added < 10) r.outcome = Outcome::fell, ++added;
   RegressionReport rep = compare_batches(base, cand, 0.05, 0.15);
   CHECK(find(rep, "A", "hills").verdict == "regression");  // 0 -> 0.2 on hills
   CHECK(find(rep, "A", "all").verdict == "no_difference");  // 0 -> 0.1 < margin 0.15

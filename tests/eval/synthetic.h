@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -111,9 +112,12 @@ inline RunRow run_row(int terrain, const std::string& cls, const std::string& fo
   r.terrain_class = cls;
   r.foot = foot;
   r.variant = variant;
-  r.outcome = outcome;
-  r.fall_cause = outcome == "fell" ? "tilt" : outcome == "stalled" ? "stall" : outcome == "sim_error" ? "sim_error" : "";
-  bool ended = outcome != "completed";
+  if (!parse_outcome(outcome, &r.outcome)) throw std::invalid_argument("run_row: unknown outcome " + outcome);
+  r.fall_cause = r.outcome == Outcome::fell      ? FallCause::tilt
+                 : r.outcome == Outcome::stalled ? FallCause::stall
+                 : r.outcome == Outcome::sim_error ? FallCause::sim_error
+                                                   : FallCause::none;
+  bool ended = r.outcome != Outcome::completed;
   r.fall_time_s = ended ? 12.5 : NAN;
   r.fall_x_m = ended ? 7.25 : NAN;
   r.sim_time_s = ended ? 12.5 : 40.0;

@@ -70,7 +70,8 @@ inline std::vector<hop::RunRow> write_sample_batch(const std::string& dir, const
 
   std::vector<hop::RunRow> runs;
   std::vector<hop::StrideRow> strides;
-  static const char* kCauses[] = {"tilt", "body_contact", "collapse", "stall"};
+  static const hop::FallCause kCauses[] = {hop::FallCause::tilt, hop::FallCause::body_contact,
+                                           hop::FallCause::collapse, hop::FallCause::stall};
   int n_fall = 0;
   for (int i = 0; i < b.terrains; ++i)
     for (std::size_t f = 0; f < b.feet.size(); ++f)
@@ -116,8 +117,8 @@ inline std::vector<hop::RunRow> write_sample_batch(const std::string& dir, const
           sq += s.length_m * s.length_m;
         }
         double mean = sum / n, sd = std::sqrt(std::max(0.0, sq / n - mean * mean));
-        r.outcome = fell ? (n_fall % 4 == 3 ? "stalled" : "fell") : "completed";
-        r.fall_cause = fell ? kCauses[n_fall % 4] : "";
+        r.outcome = fell ? (n_fall % 4 == 3 ? hop::Outcome::stalled : hop::Outcome::fell) : hop::Outcome::completed;
+        r.fall_cause = fell ? kCauses[n_fall % 4] : hop::FallCause::none;
         r.fall_time_s = fell ? t : NAN;
         r.fall_x_m = fell ? pos : NAN;
         if (fell) ++n_fall;
