@@ -781,8 +781,8 @@ NOTES = {
     # of issue 15 (the findings read strictly on this model), not a guess written here.
     # hill-climb (stiff stance servo, dry clay)
     "hill-climb:hill.no_anti_slip_slips_and_falls":
-        "no_anti_slip falls more often over the whole run (see the figures: p just under 0.05 unadjusted), "
-        "but with the touchdown skids now counted apart it does not slip more per metre than anti_slip",
+        "no_anti_slip falls more often over the whole run, but not significantly (see the discordant "
+        "pairs), and with the touchdown skids now counted apart it does not slip more per metre than anti_slip",
     "hill-climb:hill.constraint_shortens_slope_strides":
         "reversed: on the same terrains the ascent strides are longer with the constraint than without it, "
         "although the constraint clips Tb in almost every ascent stance",

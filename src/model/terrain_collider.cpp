@@ -167,16 +167,26 @@ int collide_box_polyline(const Terrain& t, double cx, double cy, double angle, d
     double vx = b.x0, vy = b.y0;
     double lx = c * (vx - cx) + s * (vy - cy), ly = -s * (vx - cx) + c * (vy - cy);
     if (std::fabs(lx) >= hx || std::fabs(ly) >= hy) continue;
-    double ax, ay, bx, by;
+    double ax, ay;
     seg_normal(a, &ax, &ay);
-    seg_normal(b, &bx, &by);
     if (ax * (b.x1 - b.x0) + ay * (b.y1 - b.y0) > 0) continue;  // concave vertex: corners handle it
-    double nx = ax + bx, ny = ay + by, l = std::sqrt(nx * nx + ny * ny);
-    nx /= l; ny /= l;
-    double lowest = 1e300;  // support of the box against -n
-    for (int k = 0; k < 4; ++k) lowest = std::min(lowest, px[k] * nx + py[k] * ny);
-    double depth = vx * nx + vy * ny - lowest;
-    if (depth > 0) put(at(out, n++, skip), vx, vy, nx, ny, depth, i);
+    // the crest is inside the box: push the box out through its nearest face. (The box's support
+    // along the two segments' mean normal, used until Dec 2026, took the far corner of a long box
+    // resting across a step edge for a penetration: 33 mm in one step, a 15-body-weight spike.)
+    double dx = hx - std::fabs(lx), dy = hy - std::fabs(ly);
+    double nx, ny, depth;
+    if (dy <= dx) {
+      double side = ly < 0 ? 1.0 : -1.0;  // near the bottom face: the box moves along its +y
+      nx = -s * side;
+      ny = c * side;
+      depth = dy;
+    } else {
+      double side = lx < 0 ? 1.0 : -1.0;  // near the rear face: the box moves along its +x
+      nx = c * side;
+      ny = s * side;
+      depth = dx;
+    }
+    put(at(out, n++, skip), vx, vy, nx, ny, depth, i);
   }
   return n;
 }

@@ -189,6 +189,26 @@ TEST_CASE("sim: sphere and box colliders against a crest", "[sim][physics]") {
   CHECK(c[0].side1 == 1);
 }
 
+TEST_CASE("sim: a long box resting across a step edge is not pushed by its far corner", "[sim][physics]") {
+  // flat top to x = 0, then a 34 degree drop: a foot-A block lying on the top, its front end over
+  // the edge, 0.2 mm into the ground
+  Terrain t;
+  Segment top, drop;
+  top.x0 = -2; top.y0 = 0; top.x1 = 0; top.y1 = 0;
+  drop.x0 = 0; drop.y0 = 0; drop.x1 = 0.2; drop.y1 = -0.2 * std::tan(0.6);
+  t.segments = {top, drop};
+  dContactGeom c[8];
+  int n = collide_box_polyline(t, -0.05, 0.02 - 0.0002, 0.0, 0.1, 0.02, 8, c, sizeof(dContactGeom));
+  REQUIRE(n >= 1);
+  for (int i = 0; i < n; ++i) {
+    INFO("contact " << i << " at x " << c[i].pos[0]);
+    // every contact as deep as the block really is in the ground (the far-corner support along the
+    // edge's mean normal gave 44 mm)
+    CHECK(c[i].depth == Approx(0.0002).margin(1e-9));
+    CHECK(c[i].normal[1] == Approx(1.0));
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Friction near the threshold: a box resting flat on one inclined segment (model/contact.h has the
 // stick/slide rule). The box starts at rest at its static sink (m·g·cos θ shared by its two corner
