@@ -784,20 +784,21 @@ NOTES = {
         "no_anti_slip falls more often over the whole run, but not significantly (see the discordant "
         "pairs), and with the touchdown skids now counted apart it does not slip more per metre than anti_slip",
     "hill-climb:hill.constraint_shortens_slope_strides":
-        "reversed: on the same terrains the ascent strides are longer with the constraint than without it, "
-        "although the constraint clips Tb in almost every ascent stance",
+        "not reproduced: on the same terrains the ascent strides are not shorter with the constraint (the "
+        "difference's interval is at or above 0), although it clips Tb in almost every ascent stance",
     "hill-climb:hill.penalty_3d_costs_slope":
         "not reproduced on dry clay: on the terrains with the steepest ascents the 3D variant (K × 0.707) "
         "falls less often than anti_slip, not more",
     # hill-climb-default-gains (the control)
     "hill-climb-default-gains:hill.no_anti_slip_falls_on_climb":
-        "with the default (soft) stance servo the constraint changes few runs (discordant pairs equal)",
+        "with the default (soft) stance servo the constraint changes few runs (few discordant pairs, not "
+        "significant)",
     "hill-climb-default-gains:hill.no_anti_slip_slips_and_falls":
         "as above: with the soft servo the constraint changes few runs",
     "hill-climb-default-gains:hill.constraint_shortens_slope_strides":
         "the ascent strides with and without the constraint differ by less than their interval",
     "hill-climb-default-gains:hill.penalty_3d_costs_slope":
-        "the 3D variant falls no more often than anti_slip on the steepest terrains",
+        "the 3D variant falls about as often as anti_slip on the steepest terrains (not significantly different)",
     # hill-climb-wet
     "hill-climb-wet:hill.no_anti_slip_falls_on_climb":
         "on wet clay almost no run falls on a climb, with or without the constraint: the falls are elsewhere",
@@ -806,7 +807,8 @@ NOTES = {
     "hill-climb-wet:hill.constraint_shortens_slope_strides":
         "the ascent strides are the same with and without the constraint",
     "hill-climb-wet:hill.penalty_3d_costs_slope":
-        "the 3D variant falls less often than anti_slip on the steepest terrains, not more",
+        "the 3D variant falls a little more often than anti_slip on the steepest terrains, but not "
+        "significantly (see the discordant pairs)",
     # slippery
     "slippery:slippery.k008_chaotic":
         "not reproduced: every k008 run is aperiodic, but against shuffled and AR(2) surrogates only a "
@@ -820,7 +822,7 @@ NOTES = {
     "feet:feet.c_below_a":
         "reversed: C falls significantly more often than A (see the verdict)",
     "feet:feet.b_better_than_a":
-        "B does not fall significantly less often than A (see the verdict)",
+        "reversed: B falls significantly more often than A (see the verdict)",
     "feet:feet.a_wrong_angle_early":
         "not reproduced: over the first 10 ms of stance B's |error| is as large as A's",
     "feet:feet.a_slips_most":
@@ -828,12 +830,11 @@ NOTES = {
         "though A's slipping touchdowns do have the larger early ground-angle error",
     # feet-steep (20–28° hills)
     "feet-steep:feet.order_c_b_a":
-        "not reproduced: on 20–28° hills almost every run of every foot falls on the sized hopper at the "
-        "default speed (at desired_speed 0.7, 30 terrains: A 11, B 19, C 24 falls)",
+        "not reproduced: A < B < C; on 20–28° hills most runs of every foot fall on the sized hopper",
     "feet-steep:feet.c_below_a":
-        "reversed: C falls on every terrain, A on nearly every one",
+        "reversed: C falls significantly more often than A (see the verdict)",
     "feet-steep:feet.b_better_than_a":
-        "B falls on nearly every terrain, as A",
+        "reversed: B falls significantly more often than A (see the verdict)",
     "feet-steep:feet.a_slips_most":
         "not reproduced: C slips most per 100 hops",
     "feet-steep:feet.c_fixes_crest_error":

@@ -10,7 +10,10 @@ namespace hop {
 struct ControllerParams {
   double control_period_s = 0.05;  ///< s, locomotion controller period; commands held between ticks
   // the ten tuning parameters
-  double desired_speed = 1.0;      ///< m/s, desired forward speed
+  // 0.8 m/s: on the feet scenario's 14-23 deg hills (40 terrains) falls A/B/C 0/5/9 against 14/15/30
+  // at 1.0, and the median run's peak ground force 5.9-6.0 body weights against 6.6-8.7 (at 1.0 the
+  // hopper speeds up on descents and brakes onto the bumper)
+  double desired_speed = 0.8;      ///< m/s, desired forward speed
   // 0.3 m: on the feet scenario's 14-23 deg hills a lower hop stubs the foot on the rising slope
   // (30 terrains, falls A/B/C: 0.2 m 23/20/26, 0.3 m 9/6/17, 0.35 m 10/17/23)
   double hop_height_m = 0.3;       ///< m, commanded hop height: foot clearance at the apex under a vertical leg

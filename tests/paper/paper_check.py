@@ -50,7 +50,7 @@ EXPECTED = {
         "feet.c_below_a": False,
         "feet.b_better_than_a": False,
         "feet.b_progress_like_a": True,
-        "feet.a_wrong_angle_early": False,
+        "feet.a_wrong_angle_early": True,
         "feet.a_slips_most": False,
         "feet.b_error_at_crests": True,
         "feet.c_fixes_crest_error": True,
@@ -63,7 +63,7 @@ EXPECTED = {
         "feet.a_wrong_angle_early": True,
         "feet.a_slips_most": False,
         "feet.b_error_at_crests": True,
-        "feet.c_fixes_crest_error": False,
+        "feet.c_fixes_crest_error": True,
     },
 }
 
