@@ -166,6 +166,9 @@ const std::vector<Column<RunRow>>& run_cols() {
       int_col<R>("skid_events", &R::skid_events),
       int_col<R>("stop_stances", &R::stop_stances),
       opt_real_col<R>("peak_force_bw", 3, &R::peak_force_bw),
+      // difficulty and chaos coverage (issue 16)
+      opt_real_col<R>("difficulty", 4, &R::difficulty),
+      str_col<R>("chaos_note", &R::chaos_note, {}, true),
   };
   return c;
 }

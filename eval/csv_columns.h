@@ -108,6 +108,9 @@ Row parse(const std::vector<Column<Row>>& cols, const std::string& line, const s
       case Kind::OptReal: r.*(c.d) = parse_real_cell(cell, true, where, c.name); break;
       case Kind::Str: {
         if (cell.empty() && !c.may_be_empty) throw CsvError(where + ": column " + c.name + ": empty");
+        for (char ch : cell)
+          if (static_cast<unsigned char>(ch) < 0x20)
+            throw CsvError(where + ": column " + c.name + ": control character in '" + cell + "'");
         if (!c.choices.empty()) {
           bool ok = false;
           for (const std::string& ch : c.choices) ok = ok || ch == cell;

@@ -4,6 +4,7 @@
 // written as empty cells. Extra columns beyond the spec's key columns come last and are marked.
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include "eval/record.h"
@@ -39,6 +40,9 @@ struct RunRow {
   int skid_events = 0;             ///< touchdown skids (slip episodes that start before the leg is loaded)
   int stop_stances = 0;            ///< stances in which the leg reached the end of its travel
   double peak_force_bw = 0;        ///< peak ground normal force on the foot / the hopper's weight; NaN without a weight
+  // --- difficulty and chaos coverage (issue 16) ---
+  double difficulty = NAN;         ///< the terrain's difficulty in [0, 1] (terrains.csv); NaN when unknown
+  std::string chaos_note;          ///< why the chaos columns are empty ("" when they are computed)
 };
 
 /// strides.csv: one stride, from one touchdown to the next.

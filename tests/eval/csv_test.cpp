@@ -16,7 +16,7 @@ TEST_CASE("csv: headers are the spec's columns in order", "[eval][csv]") {
         "terrain,terrain_class,foot,variant,outcome,fall_cause,fall_time_s,fall_x_m,sim_time_s,distance_m,hops,"
         "slip_events,slip_distance_m,torque_limited_stances,arm_touches,max_friction_use,stride_mean_m,stride_cv,"
         "stride_return_slope,stride_period,stride_lyapunov,stride_sampen,chaotic,"
-        "skid_events,stop_stances,peak_force_bw\n");
+        "skid_events,stop_stances,peak_force_bw,difficulty,chaos_note\n");
   CHECK(strides_csv_header().rfind(
             "terrain,foot,variant,stride,t_touchdown_s,x_touchdown_m,slope_deg,ground_angle_error_deg,length_m,"
             "period_s,apex_m,slipped,torque_limited", 0) == 0);
@@ -36,9 +36,12 @@ TEST_CASE("csv: a run row with fixed precision and empty cells", "[eval][csv]") 
   r.distance_m = 31.123456;
   r.stride_return_slope = -0.00001;  // rounds to zero: no sign
   CHECK(format_csv(r) ==
-        "7,hills,C,base,completed,,,,40.0000,31.1235,40,2,0.01250,4,1,0.6100,0.5000,0.03000,0.0000,0,,,,30,1,3.625\n");
+        "7,hills,C,base,completed,,,,40.0000,31.1235,40,2,0.01250,4,1,0.6100,0.5000,0.03000,0.0000,0,,,,30,1,3.625,0.5000,\n");
   r.peak_force_bw = NAN;  // a record without the hopper's weight
-  CHECK(format_csv(r).substr(format_csv(r).size() - 7) == ",30,1,\n");
+  CHECK(format_csv(r).substr(format_csv(r).size() - 15) == ",30,1,,0.5000,\n");
+  r.difficulty = NAN;  // a terrain from a file
+  r.chaos_note = "too_few_strides";
+  CHECK(format_csv(r).substr(format_csv(r).size() - 24) == ",30,1,,,too_few_strides\n");
 }
 
 TEST_CASE("csv: round trips are identical", "[eval][csv]") {
@@ -51,7 +54,7 @@ TEST_CASE("csv: round trips are identical", "[eval][csv]") {
   r.stop_stances = 3;
   r.peak_force_bw = 4.56789;
   std::string line = format_csv(r);
-  CHECK(line.substr(line.size() - 12) == ",17,3,4.568\n");
+  CHECK(line.substr(line.size() - 20) == ",17,3,4.568,0.5000,\n");
   RunRow back = parse_run_row(line, "runs.csv:2");
   CHECK(back.skid_events == 17);
   CHECK(back.stop_stances == 3);
@@ -105,7 +108,7 @@ TEST_CASE("csv: strict parsing names where and which column", "[eval][csv]") {
     return std::string("no error");
   };
   CHECK(msg(good) == "no error");
-  CHECK(msg(good + ",1") == "out/runs.csv:5: expected 26 columns, found 27");
+  CHECK(msg(good + ",1") == "out/runs.csv:5: expected 28 columns, found 29");
   std::string bad_hops = good;
   bad_hops.replace(bad_hops.find(",40,2,"), 6, ",4x,2,");
   CHECK(msg(bad_hops) == "out/runs.csv:5: column hops: not an integer: '4x'");
@@ -121,7 +124,7 @@ TEST_CASE("csv: strict parsing names where and which column", "[eval][csv]") {
   std::string spaced = good;
   spaced.replace(spaced.find(",40.0000,"), 9, ", 40.0,");
   CHECK(msg(spaced).find("column sim_time_s") != std::string::npos);
-  CHECK(msg(good + "\r").find("column peak_force_bw") != std::string::npos);
+  CHECK(msg(good + "\r").find("column chaos_note") != std::string::npos);
   std::string bad_skids = good;
   bad_skids.replace(bad_skids.rfind(",30,1,"), 6, ",-x,1,");
   CHECK(msg(bad_skids) == "out/runs.csv:5: column skid_events: not an integer: '-x'");
@@ -160,14 +163,14 @@ TEST_CASE("csv: whole files check the header and line ends", "[eval][csv]") {
     std::ofstream f(path, std::ios::binary);
     f << runs_csv_header() << format_csv(rows[0]) << "1,hills\n";
   }
-  CHECK_THROWS_WITH(read_runs_csv(path), Catch::Contains("eval_csv_test_runs.csv:3: expected 26 columns"));
+  CHECK_THROWS_WITH(read_runs_csv(path), Catch::Contains("eval_csv_test_runs.csv:3: expected 28 columns"));
   {
     // runs.csv of a version before issue 14 (no skid_events, stop_stances, peak_force_bw): refused
     std::ofstream f(path, std::ios::binary);
     std::string old = runs_csv_header();
     old.erase(old.find(",skid_events"));
     std::string row = format_csv(rows[0]);
-    for (int k = 0; k < 3; ++k) row.erase(row.rfind(','));
+    for (int k = 0; k < 5; ++k) row.erase(row.rfind(','));
     f << old << "\n" << row << "\n";
   }
   CHECK_THROWS_WITH(read_runs_csv(path), Catch::Contains(":1: header differs"));

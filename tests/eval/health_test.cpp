@@ -143,13 +143,13 @@ TEST_CASE("health: peak ground force in body weights", "[eval][health]") {
   rec.samples[synth::at(rec, 1.46)].fn = NAN;  // a non-finite force is no peak
   RunEvaluation ev = evaluate_run(rec, t, EvalParams{});
   CHECK(ev.run.peak_force_bw == Approx(5.12).margin(1e-6));
-  CHECK(format_csv(ev.run).substr(format_csv(ev.run).rfind(',')) == ",5.120\n");
+  CHECK(format_csv(ev.run).find(",5.120,") != std::string::npos);
   // no weight in the record: an empty cell
   rec.weight_n = 0;
   RunEvaluation old = evaluate_run(rec, t, EvalParams{});
   CHECK(std::isnan(old.run.peak_force_bw));
   std::string line = format_csv(old.run);
-  CHECK(line.substr(line.size() - 2) == ",\n");
+  CHECK(line.substr(line.size() - 4) == ",,,\n");  // peak_force_bw, difficulty and chaos_note empty
   CHECK(std::isnan(parse_run_row(line, "runs.csv:2").peak_force_bw));
   // no samples at all
   RunRecord empty;

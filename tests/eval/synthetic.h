@@ -138,6 +138,7 @@ inline RunRow run_row(int terrain, const std::string& cls, const std::string& fo
   r.skid_events = 30;
   r.stop_stances = 1;
   r.peak_force_bw = 3.25 + 0.125 * (terrain % 4);
+  r.difficulty = 0.5;
   return r;
 }
 

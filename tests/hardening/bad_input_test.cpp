@@ -1,4 +1,4 @@
-// hardening_bad_input_test.cpp: the malformed-input table tests/data/bad/cases.tsv, run against
+// hardening_bad_input_test.cpp: the malformed-input tables tests/data/bad/cases*.tsv, run against
 // build/hopbench. Each row: expected exit status and the words its message must contain; for
 // exit 2 nothing may be written (the output directory stays as it was, nothing appears in the
 // working directory) and the message is short and clean (no abort, no uncaught exception).
@@ -34,16 +34,31 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
+/// every row of tests/data/bad/cases.tsv and of its siblings cases_*.tsv (one file per area)
 std::vector<Case> read_cases() {
-  std::ifstream in(kSrc + "/tests/data/bad/cases.tsv");
+  std::vector<std::string> files;
+  const std::string dir = kSrc + "/tests/data/bad";
+  if (DIR* d = opendir(dir.c_str())) {
+    while (dirent* e = readdir(d)) {
+      std::string n = e->d_name;
+      if (n.rfind("cases", 0) == 0 && n.size() > 4 && n.compare(n.size() - 4, 4, ".tsv") == 0)
+        files.push_back(dir + "/" + n);
+    }
+    closedir(d);
+  }
+  std::sort(files.begin(), files.end());
   std::vector<Case> cases;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> f = split(line, '\t');
-    if (f.size() == 4) f.emplace_back();  // no arguments
-    REQUIRE(f.size() == 5);
-    cases.push_back({f[0], f[1], f[3], f[4], std::stoi(f[2])});
+  for (const std::string& file : files) {
+    std::ifstream in(file);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      std::vector<std::string> f = split(line, '\t');
+      if (f.size() == 4) f.emplace_back();  // no arguments
+      INFO(file << ": " << line);
+      REQUIRE(f.size() == 5);
+      cases.push_back({f[0], f[1], f[3], f[4], std::stoi(f[2])});
+    }
   }
   return cases;
 }
