@@ -47,10 +47,9 @@ if [ "${STEP:-shard}" = "merge" ]; then
   exit "$status"
 fi
 
-# one shard; a requeued or restarted task finishes its missing runs
+# one shard; a requeued or restarted task finishes its missing runs (--resume starts the shard
+# when its folder is new or empty, and is refused, exit 2, while an earlier task still holds it)
 k=$SLURM_ARRAY_TASK_ID
 out="$TONIGHT/shard-$k"
-resume=()
-[ -f "$out/config.toml" ] && resume=(--resume)
 "$HOPBENCH" run "$CONFIG" --shard "$k/$SHARDS" --threads "${SLURM_CPUS_PER_TASK:-1}" \
-  --progress never --out "$out" "${resume[@]}"
+  --progress never --out "$out" --resume

@@ -10,12 +10,15 @@ Subcommand add_merge_command(CLI::App& app) {
   struct Args {
     std::vector<std::string> dirs;
     std::string out;
+    bool force = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* mrg = app.add_subcommand("merge", "merge shard directories into the unsharded batch's files");
   mrg->add_option("SHARD_DIR", a->dirs, "shard directories")->required();
   mrg->add_option("--out", a->out, "output directory")->required();
-  return {mrg, [a] { return merge_batches(a->dirs, a->out); }};
+  mrg->add_flag("--force", a->force,
+                "replace a batch in --out (only its own files; a merge's own unfinished output is replaced anyway)");
+  return {mrg, [a] { return merge_batches(a->dirs, a->out, a->force); }};
 }
 
 }  // namespace hop

@@ -1,13 +1,24 @@
 // merge.cpp: `hopbench merge` — shard directories into one with the bytes of the unsharded batch.
+//
+// Nothing is written until every shard has been checked: its manifest (same config, terrain set and
+// split, complete), its config.toml (the config its manifest names), and its CSVs — runs.csv holds
+// exactly the shard's runs in (terrain, foot, variant) order and parses, strides.csv and events.csv
+// hold only rows of those runs in order, and each file has the hash its manifest recorded when the
+// shard finished. The merge then writes its journal's head first (so a killed merge is recognised
+// and redone by the next one), the files, the manifest and the report, and removes the journal.
 #include <fstream>
 #include <map>
+#include <memory>
 #include <tuple>
+
+#include <sys/stat.h>
 
 #include <nlohmann/json.hpp>
 
 #include "batch/batch.h"
 #include "batch/batch_files.h"
 #include "batch/output.h"
+#include "eval/csv.h"
 
 namespace hop {
 
@@ -37,11 +48,9 @@ LineKey line_key(const std::string& line, int foot_col, const std::map<std::stri
     pos = c + 1;
   }
   LineKey k;
-  try {
-    k.terrain = std::stoi(f[0]);
-  } catch (...) {
-    throw UsageError(where + ": column 'terrain' is not a number");
-  }
+  if (f[0].empty() || f[0].size() > 9 || f[0].find_first_not_of("0123456789") != std::string::npos)
+    throw UsageError(where + ": column 'terrain' is not a number: '" + f[0] + "'");
+  k.terrain = std::stoi(f[0]);
   k.foot = f[static_cast<std::size_t>(foot_col)];
   auto it = variant_index.find(f[static_cast<std::size_t>(foot_col + 1)]);
   if (it == variant_index.end()) throw UsageError(where + ": unknown variant '" + f[static_cast<std::size_t>(foot_col + 1)] + "'");
@@ -49,9 +58,98 @@ LineKey line_key(const std::string& line, int foot_col, const std::map<std::stri
   return k;
 }
 
-// k-way merge of one CSV file over shards whose rows are sorted by (terrain, foot, variant)
-void merge_csv(const std::vector<std::string>& dirs, const std::string& name, int foot_col,
-               const std::map<std::string, int>& variant_index, const std::string& out_dir) {
+/// What the merge knows of the batch: its plan and the run index of a row's key.
+struct BatchKeys {
+  const BatchPlan& plan;
+  std::map<std::string, int> variant_index;
+  explicit BatchKeys(const BatchPlan& p) : plan(p) {
+    for (std::size_t v = 0; v < p.variant_configs.size(); ++v)
+      variant_index[p.variant_configs[v].variants.front().name] = static_cast<int>(v);
+  }
+  /// run index of a key, -1 when the batch has no such run
+  std::int64_t run_of(const LineKey& k) const {
+    int foot = -1;
+    for (std::size_t f = 0; f < plan.feet.size(); ++f)
+      if (plan.feet[f] == k.foot) foot = static_cast<int>(f);
+    if (foot < 0 || k.terrain < 0 || k.terrain >= plan.terrain_count) return -1;
+    const std::int64_t nf = static_cast<std::int64_t>(plan.feet.size());
+    const std::int64_t nv = static_cast<std::int64_t>(plan.variant_configs.size());
+    return (static_cast<std::int64_t>(k.terrain) * nf + foot) * nv + k.variant;
+  }
+  std::string describe(const LineKey& k) const {
+    return "terrain " + std::to_string(k.terrain) + ", foot " + k.foot + ", variant " +
+           plan.variant_configs[static_cast<std::size_t>(k.variant)].variants.front().name;
+  }
+  std::string describe(std::int64_t run) const {
+    BatchPlan::RunId id = plan.decode(run);
+    return describe(LineKey{id.terrain, plan.feet[static_cast<std::size_t>(id.foot)], id.variant});
+  }
+};
+
+/// The rows of one CSV of a shard: only runs of the shard, in order; for runs.csv each run exactly
+/// once. Throws UsageError naming the file and line.
+void check_shard_rows(const std::string& path, const std::string& header, int foot_col, bool one_per_run,
+                      const Shard& shard, const BatchKeys& keys) {
+  std::ifstream in(path);
+  if (!in) throw UsageError("merge: " + path + ": missing");
+  std::string line;
+  if (!std::getline(in, line) || line + "\n" != header)
+    throw UsageError("merge: " + path + ":1: header differs from '" + header.substr(0, header.size() - 1) + "'");
+  std::vector<std::int64_t> expected;
+  for (std::int64_t r = 0; r < keys.plan.run_count(); ++r)
+    if (shard.contains(r)) expected.push_back(r);
+  std::size_t next = 0;  // runs.csv: the index in `expected` of the row to come
+  std::int64_t last = -1;
+  long n = 1;
+  const std::string of_shard = "shard " + shard.str();
+  while (std::getline(in, line)) {
+    ++n;
+    const std::string where = "merge: " + path + ":" + std::to_string(n);
+    const LineKey k = line_key(line, foot_col, keys.variant_index, where);
+    const std::int64_t r = keys.run_of(k);
+    if (r < 0 || !shard.contains(r))
+      throw UsageError(where + ": a row of " + keys.describe(k) + ", which is not a run of " + of_shard +
+                       " (a file of another shard?)");
+    if (r < last || (one_per_run && r == last))
+      throw UsageError(where + ": the row of " + keys.describe(k) + " is out of order or repeated");
+    if (one_per_run) {
+      if (r != expected[next])
+        throw UsageError("merge: " + path + ": the row of " + keys.describe(expected[next]) + " is missing (before line " +
+                         std::to_string(n) + ")");
+      ++next;
+    }
+    last = r;
+  }
+  if (one_per_run && next < expected.size())
+    throw UsageError("merge: " + path + ": " + std::to_string(next) + " rows, " + of_shard + " has " +
+                     std::to_string(expected.size()) + " runs: the row of " + keys.describe(expected[next]) +
+                     " is missing");
+}
+
+/// One shard's CSVs, before anything is written.
+void check_shard(const std::string& dir, const Shard& shard, const nlohmann::json& manifest, const BatchKeys& keys) {
+  try {
+    (void)read_runs_csv(dir + "/runs.csv");  // every cell parses: the summaries are computed from it
+  } catch (const CsvError& e) {
+    throw UsageError(std::string("merge: ") + e.what());
+  }
+  check_shard_rows(dir + "/runs.csv", runs_csv_header(), 2, true, shard, keys);
+  check_shard_rows(dir + "/strides.csv", strides_csv_header(), 1, false, shard, keys);
+  check_shard_rows(dir + "/events.csv", events_csv_header(), 1, false, shard, keys);
+  // the bytes it finished with (manifests of hopbench before December 2026 have no "files")
+  if (manifest.contains("files") && manifest["files"].is_object())
+    for (const auto& [name, want] : manifest["files"].items()) {
+      const std::string path = dir + "/" + name;
+      if (!want.is_string() || fnv1a_hex(read_file(path)) != want.get<std::string>())
+        throw UsageError("merge: " + path + " has changed since " + dir +
+                         " finished (its hash is not the one in its manifest.json)");
+    }
+}
+
+// k-way merge of one CSV file over shards whose rows are sorted by (terrain, foot, variant);
+// returns the FNV-1a of the file written
+std::string merge_csv(const std::vector<std::string>& dirs, const std::string& name, int foot_col,
+                      const std::map<std::string, int>& variant_index, const std::string& out_dir) {
   struct Source {
     std::ifstream in;
     std::string path, line;
@@ -93,20 +191,41 @@ void merge_csv(const std::vector<std::string>& dirs, const std::string& name, in
       advance(*best);
     }
   }
+  std::string h = out.hash_hex();
   out.commit();
+  return h;
 }
 
 void copy_file(const std::string& from, const std::string& to) { write_file_atomic(to, read_file(from)); }
 
+bool same_folder(const std::string& a, const std::string& b) {
+  struct stat x {}, y {};
+  return stat(a.c_str(), &x) == 0 && stat(b.c_str(), &y) == 0 && x.st_dev == y.st_dev && x.st_ino == y.st_ino;
+}
+
 }  // namespace
 
-int merge_batches(const std::vector<std::string>& dirs, const std::string& out_dir) {
+int merge_batches(const std::vector<std::string>& dirs, const std::string& out_dir, bool force) {
+  if (out_dir.empty()) throw UsageError("--out: empty path (give a folder)");
   if (dirs.empty()) throw UsageError("merge: no shard directories given");
+  for (const std::string& d : dirs)
+    if (same_folder(d, out_dir)) throw UsageError("merge: --out " + out_dir + " is one of the shards (" + d + ")");
+  // the shards are held (shared) while they are read: none is resumed or re-reported meanwhile
+  std::vector<std::unique_ptr<DirLock>> shard_locks;
+  for (const std::string& d : dirs)
+    if (is_directory(d)) {
+      try {
+        shard_locks.push_back(std::make_unique<DirLock>(d, DirLock::Mode::shared));
+      } catch (const RuntimeFailure& e) {
+        throw UsageError(std::string("merge: ") + e.what());
+      }
+    }
   std::vector<nlohmann::json> ms;
   for (const std::string& d : dirs) ms.push_back(read_manifest(d));
   const std::string hash = ms[0]["config_hash"], thash = ms[0]["terrain_set_hash"];
   int n = -1;
   std::map<int, std::string> seen;
+  std::vector<Shard> shards;
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     const auto& m = ms[i];
     if (m["config_hash"] != hash)
@@ -122,7 +241,9 @@ int merge_batches(const std::vector<std::string>& dirs, const std::string& out_d
       throw UsageError("merge: shard " + s.str() + " given twice (" + seen[s.index] + " and " + dirs[i] + ")");
     seen[s.index] = dirs[i];
     if (!m["complete"].get<bool>())
-      throw UsageError("merge: " + dirs[i] + " (shard " + s.str() + ") is incomplete; finish it with --resume");
+      throw UsageError("merge: " + dirs[i] + " (shard " + s.str() + ") is incomplete; finish it with 'hopbench run " +
+                       dirs[i] + "/config.toml --out " + dirs[i] + " --resume --shard " + s.str() + "'");
+    shards.push_back(s);
   }
   std::string missing;
   for (int k = 1; k <= n; ++k)
@@ -130,39 +251,57 @@ int merge_batches(const std::vector<std::string>& dirs, const std::string& out_d
   if (!missing.empty()) throw UsageError("merge: shard(s) missing: " + missing);
 
   Config cfg = load_dir_config(dirs[0]);
-  std::map<std::string, int> variant_index;
-  for (std::size_t v = 0; v < cfg.variants.size(); ++v) variant_index[cfg.variants[v].name] = static_cast<int>(v);
-  prepare_output_dir(out_dir, OutDirMode::fresh);
-  copy_file(dirs[0] + "/config.toml", out_dir + "/config.toml");
-  copy_file(dirs[0] + "/terrains.csv", out_dir + "/terrains.csv");
+  for (std::size_t i = 0; i < dirs.size(); ++i)
+    if (config_hash(i == 0 ? cfg : load_dir_config(dirs[i])) != hash)
+      throw UsageError("merge: " + dirs[i] + "/config.toml is not the config its manifest.json names (config_hash " +
+                       hash + "): edited since the shard ran?");
   BatchPlan plan = make_plan(cfg);
-  write_terrains(plan, out_dir, true);
-  merge_csv(dirs, "strides.csv", 1, variant_index, out_dir);
-  merge_csv(dirs, "events.csv", 1, variant_index, out_dir);
-  merge_csv(dirs, "runs.csv", 2, variant_index, out_dir);
-  write_summaries(out_dir, cfg.eval.alpha);
+  const BatchKeys keys(plan);
+  for (std::size_t i = 0; i < dirs.size(); ++i) check_shard(dirs[i], shards[i], ms[i], keys);
 
-  nlohmann::ordered_json m = manifest_head(cfg, hash, thash, nullptr, "1/1");
-  double wall = 0, cpu = 0, simulated = 0;
-  long long steps = 0;
-  for (const auto& sm : ms) {
-    wall += sm.value("wall_seconds", 0.0);
-    cpu += sm.value("cpu_seconds", 0.0);
-    simulated += sm.value("simulated_seconds", 0.0);
-    steps += sm.value("physics_steps", 0LL);
+  // every shard checked: now the output folder (refused when not empty, unless --force or a
+  // merge's own unfinished output)
+  OutputDir out(out_dir, force ? OutDirMode::force : OutDirMode::fresh, "merge");
+  out.writing();
+  try {
+    Journal::create(out_dir + "/journal.log", "merge", hash, "1/1");
+    copy_file(dirs[0] + "/config.toml", out_dir + "/config.toml");
+    copy_file(dirs[0] + "/terrains.csv", out_dir + "/terrains.csv");
+    write_terrains(plan, out_dir, true);
+    nlohmann::ordered_json files;
+    files["runs.csv"] = merge_csv(dirs, "runs.csv", 2, keys.variant_index, out_dir);
+    files["strides.csv"] = merge_csv(dirs, "strides.csv", 1, keys.variant_index, out_dir);
+    files["events.csv"] = merge_csv(dirs, "events.csv", 1, keys.variant_index, out_dir);
+    write_summaries(out_dir, cfg.eval.alpha);
+
+    nlohmann::ordered_json m = manifest_head(cfg, hash, thash, nullptr, "1/1");
+    double wall = 0, cpu = 0, simulated = 0;
+    long long steps = 0;
+    for (const auto& sm : ms) {
+      wall += sm.value("wall_seconds", 0.0);
+      cpu += sm.value("cpu_seconds", 0.0);
+      simulated += sm.value("simulated_seconds", 0.0);
+      steps += sm.value("physics_steps", 0LL);
+    }
+    m["start_time"] = ms[0].value("start_time", std::string());
+    m["end_time"] = ms[0].value("end_time", std::string());
+    m["wall_seconds"] = wall;  // summed over shards
+    m["cpu_seconds"] = cpu;
+    m["simulated_seconds"] = simulated;
+    m["physics_steps"] = steps;
+    m["steps_per_second"] = wall > 0 ? static_cast<double>(steps) / wall : 0.0;
+    m["runs_total"] = plan.run_count();
+    m["complete"] = true;
+    m["merged_from"] = dirs;
+    m["files"] = files;
+    write_file_atomic(out_dir + "/manifest.json", m.dump(2) + "\n");
+    write_report(out_dir);
+    // last: until here a killed merge is recognised as this command's own unfinished output
+    std::remove((out_dir + "/journal.log").c_str());
+  } catch (...) {
+    out.discard();  // an I/O failure leaves no half-written merge behind
+    throw;
   }
-  m["start_time"] = ms[0].value("start_time", std::string());
-  m["end_time"] = ms[0].value("end_time", std::string());
-  m["wall_seconds"] = wall;  // summed over shards
-  m["cpu_seconds"] = cpu;
-  m["simulated_seconds"] = simulated;
-  m["physics_steps"] = steps;
-  m["steps_per_second"] = wall > 0 ? static_cast<double>(steps) / wall : 0.0;
-  m["runs_total"] = plan.run_count();
-  m["complete"] = true;
-  m["merged_from"] = dirs;
-  write_file_atomic(out_dir + "/manifest.json", m.dump(2) + "\n");
-  write_report(out_dir);
   std::fprintf(stderr, "hopbench: merged %zu shards -> %s\n", dirs.size(), out_dir.c_str());
   return 0;
 }

@@ -1,6 +1,8 @@
-// out_dir.cpp: the output-directory rules (fresh, --resume, --force).
+// out_dir.cpp: the output-directory rules (fresh, --resume, --force), the folder's lock, and the
+// exact names a batch writes (the only files --force removes).
 #include "batch/output.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 
@@ -13,80 +15,240 @@ namespace hop {
 
 namespace {
 
-// the files and folders a batch writes; --force removes these and nothing else
+// the files a batch writes at the top of its folder
 const char* const kOwnedNames[] = {"config.toml", "manifest.json", "terrains.csv", "runs.csv",
                                    "strides.csv", "events.csv", "summary.csv", "comparisons.csv",
+                                   "boundaries.csv", "boundary_comparisons.csv",
                                    "report.html", "journal.log"};
+constexpr const char* kWriteProbe = ".hopbench-write-test";
 
-void remove_tree(const std::string& path) {
-  struct stat st;
-  if (lstat(path.c_str(), &st) != 0) return;
-  if (S_ISDIR(st.st_mode)) {
-    if (DIR* d = opendir(path.c_str())) {
-      while (dirent* e = readdir(d)) {
-        std::string n = e->d_name;
-        if (n != "." && n != "..") remove_tree(path + "/" + n);
-      }
-      closedir(d);
-    }
-    if (rmdir(path.c_str()) != 0) throw RuntimeFailure(path + ": cannot remove: " + errno_text());
-  } else if (unlink(path.c_str()) != 0) {
-    throw RuntimeFailure(path + ": cannot remove: " + errno_text());
-  }
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// a name hopbench itself writes in an output directory (also the temporary ones of a killed run)
-bool owned_name(const std::string& n) {
-  if (n == "terrains" || n == ".hopbench-write-test") return true;
+bool owned_file(const std::string& n) {
   for (const char* o : kOwnedNames)
-    if (n == o || n == std::string(o) + ".tmp") return true;
+    if (n == o) return true;
   return false;
+}
+
+bool owned_tmp(const std::string& n) { return ends_with(n, ".tmp") && owned_file(n.substr(0, n.size() - 4)); }
+
+// what a run killed in its first moment leaves (before its journal exists): no result in it
+bool scratch_name(const std::string& n) { return n == DirLock::kFileName || n == kWriteProbe || owned_tmp(n); }
+
+// a name hopbench writes at the top of a batch folder (terrains/ aside)
+bool owned_top_name(const std::string& n) { return owned_file(n) || scratch_name(n); }
+
+// a terrain file hopbench writes in terrains/: T<digits>.csv, .obstacles.csv, .svg, or their .tmp
+bool owned_terrain_name(std::string n) {
+  if (ends_with(n, ".tmp")) n.resize(n.size() - 4);
+  std::string stem;
+  for (const char* ext : {".obstacles.csv", ".csv", ".svg"})
+    if (ends_with(n, ext)) {
+      stem = n.substr(0, n.size() - std::string(ext).size());
+      break;
+    }
+  return stem.size() >= 5 && stem[0] == 'T' && stem.find_first_not_of("0123456789", 1) == std::string::npos;
+}
+
+std::vector<std::string> entries(const std::string& dir) {
+  std::vector<std::string> out;
+  if (DIR* d = opendir(dir.c_str())) {
+    while (dirent* e = readdir(d)) {
+      std::string n = e->d_name;
+      if (n != "." && n != "..") out.push_back(n);
+    }
+    closedir(d);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// manifest.json of a batch: valid JSON with the keys every batch's manifest has
+bool read_batch_manifest(const std::string& path, nlohmann::json& m) {
+  if (path_kind(path) != PathKind::regular) return false;
+  try {
+    m = nlohmann::json::parse(read_file_nofollow(path), nullptr, false);
+  } catch (const RuntimeFailure&) {
+    return false;
+  }
+  return !m.is_discarded() && m.is_object() && m.contains("config_hash") && m["config_hash"].is_string() &&
+         m.contains("terrain_set_hash") && m["terrain_set_hash"].is_string() && m.contains("shard") &&
+         m["shard"].is_string() && m.contains("complete") && m["complete"].is_boolean();
+}
+
+// inside a batch, hopbench's own names must be what it writes there: never a link, never a device
+void check_own_name(const std::string& path, PathKind want) {
+  PathKind k = path_kind(path);
+  if (k == PathKind::missing || k == want) return;
+  if (k == PathKind::symlink)
+    throw UsageError(path + ": is a symbolic link; hopbench never follows links inside its output folder "
+                            "(remove it)");
+  throw UsageError(path + ": is " + path_kind_name(k) + ", not " + path_kind_name(want) +
+                   " as hopbench writes it there (remove it)");
+}
+
+void unlink_regular(const std::string& path) {
+  if (path_kind(path) != PathKind::regular) return;
+  if (::unlink(path.c_str()) != 0 && errno != ENOENT) throw RuntimeFailure(path + ": cannot remove: " + errno_text());
+}
+
+std::string advice(const std::string& command) {
+  if (command == "run") return "use --resume to finish its missing runs, or --force to replace it";
+  if (command == "merge") return "use --force to replace it";
+  return "give a new or empty folder";
+}
+
+// the refusals that depend on what the folder holds
+void check_contents(const std::string& dir, const FolderContents& c, OutDirMode mode, const std::string& command) {
+  using S = FolderContents::State;
+  if (c.state == S::absent || c.state == S::empty) return;
+  if (c.state == S::foreign) {
+    const std::string what = "'" + c.foreign_entry + "'";
+    if (mode == OutDirMode::resume)
+      throw UsageError("--out " + dir + ": --resume: no batch here (it holds " + what +
+                       ", and no journal.log or manifest.json of a hopbench batch); nothing changed");
+    if (mode == OutDirMode::force)
+      throw UsageError("--out " + dir + ": --force: not a hopbench batch (it holds " + what +
+                       "); --force replaces only a batch's own files, refusing");
+    throw UsageError("--out " + dir + ": directory is not empty and not a hopbench batch (it holds " + what +
+                     "); give a new or empty folder");
+  }
+  // a batch
+  if (mode == OutDirMode::fresh && !(command == "merge" && c.journal.kind == "merge"))
+    throw UsageError("--out " + dir + ": directory is not empty: it holds a hopbench batch (" + advice(command) + ")");
+}
+
+// the folders make_dirs(dir) is about to create, deepest first
+std::vector<std::string> missing_dirs(const std::string& dir) {
+  std::vector<std::string> out;
+  std::string d = dir;
+  while (!d.empty() && d != "/" && d != "." && path_kind(d) == PathKind::missing) {
+    out.push_back(d);
+    std::size_t slash = d.find_last_of('/');
+    if (slash == std::string::npos) break;
+    d = d.substr(0, slash);
+    while (d.size() > 1 && d.back() == '/') d.pop_back();
+  }
+  return out;
 }
 
 }  // namespace
 
-bool prepare_output_dir(const std::string& dir, OutDirMode mode) {
-  if (file_exists(dir) && !is_directory(dir))
-    throw UsageError("--out " + dir + ": exists and is not a directory");
-  bool non_empty = false, foreign = false;
-  if (DIR* d = opendir(dir.c_str())) {
-    while (dirent* e = readdir(d)) {
-      std::string n = e->d_name;
-      if (n == "." || n == "..") continue;
-      non_empty = true;
-      if (!owned_name(n)) foreign = true;
-    }
-    closedir(d);
-  } else if (file_exists(dir)) {
-    throw UsageError("--out " + dir + ": cannot open directory: " + errno_text());
+FolderContents inspect_output_dir(const std::string& dir) {
+  FolderContents c;
+  struct stat st;
+  if (stat(dir.c_str(), &st) != 0) {
+    const int e = errno;
+    if (path_kind(dir) == PathKind::symlink)
+      throw UsageError("--out " + dir + ": a symbolic link to a missing folder; refusing to create it");
+    if (e == ENOENT || e == ENOTDIR) return c;  // absent (under a file: creating it says so)
+    errno = e;
+    throw UsageError("--out " + dir + ": " + errno_text());
   }
-  if (non_empty && mode == OutDirMode::fresh)
-    throw UsageError("--out " + dir + ": directory is not empty (use --resume to finish its missing "
-                     "runs, or --force to overwrite it)");
-  // a batch killed before its config.toml was written left only hopbench's own files: resumable
-  if (non_empty && mode == OutDirMode::resume && !file_exists(dir + "/config.toml") && foreign)
-    throw UsageError("--out " + dir + ": --resume: no batch here (config.toml missing)");
+  if (!S_ISDIR(st.st_mode)) throw UsageError("--out " + dir + ": exists and is not a directory");
+  DIR* d = opendir(dir.c_str());
+  if (!d) throw UsageError("--out " + dir + ": cannot open directory: " + errno_text());
+  closedir(d);
+  const std::vector<std::string> names = entries(dir);
+  if (names.empty()) {
+    c.state = FolderContents::State::empty;
+    return c;
+  }
+  if (path_kind(dir + "/journal.log") == PathKind::regular) c.journal = read_journal_head(dir + "/journal.log");
+  c.has_manifest = read_batch_manifest(dir + "/manifest.json", c.manifest);
+  if (c.journal.version == 0 && !c.has_manifest) {
+    c.state = FolderContents::State::empty;
+    for (const std::string& n : names)
+      if (!scratch_name(n) || path_kind(dir + "/" + n) != PathKind::regular) {
+        c.state = FolderContents::State::foreign;
+        c.foreign_entry = n;
+        break;
+      }
+    return c;
+  }
+  c.state = FolderContents::State::batch;
+  for (const std::string& n : names) {
+    if (n == "terrains") check_own_name(dir + "/" + n, PathKind::directory);
+    else if (owned_top_name(n)) check_own_name(dir + "/" + n, PathKind::regular);
+  }
+  if (path_kind(dir + "/terrains") == PathKind::directory)
+    for (const std::string& n : entries(dir + "/terrains"))
+      if (owned_terrain_name(n)) check_own_name(dir + "/terrains/" + n, PathKind::regular);
+  return c;
+}
+
+void remove_batch_files(const std::string& dir) {
+  for (const char* n : kOwnedNames) {
+    unlink_regular(dir + "/" + n);
+    unlink_regular(dir + "/" + n + ".tmp");
+  }
+  unlink_regular(dir + "/" + kWriteProbe);
+  const std::string terrains = dir + "/terrains";
+  if (path_kind(terrains) != PathKind::directory) return;
+  for (const std::string& n : entries(terrains))
+    if (owned_terrain_name(n)) unlink_regular(terrains + "/" + n);
+  ::rmdir(terrains.c_str());  // only when empty: a user's file in it keeps it
+}
+
+OutputDir::OutputDir(const std::string& dir, OutDirMode mode, const std::string& command) : dir_(dir) {
+  if (dir.empty()) throw UsageError("--out: empty path (give a folder)");
+  // first without writing anything: refuse what must be refused before the folder is touched
+  found_ = inspect_output_dir(dir);
+  check_contents(dir, found_, mode, command);
+  std::vector<std::string> to_create = missing_dirs(dir);
   try {
     make_dirs(dir);
   } catch (const RuntimeFailure& e) {
+    for (const std::string& d : to_create) ::rmdir(d.c_str());
     throw UsageError(std::string("--out: ") + e.what());  // an unusable --out is bad input
   }
-  if (non_empty && mode == OutDirMode::force) {
-    for (const char* n : kOwnedNames) remove_tree(dir + "/" + n);
-    remove_tree(dir + "/terrains");
-  }
+  created_dirs_ = to_create;
   try {
-    make_dirs(dir);
-  } catch (const RuntimeFailure& e) {
-    throw UsageError(std::string("--out ") + e.what());  // found before anything is written: exit 2
+    try {
+      lock_ = std::make_unique<DirLock>(dir);
+    } catch (const RuntimeFailure& e) {
+      throw UsageError("--out " + dir + ": not writable (" + e.what() + ")");
+    }
+    // again under the lock: what another process may have done meanwhile counts
+    found_ = inspect_output_dir(dir);
+    check_contents(dir, found_, mode, command);
+    // writable? (fail now, before any run, rather than after an hour)
+    const std::string probe = dir + "/" + kWriteProbe;
+    unlink_regular(probe);
+    int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (fd < 0) throw UsageError("--out " + dir + ": not writable: " + errno_text());
+    ::close(fd);
+    ::unlink(probe.c_str());
+  } catch (...) {
+    lock_.reset();
+    for (const std::string& d : created_dirs_) ::rmdir(d.c_str());
+    throw;
   }
-  // writable? (fail now, before any run, rather than after an hour)
-  std::string probe = dir + "/.hopbench-write-test";
-  int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
-  if (fd < 0) throw UsageError("--out " + dir + ": not writable: " + errno_text());
-  ::close(fd);
-  ::unlink(probe.c_str());
-  return non_empty && mode == OutDirMode::resume;
+  const bool own_merge = command == "merge" && found_.journal.kind == "merge";
+  if (found_.state == FolderContents::State::batch && (mode == OutDirMode::force || own_merge)) {
+    writing();
+    remove_batch_files(dir);
+    found_ = FolderContents();
+    found_.state = FolderContents::State::empty;
+  }
+}
+
+void OutputDir::writing() {
+  writing_ = true;
+  if (lock_) lock_->remove_on_release(true);
+}
+
+void OutputDir::discard() {
+  remove_batch_files(dir_);
+  discarded_ = true;
+}
+
+OutputDir::~OutputDir() {
+  lock_.reset();  // removes the lock file when this command wrote here or created it
+  if (!writing_ || discarded_)
+    for (const std::string& d : created_dirs_) ::rmdir(d.c_str());  // only when empty
 }
 
 }  // namespace hop

@@ -134,7 +134,10 @@ TEST_CASE("hardening: SIGTERM and SIGINT stop cleanly and the batch resumes", "[
       bool ended = false;
       for (int i = 0; i < 2000 && !ended; ++i) {
         struct stat st {};
-        if (stat((dir + "/journal.log").c_str(), &st) == 0 && st.st_size > 0) break;
+        // a finished run's record (the journal's head is there from the start)
+        if (stat((dir + "/journal.log").c_str(), &st) == 0 &&
+            read_text(dir + "/journal.log").find("\n@run ") != std::string::npos)
+          break;
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
         ended = has_ended(pid, code);
       }
