@@ -2,8 +2,11 @@
 // strict parsing.
 #include "csv.h"
 
+#include <sys/stat.h>
+
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <tuple>
@@ -78,6 +81,61 @@ double parse_real_cell(const std::string& cell, bool optional, const std::string
                            column);
 }
 
+void check_cell_range(double v, double lo, double hi, const std::string& cell, const std::string& where,
+                      const char* column) {
+  if (v >= lo && v <= hi) return;
+  auto g = [](double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.10g", x);
+    return std::string(b);
+  };
+  std::string range = lo > -kCellMagnitudeMax && hi < kCellMagnitudeMax ? "[" + g(lo) + ", " + g(hi) + "]"
+                      : lo > -kCellMagnitudeMax                         ? "(at least " + g(lo) + ")"
+                      : hi < kCellMagnitudeMax                          ? "(at most " + g(hi) + ")"
+                                                                        : "(magnitude at most " + g(hi) + ")";
+  throw CsvError(where + ": column " + column + ": " + cell + " is out of range " + range);
+}
+
+namespace {
+
+[[noreturn]] void row_error(const std::string& where, const char* column, const std::string& what) {
+  throw CsvError(where + ": column " + column + ": " + what);
+}
+
+std::string cell4(double v) {
+  std::string s;
+  append_real(s, v, 4, true, "value");
+  return s;
+}
+
+}  // namespace
+
+void check_row(const RunRow& r, const std::string& where) {
+  // the fall cause that goes with each outcome
+  const char* cause = to_string(r.fall_cause);
+  const bool cause_fits = r.outcome == Outcome::completed ? r.fall_cause == FallCause::none
+                          : r.outcome == Outcome::stalled ? r.fall_cause == FallCause::stall
+                          : r.outcome == Outcome::sim_error
+                              ? r.fall_cause == FallCause::sim_error
+                              : r.fall_cause == FallCause::body_contact || r.fall_cause == FallCause::tilt ||
+                                    r.fall_cause == FallCause::collapse;
+  if (!cause_fits)
+    row_error(where, "fall_cause", "'" + std::string(cause) + "' does not go with outcome '" + to_string(r.outcome) +
+                                       "'");
+  if (r.outcome == Outcome::completed) {
+    if (!std::isnan(r.fall_time_s)) row_error(where, "fall_time_s", cell4(r.fall_time_s) + " for a completed run (expected empty)");
+    if (!std::isnan(r.fall_x_m)) row_error(where, "fall_x_m", cell4(r.fall_x_m) + " for a completed run (expected empty)");
+  } else {
+    if (std::isnan(r.fall_time_s))
+      row_error(where, "fall_time_s", std::string("empty for outcome '") + to_string(r.outcome) + "'");
+    if (r.fall_time_s > r.sim_time_s)
+      row_error(where, "fall_time_s", cell4(r.fall_time_s) + " is after the end of the run (sim_time_s " +
+                                          cell4(r.sim_time_s) + ")");
+  }
+  if (r.slip_events == 0 && r.slip_distance_m != 0)
+    row_error(where, "slip_distance_m", "slip distance without slip_events");
+}
+
 }  // namespace csv_detail
 
 std::string csv_safe_text(const std::string& text) {
@@ -111,20 +169,9 @@ std::vector<std::string> split_line(const std::string& line) {
 
 template <class Row>
 std::vector<Row> read_file(const std::vector<Column<Row>>& cols, const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CsvError(path + ": cannot open");
-  std::string line, want = header(cols);
-  want.pop_back();
-  if (!std::getline(in, line)) throw CsvError(path + ":1: empty file (expected the header)");
-  if (line != want) throw CsvError(path + ":1: header differs from '" + want + "'");
-  std::vector<Row> rows;
-  int n = 1;
-  while (std::getline(in, line)) {
-    ++n;
-    if (in.eof()) throw CsvError(path + ":" + std::to_string(n) + ": last line does not end with a newline");
-    rows.push_back(parse(cols, line, path + ":" + std::to_string(n)));
-  }
-  return rows;
+  return read_table(cols, path, [&cols](const std::string& line, const std::string& where) {
+    return parse(cols, line, where);
+  });
 }
 
 }  // namespace csv_detail
@@ -134,41 +181,50 @@ using namespace csv_detail;
 namespace {
 
 const std::vector<std::string> kEventTypes = {"slip", "skid", "arm_touch", "torque_limit", "fall", "sim_error"};
+const std::vector<std::string> kChaosNotes = {"", "sim_error", "too_few_strides", "chaos_undefined", "short_for_sampen",
+                                              "sampen_undefined"};
 const std::vector<std::string> kVerdicts = {"a_better", "b_better", "no_difference"};
+
+// What a batch can write, so what a reader accepts (docs/evaluation.md, "What the readers refuse")
+constexpr double kMaxTimeS = 3601;    // batch.duration_s is at most 3600 s (the last step may pass it)
+constexpr double kMaxLengthM = 1e7;   // terrain coordinates lie within +-1e6 m
+constexpr double kMaxIndex = 1e7;     // terrain, stride and segment indices
+constexpr double kMaxCount = std::numeric_limits<int>::max();
+constexpr double kMaxValue = kCellMagnitudeMax;
 
 const std::vector<Column<RunRow>>& run_cols() {
   using R = RunRow;
   static const std::vector<Column<R>> c = {
-      int_col<R>("terrain", &R::terrain),
+      in_range(int_col<R>("terrain", &R::terrain), 0, kMaxIndex),
       str_col<R>("terrain_class", &R::terrain_class),
       str_col<R>("foot", &R::foot),
       str_col<R>("variant", &R::variant),
       outcome_col<R>("outcome", &R::outcome),
       cause_col<R>("fall_cause", &R::fall_cause),
-      opt_real_col<R>("fall_time_s", 4, &R::fall_time_s),
-      opt_real_col<R>("fall_x_m", 4, &R::fall_x_m),
-      real_col<R>("sim_time_s", 4, &R::sim_time_s),
-      opt_real_col<R>("distance_m", 4, &R::distance_m),
-      int_col<R>("hops", &R::hops),
-      int_col<R>("slip_events", &R::slip_events),
-      real_col<R>("slip_distance_m", 5, &R::slip_distance_m),
-      int_col<R>("torque_limited_stances", &R::torque_limited_stances),
-      int_col<R>("arm_touches", &R::arm_touches),
-      opt_real_col<R>("max_friction_use", 4, &R::max_friction_use),
-      opt_real_col<R>("stride_mean_m", 4, &R::stride_mean_m),
-      opt_real_col<R>("stride_cv", 5, &R::stride_cv),
+      in_range(opt_real_col<R>("fall_time_s", 4, &R::fall_time_s), 0, kMaxTimeS),
+      in_range(opt_real_col<R>("fall_x_m", 4, &R::fall_x_m), -kMaxLengthM, kMaxLengthM),
+      in_range(real_col<R>("sim_time_s", 4, &R::sim_time_s), 0, kMaxTimeS),
+      in_range(opt_real_col<R>("distance_m", 4, &R::distance_m), -kMaxLengthM, kMaxLengthM),
+      in_range(in_range(int_col<R>("hops", &R::hops), 0, kMaxCount), 0, kMaxCount),
+      in_range(int_col<R>("slip_events", &R::slip_events), 0, kMaxCount),
+      in_range(real_col<R>("slip_distance_m", 5, &R::slip_distance_m), 0, kMaxLengthM),
+      in_range(int_col<R>("torque_limited_stances", &R::torque_limited_stances), 0, kMaxCount),
+      in_range(int_col<R>("arm_touches", &R::arm_touches), 0, kMaxCount),
+      in_range(opt_real_col<R>("max_friction_use", 4, &R::max_friction_use), 0, kMaxValue),
+      in_range(opt_real_col<R>("stride_mean_m", 4, &R::stride_mean_m), -kMaxLengthM, kMaxLengthM),
+      in_range(opt_real_col<R>("stride_cv", 5, &R::stride_cv), 0, kMaxValue),
       opt_real_col<R>("stride_return_slope", 4, &R::stride_return_slope),
-      opt_int_col<R>("stride_period", &R::stride_period),
+      in_range(opt_int_col<R>("stride_period", &R::stride_period), 0, 64),  // eval.period_max <= 64
       opt_real_col<R>("stride_lyapunov", 4, &R::stride_lyapunov),
-      opt_real_col<R>("stride_sampen", 4, &R::stride_sampen),
-      opt_int_col<R>("chaotic", &R::chaotic),
+      in_range(opt_real_col<R>("stride_sampen", 4, &R::stride_sampen), 0, kMaxValue),
+      in_range(opt_int_col<R>("chaotic", &R::chaotic), 0, 1),
       // model health and touchdown skids (issue 14), after the spec's key columns
-      int_col<R>("skid_events", &R::skid_events),
-      int_col<R>("stop_stances", &R::stop_stances),
-      opt_real_col<R>("peak_force_bw", 3, &R::peak_force_bw),
+      in_range(int_col<R>("skid_events", &R::skid_events), 0, kMaxCount),
+      in_range(int_col<R>("stop_stances", &R::stop_stances), 0, kMaxCount),
+      in_range(opt_real_col<R>("peak_force_bw", 3, &R::peak_force_bw), 0, kMaxValue),
       // difficulty and chaos coverage (issue 16)
-      opt_real_col<R>("difficulty", 4, &R::difficulty),
-      str_col<R>("chaos_note", &R::chaos_note, {}, true),
+      in_range(opt_real_col<R>("difficulty", 4, &R::difficulty), 0, 1),
+      str_col<R>("chaos_note", &R::chaos_note, kChaosNotes, true),
   };
   return c;
 }
@@ -176,20 +232,20 @@ const std::vector<Column<RunRow>>& run_cols() {
 const std::vector<Column<StrideRow>>& stride_cols() {
   using R = StrideRow;
   static const std::vector<Column<R>> c = {
-      int_col<R>("terrain", &R::terrain),
+      in_range(int_col<R>("terrain", &R::terrain), 0, kMaxIndex),
       str_col<R>("foot", &R::foot),
       str_col<R>("variant", &R::variant),
-      int_col<R>("stride", &R::stride),
-      real_col<R>("t_touchdown_s", 4, &R::t_touchdown_s),
-      real_col<R>("x_touchdown_m", 4, &R::x_touchdown_m),
-      real_col<R>("slope_deg", 3, &R::slope_deg),
-      opt_real_col<R>("ground_angle_error_deg", 3, &R::ground_angle_error_deg),
-      real_col<R>("length_m", kStrideLengthPrecision, &R::length_m),
-      real_col<R>("period_s", 4, &R::period_s),
-      opt_real_col<R>("apex_m", 4, &R::apex_m),
-      int_col<R>("slipped", &R::slipped),
-      int_col<R>("torque_limited", &R::torque_limited),
-      opt_real_col<R>("friction_use", 4, &R::friction_use),
+      in_range(int_col<R>("stride", &R::stride), 0, kMaxIndex),
+      in_range(real_col<R>("t_touchdown_s", 4, &R::t_touchdown_s), 0, kMaxTimeS),
+      in_range(real_col<R>("x_touchdown_m", 4, &R::x_touchdown_m), -kMaxLengthM, kMaxLengthM),
+      in_range(real_col<R>("slope_deg", 3, &R::slope_deg), -90, 90),
+      in_range(opt_real_col<R>("ground_angle_error_deg", 3, &R::ground_angle_error_deg), -360, 360),
+      in_range(real_col<R>("length_m", kStrideLengthPrecision, &R::length_m), -kMaxLengthM, kMaxLengthM),
+      in_range(real_col<R>("period_s", 4, &R::period_s), 0, kMaxTimeS),
+      in_range(opt_real_col<R>("apex_m", 4, &R::apex_m), -kMaxLengthM, kMaxLengthM),
+      in_range(int_col<R>("slipped", &R::slipped), 0, 1),
+      in_range(int_col<R>("torque_limited", &R::torque_limited), 0, 1),
+      in_range(opt_real_col<R>("friction_use", 4, &R::friction_use), 0, kMaxValue),
   };
   return c;
 }
@@ -197,14 +253,14 @@ const std::vector<Column<StrideRow>>& stride_cols() {
 const std::vector<Column<EventRow>>& event_cols() {
   using R = EventRow;
   static const std::vector<Column<R>> c = {
-      int_col<R>("terrain", &R::terrain),
+      in_range(int_col<R>("terrain", &R::terrain), 0, kMaxIndex),
       str_col<R>("foot", &R::foot),
       str_col<R>("variant", &R::variant),
-      real_col<R>("t_s", 4, &R::t_s),
-      opt_real_col<R>("x_m", 4, &R::x_m),
-      int_col<R>("segment", &R::segment),
+      in_range(real_col<R>("t_s", 4, &R::t_s), 0, kMaxTimeS),
+      in_range(opt_real_col<R>("x_m", 4, &R::x_m), -kMaxLengthM, kMaxLengthM),
+      in_range(int_col<R>("segment", &R::segment), -1, kMaxIndex),
       str_col<R>("type", &R::type, kEventTypes),
-      real_col<R>("value", 5, &R::value),
+      in_range(real_col<R>("value", 5, &R::value), 0, kMaxValue),
       str_col<R>("detail", &R::detail, {}, true),
   };
   return c;
@@ -216,22 +272,22 @@ const std::vector<Column<SummaryRow>>& summary_cols() {
       str_col<R>("foot", &R::foot),
       str_col<R>("variant", &R::variant),
       str_col<R>("terrain_class", &R::terrain_class),
-      int_col<R>("runs", &R::runs),
-      int_col<R>("falls", &R::falls),
-      opt_real_col<R>("fall_rate", 4, &R::fall_rate),
-      opt_real_col<R>("fall_ci_low", 4, &R::fall_ci_low),
-      opt_real_col<R>("fall_ci_high", 4, &R::fall_ci_high),
-      opt_real_col<R>("slips_per_100_hops", 3, &R::slips_per_100_hops),
-      opt_real_col<R>("torque_limited_share", 4, &R::torque_limited_share),
-      opt_real_col<R>("arm_touches_per_100_hops", 3, &R::arm_touches_per_100_hops),
-      opt_real_col<R>("mean_distance_m", 3, &R::mean_distance_m),
-      opt_real_col<R>("median_stride_cv", 5, &R::median_stride_cv),
-      opt_real_col<R>("chaotic_share", 4, &R::chaotic_share),
-      int_col<R>("sim_errors", &R::sim_errors),
+      in_range(int_col<R>("runs", &R::runs), 0, kMaxCount),
+      in_range(int_col<R>("falls", &R::falls), 0, kMaxCount),
+      in_range(opt_real_col<R>("fall_rate", 4, &R::fall_rate), 0, 1),
+      in_range(opt_real_col<R>("fall_ci_low", 4, &R::fall_ci_low), 0, 1),
+      in_range(opt_real_col<R>("fall_ci_high", 4, &R::fall_ci_high), 0, 1),
+      in_range(opt_real_col<R>("slips_per_100_hops", 3, &R::slips_per_100_hops), 0, kMaxValue),
+      in_range(opt_real_col<R>("torque_limited_share", 4, &R::torque_limited_share), 0, kMaxValue),
+      in_range(opt_real_col<R>("arm_touches_per_100_hops", 3, &R::arm_touches_per_100_hops), 0, kMaxValue),
+      in_range(opt_real_col<R>("mean_distance_m", 3, &R::mean_distance_m), -kMaxLengthM, kMaxLengthM),
+      in_range(opt_real_col<R>("median_stride_cv", 5, &R::median_stride_cv), 0, kMaxValue),
+      in_range(opt_real_col<R>("chaotic_share", 4, &R::chaotic_share), 0, 1),
+      in_range(int_col<R>("sim_errors", &R::sim_errors), 0, kMaxCount),
       int_col<R>("hops", &R::hops),
-      opt_real_col<R>("skids_per_100_hops", 3, &R::skids_per_100_hops),
-      opt_real_col<R>("stop_stance_share", 4, &R::stop_stance_share),
-      opt_real_col<R>("peak_force_bw", 3, &R::peak_force_bw),
+      in_range(opt_real_col<R>("skids_per_100_hops", 3, &R::skids_per_100_hops), 0, kMaxValue),
+      in_range(opt_real_col<R>("stop_stance_share", 4, &R::stop_stance_share), 0, kMaxValue),
+      in_range(opt_real_col<R>("peak_force_bw", 3, &R::peak_force_bw), 0, kMaxValue),
   };
   return c;
 }
@@ -242,13 +298,13 @@ const std::vector<Column<ComparisonRow>>& comparison_cols() {
       str_col<R>("a", &R::a),
       str_col<R>("b", &R::b),
       str_col<R>("terrain_class", &R::terrain_class),
-      int_col<R>("pairs", &R::pairs),
-      int_col<R>("a_only_falls", &R::a_only_falls),
-      int_col<R>("b_only_falls", &R::b_only_falls),
-      int_col<R>("both_fall", &R::both_fall),
-      int_col<R>("neither", &R::neither),
-      real_col<R>("p_exact", 6, &R::p_exact),
-      real_col<R>("p_holm", 6, &R::p_holm),
+      in_range(int_col<R>("pairs", &R::pairs), 0, kMaxCount),
+      in_range(int_col<R>("a_only_falls", &R::a_only_falls), 0, kMaxCount),
+      in_range(int_col<R>("b_only_falls", &R::b_only_falls), 0, kMaxCount),
+      in_range(int_col<R>("both_fall", &R::both_fall), 0, kMaxCount),
+      in_range(int_col<R>("neither", &R::neither), 0, kMaxCount),
+      in_range(real_col<R>("p_exact", 6, &R::p_exact), 0, 1),
+      in_range(real_col<R>("p_holm", 6, &R::p_holm), 0, 1),
       str_col<R>("verdict", &R::verdict, kVerdicts),
   };
   return c;

@@ -4,6 +4,8 @@
 // writes. Formatting and strict parsing both walk the same table, so they cannot drift apart.
 #pragma once
 
+#include <sys/stat.h>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,10 @@ namespace hop {
 namespace csv_detail {
 
 enum class Kind { Int, OptInt, Real, OptReal, Str, Outcome, Cause };
+
+/// The default range of a number column: no column holds a larger magnitude (a larger one could not
+/// be written back at its fixed precision).
+constexpr double kCellMagnitudeMax = 1e15;
 
 /// One column of a row type.
 template <class Row>
@@ -27,7 +33,17 @@ struct Column {
   FallCause Row::*fc = nullptr;
   std::vector<std::string> choices = {};    ///< allowed strings; empty = any non-empty name
   bool may_be_empty = false;                ///< Str: empty allowed
+  double lo = -kCellMagnitudeMax;           ///< Int, OptInt, Real, OptReal: smallest value read back
+  double hi = kCellMagnitudeMax;            ///< ... and largest (an empty optional cell is not checked)
 };
+
+/// c, refusing to read back a value outside [lo, hi] ("out of range", naming file, line, column).
+template <class Row>
+Column<Row> in_range(Column<Row> c, double lo, double hi) {
+  c.lo = lo;
+  c.hi = hi;
+  return c;
+}
 
 template <class Row>
 Column<Row> int_col(const char* n, int Row::*f) { Column<Row> c{n, Kind::Int}; c.i = f; return c; }
@@ -58,6 +74,15 @@ void append_str(std::string& out, const std::string& v, const char* column);
 int parse_int_cell(const std::string& cell, bool optional, const std::string& where, const char* column);
 double parse_real_cell(const std::string& cell, bool optional, const std::string& where, const char* column);
 std::vector<std::string> split_line(const std::string& line);
+/// Throws CsvError ("where: column C: CELL is out of range ...") when v is outside [lo, hi].
+void check_cell_range(double v, double lo, double hi, const std::string& cell, const std::string& where,
+                      const char* column);
+
+/// Checks between the cells of one row (runs.csv: outcome and fall_cause agree, fall_time_s within
+/// sim_time_s, ...), after every cell has been read. Row types without such checks use the template.
+template <class Row>
+void check_row(const Row&, const std::string&) {}
+void check_row(const RunRow& r, const std::string& where);
 
 template <class Row>
 std::string header(const std::vector<Column<Row>>& cols) {
@@ -102,10 +127,20 @@ Row parse(const std::vector<Column<Row>>& cols, const std::string& line, const s
     const Column<Row>& c = cols[k];
     const std::string& cell = cells[k];
     switch (c.kind) {
-      case Kind::Int: r.*(c.i) = parse_int_cell(cell, false, where, c.name); break;
-      case Kind::OptInt: r.*(c.i) = parse_int_cell(cell, true, where, c.name); break;
-      case Kind::Real: r.*(c.d) = parse_real_cell(cell, false, where, c.name); break;
-      case Kind::OptReal: r.*(c.d) = parse_real_cell(cell, true, where, c.name); break;
+      case Kind::Int:
+      case Kind::OptInt: {
+        int v = parse_int_cell(cell, c.kind == Kind::OptInt, where, c.name);
+        if (!cell.empty()) check_cell_range(v, c.lo, c.hi, cell, where, c.name);
+        r.*(c.i) = v;
+        break;
+      }
+      case Kind::Real:
+      case Kind::OptReal: {
+        double v = parse_real_cell(cell, c.kind == Kind::OptReal, where, c.name);
+        if (!cell.empty()) check_cell_range(v, c.lo, c.hi, cell, where, c.name);
+        r.*(c.d) = v;
+        break;
+      }
       case Kind::Str: {
         if (cell.empty() && !c.may_be_empty) throw CsvError(where + ": column " + c.name + ": empty");
         for (char ch : cell)
@@ -129,12 +164,38 @@ Row parse(const std::vector<Column<Row>>& cols, const std::string& line, const s
         break;
     }
   }
+  check_row(r, where);
   return r;
 }
 
 /// Reads a whole file: exact header, then one row per line (the last line ends with '\n').
 template <class Row>
 std::vector<Row> read_file(const std::vector<Column<Row>>& cols, const std::string& path);
+
+/// A whole CSV file: the exact header, then one row per line, the last ending with '\n'; only a
+/// regular file is read. `parse_line(line, where)` parses one row (where = "PATH:LINE").
+template <class Row, class ParseLine>
+std::vector<Row> read_table(const std::vector<Column<Row>>& cols, const std::string& path, ParseLine parse_line) {
+  struct stat st {};
+  if (stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    throw CsvError(path + ": not a regular file (" + (S_ISDIR(st.st_mode) ? "a directory" : "a device, fifo or socket") +
+                   ")");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CsvError(path + ": cannot open");
+  std::string line, want = header(cols);
+  want.pop_back();
+  if (!std::getline(in, line)) throw CsvError(path + ":1: empty file (expected the header)");
+  if (line != want) throw CsvError(path + ":1: header differs from '" + want + "'");
+  std::vector<Row> rows;
+  int n = 1;
+  while (std::getline(in, line)) {
+    ++n;
+    const std::string where = path + ":" + std::to_string(n);
+    if (in.eof()) throw CsvError(where + ": last line does not end with a newline");
+    rows.push_back(parse_line(line, where));
+  }
+  return rows;
+}
 
 }  // namespace csv_detail
 }  // namespace hop

@@ -109,44 +109,77 @@ std::vector<SummaryRow> summarize(const std::vector<RunRow>& runs) {
   return out;
 }
 
+namespace {
+
+using Fell = std::map<std::string, std::map<int, bool>>;
+
+// The pairs of labels compared (a < b): every pair while there are at most kAllPairsMaxLabels
+// labels; beyond, each variant against the reference variant (the first) with the same foot, and
+// the feet against each other within each variant, so that the rows grow linearly in the variants.
+std::vector<std::pair<Fell::const_iterator, Fell::const_iterator>> compared_pairs(
+    const Fell& fell, const std::vector<std::string>& variants, const std::set<std::string>& feet) {
+  std::vector<std::pair<Fell::const_iterator, Fell::const_iterator>> pairs;
+  if (fell.size() <= static_cast<std::size_t>(kAllPairsMaxLabels)) {
+    for (auto ia = fell.begin(); ia != fell.end(); ++ia)
+      for (auto ib = std::next(ia); ib != fell.end(); ++ib) pairs.emplace_back(ia, ib);
+    return pairs;
+  }
+  std::set<std::pair<std::string, std::string>> chosen;
+  auto add = [&](const std::string& x, const std::string& y) {
+    if (x != y && fell.count(x) && fell.count(y)) chosen.insert(x < y ? std::make_pair(x, y) : std::make_pair(y, x));
+  };
+  for (const std::string& f : feet)
+    for (std::size_t v = 1; v < variants.size(); ++v) add(run_label(f, variants[0]), run_label(f, variants[v]));
+  for (const std::string& v : variants)
+    for (auto fa = feet.begin(); fa != feet.end(); ++fa)
+      for (auto fb = std::next(fa); fb != feet.end(); ++fb) add(run_label(*fa, v), run_label(*fb, v));
+  for (const auto& [a, b] : chosen) pairs.emplace_back(fell.find(a), fell.find(b));
+  return pairs;
+}
+
+}  // namespace
+
 std::vector<ComparisonRow> compare_pairs(const std::vector<RunRow>& runs, double alpha) {
   // label -> terrain -> fell?, and terrain -> class
-  std::map<std::string, std::map<int, bool>> fell;
+  Fell fell;
   std::map<int, std::string> terrain_class;
-  std::set<std::string> classes;
+  std::set<std::string> classes, feet;
+  std::vector<std::string> variants;  // in order of first appearance (config order)
+  std::set<std::string> seen_variants;
   for (const RunRow& r : runs) {
     std::map<int, bool>& f = fell[run_label(r.foot, r.variant)];
     terrain_class[r.terrain] = r.terrain_class;
     classes.insert(r.terrain_class);
+    feet.insert(r.foot);
+    if (seen_variants.insert(r.variant).second) variants.push_back(r.variant);
     if (!is_sim_error(r)) f[r.terrain] = is_fall(r);
   }
   std::vector<std::string> class_list(classes.begin(), classes.end());
   class_list.push_back(kAll);
+  const auto pairs = compared_pairs(fell, variants, feet);
 
   std::vector<ComparisonRow> out;
   for (const std::string& cls : class_list) {
     std::vector<ComparisonRow> family;
-    for (auto ia = fell.begin(); ia != fell.end(); ++ia) {
-      for (auto ib = std::next(ia); ib != fell.end(); ++ib) {
-        ComparisonRow c;
-        c.a = ia->first;
-        c.b = ib->first;
-        c.terrain_class = cls;
-        // 2x2 table over terrains where both ran without sim_error
-        for (const auto& [terrain, a_fell] : ia->second) {
-          if (cls != kAll && terrain_class[terrain] != cls) continue;
-          auto jb = ib->second.find(terrain);
-          if (jb == ib->second.end()) continue;
-          bool b_fell = jb->second;
-          ++c.pairs;
-          if (a_fell && b_fell) ++c.both_fall;
-          else if (a_fell) ++c.a_only_falls;
-          else if (b_fell) ++c.b_only_falls;
-          else ++c.neither;
-        }
-        c.p_exact = mcnemar_exact_p(c.a_only_falls, c.b_only_falls);
-        family.push_back(c);
+    for (const auto& [ia, ib] : pairs) {
+      ComparisonRow c;
+      c.a = ia->first;
+      c.b = ib->first;
+      c.terrain_class = cls;
+      // 2x2 table over terrains where both ran without sim_error
+      for (const auto& [terrain, a_fell] : ia->second) {
+        if (cls != kAll && terrain_class[terrain] != cls) continue;
+        auto jb = ib->second.find(terrain);
+        if (jb == ib->second.end()) continue;
+        bool b_fell = jb->second;
+        ++c.pairs;
+        if (a_fell && b_fell) ++c.both_fall;
+        else if (a_fell) ++c.a_only_falls;
+        else if (b_fell) ++c.b_only_falls;
+        else ++c.neither;
       }
+      c.p_exact = mcnemar_exact_p(c.a_only_falls, c.b_only_falls);
+      family.push_back(c);
     }
     // Holm within the class
     std::vector<double> p;

@@ -13,9 +13,15 @@ namespace hop {
 /// sim_error runs count in `runs` and `sim_errors` only (docs/evaluation.md).
 std::vector<SummaryRow> summarize(const std::vector<RunRow>& runs);
 
-/// Every pair of (foot, variant) labels a < b, per terrain class and "all", paired by terrain;
-/// McNemar exact p, Holm-adjusted across the pairs within each class; verdict at alpha.
-/// Sorted by (a, b, class with "all" last).
+/// Above this many (foot, variant) labels, compare_pairs compares fewer pairs than all.
+constexpr int kAllPairsMaxLabels = 32;
+
+/// Pairs of (foot, variant) labels a < b, per terrain class and "all", paired by terrain; McNemar
+/// exact p, Holm-adjusted across the pairs within each class; verdict at alpha. The pairs: every
+/// pair of labels while there are at most kAllPairsMaxLabels (496 pairs); beyond, each variant
+/// against the reference variant (the first, in config order) with the same foot, and the feet
+/// against each other within each variant — linear in the variants, not quadratic
+/// (docs/evaluation.md). Sorted by (a, b, class with "all" last).
 std::vector<ComparisonRow> compare_pairs(const std::vector<RunRow>& runs, double alpha);
 
 /// "FOOT/VARIANT", e.g. "C/base".

@@ -14,6 +14,15 @@ struct TerrainClassWeights {
   double obstacles = 0.15;  ///< nearly flat ground with boxes to hop over, 1
 };
 
+/// The physically meaningful contact materials: what a terrain file may hold (terrain_io.cpp) and
+/// the range of the [terrain] material keys (src/config/keys_terrain.cpp). A stiffness below 1e3 N/m
+/// is no ground (the hopper sinks through it; 1e-323 makes ODE's contact softness infinite).
+constexpr double kMaterialMuMax = 5.0;              ///< mu_s, mu_k in [0, 5]
+constexpr double kMaterialRestitutionMax = 1.0;     ///< restitution in [0, 1]
+constexpr double kMaterialStiffnessMin = 1.0e3;     ///< stiffness in [1e3, 1e9] N/m
+constexpr double kMaterialStiffnessMax = 1.0e9;
+constexpr double kMaterialDampingMax = 1.0e7;       ///< damping in [0, 1e7] N*s/m
+
 /// Ground material of a terrain (drawn once per terrain). Default: the paper's clay.
 struct TerrainMaterialParams {
   double mu_s = 0.9;               ///< static friction, 1

@@ -1,16 +1,22 @@
 // terrain_io.cpp: terrain CSV writing (fixed precision, locale-independent) and strict reading.
 #include "terrain_io.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <cstring>
 #include <initializer_list>
 #include <sstream>
 
 #include "generator.h"
 #include "geometry.h"
+#include "params.h"
 #include "util/units.h"
 
 namespace hop {
@@ -24,11 +30,21 @@ const std::vector<std::string> kObstacleColumns = {"x",    "width",       "heigh
 
 // --- writing ------------------------------------------------------------------------------------
 
-/// v with `decimals` decimals ("%.*f"); a rounded negative zero ("-0.000000") loses its sign
+/// v with `decimals` decimals ("%.*f"); a rounded negative zero ("-0.000000") loses its sign. A
+/// value those decimals do not hold exactly (a user's 1e-7 m segment) is written in the shortest
+/// form that reads back as the same double ("1e-07"), so a written file always reads back as the
+/// terrain it was written from.
 void put_fixed(std::string& line, double v, int decimals) {
-  char buf[64];
+  char buf[512];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   std::string text(buf);
+  double back = 0;
+  auto r = std::from_chars(text.data(), text.data() + text.size(), back);
+  if (r.ec != std::errc() || back != v) {
+    auto s = std::to_chars(buf, buf + sizeof buf, v);
+    line.append(buf, s.ptr);
+    return;
+  }
   if (text[0] == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
   line += text;
 }
@@ -73,10 +89,7 @@ class CsvReader {
 
   /// All data rows; each has exactly cols_.size() finite numbers.
   std::vector<CsvRow> read() {
-    std::ifstream in(path_, std::ios::binary);
-    if (!in) throw TerrainFileError(path_ + ": cannot open file");
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    std::vector<std::string> rows = split_lines(text);
+    std::vector<std::string> rows = split_lines(read_bounded());
     if (rows.empty() || (rows.size() == 1 && rows[0].empty()))
       fail(1, "", "empty file (expected the header '" + join(cols_) + "')");
     check_header(rows[0]);
@@ -99,6 +112,44 @@ class CsvReader {
   }
 
  private:
+  /// The whole file: a regular file of at most kMaxTerrainFileBytes (never a directory, a device
+  /// such as /dev/zero, a fifo or a socket: O_NONBLOCK so that opening a fifo does not wait).
+  std::string read_bounded() const {
+    int fd = open(path_.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    if (fd < 0) throw TerrainFileError(path_ + ": cannot open file (" + std::strerror(errno) + ")");
+    struct stat st {};
+    std::string what;
+    if (fstat(fd, &st) != 0)
+      what = std::string("cannot read file (") + std::strerror(errno) + ")";
+    else if (!S_ISREG(st.st_mode))
+      what = std::string("not a regular file (") + (S_ISDIR(st.st_mode) ? "a directory" : "a device, fifo or socket") +
+             "): a terrain file must be a CSV file";
+    else if (static_cast<std::uint64_t>(st.st_size) > kMaxTerrainFileBytes)
+      what = "file of " + std::to_string(st.st_size) + " bytes: a terrain file may have at most " +
+             std::to_string(kMaxTerrainFileBytes) + " bytes (64 MiB)";
+    std::string text;
+    if (what.empty()) {
+      text.resize(static_cast<std::size_t>(st.st_size));
+      std::size_t got = 0;
+      // read one byte more than the size said, to see a file that grows meanwhile
+      char extra;
+      while (what.empty()) {
+        char* dst = got < text.size() ? &text[got] : &extra;
+        std::size_t want = got < text.size() ? text.size() - got : 1;
+        ssize_t n = ::read(fd, dst, want);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) what = std::string("cannot read file (") + std::strerror(errno) + ")";
+        else if (n == 0) break;
+        else if (got >= text.size()) what = "file grew while it was read";
+        else got += static_cast<std::size_t>(n);
+      }
+      text.resize(got);
+    }
+    close(fd);
+    if (!what.empty()) throw TerrainFileError(path_ + ": " + what);
+    return text;
+  }
+
   static std::vector<std::string> split_lines(const std::string& text) {
     std::vector<std::string> rows;
     std::size_t start = 0;
@@ -178,12 +229,13 @@ Material read_material(const CsvReader& r, const std::vector<double>& v, std::si
     if (x < lo || x > hi || (open_lo && x == lo))
       r.fail(line, cols[c], num(x) + " is out of range " + (open_lo ? "(" : "[") + num(lo) + ", " + num(hi) + "]");
   };
-  range(c0, m.mu_s, 0, 5, false);
-  range(c0 + 1, m.mu_k, 0, 5, false);
+  // the bounds of the [terrain] material keys (terrain/params.h)
+  range(c0, m.mu_s, 0, kMaterialMuMax, false);
+  range(c0 + 1, m.mu_k, 0, kMaterialMuMax, false);
   if (m.mu_k > m.mu_s) r.fail(line, cols[c0 + 1], num(m.mu_k) + " is greater than mu_s " + num(m.mu_s));
-  range(c0 + 2, m.restitution, 0, 1, false);
-  range(c0 + 3, m.stiffness, 0, 1e9, true);
-  range(c0 + 4, m.damping, 0, 1e7, false);
+  range(c0 + 2, m.restitution, 0, kMaterialRestitutionMax, false);
+  range(c0 + 3, m.stiffness, kMaterialStiffnessMin, kMaterialStiffnessMax, false);
+  range(c0 + 4, m.damping, 0, kMaterialDampingMax, false);
   return m;
 }
 
@@ -262,8 +314,10 @@ Terrain read_terrain_file(const std::string& path, int index) {
   t.seed = 0;
   read_segments(path, t);
   // obstacles, when the companion file exists
+  // (anything at that name: a directory or a dangling link there is refused, not overlooked)
   const std::string opath = obstacles_path_for(path);
-  if (std::ifstream(opath).good()) read_obstacles(opath, t);
+  struct stat st {};
+  if (lstat(opath.c_str(), &st) == 0) read_obstacles(opath, t);
 
   // exact check (CGAL) of what the row checks cannot see
   try {
@@ -276,8 +330,8 @@ Terrain read_terrain_file(const std::string& path, int index) {
 }
 
 std::string terrains_csv_header() {
-  return "terrain,class,seed,length_m,mean_slope_deg,max_slope_deg,roughness_m,mu_s_min,mu_s_max,"
-         "restitution_max,obstacles\n";
+  return "terrain,terrain_class,seed,length_m,mean_slope_deg,max_slope_deg,roughness_m,mu_s_min,mu_s_max,"
+         "restitution_max,obstacles,difficulty\n";
 }
 
 TerrainStats terrain_stats(const Terrain& t) {
@@ -320,10 +374,15 @@ TerrainStats terrain_stats(const Terrain& t) {
 std::string terrains_csv_row(const Terrain& t) {
   TerrainStats st = terrain_stats(t);
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%d,%s,%llu,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d\n", t.index,
+  std::snprintf(buf, sizeof buf, "%d,%s,%llu,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,", t.index,
                 t.terrain_class.c_str(), static_cast<unsigned long long>(t.seed), st.length_m, st.mean_slope_deg,
                 st.max_slope_deg, st.roughness_m, st.mu_s_min, st.mu_s_max, st.restitution_max, st.obstacles);
-  return buf;
+  std::string row = buf;
+  if (std::isfinite(t.difficulty)) {  // empty when the terrain is not levelled
+    std::snprintf(buf, sizeof buf, "%.4f", t.difficulty);
+    row += buf;
+  }
+  return row + "\n";
 }
 
 std::string terrain_file_name(int index) {

@@ -2,6 +2,7 @@
 // back with a one-line error naming file, line and column. Formats: docs/terrain.md.
 #pragma once
 
+#include <cstdint>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -19,9 +20,13 @@ struct TerrainFileError : std::runtime_error {
 void write_segments_csv(const Terrain& t, std::ostream& out);
 /// terrains/T0000.obstacles.csv: header x,width,height,vx,travel,mu_s,mu_k,restitution,stiffness,damping.
 void write_obstacles_csv(const Terrain& t, std::ostream& out);
+/// The largest terrain file (segments or obstacles) read: 64 MiB, beyond any profile the generator
+/// writes (10 km of 2 cm segments is about 45 MB); a larger file is refused, not read.
+constexpr std::uint64_t kMaxTerrainFileBytes = std::uint64_t{64} << 20;
+
 /// Reads PATH (segments) and, when it exists, PATH minus ".csv" plus ".obstacles.csv". The terrain
 /// gets class "file", seed 0 and the given index. Validates everything (also exactly, with CGAL).
-/// Throws TerrainFileError.
+/// Each file must be a regular file of at most kMaxTerrainFileBytes. Throws TerrainFileError.
 Terrain read_terrain_file(const std::string& path, int index);
 /// The obstacle file that belongs to a segment file ("a/T0001.csv" -> "a/T0001.obstacles.csv").
 std::string obstacles_path_for(const std::string& segments_path);

@@ -18,10 +18,10 @@ Subcommand add_replay_command(CLI::App& app) {
   rep->add_option("DIR_OR_CONFIG", a->positional,
                   "batch directory (with --terrain), or a config file (with --terrain-file)");
   rep->add_option("--terrain", ro.terrain_index, "terrain index in the batch directory");
-  rep->add_option("--terrain-file", ro.terrain_file, "a terrain profile (CSV)")->check(CLI::ExistingFile);
-  rep->add_option("--foot", ro.foot, "foot design A, B or C")->required();
-  rep->add_option("--variant", ro.variant, "variant name (default: the first)");
-  rep->add_option("--set", ro.settings, "override any config key, KEY=VALUE; repeatable");
+  rep->add_option("--terrain-file", ro.terrain_file, "a terrain profile (CSV)")->check(non_empty())->check(CLI::ExistingFile);
+  rep->add_option("--foot", ro.foot, "foot design A, B or C")->required()->check(non_empty());
+  rep->add_option("--variant", ro.variant, "variant name (default: the first)")->check(non_empty());
+  rep->add_option("--set", ro.settings, "override any config key, KEY=VALUE; repeatable")->check(non_empty());
   rep->add_option("--svg", ro.svg_file, "write the strobe picture (outline every --strobe-ms) here");
   rep->add_option("--trace", ro.trace_file, "write the trace CSV here");
   rep->add_option("--strobe-ms", ro.strobe_ms, "strobe and trace period, ms (default 50)");

@@ -16,18 +16,13 @@ struct RunArgs {
   std::vector<std::string> terrain_files, sets;
 };
 
-// the shorthands are batch.* keys, applied before --set
-std::vector<std::string> shorthands(const RunArgs& a) {
-  std::vector<std::string> sh;
-  if (!a.terrains.empty()) sh.push_back("batch.terrains=" + a.terrains);
-  if (!a.seed.empty()) sh.push_back("batch.seed=" + a.seed);
-  if (!a.duration.empty()) sh.push_back("batch.duration_s=" + a.duration);
-  if (!a.feet.empty()) sh.push_back("batch.feet=" + a.feet);
-  if (!a.terrain_files.empty()) {
-    std::string list;
-    for (const std::string& f : a.terrain_files) list += (list.empty() ? "" : ",") + f;
-    sh.push_back("batch.terrain_files=" + list);
-  }
+// the shorthands are batch.* keys, applied before --set (an option given is never empty: non_empty)
+std::vector<Shorthand> shorthands(const RunArgs& a) {
+  std::vector<Shorthand> sh;
+  if (!a.terrains.empty()) sh.push_back({"--terrains", "batch.terrains", a.terrains});
+  if (!a.seed.empty()) sh.push_back({"--seed", "batch.seed", a.seed});
+  if (!a.duration.empty()) sh.push_back({"--duration", "batch.duration_s", a.duration});
+  if (!a.feet.empty()) sh.push_back({"--feet", "batch.feet", a.feet});
   return sh;
 }
 
@@ -39,18 +34,20 @@ Subcommand add_run_command(CLI::App& app, const std::string& command_line) {
   run->add_option("CONFIG", a->config, "config file (TOML); default: the built-in default batch")
       ->check(CLI::ExistingFile);
   run->add_option("--out", a->out_dir, "output directory (default ./hopbench-out)");
-  run->add_option("--terrains", a->terrains, "number of generated terrains (batch.terrains)");
-  run->add_option("--seed", a->seed, "batch seed (batch.seed)");
-  run->add_option("--duration", a->duration, "simulated seconds per run at most (batch.duration_s)");
-  run->add_option("--feet", a->feet, "foot designs, e.g. A,B,C (batch.feet)");
+  run->add_option("--terrains", a->terrains, "number of generated terrains (batch.terrains)")->check(non_empty());
+  run->add_option("--seed", a->seed, "batch seed (batch.seed)")->check(non_empty());
+  run->add_option("--duration", a->duration, "simulated seconds per run at most (batch.duration_s)")->check(non_empty());
+  run->add_option("--feet", a->feet, "foot designs, e.g. A,B,C (batch.feet)")->check(non_empty());
   run->add_option("--threads", a->threads, "worker threads (default: batch.threads, 0 = all cores)")
       ->check(CLI::Range(0, 4096));  // the range of batch.threads; 100000 crashed in libgomp
-  run->add_option("--shard", a->shard, "run the K-th of N disjoint parts of the batch, e.g. 2/8");
+  run->add_option("--shard", a->shard, "run the K-th of N disjoint parts of the batch, e.g. 2/8")->check(non_empty());
   run->add_flag("--resume", a->resume, "finish the missing runs of an existing output directory");
-  run->add_flag("--force", a->force, "overwrite an existing output directory");
+  run->add_flag("--force", a->force,
+                "replace the batch in --out (removes only the files hopbench writes; refuses a folder that is not a batch)");
   run->add_option("--terrain-file", a->terrain_files,
-                  "run on this profile (CSV) instead of generated terrains; repeatable");
-  run->add_option("--set", a->sets, "override any config key, KEY=VALUE; repeatable");
+                  "run on this profile (CSV) instead of generated terrains; repeatable")
+      ->check(non_empty());
+  run->add_option("--set", a->sets, "override any config key, KEY=VALUE; repeatable")->check(non_empty());
   run->add_option("--progress", a->progress, "progress line on stderr")
       ->check(CLI::IsMember({"auto", "always", "never"}));
   run->get_option("--resume")->excludes("--force");
@@ -65,7 +62,7 @@ Subcommand add_run_command(CLI::App& app, const std::string& command_line) {
                           : a->progress == "never" ? ProgressMode::never
                                                    : ProgressMode::automatic;
             bo.command_line = command_line;
-            return run_batch(build_config(a->config, shorthands(*a), a->sets), bo);
+            return run_batch(build_config(a->config, shorthands(*a), a->sets, a->terrain_files), bo);
           }};
 }
 

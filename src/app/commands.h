@@ -29,9 +29,19 @@ Subcommand add_compare_command(CLI::App& app);
 Subcommand add_merge_command(CLI::App& app);
 Subcommand add_config_command(CLI::App& app);
 
-/// The config of a command: the file (or the built-in defaults), then the shorthands
-/// ("batch.seed=3"), then --set, in that order; validated.
-Config build_config(const std::string& file, const std::vector<std::string>& shorthands,
-                    const std::vector<std::string>& sets);
+/// A shorthand option for a config key: `--terrains 100` sets batch.terrains (messages name the option).
+struct Shorthand {
+  std::string option, key, value;
+};
+
+/// The config of a command: the file (or the built-in defaults), then the shorthands, then the
+/// --terrain-file paths (taken whole: a comma in a path is part of it), then --set, in that order;
+/// relative terrain paths made absolute (from the working directory); validated.
+Config build_config(const std::string& file, const std::vector<Shorthand>& shorthands,
+                    const std::vector<std::string>& sets, const std::vector<std::string>& terrain_files = {});
+
+/// A CLI11 check for an option whose value may not be empty: `--terrains ""` is bad usage (exit 2,
+/// "--terrains: empty value"), not a silent default.
+CLI::Validator non_empty();
 
 }  // namespace hop

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <sstream>
@@ -40,6 +41,15 @@ KeyDef int_key(const char* name, const char* unit, int lo, int hi, const char* d
   k.max = hi;
   k.doc = doc;
   k.int_field = field;
+  return k;
+}
+
+KeyDef seed_key(const char* name, const char* doc, std::uint64_t& (*field)(Config&)) {
+  KeyDef k;
+  k.name = name;
+  k.type = KeyType::Seed;
+  k.doc = doc;
+  k.seed_field = field;
   return k;
 }
 
@@ -258,7 +268,8 @@ void set_key(Config& c, const std::string& key, const Value& v, const std::strin
   auto check_range = [&](double x) {
     if (!std::isfinite(x)) throw fail("value is not a finite number");
     if (x < k->min || x > k->max)
-      throw fail("value " + format_real(x) + " is out of range " + format_range(*k) +
+      throw fail("value " + (k->type == KeyType::Int ? std::to_string(static_cast<long long>(x)) : format_real(x)) +
+                 " is out of range " + format_range(*k) +
                  (k->unit.empty() || k->unit == "1" ? "" : " " + k->unit));
   };
   switch (k->type) {
@@ -348,9 +359,10 @@ void apply_setting(Config& c, const std::string& kv, const std::string& where) {
 }
 
 Config resolve_variant(const Config& base, const Variant& v) {
-  Config c = base;
-  for (const auto& [key, val] : v.overrides) set_key(c, key, val, "variant '" + v.name + "'");
+  Config c;
+  static_cast<ConfigSections&>(c) = base;  // the sections only, not every other variant
   c.variants = {v};
+  for (const auto& [key, val] : v.overrides) set_key(c, key, val, "variant '" + v.name + "'");
   return c;
 }
 
@@ -392,6 +404,7 @@ void check_relations(const Config& c, const std::string& where) {
 
 void validate(const Config& c, const std::string& where) {
   if (c.variants.empty()) throw ConfigError(where + ": at least one variant is needed");
+  std::set<std::string> names;  // linear in the variants (20 000 of them took 16 s pairwise)
   for (std::size_t i = 0; i < c.variants.size(); ++i) {
     const std::string& n = c.variants[i].name;
     if (n.empty()) throw ConfigError(where + ": variant " + std::to_string(i + 1) + " has no name");
@@ -399,15 +412,30 @@ void validate(const Config& c, const std::string& where) {
       if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
         throw ConfigError(where + ": variant name '" + n +
                           "' may hold only letters, digits, '_' and '-'");
-    for (std::size_t j = 0; j < i; ++j)
-      if (c.variants[j].name == n) throw ConfigError(where + ": variant name '" + n + "' is used twice");
+    if (!names.insert(n).second) throw ConfigError(where + ": variant name '" + n + "' is used twice");
   }
+  for (const std::string& f : c.batch.terrain_files)
+    if (f.empty()) throw ConfigError(where + ": key 'batch.terrain_files': an empty path");
   check_relations(c, where);
   // each override must be valid, and each variant's resolved config consistent
   for (const Variant& v : c.variants) check_relations(resolve_variant(c, v), where + ": variant '" + v.name + "'");
 }
 
 // --- reading ----------------------------------------------------------------------------------
+
+void resolve_terrain_paths(Config& c, const std::string& base_dir) {
+  namespace fs = std::filesystem;
+  for (std::string& f : c.batch.terrain_files) {
+    if (f.empty()) continue;  // refused by validate
+    fs::path p(f);
+    if (p.is_relative()) p = fs::path(base_dir.empty() ? "." : base_dir) / p;
+    std::error_code ec;
+    fs::path abs = fs::absolute(p, ec);
+    if (ec) continue;  // kept as given: the reader names it
+    fs::path canon = fs::weakly_canonical(abs, ec);
+    f = (ec ? abs.lexically_normal() : canon).string();
+  }
+}
 
 Config default_config() { return Config{}; }
 
@@ -444,8 +472,11 @@ Config load_config(const std::string& path) {
       throw ConfigError(where_line(path, *node) + ": key '" + key + "': unsupported value type");
     set_key(c, key, val, where_line(path, *node));
   }
+  // a terrain file named in a config file is found next to it, wherever the command runs
+  resolve_terrain_paths(c, std::filesystem::path(path).parent_path().string());
   if (variants) {
     c.variants.clear();
+    Config probe = c;  // validates each override's type and range (one copy, not one per key)
     for (const toml::node& vn : *variants) {
       const toml::table& vt = *vn.as_table();
       Variant var;
@@ -468,7 +499,6 @@ Config load_config(const std::string& path) {
         Value val;
         if (!value_from_node(*node, val))
           throw ConfigError(w + ": key '" + key + "': unsupported value type");
-        Config probe = c;
         set_key(probe, key, val, w);  // validates type and range with the line number
         var.overrides.emplace_back(key, val);
       }

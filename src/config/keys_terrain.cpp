@@ -28,15 +28,15 @@ void add_terrain_keys(std::vector<KeyDef>& k) {
   HOP_TREAL("classes.obstacles", "1", 0, 1000, "weight of class obstacles: boxes to hop over", classes.obstacles);
 
   // ground material (one draw per terrain)
-  HOP_TREAL("material.mu_s", "1", 0, 5, "static friction of the ground (paper's clay: 0.9)", material.mu_s);
-  HOP_TREAL("material.mu_k", "1", 0, 5, "sliding friction of the ground, <= material.mu_s", material.mu_k);
-  HOP_TREAL("material.restitution_min", "1", 0, 1, "ground restitution drawn uniformly from [min, max]",
+  HOP_TREAL("material.mu_s", "1", 0, kMaterialMuMax, "static friction of the ground (paper's clay: 0.9)", material.mu_s);
+  HOP_TREAL("material.mu_k", "1", 0, kMaterialMuMax, "sliding friction of the ground, <= material.mu_s", material.mu_k);
+  HOP_TREAL("material.restitution_min", "1", 0, kMaterialRestitutionMax, "ground restitution drawn uniformly from [min, max]",
             material.restitution_min);
-  HOP_TREAL("material.restitution_max", "1", 0, 1, "upper end of the ground restitution range", material.restitution_max);
-  HOP_TREAL("material.stiffness_min", "N/m", 1e3, 1e9,
+  HOP_TREAL("material.restitution_max", "1", 0, kMaterialRestitutionMax, "upper end of the ground restitution range", material.restitution_max);
+  HOP_TREAL("material.stiffness_min", "N/m", kMaterialStiffnessMin, kMaterialStiffnessMax,
             "ground stiffness drawn log-uniformly from [min, max] (1e5 clay-soft .. 1e8 hard)", material.stiffness_min);
-  HOP_TREAL("material.stiffness_max", "N/m", 1e3, 1e9, "upper end of the ground stiffness range", material.stiffness_max);
-  HOP_TREAL("material.damping", "N*s/m", 0, 1e7, "ground contact damping", material.damping);
+  HOP_TREAL("material.stiffness_max", "N/m", kMaterialStiffnessMin, kMaterialStiffnessMax, "upper end of the ground stiffness range", material.stiffness_max);
+  HOP_TREAL("material.damping", "N*s/m", 0, kMaterialDampingMax, "ground contact damping", material.damping);
 
   // hills
   HOP_TREAL("hills.grade_min_deg", "deg", 0, 45, "smallest ramp grade of a hill side", hills.grade_min_deg);
@@ -64,8 +64,8 @@ void add_terrain_keys(std::vector<KeyDef>& k) {
   HOP_TREAL("slippery.patch_length_max_m", "m", 0.1, 10000, "longest friction patch", slippery.patch_length_max_m);
   HOP_TREAL("slippery.coverage", "1", 0, 1,
             "probability that a patch is slippery; 1 = the whole profile, run-up included", slippery.coverage);
-  HOP_TREAL("slippery.mu_s_min", "1", 0, 5, "static friction of a slippery patch drawn from [min, max]", slippery.mu_s_min);
-  HOP_TREAL("slippery.mu_s_max", "1", 0, 5, "upper end of the slippery patch static friction", slippery.mu_s_max);
+  HOP_TREAL("slippery.mu_s_min", "1", 0, kMaterialMuMax, "static friction of a slippery patch drawn from [min, max]", slippery.mu_s_min);
+  HOP_TREAL("slippery.mu_s_max", "1", 0, kMaterialMuMax, "upper end of the slippery patch static friction", slippery.mu_s_max);
   HOP_TREAL("slippery.mu_k_ratio_min", "1", 0, 1, "slippery patch mu_k = mu_s * ratio, ratio from [min, max]",
             slippery.mu_k_ratio_min);
   HOP_TREAL("slippery.mu_k_ratio_max", "1", 0, 1, "upper end of the mu_k / mu_s ratio", slippery.mu_k_ratio_max);

@@ -26,6 +26,13 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // peak ground force the leg, spring and thrust are sized to stay under (issue 14), body weights
 constexpr double kPeakForceBoundBw = 6.0;
 
+// bounds of the page, whatever the batch (docs/report.md): a batch of 1000 variants wrote 173 MB
+constexpr std::size_t kMaxChartVariants = 12;        // variants in the per-variant charts and tables
+constexpr std::size_t kMaxComparisonRows = 200;      // rows of each comparisons table (smallest p_holm)
+constexpr std::size_t kMaxFallSites = 2000;          // marks of the fall-site charts
+constexpr std::size_t kMaxListedVariants = 20;       // variant names in the page's lead line
+constexpr std::size_t kMaxConfigBytes = 256 * 1024;  // of config.toml shown on the page
+
 std::string label_of(const RunRow& r) { return run_label(r.foot, r.variant); }
 
 // the (foot, variant) labels of a batch: feet sorted, variants in order of first appearance
@@ -43,8 +50,10 @@ std::vector<std::string> variants_of(const std::vector<RunRow>& runs) {
   return v;
 }
 
+// the labels charted: every foot with the first kMaxChartVariants variants (config order)
 std::vector<Label> labels_of(const std::vector<RunRow>& runs) {
   std::vector<std::string> variants = variants_of(runs);
+  if (variants.size() > kMaxChartVariants) variants.resize(kMaxChartVariants);
   std::set<std::string> feet;
   for (const RunRow& r : runs) feet.insert(r.foot);
   std::set<std::pair<std::string, std::string>> present;
@@ -114,11 +123,21 @@ std::string header_html(const ReportData& d) {
   }
   std::string feet_s, var_s;
   for (const std::string& f : feet) feet_s += (feet_s.empty() ? "" : ", ") + f;
-  for (const std::string& v : variants_of(d.runs)) var_s += (var_s.empty() ? "" : ", ") + v;
+  const std::vector<std::string> variants = variants_of(d.runs);
+  for (std::size_t i = 0; i < variants.size() && i < kMaxListedVariants; ++i)
+    var_s += (var_s.empty() ? "" : ", ") + variants[i];
+  if (variants.size() > kMaxListedVariants)
+    var_s += " and " + std::to_string(variants.size() - kMaxListedVariants) + " more";
   o += "<p class=\"lead\">" + std::to_string(d.runs.size()) + " runs on " + std::to_string(terrains.size()) +
        " terrains; feet " + html_escape(feet_s.empty() ? "none" : feet_s) + "; variants " +
        html_escape(var_s.empty() ? "none" : var_s) + "; " + std::to_string(falls) + " falls, " +
        std::to_string(errors) + " simulation errors.</p>\n";
+  if (variants.size() > kMaxChartVariants)
+    o += "<p class=\"lead\">" +
+         html_escape("The per-variant charts and tables show the first " + std::to_string(kMaxChartVariants) +
+                     " of the " + std::to_string(variants.size()) +
+                     " variants (config order); summary.csv and comparisons.csv have all of them.") +
+         "</p>\n";
   if (!d.facts.empty()) {
     o += "<dl class=\"facts\">\n";
     for (const auto& [k, v] : d.facts)
@@ -135,9 +154,13 @@ std::string header_html(const ReportData& d) {
     for (const std::string& w : d.warnings) o += "<li>" + html_escape(w) + "</li>\n";
     o += "</ul>\n";
   }
-  if (!d.config_toml.empty())
-    o += "<details><summary>config.toml (the resolved config)</summary><pre>" + html_escape(d.config_toml) +
-         "</pre></details>\n";
+  if (!d.config_toml.empty()) {
+    const bool cut = d.config_toml.size() > kMaxConfigBytes;
+    o += "<details><summary>config.toml (the resolved config" +
+         std::string(cut ? ", its first " + std::to_string(kMaxConfigBytes / 1024) + " KiB" : "") +
+         ")</summary><pre>" + html_escape(cut ? d.config_toml.substr(0, kMaxConfigBytes) : d.config_toml) +
+         (cut ? "\n[... the rest is in config.toml]" : "") + "</pre></details>\n";
+  }
   o += "</header>\n";
   return o;
 }
@@ -354,8 +377,28 @@ std::string model_health_html(const ReportData& d, const std::vector<Label>& lab
   return o + "</section>\n";
 }
 
-std::string comparison_rows(const std::vector<ComparisonRow>& rows) {
-  std::string o = "<div class=\"table-wrap\"><table class=\"cmp\">\n<thead><tr><th>a</th><th>b</th><th>terrain class</th>"
+// at most kMaxComparisonRows of `rows`: the ones of smallest p_holm (then file order), in file order
+std::vector<ComparisonRow> shown_comparisons(const std::vector<ComparisonRow>& rows) {
+  if (rows.size() <= kMaxComparisonRows) return rows;
+  std::vector<std::size_t> idx(rows.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  std::stable_sort(idx.begin(), idx.end(), [&](std::size_t x, std::size_t y) { return rows[x].p_holm < rows[y].p_holm; });
+  idx.resize(kMaxComparisonRows);
+  std::sort(idx.begin(), idx.end());
+  std::vector<ComparisonRow> out;
+  for (std::size_t i : idx) out.push_back(rows[i]);
+  return out;
+}
+
+std::string comparison_rows(const std::vector<ComparisonRow>& all_rows) {
+  const std::vector<ComparisonRow> rows = shown_comparisons(all_rows);
+  std::string o;
+  if (rows.size() < all_rows.size())
+    o += "<p class=\"how\">" +
+         html_escape("The " + std::to_string(rows.size()) + " rows of smallest p Holm of " +
+                     std::to_string(all_rows.size()) + "; comparisons.csv has them all.") +
+         "</p>\n";
+  o += "<div class=\"table-wrap\"><table class=\"cmp\">\n<thead><tr><th>a</th><th>b</th><th>terrain class</th>"
                   "<th>pairs</th><th>a fell</th><th>b fell</th><th>only a fell</th><th>only b fell</th>"
                   "<th>p exact</th><th>p Holm</th><th>verdict</th></tr></thead>\n<tbody>\n";
   for (const ComparisonRow& r : rows) {
@@ -388,6 +431,14 @@ std::string comparisons_html(const ReportData& d) {
                                "class. A coloured verdict names the design that fell less, in its colour.");
   if (d.comparisons.empty())
     return o + empty_note("Only one foot/variant in this batch: nothing to compare.") + "</section>\n";
+  std::set<std::pair<std::string, std::string>> all_labels;
+  for (const RunRow& r : d.runs) all_labels.insert({r.foot, r.variant});
+  if (all_labels.size() > static_cast<std::size_t>(kAllPairsMaxLabels))
+    o += "<p class=\"how\">" +
+         html_escape("With " + std::to_string(all_labels.size()) + " foot/variant labels (more than " +
+                     std::to_string(kAllPairsMaxLabels) + "), each variant is compared with the first variant "
+                     "on the same foot, and the feet with each other within each variant.") +
+         "</p>\n";
   std::vector<ComparisonRow> all, per_class;
   for (const ComparisonRow& r : d.comparisons) (r.terrain_class == "all" ? all : per_class).push_back(r);
   std::stable_sort(per_class.begin(), per_class.end(), [](const ComparisonRow& a, const ComparisonRow& b) {
@@ -513,7 +564,13 @@ std::string fall_sites_html(const ReportData& d) {
   b.legend(64, 44, legend);
   b.x_axis("ground slope at the fall (deg)", sticks, true);
   b.y_axis("static friction \xCE\xBCs at the fall", muticks, true);
-  for (const FallSite& f : d.fall_sites) {
+  if (d.fall_sites.size() > kMaxFallSites)
+    o += "<p class=\"how\">" +
+         html_escape("The first " + std::to_string(kMaxFallSites) + " of " + std::to_string(d.fall_sites.size()) +
+                     " falls (runs.csv order) are drawn.") +
+         "</p>\n";
+  for (std::size_t i = 0; i < d.fall_sites.size() && i < kMaxFallSites; ++i) {
+    const FallSite& f = d.fall_sites[i];
     std::string tip = terrain_name(f.terrain) + " " + f.terrain_class + ", " + run_label(f.foot, f.variant) + ": " +
                       (f.cause.empty() ? "fall" : f.cause) + " at x " + fmt_fixed(f.x_m, 2) + " m, slope " +
                       fmt_fixed(f.slope_deg, 1) + " deg, \xCE\xBCs " + fmt_fixed(f.mu_s, 2);
@@ -567,6 +624,7 @@ std::string report_html(const ReportData& d) {
   o += "</style>\n</head>\n<body>\n<main>\n";
   o += header_html(d);
   o += fall_rate_html(d, labels);
+  o += boundaries_html(d);
   o += slips_html(d, labels);
   o += model_health_html(d, labels);
   o += comparisons_html(d);

@@ -2,11 +2,18 @@
 // build/hopbench. Each row: expected exit status and the words its message must contain; for
 // exit 2 nothing may be written (the output directory stays as it was, nothing appears in the
 // working directory) and the message is short and clean (no abort, no uncaught exception).
+// Set-ups may plant a user's things (files, folders, fifos, sockets, devices, symbolic links, a held
+// lock; `+` joins several): whatever the exit status, every planted thing must be left as it was.
 #include <catch2/catch.hpp>
 
 #include <dirent.h>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/mount.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <sys/un.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -68,7 +75,8 @@ void replace_all(std::string& s, const std::string& from, const std::string& to)
     s.replace(p, from.size(), to);
 }
 
-/// every entry under `dir`, recursively, as relative paths with their sizes
+/// every entry under `dir`, recursively, as relative paths with their sizes and a hash of their
+/// bytes (a symbolic link: its target)
 std::vector<std::string> listing(const std::string& dir, const std::string& rel = "") {
   std::vector<std::string> out;
   DIR* d = opendir((dir + rel).c_str());
@@ -79,7 +87,14 @@ std::vector<std::string> listing(const std::string& dir, const std::string& rel 
     std::string r = rel + "/" + n;
     struct stat st {};
     lstat((dir + r).c_str(), &st);
-    out.push_back(r + ":" + std::to_string(S_ISDIR(st.st_mode) ? -1 : st.st_size));
+    std::string what = std::to_string(S_ISDIR(st.st_mode) ? -1 : st.st_size);
+    if (S_ISREG(st.st_mode)) what += ":" + std::to_string(std::hash<std::string>()(hoptest::read_text(dir + r)));
+    if (S_ISLNK(st.st_mode)) {
+      char buf[4096];
+      ssize_t n = readlink((dir + r).c_str(), buf, sizeof buf);
+      what += ":link:" + std::string(buf, n > 0 ? static_cast<std::size_t>(n) : 0);
+    }
+    out.push_back(r + ":" + what);
     if (S_ISDIR(st.st_mode)) {
       auto sub = listing(dir, r);
       out.insert(out.end(), sub.begin(), sub.end());
@@ -97,6 +112,84 @@ const char* kGoodTerrain =
 // a run small enough to finish in seconds: used by the disk-full rows, which must get to writing
 const char* kSmallRun = "--terrains 2 --feet A --duration 2 --threads 1 --progress never";
 
+/// A finished batch of one run (terrain 0, foot A, 2 s), made once per test process.
+std::string small_batch() {
+  static hoptest::TempDir dir;
+  static const std::string path = [] {
+    std::string p = dir.file("batch"), text;
+    int st = hoptest::run_command("'" + hoptest::hopbench_exe() +
+                                      "' run --terrains 1 --feet A --duration 2 --threads 1 --progress never --out '" +
+                                      p + "'",
+                                  &text);
+    INFO(text);
+    REQUIRE(st == 0);
+    return p;
+  }();
+  return path;
+}
+
+/// Set-up "batch_edit:FILE:LINE:COL=VALUE,COL=VALUE...": a copy of small_batch() in `out` with those
+/// cells of line LINE of FILE replaced (by column name).
+void batch_edit(const std::string& spec, const std::string& out) {
+  std::vector<std::string> f = split(spec, ':');
+  REQUIRE(f.size() == 4);
+  REQUIRE(hoptest::run_command("cp -r '" + small_batch() + "' '" + out + "'") == 0);
+  const std::string path = out + "/" + f[1];
+  std::vector<std::string> lines = split(hoptest::read_text(path), '\n');
+  const std::size_t line = std::stoul(f[2]) - 1;
+  REQUIRE(line < lines.size());
+  std::vector<std::string> header = split(lines[0], ','), cells = split(lines[line] + ",", ',');
+  cells.resize(header.size());
+  for (const std::string& kv : split(f[3], ',')) {
+    std::size_t eq = kv.find('=');
+    auto col = std::find(header.begin(), header.end(), kv.substr(0, eq));
+    INFO("column " << kv);
+    REQUIRE(col != header.end());
+    cells[static_cast<std::size_t>(col - header.begin())] = kv.substr(eq + 1);
+  }
+  std::string row, text;
+  for (std::size_t k = 0; k < cells.size(); ++k) row += (k ? "," : "") + cells[k];
+  lines[line] = row;
+  for (const std::string& l : lines) text += l + "\n";
+  hoptest::write_text(path, text);
+}
+
+/// What is at a path, to compare before and after: kind, bytes, a folder's listing, a link's target
+/// and what is there.
+std::string signature(const std::string& path, int depth = 0) {
+  struct stat st {};
+  if (lstat(path.c_str(), &st) != 0) return "missing";
+  if (S_ISREG(st.st_mode)) return "file:" + hoptest::read_text(path);
+  if (S_ISDIR(st.st_mode)) {
+    std::string s = "dir:";
+    for (const std::string& e : listing(path)) s += e + ";";
+    return s;
+  }
+  if (S_ISLNK(st.st_mode)) {
+    char buf[4096];
+    ssize_t n = readlink(path.c_str(), buf, sizeof buf);
+    std::string target(buf, n > 0 ? static_cast<std::size_t>(n) : 0);
+    std::string full = target.empty() || target[0] == '/' ? target : path.substr(0, path.rfind('/') + 1) + target;
+    return "link:" + target + " -> " + (depth > 0 ? "?" : signature(full, depth + 1));
+  }
+  if (S_ISFIFO(st.st_mode)) return "fifo";
+  if (S_ISSOCK(st.st_mode)) return "socket";
+  if (S_ISCHR(st.st_mode)) return "chr:" + std::to_string(st.st_rdev);
+  return "other";
+}
+
+/// A thing of a user's planted by a set-up: it must be as it was after the command.
+struct Victim {
+  std::string path, before;
+};
+
+/// Replaces whatever is at `path` (so a set-up can plant into a batch's own names).
+void clear_path(const std::string& path) { std::system(("rm -rf '" + path + "'").c_str()); }
+
+void make_parent(const std::string& path) {
+  std::system(("mkdir -p '" + path.substr(0, path.rfind('/')) + "'").c_str());
+}
+
 }  // namespace
 
 TEST_CASE("hardening: bad inputs exit with the documented status and message", "[hardening]") {
@@ -107,10 +200,83 @@ TEST_CASE("hardening: bad inputs exit with the documented status and message", "
       hoptest::TempDir root;
       const std::string out = root.file("out");
       std::string prefix;
-      bool mounted = false;
+      bool mounted = false, skip = false;
+      std::vector<Victim> victims;
+      std::vector<int> held_locks;
+
+      // the set-ups that plant a user's things (any of them, joined by '+'), then the others
+      std::string setup = c.setup;
+      for (const std::string& part : split(c.setup, '+')) {
+        const std::size_t colon = part.find(':');
+        const std::string kind = part.substr(0, colon);
+        const std::string arg = colon == std::string::npos ? "" : part.substr(colon + 1);
+        const std::string path = root.file(arg.substr(0, arg.find('=')));
+        if (kind == "batch_out" || kind == "batch") {
+          // a finished batch of @SMALL_RUN@ at @OUT@ (or at REL)
+          const std::string where = kind == "batch" ? path : out;
+          REQUIRE(hoptest::run_command("'" + hoptest::hopbench_exe() + "' run " + kSmallRun + " --out '" + where + "'") == 0);
+        } else if (kind == "file") {
+          clear_path(path);
+          make_parent(path);
+          hoptest::write_text(path, "a user's file: " + arg + "\n");
+          victims.push_back({path, ""});
+        } else if (kind == "dir") {
+          clear_path(path);
+          std::system(("mkdir -p '" + path + "'").c_str());
+          hoptest::write_text(path + "/keep.txt", "a user's file in a user's folder\n");
+          victims.push_back({path, ""});
+        } else if (kind == "fifo") {
+          clear_path(path);
+          make_parent(path);
+          REQUIRE(mkfifo(path.c_str(), 0644) == 0);
+          victims.push_back({path, ""});
+        } else if (kind == "socket") {
+          clear_path(path);
+          make_parent(path);
+          int fd = socket(AF_UNIX, SOCK_STREAM, 0);
+          sockaddr_un a {};
+          a.sun_family = AF_UNIX;
+          REQUIRE(path.size() < sizeof a.sun_path);
+          std::snprintf(a.sun_path, sizeof a.sun_path, "%s", path.c_str());
+          REQUIRE(bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
+          close(fd);
+          victims.push_back({path, ""});
+        } else if (kind == "chardev") {
+          // a copy of /dev/full (needs root); never the real device node
+          clear_path(path);
+          if (mknod(path.c_str(), S_IFCHR | 0666, makedev(1, 7)) != 0) {
+            WARN("mknod needs root; row skipped");
+            skip = true;
+          }
+          victims.push_back({path, ""});
+        } else if (kind == "link") {
+          // link:REL=TARGET; a relative TARGET that does not exist becomes a user's file
+          const std::string target = arg.substr(arg.find('=') + 1);
+          const std::string full = target[0] == '/' ? target : path.substr(0, path.rfind('/') + 1) + target;
+          struct stat st {};
+          if (target[0] != '/' && lstat(full.c_str(), &st) != 0) hoptest::write_text(full, "a user's precious file\n");
+          clear_path(path);
+          make_parent(path);
+          REQUIRE(symlink(target.c_str(), path.c_str()) == 0);
+          victims.push_back({path, ""});
+        } else if (kind == "locked") {
+          // another process holds the folder REL (default @OUT@): this test holds its lock
+          const std::string dir = arg.empty() ? out : path;
+          int fd = open((dir + "/.hopbench.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+          REQUIRE(fd >= 0);
+          REQUIRE(flock(fd, LOCK_EX | LOCK_NB) == 0);
+          held_locks.push_back(fd);
+        } else {
+          continue;
+        }
+        setup = "-";  // planted: the output path itself has no other set-up
+      }
+      if (skip) continue;
+      for (Victim& v : victims) v.before = signature(v.path);
 
       // set-up of the output path
-      if (c.setup == "nonempty_out") {
+      if (setup == "-") {
+      } else if (c.setup == "nonempty_out") {
         mkdir(out.c_str(), 0755);
         hoptest::write_text(out + "/notes.txt", "a user's file\n");
       } else if (c.setup == "out_is_file") {
@@ -140,6 +306,8 @@ TEST_CASE("hardening: bad inputs exit with the documented status and message", "
       } else if (c.setup == "file_size_limit") {
         // files may not grow beyond 8 KiB; SIGXFSZ ignored, so write() fails with EFBIG
         prefix = "ulimit -f 8 && trap '' XFSZ && ";
+      } else if (c.setup.rfind("batch_edit:", 0) == 0) {
+        batch_edit(c.setup, out);
       } else {
         REQUIRE(c.setup == "-");
       }
@@ -153,6 +321,7 @@ TEST_CASE("hardening: bad inputs exit with the documented status and message", "
       replace_all(args, "@OUT@", out);
       replace_all(args, "@GOOD_TERRAIN@", root.file("good.csv"));
       replace_all(args, "@SMALL_RUN@", kSmallRun);
+      replace_all(args, "@DIR@", root.path);
       std::string text;
       int status = hoptest::run_command(
           "cd '" + root.path + "' && " + prefix + "'" + hoptest::hopbench_exe() + "' " + args, &text);
@@ -185,6 +354,12 @@ TEST_CASE("hardening: bad inputs exit with the documented status and message", "
           CHECK((body.empty() || body.back() == '\n'));
         }
       }
+      // a user's things are never touched, whatever the exit status
+      for (const Victim& v : victims) {
+        INFO("planted " << v.path);
+        CHECK(signature(v.path) == v.before);
+      }
+      for (int fd : held_locks) close(fd);
       if (mounted) umount(out.c_str());
     }
   }

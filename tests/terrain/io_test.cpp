@@ -109,7 +109,7 @@ TEST_CASE("terrain: each bad input gives one line naming file, line and column",
       {"bad_gap_y.csv", "bad_gap_y.csv:3: column 'y0'", "does not continue"},
       {"bad_gap_x.csv", "bad_gap_x.csv:3: column 'x0'", "does not continue"},
       {"bad_mu_k.csv", "bad_mu_k.csv:7: column 'mu_k'", "0.95 is greater than mu_s 0.9"},
-      {"bad_stiffness.csv", "bad_stiffness.csv:3: column 'stiffness'", "-5 is out of range (0, 1e+09]"},
+      {"bad_stiffness.csv", "bad_stiffness.csv:3: column 'stiffness'", "-5 is out of range [1000, 1e+09]"},
       {"bad_restitution.csv", "bad_restitution.csv:3: column 'restitution'", "out of range"},
       {"bad_missing_column.csv", "bad_missing_column.csv:1: column 'damping'", "missing column"},
       {"bad_extra_column.csv", "bad_extra_column.csv:1: column 'colour'", "unexpected extra column"},
@@ -134,8 +134,8 @@ TEST_CASE("terrain: each bad input gives one line naming file, line and column",
 
 TEST_CASE("terrain: terrains.csv header, rows and file names", "[terrain]") {
   CHECK(terrains_csv_header() ==
-        "terrain,class,seed,length_m,mean_slope_deg,max_slope_deg,roughness_m,mu_s_min,mu_s_max,"
-        "restitution_max,obstacles\n");
+        "terrain,terrain_class,seed,length_m,mean_slope_deg,max_slope_deg,roughness_m,mu_s_min,mu_s_max,"
+        "restitution_max,obstacles,difficulty\n");
   CHECK(terrain_file_name(0) == "T0000.csv");
   CHECK(terrain_file_name(42) == "T0042.csv");
   Terrain t = read_terrain_file(kData + "good.csv", 3);
@@ -146,7 +146,7 @@ TEST_CASE("terrain: terrains.csv header, rows and file names", "[terrain]") {
                                      std::snprintf(b, sizeof b, "%.6f", terrain_stats(t).roughness_m);
                                      return std::string(b);
                                    }() +
-                                   ",0.900000,0.900000,0.000000,1\n");
+                                   ",0.900000,0.900000,0.000000,1,\n");
   CHECK(terrain_stats(t).roughness_m > 0);   // the kink at x = 5
   CHECK(terrain_stats(t).roughness_m < 0.02);
   TerrainParams p;
