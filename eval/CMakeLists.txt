@@ -8,6 +8,7 @@ add_library(hopeval
   evaluate.cpp
   summary.cpp
   regression.cpp
+  boundary.cpp
 )
 add_library(hopbench::eval ALIAS hopeval)
 target_include_directories(hopeval PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)

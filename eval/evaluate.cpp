@@ -26,6 +26,15 @@ int segment_of(const ServoSample& s, const Terrain& t, double x) {
   return s.segment >= 0 ? s.segment : segment_index_at(t, x);
 }
 
+// why a run's chaos columns are (partly) empty: the first reason that applies, "" when all are computed
+const char* chaos_note(const RunRow& run, int strides, const EvalParams& p) {
+  if (run.outcome == Outcome::sim_error) return "sim_error";
+  if (run.chaotic < 0 && strides < p.lyapunov_min_n) return "too_few_strides";
+  if (run.chaotic < 0) return "chaos_undefined";   // enough strides, but the exponent has no estimate
+  if (!std::isnan(run.stride_sampen)) return "";
+  return strides < p.sampen_min_n ? "short_for_sampen" : "sampen_undefined";
+}
+
 // the chaos columns of a run row from a stride-length series
 void set_stride_metrics(RunRow& run, const std::vector<double>& lengths, const EvalParams& p) {
   ChaosMetrics c = stride_chaos(lengths, p, chaos_seed(run.terrain, run.foot, run.variant));
@@ -36,6 +45,7 @@ void set_stride_metrics(RunRow& run, const std::vector<double>& lengths, const E
   run.stride_lyapunov = c.lyapunov;
   run.stride_sampen = c.sampen;
   run.chaotic = c.chaotic;
+  run.chaos_note = chaos_note(run, static_cast<int>(lengths.size()), p);
 }
 
 /// What one stance contributes to its stride row.
@@ -96,6 +106,7 @@ class RunEvaluator {
     RunRow& run = ev_.run;
     run.terrain = rec_.terrain;
     run.terrain_class = rec_.terrain_class;
+    run.difficulty = terrain_.difficulty;
     run.foot = foot_;
     run.variant = rec_.variant;
     run.outcome = rec_.end.outcome;

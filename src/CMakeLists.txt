@@ -31,7 +31,7 @@ hopbench_layer(hopsim SOURCES
   sim/world.cpp sim/run.cpp sim/sensors.cpp sim/falls.cpp sim/simulation.cpp
   PUBLIC hopmodel hopcontrol hopeval hoputil)
 hopbench_layer(hopreport SOURCES
-  report/report_html.cpp report/report_css.cpp report/report_data.cpp report/svg_chart.cpp report/strobe_svg.cpp
+  report/report_html.cpp report/report_boundary.cpp report/report_css.cpp report/report_data.cpp report/svg_chart.cpp report/strobe_svg.cpp
   PUBLIC hopeval hopterrain hopconfig hoputil
   PRIVATE nlohmann_json::nlohmann_json)
 hopbench_layer(hopbatch SOURCES

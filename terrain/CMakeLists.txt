@@ -3,6 +3,7 @@
 add_library(hopterrain
   terrain.cpp
   generator.cpp
+  difficulty.cpp
   terrain_io.cpp
   svg.cpp
   # CGAL inside (plain C++ interface in geometry.h)

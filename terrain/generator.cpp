@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "difficulty.h"
 #include "geometry.h"
 #include "rng.h"
 #include "util/units.h"
@@ -306,13 +307,22 @@ void validate_terrain_params(const TerrainParams& p) {
                 "obstacles.travel_max_m");
 }
 
-Terrain generate_terrain(const TerrainParams& p, std::uint64_t batch_seed, int index) {
+std::string terrain_class_of(const TerrainParams& p, std::uint64_t batch_seed, int index) {
+  TerrainRng rng(terrain_seed(batch_seed, index));
+  return pick_class(p.classes, rng);
+}
+
+Terrain generate_terrain(const TerrainParams& params, std::uint64_t batch_seed, int index, double difficulty) {
   Terrain t;
   t.index = index;
   t.seed = terrain_seed(batch_seed, index);
   TerrainRng rng(t.seed);
-  t.terrain_class = pick_class(p.classes, rng);
+  t.terrain_class = pick_class(params.classes, rng);
   const std::string& cls = t.terrain_class;
+  // a levelled terrain: its class's knobs at that difficulty
+  const bool levelled = std::isfinite(difficulty);
+  const TerrainParams p = levelled ? params_at_difficulty(params, cls, difficulty) : params;
+  t.difficulty = levelled ? difficulty : NAN;
   const double end = p.length, x0 = p.runup;
   Material base = quantize(ground_material(p.material, rng));
 

@@ -4,6 +4,7 @@
 // resting on it. This header is plain C++ (no CGAL): the simulator, the evaluator and the CLI use it.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,7 +16,7 @@ struct Material {
   double mu_s = 0.9;          ///< static friction coefficient, [0, 5]
   double mu_k = 0.7;          ///< sliding friction coefficient, [0, mu_s]
   double restitution = 0.0;   ///< coefficient of restitution, [0, 1]
-  double stiffness = 2.0e5;   ///< contact stiffness, N/m, (0, 1e9]
+  double stiffness = 2.0e5;   ///< contact stiffness, N/m, [1e3, 1e9] (terrain/params.h kMaterial*)
   double damping = 2.0e3;     ///< contact damping, N·s/m, [0, 1e7]
 };
 
@@ -50,6 +51,7 @@ struct Terrain {
   std::vector<Segment> segments;    ///< sorted by x, contiguous (segments[i].x1 == segments[i+1].x0)
   std::vector<Obstacle> obstacles;  ///< sorted by x
   double start_x = 0;               ///< where the hopper starts (on the run-up), m
+  double difficulty = NAN;          ///< level in [0, 1] (terrain/difficulty.h); NaN = not levelled
 
   double x_min() const { return segments.empty() ? 0.0 : segments.front().x0; }
   double x_max() const { return segments.empty() ? 0.0 : segments.back().x1; }

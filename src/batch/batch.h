@@ -43,6 +43,7 @@ struct BatchPlan {
   std::vector<Config> variant_configs;  ///< config resolved for each variant
   int terrain_count = 0;
   bool from_files = false;
+  std::vector<double> difficulties;   ///< per generated terrain with batch.levels > 0, else empty
 
   std::int64_t run_count() const {
     return static_cast<std::int64_t>(terrain_count) * static_cast<std::int64_t>(feet.size()) *
@@ -54,7 +55,8 @@ struct BatchPlan {
   RunId decode(std::int64_t run) const;
   /// Terrain i of the batch: generated from (seed, i) or read from the i-th terrain file.
   Terrain terrain(int i) const;
-  /// What the simulator needs for run `id`: its variant's model, controller and solver, its foot.
+  /// What the simulator needs for run `id`: its variant's model, controller and solver, its foot,
+  /// and its start jitter (batch.jitter) drawn from the run's own seed.
   SimSetup setup(const RunId& id) const;
 };
 
@@ -64,16 +66,38 @@ BatchPlan make_plan(const Config& cfg);
 /// The simulator's set-up from a variant-resolved config and a foot letter.
 SimSetup sim_setup(const Config& cfg, char foot);
 
+/// The least ground a run needs between its start and sim.end_margin_m before the profile's end.
+constexpr double kMinRunTravelM = 2.0;
+/// Refuses (UsageError naming `path`) a terrain too short for a run with these sim margins: the start
+/// within sim.start_margin_m of the profile's start, or less than kMinRunTravelM between the start
+/// and sim.end_margin_m before its end. The message gives the length a level profile needs.
+void check_terrain_room(const Terrain& t, const SimParams& sim, const std::string& path);
+
+/// The start perturbation of run (terrain, foot, variant) for batch.jitter (none when it is 0):
+/// x and height with SD = jitter, pitch and leg angle jitter / leg length, speed jitter / 0.1 s.
+StartJitter start_jitter(const Config& cfg, int terrain, char foot, const std::string& variant);
+
 /// `hopbench run`. Returns the exit status (0 ok, 3 every run failed or I/O, 130 interrupted).
 /// Throws UsageError (exit 2) for bad input found before anything is written.
 int run_batch(const Config& cfg, const BatchOptions& opt);
 
-/// `hopbench merge`: shard directories → one directory with the bytes of the unsharded batch.
-int merge_batches(const std::vector<std::string>& shard_dirs, const std::string& out_dir);
+/// `hopbench merge`: shard directories → one directory with the bytes of the unsharded batch. Every
+/// shard is checked first (its rows exactly its runs, in order, its files unchanged since it
+/// finished); `force` replaces a batch in out_dir (a merge's own unfinished output is replaced anyway).
+int merge_batches(const std::vector<std::string>& shard_dirs, const std::string& out_dir, bool force = false);
 
-/// `hopbench compare`: exit 0 (no regression), 1 (regression); UsageError when not comparable.
-int compare_dirs(const std::string& baseline, const std::string& candidate, double alpha,
-                 double margin, const std::string& out_csv);
+/// `hopbench compare` options (docs/evaluation.md, "Regression verdict").
+struct CompareOptions {
+  double alpha = 0.05;             ///< significance after Holm
+  double margin = 0.02;            ///< smallest fall-rate increase that counts
+  double margin_d = 0.05;          ///< smallest d50 drop that counts (its interval must exclude 0)
+  std::string out_csv;             ///< --out: the fall-rate verdicts as CSV
+  std::string out_boundaries_csv;  ///< --out-boundaries: the d50 verdicts as CSV
+};
+
+/// `hopbench compare`: exit 0 (no regression), 1 (a fall-rate or a d50 regression); UsageError when
+/// not comparable.
+int compare_dirs(const std::string& baseline, const std::string& candidate, const CompareOptions& opt);
 
 /// `hopbench report`: rewrites summary.csv, comparisons.csv (and report.html) from the run files.
 int report_dir(const std::string& dir);

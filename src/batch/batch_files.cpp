@@ -3,6 +3,7 @@
 
 #include <sstream>
 
+#include "eval/boundary.h"
 #include "eval/csv.h"
 #include "eval/summary.h"
 #include "terrain/svg.h"
@@ -65,6 +66,13 @@ std::vector<RunRow> write_summaries(const std::string& dir, double alpha) {
   std::string c = comparisons_csv_header();
   for (const ComparisonRow& r : compare_pairs(runs, alpha)) c += format_csv(r);
   write_file_atomic(dir + "/comparisons.csv", c);
+  // failure boundaries against difficulty (issue 16), and their paired differences
+  std::string b = boundaries_csv_header();
+  for (const BoundaryRow& r : compute_boundaries(runs)) b += format_csv(r);
+  write_file_atomic(dir + "/boundaries.csv", b);
+  std::string bc = boundary_comparisons_csv_header();
+  for (const D50ComparisonRow& r : compare_d50(runs)) bc += format_csv(r);
+  write_file_atomic(dir + "/boundary_comparisons.csv", bc);
   return runs;
 }
 

@@ -25,7 +25,8 @@ std::string write_terrains(const BatchPlan& plan, const std::string& dir, bool w
 nlohmann::ordered_json manifest_head(const Config& cfg, const std::string& config_hash,
                                      const std::string& terrain_set_hash, const nlohmann::json& threads,
                                      const std::string& shard);
-/// summary.csv and comparisons.csv from DIR/runs.csv; `alpha` for the comparisons' verdicts.
+/// summary.csv, comparisons.csv, boundaries.csv and boundary_comparisons.csv from DIR/runs.csv;
+/// `alpha` for the comparisons' verdicts.
 /// Returns the rows of runs.csv it read.
 std::vector<RunRow> write_summaries(const std::string& dir, double alpha);
 /// DIR/manifest.json, checked for the keys every batch has. Throws UsageError.

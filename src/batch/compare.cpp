@@ -3,16 +3,23 @@
 
 #include "batch/batch.h"
 #include "batch/batch_files.h"
+#include "eval/boundary.h"
 #include "eval/csv.h"
 #include "eval/regression.h"
 #include "util/files.h"
 
 namespace hop {
 
-int compare_dirs(const std::string& baseline, const std::string& candidate, double alpha, double margin,
-                 const std::string& out_csv) {
+int compare_dirs(const std::string& baseline, const std::string& candidate, const CompareOptions& opt) {
+  const double alpha = opt.alpha, margin = opt.margin;
+  const std::string& out_csv = opt.out_csv;
   if (!(alpha > 0 && alpha < 1)) throw UsageError("--alpha must be in (0, 1)");
   if (!(margin >= 0 && margin <= 1)) throw UsageError("--margin must be in [0, 1]");
+  if (!(opt.margin_d >= 0 && opt.margin_d <= 1)) throw UsageError("--margin-d must be in [0, 1]");
+  // a directory, device, fifo or socket at --out is refused before anything is read
+  const std::string out_target = out_csv.empty() ? "" : output_file_target("--out", out_csv);
+  const std::string out_d_target =
+      opt.out_boundaries_csv.empty() ? "" : output_file_target("--out-boundaries", opt.out_boundaries_csv);
   for (const std::string& d : {baseline, candidate})
     if (!file_exists(d + "/runs.csv")) throw UsageError(d + "/runs.csv: missing (not a finished batch?)");
   if (file_exists(baseline + "/manifest.json") && file_exists(candidate + "/manifest.json")) {
@@ -23,21 +30,29 @@ int compare_dirs(const std::string& baseline, const std::string& candidate, doub
                        b["terrain_set_hash"].get<std::string>() + ")");
   }
   RegressionReport rep;
+  BoundaryRegressionReport brep;
   try {
-    rep = compare_batches(read_runs_csv(baseline + "/runs.csv"), read_runs_csv(candidate + "/runs.csv"),
-                          alpha, margin);
+    const std::vector<RunRow> base = read_runs_csv(baseline + "/runs.csv"), cand = read_runs_csv(candidate + "/runs.csv");
+    rep = compare_batches(base, cand, alpha, margin);
+    brep = compare_boundaries(base, cand, opt.margin_d);  // failure boundaries: d50 against difficulty
   } catch (const NotComparable& e) {
     throw UsageError(std::string("compare: not comparable: ") + e.what());
   } catch (const CsvError& e) {
     throw UsageError(e.what());
   }
   std::fputs(format_regression_table(rep).c_str(), stdout);
+  if (!brep.rows.empty()) std::fputs(("\n" + format_boundary_regression_table(brep)).c_str(), stdout);
   if (!out_csv.empty()) {
     std::string s = regression_csv_header();
     for (const RegressionRow& r : rep.rows) s += format_csv(r);
-    write_file_atomic(out_csv, s);
+    write_output_file(out_target, s);
   }
-  return rep.regression ? 1 : 0;
+  if (!out_d_target.empty()) {
+    std::string s = boundary_regression_csv_header();
+    for (const BoundaryRegressionRow& r : brep.rows) s += format_csv(r);
+    write_output_file(out_d_target, s);
+  }
+  return rep.regression || brep.regression ? 1 : 0;
 }
 
 }  // namespace hop

@@ -1,11 +1,16 @@
 // plan.cpp: what a batch runs — shards, the run index, terrains and each run's simulator set-up.
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <cstdio>
 
 #include "batch/batch.h"
+#include "terrain/difficulty.h"
 #include "terrain/generator.h"
+#include "terrain/rng.h"
 #include "terrain/terrain_io.h"
 #include "util/errors.h"
+#include "util/hash.h"
 
 namespace hop {
 
@@ -36,7 +41,47 @@ BatchPlan::RunId BatchPlan::decode(std::int64_t run) const {
 
 Terrain BatchPlan::terrain(int i) const {
   if (from_files) return read_terrain_file(config.batch.terrain_files[static_cast<std::size_t>(i)], i);
-  return generate_terrain(config.terrain, config.batch.seed, i);
+  double d = difficulties.empty() ? NAN : difficulties[static_cast<std::size_t>(i)];
+  return generate_terrain(config.terrain, config.batch.seed, i, d);
+}
+
+namespace {
+
+std::string metres(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f m", v);
+  return b;
+}
+
+// the shortest level profile with `need` metres between its start and the end margin (the start rule
+// of default_start_x is monotone: the start moves at most half as fast as the end)
+double shortest_level_profile(double need, double end_margin) {
+  double lo = 0, hi = 1e7;
+  for (int i = 0; i < 100 && hi - lo > 1e-6; ++i) {
+    Terrain t;
+    double mid = 0.5 * (lo + hi);
+    t.segments.push_back(Segment{0, 0, mid, 0, Material{}});
+    (mid - end_margin - default_start_x(t) >= need ? hi : lo) = mid;
+  }
+  return hi;
+}
+
+}  // namespace
+
+void check_terrain_room(const Terrain& t, const SimParams& sim, const std::string& path) {
+  const double start = t.start_x, end = t.x_max() - sim.end_margin_m;
+  const bool back_ok = start - t.x_min() > sim.start_margin_m;
+  if (back_ok && end - start >= kMinRunTravelM) return;
+  std::string msg = path + ": too short for a run: the hopper starts at x = " + metres(start) + ", ";
+  if (!back_ok)
+    msg += "within sim.start_margin_m (" + metres(sim.start_margin_m) + ") of the profile's start, so a run would end at once";
+  else
+    msg += "the run ends sim.end_margin_m (" + metres(sim.end_margin_m) + ") before x = " + metres(t.x_max()) +
+           ", and a run needs " + metres(kMinRunTravelM) + " between them";
+  msg += "; a level profile must be at least " +
+         metres(std::ceil(100 * shortest_level_profile(kMinRunTravelM, sim.end_margin_m) - 1e-3) / 100) +
+         " long (docs/terrain.md)";
+  throw UsageError(msg);
 }
 
 BatchPlan make_plan(const Config& cfg) {
@@ -55,14 +100,19 @@ BatchPlan make_plan(const Config& cfg) {
   for (const Variant& v : cfg.variants) p.variant_configs.push_back(resolve_variant(cfg, v));
   p.from_files = !cfg.batch.terrain_files.empty();
   p.terrain_count = p.from_files ? static_cast<int>(cfg.batch.terrain_files.size()) : cfg.batch.terrains;
+  if (!p.from_files) p.difficulties = batch_difficulties(cfg.terrain, cfg.batch.seed, p.terrain_count, cfg.batch.levels);
   if (p.from_files) {
     // every user file is read and checked before anything is written
     for (int i = 0; i < p.terrain_count; ++i) {
+      Terrain t;
       try {
-        (void)p.terrain(i);
+        t = p.terrain(i);
       } catch (const TerrainFileError& e) {
         throw UsageError(e.what());
       }
+      // room for a run of every variant (sim.* margins may differ between variants)
+      for (const Config& vc : p.variant_configs)
+        check_terrain_room(t, vc.sim, cfg.batch.terrain_files[static_cast<std::size_t>(i)]);
     }
   }
   return p;
@@ -81,8 +131,28 @@ SimSetup sim_setup(const Config& cfg, char foot) {
   return s;
 }
 
+StartJitter start_jitter(const Config& cfg, int terrain, char foot, const std::string& variant) {
+  StartJitter j;
+  const double sd = cfg.batch.jitter;
+  if (!(sd > 0)) return j;
+  // the run's own seed: batch seed, terrain, foot, variant and batch.jitter_seed
+  const std::string key = "jitter|" + std::to_string(cfg.batch.seed) + "|" + std::to_string(terrain) + "|" + foot +
+                          "|" + variant + "|" + std::to_string(cfg.batch.jitter_seed);
+  TerrainRng rng(fnv1a(key));
+  j.x_m = sd * rng.normal();
+  j.height_m = sd * rng.normal();
+  // angles: the same displacement at the end of the leg; speed: that displacement over 0.1 s
+  j.pitch_rad = sd / cfg.hopper.leg_rest_length * rng.normal();
+  j.leg_rad = sd / cfg.hopper.leg_rest_length * rng.normal();
+  j.vx_m_s = sd / 0.1 * rng.normal();
+  return j;
+}
+
 SimSetup BatchPlan::setup(const RunId& id) const {
-  return sim_setup(variant_configs[static_cast<std::size_t>(id.variant)], feet[static_cast<std::size_t>(id.foot)][0]);
+  const Config& cfg = variant_configs[static_cast<std::size_t>(id.variant)];
+  SimSetup s = sim_setup(cfg, feet[static_cast<std::size_t>(id.foot)][0]);
+  s.jitter = start_jitter(cfg, id.terrain, s.foot, s.variant);
+  return s;
 }
 
 }  // namespace hop

@@ -53,6 +53,9 @@ Terrain replay_terrain(const Config& cfg, const ReplayOptions& opt) {
 }  // namespace
 
 int replay_run(const ReplayOptions& opt) {
+  // the output files first: a directory, device, fifo or socket there is refused before the run
+  const std::string trace_target = opt.trace_file.empty() ? "" : output_file_target("--trace", opt.trace_file);
+  const std::string svg_target = opt.svg_file.empty() ? "" : output_file_target("--svg", opt.svg_file);
   Config cfg = replay_config(opt);
   if (opt.foot != "A" && opt.foot != "B" && opt.foot != "C")
     throw UsageError("--foot '" + opt.foot + "': must be A, B or C");
@@ -60,21 +63,24 @@ int replay_run(const ReplayOptions& opt) {
   Terrain terrain = replay_terrain(cfg, opt);
   if (!(opt.strobe_ms > 0)) throw UsageError("--strobe-ms must be positive");
   Config vc = resolve_variant(cfg, var);
+  if (!opt.terrain_file.empty()) check_terrain_room(terrain, vc.sim, opt.terrain_file);
   ode_init_process();
   ode_init_thread();
   RunOptions ro;
   ro.trace_period_s = opt.strobe_ms / 1000.0;
-  RunResult rr = simulate_run(terrain, sim_setup(vc, opt.foot[0]), ro);
+  SimSetup su = sim_setup(vc, opt.foot[0]);
+  su.jitter = start_jitter(vc, terrain.index, su.foot, su.variant);  // the batch's run, as it ran
+  RunResult rr = simulate_run(terrain, su, ro);
   RunEvaluation ev = evaluate_run(rr.record, terrain, vc.eval);
   if (!opt.trace_file.empty()) {
     std::ostringstream t;
     write_trace_csv(t, rr.trace);
-    write_file_atomic(opt.trace_file, t.str());
+    write_output_file(trace_target, t.str());
   }
   if (!opt.svg_file.empty()) {
     std::string title = "terrain " + std::to_string(terrain.index) + " (" + terrain.terrain_class + "), foot " +
                         opt.foot + ", variant " + var.name + ": " + to_string(ev.run.outcome);
-    write_file_atomic(opt.svg_file, strobe_svg(terrain, rr.trace, opt.strobe_ms / 1000.0, title));
+    write_output_file(svg_target, strobe_svg(terrain, rr.trace, opt.strobe_ms / 1000.0, title));
   }
   std::fputs(runs_csv_header().c_str(), stdout);
   std::fputs(format_csv(ev.run).c_str(), stdout);

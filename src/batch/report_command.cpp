@@ -8,11 +8,13 @@
 #include "eval/csv.h"
 #include "eval/evaluate.h"
 #include "util/files.h"
+#include "util/hash.h"
 
 namespace hop {
 
 int report_dir(const std::string& dir) {
   if (!file_exists(dir + "/runs.csv")) throw UsageError(dir + "/runs.csv: missing (not a finished batch?)");
+  DirLock lock(dir);  // no other hopbench writes the batch meanwhile (a run resuming it, a merge reading it)
   Config cfg = load_dir_config(dir);
   std::vector<RunRow> runs;
   std::vector<StrideRow> strides;
@@ -31,6 +33,15 @@ int report_dir(const std::string& dir) {
     out += format_csv(r);
   }
   write_file_atomic(dir + "/runs.csv", out);
+  // the manifest records the bytes of runs.csv (merge checks a shard against it)
+  const std::string manifest_path = dir + "/manifest.json";
+  if (path_kind(manifest_path) == PathKind::regular) {
+    nlohmann::ordered_json m = nlohmann::ordered_json::parse(read_file(manifest_path), nullptr, false);
+    if (m.is_object() && m.contains("files") && m["files"].is_object()) {
+      m["files"]["runs.csv"] = fnv1a_hex(out);
+      write_file_atomic(manifest_path, m.dump(2) + "\n");
+    }
+  }
   write_summaries(dir, cfg.eval.alpha);
   write_report(dir);
   return 0;

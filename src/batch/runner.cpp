@@ -2,14 +2,18 @@
 // manifest and report.
 #include <atomic>
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <mutex>
+#include <sstream>
 
 #include <omp.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -20,6 +24,7 @@
 #include "eval/csv.h"
 #include "eval/evaluate.h"
 #include "eval/summary.h"
+#include "terrain/terrain_io.h"
 
 namespace hop {
 
@@ -103,32 +108,77 @@ bool counts_as_fall(Outcome o) { return o == Outcome::fell || o == Outcome::stal
 
 // --- the stages of a batch --------------------------------------------------------------------
 
-/// --resume of a finished or foreign batch: the same config and shard only. Returns true when the
-/// batch in `dir` is already complete (then it finishes the tidying).
-bool check_resume(const std::string& dir, const std::string& hash, const BatchOptions& opt) {
-  if (!opt.resume || !file_exists(dir + "/manifest.json")) return false;
-  nlohmann::json m = nlohmann::json::parse(read_file(dir + "/manifest.json"), nullptr, false);
-  if (m.is_discarded() || !m.contains("config_hash"))
-    throw UsageError(dir + "/manifest.json: unreadable; cannot resume");
-  if (m["config_hash"] != hash)
-    throw UsageError("--resume: the config differs from the batch in " + dir + " (run 'hopbench run " + dir +
-                     "/config.toml --out " + dir + " --resume')");
-  if (m.value("shard", std::string("1/1")) != opt.shard.str())
-    throw UsageError("--resume: " + dir + " holds shard " + m.value("shard", std::string("?")) + ", not " +
-                     opt.shard.str());
-  if (!m.value("complete", false)) return false;
-  // stopped between the manifest and the end: finish the tidying
-  std::remove((dir + "/journal.log").c_str());
-  if (!file_exists(dir + "/report.html")) write_report(dir);
-  std::fprintf(stderr, "hopbench: %s is complete; nothing to resume\n", dir.c_str());
+/// --resume: the batch in the folder must be one this command continues — a journal of this format,
+/// of a run (not a merge), of the same config and shard. Returns the terrain-set hash the batch
+/// recorded (empty when its terrain files were not all written yet). Throws UsageError.
+std::string check_resume(const FolderContents& c, const std::string& dir, const std::string& hash,
+                         const BatchOptions& opt) {
+  const JournalHead& j = c.journal;
+  const std::string journal = dir + "/journal.log";
+  if (j.version == 1)
+    throw UsageError(journal + ": written by an older hopbench (journal format 1, this one reads " +
+                     std::to_string(kJournalVersion) + "); it cannot be resumed: start over with --force");
+  if (j.version != 0 && j.version != kJournalVersion)
+    throw UsageError(journal + ": journal format " + std::to_string(j.version) + " (this hopbench reads " +
+                     std::to_string(kJournalVersion) + "); resume it with the hopbench that started it");
+  if (j.version != 0 && j.kind != "run")
+    throw UsageError("--resume: " + dir + " holds an unfinished hopbench merge, not a batch run; run the merge again");
+  // the config and the shard it started with: the journal carries them, the manifest too
+  std::vector<std::pair<std::string, std::string>> recorded;  // (where, config hash)
+  if (j.version != 0) recorded.push_back({journal, j.config_hash});
+  if (c.has_manifest) recorded.push_back({dir + "/manifest.json", c.manifest["config_hash"].get<std::string>()});
+  for (const auto& [where, h] : recorded)
+    if (h != hash)
+      throw UsageError("--resume: the config differs from the one the batch in " + dir + " started with (" + where +
+                       "); resume with 'hopbench run " + dir + "/config.toml --out " + dir + " --resume'");
+  const std::string shard = j.version != 0 ? j.shard : c.manifest["shard"].get<std::string>();
+  if (shard != opt.shard.str() || (c.has_manifest && c.manifest["shard"] != opt.shard.str()))
+    throw UsageError("--resume: " + dir + " holds shard " + shard + ", not " + opt.shard.str());
+  if (!j.terrain_set_hash.empty()) return j.terrain_set_hash;
+  return c.has_manifest ? c.manifest["terrain_set_hash"].get<std::string>() : std::string();
+}
+
+/// --resume: the terrains must be the ones the batch started with (a user's terrain file edited
+/// meanwhile, or a generator that changed, would mix two terrain sets). Throws UsageError naming the
+/// terrain and its file.
+void check_terrain_set(const BatchPlan& plan, const std::string& dir, const std::string& recorded) {
+  const std::string now = write_terrains(plan, dir, false);
+  if (now == recorded) return;
+  const std::string hint = "; restore it, or start the batch over with --force";
+  for (int i = 0; i < plan.terrain_count; ++i) {
+    const Terrain t = plan.terrain(i);
+    std::ostringstream seg, obs;
+    write_segments_csv(t, seg);
+    write_obstacles_csv(t, obs);
+    const std::string name = terrain_file_name(i);
+    const std::string base = dir + "/terrains/" + name.substr(0, name.size() - 4);
+    const std::string source =
+        plan.from_files ? "from " + plan.config.batch.terrain_files[static_cast<std::size_t>(i)] : "generated";
+    auto differs = [](const std::string& path, const std::string& want) {
+      if (path_kind(path) != PathKind::regular) return !want.empty();
+      return read_file_nofollow(path) != want;
+    };
+    if (differs(base + ".csv", seg.str()) || differs(base + ".obstacles.csv", t.obstacles.empty() ? "" : obs.str()))
+      throw UsageError("--resume: terrain " + std::to_string(i) + " (" + source + ") is not the one the batch in " +
+                       dir + " started with (" + base + ".csv): the terrain set changed" + hint);
+  }
+  throw UsageError("--resume: the terrain set differs from the one the batch in " + dir +
+                   " started with (terrain_set_hash " + recorded + ", now " + now + ", " + dir + "/terrains.csv)" + hint);
+}
+
+/// Whether terrains.csv and every terrain file of the plan are in the folder.
+bool terrain_files_present(const BatchPlan& plan, const std::string& dir) {
+  if (path_kind(dir + "/terrains.csv") != PathKind::regular) return false;
+  for (int i = 0; i < plan.terrain_count; ++i)
+    if (path_kind(dir + "/terrains/" + terrain_file_name(i)) != PathKind::regular) return false;
   return true;
 }
 
-/// terrains, the resolved config and a first manifest ("complete": false).
+/// The resolved config and a first manifest ("complete": false).
 nlohmann::ordered_json start_batch_files(const BatchPlan& plan, const std::string& dir, const std::string& hash,
-                                         int threads, const BatchOptions& opt, std::time_t start_time) {
+                                         const std::string& terrain_hash, int threads, const BatchOptions& opt,
+                                         std::time_t start_time) {
   const Config& cfg = plan.config;
-  std::string terrain_hash = write_terrains(plan, dir, true);
   write_file_atomic(dir + "/config.toml",
                     "# hopbench resolved config: `hopbench run DIR/config.toml` reproduces this batch\n" +
                         to_toml(cfg, true));
@@ -192,21 +242,87 @@ void run_parallel(const BatchPlan& plan, const std::vector<std::int64_t>& todo, 
   if (!io_error.empty()) throw RuntimeFailure(io_error);
 }
 
-/// The sorted CSVs from the journal (run index order = (terrain, foot, variant) order).
-void assemble_csvs(const std::string& dir, const Journal& journal, const std::vector<std::int64_t>& runs_of_shard) {
+/// The first `n` comma-separated fields of a CSV line.
+std::vector<std::string> leading_fields(const std::string& line, std::size_t n) {
+  std::vector<std::string> f;
+  std::size_t pos = 0;
+  while (f.size() < n) {
+    std::size_t c = line.find(',', pos);
+    if (c == std::string::npos) break;
+    f.push_back(line.substr(pos, c - pos));
+    pos = c + 1;
+  }
+  return f;
+}
+
+/// The sorted CSVs from the journal (run index order = (terrain, foot, variant) order). Every record
+/// must hold the row of its own run (terrain, foot, variant), never another's. Returns the FNV-1a
+/// of each file written, for manifest.json.
+nlohmann::ordered_json assemble_csvs(const BatchPlan& plan, const std::string& dir, const Journal& journal,
+                                     const std::vector<std::int64_t>& runs_of_shard) {
   AtomicFileWriter runs(dir + "/runs.csv"), strides(dir + "/strides.csv"), events(dir + "/events.csv");
   runs.write(runs_csv_header());
   strides.write(strides_csv_header());
   events.write(events_csv_header());
   for (std::int64_t r : runs_of_shard) {
     JournalEntry e = journal.read(r);
+    const BatchPlan::RunId id = plan.decode(r);
+    const std::vector<std::string> f = leading_fields(e.runs_line, 4);  // terrain, class, foot, variant
+    if (f.size() < 4 || f[0] != std::to_string(id.terrain) || f[2] != plan.feet[static_cast<std::size_t>(id.foot)] ||
+        f[3] != plan.variant_configs[static_cast<std::size_t>(id.variant)].variants.front().name)
+      throw RuntimeFailure(journal.path() + ": the record of run " + std::to_string(r) +
+                           " holds another run's row; start the batch over with --force");
     runs.write(e.runs_line);
     for (const auto& l : e.stride_lines) strides.write(l);
     for (const auto& l : e.event_lines) events.write(l);
   }
+  nlohmann::ordered_json hashes;
+  hashes["runs.csv"] = runs.hash_hex();
+  hashes["strides.csv"] = strides.hash_hex();
+  hashes["events.csv"] = events.hash_hex();
   strides.commit();
   events.commit();
   runs.commit();
+  return hashes;
+}
+
+// --- stop signals while report.html is written -------------------------------------------------
+// The CSVs and the manifest are complete by then: a stop signal ends the process at once (no half
+// report.html: it is renamed into place whole), with the command that writes the report.
+
+char g_report_note[1024];
+std::size_t g_report_note_len = 0;
+char g_report_tmp[PATH_MAX + 16];
+
+extern "C" void on_stop_in_report(int sig) {
+  if (g_report_tmp[0]) ::unlink(g_report_tmp);
+  (void)!::write(STDERR_FILENO, g_report_note, g_report_note_len);
+  _exit(128 + sig);
+}
+
+/// report.html, honouring a stop signal. Returns 0, or 128 + signal when stopped.
+int write_report_stoppable(const std::string& dir, const BatchOptions& opt) {
+  const std::string note = "hopbench: stopped at the end; the results are complete. If report.html is missing, "
+                           "write it with:\n"
+                           "  hopbench run " + dir + "/config.toml --out " + dir + " --resume" +
+                           (opt.shard.count > 1 ? " --shard " + opt.shard.str() : "") + "\n";
+  std::snprintf(g_report_note, sizeof g_report_note, "%s", note.c_str());
+  g_report_note_len = std::strlen(g_report_note);
+  const std::string tmp = dir + "/report.html.tmp";
+  g_report_tmp[0] = '\0';
+  if (tmp.size() < sizeof g_report_tmp) std::memcpy(g_report_tmp, tmp.c_str(), tmp.size() + 1);
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_in_report;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  // a signal taken by the earlier handler (it only sets the flag) is honoured here
+  if (const int pending = static_cast<int>(g_stop_signal)) {
+    std::fputs(note.c_str(), stderr);
+    return 128 + pending;
+  }
+  write_report(dir);
+  return 0;
 }
 
 /// One line on stderr: runs, falls by foot, wall time. Returns the exit status (3 when every run failed).
@@ -241,15 +357,42 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   const BatchPlan plan = make_plan(cfg_in);
   const std::string& dir = opt.out_dir;
   const std::string hash = config_hash(plan.config);
-  if (check_resume(dir, hash, opt)) return 0;
-  prepare_output_dir(dir, opt.resume ? OutDirMode::resume : opt.force ? OutDirMode::force : OutDirMode::fresh);
+  OutputDir out(dir, opt.resume ? OutDirMode::resume : opt.force ? OutDirMode::force : OutDirMode::fresh, "run");
+  const FolderContents& found = out.found();
+  std::string recorded_terrains;
+  if (found.state == FolderContents::State::batch) {  // --resume (a fresh run refuses, --force cleared it)
+    recorded_terrains = check_resume(found, dir, hash, opt);
+    if (!recorded_terrains.empty()) check_terrain_set(plan, dir, recorded_terrains);
+    if (found.has_manifest && found.manifest["complete"].get<bool>()) {
+      // stopped between the manifest and the end: finish the tidying
+      out.writing();
+      std::remove((dir + "/journal.log").c_str());
+      std::fprintf(stderr, "hopbench: %s is complete; nothing to resume\n", dir.c_str());
+      if (path_kind(dir + "/report.html") != PathKind::regular) {
+        SignalScope signals;
+        return write_report_stoppable(dir, opt);
+      }
+      return 0;
+    }
+  }
   const int threads = opt.threads > 0           ? opt.threads
                       : plan.config.batch.threads > 0 ? plan.config.batch.threads
                                                       : omp_get_num_procs();
-  nlohmann::ordered_json manifest = start_batch_files(plan, dir, hash, threads, opt, start_time);
+
+  // from here on Ctrl-C / SIGTERM stop the batch cleanly (finished runs kept, resumable)
+  SignalScope signals;
+  // the journal first: from here on the folder is demonstrably this batch
+  out.writing();
+  if (found.journal.version != kJournalVersion) Journal::create(dir + "/journal.log", "run", hash, opt.shard.str());
+  Journal journal(dir + "/journal.log");
+  std::string terrain_hash = journal.head().terrain_set_hash;
+  if (terrain_hash.empty() || !terrain_files_present(plan, dir)) {
+    terrain_hash = write_terrains(plan, dir, true);
+    if (journal.head().terrain_set_hash.empty()) journal.set_terrain_set_hash(terrain_hash);
+  }
+  nlohmann::ordered_json manifest = start_batch_files(plan, dir, hash, terrain_hash, threads, opt, start_time);
 
   // the runs of this shard that the journal does not hold yet
-  Journal journal(dir + "/journal.log");
   std::vector<std::int64_t> shard_runs, todo;
   for (std::int64_t r = 0; r < plan.run_count(); ++r)
     if (opt.shard.contains(r)) {
@@ -258,7 +401,6 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
     }
 
   ode_init_process();
-  SignalScope signals;
   Progress progress(opt.progress, static_cast<std::int64_t>(shard_runs.size()),
                     static_cast<std::int64_t>(shard_runs.size() - todo.size()));
   RunTotals totals;
@@ -276,26 +418,35 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   manifest["runs_this_invocation"] = totals.done_now.load();
   manifest["peak_rss_mb"] = peak_rss_mb();
 
-  std::vector<std::int64_t> done = journal.done();
-  if (g_stop_signal || done.size() < shard_runs.size()) {
-    manifest["runs_done"] = done.size();
+  // done: every run of the shard has its record (only the shard's runs count)
+  std::size_t done = 0;
+  for (std::int64_t r : shard_runs) done += journal.has(r) ? 1 : 0;
+  if (g_stop_signal || done < shard_runs.size()) {
+    manifest["runs_done"] = done;
     write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n");
     std::fprintf(stderr,
                  "hopbench: stopped with %zu of %zu runs done; finished runs are kept. Resume with:\n"
                  "  hopbench run %s/config.toml --out %s --resume%s\n",
-                 done.size(), shard_runs.size(), dir.c_str(), dir.c_str(),
+                 done, shard_runs.size(), dir.c_str(), dir.c_str(),
                  opt.shard.count > 1 ? (" --shard " + opt.shard.str()).c_str() : "");
     return g_stop_signal ? 128 + static_cast<int>(g_stop_signal) : 3;
   }
 
-  assemble_csvs(dir, journal, shard_runs);
+  manifest["files"] = assemble_csvs(plan, dir, journal, shard_runs);
   const std::vector<RunRow> rows = write_summaries(dir, plan.config.eval.alpha);
   manifest["runs_done"] = shard_runs.size();
   manifest["runs_failed_this_invocation"] = totals.failed.load();
   manifest["complete"] = true;
   write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n");
   std::remove(journal.path().c_str());  // the CSVs hold everything now
-  write_report(dir);  // after the manifest, so the page shows the batch's final facts
+  // after the manifest, so the page shows the batch's final facts
+  const auto report_start = std::chrono::steady_clock::now();
+  if (int stopped = write_report_stoppable(dir, opt)) return stopped;
+  // and the manifest again after the report: its end time and peak memory include the report's
+  manifest["end_time"] = iso_time(std::time(nullptr));
+  manifest["report_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - report_start).count();
+  manifest["peak_rss_mb"] = peak_rss_mb();
+  write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n");
   return print_summary(plan, rows, wall, dir);
 }
 

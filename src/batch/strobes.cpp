@@ -72,11 +72,10 @@ std::vector<StrobePicture> strobe_pictures(const std::string& dir, const std::ve
       continue;
     }
     try {
-      const Config& vcfg = plan.variant_configs[static_cast<std::size_t>(v)];
       Terrain t = plan.terrain(r.terrain);
       RunOptions ro;
       ro.trace_period_s = strobe_period;
-      RunResult rr = simulate_run(t, sim_setup(vcfg, r.foot[0]), ro);
+      RunResult rr = simulate_run(t, plan.setup({r.terrain, index_of(plan.feet, r.foot), v}), ro);
       // the window: the seconds before the fall (or error), else the first seconds
       double t_end = rr.trace.empty() ? 0 : rr.trace.back().t;
       bool ended_early = is_fall(r) || is_sim_error(r);

@@ -1,10 +1,12 @@
 // terrain_command.cpp: `hopbench terrain` — a generated terrain set (and pictures) without runs.
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
 #include "batch/batch.h"
 #include "batch/batch_files.h"
 #include "batch/output.h"
+#include "terrain/difficulty.h"
 #include "terrain/generator.h"
 
 namespace hop {
@@ -16,8 +18,11 @@ int terrain_command(const Config& cfg, std::uint64_t seed, int count, const std:
     throw UsageError(std::string("config: [terrain]: ") + e.what());
   }
   if (count < 1) throw UsageError("--count must be at least 1");
-  prepare_output_dir(out_dir, OutDirMode::fresh);
-  write_terrains([&](int i) { return generate_terrain(cfg.terrain, seed, i); }, count, out_dir, true, svg);
+  OutputDir out(out_dir, OutDirMode::fresh, "terrain");  // held (locked) until the terrains are written
+  out.writing();
+  const std::vector<double> levels = batch_difficulties(cfg.terrain, seed, count, cfg.batch.levels);
+  write_terrains([&](int i) { return generate_terrain(cfg.terrain, seed, i, levels.empty() ? NAN : levels[i]); },
+                 count, out_dir, true, svg);
   std::fprintf(stderr, "hopbench: %d terrains -> %s\n", count, out_dir.c_str());
   return 0;
 }

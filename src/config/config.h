@@ -24,11 +24,14 @@ namespace hop {
 /// [batch]: what to run.
 struct BatchParams {
   std::uint64_t seed = 1;         ///< batch seed
-  int terrains = 24;              ///< number of generated terrains
-  double duration_s = 40.0;       ///< simulated seconds per run at most, s
+  int terrains = 120;             ///< number of generated terrains
+  double duration_s = 100.0;      ///< simulated seconds per run at most, s
   std::vector<std::string> feet = {"A", "B", "C"};  ///< foot designs to run
   int threads = 0;                ///< worker threads, 0 = all cores
   std::vector<std::string> terrain_files;  ///< user profiles to run instead of generated terrains
+  int levels = 11;                ///< difficulty levels per terrain class (terrain/difficulty.h); 0 = none
+  double jitter = 0;              ///< SD of each run's start position and height, m; 0 = off
+  std::uint64_t jitter_seed = 0;  ///< mixed into each run's jitter draw (a new sample of the same batch)
 };
 
 /// A config value as written in TOML or on the command line.
@@ -40,8 +43,8 @@ struct Variant {
   std::vector<std::pair<std::string, Value>> overrides;  ///< key -> value, in file order
 };
 
-/// The whole configuration. Model (what does not change during a run) only; no run state.
-struct Config {
+/// Every section of the configuration but [[variants]].
+struct ConfigSections {
   BatchParams batch;
   TerrainParams terrain;
   HopperParams hopper;
@@ -50,6 +53,12 @@ struct Config {
   SimParams sim;
   SolverParams solver;  ///< keyed sim.* with [sim]
   EvalParams eval;
+};
+
+/// The whole configuration. Model (what does not change during a run) only; no run state.
+/// (A variant's resolved config copies the sections only: copying every variant for each of n
+/// variants made a config of thousands of variants quadratic to resolve.)
+struct Config : ConfigSections {
   std::vector<Variant> variants = {Variant{}};
 };
 
@@ -87,6 +96,7 @@ KeyDef real_key(const char* name, const char* unit, double lo, double hi, const 
 KeyDef int_key(const char* name, const char* unit, int lo, int hi, const char* doc,
                int& (*field)(Config&));
 KeyDef bool_key(const char* name, const char* doc, bool& (*field)(Config&));
+KeyDef seed_key(const char* name, const char* doc, std::uint64_t& (*field)(Config&));
 KeyDef choice_key(const char* name, std::vector<std::string> choices, const char* doc,
                   std::string& (*field)(Config&));
 
@@ -106,7 +116,12 @@ void add_eval_keys(std::vector<KeyDef>& keys);
 /// Built-in defaults (the same values as data/configs/default.toml).
 Config default_config();
 /// Reads a TOML file on top of the defaults. Throws ConfigError naming file, line and key.
+/// Relative paths in batch.terrain_files are taken relative to the file's folder.
 Config load_config(const std::string& path);
+/// Makes every path of batch.terrain_files absolute and canonical (symbolic links and "..", where
+/// they exist, resolved); a relative one is taken relative to `base_dir` ("" = the working
+/// directory). Then DIR/config.toml names the same files from any working directory.
+void resolve_terrain_paths(Config& c, const std::string& base_dir);
 /// Applies "KEY=VALUE" (from --set); `where` names the source in messages ("--set").
 void apply_setting(Config& c, const std::string& key_equals_value, const std::string& where);
 /// Sets one key to a value, validating type and range. Throws ConfigError prefixed by `where`.

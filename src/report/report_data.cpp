@@ -108,6 +108,18 @@ void read_manifest(const std::string& dir, ReportData& d) {
 
 }  // namespace
 
+std::string chaos_coverage_warning(const std::vector<RunRow>& runs) {
+  int simulated = 0, short_runs = 0;
+  for (const RunRow& r : runs) {
+    if (is_sim_error(r)) continue;
+    ++simulated;
+    if (r.chaos_note == "too_few_strides") ++short_runs;
+  }
+  if (simulated == 0 || 2 * short_runs <= simulated) return "";
+  return "stride chaos: " + std::to_string(short_runs) + " of " + std::to_string(simulated) +
+         " runs have too few strides for the chaos metrics (runs.csv chaos_note; eval.lyapunov_min_n, "
+         "batch.duration_s, docs/evaluation.md)";
+}
 
 // --- reading ------------------------------------------------------------------------------------
 
@@ -125,6 +137,7 @@ ReportData read_report_data(const std::string& dir) {
     }
   }
   d.runs = read_runs_csv(dir + "/runs.csv");  // required: throws CsvError
+  if (std::string w = chaos_coverage_warning(d.runs); !w.empty()) d.warnings.push_back(w);
   if (exists(dir + "/strides.csv")) {
     try {
       d.strides = read_strides_csv(dir + "/strides.csv");
@@ -145,6 +158,13 @@ ReportData read_report_data(const std::string& dir) {
                                 d.comparisons, err)) {
     if (!err.empty()) d.warnings.push_back(err + " (recomputed from runs.csv)");
     d.comparisons = compare_pairs(d.runs, alpha);
+  }
+  err.clear();
+  if (!exists(dir + "/boundaries.csv") ||
+      !read_rows<BoundaryRow>(dir + "/boundaries.csv", boundaries_csv_header(), parse_boundary_row, d.boundaries,
+                              err)) {
+    if (!err.empty()) d.warnings.push_back(err + " (recomputed from runs.csv)");
+    d.boundaries = compute_boundaries(d.runs);
   }
   // fall sites on the terrain profiles of the falls
   std::map<int, Terrain> terrains;

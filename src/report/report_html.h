@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "eval/boundary.h"
 #include "eval/rows.h"
 
 namespace hop {
@@ -48,6 +49,7 @@ struct ReportData {
   std::vector<StrideRow> strides;
   std::vector<SummaryRow> summary;           ///< summary.csv, or computed from runs
   std::vector<ComparisonRow> comparisons;    ///< comparisons.csv, or computed from runs
+  std::vector<BoundaryRow> boundaries;       ///< boundaries.csv, or computed from runs (issue 16)
   std::vector<FallSite> fall_sites;          ///< falls whose terrain profile could be read
   std::vector<std::string> warnings;         ///< files that could not be read (shown on the page)
   std::vector<StrobePicture> strobes;
@@ -56,6 +58,12 @@ struct ReportData {
 /// Reads DIR: manifest.json, config.toml, runs.csv (required), strides.csv, summary.csv,
 /// comparisons.csv (each computed from runs.csv when absent) and terrains/T*.csv of the falls.
 ReportData read_report_data(const std::string& dir);
+
+/// The page's warning when most simulated runs are too short for the stride-chaos metrics, else "".
+std::string chaos_coverage_warning(const std::vector<RunRow>& runs);
+
+/// The failure-boundary section: fall rate against difficulty per class, fits, d50 bands, table.
+std::string boundaries_html(const ReportData& d);
 
 /// The page's style sheet (inlined into it).
 const char* report_css();

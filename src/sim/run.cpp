@@ -1,4 +1,5 @@
 // run.cpp: a full run — start pose, the harness step (control loop, physics, sensors, recording).
+#include <algorithm>
 #include <cmath>
 
 #include "model/feet.h"
@@ -48,19 +49,21 @@ void SimRun::place_hopper(const Terrain& terrain) {
   // start in flight over the run-up, moving at the desired speed, the leg at its neutral angle
   const ControllerParams& cp = setup.controller;
   const HopperParams& hp = setup.hopper;
+  const StartJitter& j = setup.jitter;
   HopperPose pose;
-  pose.hip_x = terrain.start_x;
-  pose.vx = cp.desired_speed;
+  pose.hip_x = terrain.start_x + j.x_m;
+  pose.vx = cp.desired_speed + j.vx_m_s;
   SensorReadings s0;
   s0.body_vx = cp.desired_speed;
   s0.leg_length = hp.leg_rest_length;
-  pose.leg_angle = flight_leg_angle(cp, s0);
+  pose.leg_angle = flight_leg_angle(cp, s0) + j.leg_rad;
+  pose.body_pitch = j.pitch_rad;
   double g0 = ground_height_at(terrain, pose.hip_x);
   pose.hip_y = g0 + hp.leg_rest_length + 0.5;
   build_hopper(w.world, hp, setup.feet, setup.solver, setup.sim.dt, setup.foot, pose, &w.model);
   dJointSetFeedback(w.model.slider, &w.leg_feedback);  // the leg's load cell reads the stops too
   double low = lowest_foot_point(w.model);
-  translate_hopper(w.model, 0, g0 + hp.start_height - low);
+  translate_hopper(w.model, 0, g0 + std::max(0.005, hp.start_height + j.height_m) - low);
 }
 
 bool SimRun::harness_step() {

@@ -26,6 +26,15 @@ void ode_init_process();
 void ode_init_thread();
 
 /// Everything a run needs besides its terrain: the model, the controller, the solver and the length.
+/// A perturbation of a run's start state (`batch.jitter`): added to the start pose.
+struct StartJitter {
+  double x_m = 0;          ///< hip x, m
+  double height_m = 0;     ///< start height above the ground, m
+  double pitch_rad = 0;    ///< body pitch, rad
+  double leg_rad = 0;      ///< leg angle, rad
+  double vx_m_s = 0;       ///< forward speed, m/s
+};
+
 struct SimSetup {
   char foot = 'C';                 ///< 'A', 'B' or 'C'
   std::string variant = "base";    ///< recorded in the run record
@@ -35,6 +44,7 @@ struct SimSetup {
   SimParams sim;                   ///< stepping, solver constants and the fall rules
   SolverParams solver;             ///< joint stops and contact constants of the model
   double duration_s = 40.0;        ///< s, the run ends here at the latest
+  StartJitter jitter;              ///< perturbation of the start state (batch.jitter), 0 = none
 };
 
 /// Per-run options.

@@ -32,7 +32,7 @@ name = "k05"
 controller.friction_estimate = 0.5
 )";
 
-const std::vector<std::string> kResultFiles = {"runs.csv",    "strides.csv",     "events.csv",
+const std::vector<std::string> kResultFiles = {"boundaries.csv", "boundary_comparisons.csv", "runs.csv", "strides.csv", "events.csv",
                                                "summary.csv", "comparisons.csv", "terrains.csv",
                                                "config.toml", "terrains/T0000.csv"};
 
@@ -178,7 +178,9 @@ TEST_CASE("cli: a batch killed with SIGKILL and resumed equals an uninterrupted 
     int status = 0;
     for (int i = 0; i < 4000; ++i) {
       struct stat js;
-      if (stat((dir + "/journal.log").c_str(), &js) == 0 && js.st_size > 0) break;
+      if (stat((dir + "/journal.log").c_str(), &js) == 0 &&
+          read_text(dir + "/journal.log").find("\n@run ") != std::string::npos)
+        break;  // a run's record (the journal's head is there from the start)
       if (waitpid(pid, &status, WNOHANG) != 0) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
@@ -223,6 +225,8 @@ TEST_CASE("cli: compare finds a constructed regression and refuses other terrain
       f.push_back(line.substr(p));
       f[4] = "fell";
       f[5] = "tilt";
+      f[6] = f[8];  // a fall has its time (at the end of the run) and place
+      f[7] = "0.0000";
       line.clear();
       for (std::size_t i = 0; i < f.size(); ++i) line += (i ? "," : "") + f[i];
     }

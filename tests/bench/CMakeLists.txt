@@ -11,3 +11,13 @@ add_executable(hopbench_bench
   bench_sim.cpp
 )
 target_link_libraries(hopbench_bench PRIVATE hopbatch benchmark::benchmark hopbench_warnings)
+
+# hopbench_power DIR: what a batch like DIR can detect (docs/evaluation.md, "Power of the nightly batch")
+add_executable(hopbench_power power_study.cpp)
+target_link_libraries(hopbench_power PRIVATE hopeval hopbench_warnings)
+# the default batch's own model (tests/data/nightly/runs.csv, `hopbench run` at seed 1): compare's
+# false-alarm rate under no change is at most alpha, and a 0.2 shift of every boundary is caught
+add_test(NAME "power: the default batch's false-alarm rate is at most alpha and it sees a 0.2 boundary shift"
+         COMMAND bash -c "out=$(\"$<TARGET_FILE:hopbench_power>\" ${CMAKE_SOURCE_DIR}/tests/data/nightly 100) && echo \"$out\" && echo \"$out\" | awk '$1==\"null\" {n=$5} $1==\"d50\" && $2==\"-0.20\" {p=$6} END {exit !(n != \"\" && n <= 0.05 && p >= 0.8)}'")
+set_tests_properties("power: the default batch's false-alarm rate is at most alpha and it sees a 0.2 boundary shift"
+                     PROPERTIES LABELS eval)

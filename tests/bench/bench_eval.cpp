@@ -1,11 +1,14 @@
-// bench_eval.cpp: cost of evaluating one 40 s run, of stride chaos, and of a 10 000-run summary.
+// bench_eval.cpp: cost of evaluating one 40 s run, of stride chaos, of a 10 000-run summary, and of
+// the failure boundaries of 100 000 runs.
 #include <benchmark/benchmark.h>
 
+#include "eval/boundary.h"
 #include "eval/chaos.h"
 #include "eval/evaluate.h"
 #include "eval/regression.h"
 #include "eval/summary.h"
 #include "tests/eval/synthetic.h"
+#include "util/hash.h"
 
 using namespace hop;
 
@@ -78,3 +81,51 @@ static void BM_CompareBatches10k(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(compare_batches(base, cand, 0.05, 0.02));
 }
 BENCHMARK(BM_CompareBatches10k)->Unit(benchmark::kMillisecond);
+
+// --- failure boundaries (eval/boundary.h) ---
+
+namespace {
+
+// 100 000 runs: 3 feet x 2 variants x 16 667 terrains of 6 classes, difficulties on 10 levels; falls
+// drawn (a hash, no RNG state) from a logistic curve whose d50 depends on the foot and the class
+std::vector<RunRow> boundary_runs(int n) {
+  const char* classes[] = {"flat", "hills", "rough", "steps", "slippery", "obstacles"};
+  const char* feet[] = {"A", "B", "C"};
+  const char* variants[] = {"base", "soft"};
+  std::vector<RunRow> runs;
+  runs.reserve(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    const int terrain = k / 6, foot = k % 3, variant = (k / 3) % 2, cls = terrain % 6;
+    const double d = (terrain / 6 % 10) / 9.0;
+    const double d50 = 0.35 + 0.1 * foot + 0.03 * cls + 0.02 * variant;
+    const double p = 1 / (1 + std::exp(-10 * (d - d50)));
+    const double u = static_cast<double>(fnv1a(std::to_string(k)) >> 11) * 0x1.0p-53;
+    RunRow r = synth::run_row(terrain, classes[cls], feet[foot], variants[variant], u < p ? "fell" : "completed");
+    r.difficulty = d;
+    runs.push_back(std::move(r));
+  }
+  return runs;
+}
+
+}  // namespace
+
+static void BM_BoundaryFits100k(benchmark::State& state) {
+  std::vector<RunRow> runs = boundary_runs(100000);
+  for (auto _ : state) benchmark::DoNotOptimize(compute_boundaries(runs));
+}
+BENCHMARK(BM_BoundaryFits100k)->Unit(benchmark::kMillisecond);
+
+// 9 label pairs (feet within a variant, variants within a foot) x 6 classes, 2 778 terrains each, B = 1000
+static void BM_BoundaryCompareD50_100k(benchmark::State& state) {
+  std::vector<RunRow> runs = boundary_runs(100000);
+  for (auto _ : state) benchmark::DoNotOptimize(compare_d50(runs));
+}
+BENCHMARK(BM_BoundaryCompareD50_100k)->Unit(benchmark::kMillisecond);
+
+// 6 labels x 6 classes, B = 1000
+static void BM_BoundaryRegression100k(benchmark::State& state) {
+  std::vector<RunRow> base = boundary_runs(100000), cand = base;
+  for (std::size_t k = 0; k < cand.size(); k += 17) cand[k].outcome = hop::Outcome::fell;
+  for (auto _ : state) benchmark::DoNotOptimize(compare_boundaries(base, cand, 0.02));
+}
+BENCHMARK(BM_BoundaryRegression100k)->Unit(benchmark::kMillisecond);

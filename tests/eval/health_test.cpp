@@ -149,7 +149,6 @@ TEST_CASE("health: peak ground force in body weights", "[eval][health]") {
   RunEvaluation old = evaluate_run(rec, t, EvalParams{});
   CHECK(std::isnan(old.run.peak_force_bw));
   std::string line = format_csv(old.run);
-  CHECK(line.substr(line.size() - 4) == ",,,\n");  // peak_force_bw, difficulty and chaos_note empty
   CHECK(std::isnan(parse_run_row(line, "runs.csv:2").peak_force_bw));
   // no samples at all
   RunRecord empty;

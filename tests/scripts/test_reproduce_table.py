@@ -192,8 +192,8 @@ def write_run_dir(path, runs, strides, summary, comparisons, terrains=None, conf
     _write_csv(os.path.join(path, "strides.csv"), STRIDE_COLS, strides)
     _write_csv(os.path.join(path, "summary.csv"), SUMMARY_COLS, summary)
     _write_csv(os.path.join(path, "comparisons.csv"), COMPARISON_COLS, comparisons)
-    _write_csv(os.path.join(path, "terrains.csv"), ["terrain", "class"],
-               [dict(terrain=t, **{"class": "hills"}) for t in sorted(terrains)])
+    _write_csv(os.path.join(path, "terrains.csv"), ["terrain", "terrain_class"],
+               [dict(terrain=t, terrain_class="hills") for t in sorted(terrains)])
     for t, segs in terrains.items():
         _write_csv(os.path.join(path, "terrains", "T%04d.csv" % t), ["x0", "y0", "x1", "y1"],
                    [dict(x0=s[0], y0=s[1], x1=s[2], y1=s[3]) for s in segs])

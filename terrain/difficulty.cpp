@@ -1,0 +1,84 @@
+// difficulty.cpp: the class knobs at a difficulty, and how a batch spreads its terrains over levels.
+#include "difficulty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "generator.h"
+
+namespace hop {
+
+namespace {
+
+/// Radical inverse of j in base 2 (the van der Corput sequence): 0, 1/2, 1/4, 3/4, 1/8, ...
+double van_der_corput(unsigned j) {
+  double v = 0, f = 0.5;
+  for (; j; j >>= 1, f *= 0.5)
+    if (j & 1u) v += f;
+  return v;
+}
+
+/// The N levels in the order of their first appearance in floor(N * vdc(j)), j = 0, 1, ...
+std::vector<int> level_order(int levels) {
+  std::vector<int> order;
+  std::vector<bool> seen(static_cast<std::size_t>(levels), false);
+  for (unsigned j = 0; static_cast<int>(order.size()) < levels; ++j) {
+    int l = std::min(levels - 1, static_cast<int>(std::floor(levels * van_der_corput(j))));
+    if (!seen[static_cast<std::size_t>(l)]) seen[static_cast<std::size_t>(l)] = true, order.push_back(l);
+  }
+  return order;
+}
+
+}  // namespace
+
+TerrainParams params_at_difficulty(const TerrainParams& p, const std::string& terrain_class, double d) {
+  if (!(d >= 0 && d <= 1)) throw std::invalid_argument("difficulty must be in [0, 1]");
+  TerrainParams q = p;
+  if (terrain_class == "hills") {
+    q.hills.grade_max_deg = 8.0 + 24.0 * d;
+    q.hills.grade_min_deg = 0.6 * q.hills.grade_max_deg;
+  } else if (terrain_class == "rough") {
+    q.rough.amplitude_m = 0.01 + 0.24 * d;
+    q.max_grade_deg = 10.0 + 35.0 * d;  // the slope limit of the profile grows with it
+  } else if (terrain_class == "steps") {
+    q.steps.height_max_m = 0.02 + 0.23 * d;
+    q.steps.height_min_m = 0.5 * q.steps.height_max_m;
+  } else if (terrain_class == "slippery") {
+    q.slippery.mu_s_min = q.slippery.mu_s_max = 0.9 - 0.85 * std::sqrt(d);
+  } else if (terrain_class == "obstacles") {
+    q.obstacles.height_max_m = 0.02 + 0.20 * d;
+    q.obstacles.height_min_m = 0.7 * q.obstacles.height_max_m;
+    q.obstacles.count_min = q.obstacles.count_max = 1 + static_cast<int>(std::lround(6.0 * d));
+  }
+  return q;
+}
+
+double level_difficulty(const std::string& terrain_class, int level, int levels) {
+  if (terrain_class == "flat") return 0.0;
+  if (levels <= 1) return 0.5;
+  return static_cast<double>(level) / static_cast<double>(levels - 1);
+}
+
+int class_level(int k, int levels) {
+  std::vector<int> order = level_order(levels);
+  return order[static_cast<std::size_t>(k % levels)];
+}
+
+std::vector<double> batch_difficulties(const TerrainParams& p, std::uint64_t batch_seed, int count, int levels) {
+  std::vector<double> out;
+  if (levels <= 0) return out;
+  const std::vector<int> order = level_order(levels);
+  const char* names[] = {"flat", "hills", "rough", "steps", "slippery", "obstacles"};
+  int seen[6] = {0, 0, 0, 0, 0, 0};  // terrains of each class so far
+  out.reserve(static_cast<std::size_t>(std::max(0, count)));
+  for (int i = 0; i < count; ++i) {
+    std::string cls = terrain_class_of(p, batch_seed, i);
+    int c = static_cast<int>(std::find(names, names + 6, cls) - names);
+    int k = seen[c]++;
+    out.push_back(level_difficulty(cls, order[static_cast<std::size_t>(k % levels)], levels));
+  }
+  return out;
+}
+
+}  // namespace hop
