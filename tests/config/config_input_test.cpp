@@ -11,21 +11,18 @@
 #include <string>
 
 #include "config/config.h"
+#include "tests/test_util.h"
 
 using namespace hop;
 
 namespace {
 
-struct Dir {
-  std::string path;
+// a temporary directory under its canonical path, as the reader makes the paths
+struct Dir : hoptest::TempDir {
   Dir() {
-    char tmpl[] = "/tmp/hopbench-config-input-XXXXXX";
-    path = mkdtemp(tmpl);
     char real[4096];
-    path = realpath(path.c_str(), real);  // canonical, as the reader makes the paths
+    path = realpath(path.c_str(), real);
   }
-  ~Dir() { std::system(("rm -rf '" + path + "'").c_str()); }
-  std::string file(const std::string& n) const { return path + "/" + n; }
 };
 
 void write_text(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }

@@ -14,20 +14,13 @@
 
 #include "terrain/params.h"
 #include "terrain/terrain_io.h"
+#include "tests/test_util.h"
 
 using namespace hop;
 
 namespace {
 
-struct Dir {
-  std::string path;
-  Dir() {
-    char tmpl[] = "/tmp/hopbench-terrain-input-XXXXXX";
-    path = mkdtemp(tmpl);
-  }
-  ~Dir() { std::system(("rm -rf '" + path + "'").c_str()); }
-  std::string file(const std::string& n) const { return path + "/" + n; }
-};
+using Dir = hoptest::TempDir;
 
 void write_text(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
