@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 #include "generator.h"
@@ -69,13 +70,11 @@ std::vector<double> batch_difficulties(const TerrainParams& p, std::uint64_t bat
   std::vector<double> out;
   if (levels <= 0) return out;
   const std::vector<int> order = level_order(levels);
-  const char* names[] = {"flat", "hills", "rough", "steps", "slippery", "obstacles"};
-  int seen[6] = {0, 0, 0, 0, 0, 0};  // terrains of each class so far
+  std::map<std::string, int> seen;  // terrains of each class so far
   out.reserve(static_cast<std::size_t>(std::max(0, count)));
   for (int i = 0; i < count; ++i) {
     std::string cls = terrain_class_of(p, batch_seed, i);
-    int c = static_cast<int>(std::find(names, names + 6, cls) - names);
-    int k = seen[c]++;
+    int k = seen[cls]++;
     out.push_back(level_difficulty(cls, order[static_cast<std::size_t>(k % levels)], levels));
   }
   return out;
