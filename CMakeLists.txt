@@ -66,6 +66,7 @@ add_subdirectory(src)
 if(HOPBENCH_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+include(cmake/install.cmake)  # install rules, man page, bash completion, Debian package (cpack -G DEB)
 
 if(HOPBENCH_TESTS)
   find_package(Catch2 QUIET)
