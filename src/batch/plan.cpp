@@ -1,8 +1,10 @@
 // plan.cpp: what a batch runs — shards, the run index, terrains and each run's simulator set-up.
 #include <algorithm>
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "batch/batch.h"
 #include "terrain/difficulty.h"
@@ -27,6 +29,47 @@ Shard parse_shard(const std::string& s) {
   if (n < 1 || k < 1 || k > n)
     throw UsageError("--shard '" + s + "': impossible shard (need 1 <= K <= N)");
   return {k, n};
+}
+
+Shard slurm_array_shard(const std::function<const char*(const char*)>& env) {
+  const std::string where = "--shard auto";
+  auto integer = [&](const char* name, bool required, long long& out) {
+    const char* v = env(name);
+    if (!v) {
+      if (!required) return false;
+      throw UsageError(where + ": " + name +
+                       " is not set; --shard auto must run inside a Slurm array job "
+                       "(sbatch --array=1-N), or give --shard K/N");
+    }
+    const std::string s = v;
+    auto r = std::from_chars(s.data(), s.data() + s.size(), out);
+    if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size() || out < 0)
+      throw UsageError(where + ": " + name + "='" + s + "' is not a non-negative integer");
+    return true;
+  };
+  long long id = 0, min = 0, count = 0, max = 0;
+  integer("SLURM_ARRAY_TASK_ID", true, id);
+  integer("SLURM_ARRAY_TASK_MIN", true, min);
+  integer("SLURM_ARRAY_TASK_COUNT", true, count);
+  const bool has_max = integer("SLURM_ARRAY_TASK_MAX", false, max);
+  const std::string ids = "SLURM_ARRAY_TASK_ID=" + std::to_string(id) + ", SLURM_ARRAY_TASK_MIN=" +
+                          std::to_string(min) + ", SLURM_ARRAY_TASK_COUNT=" + std::to_string(count);
+  if (count < 1 || count > INT_MAX)
+    throw UsageError(where + ": SLURM_ARRAY_TASK_COUNT=" + std::to_string(count) + " is out of range (1.." +
+                     std::to_string(INT_MAX) + ")");
+  if (has_max && max - min + 1 != count)
+    throw UsageError(where + ": the array's indices are not " + std::to_string(min) + ".." +
+                     std::to_string(min + count - 1) + " (SLURM_ARRAY_TASK_MAX=" + std::to_string(max) + ", " +
+                     ids + "): submit a contiguous array, e.g. --array=1-" + std::to_string(count) +
+                     ", or give --shard K/N");
+  if (id < min || id - min >= count)
+    throw UsageError(where + ": " + ids + " is not a shard (need MIN <= ID < MIN + COUNT)");
+  return {static_cast<int>(id - min + 1), static_cast<int>(count)};
+}
+
+Shard shard_option(const std::string& s) {
+  if (s == "auto") return slurm_array_shard([](const char* name) { return std::getenv(name); });
+  return parse_shard(s);
 }
 
 BatchPlan::RunId BatchPlan::decode(std::int64_t run) const {

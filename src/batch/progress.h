@@ -13,11 +13,13 @@ namespace hop {
 /// "m:ss" or "h:mm:ss"; "?" when unknown.
 std::string format_duration(double s);
 
-/// On a terminal one live line (done/total, runs/s, falls, ETA); elsewhere a plain line at most
-/// every 10 s. Thread-safe.
+/// On a terminal one live line (done/total, runs/s, falls, ETA), redrawn every 0.25 s; in plain mode
+/// (ProgressMode::plain, or automatic when stderr is not a terminal: a log file) one whole line at
+/// most every `interval_s` seconds: elapsed time, done/total, per cent, runs/s, falls, ETA.
+/// Thread-safe.
 class Progress {
  public:
-  Progress(ProgressMode mode, std::int64_t total, std::int64_t already);
+  Progress(ProgressMode mode, std::int64_t total, std::int64_t already, double interval_s = 10);
   void tick(bool fell);
   void finish();
 
@@ -26,6 +28,7 @@ class Progress {
   std::mutex m_;
   std::int64_t total_, done_, start_done_, falls_ = 0;
   bool live_, plain_, live_tty_;
+  double interval_s_;
   std::chrono::steady_clock::time_point start_, last_;
 };
 

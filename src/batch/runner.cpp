@@ -325,8 +325,11 @@ int write_report_stoppable(const std::string& dir, const BatchOptions& opt) {
   return 0;
 }
 
-/// One line on stderr: runs, falls by foot, wall time. Returns the exit status (3 when every run failed).
-int print_summary(const BatchPlan& plan, const std::vector<RunRow>& rows, double wall, const std::string& dir) {
+/// The last line on stderr (a Slurm task's log ends with it): the shard, its runs (how many this
+/// invocation ran, how many an earlier one had kept), falls by foot, wall time. Returns the exit
+/// status (3 when every run failed).
+int print_summary(const BatchPlan& plan, const std::vector<RunRow>& rows, double wall, const std::string& dir,
+                  const Shard& shard, std::int64_t run_now) {
   std::string by_foot;
   std::int64_t errors = 0;
   for (const std::string& f : plan.feet) {
@@ -336,11 +339,15 @@ int print_summary(const BatchPlan& plan, const std::vector<RunRow>& rows, double
         ++n;
         falls += is_fall(r) ? 1 : 0;
       }
-    by_foot += " " + f + " " + std::to_string(falls) + "/" + std::to_string(n);
+    if (n > 0) by_foot += " " + f + " " + std::to_string(falls) + "/" + std::to_string(n);  // a shard may lack a foot
   }
   for (const RunRow& r : rows) errors += is_sim_error(r) ? 1 : 0;
-  std::fprintf(stderr, "hopbench: %zu runs (%lld sim_error), falls by foot:%s, %.1f s wall -> %s\n", rows.size(),
-               static_cast<long long>(errors), by_foot.c_str(), wall, dir.c_str());
+  const long long kept = static_cast<long long>(rows.size()) - static_cast<long long>(run_now);
+  const std::string what = shard.count > 1 ? "shard " + shard.str() + " done" : "done";
+  std::fprintf(stderr, "hopbench: %s, %zu runs (%lld run now, %lld kept from before; %lld sim_error), "
+               "falls by foot:%s, %.1f s wall -> %s\n",
+               what.c_str(), rows.size(), static_cast<long long>(run_now), kept, static_cast<long long>(errors),
+               by_foot.c_str(), wall, dir.c_str());
   return errors == static_cast<std::int64_t>(rows.size()) && !rows.empty() ? 3 : 0;
 }
 
@@ -402,7 +409,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
 
   ode_init_process();
   Progress progress(opt.progress, static_cast<std::int64_t>(shard_runs.size()),
-                    static_cast<std::int64_t>(shard_runs.size() - todo.size()));
+                    static_cast<std::int64_t>(shard_runs.size() - todo.size()), opt.progress_interval_s);
   RunTotals totals;
   run_parallel(plan, todo, threads, journal, progress, totals);
   progress.finish();
@@ -447,7 +454,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   manifest["report_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - report_start).count();
   manifest["peak_rss_mb"] = peak_rss_mb();
   write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n");
-  return print_summary(plan, rows, wall, dir);
+  return print_summary(plan, rows, wall, dir, opt.shard, totals.done_now.load());
 }
 
 }  // namespace hop
