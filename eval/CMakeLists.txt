@@ -9,6 +9,7 @@ add_library(hopeval
   summary.cpp
   regression.cpp
   boundary.cpp
+  schema.cpp
 )
 add_library(hopbench::eval ALIAS hopeval)
 target_include_directories(hopeval PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)

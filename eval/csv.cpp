@@ -134,6 +134,24 @@ void check_row(const RunRow& r, const std::string& where) {
   }
   if (r.slip_events == 0 && r.slip_distance_m != 0)
     row_error(where, "slip_distance_m", "slip distance without slip_events");
+  if (r.backward_hops > r.hops) row_error(where, "backward_hops", "more backward hops than hops");
+}
+
+void check_row(const EventRow& r, const std::string& where) {
+  const std::string want = event_value_unit(r.type);
+  if (r.unit != want)
+    row_error(where, "unit", "'" + r.unit + "' does not go with type '" + r.type + "' (expected '" + want + "')");
+}
+
+void check_row(const ComparisonRow& r, const std::string& where) {
+  if (r.a_foot + "/" + r.a_variant != r.a)
+    row_error(where, "a_foot", "'" + r.a_foot + "' and a_variant '" + r.a_variant + "' do not make a '" + r.a + "'");
+  if (r.b_foot + "/" + r.b_variant != r.b)
+    row_error(where, "b_foot", "'" + r.b_foot + "' and b_variant '" + r.b_variant + "' do not make b '" + r.b + "'");
+}
+
+void complete_row(EventRow& r) {
+  if (r.unit.empty()) r.unit = event_value_unit(r.type);
 }
 
 }  // namespace csv_detail
@@ -168,10 +186,12 @@ std::vector<std::string> split_line(const std::string& line) {
 }
 
 template <class Row>
-std::vector<Row> read_file(const std::vector<Column<Row>>& cols, const std::string& path) {
-  return read_table(cols, path, [&cols](const std::string& line, const std::string& where) {
-    return parse(cols, line, where);
-  });
+std::vector<Row> read_file(const std::vector<Column<Row>>& cols, const std::vector<Layout>& older,
+                           const std::string& path) {
+  return read_table_layouts(cols, older, path,
+                            [&cols](const std::string& line, const std::string& where, std::size_t ncols) {
+                              return parse(cols, line, where, ncols);
+                            });
 }
 
 }  // namespace csv_detail
@@ -184,6 +204,12 @@ const std::vector<std::string> kEventTypes = {"slip", "skid", "arm_touch", "torq
 const std::vector<std::string> kChaosNotes = {"", "sim_error", "too_few_strides", "chaos_undefined", "short_for_sampen",
                                               "sampen_undefined"};
 const std::vector<std::string> kVerdicts = {"a_better", "b_better", "no_difference"};
+const std::vector<std::string> kEventUnits = {"m", "s", "cause_code"};
+
+// the older layouts the readers still accept (docs/schema.md): runs.csv of schema 3 (before
+// backward_hops), events.csv of schema 2 (before unit)
+const std::vector<Layout> kRunLayouts = {{3, 28}};
+const std::vector<Layout> kEventLayouts = {{2, 9}};
 
 // What a batch can write, so what a reader accepts (docs/evaluation.md, "What the readers refuse")
 constexpr double kMaxTimeS = 3601;    // batch.duration_s is at most 3600 s (the last step may pass it)
@@ -225,6 +251,8 @@ const std::vector<Column<RunRow>>& run_cols() {
       // difficulty and chaos coverage (issue 16)
       in_range(opt_real_col<R>("difficulty", 4, &R::difficulty), 0, 1),
       str_col<R>("chaos_note", &R::chaos_note, kChaosNotes, true),
+      // backward hops (issue 19); empty when unknown (a batch written before this column)
+      in_range(opt_int_col<R>("backward_hops", &R::backward_hops), 0, kMaxCount),
   };
   return c;
 }
@@ -262,6 +290,7 @@ const std::vector<Column<EventRow>>& event_cols() {
       str_col<R>("type", &R::type, kEventTypes),
       in_range(real_col<R>("value", 5, &R::value), 0, kMaxValue),
       str_col<R>("detail", &R::detail, {}, true),
+      str_col<R>("unit", &R::unit, kEventUnits),  // issue 19
   };
   return c;
 }
@@ -288,6 +317,9 @@ const std::vector<Column<SummaryRow>>& summary_cols() {
       in_range(opt_real_col<R>("skids_per_100_hops", 3, &R::skids_per_100_hops), 0, kMaxValue),
       in_range(opt_real_col<R>("stop_stance_share", 4, &R::stop_stance_share), 0, kMaxValue),
       in_range(opt_real_col<R>("peak_force_bw", 3, &R::peak_force_bw), 0, kMaxValue),
+      // backward hops (issue 19)
+      in_range(opt_int_col<R>("backward_hops", &R::backward_hops), 0, kMaxCount),
+      in_range(opt_real_col<R>("backward_hops_per_100_hops", 3, &R::backward_hops_per_100_hops), 0, 100),
   };
   return c;
 }
@@ -306,6 +338,11 @@ const std::vector<Column<ComparisonRow>>& comparison_cols() {
       in_range(real_col<R>("p_exact", 6, &R::p_exact), 0, 1),
       in_range(real_col<R>("p_holm", 6, &R::p_holm), 0, 1),
       str_col<R>("verdict", &R::verdict, kVerdicts),
+      // the labels' parts, named as in runs.csv (issue 19)
+      str_col<R>("a_foot", &R::a_foot),
+      str_col<R>("a_variant", &R::a_variant),
+      str_col<R>("b_foot", &R::b_foot),
+      str_col<R>("b_variant", &R::b_variant),
   };
   return c;
 }
@@ -335,9 +372,16 @@ ComparisonRow parse_comparison_row(const std::string& line, const std::string& w
   return parse(comparison_cols(), line, where);
 }
 
-std::vector<RunRow> read_runs_csv(const std::string& path) { return read_file(run_cols(), path); }
-std::vector<StrideRow> read_strides_csv(const std::string& path) { return read_file(stride_cols(), path); }
-std::vector<EventRow> read_events_csv(const std::string& path) { return read_file(event_cols(), path); }
+std::vector<RunRow> read_runs_csv(const std::string& path) { return read_file(run_cols(), kRunLayouts, path); }
+std::vector<StrideRow> read_strides_csv(const std::string& path) { return read_file(stride_cols(), {}, path); }
+std::vector<EventRow> read_events_csv(const std::string& path) { return read_file(event_cols(), kEventLayouts, path); }
+
+const char* event_value_unit(const std::string& type) {
+  if (type == "slip" || type == "skid") return "m";
+  if (type == "arm_touch" || type == "torque_limit") return "s";
+  if (type == "fall" || type == "sim_error") return "cause_code";
+  return "";
+}
 
 double csv_rounded(double v, int precision) {
   if (!std::isfinite(v)) return v;

@@ -37,10 +37,16 @@ EventRow parse_event_row(const std::string& line, const std::string& where);
 SummaryRow parse_summary_row(const std::string& line, const std::string& where);
 ComparisonRow parse_comparison_row(const std::string& line, const std::string& where);
 
-/// Whole files; the header must match exactly. Throw CsvError (also for a file that cannot be read).
+/// Whole files; the header must match exactly, or be that of an older layout still read
+/// (docs/schema.md: runs.csv of schema 3, events.csv of schema 2, whose missing columns are unknown
+/// or derived). Throw CsvError (also for a file that cannot be read).
 std::vector<RunRow> read_runs_csv(const std::string& path);
 std::vector<StrideRow> read_strides_csv(const std::string& path);
 std::vector<EventRow> read_events_csv(const std::string& path);
+
+/// The unit of events.csv `value` for an event type: "m" (slip, skid: distance), "s" (arm_touch,
+/// torque_limit: duration), "cause_code" (fall, sim_error: the FallCause number); "" for an unknown type.
+const char* event_value_unit(const std::string& type);
 
 /// A value rounded as the CSV writes it at `precision` decimals (format then parse): the evaluator
 /// computes stride chaos from the rounded lengths so that `hopbench report` reproduces it exactly.

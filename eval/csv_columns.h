@@ -5,6 +5,9 @@
 #pragma once
 
 #include <sys/stat.h>
+
+#include <algorithm>
+#include <cstddef>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -83,6 +86,21 @@ void check_cell_range(double v, double lo, double hi, const std::string& cell, c
 template <class Row>
 void check_row(const Row&, const std::string&) {}
 void check_row(const RunRow& r, const std::string& where);
+void check_row(const EventRow& r, const std::string& where);
+void check_row(const ComparisonRow& r, const std::string& where);
+
+/// Fills the fields of columns that an older layout of the file does not have, where they follow
+/// from the others (events.csv unit from type); the others keep the row's defaults ("unknown").
+template <class Row>
+void complete_row(Row&) {}
+void complete_row(EventRow& r);
+
+/// An older layout of a file that the readers still accept (docs/schema.md): the first `columns`
+/// columns of the current table, written by schema version `version`.
+struct Layout {
+  int version = 0;
+  std::size_t columns = 0;
+};
 
 template <class Row>
 std::string header(const std::vector<Column<Row>>& cols) {
@@ -116,14 +134,17 @@ std::string format(const std::vector<Column<Row>>& cols, const Row& r) {
   return out;
 }
 
+/// One row of the current layout, or of an older one with only the first `ncols` columns (0: all).
 template <class Row>
-Row parse(const std::vector<Column<Row>>& cols, const std::string& line, const std::string& where) {
+Row parse(const std::vector<Column<Row>>& cols, const std::string& line, const std::string& where,
+          std::size_t ncols = 0) {
+  if (ncols == 0 || ncols > cols.size()) ncols = cols.size();
   std::vector<std::string> cells = split_line(line);
-  if (cells.size() != cols.size())
-    throw CsvError(where + ": expected " + std::to_string(cols.size()) + " columns, found " +
+  if (cells.size() != ncols)
+    throw CsvError(where + ": expected " + std::to_string(ncols) + " columns, found " +
                    std::to_string(cells.size()));
   Row r;
-  for (std::size_t k = 0; k < cols.size(); ++k) {
+  for (std::size_t k = 0; k < ncols; ++k) {
     const Column<Row>& c = cols[k];
     const std::string& cell = cells[k];
     switch (c.kind) {
@@ -164,18 +185,24 @@ Row parse(const std::vector<Column<Row>>& cols, const std::string& line, const s
         break;
     }
   }
+  if (ncols < cols.size()) complete_row(r);
   check_row(r, where);
   return r;
 }
 
-/// Reads a whole file: exact header, then one row per line (the last line ends with '\n').
+/// Reads a whole file: the exact header (or that of a layout in `older`), then one row per line
+/// (the last line ends with '\n').
 template <class Row>
-std::vector<Row> read_file(const std::vector<Column<Row>>& cols, const std::string& path);
+std::vector<Row> read_file(const std::vector<Column<Row>>& cols, const std::vector<Layout>& older,
+                           const std::string& path);
 
 /// A whole CSV file: the exact header, then one row per line, the last ending with '\n'; only a
 /// regular file is read. `parse_line(line, where)` parses one row (where = "PATH:LINE").
+/// The same, also accepting the header of an older layout in `older`: then
+/// `parse_line(line, where, ncols)` gets the number of columns of that layout (0 for the current one).
 template <class Row, class ParseLine>
-std::vector<Row> read_table(const std::vector<Column<Row>>& cols, const std::string& path, ParseLine parse_line) {
+std::vector<Row> read_table_layouts(const std::vector<Column<Row>>& cols, const std::vector<Layout>& older,
+                                    const std::string& path, ParseLine parse_line) {
   struct stat st {};
   if (stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
     throw CsvError(path + ": not a regular file (" + (S_ISDIR(st.st_mode) ? "a directory" : "a device, fifo or socket") +
@@ -185,16 +212,33 @@ std::vector<Row> read_table(const std::vector<Column<Row>>& cols, const std::str
   std::string line, want = header(cols);
   want.pop_back();
   if (!std::getline(in, line)) throw CsvError(path + ":1: empty file (expected the header)");
-  if (line != want) throw CsvError(path + ":1: header differs from '" + want + "'");
+  std::size_t ncols = 0;
+  if (line != want) {
+    for (const Layout& l : older) {
+      std::vector<Column<Row>> part(cols.begin(), cols.begin() + static_cast<std::ptrdiff_t>(std::min(l.columns, cols.size())));
+      std::string h = header(part);
+      h.pop_back();
+      if (line == h) ncols = part.size();
+    }
+    if (ncols == 0) throw CsvError(path + ":1: header differs from '" + want + "'");
+  }
   std::vector<Row> rows;
   int n = 1;
   while (std::getline(in, line)) {
     ++n;
     const std::string where = path + ":" + std::to_string(n);
     if (in.eof()) throw CsvError(where + ": last line does not end with a newline");
-    rows.push_back(parse_line(line, where));
+    rows.push_back(parse_line(line, where, ncols));
   }
   return rows;
+}
+
+template <class Row, class ParseLine>
+std::vector<Row> read_table(const std::vector<Column<Row>>& cols, const std::string& path, ParseLine parse_line) {
+  return read_table_layouts(cols, {}, path,
+                            [&parse_line](const std::string& line, const std::string& where, std::size_t) {
+                              return parse_line(line, where);
+                            });
 }
 
 }  // namespace csv_detail

@@ -46,6 +46,8 @@ void set_stride_metrics(RunRow& run, const std::vector<double>& lengths, const E
   run.stride_sampen = c.sampen;
   run.chaotic = c.chaotic;
   run.chaos_note = chaos_note(run, static_cast<int>(lengths.size()), p);
+  // a backward hop: the next touchdown behind this one (as written in strides.csv)
+  run.backward_hops = static_cast<int>(std::count_if(lengths.begin(), lengths.end(), [](double l) { return l < 0; }));
 }
 
 /// What one stance contributes to its stride row.
@@ -98,8 +100,11 @@ class RunEvaluator {
              const std::string& detail = std::string()) {
     if (!std::isfinite(x)) segment = -1;
     ev_.events.push_back({rec_.terrain, foot_, rec_.variant, t, x, segment, type,
-                          std::isfinite(value) ? value : 0.0, csv_safe_text(detail)});
+                          std::isfinite(value) ? value : 0.0, csv_safe_text(detail), event_value_unit(type)});
   }
+
+  // what the foot's main contact is on (events.csv detail of slip, skid, torque_limit)
+  static const char* surface(const ServoSample& a) { return (a.flags & kObstacle) ? "obstacle" : "ground"; }
 
   // the run's identity and how it ended; the event counts start at zero
   void fill_run_columns() {
@@ -187,7 +192,7 @@ class RunEvaluator {
     if (slip.samples > 0 && static_cast<double>(slip.samples) >= min_slip_samples_) {
       const ServoSample& a = s_[slip.start];
       const bool skid = slip.start < loaded;
-      event(a.t, a.foot_x, segment_of(a, terrain_, a.foot_x), skid ? "skid" : "slip", slip.slip_m);
+      event(a.t, a.foot_x, segment_of(a, terrain_, a.foot_x), skid ? "skid" : "slip", slip.slip_m, surface(a));
       if (skid) {
         ++ev_.run.skid_events;
       } else {
@@ -213,7 +218,8 @@ class RunEvaluator {
   void close_clip(const Episode& clip, StanceInfo& in) {
     if (clip.samples == 0) return;
     const ServoSample& a = s_[clip.start];
-    event(a.t, a.foot_x, segment_of(a, terrain_, a.foot_x), "torque_limit", static_cast<double>(clip.samples) * dt_);
+    event(a.t, a.foot_x, segment_of(a, terrain_, a.foot_x), "torque_limit", static_cast<double>(clip.samples) * dt_,
+          surface(a));
     ++ev_.run.torque_limited_stances;
     in.clipped = true;
   }

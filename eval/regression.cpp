@@ -45,8 +45,8 @@ const std::vector<csv_detail::Column<RegressionRow>>& regression_cols() {
       int_col<R>("cand_falls", &R::cand_falls),
       opt_real_col<R>("base_fall_rate", 4, &R::base_fall_rate),
       opt_real_col<R>("cand_fall_rate", 4, &R::cand_fall_rate),
-      int_col<R>("b", &R::b),
-      int_col<R>("c", &R::c),
+      int_col<R>("base_only_falls", &R::base_only_falls),  // issue 19: was b
+      int_col<R>("cand_only_falls", &R::cand_only_falls),  // was c
       real_col<R>("p_exact", 6, &R::p_exact),
       real_col<R>("p_holm", 6, &R::p_holm),
       str_col<R>("verdict", &R::verdict, {"regression", "improvement", "no_difference"}),
@@ -84,8 +84,8 @@ RegressionReport compare_batches(const std::vector<RunRow>& baseline, const std:
       ++row.pairs;
       row.base_falls += bf;
       row.cand_falls += cf;
-      row.b += bf && !cf;
-      row.c += cf && !bf;
+      row.base_only_falls += bf && !cf;
+      row.cand_only_falls += cf && !bf;
     }
   }
   // p-values, then Holm within each class across the (foot, variant) rows
@@ -94,7 +94,7 @@ RegressionReport compare_batches(const std::vector<RunRow>& baseline, const std:
     for (auto& [cls, row] : classes) {
       row.base_fall_rate = static_cast<double>(row.base_falls) / row.pairs;
       row.cand_fall_rate = static_cast<double>(row.cand_falls) / row.pairs;
-      row.p_exact = mcnemar_exact_p(row.b, row.c);
+      row.p_exact = mcnemar_exact_p(row.base_only_falls, row.cand_only_falls);
       by_class[cls].push_back(&row);
     }
   RegressionReport rep;
@@ -133,8 +133,8 @@ RegressionRow parse_regression_row(const std::string& line, const std::string& w
 std::string format_regression_table(const RegressionReport& rep) {
   std::string out;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%-14s %-9s %6s %10s %10s %4s %4s %9s %9s  %s\n", "label", "class", "pairs",
-                "base_rate", "cand_rate", "b", "c", "p_exact", "p_holm", "verdict");
+  std::snprintf(buf, sizeof buf, "%-14s %-9s %6s %10s %10s %9s %9s %9s %9s  %s\n", "label", "class", "pairs",
+                "base_rate", "cand_rate", "base_only", "cand_only", "p_exact", "p_holm", "verdict");
   out += buf;
   for (const RegressionRow& r : rep.rows) {
     // the CSV cell formatter keeps numbers identical to the CSV (and locale independent)
@@ -143,9 +143,9 @@ std::string format_regression_table(const RegressionReport& rep) {
       csv_detail::append_real(s, v, prec, true, "table");
       return s.empty() ? std::string("-") : s;
     };
-    std::snprintf(buf, sizeof buf, "%-14s %-9s %6d %10s %10s %4d %4d %9s %9s  %s\n",
+    std::snprintf(buf, sizeof buf, "%-14s %-9s %6d %10s %10s %9d %9d %9s %9s  %s\n",
                   run_label(r.foot, r.variant).c_str(), r.terrain_class.c_str(), r.pairs,
-                  num(r.base_fall_rate, 4).c_str(), num(r.cand_fall_rate, 4).c_str(), r.b, r.c,
+                  num(r.base_fall_rate, 4).c_str(), num(r.cand_fall_rate, 4).c_str(), r.base_only_falls, r.cand_only_falls,
                   num(r.p_exact, 6).c_str(), num(r.p_holm, 6).c_str(), r.verdict.c_str());
     out += buf;
   }

@@ -22,8 +22,8 @@ struct RegressionRow {
   int cand_falls = 0;        ///< failures in the candidate
   double base_fall_rate = 0;
   double cand_fall_rate = 0;
-  int b = 0;                 ///< terrains where only the baseline failed
-  int c = 0;                 ///< terrains where only the candidate failed
+  int base_only_falls = 0;   ///< terrains where only the baseline failed (McNemar's b)
+  int cand_only_falls = 0;   ///< terrains where only the candidate failed (McNemar's c)
   double p_exact = 1;        ///< McNemar exact, two-sided
   double p_holm = 1;         ///< Holm-adjusted across the (foot, variant) rows of this class
   std::string verdict;       ///< regression, improvement, no_difference

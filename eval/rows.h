@@ -43,6 +43,8 @@ struct RunRow {
   // --- difficulty and chaos coverage (issue 16) ---
   double difficulty = NAN;         ///< the terrain's difficulty in [0, 1] (terrains.csv); NaN when unknown
   std::string chaos_note;          ///< why the chaos columns are empty ("" when they are computed)
+  // --- backward hops (issue 19) ---
+  int backward_hops = -1;          ///< strides with a negative length_m (landed behind the last touchdown); -1 unknown
 };
 
 /// strides.csv: one stride, from one touchdown to the next.
@@ -75,7 +77,9 @@ struct EventRow {
   std::string type;    ///< slip, skid, arm_touch, torque_limit, fall, sim_error
   double value = 0;    ///< slip, skid: distance m; arm_touch, torque_limit: duration s; fall, sim_error: cause code
   // --- extra columns ---
-  std::string detail;  ///< fall: the cause; sim_error: what went wrong (commas and quotes replaced); else empty
+  std::string detail;  ///< fall: the cause; sim_error: what went wrong (commas and quotes replaced); slip, skid,
+                       ///< torque_limit: what the foot is on, ground or obstacle (issue 19); arm_touch: empty
+  std::string unit;    ///< the unit of value, event_value_unit(type): m, s or cause_code (issue 19)
 };
 
 /// summary.csv: one (foot, variant, terrain_class) group; terrain_class "all" = every class.
@@ -100,6 +104,9 @@ struct SummaryRow {
   double skids_per_100_hops = 0;      ///< touchdown skids; NaN without hops
   double stop_stance_share = 0;       ///< stances that reached the end of leg travel / hops; NaN without hops
   double peak_force_bw = 0;           ///< median over the runs of their peak_force_bw; NaN when no run has one
+  // --- backward hops (issue 19) ---
+  int backward_hops = -1;             ///< Σ backward_hops of the non-sim_error runs; -1 when a run's is unknown
+  double backward_hops_per_100_hops = 0;  ///< 100 · backward_hops / hops; NaN without hops or when unknown
 };
 
 /// comparisons.csv: one pair of (foot, variant) labels on one terrain class, paired by terrain.
@@ -115,6 +122,11 @@ struct ComparisonRow {
   double p_exact = 0;         ///< McNemar exact, two-sided
   double p_holm = 0;          ///< Holm-adjusted across the pairs of this terrain class
   std::string verdict;        ///< a_better, b_better, no_difference
+  // --- extra columns (issue 19): the labels' parts, named as in runs.csv ---
+  std::string a_foot;
+  std::string a_variant;
+  std::string b_foot;
+  std::string b_variant;
 };
 
 }  // namespace hop

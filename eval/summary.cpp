@@ -27,7 +27,8 @@ double median(std::vector<double> v) {
 // running totals of one summary group
 struct Acc {
   int runs = 0, falls = 0, sim_errors = 0, valid = 0;
-  long long hops = 0, slips = 0, skids = 0, limited = 0, touches = 0, stops = 0;
+  long long hops = 0, slips = 0, skids = 0, limited = 0, touches = 0, stops = 0, backward = 0;
+  bool backward_known = true;  ///< every counted run knows its backward hops
   double distance = 0;
   int distance_n = 0, chaotic = 0, chaotic_n = 0;
   std::vector<double> cvs, peaks;
@@ -44,6 +45,8 @@ struct Acc {
     slips += r.slip_events;
     skids += r.skid_events;
     stops += r.stop_stances;
+    if (r.backward_hops >= 0) backward += r.backward_hops;
+    else backward_known = false;
     limited += r.torque_limited_stances;
     touches += r.arm_touches;
     if (std::isfinite(r.distance_m)) distance += r.distance_m, ++distance_n;
@@ -103,6 +106,9 @@ std::vector<SummaryRow> summarize(const std::vector<RunRow>& runs) {
       s.skids_per_100_hops = a.hops > 0 ? 100.0 * a.skids / hops : kNaN;
       s.stop_stance_share = a.hops > 0 ? a.stops / hops : kNaN;
       s.peak_force_bw = median(a.peaks);
+      // backward hops (issue 19): unknown when a run of the group does not know its count
+      s.backward_hops = a.backward_known ? static_cast<int>(a.backward) : -1;
+      s.backward_hops_per_100_hops = a.backward_known && a.hops > 0 ? 100.0 * a.backward / hops : kNaN;
       out.push_back(s);
     }
   }
@@ -146,8 +152,11 @@ std::vector<ComparisonRow> compare_pairs(const std::vector<RunRow>& runs, double
   std::set<std::string> classes, feet;
   std::vector<std::string> variants;  // in order of first appearance (config order)
   std::set<std::string> seen_variants;
+  std::map<std::string, std::pair<std::string, std::string>> parts;  // label -> (foot, variant)
   for (const RunRow& r : runs) {
-    std::map<int, bool>& f = fell[run_label(r.foot, r.variant)];
+    const std::string label = run_label(r.foot, r.variant);
+    parts.emplace(label, std::make_pair(r.foot, r.variant));
+    std::map<int, bool>& f = fell[label];
     terrain_class[r.terrain] = r.terrain_class;
     classes.insert(r.terrain_class);
     feet.insert(r.foot);
@@ -165,6 +174,8 @@ std::vector<ComparisonRow> compare_pairs(const std::vector<RunRow>& runs, double
       ComparisonRow c;
       c.a = ia->first;
       c.b = ib->first;
+      std::tie(c.a_foot, c.a_variant) = parts[c.a];
+      std::tie(c.b_foot, c.b_variant) = parts[c.b];
       c.terrain_class = cls;
       // 2x2 table over terrains where both ran without sim_error
       for (const auto& [terrain, a_fell] : ia->second) {

@@ -57,10 +57,11 @@ std::string svg_text(double x, double y, const std::string& attrs, const std::st
          "</text>";
 }
 
-/// The axes with ticks and labels in metres, below and left of the drawing area.
-std::string svg_axes(const SvgView& v) {
+}  // namespace
+
+std::string svg_axes_metres(const SvgView& v) {
   const double xb = v.py(v.y_min), xl = v.px(v.x_min);
-  std::string s = svg_line(xl, xb, v.px(v.x_max), xb, "stroke=\"black\"") + "\n";
+  std::string s = "<g class=\"axes\">\n" + svg_line(xl, xb, v.px(v.x_max), xb, "stroke=\"black\"") + "\n";
   s += svg_line(xl, xb, xl, v.py(v.y_max), "stroke=\"black\"") + "\n";
   // x ticks
   const double dx = tick_step(v.x_max - v.x_min, 10);
@@ -76,7 +77,36 @@ std::string svg_axes(const SvgView& v) {
   s += svg_text(v.px(0.5 * (v.x_min + v.x_max)), xb + 32, "text-anchor=\"middle\"", "x (m)") + "\n";
   s += "<text x=\"12\" y=\"" + f2(v.py(0.5 * (v.y_min + v.y_max))) + "\" transform=\"rotate(-90 12 " +
        f2(v.py(0.5 * (v.y_min + v.y_max))) + ")\" text-anchor=\"middle\">y (m)</text>\n";
-  return s;
+  return s + "</g>\n";
+}
+
+double vertical_exaggeration(const SvgView& v) {
+  return (v.height_px / (v.y_max - v.y_min)) / (v.width_px / (v.x_max - v.x_min));
+}
+
+namespace {
+
+/// The obstacle symbols, under the left end of the x axis: a box, and (when the terrain has one)
+/// a moving box with the bar of its range of motion; "" without obstacles.
+std::string obstacle_legend(const Terrain& t, const SvgView& v) {
+  if (t.obstacles.empty()) return "";
+  bool any_moving = false;
+  for (const Obstacle& o : t.obstacles) any_moving = any_moving || (o.vx != 0 && o.travel > 0);
+  const double lx = v.px(v.x_min), ly = v.py(v.y_min) + 44;
+  std::string s = "<g class=\"obstacle-legend\">\n";
+  s += "<rect x=\"" + f2(lx) + "\" y=\"" + f2(ly - 5) + "\" width=\"14\" height=\"10\" fill=\"#7a5230\" "
+       "stroke=\"#3b2410\"/>" + svg_text(lx + 18, ly + 4, "", "obstacle") + "\n";
+  if (any_moving) {
+    const double mx = lx + 90;
+    s += "<rect x=\"" + f2(mx + 10) + "\" y=\"" + f2(ly - 5) + "\" width=\"14\" height=\"10\" fill=\"#7a5230\" "
+         "stroke=\"#3b2410\" stroke-dasharray=\"3,2\" fill-opacity=\"0.6\"/>" +
+         svg_line(mx, ly - 9, mx + 34, ly - 9, "stroke=\"#3b2410\" stroke-width=\"1\"") +
+         svg_text(mx + 40, ly + 4, "",
+                  "moving obstacle, drawn where it is at t = 0 s; the bar above it spans its range of motion "
+                  "(x \xC2\xB1 travel)") +
+         "\n";
+  }
+  return s + "</g>\n";
 }
 
 /// The friction colour legend, mu_s 0 .. 1+, under the right end of the x axis.
@@ -145,10 +175,18 @@ std::string terrain_svg(const Terrain& t) {
   std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + f2(W) + "\" height=\"" + f2(H) +
                   "\" viewBox=\"0 0 " + f2(W) + " " + f2(H) + "\" font-family=\"sans-serif\" font-size=\"11\">\n";
   s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  // the factor with 2 significant digits (at least one decimal below 10)
+  const double ex = vertical_exaggeration(v);
+  char factor[64];
+  std::snprintf(factor, sizeof factor, ex < 1 ? "%.2f" : ex < 10 ? "%.1f" : "%.0f", ex);
+  const std::string scale = ex > 1.05 ? std::string("vertical scale exaggerated ") + factor + "\xC3\x97"
+                            : ex < 0.95 ? std::string("vertical scale compressed ") + factor + "\xC3\x97"
+                                        : std::string("true scale");
   s += "<text x=\"" + f2(v.left_px) + "\" y=\"14\">terrain " + std::to_string(t.index) + " (" + t.terrain_class +
-       "), vertical scale exaggerated</text>\n";
+       "), " + scale + " (1 m up is drawn " + factor + " times as long as 1 m across)</text>\n";
   s += terrain_svg_body(t, v);
-  s += svg_axes(v);
+  s += svg_axes_metres(v);
+  s += obstacle_legend(t, v);
   s += friction_legend(v);
   s += "</svg>\n";
   return s;

@@ -23,7 +23,13 @@ struct SvgView {
 SvgView terrain_view(const Terrain& t, double width_px = 1200, double height_px = 300);
 /// The ground (filled, segments coloured by mu_s) and the obstacles as SVG elements in view v.
 std::string terrain_svg_body(const Terrain& t, const SvgView& v);
-/// A whole SVG document: the body, axes in metres with ticks, a friction colour legend.
+/// Axes with ticks and labels in metres below and left of the drawing area of v (a <g class="axes">).
+std::string svg_axes_metres(const SvgView& v);
+/// How many times the vertical scale of v exceeds the horizontal one (px per m up / px per m across).
+double vertical_exaggeration(const SvgView& v);
+/// A whole SVG document: the body, axes in metres with ticks, the vertical exaggeration factor in
+/// the title, a friction colour legend and, when the terrain has obstacles, a legend of the
+/// obstacle symbols (a moving one: dashed, with a bar over its range of motion).
 std::string terrain_svg(const Terrain& t);
 
 }  // namespace hop

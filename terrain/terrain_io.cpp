@@ -331,7 +331,24 @@ Terrain read_terrain_file(const std::string& path, int index) {
 
 std::string terrains_csv_header() {
   return "terrain,terrain_class,seed,length_m,mean_slope_deg,max_slope_deg,roughness_m,mu_s_min,mu_s_max,"
-         "restitution_max,obstacles,difficulty\n";
+         "restitution_max,obstacles,difficulty,source\n";
+}
+
+std::string terrain_source_cell(const std::string& path) {
+  std::string name = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
+  for (char& ch : name) {
+    if (ch == ',') ch = ';';
+    else if (ch == '"') ch = '\'';
+    else if (static_cast<unsigned char>(ch) < 0x20) ch = ' ';
+  }
+  return name;
+}
+
+std::string terrains_csv_without_source(const std::string& line) {
+  const std::size_t comma = line.rfind(',');
+  if (comma == std::string::npos) return line;
+  const bool newline = !line.empty() && line.back() == '\n';
+  return line.substr(0, comma) + (newline ? "\n" : "");
 }
 
 TerrainStats terrain_stats(const Terrain& t) {
@@ -371,7 +388,7 @@ TerrainStats terrain_stats(const Terrain& t) {
   return st;
 }
 
-std::string terrains_csv_row(const Terrain& t) {
+std::string terrains_csv_row(const Terrain& t, const std::string& source) {
   TerrainStats st = terrain_stats(t);
   char buf[512];
   std::snprintf(buf, sizeof buf, "%d,%s,%llu,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,", t.index,
@@ -382,7 +399,7 @@ std::string terrains_csv_row(const Terrain& t) {
     std::snprintf(buf, sizeof buf, "%.4f", t.difficulty);
     row += buf;
   }
-  return row + "\n";
+  return row + "," + terrain_source_cell(source) + "\n";
 }
 
 std::string terrain_file_name(int index) {

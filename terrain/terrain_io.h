@@ -31,10 +31,18 @@ Terrain read_terrain_file(const std::string& path, int index);
 /// The obstacle file that belongs to a segment file ("a/T0001.csv" -> "a/T0001.obstacles.csv").
 std::string obstacles_path_for(const std::string& segments_path);
 
-/// terrains.csv header (spec section 6 columns, in order), with '\n'.
+/// terrains.csv header (spec section 6 columns, in order, then difficulty and source), with '\n'.
 std::string terrains_csv_header();
-/// One terrains.csv line for t, with '\n'.
-std::string terrains_csv_row(const Terrain& t);
+/// One terrains.csv line for t, with '\n'. `source`: the name of the file the terrain was read from
+/// (`--terrain-file`), empty for a generated terrain; written as terrain_source_cell(source).
+std::string terrains_csv_row(const Terrain& t, const std::string& source = "");
+/// The source cell of a file path: its last component, with commas, quotes and control characters
+/// replaced (';', '\'', ' ') so that the cell needs no quoting.
+std::string terrain_source_cell(const std::string& path);
+/// A terrains.csv header or row without its last column (source): the bytes the terrain-set hash
+/// covers, so that the same terrains read from another path, or written before the source column
+/// (schema 2), have the same hash.
+std::string terrains_csv_without_source(const std::string& line);
 /// "T0000.csv" for index 0.
 std::string terrain_file_name(int index);
 

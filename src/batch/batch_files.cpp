@@ -5,6 +5,7 @@
 
 #include "eval/boundary.h"
 #include "eval/csv.h"
+#include "eval/schema.h"
 #include "eval/summary.h"
 #include "terrain/svg.h"
 #include "terrain/terrain_io.h"
@@ -15,9 +16,12 @@
 namespace hop {
 
 std::string write_terrains(const std::function<Terrain(int)>& terrain, int count, const std::string& dir,
-                           bool write, bool svg) {
+                           bool write, bool svg, const std::vector<std::string>& sources) {
   std::uint64_t h = kFnvOffset;
   std::string table = terrains_csv_header();
+  // the hash covers terrains.csv without its source column: the same terrains read from another
+  // path, and a terrain set hashed before the column existed (schema 2), keep their hash
+  std::string hashed = terrains_csv_without_source(table);
   if (write) make_dirs(dir + "/terrains");
   for (int i = 0; i < count; ++i) {
     Terrain t = terrain(i);
@@ -26,7 +30,10 @@ std::string write_terrains(const std::function<Terrain(int)>& terrain, int count
     write_obstacles_csv(t, obs);
     h = fnv1a(seg.str(), h);
     h = fnv1a(obs.str(), h);
-    table += terrains_csv_row(t);
+    const std::string row =
+        terrains_csv_row(t, static_cast<std::size_t>(i) < sources.size() ? sources[static_cast<std::size_t>(i)] : "");
+    table += row;
+    hashed += terrains_csv_without_source(row);
     if (write) {
       std::string name = terrain_file_name(i);
       std::string base = dir + "/terrains/" + name.substr(0, name.size() - 4);
@@ -35,13 +42,16 @@ std::string write_terrains(const std::function<Terrain(int)>& terrain, int count
       if (svg) write_file_atomic(base + ".svg", terrain_svg(t));
     }
   }
-  h = fnv1a(table, h);
+  h = fnv1a(hashed, h);
   if (write) write_file_atomic(dir + "/terrains.csv", table);
   return hex64(h);
 }
 
 std::string write_terrains(const BatchPlan& plan, const std::string& dir, bool write) {
-  return write_terrains([&plan](int i) { return plan.terrain(i); }, plan.terrain_count, dir, write);
+  // terrains read with --terrain-file keep their file's name (terrains.csv source)
+  const std::vector<std::string> none;
+  return write_terrains([&plan](int i) { return plan.terrain(i); }, plan.terrain_count, dir, write, false,
+                        plan.from_files ? plan.config.batch.terrain_files : none);
 }
 
 nlohmann::ordered_json manifest_head(const Config& cfg, const std::string& config_hash,
@@ -55,6 +65,11 @@ nlohmann::ordered_json manifest_head(const Config& cfg, const std::string& confi
   m["seed"] = cfg.batch.seed;
   m["threads"] = threads;
   m["shard"] = shard;
+  // the layout version of every file family (docs/schema.md), for scripts that check what they read
+  nlohmann::ordered_json schema;
+  for (const CsvSchema& c : csv_schemas())
+    if (c.in_batch_dir) schema[c.file] = c.version;
+  m["csv_schema"] = schema;
   return m;
 }
 

@@ -14,14 +14,16 @@
 namespace hop {
 
 /// The project's one terrain-set writer: terrains.csv and terrains/T*.csv (+ .obstacles.csv, and
-/// .svg pictures with `svg`) of terrain(0) .. terrain(count - 1), when `write`. Returns the
-/// terrain-set hash, a hash of every terrain file's bytes and of terrains.csv, as manifest.json
-/// records it.
+/// .svg pictures with `svg`) of terrain(0) .. terrain(count - 1), when `write`; `sources[i]` is the
+/// file terrain i was read from (terrains.csv source; none for generated terrains). Returns the
+/// terrain-set hash, a hash of every terrain file's bytes and of terrains.csv without its source
+/// column, as manifest.json records it.
 std::string write_terrains(const std::function<Terrain(int)>& terrain, int count, const std::string& dir,
-                           bool write, bool svg = false);
+                           bool write, bool svg = false, const std::vector<std::string>& sources = {});
 /// The same for the terrains of a plan.
 std::string write_terrains(const BatchPlan& plan, const std::string& dir, bool write);
-/// The keys every manifest.json starts with: version, commit, hashes, seed, threads, shard.
+/// The keys every manifest.json starts with: version, commit, hashes, seed, threads, shard, and
+/// csv_schema (file -> layout version, docs/schema.md).
 nlohmann::ordered_json manifest_head(const Config& cfg, const std::string& config_hash,
                                      const std::string& terrain_set_hash, const nlohmann::json& threads,
                                      const std::string& shard);

@@ -9,17 +9,19 @@
 #include "eval/summary.h"
 #include "report/report_html.h"
 #include "report/strobe_svg.h"
+#include "terrain/terrain_io.h"
 
 namespace hop {
 
 namespace {
 
-std::string caption_of(const RunRow& r) {
+// `source`: the file the terrain was read from ("" for a generated terrain)
+std::string caption_of(const RunRow& r, const std::string& source) {
   char name[32];
   std::snprintf(name, sizeof name, "T%04d", r.terrain);
   const std::string outcome = to_string(r.outcome), cause = to_string(r.fall_cause);
-  std::string c = std::string(name) + " (" + r.terrain_class + "), foot " + r.foot + ", variant " + r.variant + ": " +
-                  outcome;
+  std::string c = std::string(name) + " (" + r.terrain_class + (source.empty() ? "" : " " + source) + "), foot " +
+                  r.foot + ", variant " + r.variant + ": " + outcome;
   if (!cause.empty() && cause != outcome) c += " (" + cause + ")";
   if (std::isfinite(r.fall_time_s) && (is_fall(r) || is_sim_error(r))) {
     char b[64];
@@ -55,7 +57,9 @@ std::vector<StrobePicture> strobe_pictures(const std::string& dir, const std::ve
   const double strobe_period = 0.05;
   for (const RunRow& r : picks) {
     StrobePicture p;
-    p.caption = caption_of(r);
+    const bool from_file = plan_error.empty() && plan.from_files && r.terrain >= 0 &&
+                           static_cast<std::size_t>(r.terrain) < plan.config.batch.terrain_files.size();
+    p.caption = caption_of(r, from_file ? terrain_source_cell(plan.config.batch.terrain_files[static_cast<std::size_t>(r.terrain)]) : "");
     p.foot = r.foot;
     if (!plan_error.empty()) {
       p.note = plan_error;
@@ -89,7 +93,7 @@ std::vector<StrobePicture> strobe_pictures(const std::string& dir, const std::ve
       } else {
         char title[160];
         std::snprintf(title, sizeof title, "%.2f s to %.2f s", part.front().t, part.back().t);
-        p.svg = strobe_svg(t, part, strobe_period, title);
+        p.svg = strobe_svg(t, part, strobe_period, p.caption, strobe_end_of(r));
         p.note = title;
       }
       if (std::fabs(rr.record.end.sim_time_s - r.sim_time_s) > 0.01)

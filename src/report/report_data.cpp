@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <set>
@@ -106,6 +107,39 @@ void read_manifest(const std::string& dir, ReportData& d) {
     if (m.contains(key)) d.facts.emplace_back(label, json_value(m[key]));
 }
 
+// terrains.csv `source` cells by terrain (issue 19); the columns are found by name, so a
+// terrains.csv written before the column (schema 2) simply has no sources
+void read_terrain_sources(const std::string& dir, ReportData& d) {
+  const std::string path = dir + "/terrains.csv";
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!in || !std::getline(in, line)) return;
+  auto cells = [](const std::string& l) {
+    std::vector<std::string> c;
+    std::stringstream ss(l);
+    for (std::string cell; std::getline(ss, cell, ',');) c.push_back(cell);
+    if (!l.empty() && l.back() == ',') c.emplace_back();
+    return c;
+  };
+  const std::vector<std::string> head = cells(line);
+  const auto at = [&head](const char* name) {
+    return static_cast<std::size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+  };
+  const std::size_t ti = at("terrain"), si = at("source");
+  if (ti >= head.size() || si >= head.size()) return;
+  for (int n = 2; std::getline(in, line); ++n) {
+    const std::vector<std::string> c = cells(line);
+    if (c.size() != head.size()) {
+      d.warnings.push_back(path + ":" + std::to_string(n) + ": expected " + std::to_string(head.size()) +
+                           " columns (terrain sources not shown)");
+      d.terrain_sources.clear();
+      return;
+    }
+    if (c[si].empty()) continue;
+    d.terrain_sources[std::atoi(c[ti].c_str())] = c[si];
+  }
+}
+
 }  // namespace
 
 std::string chaos_coverage_warning(const std::vector<RunRow>& runs) {
@@ -137,6 +171,7 @@ ReportData read_report_data(const std::string& dir) {
     }
   }
   d.runs = read_runs_csv(dir + "/runs.csv");  // required: throws CsvError
+  read_terrain_sources(dir, d);
   if (std::string w = chaos_coverage_warning(d.runs); !w.empty()) d.warnings.push_back(w);
   if (exists(dir + "/strides.csv")) {
     try {

@@ -145,7 +145,7 @@ TEST_CASE("csv input: strides.csv and events.csv refuse impossible values", "[ev
   }
   EventRow ev;
   ev.terrain = 1, ev.foot = "A", ev.variant = "base", ev.t_s = 2, ev.x_m = 4, ev.segment = 3, ev.type = "slip";
-  ev.value = 0.01;
+  ev.value = 0.01, ev.unit = "m";
   const std::string el = format_csv(ev), eh = events_csv_header();
   CHECK(format_csv(parse_event_row(el, "x")) == el);
   for (const auto& [cells, msg] : std::vector<std::pair<std::string, std::string>>{
@@ -153,6 +153,9 @@ TEST_CASE("csv input: strides.csv and events.csv refuse impossible values", "[ev
            {"segment=-2", "column segment: -2 is out of range"},
            {"value=-0.01", "column value: -0.01 is out of range"},
            {"terrain=-4", "column terrain"},
+           {"unit=", "column unit: empty"},
+           {"unit=km", "column unit: unknown value 'km'"},
+           {"unit=cause_code", "column unit: 'cause_code' does not go with type 'slip'"},
        }) {
     INFO(cells);
     CHECK_THROWS_WITH(parse_event_row(edited(eh, el, cells), "events.csv:3"), Catch::Contains("events.csv:3: " + msg));
@@ -170,8 +173,12 @@ TEST_CASE("csv input: summary and comparison rows refuse impossible values", "[e
   ComparisonRow c;
   c.a = "A/base", c.b = "B/base", c.terrain_class = "all", c.pairs = 4, c.neither = 4, c.p_exact = 1, c.p_holm = 1;
   c.verdict = "no_difference";
+  c.a_foot = "A", c.a_variant = "base", c.b_foot = "B", c.b_variant = "base";
   const std::string cl = format_csv(c), ch = comparisons_csv_header();
   CHECK(format_csv(parse_comparison_row(cl, "x")) == cl);
+  // the label and its parts must agree (issue 19)
+  CHECK_THROWS_WITH(parse_comparison_row(edited(ch, cl, "b_foot=C"), "comparisons.csv:2"),
+                    Catch::Contains("comparisons.csv:2: column b_foot: 'C' and b_variant 'base' do not make b 'B/base'"));
   CHECK_THROWS_WITH(parse_comparison_row(edited(ch, cl, "p_holm=1.2"), "comparisons.csv:2"),
                     Catch::Contains("column p_holm: 1.2 is out of range [0, 1]"));
   CHECK_THROWS_WITH(parse_comparison_row(edited(ch, cl, "pairs=-4"), "comparisons.csv:2"), Catch::Contains("column pairs"));

@@ -16,19 +16,22 @@ TEST_CASE("csv: headers are the spec's columns in order", "[eval][csv]") {
         "terrain,terrain_class,foot,variant,outcome,fall_cause,fall_time_s,fall_x_m,sim_time_s,distance_m,hops,"
         "slip_events,slip_distance_m,torque_limited_stances,arm_touches,max_friction_use,stride_mean_m,stride_cv,"
         "stride_return_slope,stride_period,stride_lyapunov,stride_sampen,chaotic,"
-        "skid_events,stop_stances,peak_force_bw,difficulty,chaos_note\n");
+        "skid_events,stop_stances,peak_force_bw,difficulty,chaos_note,backward_hops\n");
   CHECK(strides_csv_header().rfind(
             "terrain,foot,variant,stride,t_touchdown_s,x_touchdown_m,slope_deg,ground_angle_error_deg,length_m,"
             "period_s,apex_m,slipped,torque_limited", 0) == 0);
-  CHECK(events_csv_header() == "terrain,foot,variant,t_s,x_m,segment,type,value,detail\n");
+  CHECK(events_csv_header() == "terrain,foot,variant,t_s,x_m,segment,type,value,detail,unit\n");
   CHECK(summary_csv_header().rfind(
             "foot,variant,terrain_class,runs,falls,fall_rate,fall_ci_low,fall_ci_high,slips_per_100_hops,"
             "torque_limited_share,arm_touches_per_100_hops,mean_distance_m,median_stride_cv,chaotic_share", 0) == 0);
   // issue 14's columns come after the spec's key columns and the earlier extra ones
-  const std::string sh = summary_csv_header(), tail = ",sim_errors,hops,skids_per_100_hops,stop_stance_share,peak_force_bw\n";
+  const std::string sh = summary_csv_header(),
+                    tail = ",sim_errors,hops,skids_per_100_hops,stop_stance_share,peak_force_bw,backward_hops,"
+                           "backward_hops_per_100_hops\n";
   CHECK(sh.substr(sh.size() - tail.size()) == tail);
   CHECK(comparisons_csv_header() ==
-        "a,b,terrain_class,pairs,a_only_falls,b_only_falls,both_fall,neither,p_exact,p_holm,verdict\n");
+        "a,b,terrain_class,pairs,a_only_falls,b_only_falls,both_fall,neither,p_exact,p_holm,verdict,"
+        "a_foot,a_variant,b_foot,b_variant\n");
 }
 
 TEST_CASE("csv: a run row with fixed precision and empty cells", "[eval][csv]") {
@@ -36,12 +39,18 @@ TEST_CASE("csv: a run row with fixed precision and empty cells", "[eval][csv]") 
   r.distance_m = 31.123456;
   r.stride_return_slope = -0.00001;  // rounds to zero: no sign
   CHECK(format_csv(r) ==
-        "7,hills,C,base,completed,,,,40.0000,31.1235,40,2,0.01250,4,1,0.6100,0.5000,0.03000,0.0000,0,,,,30,1,3.625,0.5000,\n");
+        "7,hills,C,base,completed,,,,40.0000,31.1235,40,2,0.01250,4,1,0.6100,0.5000,0.03000,0.0000,0,,,,30,1,3.625,0.5000,,\n");
   r.peak_force_bw = NAN;  // a record without the hopper's weight
-  CHECK(format_csv(r).substr(format_csv(r).size() - 15) == ",30,1,,0.5000,\n");
+  CHECK(format_csv(r).substr(format_csv(r).size() - 16) == ",30,1,,0.5000,,\n");
   r.difficulty = NAN;  // a terrain from a file
   r.chaos_note = "too_few_strides";
-  CHECK(format_csv(r).substr(format_csv(r).size() - 24) == ",30,1,,,too_few_strides\n");
+  CHECK(format_csv(r).substr(format_csv(r).size() - 25) == ",30,1,,,too_few_strides,\n");
+  r.backward_hops = 3;  // issue 19: strides that land behind the last touchdown
+  CHECK(format_csv(r).substr(format_csv(r).size() - 26) == ",30,1,,,too_few_strides,3\n");
+  CHECK(parse_run_row(format_csv(r), "x").backward_hops == 3);
+  r.backward_hops = 41;  // more than the 40 hops: refused when read back
+  CHECK_THROWS_WITH(parse_run_row(format_csv(r), "runs.csv:2"),
+                    Catch::Contains("runs.csv:2: column backward_hops: more backward hops than hops"));
 }
 
 TEST_CASE("csv: round trips are identical", "[eval][csv]") {
@@ -54,7 +63,7 @@ TEST_CASE("csv: round trips are identical", "[eval][csv]") {
   r.stop_stances = 3;
   r.peak_force_bw = 4.56789;
   std::string line = format_csv(r);
-  CHECK(line.substr(line.size() - 20) == ",17,3,4.568,0.5000,\n");
+  CHECK(line.substr(line.size() - 21) == ",17,3,4.568,0.5000,,\n");
   RunRow back = parse_run_row(line, "runs.csv:2");
   CHECK(back.skid_events == 17);
   CHECK(back.stop_stances == 3);
@@ -69,16 +78,19 @@ TEST_CASE("csv: round trips are identical", "[eval][csv]") {
   CHECK(sl == "1,B,base,3,3.1410,2.5000,-4.250,,0.5123,0.8000,1.2000,1,0,0.4000\n");
   CHECK(format_csv(parse_stride_row(sl, "x")) == sl);
 
-  EventRow e{4, "C", "base", 1.25, 3.5, 17, "slip", 0.0042, ""};
+  EventRow e{4, "C", "base", 1.25, 3.5, 17, "slip", 0.0042, "ground", "m"};
   std::string el = format_csv(e);
-  CHECK(el == "4,C,base,1.2500,3.5000,17,slip,0.00420,\n");
+  CHECK(el == "4,C,base,1.2500,3.5000,17,slip,0.00420,ground,m\n");
   CHECK(format_csv(parse_event_row(el, "x")) == el);
-  EventRow skid{4, "C", "base", 0.75, 3.25, 17, "skid", 0.0125, ""};
-  CHECK(format_csv(parse_event_row(format_csv(skid), "x")) == "4,C,base,0.7500,3.2500,17,skid,0.01250,\n");
-  EventRow err{4, "C", "base", 2.0, 3.5, 17, "sim_error", 5, csv_safe_text("ODE: \"bad\", NaN\nhere")};
+  EventRow skid{4, "C", "base", 0.75, 3.25, 17, "skid", 0.0125, "obstacle", "m"};
+  CHECK(format_csv(parse_event_row(format_csv(skid), "x")) == "4,C,base,0.7500,3.2500,17,skid,0.01250,obstacle,m\n");
+  EventRow err{4, "C", "base", 2.0, 3.5, 17, "sim_error", 5, csv_safe_text("ODE: \"bad\", NaN\nhere"), "cause_code"};
   std::string errl = format_csv(err);
-  CHECK(errl == "4,C,base,2.0000,3.5000,17,sim_error,5.00000,ODE: 'bad'; NaN here\n");
+  CHECK(errl == "4,C,base,2.0000,3.5000,17,sim_error,5.00000,ODE: 'bad'; NaN here,cause_code\n");
   CHECK(format_csv(parse_event_row(errl, "x")) == errl);
+  // the unit goes with the type: a slip's value in seconds is refused
+  CHECK_THROWS_WITH(parse_event_row("4,C,base,1.2500,3.5000,17,slip,0.00420,ground,s\n", "events.csv:2"),
+                    Catch::Contains("events.csv:2: column unit: 's' does not go with type 'slip' (expected 'm')"));
 
   std::vector<RunRow> runs;
   for (int t = 0; t < 6; ++t) {
@@ -108,7 +120,7 @@ TEST_CASE("csv: strict parsing names where and which column", "[eval][csv]") {
     return std::string("no error");
   };
   CHECK(msg(good) == "no error");
-  CHECK(msg(good + ",1") == "out/runs.csv:5: expected 28 columns, found 29");
+  CHECK(msg(good + ",1") == "out/runs.csv:5: expected 29 columns, found 30");
   std::string bad_hops = good;
   bad_hops.replace(bad_hops.find(",40,2,"), 6, ",4x,2,");
   CHECK(msg(bad_hops) == "out/runs.csv:5: column hops: not an integer: '4x'");
@@ -124,7 +136,7 @@ TEST_CASE("csv: strict parsing names where and which column", "[eval][csv]") {
   std::string spaced = good;
   spaced.replace(spaced.find(",40.0000,"), 9, ", 40.0,");
   CHECK(msg(spaced).find("column sim_time_s") != std::string::npos);
-  CHECK(msg(good + "\r").find("column chaos_note") != std::string::npos);
+  CHECK(msg(good + "\r").find("column backward_hops") != std::string::npos);
   std::string bad_skids = good;
   bad_skids.replace(bad_skids.rfind(",30,1,"), 6, ",-x,1,");
   CHECK(msg(bad_skids) == "out/runs.csv:5: column skid_events: not an integer: '-x'");
@@ -163,14 +175,14 @@ TEST_CASE("csv: whole files check the header and line ends", "[eval][csv]") {
     std::ofstream f(path, std::ios::binary);
     f << runs_csv_header() << format_csv(rows[0]) << "1,hills\n";
   }
-  CHECK_THROWS_WITH(read_runs_csv(path), Catch::Contains("eval_csv_test_runs.csv:3: expected 28 columns"));
+  CHECK_THROWS_WITH(read_runs_csv(path), Catch::Contains("eval_csv_test_runs.csv:3: expected 29 columns"));
   {
     // runs.csv of a version before issue 14 (no skid_events, stop_stances, peak_force_bw): refused
     std::ofstream f(path, std::ios::binary);
     std::string old = runs_csv_header();
     old.erase(old.find(",skid_events"));
     std::string row = format_csv(rows[0]);
-    for (int k = 0; k < 5; ++k) row.erase(row.rfind(','));
+    for (int k = 0; k < 6; ++k) row.erase(row.rfind(','));
     f << old << "\n" << row << "\n";
   }
   CHECK_THROWS_WITH(read_runs_csv(path), Catch::Contains(":1: header differs"));
@@ -187,7 +199,7 @@ TEST_CASE("csv: csv_rounded is the value as written", "[eval][csv]") {
 TEST_CASE("csv: sort orders", "[eval][csv]") {
   RunRow a = synth::run_row(2, "flat", "A", "base", "completed"), b = synth::run_row(10, "flat", "A", "base", "completed");
   CHECK(run_order(a, b));  // numeric terrain order, not text
-  EventRow e1{1, "A", "base", 2.0, 0, 0, "slip", 0, ""}, e2{1, "A", "base", 10.0, 0, 0, "arm_touch", 0, ""};
+  EventRow e1{1, "A", "base", 2.0, 0, 0, "slip", 0, "", "m"}, e2{1, "A", "base", 10.0, 0, 0, "arm_touch", 0, "", "s"};
   CHECK(event_order(e1, e2));
 }
 

@@ -93,6 +93,8 @@ TEST_CASE("evaluate: a 0.2 s slip at a known speed is one event with its distanc
   CHECK(e->value == Approx(0.2 * 0.3).margin(1e-6));
   CHECK(e->x_m == Approx(1.5).margin(1e-6));
   CHECK(e->segment == 0);
+  CHECK(e->unit == "m");
+  CHECK(e->detail == "ground");  // the foot's contact was not on an obstacle
   CHECK(ev.run.slip_events == 1);
   CHECK(ev.run.slip_distance_m == Approx(0.06).margin(1e-6));
   CHECK(ev.strides[1].slipped == 1);
@@ -172,6 +174,7 @@ TEST_CASE("evaluate: torque-limited stances and arm touches", "[eval][evaluate]"
   const EventRow* tl = first_of(ev, "torque_limit");
   CHECK(tl->t_s == Approx(0.62).margin(1e-9));
   CHECK(tl->value == Approx(0.03).margin(1e-9));
+  CHECK(tl->unit == "s");
   CHECK(ev.strides[0].torque_limited == 1);
   CHECK(ev.strides[1].torque_limited == 0);
   CHECK(ev.strides[2].torque_limited == 1);
@@ -179,6 +182,8 @@ TEST_CASE("evaluate: torque-limited stances and arm touches", "[eval][evaluate]"
   CHECK(count_type(ev, "arm_touch") == 2);
   const EventRow* at = first_of(ev, "arm_touch");
   CHECK(at->value == Approx(0.02).margin(1e-9));
+  CHECK(at->unit == "s");
+  CHECK(at->detail.empty());
   // events in time order
   for (std::size_t k = 1; k < ev.events.size(); ++k) CHECK(ev.events[k - 1].t_s <= ev.events[k].t_s);
 }
@@ -230,6 +235,8 @@ TEST_CASE("evaluate: a fall gives a fall event with its cause code", "[eval][eva
   REQUIRE(count_type(ev, "fall") == 1);
   const EventRow* f = first_of(ev, "fall");
   CHECK(f->value == 2);  // tilt
+  CHECK(f->unit == "cause_code");
+  CHECK(f->detail == "tilt");
   CHECK(f->t_s == 2.1);
   CHECK(f->segment == 0);
   CHECK(ev.events.back().type == "fall");

@@ -63,7 +63,7 @@ TEST_CASE("health: a slip from touchdown is a skid, one in mid-stance a stance s
   CHECK(ev.strides[1].slipped == 1);
   CHECK(ev.strides[2].slipped == 1);
   // and the skid passes through events.csv
-  CHECK(format_csv(skid) == "3,B,base,0.6000,1.0000,0,skid,0.02000,\n");
+  CHECK(format_csv(skid) == "3,B,base,0.6000,1.0000,0,skid,0.02000,ground,m\n");
   CHECK(format_csv(parse_event_row(format_csv(skid), "events.csv:2")) == format_csv(skid));
 }
 
@@ -192,5 +192,5 @@ TEST_CASE("health: summary rates of skids, stop stances and the median peak forc
   CHECK(std::isnan(e.stop_stance_share));
   CHECK(std::isnan(e.peak_force_bw));
   std::string line = format_csv(e);
-  CHECK(line.substr(line.size() - 4) == ",,,\n");
+  CHECK(line.substr(line.size() - 6) == ",,,0,\n");  // then backward_hops 0 of 0 hops, no rate (issue 19)
 }

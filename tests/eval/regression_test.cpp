@@ -42,8 +42,8 @@ TEST_CASE("regression: a constructed regression is found, a steady foot is not",
   CHECK(a.cand_falls == 30);
   CHECK(a.base_fall_rate == Approx(0.10));
   CHECK(a.cand_fall_rate == Approx(0.30));
-  CHECK(a.b == 0);
-  CHECK(a.c == 20);
+  CHECK(a.base_only_falls == 0);
+  CHECK(a.cand_only_falls == 20);
   CHECK(a.p_exact == Approx(mcnemar_exact_p(0, 20)));
   CHECK(a.p_holm == Approx(2 * mcnemar_exact_p(0, 20)));  // Holm over A and B (p = 1)
   CHECK(a.verdict == "regression");
@@ -57,7 +57,9 @@ TEST_CASE("regression: a constructed regression is found, a steady foot is not",
   CHECK(table.substr(table.size() - 11) == "REGRESSION\n");
   CHECK(format_csv(parse_regression_row(format_csv(a), "x")) == format_csv(a));
   CHECK(regression_csv_header() ==
-        "foot,variant,terrain_class,pairs,base_falls,cand_falls,base_fall_rate,cand_fall_rate,b,c,p_exact,p_holm,verdict\n");
+        "foot,variant,terrain_class,pairs,base_falls,cand_falls,base_fall_rate,cand_fall_rate,base_only_falls,"
+        "cand_only_falls,p_exact,p_holm,verdict\n");
+  CHECK(table.find("base_only") != std::string::npos);
 }
 
 TEST_CASE("regression: the margin and alpha both gate the verdict", "[eval][regression]") {

@@ -1,5 +1,6 @@
 # tests of src/report/: report.html
-hopbench_test(report_html_test SOURCES report_html_test.cpp report_bounds_test.cpp report_boundary_test.cpp LIBS hopreport)
+hopbench_test(report_html_test SOURCES report_html_test.cpp report_bounds_test.cpp report_boundary_test.cpp strobe_svg_test.cpp
+              LIBS hopreport)
 
 # the real-browser test: headless chromium renders a sample report (skipped where chromium is absent)
 add_executable(report_sample browser/report_sample_main.cpp)

@@ -135,7 +135,7 @@ TEST_CASE("terrain: each bad input gives one line naming file, line and column",
 TEST_CASE("terrain: terrains.csv header, rows and file names", "[terrain]") {
   CHECK(terrains_csv_header() ==
         "terrain,terrain_class,seed,length_m,mean_slope_deg,max_slope_deg,roughness_m,mu_s_min,mu_s_max,"
-        "restitution_max,obstacles,difficulty\n");
+        "restitution_max,obstacles,difficulty,source\n");
   CHECK(terrain_file_name(0) == "T0000.csv");
   CHECK(terrain_file_name(42) == "T0042.csv");
   Terrain t = read_terrain_file(kData + "good.csv", 3);
@@ -146,7 +146,7 @@ TEST_CASE("terrain: terrains.csv header, rows and file names", "[terrain]") {
                                      std::snprintf(b, sizeof b, "%.6f", terrain_stats(t).roughness_m);
                                      return std::string(b);
                                    }() +
-                                   ",0.900000,0.900000,0.000000,1,\n");
+                                   ",0.900000,0.900000,0.000000,1,,\n");
   CHECK(terrain_stats(t).roughness_m > 0);   // the kink at x = 5
   CHECK(terrain_stats(t).roughness_m < 0.02);
   TerrainParams p;

@@ -3,6 +3,7 @@
 // outcomes — periodic and chaotic stride series, falls on hills and on a slippery patch.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -140,6 +141,7 @@ inline std::vector<hop::RunRow> write_sample_batch(const std::string& dir, const
         // model health: most touchdowns skid, the leg rarely reaches its stop, falls hit hard
         r.skid_events = n - n / 5 - static_cast<int>(f);
         r.stop_stances = (i + static_cast<int>(f)) % 4 == 0 ? 1 + static_cast<int>(v) : 0;
+        r.backward_hops = static_cast<int>(std::count_if(len.begin(), len.end(), [](double l) { return l < 0; }));
         r.peak_force_bw = !b.weights ? NAN : fell ? 9.5 + 0.5 * static_cast<double>(f) : 3.5 + 0.25 * static_cast<double>(f) + 0.05 * i;
         runs.push_back(r);
       }

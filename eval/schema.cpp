@@ -1,0 +1,99 @@
+// schema.cpp: the file families, their versions and their history (docs/schema.md).
+#include "schema.h"
+
+#include <sstream>
+
+#include "boundary.h"
+#include "csv.h"
+#include "regression.h"
+#include "terrain/terrain_io.h"
+
+namespace hop {
+
+namespace {
+
+// a header without its '\n'
+std::string cols(std::string h) {
+  if (!h.empty() && h.back() == '\n') h.pop_back();
+  return h;
+}
+
+// the first line that a terrain file writer puts out for an empty terrain
+template <class Write>
+std::string first_line(Write write) {
+  std::ostringstream o;
+  write(Terrain{}, o);
+  std::string s = o.str();
+  return s.substr(0, s.find('\n'));
+}
+
+std::vector<CsvSchema> make_schemas() {
+  std::vector<CsvSchema> s;
+  s.push_back({"terrains.csv", 3, cols(terrains_csv_header()), true, "2, 3",
+               {"1: class column named `class`", "2: `class` renamed `terrain_class` (issue 18); `difficulty` (issue 16)",
+                "3: `source`, the name of the `--terrain-file` a terrain was read from (issue 19)"}});
+  s.push_back({"terrains/T*.csv", 1,
+               first_line([](const Terrain& t, std::ostream& o) { write_segments_csv(t, o); }), true, "1",
+               {"1: the spec's segment columns (also read by `--terrain-file`)"}});
+  s.push_back({"terrains/T*.obstacles.csv", 1,
+               first_line([](const Terrain& t, std::ostream& o) { write_obstacles_csv(t, o); }), true, "1",
+               {"1: box obstacles, moving ones with vx and travel"}});
+  s.push_back({"runs.csv", 4, cols(runs_csv_header()), true, "3, 4",
+               {"1: the spec's 23 key columns", "2: `skid_events`, `stop_stances`, `peak_force_bw` (issue 14)",
+                "3: `difficulty`, `chaos_note` (issue 16)",
+                "4: `backward_hops` (issue 19); read from a version 3 file it is empty (unknown) until "
+                "`hopbench report` recomputes it from strides.csv"}});
+  s.push_back({"strides.csv", 1, cols(strides_csv_header()), true, "1",
+               {"1: the spec's columns and `friction_use`"}});
+  s.push_back({"events.csv", 3, cols(events_csv_header()), true, "2, 3",
+               {"1: the spec's 8 key columns", "2: `detail` (the fall cause, the sim_error message)",
+                "3: `unit`, the unit of `value` for the event's type, derived from `type` when a version 2 "
+                "file is read; `detail` of slip, skid and torque_limit: ground or obstacle (issue 19)"}});
+  s.push_back({"summary.csv", 3, cols(summary_csv_header()), true, "3",
+               {"1: the spec's columns, `sim_errors`, `hops`",
+                "2: `skids_per_100_hops`, `stop_stance_share`, `peak_force_bw` (issue 14)",
+                "3: `backward_hops`, `backward_hops_per_100_hops` (issue 19)"}});
+  s.push_back({"comparisons.csv", 2, cols(comparisons_csv_header()), true, "2",
+               {"1: the spec's columns (labels `FOOT/VARIANT` in `a`, `b`)",
+                "2: `a_foot`, `a_variant`, `b_foot`, `b_variant`, named as in runs.csv (issue 19)"}});
+  s.push_back({"boundaries.csv", 1, cols(boundaries_csv_header()), true, "1", {"1: issue 16"}});
+  s.push_back({"boundary_comparisons.csv", 1, cols(boundary_comparisons_csv_header()), true, "1", {"1: issue 16"}});
+  s.push_back({"regression.csv", 2, cols(regression_csv_header()), false, "",
+               {"1: discordant counts named `b`, `c`",
+                "2: `b`, `c` renamed `base_only_falls`, `cand_only_falls` (issue 19)"}});
+  s.push_back({"boundary_regression.csv", 1, cols(boundary_regression_csv_header()), false, "", {"1: issue 16"}});
+  return s;
+}
+
+}  // namespace
+
+const std::vector<CsvSchema>& csv_schemas() {
+  static const std::vector<CsvSchema> s = make_schemas();
+  return s;
+}
+
+int csv_schema_version(const std::string& file) {
+  for (const CsvSchema& c : csv_schemas())
+    if (c.file == file) return c.version;
+  return 0;
+}
+
+std::string schema_markdown() {
+  std::string o =
+      "| file | version | read back | columns (in this order) | history |\n"
+      "|---|---|---|---|---|\n";
+  for (const CsvSchema& c : csv_schemas()) {
+    std::string name = c.in_batch_dir ? "`" + c.file + "`"
+                       : c.file == "regression.csv" ? "`compare --out` (" + c.file + ")"
+                                                    : "`compare --out-boundaries` (" + c.file + ")";
+    std::string cols_md;
+    for (char ch : c.columns) cols_md += ch == ',' ? std::string(", ") : std::string(1, ch);
+    std::string hist;
+    for (const std::string& h : c.history) hist += (hist.empty() ? "" : "<br>") + h;
+    o += "| " + name + " | " + std::to_string(c.version) + " | " + (c.read_versions.empty() ? "–" : c.read_versions) +
+         " | " + cols_md + " | " + hist + " |\n";
+  }
+  return o;
+}
+
+}  // namespace hop
