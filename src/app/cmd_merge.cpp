@@ -14,8 +14,8 @@ Subcommand add_merge_command(CLI::App& app) {
   };
   auto a = std::make_shared<Args>();
   CLI::App* mrg = app.add_subcommand("merge", "merge shard directories into the unsharded batch's files");
-  mrg->add_option("SHARD_DIR", a->dirs, "shard directories")->required();
-  mrg->add_option("--out", a->out, "output directory")->required();
+  mrg->add_option("SHARD_DIR", a->dirs, "shard directories")->type_name("DIR")->required();
+  mrg->add_option("--out", a->out, "output directory")->type_name("DIR")->required();
   mrg->add_flag("--force", a->force,
                 "replace a batch in --out (only its own files; a merge's own unfinished output is replaced anyway)");
   return {mrg, [a] { return merge_batches(a->dirs, a->out, a->force); }};

@@ -10,23 +10,37 @@ namespace hop {
 Subcommand add_replay_command(CLI::App& app) {
   struct Args {
     ReplayOptions ro;
+    ConfigArgs cfg;  // --set: the same option as run's (app/cli_common.cpp)
     std::vector<std::string> positional;
   };
   auto a = std::make_shared<Args>();
   ReplayOptions& ro = a->ro;
   CLI::App* rep = app.add_subcommand("replay", "replay one run with a trace and a strobe picture");
   rep->add_option("DIR_OR_CONFIG", a->positional,
-                  "batch directory (with --terrain), or a config file (with --terrain-file)");
+                  "batch directory (with --terrain), or a config file (with --terrain-file)")
+      ->type_name("PATH");
   rep->add_option("--terrain", ro.terrain_index, "terrain index in the batch directory");
-  rep->add_option("--terrain-file", ro.terrain_file, "a terrain profile (CSV)")->check(non_empty())->check(CLI::ExistingFile);
-  rep->add_option("--foot", ro.foot, "foot design A, B or C")->required()->check(non_empty());
-  rep->add_option("--variant", ro.variant, "variant name (default: the first)")->check(non_empty());
-  rep->add_option("--set", ro.settings, "override any config key, KEY=VALUE; repeatable")->check(non_empty());
-  rep->add_option("--svg", ro.svg_file, "write the strobe picture (outline every --strobe-ms) here");
-  rep->add_option("--trace", ro.trace_file, "write the trace CSV here");
-  rep->add_option("--strobe-ms", ro.strobe_ms, "strobe and trace period, ms (default 50)");
+  rep->add_option("--terrain-file", ro.terrain_file,
+                  "replay on this profile (CSV, the format of terrains/T0000.csv): a new run")
+      ->check(non_empty())
+      ->type_name("FILE")
+      ->check(existing_file());
+  rep->add_option("--foot", ro.foot, "foot design A, B or C (either case)")
+      ->type_name("FOOT")
+      ->required()
+      ->check(non_empty());
+  rep->add_option("--variant", ro.variant, "variant name (default: the first)")->type_name("NAME")->check(non_empty());
+  add_set_option(*rep, a->cfg);
+  rep->add_flag("--new-run", ro.new_run,
+                "with a batch directory: simulate a run the batch did not make (a foot it did not run, or --set)");
+  rep->add_option("--svg", ro.svg_file, "write the strobe picture (outline every --strobe-ms) here")->type_name("FILE");
+  rep->add_option("--trace", ro.trace_file, "write the trace CSV here (every column: docs/replay.md)")
+      ->type_name("FILE");
+  rep->add_option("--strobe-ms", ro.strobe_ms, "period of the strobe picture's outlines, ms (default 50)");
+  rep->add_option("--trace-ms", ro.trace_ms, "period of the trace rows, ms (default: the --strobe-ms value)");
   return {rep, [a] {
             ReplayOptions o = a->ro;
+            o.settings = a->cfg.sets;
             if (o.terrain_file.empty()) {
               if (a->positional.size() != 1 || o.terrain_index < 0)
                 throw UsageError(

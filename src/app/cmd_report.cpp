@@ -1,4 +1,5 @@
-// cmd_report.cpp: `hopbench report` — re-evaluate a batch and rewrite its summaries and page.
+// cmd_report.cpp: `hopbench report` — re-evaluate a batch and rewrite its summaries and page; or a
+// partial page of an unfinished batch.
 #include <memory>
 
 #include "app/commands.h"
@@ -7,10 +8,22 @@
 namespace hop {
 
 Subcommand add_report_command(CLI::App& app) {
-  auto dir = std::make_shared<std::string>();
-  CLI::App* repo = app.add_subcommand("report", "rewrite summary.csv, comparisons.csv and report.html from the run files");
-  repo->add_option("DIR", *dir, "batch directory")->required();
-  return {repo, [dir] { return report_dir(*dir); }};
+  struct Args {
+    std::string dir;
+    ReportDirOptions opt;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* repo = app.add_subcommand(
+      "report", "rewrite summary.csv, comparisons.csv and report.html from the run files (a partial page of an "
+                "unfinished batch)");
+  repo->add_option("DIR", a->dir, "batch directory")->type_name("DIR")->required();
+  repo->add_option("--out", a->opt.out_file,
+                   "write the page here (default DIR/report.html; DIR/report-partial.html for an unfinished batch)")
+      ->type_name("FILE")
+      ->check(non_empty());
+  repo->add_option("--strobes", a->opt.strobes, "sample runs re-simulated for strobe pictures (default 6; 0 = none)")
+      ->check(CLI::Range(0, 100));
+  return {repo, [a] { return report_dir(a->dir, a->opt); }};
 }
 
 }  // namespace hop

@@ -9,22 +9,13 @@ namespace hop {
 namespace {
 
 struct RunArgs {
-  std::string config, out_dir = "hopbench-out", shard = "1/1", progress = "auto";
+  std::string config, out_dir, shard = "1/1", progress = "auto";
+  double progress_interval = 10;
   int threads = 0;
-  std::string terrains, seed, duration, feet;  // validated by the config reader (range, type)
+  ConfigArgs cfg;  // --terrains, --seed, --duration, --feet, --set (app/cli_common.cpp)
   bool resume = false, force = false;
-  std::vector<std::string> terrain_files, sets;
+  std::vector<std::string> terrain_files;
 };
-
-// the shorthands are batch.* keys, applied before --set (an option given is never empty: non_empty)
-std::vector<Shorthand> shorthands(const RunArgs& a) {
-  std::vector<Shorthand> sh;
-  if (!a.terrains.empty()) sh.push_back({"--terrains", "batch.terrains", a.terrains});
-  if (!a.seed.empty()) sh.push_back({"--seed", "batch.seed", a.seed});
-  if (!a.duration.empty()) sh.push_back({"--duration", "batch.duration_s", a.duration});
-  if (!a.feet.empty()) sh.push_back({"--feet", "batch.feet", a.feet});
-  return sh;
-}
 
 }  // namespace
 
@@ -32,37 +23,50 @@ Subcommand add_run_command(CLI::App& app, const std::string& command_line) {
   auto a = std::make_shared<RunArgs>();
   CLI::App* run = app.add_subcommand("run", "run a batch: every (terrain, foot, variant) of the config");
   run->add_option("CONFIG", a->config, "config file (TOML); default: the built-in default batch")
-      ->check(CLI::ExistingFile);
-  run->add_option("--out", a->out_dir, "output directory (default ./hopbench-out)");
-  run->add_option("--terrains", a->terrains, "number of generated terrains (batch.terrains)")->check(non_empty());
-  run->add_option("--seed", a->seed, "batch seed (batch.seed)")->check(non_empty());
-  run->add_option("--duration", a->duration, "simulated seconds per run at most (batch.duration_s)")->check(non_empty());
-  run->add_option("--feet", a->feet, "foot designs, e.g. A,B,C (batch.feet)")->check(non_empty());
+      ->type_name("FILE")
+      ->check(existing_file());
+  add_out_option(*run, a->out_dir, "hopbench-out");
+  add_terrains_option(*run, a->cfg);
+  add_seed_option(*run, a->cfg);
+  add_duration_option(*run, a->cfg);
+  add_feet_option(*run, a->cfg);
   run->add_option("--threads", a->threads, "worker threads (default: batch.threads, 0 = all cores)")
       ->check(CLI::Range(0, 4096));  // the range of batch.threads; 100000 crashed in libgomp
-  run->add_option("--shard", a->shard, "run the K-th of N disjoint parts of the batch, e.g. 2/8")->check(non_empty());
+  run->add_option("--shard", a->shard,
+                  "run the K-th of N disjoint parts of the batch, e.g. 2/8; auto: K and N of a Slurm array task")
+      ->check(non_empty());
   run->add_flag("--resume", a->resume, "finish the missing runs of an existing output directory");
   run->add_flag("--force", a->force,
                 "replace the batch in --out (removes only the files hopbench writes; refuses a folder that is not a batch)");
   run->add_option("--terrain-file", a->terrain_files,
-                  "run on this profile (CSV) instead of generated terrains; repeatable")
+                  "run on this profile (CSV, the format of terrains/T0000.csv) instead of generated terrains; "
+                  "repeatable")
+      ->type_name("FILE")
       ->check(non_empty());
-  run->add_option("--set", a->sets, "override any config key, KEY=VALUE; repeatable")->check(non_empty());
-  run->add_option("--progress", a->progress, "progress line on stderr")
-      ->check(CLI::IsMember({"auto", "always", "never"}));
+  add_set_option(*run, a->cfg);
+  run->add_option("--progress", a->progress,
+                  "progress line on stderr: auto (live on a terminal, else plain), always, "
+                  "plain (a line every --progress-interval), never")
+      ->type_name("WHEN")
+      ->check(CLI::IsMember({"auto", "always", "plain", "never"}));
+  run->add_option("--progress-interval", a->progress_interval, "seconds between two plain progress lines (default 10)")
+      ->type_name("SEC")
+      ->check(CLI::Range(0.1, 86400.0));
   run->get_option("--resume")->excludes("--force");
   return {run, [a, command_line] {
             BatchOptions bo;
             bo.out_dir = a->out_dir;
             bo.threads = a->threads;
-            bo.shard = parse_shard(a->shard);
+            bo.shard = shard_option(a->shard);
             bo.resume = a->resume;
             bo.force = a->force;
             bo.progress = a->progress == "always"  ? ProgressMode::always
+                          : a->progress == "plain" ? ProgressMode::plain
                           : a->progress == "never" ? ProgressMode::never
                                                    : ProgressMode::automatic;
+            bo.progress_interval_s = a->progress_interval;
             bo.command_line = command_line;
-            return run_batch(build_config(a->config, shorthands(*a), a->sets, a->terrain_files), bo);
+            return run_batch(build_config(a->config, a->cfg, a->terrain_files), bo);
           }};
 }
 

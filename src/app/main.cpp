@@ -34,21 +34,35 @@ int parse_failure(const CLI::App& app, const CLI::ParseError& e, int argc, char*
   return 2;
 }
 
+// a message on stderr, "hopbench: " before each of its lines (a config with several errors)
+void say(const std::string& prefix, const char* what) {
+  std::string line;
+  for (const char* p = what;; ++p) {
+    if (*p == '\n' || *p == '\0') {
+      if (!line.empty()) std::fprintf(stderr, "hopbench: %s%s\n", prefix.c_str(), line.c_str());
+      line.clear();
+      if (*p == '\0') break;
+    } else {
+      line += *p;
+    }
+  }
+}
+
 // runs the subcommand; every failure becomes a message and its exit status
 int run_guarded(const std::function<int()>& run) {
   try {
     return run();
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "hopbench: %s\n", e.what());
+    say("", e.what());
     return 2;
   } catch (const ConfigError& e) {
-    std::fprintf(stderr, "hopbench: %s\n", e.what());
+    say("", e.what());
     return 2;
   } catch (const RuntimeFailure& e) {
-    std::fprintf(stderr, "hopbench: %s\n", e.what());
+    say("", e.what());
     return 3;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "hopbench: error: %s\n", e.what());
+    say("error: ", e.what());
     return 3;
   }
 }
@@ -61,10 +75,11 @@ int main(int argc, char** argv) {
                "with anti-slip control (after Nagle 1995)"};
   app.set_version_flag("--version", std::string("hopbench " HOPBENCH_VERSION " (") + HOPBENCH_GIT_COMMIT + ")");
   app.require_subcommand(1);
-  app.footer("Run 'hopbench SUBCOMMAND --help' for the flags of each subcommand.");
   const std::vector<Subcommand> subcommands = {
       add_run_command(app, joined_args(argc, argv)), add_terrain_command(app), add_replay_command(app),
       add_report_command(app), add_compare_command(app), add_merge_command(app), add_config_command(app)};
+  // after the subcommands: CLI11 copies a parent's footer into each subcommand made after it
+  app.footer("Run 'hopbench SUBCOMMAND --help' for the flags of each subcommand.");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

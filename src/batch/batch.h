@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,8 +23,17 @@ struct Shard {
 };
 /// Parses "K/N" (1 <= K <= N). Throws UsageError.
 Shard parse_shard(const std::string& s);
+/// The shard of a Slurm array task: K = SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN + 1,
+/// N = SLURM_ARRAY_TASK_COUNT (and SLURM_ARRAY_TASK_MAX - MIN + 1 = N when MAX is set: a stepped or
+/// sparse --array does not number its tasks 1..N). `env` returns a variable's value, null when unset.
+/// Throws UsageError naming the variable that is missing (outside an array job) or wrong.
+Shard slurm_array_shard(const std::function<const char*(const char*)>& env);
+/// `--shard`: "K/N", or "auto" for slurm_array_shard() of the process environment.
+Shard shard_option(const std::string& s);
 
-enum class ProgressMode { automatic, always, never };
+/// `--progress`: automatic = live on a terminal, plain lines elsewhere; always = live; plain = plain
+/// lines (one every progress_interval_s, for log files such as a Slurm job's); never.
+enum class ProgressMode { automatic, always, plain, never };
 
 struct BatchOptions {
   std::string out_dir = "hopbench-out";
@@ -32,6 +42,7 @@ struct BatchOptions {
   bool resume = false;
   bool force = false;
   ProgressMode progress = ProgressMode::automatic;
+  double progress_interval_s = 10;  ///< between two plain progress lines
   std::string command_line;  ///< for manifest.json and the resume hint
 };
 
@@ -99,8 +110,18 @@ struct CompareOptions {
 /// not comparable.
 int compare_dirs(const std::string& baseline, const std::string& candidate, const CompareOptions& opt);
 
-/// `hopbench report`: rewrites summary.csv, comparisons.csv (and report.html) from the run files.
-int report_dir(const std::string& dir);
+/// `hopbench report` options.
+struct ReportDirOptions {
+  std::string out_file;  ///< --out: the page here instead of DIR/report.html (DIR/report-partial.html)
+  int strobes = 6;       ///< --strobes: sample runs re-simulated for strobe pictures, [0, 100]
+};
+
+/// `hopbench report`. A finished batch: re-evaluates the stride metrics and rewrites runs.csv,
+/// summary.csv, comparisons.csv, boundaries.csv and report.html (holding the folder's lock). An
+/// unfinished one (a journal: running, or killed): a page of the runs done so far, marked partial,
+/// read from the journal without the lock and without writing anything of the batch's
+/// (docs/report.md, "Partial report"). Prints what it wrote.
+int report_dir(const std::string& dir, const ReportDirOptions& opt = {});
 
 /// `hopbench replay`: one run with a trace; prints its runs.csv line to stdout.
 struct ReplayOptions {
@@ -113,6 +134,8 @@ struct ReplayOptions {
   std::vector<std::string> settings;  ///< --set KEY=VALUE
   std::string svg_file, trace_file;
   double strobe_ms = 50;
+  double trace_ms = 0;   ///< period of the trace CSV, ms; 0 = strobe_ms
+  bool new_run = false;  ///< --new-run: simulate a run the batch did not make (another foot, --set)
 };
 int replay_run(const ReplayOptions& opt);
 

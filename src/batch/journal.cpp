@@ -111,8 +111,8 @@ void Journal::create(const std::string& path, const std::string& kind, const std
   write_file_atomic(path, head_line(kind, config_hash, shard));
 }
 
-Journal::Journal(const std::string& path) : path_(path) {
-  fd_ = ::open(path.c_str(), O_RDWR | O_NOFOLLOW | O_CLOEXEC);
+Journal::Journal(const std::string& path, bool read_only) : path_(path) {
+  fd_ = ::open(path.c_str(), (read_only ? O_RDONLY : O_RDWR) | O_NOFOLLOW | O_CLOEXEC);
   if (fd_ < 0) throw RuntimeFailure(path + ": cannot open journal: " + errno_text());
   std::string data;
   {
@@ -159,6 +159,7 @@ Journal::Journal(const std::string& path) : path_(path) {
     pos = start + static_cast<std::size_t>(bytes);
   }
   end_ = static_cast<std::int64_t>(pos);
+  if (read_only) return;  // a reader never cuts a record another process may be writing
   // drop a torn or damaged record and what follows (a run killed mid-write; its run is done again)
   if (static_cast<std::size_t>(end_) != data.size() && ftruncate(fd_, end_) != 0)
     throw RuntimeFailure(path + ": cannot truncate torn record: " + errno_text());

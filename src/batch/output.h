@@ -59,7 +59,10 @@ class Journal {
                      const std::string& shard);
   /// Opens an existing journal of this format (never through a link) and reads its records,
   /// dropping a torn or damaged record and everything after it. Throws RuntimeFailure.
-  explicit Journal(const std::string& path);
+  /// `read_only` (a report of a batch another process may be writing): opened for reading, and a
+  /// torn or damaged tail — perhaps a record being written right now — is ignored, never cut off;
+  /// such a journal cannot be appended to.
+  explicit Journal(const std::string& path, bool read_only = false);
   ~Journal();
   Journal(const Journal&) = delete;
   Journal& operator=(const Journal&) = delete;

@@ -1,10 +1,17 @@
-// report_command.cpp: `hopbench report` — re-evaluate a batch's stride metrics, rewrite its summaries
-// and its report.
+// report_command.cpp: `hopbench report` — re-evaluate a finished batch's stride metrics and rewrite
+// its summaries and report; or, for an unfinished batch (running, or stopped), a page of the runs
+// done so far, marked partial.
+#include <stdlib.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
 #include <map>
 #include <tuple>
 
 #include "batch/batch.h"
 #include "batch/batch_files.h"
+#include "batch/output.h"
 #include "eval/csv.h"
 #include "eval/evaluate.h"
 #include "util/files.h"
@@ -12,8 +19,114 @@
 
 namespace hop {
 
-int report_dir(const std::string& dir) {
-  if (!file_exists(dir + "/runs.csv")) throw UsageError(dir + "/runs.csv: missing (not a finished batch?)");
+namespace {
+
+/// A scratch folder, removed with everything in it at the end of the scope.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    const char* tmp = std::getenv("TMPDIR");
+    std::string tmpl = std::string(tmp && *tmp ? tmp : "/tmp") + "/hopbench-report-XXXXXX";
+    if (!mkdtemp(tmpl.data())) throw RuntimeFailure(tmpl + ": cannot create a scratch folder: " + errno_text());
+    path_ = tmpl;
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// "running" when another hopbench holds the folder's lock, else "stopped". The lock is only
+// probed (taken shared and let go at once), never held: a batch being resumed meanwhile is not
+// kept waiting by a report.
+std::string batch_state(const std::string& dir) {
+  try {
+    DirLock probe(dir, DirLock::Mode::shared);
+  } catch (const UsageError&) {
+    return "running";
+  }
+  return "stopped";
+}
+
+// the page of a batch whose journal is still there (docs/report.md, "Partial report")
+int partial_report(const std::string& dir, const ReportDirOptions& opt) {
+  const std::string journal_path = dir + "/journal.log";
+  const JournalHead head = read_journal_head(journal_path);
+  if (head.version != kJournalVersion)
+    throw UsageError(journal_path + ": not a journal this hopbench reads (format " + std::to_string(head.version) +
+                     ")");
+  if (head.kind != "run")
+    throw UsageError(dir + ": an unfinished hopbench merge, not a batch: run the merge again, then report");
+  const std::string target =
+      output_file_target("--out", opt.out_file.empty() ? dir + "/report-partial.html" : opt.out_file);
+  const std::string state = batch_state(dir);
+  Config cfg = load_dir_config(dir);
+  const Shard shard = parse_shard(head.shard);
+  const BatchPlan plan = make_plan(cfg);
+  const std::int64_t runs = plan.run_count();
+  const std::int64_t total = runs >= shard.index ? (runs - shard.index) / shard.count + 1 : 0;
+
+  // a snapshot of the finished runs: the journal read as it is now, without writing to it
+  Journal journal(journal_path, true);
+  std::string runs_csv = runs_csv_header(), strides_csv = strides_csv_header();
+  std::int64_t done = 0;
+  for (std::int64_t i : journal.done()) {  // in run order: the order of the CSV rows
+    if (i < 0 || i >= runs || !shard.contains(i)) continue;
+    JournalEntry e = journal.read(i);
+    runs_csv += e.runs_line;
+    for (const std::string& l : e.stride_lines) strides_csv += l;
+    ++done;
+  }
+  if (done == 0)
+    throw UsageError(dir + ": no run is finished yet (0 of " + std::to_string(total) + "); nothing to report");
+
+  // the report reads a batch folder: a scratch one holding the snapshot, the config and the terrains
+  ScratchDir scratch;
+  write_file_atomic(scratch.path() + "/runs.csv", runs_csv);
+  write_file_atomic(scratch.path() + "/strides.csv", strides_csv);
+  write_file_atomic(scratch.path() + "/config.toml", read_file(dir + "/config.toml"));
+  if (path_kind(dir + "/manifest.json") == PathKind::regular)  // the batch's start: its facts on the page
+    write_file_atomic(scratch.path() + "/manifest.json", read_file(dir + "/manifest.json"));
+  std::error_code ec;
+  if (path_kind(dir + "/terrains") == PathKind::directory)
+    std::filesystem::create_directory_symlink(std::filesystem::absolute(dir + "/terrains", ec),
+                                              scratch.path() + "/terrains", ec);
+  ReportData d;
+  try {
+    d = read_report_data(scratch.path());
+  } catch (const CsvError& e) {
+    throw UsageError(journal_path + ": " + e.what());
+  }
+  ReportOptions ro;
+  ro.strobe_runs = opt.strobes;
+  if (ro.strobe_runs > 0) d.strobes = strobe_pictures(scratch.path(), d.runs, ro);
+  d.partial.done = done;
+  d.partial.total = total;
+  d.partial.state = state;
+  write_output_file(target, report_html(d));
+  std::printf("hopbench: partial report of %s (%lld of %lld runs done, the batch %s) -> %s\n", dir.c_str(),
+              static_cast<long long>(done), static_cast<long long>(total),
+              state == "running" ? "is running" : "was stopped", target.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int report_dir(const std::string& dir, const ReportDirOptions& opt) {
+  if (opt.strobes < 0 || opt.strobes > 100)
+    throw UsageError("--strobes " + std::to_string(opt.strobes) + ": must be 0..100");
+  // a batch writes its journal first and removes it once every run is in the CSVs
+  if (path_kind(dir + "/journal.log") == PathKind::regular) return partial_report(dir, opt);
+  if (!file_exists(dir + "/runs.csv"))
+    throw UsageError(dir + "/runs.csv: missing (not a finished batch, and no journal.log of an unfinished one)");
+  // an --out named by the user is checked before anything is written
+  const std::string page = opt.out_file.empty() ? "" : output_file_target("--out", opt.out_file);
   DirLock lock(dir);  // no other hopbench writes the batch meanwhile (a run resuming it, a merge reading it)
   Config cfg = load_dir_config(dir);
   std::vector<RunRow> runs;
@@ -43,7 +156,19 @@ int report_dir(const std::string& dir) {
     }
   }
   write_summaries(dir, cfg.eval.alpha);
-  write_report(dir);
+  // the page, with --strobes sample runs re-simulated for its strobe pictures
+  ReportOptions ro;
+  ro.strobe_runs = opt.strobes;
+  ReportData d = read_report_data(dir);
+  if (ro.strobe_runs > 0) d.strobes = strobe_pictures(dir, d.runs, ro);
+  const std::string html = report_html(d);
+  if (page.empty())
+    write_file_atomic(dir + "/report.html", html);
+  else
+    write_output_file(page, html);
+  std::printf("hopbench: report of %s (%zu runs): rewrote runs.csv, summary.csv, comparisons.csv, boundaries.csv, "
+              "boundary_comparisons.csv; page -> %s\n",
+              dir.c_str(), runs.size(), page.empty() ? (dir + "/report.html").c_str() : page.c_str());
   return 0;
 }
 

@@ -17,7 +17,7 @@ int terrain_command(const Config& cfg, std::uint64_t seed, int count, const std:
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("config: [terrain]: ") + e.what());
   }
-  if (count < 1) throw UsageError("--count must be at least 1");
+  if (count < 1) throw UsageError("--terrains " + std::to_string(count) + ": must be at least 1");
   OutputDir out(out_dir, OutDirMode::fresh, "terrain");  // held (locked) until the terrains are written
   out.writing();
   const std::vector<double> levels = batch_difficulties(cfg.terrain, seed, count, cfg.batch.levels);

@@ -2,6 +2,7 @@
 #include "config/config.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -96,6 +97,23 @@ const KeyDef* find_key(const std::string& name) {
   return nullptr;
 }
 
+// --- errors -----------------------------------------------------------------------------------
+
+void ConfigErrors::add(const std::string& message) {
+  std::istringstream in(message);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) messages_.push_back(line);
+}
+
+void ConfigErrors::throw_if_any() const {
+  if (messages_.empty()) return;
+  std::string all;
+  const std::size_t shown = std::min(messages_.size(), kMaxConfigErrors);
+  for (std::size_t i = 0; i < shown; ++i) all += (i ? "\n" : "") + messages_[i];
+  if (messages_.size() > shown) all += "\n... and " + std::to_string(messages_.size() - shown) + " more errors";
+  throw ConfigError(all);
+}
+
 // --- helpers ----------------------------------------------------------------------------------
 
 namespace {
@@ -175,10 +193,29 @@ bool valid_utf8(const std::string& s) {
   return true;
 }
 
+// a value of a Choice or StringList key, matched without regard to case (`--feet a,c` is A, C):
+// the table's spelling, or nullptr when it is none of the choices
+const std::string* find_choice(const KeyDef& k, const std::string& s) {
+  auto lower = [](std::string x) {
+    for (char& ch : x) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return x;
+  };
+  for (const std::string& ch : k.choices)
+    if (lower(ch) == lower(s)) return &ch;
+  return nullptr;
+}
+
+// "A, B, C"
+std::string choice_list(const KeyDef& k) {
+  std::string list;
+  for (const std::string& ch : k.choices) list += (list.empty() ? "" : ", ") + ch;
+  return list;
+}
+
 // a --set value, typed by the key it is for
 Value value_from_string(const KeyDef& k, const std::string& s, const std::string& where) {
   auto bad = [&] {
-    return ConfigError(where + ": key '" + k.name + "': '" + s + "' is not a " + type_name(k.type));
+    return ConfigError(where + ": key '" + k.name + "': '" + s + "' is not " + a_type_name(k.type));
   };
   switch (k.type) {
     case KeyType::Bool:
@@ -249,11 +286,10 @@ void flatten(const toml::table& t, const std::string& prefix,
 
 // one config key written twice under different TOML spellings ("a.b" quoted and a.b dotted)
 void reject_duplicates(const std::vector<std::pair<std::string, const toml::node*>>& leaves,
-                       const std::string& file) {
+                       const std::string& file, ConfigErrors& errors) {
   std::set<std::string> seen;
   for (const auto& [key, node] : leaves)
-    if (!seen.insert(key).second)
-      throw ConfigError(where_line(file, *node) + ": key '" + key + "' is given twice");
+    if (!seen.insert(key).second) errors.add(where_line(file, *node) + ": key '" + key + "' is given twice");
 }
 
 }  // namespace
@@ -264,7 +300,7 @@ void set_key(Config& c, const std::string& key, const Value& v, const std::strin
   const KeyDef* k = find_key(key);
   if (!k) throw ConfigError(where + ": " + unknown_key_message(key));
   auto fail = [&](const std::string& why) { return ConfigError(where + ": key '" + key + "': " + why); };
-  auto wrong_type = [&] { return fail(std::string("expected a ") + type_name(k->type)); };
+  auto wrong_type = [&] { return fail("expected " + a_type_name(k->type)); };
   auto check_range = [&](double x) {
     if (!std::isfinite(x)) throw fail("value is not a finite number");
     if (x < k->min || x > k->max)
@@ -311,13 +347,9 @@ void set_key(Config& c, const std::string& key, const Value& v, const std::strin
     }
     case KeyType::Choice: {
       if (!std::holds_alternative<std::string>(v)) throw wrong_type();
-      const auto& s = std::get<std::string>(v);
-      if (std::find(k->choices.begin(), k->choices.end(), s) == k->choices.end()) {
-        std::string list;
-        for (auto& ch : k->choices) list += (list.empty() ? "" : ", ") + ch;
-        throw fail("'" + s + "' is not one of " + list);
-      }
-      k->string_field(c) = s;
+      const std::string* ch = find_choice(*k, std::get<std::string>(v));
+      if (!ch) throw fail("'" + std::get<std::string>(v) + "' is not one of " + choice_list(*k));
+      k->string_field(c) = *ch;
       return;
     }
     case KeyType::StringList: {
@@ -328,11 +360,13 @@ void set_key(Config& c, const std::string& key, const Value& v, const std::strin
         list = split_list(std::get<std::string>(v));
       else
         throw wrong_type();
-      if (list.empty() && !k->choices.empty()) throw fail("list is empty");
+      if (list.empty() && !k->choices.empty()) throw fail("list is empty (allowed: " + choice_list(*k) + ")");
       for (std::size_t i = 0; i < list.size(); ++i) {
-        if (!k->choices.empty() &&
-            std::find(k->choices.begin(), k->choices.end(), list[i]) == k->choices.end())
-          throw fail("'" + list[i] + "' is not allowed");
+        if (!k->choices.empty()) {
+          const std::string* ch = find_choice(*k, list[i]);
+          if (!ch) throw fail("'" + list[i] + "' is not allowed (allowed: " + choice_list(*k) + ")");
+          list[i] = *ch;  // the table's spelling: "a" is "A"
+        }
         for (std::size_t j = 0; j < i; ++j)
           if (list[j] == list[i]) throw fail("'" + list[i] + "' is listed twice");
       }
@@ -369,11 +403,11 @@ Config resolve_variant(const Config& base, const Variant& v) {
 namespace {
 
 // relations between keys that their ranges alone cannot express
-void check_relations(const Config& c, const std::string& where) {
+void check_relations(const Config& c, const std::string& where, ConfigErrors& errors) {
   if (c.eval.lyapunov_fit_end <= c.eval.lyapunov_fit_start)
-    throw ConfigError(where + ": eval.lyapunov_fit_end (" + std::to_string(c.eval.lyapunov_fit_end) +
-                      ") must be greater than eval.lyapunov_fit_start (" +
-                      std::to_string(c.eval.lyapunov_fit_start) + ")");
+    errors.add(where + ": eval.lyapunov_fit_end (" + std::to_string(c.eval.lyapunov_fit_end) +
+               ") must be greater than eval.lyapunov_fit_start (" +
+               std::to_string(c.eval.lyapunov_fit_start) + ")");
   // inertias a real body of that mass and size can have
   auto g3 = [](double v) {
     char b[32];
@@ -383,42 +417,53 @@ void check_relations(const Config& c, const std::string& where) {
   const HopperParams& h = c.hopper;
   double body_max = h.body_mass * 0.25 * h.arm_length * h.arm_length;
   if (h.body_inertia > body_max)
-    throw ConfigError(where + ": hopper.body_inertia (" + format_real(h.body_inertia) + " kg*m^2) is more than a " +
-                      format_real(h.body_mass) + " kg arm of " + format_real(h.arm_length) +
-                      " m can have (all its mass at the tips: " + g3(body_max) + " kg*m^2)");
+    errors.add(where + ": hopper.body_inertia (" + format_real(h.body_inertia) + " kg*m^2) is more than a " +
+               format_real(h.body_mass) + " kg arm of " + format_real(h.arm_length) +
+               " m can have (all its mass at the tips: " + g3(body_max) + " kg*m^2)");
   double leg_max = h.leg_mass * 0.25 * h.leg_rest_length * h.leg_rest_length;
   if (h.leg_inertia > leg_max)
-    throw ConfigError(where + ": hopper.leg_inertia (" + format_real(h.leg_inertia) + " kg*m^2) is more than a " +
-                      format_real(h.leg_mass) + " kg leg of " + format_real(h.leg_rest_length) +
-                      " m can have (all its mass at the ends: " + g3(leg_max) + " kg*m^2)");
+    errors.add(where + ": hopper.leg_inertia (" + format_real(h.leg_inertia) + " kg*m^2) is more than a " +
+               format_real(h.leg_mass) + " kg leg of " + format_real(h.leg_rest_length) +
+               " m can have (all its mass at the ends: " + g3(leg_max) + " kg*m^2)");
   if (h.leg_bumper_travel > h.leg_travel)
-    throw ConfigError(where + ": hopper.leg_bumper_travel (" + format_real(h.leg_bumper_travel) +
-                      ") must not exceed hopper.leg_travel (" + format_real(h.leg_travel) + ")");
+    errors.add(where + ": hopper.leg_bumper_travel (" + format_real(h.leg_bumper_travel) +
+               ") must not exceed hopper.leg_travel (" + format_real(h.leg_travel) + ")");
   const ControllerParams& k = c.controller;
   if (k.adaptive_floor > k.adaptive_ceiling)
-    throw ConfigError(where + ": controller.adaptive_floor (" + format_real(k.adaptive_floor) +
-                      ") must not exceed controller.adaptive_ceiling (" + format_real(k.adaptive_ceiling) + ")");
+    errors.add(where + ": controller.adaptive_floor (" + format_real(k.adaptive_floor) +
+               ") must not exceed controller.adaptive_ceiling (" + format_real(k.adaptive_ceiling) + ")");
 }
 
 }  // namespace
 
 void validate(const Config& c, const std::string& where) {
   if (c.variants.empty()) throw ConfigError(where + ": at least one variant is needed");
+  ConfigErrors errors;  // every relation that does not hold, not just the first
   std::set<std::string> names;  // linear in the variants (20 000 of them took 16 s pairwise)
   for (std::size_t i = 0; i < c.variants.size(); ++i) {
     const std::string& n = c.variants[i].name;
-    if (n.empty()) throw ConfigError(where + ": variant " + std::to_string(i + 1) + " has no name");
-    for (char ch : n)
-      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
-        throw ConfigError(where + ": variant name '" + n +
-                          "' may hold only letters, digits, '_' and '-'");
-    if (!names.insert(n).second) throw ConfigError(where + ": variant name '" + n + "' is used twice");
+    if (n.empty()) {
+      errors.add(where + ": variant " + std::to_string(i + 1) + " has no name");
+      continue;
+    }
+    if (std::any_of(n.begin(), n.end(), [](char ch) {
+          return !(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-');
+        }))
+      errors.add(where + ": variant name '" + n + "' may hold only letters, digits, '_' and '-'");
+    if (!names.insert(n).second) errors.add(where + ": variant name '" + n + "' is used twice");
   }
   for (const std::string& f : c.batch.terrain_files)
-    if (f.empty()) throw ConfigError(where + ": key 'batch.terrain_files': an empty path");
-  check_relations(c, where);
-  // each override must be valid, and each variant's resolved config consistent
-  for (const Variant& v : c.variants) check_relations(resolve_variant(c, v), where + ": variant '" + v.name + "'");
+    if (f.empty()) errors.add(where + ": key 'batch.terrain_files': an empty path");
+  const std::size_t before = errors.count();
+  check_relations(c, where, errors);
+  // each override must be valid, and each variant's resolved config consistent (a relation the
+  // base config breaks already is named once, not again for every variant)
+  if (errors.count() == before)
+    for (const Variant& v : c.variants) {
+      if (errors.count() > kMaxConfigErrors) break;  // enough to report (20 000 variants)
+      errors.attempt([&] { check_relations(resolve_variant(c, v), where + ": variant '" + v.name + "'", errors); });
+    }
+  errors.throw_if_any();
 }
 
 // --- reading ----------------------------------------------------------------------------------
@@ -453,11 +498,14 @@ Config load_config(const std::string& path) {
   Config c = default_config();
   std::vector<std::pair<std::string, const toml::node*>> leaves;
   const toml::array* variants = nullptr;
+  ConfigErrors errors_before_keys;
   for (auto&& [k, v] : doc) {
     if (k.str() == "variants") {
       variants = v.as_array();
-      if (!variants || !variants->is_array_of_tables())
-        throw ConfigError(where_line(path, v) + ": 'variants' must be written as [[variants]] tables");
+      if (!variants || !variants->is_array_of_tables()) {
+        errors_before_keys.add(where_line(path, v) + ": 'variants' must be written as [[variants]] tables");
+        variants = nullptr;
+      }
       continue;
     }
     if (auto t = v.as_table())
@@ -465,12 +513,19 @@ Config load_config(const std::string& path) {
     else
       leaves.emplace_back(std::string(k.str()), &v);
   }
-  reject_duplicates(leaves, path);
+  // in file order (toml++ keeps a table's keys sorted by name), so the errors come line by line
+  std::stable_sort(leaves.begin(), leaves.end(), [](const auto& a, const auto& b) {
+    return a.second->source().begin.line < b.second->source().begin.line;
+  });
+  ConfigErrors errors = errors_before_keys;  // every bad key of the file is named, up to kMaxConfigErrors
+  reject_duplicates(leaves, path, errors);
   for (const auto& [key, node] : leaves) {
     Value val;
-    if (!value_from_node(*node, val))
-      throw ConfigError(where_line(path, *node) + ": key '" + key + "': unsupported value type");
-    set_key(c, key, val, where_line(path, *node));
+    if (!value_from_node(*node, val)) {
+      errors.add(where_line(path, *node) + ": key '" + key + "': unsupported value type");
+      continue;
+    }
+    errors.attempt([&] { set_key(c, key, val, where_line(path, *node)); });
   }
   // a terrain file named in a config file is found next to it, wherever the command runs
   resolve_terrain_paths(c, std::filesystem::path(path).parent_path().string());
@@ -483,30 +538,48 @@ Config load_config(const std::string& path) {
       var.name.clear();
       std::vector<std::pair<std::string, const toml::node*>> ov;
       flatten(vt, "", ov);
-      reject_duplicates(ov, path);
+      reject_duplicates(ov, path, errors);
+      bool named = false, bad_name = false;
       for (const auto& [key, node] : ov) {
         std::string w = where_line(path, *node);
         if (key == "name") {
           auto s = node->as_string();
-          if (!s) throw ConfigError(w + ": variant 'name' must be a string");
+          if (!s) {
+            errors.add(w + ": variant 'name' must be a string");
+            bad_name = true;  // named, badly: not "needs a name" as well
+            continue;
+          }
           var.name = s->get();
+          named = true;
           continue;
         }
         const KeyDef* kd = find_key(key);
-        if (!kd) throw ConfigError(w + ": variant: " + unknown_key_message(key));
-        if (!kd->in_variants)
-          throw ConfigError(w + ": variant: key '" + key + "' cannot be varied within a batch");
+        if (!kd) {
+          errors.add(w + ": variant: " + unknown_key_message(key));
+          continue;
+        }
+        if (!kd->in_variants) {
+          errors.add(w + ": variant: key '" + key + "' cannot be varied within a batch");
+          continue;
+        }
         Value val;
-        if (!value_from_node(*node, val))
-          throw ConfigError(w + ": key '" + key + "': unsupported value type");
-        set_key(probe, key, val, w);  // validates type and range with the line number
-        var.overrides.emplace_back(key, val);
+        if (!value_from_node(*node, val)) {
+          errors.add(w + ": key '" + key + "': unsupported value type");
+          continue;
+        }
+        bool ok = false;
+        errors.attempt([&] {
+          set_key(probe, key, val, w);  // validates type and range with the line number
+          ok = true;
+        });
+        if (ok) var.overrides.emplace_back(key, val);
       }
-      if (var.name.empty())
-        throw ConfigError(where_line(path, vn) + ": every [[variants]] table needs a name");
+      if (!bad_name && (!named || var.name.empty()))
+        errors.add(where_line(path, vn) + ": every [[variants]] table needs a name");
       c.variants.push_back(std::move(var));
     }
   }
+  errors.throw_if_any();  // the relations between keys are checked once every key is valid
   validate(c, path);
   return c;
 }

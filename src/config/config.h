@@ -62,9 +62,38 @@ struct Config : ConfigSections {
   std::vector<Variant> variants = {Variant{}};
 };
 
-/// Bad configuration: the message names the file, line and key. The CLI exits 2 on it.
+/// Bad configuration: the message names the file, line and key. The CLI exits 2 on it. A source
+/// with several errors throws one ConfigError holding all of them, one a line (ConfigErrors).
 struct ConfigError : std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+
+/// At most this many errors of one source (a config file, the command line) are reported; the rest
+/// are counted.
+constexpr std::size_t kMaxConfigErrors = 20;
+
+/// Collects the errors of one source, so that a file with two mistakes names both of them.
+class ConfigErrors {
+ public:
+  /// Runs f(); a ConfigError it throws is recorded (every line of it) instead of passed on.
+  template <class F>
+  void attempt(F&& f) {
+    try {
+      f();
+    } catch (const ConfigError& e) {
+      add(e.what());
+    }
+  }
+  /// Records one message (a message of several lines counts as that many errors).
+  void add(const std::string& message);
+  bool empty() const { return messages_.empty(); }
+  std::size_t count() const { return messages_.size(); }
+  /// Throws one ConfigError: the first kMaxConfigErrors messages, one a line, then
+  /// "... and N more errors" when there were more. Does nothing when there were none.
+  void throw_if_any() const;
+
+ private:
+  std::vector<std::string> messages_;
 };
 
 enum class KeyType { Bool, Int, Real, Choice, StringList, RealOrAdaptive, Seed };
@@ -115,7 +144,8 @@ void add_eval_keys(std::vector<KeyDef>& keys);
 
 /// Built-in defaults (the same values as data/configs/default.toml).
 Config default_config();
-/// Reads a TOML file on top of the defaults. Throws ConfigError naming file, line and key.
+/// Reads a TOML file on top of the defaults. Throws ConfigError naming file, line and key of every
+/// bad key (a TOML syntax error stops the reading: only that one is named).
 /// Relative paths in batch.terrain_files are taken relative to the file's folder.
 Config load_config(const std::string& path);
 /// Makes every path of batch.terrain_files absolute and canonical (symbolic links and "..", where
@@ -126,7 +156,8 @@ void resolve_terrain_paths(Config& c, const std::string& base_dir);
 void apply_setting(Config& c, const std::string& key_equals_value, const std::string& where);
 /// Sets one key to a value, validating type and range. Throws ConfigError prefixed by `where`.
 void set_key(Config& c, const std::string& key, const Value& v, const std::string& where);
-/// Checks relations between keys (e.g. feet names, variant names unique). Throws ConfigError.
+/// Checks relations between keys (e.g. feet names, variant names unique). Throws ConfigError
+/// naming every relation that does not hold.
 void validate(const Config& c, const std::string& where);
 /// The config with one variant's overrides applied.
 Config resolve_variant(const Config& base, const Variant& v);

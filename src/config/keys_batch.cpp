@@ -14,7 +14,7 @@ void add_batch_keys(std::vector<KeyDef>& k) {
   KeyDef feet;
   feet.name = "batch.feet";
   feet.type = KeyType::StringList;
-  feet.doc = "foot designs to run, each of A, B, C";
+  feet.doc = "foot designs to run, each of A, B, C (either case: stored as A, B, C)";
   feet.choices = {"A", "B", "C"};
   feet.list_field = [](Config& c) -> std::vector<std::string>& { return c.batch.feet; };
   k.push_back(feet);

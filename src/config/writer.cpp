@@ -23,6 +23,11 @@ const char* type_name(KeyType t) {
   return "?";
 }
 
+std::string a_type_name(KeyType t) {
+  const std::string n = type_name(t);
+  return (n.find_first_of("aeiou") == 0 ? "an " : "a ") + n;
+}
+
 std::string format_real(double v) {
   char buf[64];
   auto r = std::to_chars(buf, buf + sizeof buf, v);
@@ -138,7 +143,8 @@ std::string config_markdown() {
       "Every key can be set in a TOML file (`[section]` then `key = value`), on the command line "
       "with `--set section.key=value`, and — where marked — per variant in `[[variants]]`. "
       "Unknown keys, wrong types and values out of range are errors (exit 2) naming file, line "
-      "and key.\n";
+      "and key; every bad key of a file is named (up to 20), not only the first (docs/cli.md). "
+      "Foot letters (`batch.feet`) may be given in either case.\n";
   std::string section;
   for (const KeyDef& k : key_table()) {
     std::string sec = k.name.substr(0, k.name.rfind('.'));

@@ -92,6 +92,12 @@ std::string terrain_name(int i) {
   return b;
 }
 
+// "T0003 hills", or "T0003 file my-hill.csv" for a terrain read from a file (terrains.csv source)
+std::string terrain_label(const ReportData& d, int terrain, const std::string& terrain_class) {
+  auto it = d.terrain_sources.find(terrain);
+  return terrain_name(terrain) + " " + terrain_class + (it == d.terrain_sources.end() ? "" : " " + it->second);
+}
+
 Marker cause_marker(const std::string& cause) {
   if (cause == "tilt") return Marker::circle;
   if (cause == "body_contact") return Marker::square;
@@ -475,7 +481,7 @@ std::string return_maps_html(const ReportData& d) {
     SvgChart c("return-map-" + std::to_string(k++), 300, 300, 56, 12, 34, 48);
     c.set_x(lo - pad, hi + pad);
     c.set_y(lo - pad, hi + pad);
-    c.title(terrain_name(r.terrain) + " " + r.terrain_class + " \xC2\xB7 " + label_of(r));
+    c.title(terrain_label(d, r.terrain, r.terrain_class) + " \xC2\xB7 " + label_of(r));
     c.x_axis("L\xE2\x82\x99 (m)", ticks, true);
     c.y_axis("L\xE2\x82\x99\xE2\x82\x8A\xE2\x82\x81 (m)", ticks, true);
     c.polyline({{lo - pad, lo - pad}, {hi + pad, hi + pad}}, "#999", 1.0, true);
@@ -571,7 +577,7 @@ std::string fall_sites_html(const ReportData& d) {
          "</p>\n";
   for (std::size_t i = 0; i < d.fall_sites.size() && i < kMaxFallSites; ++i) {
     const FallSite& f = d.fall_sites[i];
-    std::string tip = terrain_name(f.terrain) + " " + f.terrain_class + ", " + run_label(f.foot, f.variant) + ": " +
+    std::string tip = terrain_label(d, f.terrain, f.terrain_class) + ", " + run_label(f.foot, f.variant) + ": " +
                       (f.cause.empty() ? "fall" : f.cause) + " at x " + fmt_fixed(f.x_m, 2) + " m, slope " +
                       fmt_fixed(f.slope_deg, 1) + " deg, \xCE\xBCs " + fmt_fixed(f.mu_s, 2);
     a.point(f.x_m, f.slope_deg, cause_marker(f.cause), foot_colour(f.foot), 9, tip);
@@ -612,7 +618,74 @@ std::string strobe_html(const ReportData& d) {
 
 }  // namespace
 
+// --- issue 19: terrains read from files, backward hops -------------------------------------------
+
+// the terrains read with --terrain-file and their files (terrains.csv source); "" when none
+std::string terrain_sources_html(const ReportData& d) {
+  if (d.terrain_sources.empty()) return "";
+  std::string o = section_open("terrain-sources", "Terrains read from files",
+                               "These terrains come from profiles given with --terrain-file (terrains.csv column "
+                               "source; their class is \"file\", their seed 0). The full paths are in config.toml, "
+                               "batch.terrain_files, in the same order.");
+  o += "<div class=\"table-wrap\"><table class=\"cmp sources\">\n<thead><tr><th>terrain</th><th>file</th></tr></thead>"
+       "\n<tbody>\n";
+  for (const auto& [terrain, source] : d.terrain_sources)
+    o += "<tr><td>" + terrain_name(terrain) + "</td><td>" + html_escape(source) + "</td></tr>\n";
+  return o + "</tbody></table></div>\n</section>\n";
+}
+
+// backward hops per label: strides whose next touchdown lands behind this one (runs.csv backward_hops)
+std::string backward_hops_html(const ReportData& d, const std::vector<Label>& labels) {
+  std::string o = section_open(
+      "backward-hops", "Backward hops",
+      "A backward hop is a stride of negative length: the next touchdown lands behind this one (strides.csv "
+      "length_m < 0; runs.csv backward_hops). They are real, not a measurement error: either the hopper hops "
+      "backwards, its body moving back too (all the long ones, down to about -2 m), or, slowed to a near stop, "
+      "it places its foot behind the last touchdown in a short braking step (docs/evaluation.md, \"Backward "
+      "hops\"). They count in the stride statistics as they are.");
+  std::map<std::tuple<int, std::string, std::string>, double> shortest;
+  for (const StrideRow& s : d.strides) {
+    auto [it, fresh] = shortest.emplace(std::make_tuple(s.terrain, s.foot, s.variant), s.length_m);
+    if (!fresh) it->second = std::min(it->second, s.length_m);
+  }
+  o += "<div class=\"table-wrap\"><table class=\"cmp backward\">\n<thead><tr><th>foot / variant</th><th>runs</th>"
+       "<th>hops</th><th>backward hops</th><th>per 100 hops</th><th>runs with one</th><th>longest backward hop</th>"
+       "<th>in</th></tr></thead>\n<tbody>\n";
+  const std::string dash = "\xE2\x80\x93";
+  for (const Label& l : labels) {
+    long long runs = 0, hops = 0, backward = 0, with = 0;
+    bool known = true;
+    const RunRow* worst = nullptr;
+    double worst_len = 0;
+    for (const RunRow& r : d.runs) {
+      if (r.foot != l.foot || r.variant != l.variant || is_sim_error(r)) continue;
+      ++runs;
+      hops += r.hops;
+      if (r.backward_hops < 0) known = false;
+      else backward += r.backward_hops, with += r.backward_hops > 0;
+      auto it = shortest.find({r.terrain, r.foot, r.variant});
+      if (it != shortest.end() && it->second < worst_len) worst_len = it->second, worst = &r;
+    }
+    o += "<tr><td>" + html_escape(l.text()) + "</td><td>" + std::to_string(runs) + "</td><td>" + std::to_string(hops) +
+         "</td><td>" + (known ? std::to_string(backward) : dash) + "</td><td>" +
+         (known && hops > 0 ? fmt_fixed(100.0 * static_cast<double>(backward) / static_cast<double>(hops), 2) : dash) +
+         "</td><td>" + (known ? std::to_string(with) : dash) + "</td><td>" +
+         (worst ? fmt_fixed(worst_len, 3) + " m" : dash) + "</td><td>" +
+         (worst ? html_escape(terrain_label(d, worst->terrain, worst->terrain_class)) : dash) + "</td></tr>\n";
+  }
+  return o + "</tbody></table></div>\n</section>\n";
+}
+
 // --- the page -----------------------------------------------------------------------------------
+
+// a report of an unfinished batch (hopbench report on a running or stopped batch; src/batch/report_command.cpp)
+std::string partial_banner_html(const ReportData& d) {
+  if (d.partial.total <= 0) return "";
+  return "<p class=\"partial\" style=\"border:2px solid #b00000;background:#fff3f0;padding:0.5em;font-weight:bold\">"
+         "Partial report: " + std::to_string(d.partial.done) + " of " + std::to_string(d.partial.total) +
+         " runs done (the batch " + html_escape(d.partial.state.empty() ? "is unfinished" : "was " + d.partial.state) +
+         " when this page was written). Every figure covers the finished runs only.</p>\n";
+}
 
 std::string report_html(const ReportData& d) {
   std::vector<Label> labels = labels_of(d.runs);
@@ -622,13 +695,16 @@ std::string report_html(const ReportData& d) {
        "<title>hopbench report</title>\n<style>";
   o += report_css();
   o += "</style>\n</head>\n<body>\n<main>\n";
+  o += partial_banner_html(d);
   o += header_html(d);
+  o += terrain_sources_html(d);  // issue 19
   o += fall_rate_html(d, labels);
   o += boundaries_html(d);
   o += slips_html(d, labels);
   o += model_health_html(d, labels);
   o += comparisons_html(d);
   o += return_maps_html(d);
+  o += backward_hops_html(d, labels);  // issue 19
   o += fall_sites_html(d);
   o += strobe_html(d);
   o += "<footer>Written by hopbench from the files of this directory (runs.csv, strides.csv, summary.csv, "

@@ -9,6 +9,7 @@
 // and handed over as data. docs/report.md describes the page.
 #pragma once
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,7 +54,19 @@ struct ReportData {
   std::vector<FallSite> fall_sites;          ///< falls whose terrain profile could be read
   std::vector<std::string> warnings;         ///< files that could not be read (shown on the page)
   std::vector<StrobePicture> strobes;
+  /// terrains.csv `source` (issue 19): terrain -> the name of the file it was read from
+  /// (`--terrain-file`); generated terrains are not in it.
+  std::map<int, std::string> terrain_sources;
+  /// Set by `hopbench report` for an unfinished batch (running, or stopped before its end): the
+  /// runs done so far of how many; total 0 = a finished batch. The page says so at its top.
+  struct Partial {
+    long long done = 0, total = 0;
+    std::string state;  ///< "running" or "stopped"
+  } partial;
 };
+
+/// The banner of a partial report ("" for a finished batch).
+std::string partial_banner_html(const ReportData& d);
 
 /// Reads DIR: manifest.json, config.toml, runs.csv (required), strides.csv, summary.csv,
 /// comparisons.csv (each computed from runs.csv when absent) and terrains/T*.csv of the falls.

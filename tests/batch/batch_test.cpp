@@ -121,8 +121,12 @@ TEST_CASE("cli: the same batch gives the same bytes at 1 and 2 threads", "[cli][
                          d.file("r.svg") + " --trace " + d.file("r.csv"),
                      &out) == 0);
     std::string runs = read_text(d.file("t1") + "/runs.csv");
-    std::string line = out.substr(out.find('\n') + 1);
+    // stdout: the header, then the row; stderr (after it here) says it is the batch's run
+    const std::size_t from = out.find('\n') + 1;
+    std::string line = out.substr(from, out.find('\n', from) + 1 - from);
+    CHECK(line.size() > 10);
     CHECK_THAT(runs, Catch::Contains(line));
+    CHECK_THAT(out, Catch::Contains("the batch's run, the same as its row of"));
     CHECK_THAT(read_text(d.file("r.svg")), Catch::Contains("<svg"));
     CHECK_FALSE(read_text(d.file("r.csv")).empty());
   }

@@ -1,6 +1,8 @@
 // config_test.cpp: the key table, TOML reader, --set, variants and the resolved writer.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "config/config.h"
 #include "tests/test_util.h"
 
@@ -153,8 +155,7 @@ TEST_CASE("config: --set values are typed by their key", "[config]") {
   CHECK(c.batch.feet == std::vector<std::string>{"C", "A"});
   apply_setting(c, "controller.anti_slip=false", "--set");
   CHECK_FALSE(c.controller.anti_slip);
-  CHECK_THROWS_WITH(apply_setting(c, "batch.terrains=seven", "--set"), Catch::Contains("not a integer") ||
-                                                                           Catch::Contains("integer"));
+  CHECK_THROWS_WITH(apply_setting(c, "batch.terrains=seven", "--set"), Catch::Contains("'seven' is not an integer"));
   CHECK_THROWS_WITH(apply_setting(c, "batch.terrains", "--set"), Catch::Contains("KEY=VALUE"));
   CHECK_THROWS_WITH(apply_setting(c, "nope.x=1", "--set"), Catch::Contains("unknown key 'nope.x'"));
   CHECK_THROWS_WITH(apply_setting(c, "controller.anti_slip=yes", "--set"), Catch::Contains("boolean"));
@@ -169,4 +170,91 @@ TEST_CASE("config: every key is documented with a unit or type", "[config]") {
   }
   std::string md = config_markdown();
   for (const KeyDef& k : key_table()) CHECK_THAT(md, Catch::Contains("`" + k.name + "`"));
+}
+
+// issue 19, item 6: messages in English, values listed, every error of a file named
+
+TEST_CASE("config: messages say 'an integer', and every type has its article", "[config][messages]") {
+  CHECK(load_error("[batch]\nterrains = 1.5\n").find("expected an integer") != std::string::npos);
+  Config c = default_config();
+  CHECK_THROWS_WITH(apply_setting(c, "batch.seed=x", "--set"), Catch::Contains("is not a non-negative integer"));
+  CHECK_THROWS_WITH(apply_setting(c, "controller.anti_slip=1", "--set"), Catch::Contains("is not a boolean"));
+  CHECK_THROWS_WITH(apply_setting(c, "batch.duration_s=long", "--set"), Catch::Contains("is not a number"));
+  for (const KeyDef& k : key_table()) {
+    // no "a integer": every key's wrong-type message reads as English
+    std::string msg;
+    try {
+      set_key(c, k.name, Value(std::vector<std::string>{"x", "y"}), "probe");
+    } catch (const ConfigError& e) {
+      msg = e.what();
+    }
+    if (k.type == KeyType::StringList) continue;
+    INFO(k.name << ": " << msg);
+    CHECK(msg.find("expected a") != std::string::npos);
+    CHECK(msg.find(" a integer") == std::string::npos);
+    CHECK(msg.find(" a adaptive") == std::string::npos);
+  }
+}
+
+TEST_CASE("config: foot letters in either case, and a bad one lists the allowed values", "[config][messages]") {
+  Config c = default_config();
+  apply_setting(c, "batch.feet=a,C", "--set");
+  CHECK(c.batch.feet == std::vector<std::string>{"A", "C"});  // stored as the table spells them
+  CHECK_THROWS_WITH(apply_setting(c, "batch.feet=a,x", "--set"),
+                    Catch::Contains("'x' is not allowed (allowed: A, B, C)"));
+  CHECK_THROWS_WITH(apply_setting(c, "batch.feet=a,A", "--set"), Catch::Contains("'A' is listed twice"));
+  TempDir d;
+  write_text(d.file("lower.toml"), "[batch]\nfeet = [\"b\", \"c\"]\n");
+  CHECK(load_config(d.file("lower.toml")).batch.feet == std::vector<std::string>{"B", "C"});
+  // the resolved config spells them as the table does, so its hash is the same either way
+  write_text(d.file("upper.toml"), "[batch]\nfeet = [\"B\", \"C\"]\n");
+  CHECK(config_hash(load_config(d.file("lower.toml"))) == config_hash(load_config(d.file("upper.toml"))));
+}
+
+TEST_CASE("config: a file with several errors names each with its line, in file order", "[config][messages]") {
+  const std::string msg = load_error(
+      "[batch]\n"
+      "terrains = 1.5\n"                 // line 2: wrong type
+      "feet = [\"A\", \"X\"]\n"           // line 3: not allowed
+      "[controller]\n"
+      "friction_estmate = 0.3\n"         // line 5: unknown key
+      "[hopper]\n"
+      "body_mass = -1\n"                 // line 7: out of range
+      "[[variants]]\n"
+      "name = \"v\"\n"
+      "controller.anti_slip = 3\n");      // line 10: wrong type in a variant
+  INFO(msg);
+  const char* want[] = {"c.toml:2: key 'batch.terrains': expected an integer",
+                        "c.toml:3: key 'batch.feet': 'X' is not allowed",
+                        "c.toml:5: unknown key 'controller.friction_estmate'",
+                        "c.toml:7: key 'hopper.body_mass': value -1.0 is out of range",
+                        "c.toml:10: key 'controller.anti_slip': expected a boolean"};
+  std::size_t at = 0;
+  for (const char* w : want) {
+    std::size_t p = msg.find(w);
+    CHECK(p != std::string::npos);
+    if (p != std::string::npos) {
+      CHECK(p >= at);  // line by line
+      at = p;
+    }
+  }
+  CHECK(std::count(msg.begin(), msg.end(), '\n') == 4);  // five errors, one a line
+}
+
+TEST_CASE("config: at most kMaxConfigErrors errors are listed, the rest counted", "[config][messages]") {
+  std::string toml = "[batch]\n";
+  for (int i = 0; i < 25; ++i) toml += "unknown_" + std::to_string(100 + i) + " = 1\n";
+  const std::string msg = load_error(toml);
+  CHECK(std::count(msg.begin(), msg.end(), '\n') == static_cast<long>(kMaxConfigErrors));
+  CHECK_THAT(msg, Catch::Contains("c.toml:2: unknown key 'batch.unknown_100'") &&
+                      Catch::Contains("c.toml:21: unknown key 'batch.unknown_119'") &&
+                      Catch::EndsWith("... and 5 more errors"));
+  CHECK(msg.find("unknown_120") == std::string::npos);
+}
+
+TEST_CASE("config: relations that do not hold are all named", "[config][messages]") {
+  const std::string msg = load_error(
+      "[hopper]\nleg_bumper_travel = 0.2\nleg_travel = 0.1\n"
+      "[controller]\nadaptive_floor = 0.9\nadaptive_ceiling = 0.5\n");
+  CHECK_THAT(msg, Catch::Contains("hopper.leg_bumper_travel") && Catch::Contains("controller.adaptive_floor"));
 }
