@@ -341,6 +341,12 @@ Terrain generate_terrain(const TerrainParams& params, std::uint64_t batch_seed, 
   // material patches and obstacle footprints become vertices
   std::vector<Patch> patches;
   if (cls == "slippery") patches = slippery_patches(p.slippery, base, x0, end, rng);
+  if (cls == "hills" && p.hills.slippery_coverage > 0) {
+    // mixed friction on the hills: the slippery class's patches at the hills' own coverage
+    SlipperyParams mixed = p.slippery;
+    mixed.coverage = p.hills.slippery_coverage;
+    patches = slippery_patches(mixed, base, x0, end, rng);
+  }
   if (cls == "obstacles") t.obstacles = place_obstacles(p.obstacles, base, x0, end, rng);
   std::vector<double> breaks;
   for (const Patch& pa : patches) breaks.push_back(pa.x0);

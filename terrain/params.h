@@ -42,6 +42,9 @@ struct HillParams {
   double length_max_m = 12.0;   ///< longest ramp (horizontal), m
   double gap_min_m = 1.0;       ///< shortest flat between hills, m
   double gap_max_m = 6.0;       ///< longest flat between hills, m
+  /// share of slippery friction patches on a hills profile (patch lengths and friction as the
+  /// slippery class draws them); 0 = the hills have the ground material throughout
+  double slippery_coverage = 0.0;
 };
 
 /// `rough`: fractional Brownian profile, slope-limited to TerrainParams::max_grade_deg.

@@ -40,6 +40,9 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
   HOP_REAL("controller.desired_speed", "m/s", -5, 5, "desired forward speed", controller.desired_speed);
   HOP_REAL("controller.hop_height_m", "m", 0.02, 2, "commanded hop height: foot clearance at the apex (vertical leg)",
            controller.hop_height_m);
+  HOP_REAL("controller.hop_slope_gain", "1", 0, 2,
+           "slope compensation of the hop: 1 = land at the flat hop's vertical speed on the sensed slope, 0 = off",
+           controller.hop_slope_gain);
   HOP_REAL("controller.stance_kp", "N*m/rad", 0, 1e5, "stance law: body-pitch stiffness", controller.stance_kp);
   HOP_REAL("controller.stance_kd", "N*m*s/rad", 0, 1e5, "stance law: body-pitch damping", controller.stance_kd);
   HOP_REAL("controller.flight_kp", "N*m/rad", 0, 1e5, "flight law: leg-angle stiffness", controller.flight_kp);

@@ -45,6 +45,9 @@ void add_terrain_keys(std::vector<KeyDef>& k) {
   HOP_TREAL("hills.length_max_m", "m", 0.2, 1000, "longest hill side (horizontal run)", hills.length_max_m);
   HOP_TREAL("hills.gap_min_m", "m", 0, 1000, "shortest flat between two hills", hills.gap_min_m);
   HOP_TREAL("hills.gap_max_m", "m", 0, 1000, "longest flat between two hills", hills.gap_max_m);
+  HOP_TREAL("hills.slippery_coverage", "1", 0, 1,
+            "share of friction patches on a hills profile that are slippery (drawn as terrain.slippery.*; 0 = none)",
+            hills.slippery_coverage);
 
   // rough
   HOP_TREAL("rough.amplitude_m", "m", 0, 1, "fBm roughness: RMS height difference over a 1 m lag", rough.amplitude_m);

@@ -22,11 +22,30 @@ double stance_energy(const MachineModel& m, const SensorReadings& s) {
   double y = s.leg_length * c;
   double vy = s.leg_length_rate * c - s.leg_length * s.leg_angle_rate * sn;
   double dl = std::max(m.leg_rest_length - s.leg_length, 0.0);
-  return 0.5 * m.mass * vy * vy + m.mass * m.gravity * y + 0.5 * m.leg_spring * dl * dl;
+  const double ms = m.mass - m.unsprung_mass;
+  return 0.5 * ms * vy * vy + ms * m.gravity * y + 0.5 * m.leg_spring * dl * dl + s.foot_spring_energy;
 }
 
-double apex_energy(const ControllerParams& p, const MachineModel& m) {
-  return m.mass * m.gravity * (m.leg_rest_length + p.hop_height_m);
+double liftoff_speed(const ControllerParams& p, const MachineModel& m, const SensorReadings& s) {
+  // on flat ground: the take-off speed of a ballistic hop of hop_height_m
+  const double flat = std::sqrt(2 * m.gravity * p.hop_height_m);
+  // On a slope the ground under the next foothold has risen by rise·(t + Ts) after a flight of t s:
+  // rise = vx·tan θ m per s, and the foot lands vx·Ts/2 ahead of the hip and left vx·Ts/2 behind it
+  // (the neutral point). The hip meets that height at the flat hop's landing speed `flat` when
+  //   vy·t − g·t²/2 = rise·(t + Ts)  with  t = (vy + flat)/g,
+  // that is vy² − 2·rise·vy − (flat² + 2·rise·flat + 2·g·rise·Ts) = 0.
+  const double rise = p.hop_slope_gain * s.body_vx * std::tan(s.ground_angle);
+  const double disc = (rise + flat) * (rise + flat) + 2 * m.gravity * rise * p.stance_time;
+  // no real root: a descent so steep at that speed that even no hop lands faster than the flat one
+  const double vy = disc > 0 ? rise + std::sqrt(disc) : 0.0;
+  // a steep descent would ask for (almost) no hop, a steep ascent for a very high one
+  return std::clamp(vy, kMinLiftoffShare * flat, kMaxLiftoffShare * flat);
+}
+
+double apex_energy(const ControllerParams& p, const MachineModel& m, const SensorReadings& s) {
+  const double ms = m.mass - m.unsprung_mass;
+  const double vy = liftoff_speed(p, m, s) * m.mass / ms;
+  return ms * m.gravity * m.leg_rest_length + 0.5 * ms * vy * vy;
 }
 
 double hop_thrust(const ControllerParams& p, const MachineModel& m, const SensorReadings& s) {
@@ -34,7 +53,7 @@ double hop_thrust(const ControllerParams& p, const MachineModel& m, const Sensor
   // liftoff) the leg-kinematic energy misses the body's own motion and the quotient runs away
   const double rest = m.leg_rest_length - s.leg_length;
   if (s.leg_length_rate <= 0 || rest < kThrustMinCompression) return 0.0;
-  double f = (apex_energy(p, m) - stance_energy(m, s)) / rest;
+  double f = (apex_energy(p, m, s) - stance_energy(m, s)) / rest;
   double floor = -0.5 * m.leg_spring * rest;
   return std::clamp(f, std::max(-m.max_thrust, floor), m.max_thrust);
 }

@@ -27,6 +27,7 @@ struct SensorReadings {
   double leg_force = 0;          ///< N, sensed leg axial force Fh (spring + hop actuator)
   double ground_angle = 0;       ///< rad, the foot's own ground-slope estimate (uphill towards +x > 0)
   double foot_slip_speed = 0;    ///< m/s, sensed tangential speed of the loaded foot part at its contact
+  double foot_spring_energy = 0; ///< J, held in the foot's springs (joint encoders × known springs)
 };
 
 /// What the controller knows of the machine it drives: its actuator limits and, for the hop-height
@@ -35,6 +36,9 @@ struct MachineModel {
   double max_hip_torque = 200.0;  ///< N·m, |Tb|
   double max_thrust = 400.0;      ///< N, |Fh| of the hop actuator beyond the spring
   double mass = 11.1;             ///< kg, the whole hopper
+  /// kg, the parts below the leg spring (lower leg and foot): at rest on the ground in stance, and
+  /// jerked to the body's speed when the leg reaches full extension at liftoff
+  double unsprung_mass = 0;
   double leg_spring = 2200.0;     ///< N/m
   double leg_rest_length = 1.0;   ///< m
   double gravity = 9.81;          ///< m/s²
@@ -55,11 +59,27 @@ struct Commands {
 ControlLaw choose_law(const ControllerParams& p, const SensorReadings& s);
 /// Raibert foot placement: leg angle from vertical to aim for in flight, clamped to max_leg_angle.
 double flight_leg_angle(const ControllerParams& p, const SensorReadings& s);
-/// Vertical energy of the hop as the sensors see it in stance, J: ½·m·vy² + m·g·y + ½·k·(L0 − L)²,
-/// with y = L·cos(leg angle) the hip above the foot and vy its rate (leg kinematics only).
+/// Vertical energy of the hop as the sensors see it in stance, J: ½·ms·vy² + ms·g·y + ½·k·(L0 − L)²,
+/// with y = L·cos(leg angle) the hip above the foot, vy its rate (leg kinematics only) and ms the
+/// sprung mass (mass − unsprung_mass: the foot and lower leg stand still in stance); plus the
+/// energy held in the foot's springs (foot_spring_energy), which they give back at liftoff.
 double stance_energy(const MachineModel& m, const SensorReadings& s);
-/// The energy of an apex at the commanded hop height, J: m·g·(L0 + hop_height_m).
-double apex_energy(const ControllerParams& p, const MachineModel& m);
+/// Bounds of the slope-compensated lift-off speed, as shares of the flat hop's √(2·g·hop_height_m).
+/// The upper one limits the hop that the last ascent stance before a crest asks for, which lands on
+/// the far side (1.0 / 1.1 / 1.2 on 100 terrains of 20-28 deg hills, falls A/B/C: 62/43/95,
+/// 15/24/87, 36/20/92; docs/controller.md, "Hop height on slopes").
+constexpr double kMinLiftoffShare = 0.5, kMaxLiftoffShare = 1.1;
+/// m/s, the vertical lift-off speed the leg servo aims for: √(2·g·hop_height_m) on flat ground.
+/// On a slope (the foot's ground-angle estimate θ, the body's speed vx) the speed at which the hip
+/// meets the next foothold's ground, risen by gain·vx·tan θ·(flight time + stance_time), at the
+/// flat hop's vertical speed: lower hops down a slope, higher ones up it (docs/controller.md, "Hop
+/// height on slopes"). Clamped to [kMinLiftoffShare, kMaxLiftoffShare] × the flat speed.
+double liftoff_speed(const ControllerParams& p, const MachineModel& m, const SensorReadings& s);
+/// The hop energy to aim for, J: ms·g·L0 + ½·ms·(vy·m/ms)² with vy = liftoff_speed: at full
+/// extension the sprung mass ms shares its momentum with the unsprung parts, so it must leave at
+/// m/ms times the speed the whole hopper is to fly at (without unsprung mass, on flat ground:
+/// m·g·(L0 + hop_height_m)).
+double apex_energy(const ControllerParams& p, const MachineModel& m, const SensorReadings& s);
 /// m, the hop-height law acts only while the leg is compressed more than this.
 constexpr double kThrustMinCompression = 0.02;
 /// The hop-height law: while the stance leg extends, the thrust that puts back over the remaining

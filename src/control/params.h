@@ -17,6 +17,9 @@ struct ControllerParams {
   // 0.3 m: on the feet scenario's 14-23 deg hills a lower hop stubs the foot on the rising slope
   // (30 terrains, falls A/B/C: 0.2 m 23/20/26, 0.3 m 9/6/17, 0.35 m 10/17/23)
   double hop_height_m = 0.3;       ///< m, commanded hop height: foot clearance at the apex under a vertical leg
+  // 1: the hop lands at the flat hop's vertical speed on any slope the foot senses (0 = the same
+  // lift-off speed on every slope; see liftoff_speed and docs/controller.md, "Hop height")
+  double hop_slope_gain = 1.0;     ///< 1, slope compensation of the hop height
   double stance_kp = 150.0;       ///< N·m/rad, stance law: body-pitch stiffness
   double stance_kd = 75.0;        ///< N·m·s/rad, stance law: body-pitch damping
   double flight_kp = 40.0;        ///< N·m/rad, flight law: leg-angle stiffness

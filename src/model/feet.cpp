@@ -158,6 +158,17 @@ double foot_ground_angle(const HopperModel& m, const FeetParams& f, double leg_a
   return sole_ground_angle(leg_angle, d);
 }
 
+double foot_spring_energy(const HopperModel& m, const FeetParams& f) {
+  const double d = foot_joint_angle(m) - m.joint_rest;
+  double e = 0.5 * m.joint_spring * d * d;
+  // C's rubbery heel: the slider's coinciding stops are its spring (heel_stiffness)
+  if (m.heel_slider) {
+    const double x = dJointGetSliderPosition(m.heel_slider);
+    e += 0.5 * f.C.heel_stiffness * x * x;
+  }
+  return e;
+}
+
 int foot_outline(const HopperModel& m, const FeetParams& f, double* xs, double* ys) {
   const dReal* p = dBodyGetPosition(m.foot_body);
   double a = body_angle(m.foot_body);

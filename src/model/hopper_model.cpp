@@ -107,6 +107,17 @@ double hopper_mass(const HopperModel& m) {
   return total;
 }
 
+double unsprung_mass(const HopperModel& m) {
+  double total = 0;
+  for (dBodyID b : {m.lower, m.foot_body, m.heel_body})
+    if (b) {
+      dMass dm;
+      dBodyGetMass(b, &dm);
+      total += dm.mass;
+    }
+  return total;
+}
+
 void remove_drift(const HopperModel& m) {
   dBodyID bodies[kMaxHopperBodies];
   for (int i = 0, n = hopper_bodies(m, bodies); i < n; ++i) {

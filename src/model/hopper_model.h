@@ -59,6 +59,8 @@ constexpr int kMaxHopperBodies = 5;
 int hopper_bodies(const HopperModel& m, dBodyID out[kMaxHopperBodies]);
 /// Total mass of the hopper's bodies, kg.
 double hopper_mass(const HopperModel& m);
+/// Mass below the leg spring (lower leg, foot body, C's heel), kg.
+double unsprung_mass(const HopperModel& m);
 
 /// Builds the hopper with foot `foot` ('A', 'B', 'C') at pose `p` in world w.
 /// Geoms are created in no space. Throws std::invalid_argument on an unknown foot.

@@ -24,6 +24,7 @@ SimRun::SimRun(const Terrain& terrain, const SimSetup& su, const RunOptions& opt
   mm.max_hip_torque = hp.max_hip_torque;
   mm.max_thrust = hp.max_thrust;
   mm.mass = hopper_mass(w.model);
+  mm.unsprung_mass = unsprung_mass(w.model);
   mm.leg_spring = hp.leg_spring;
   mm.leg_rest_length = hp.leg_rest_length;
   mm.gravity = setup.sim.gravity;

@@ -78,6 +78,7 @@ void SimRun::read_sensors() {
   const dReal* fs = w.leg_feedback.f2;
   s_.leg_force = leg_axial_applied_ - (fs[0] * ux + fs[1] * uy);
   s_.ground_angle = foot_ground_angle(m, setup.feet, s_.leg_angle);
+  s_.foot_spring_energy = foot_spring_energy(m, setup.feet);
   s_.foot_slip_speed = foot_slip_speed();
 }
 

@@ -103,7 +103,7 @@ TEST_CASE("controller: the hop-height law puts back what the hop lacks over the 
   s.leg_length_rate = 1.0;
   // E = ½·10·1² + 10·10·0.9 + ½·2000·0.1² = 5 + 90 + 10 = 105 J; E* = 10·10·1.2 = 120 J
   CHECK(stance_energy(m, s) == Approx(105));
-  CHECK(apex_energy(p, m) == Approx(120));
+  CHECK(apex_energy(p, m, s) == Approx(120));
   CHECK(hop_thrust(p, m, s) == Approx(15 / 0.1));
   // a hop with too much energy brakes, but never below half the spring force
   s.leg_length_rate = 3.0;  // E = 45 + 90 + 10 = 145 J: 25 J too much
@@ -122,4 +122,66 @@ TEST_CASE("controller: the hop-height law puts back what the hop lacks over the 
   s.leg_angle_rate = -1.0;  // the hip moves over the foot
   double vy = -1.0 * -1.0 * std::sin(0.2);
   CHECK(stance_energy(m, s) == Approx(0.5 * 10 * vy * vy + 10 * 10 * std::cos(0.2)));
+}
+
+TEST_CASE("controller: on a slope the lift-off speed lands at the flat hop's speed", "[controller]") {
+  ControllerParams p;
+  p.hop_height_m = 0.3;
+  p.stance_time = 0.23;
+  MachineModel m;
+  m.gravity = 9.81;
+  const double flat = std::sqrt(2 * 9.81 * 0.3);
+  SensorReadings s;
+  s.body_vx = 0.8;
+  s.ground_angle = 0;
+  CHECK(liftoff_speed(p, m, s) == Approx(flat));
+  // the flight of a lift-off at vy that lands at the flat speed lasts t = (vy + flat)/g; by then the
+  // hip has met the ground under the next foothold, risen by vx·tan θ·(t + Ts)
+  for (double deg : {-25.0, -20.0, -10.0, 2.0, 5.0}) {  // inside the clamps
+    INFO(deg << " deg");
+    s.ground_angle = deg * M_PI / 180;
+    const double vy = liftoff_speed(p, m, s), t = (vy + flat) / m.gravity;
+    const double rise = s.body_vx * std::tan(s.ground_angle);
+    CHECK(vy * t - 0.5 * m.gravity * t * t == Approx(rise * (t + p.stance_time)).margin(1e-9));
+    CHECK((deg < 0 ? vy < flat : vy > flat));
+  }
+  // hopping backwards up a slope is a descent
+  s.ground_angle = 10 * M_PI / 180;
+  s.body_vx = -0.8;
+  CHECK(liftoff_speed(p, m, s) < flat);
+  // the clamps: a steep descent at speed still hops, a steep ascent is not a leap
+  s.body_vx = 2.0;
+  s.ground_angle = -40 * M_PI / 180;
+  CHECK(liftoff_speed(p, m, s) == Approx(kMinLiftoffShare * flat));
+  s.ground_angle = 40 * M_PI / 180;
+  CHECK(liftoff_speed(p, m, s) == Approx(kMaxLiftoffShare * flat));
+  // gain 0: the flat hop on every slope; the energy aimed for is m·g·L0 + ½·m·vy²
+  p.hop_slope_gain = 0;
+  CHECK(liftoff_speed(p, m, s) == Approx(flat));
+  CHECK(apex_energy(p, m, s) == Approx(m.mass * m.gravity * (m.leg_rest_length + 0.3)));
+}
+
+TEST_CASE("controller: the hop energy counts the sprung mass, the liftoff jerk and the foot's springs", "[controller]") {
+  ControllerParams p;
+  p.hop_height_m = 0.2;
+  MachineModel m;
+  m.mass = 10;
+  m.unsprung_mass = 0.5;
+  m.leg_spring = 2000;
+  m.leg_rest_length = 1.0;
+  m.gravity = 10;
+  SensorReadings s;
+  s.leg_length = 0.9;
+  s.leg_length_rate = 1.0;
+  // the lower leg and foot stand still: only the sprung 9.5 kg move and rise; the foot's springs hold
+  // what their encoders say
+  s.foot_spring_energy = 2.0;
+  CHECK(stance_energy(m, s) == Approx(0.5 * 9.5 * 1 + 9.5 * 10 * 0.9 + 0.5 * 2000 * 0.01 + 2.0));
+  // at full extension the 9.5 kg share their momentum with the 0.5 kg: to fly at v = √(2·g·h) the
+  // sprung mass must leave at v·10/9.5
+  const double v = std::sqrt(2 * 10 * 0.2) * 10 / 9.5;
+  CHECK(apex_energy(p, m, s) == Approx(9.5 * 10 * 1.0 + 0.5 * 9.5 * v * v));
+  // without unsprung mass it is the whole machine's apex energy
+  m.unsprung_mass = 0;
+  CHECK(apex_energy(p, m, s) == Approx(10 * 10 * 1.2));
 }

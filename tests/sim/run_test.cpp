@@ -270,6 +270,7 @@ struct StanceFigures {
   double peak_fn = 0;             ///< N, over the run
   std::vector<double> apex_hip;   ///< m, the hip's highest point in each flight
   std::vector<double> touchdowns; ///< s
+  std::vector<double> stance_peak_fn;  ///< N, the peak ground force of each stance
 };
 
 StanceFigures stance_figures(const RunResult& r, double min_flight_s) {
@@ -287,11 +288,13 @@ StanceFigures stance_figures(const RunResult& r, double min_flight_s) {
       if (!in_stance && s.t - last_loaded >= min_flight_s) {
         ++f.stances;
         f.touchdowns.push_back(s.t);
+        f.stance_peak_fn.push_back(0);
         if (f.stances > 1) f.apex_hip.push_back(apex);
         at_end = false;
       }
       in_stance = true;
       last_loaded = s.t;
+      if (!f.stance_peak_fn.empty()) f.stance_peak_fn.back() = std::max(f.stance_peak_fn.back(), s.fn);
       if ((smp.flags & kLegEndOfTravel) && !at_end) {
         at_end = true;
         ++f.at_end_of_travel;
@@ -416,4 +419,97 @@ TEST_CASE("sim: passive flight conserves energy to integration error", "[sim]") 
   REQUIRE(run.w.n_contacts == 0);
   // no energy gain beyond integration error (the joint dampers may only take energy out)
   CHECK(energy() - e0 < 1e-3 * std::fabs(e0));
+}
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+// flat clay to x = 2 m, then a straight descent of `deg` degrees for `length` m, then flat again
+Terrain descent(double deg, double length) {
+  Terrain t = flat_clay(2);
+  Segment s = t.segments.back();
+  s.x0 = 2;
+  s.y0 = 0;
+  s.x1 = 2 + length * std::cos(deg * M_PI / 180);
+  s.y1 = -length * std::sin(deg * M_PI / 180);
+  t.segments.push_back(s);
+  Segment f = s;
+  f.x0 = s.x1;
+  f.y0 = f.y1 = s.y1;
+  f.x1 = s.x1 + 100;
+  t.segments.push_back(f);
+  return t;
+}
+
+}  // namespace
+
+// the hip's vertical speed at each touchdown (first loaded sample after min_flight_s unloaded),
+// with the hip's x there
+struct Touchdown {
+  double x, vy;
+};
+std::vector<Touchdown> touchdown_speeds(const RunResult& r, double min_flight_s) {
+  std::vector<Touchdown> v;
+  double last_loaded = -1e9;
+  for (std::size_t i = 2; i < r.trace.size(); ++i) {
+    const TraceSample& s = r.trace[i];
+    if (!(r.record.samples[i - 1].flags & kFootContact)) continue;
+    if (s.t - last_loaded >= min_flight_s) {
+      const TraceSample& b = r.trace[i - 2];
+      v.push_back({s.hip[0], (s.hip[1] - b.hip[1]) / (s.t - b.t)});
+    }
+    last_loaded = s.t;
+  }
+  return v;
+}
+
+// mean touchdown vertical speed of the touchdowns with x in [x0, x1]
+double mean_vy(const std::vector<Touchdown>& v, double x0, double x1) {
+  double sum = 0;
+  int n = 0;
+  for (const Touchdown& d : v)
+    if (d.x >= x0 && d.x <= x1) {
+      sum += d.vy;
+      ++n;
+    }
+  return n ? sum / n : 0;
+}
+
+TEST_CASE("sim: down a 20 deg slope the slope-compensated hop lands at a few body weights", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  // 16 m of 20 deg descent from x = 2 m: about 20 hops on the slope at the desired 0.8 m/s
+  Terrain t = descent(20, 16);
+  const double slope_end = t.segments[1].x1;
+  RunOptions o;
+  o.trace_period_s = 0.001;
+  Config c = config(22);
+  for (char foot : {'A', 'B', 'C'}) {
+    INFO("foot " << foot);
+    RunResult on = simulate_run(t, sim_setup(c, foot), o);
+    REQUIRE(on.record.end.outcome == Outcome::completed);
+    StanceFigures f = stance_figures(on, 0.1);
+    REQUIRE(f.stances > 20);
+    CHECK(f.peak_fn <= 6.0 * on.record.weight_n);
+    CHECK(f.at_end_of_travel <= 0.05 * f.stances);
+    // (the first touchdown, from the start height, is not a hop)
+    // the hip meets the ground at about the flat hop's vertical speed on the slope too: within
+    // 30 % (B's probe and C's sole sense the 20 deg as about 13 deg, and the descent adds speed)
+    std::vector<Touchdown> td = touchdown_speeds(on, 0.1);
+    const double flat_vy = mean_vy(td, 0.3, 2), slope_vy = mean_vy(td, 4, slope_end - 1);
+    REQUIRE(flat_vy < -2);
+    CHECK(slope_vy / flat_vy < 1.3);
+    // without the compensation every hop on the slope lands faster (or the run falls: B does)
+    Config off = c;
+    off.controller.hop_slope_gain = 0;
+    RunResult r0 = simulate_run(t, sim_setup(off, foot), o);
+    const double slope_vy0 = mean_vy(touchdown_speeds(r0, 0.1), 4, slope_end - 1);
+    INFO("without: " << to_string(r0.record.end.outcome) << ", landing " << slope_vy0 << " m/s");
+    CHECK((r0.record.end.outcome == Outcome::fell || slope_vy0 / flat_vy > 1.3));
+    CHECK(slope_vy0 < slope_vy);
+  }
 }

@@ -197,6 +197,38 @@ TEST_CASE("terrain: slippery class makes the paper's surface everywhere", "[terr
   }
 }
 
+TEST_CASE("terrain: hills with slippery_coverage get friction patches, the hills unchanged", "[terrain]") {
+  TerrainParams p;
+  p.classes = {0, 1, 0, 0, 0, 0};
+  p.slippery.mu_s_min = 0.25;
+  p.slippery.mu_s_max = 0.45;
+  double wet = 0, dry = 0;
+  for (int i = 0; i < 20; ++i) {
+    p.hills.slippery_coverage = 0;
+    Terrain plain = generate_terrain(p, 7, i);
+    for (const Segment& s : plain.segments) CHECK(s.material.mu_s == plain.segments[0].material.mu_s);
+    p.hills.slippery_coverage = 0.5;
+    Terrain mixed = generate_terrain(p, 7, i);
+    CHECK(mixed.terrain_class == "hills");
+    // the same ground: every vertex of the mixed profile lies on the plain one (patch ends add
+    // vertices only), and the run-up keeps the ground material
+    for (const Segment& s : mixed.segments) CHECK(s.y0 == Approx(ground_height_at(plain, s.x0)).margin(1e-5));
+    CHECK(mixed.segments[0].material.mu_s == plain.segments[0].material.mu_s);
+    for (const Segment& s : mixed.segments) {
+      const double len = s.x1 - s.x0;
+      if (s.material.mu_s == plain.segments[0].material.mu_s) dry += len;
+      else {
+        CHECK(s.material.mu_s >= 0.25 - 1e-6);
+        CHECK(s.material.mu_s <= 0.45 + 1e-6);
+        wet += len;
+      }
+    }
+  }
+  // about half of the ground after the run-up is wet
+  CHECK(wet / (wet + dry) > 0.3);
+  CHECK(wet / (wet + dry) < 0.7);
+}
+
 TEST_CASE("terrain: a class weight of 0 disables the class", "[terrain]") {
   TerrainParams p;
   p.classes = {0, 1, 0, 0, 0, 1};
