@@ -780,23 +780,34 @@ NOTES = {
     # touchdown skids apart from stance slips). Each says what was measured instead; why is the work
     # of issue 15 (the findings read strictly on this model), not a guess written here.
     # hill-climb (stiff stance servo, dry clay)
+    "hill-climb:hill.no_anti_slip_falls_on_climb":
+        "not reproduced on dry clay: almost no run falls on a climb, with or without the constraint. Since "
+        "the hop lands at the flat hop's speed on a slope (controller.hop_slope_gain, Dec 18) the climb needs "
+        "little of clay's 42° friction cone; with hop_slope_gain 0 this held (no_anti_slip fell more)",
     "hill-climb:hill.no_anti_slip_slips_and_falls":
-        "no_anti_slip falls more often over the whole run, but not significantly (see the discordant "
-        "pairs), and with the touchdown skids now counted apart it does not slip more per metre than anti_slip",
+        "no_anti_slip falls as often as anti_slip over the whole run (see the discordant pairs), and it does "
+        "not slip more per metre",
+    "hill-climb:hill.shorter_strides_on_slope":
+        "not reproduced: the ascent strides are as long as those on the flat. The hop-height law raises the "
+        "hop on an ascent so that it lands at the flat hop's speed, and the higher hop flies further "
+        "(docs/controller.md, 'Hop height on slopes'); with hop_slope_gain 0 the ascent strides were shorter",
     "hill-climb:hill.constraint_shortens_slope_strides":
         "not reproduced: on the same terrains the ascent strides are not shorter with the constraint (the "
         "difference's interval is at or above 0), although it clips Tb in almost every ascent stance",
     "hill-climb:hill.penalty_3d_costs_slope":
-        "not reproduced on dry clay: on the terrains with the steepest ascents the 3D variant (K × 0.707) "
-        "falls less often than anti_slip, not more",
+        "on the terrains with the steepest ascents the 3D variant (K × 0.707) falls more often than anti_slip, "
+        "but with so few discordant pairs not significantly (see the pairs)",
     # hill-climb-default-gains (the control)
     "hill-climb-default-gains:hill.no_anti_slip_falls_on_climb":
         "with the default (soft) stance servo the constraint changes few runs (few discordant pairs, not "
         "significant)",
     "hill-climb-default-gains:hill.no_anti_slip_slips_and_falls":
         "as above: with the soft servo the constraint changes few runs",
+    "hill-climb-default-gains:hill.shorter_strides_on_slope":
+        "not reproduced: the ascent strides are longer than those on the flat (the slope-compensated hop is "
+        "higher on an ascent, see hill-climb)",
     "hill-climb-default-gains:hill.constraint_shortens_slope_strides":
-        "the ascent strides with and without the constraint differ by less than their interval",
+        "not reproduced: on the same terrains the ascent strides are longer with the constraint, not shorter",
     "hill-climb-default-gains:hill.penalty_3d_costs_slope":
         "the 3D variant falls about as often as anti_slip on the steepest terrains (not significantly different)",
     # hill-climb-wet
@@ -807,8 +818,11 @@ NOTES = {
     "hill-climb-wet:hill.constraint_shortens_slope_strides":
         "the ascent strides are the same with and without the constraint",
     "hill-climb-wet:hill.penalty_3d_costs_slope":
-        "the 3D variant falls a little more often than anti_slip on the steepest terrains, but not "
-        "significantly (see the discordant pairs)",
+        "the 3D variant does not fall significantly more often than anti_slip on the steepest terrains "
+        "(see the discordant pairs)",
+    "hill-climb-wet:hill.shorter_strides_on_slope":
+        "not reproduced: the ascent strides are longer than those on the flat (the slope-compensated hop is "
+        "higher on an ascent, see hill-climb)",
     # slippery
     "slippery:slippery.k008_chaotic":
         "not reproduced: every k008 run is aperiodic, but against shuffled and AR(2) surrogates only a "
@@ -818,23 +832,25 @@ NOTES = {
         "every slip is a touchdown skid, and the constraint limits the torque in almost every stance)",
     # feet
     "feet:feet.order_c_b_a":
-        "not reproduced: A < B < C. On the sized hopper foot C falls most on the 14–23° hills",
+        "not reproduced: A and B do not fall on the 14–23° hills, C falls most (docs/controller.md, 'Known "
+        "limits': its toe lands first on an ascent and the stance begins late)",
     "feet:feet.c_below_a":
         "reversed: C falls significantly more often than A (see the verdict)",
     "feet:feet.b_better_than_a":
-        "reversed: B falls significantly more often than A (see the verdict)",
+        "A and B hardly fall on the 14–23° hills (see the pairs): not significantly different",
     "feet:feet.a_wrong_angle_early":
         "not reproduced: over the first 10 ms of stance B's |error| is as large as A's",
     "feet:feet.a_slips_most":
-        "not reproduced: C slips most per 100 hops (stance slips; the touchdown skids are counted apart), "
-        "though A's slipping touchdowns do have the larger early ground-angle error",
+        "not reproduced: C slips most per 100 hops (stance slips; the touchdown skids are counted apart); "
+        "A and B do not slip at all on the 14–23° hills",
     # feet-steep (20–28° hills)
     "feet-steep:feet.order_c_b_a":
-        "not reproduced: A < B < C; on 20–28° hills most runs of every foot fall on the sized hopper",
+        "not reproduced: A < B < C; foot C falls on most of the 20–28° hills (docs/controller.md, 'Known "
+        "limits': its toe lands first on an ascent and the stance begins late)",
     "feet-steep:feet.c_below_a":
         "reversed: C falls significantly more often than A (see the verdict)",
     "feet-steep:feet.b_better_than_a":
-        "reversed: B falls significantly more often than A (see the verdict)",
+        "B falls more often than A on the 20–28° hills, but not significantly (see the verdict)",
     "feet-steep:feet.a_slips_most":
         "not reproduced: C slips most per 100 hops",
     "feet-steep:feet.c_fixes_crest_error":

@@ -15,19 +15,20 @@ import sys
 # the measured state of each claim (True = reproduces the paper, False = known deviation)
 EXPECTED = {
     # measured on the sized hopper (Dec 2026: the leg sized for its hops, the hop-height law, the
-    # load-cell Fh, touchdown skids counted apart from stance slips); docs/reproduction.md says what was
-    # measured for every False. Issue 15 reads these findings strictly on this model.
+    # load-cell Fh, touchdown skids counted apart from stance slips; Dec 18: the slope-compensated hop
+    # and the sprung-mass energy); docs/reproduction.md says what was measured for every False. Issue 15
+    # reads these findings strictly on this model.
     "hill-climb": {
         "hill.no_anti_slip_falls_on_climb": True,
-        "hill.no_anti_slip_slips_and_falls": False,
+        "hill.no_anti_slip_slips_and_falls": True,
         "hill.shorter_strides_on_slope": True,
         "hill.constraint_shortens_slope_strides": False,
         "hill.penalty_3d_costs_slope": False,
     },
     "hill-climb-default-gains": {
-        "hill.no_anti_slip_falls_on_climb": False,
-        "hill.no_anti_slip_slips_and_falls": False,
-        "hill.shorter_strides_on_slope": True,
+        "hill.no_anti_slip_falls_on_climb": True,
+        "hill.no_anti_slip_slips_and_falls": True,
+        "hill.shorter_strides_on_slope": False,
         "hill.constraint_shortens_slope_strides": False,
         "hill.penalty_3d_costs_slope": False,
     },
@@ -36,7 +37,7 @@ EXPECTED = {
         "hill.no_anti_slip_slips_and_falls": False,
         "hill.shorter_strides_on_slope": True,
         "hill.constraint_shortens_slope_strides": False,
-        "hill.penalty_3d_costs_slope": False,
+        "hill.penalty_3d_costs_slope": True,
     },
     "slippery": {
         "slippery.k008_no_fall": True,
