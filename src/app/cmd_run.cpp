@@ -31,9 +31,11 @@ Subcommand add_run_command(CLI::App& app, const std::string& command_line) {
   add_duration_option(*run, a->cfg);
   add_feet_option(*run, a->cfg);
   run->add_option("--threads", a->threads, "worker threads (default: batch.threads, 0 = all cores)")
+      ->type_name("INT")
       ->check(CLI::Range(0, 4096));  // the range of batch.threads; 100000 crashed in libgomp
   run->add_option("--shard", a->shard,
                   "run the K-th of N disjoint parts of the batch, e.g. 2/8; auto: K and N of a Slurm array task")
+      ->type_name("K/N|auto")
       ->check(non_empty());
   run->add_flag("--resume", a->resume, "finish the missing runs of an existing output directory");
   run->add_flag("--force", a->force,
