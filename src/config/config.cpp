@@ -519,7 +519,10 @@ Config load_config(const std::string& path) {
   });
   ConfigErrors errors = errors_before_keys;  // every bad key of the file is named, up to kMaxConfigErrors
   reject_duplicates(leaves, path, errors);
-  for (const auto& [key, node] : leaves) {
+  for (const auto& leaf : leaves) {
+    // (named members, not a structured binding: a lambda may not capture those before C++20)
+    const std::string& key = leaf.first;
+    const toml::node* node = leaf.second;
     Value val;
     if (!value_from_node(*node, val)) {
       errors.add(where_line(path, *node) + ": key '" + key + "': unsupported value type");
@@ -540,7 +543,9 @@ Config load_config(const std::string& path) {
       flatten(vt, "", ov);
       reject_duplicates(ov, path, errors);
       bool named = false, bad_name = false;
-      for (const auto& [key, node] : ov) {
+      for (const auto& entry : ov) {
+        const std::string& key = entry.first;
+        const toml::node* node = entry.second;
         std::string w = where_line(path, *node);
         if (key == "name") {
           auto s = node->as_string();
