@@ -3,6 +3,7 @@
 
 #include "batch/batch.h"
 #include "batch/batch_files.h"
+#include "batch/output.h"
 #include "eval/boundary.h"
 #include "eval/csv.h"
 #include "eval/regression.h"
@@ -17,9 +18,9 @@ int compare_dirs(const std::string& baseline, const std::string& candidate, cons
   if (!(margin >= 0 && margin <= 1)) throw UsageError("--margin must be in [0, 1]");
   if (!(opt.margin_d >= 0 && opt.margin_d <= 1)) throw UsageError("--margin-d must be in [0, 1]");
   // a directory, device, fifo or socket at --out is refused before anything is read
-  const std::string out_target = out_csv.empty() ? "" : output_file_target("--out", out_csv);
+  const std::string out_target = out_csv.empty() ? "" : output_file_beside_batches("--out", out_csv);
   const std::string out_d_target =
-      opt.out_boundaries_csv.empty() ? "" : output_file_target("--out-boundaries", opt.out_boundaries_csv);
+      opt.out_boundaries_csv.empty() ? "" : output_file_beside_batches("--out-boundaries", opt.out_boundaries_csv);
   for (const std::string& d : {baseline, candidate})
     if (!file_exists(d + "/runs.csv")) throw UsageError(d + "/runs.csv: missing (not a finished batch?)");
   if (file_exists(baseline + "/manifest.json") && file_exists(candidate + "/manifest.json")) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <filesystem>
 
 #include <dirent.h>
 #include <fcntl.h>
@@ -134,7 +135,29 @@ std::vector<std::string> missing_dirs(const std::string& dir) {
   return out;
 }
 
+// a folder that holds a hopbench batch (finished: manifest.json; running or stopped: journal.log)
+bool holds_batch(const std::string& dir) {
+  return path_kind(dir + "/manifest.json") == PathKind::regular || path_kind(dir + "/journal.log") == PathKind::regular;
+}
+
 }  // namespace
+
+std::string output_file_beside_batches(const std::string& option, const std::string& path) {
+  const std::string target = output_file_target(option, path);
+  const std::filesystem::path t(target);
+  std::error_code ec;
+  // the folder it lands in, resolved: a link to a batch folder or a path through ".." is the same folder
+  const std::filesystem::path folder = std::filesystem::canonical(t.has_parent_path() ? t.parent_path() : ".", ec);
+  if (ec) return target;  // output_file_target has checked the folder; nothing to protect here
+  const std::string name = t.filename().string();
+  const bool own = (holds_batch(folder.string()) && owned_top_name(name)) ||
+                   (folder.filename() == "terrains" && holds_batch(folder.parent_path().string()) &&
+                    owned_terrain_name(name));
+  if (own)
+    throw UsageError(option + " '" + path + "': is one of the files of the hopbench batch in '" +
+                     folder.string() + "'; refusing to replace it (name another file)");
+  return target;
+}
 
 FolderContents inspect_output_dir(const std::string& dir) {
   FolderContents c;

@@ -153,6 +153,12 @@ class OutputDir {
 /// under one of a batch's own names, inside a batch.
 FolderContents inspect_output_dir(const std::string& dir);
 
+/// output_file_target (util/files.h), and refuses (UsageError) a file that a batch in its folder
+/// writes: runs.csv, report.html, terrains/T0000.csv, ... of a folder with manifest.json or
+/// journal.log. For the files a command writes beside a batch (report --out, compare --out, replay
+/// --trace and --svg).
+std::string output_file_beside_batches(const std::string& option, const std::string& path);
+
 /// Removes the files a batch writes in `dir` (exact names, also their temporary files and the
 /// terrain files T####.csv, .obstacles.csv, .svg) and terrains/ if it is then empty; nothing else.
 void remove_batch_files(const std::string& dir);

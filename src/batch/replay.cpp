@@ -154,8 +154,8 @@ std::vector<TraceSample> every(const std::vector<TraceSample>& trace, double per
 
 int replay_run(const ReplayOptions& opt) {
   // the output files first: a directory, device, fifo or socket there is refused before the run
-  const std::string trace_target = opt.trace_file.empty() ? "" : output_file_target("--trace", opt.trace_file);
-  const std::string svg_target = opt.svg_file.empty() ? "" : output_file_target("--svg", opt.svg_file);
+  const std::string trace_target = opt.trace_file.empty() ? "" : output_file_beside_batches("--trace", opt.trace_file);
+  const std::string svg_target = opt.svg_file.empty() ? "" : output_file_beside_batches("--svg", opt.svg_file);
   if (!(opt.strobe_ms > 0)) throw UsageError("--strobe-ms must be positive");
   if (!(opt.trace_ms >= 0)) throw UsageError("--trace-ms must be positive");
   const double strobe_s = opt.strobe_ms / 1000.0, trace_s = (opt.trace_ms > 0 ? opt.trace_ms : opt.strobe_ms) / 1000.0;

@@ -64,7 +64,7 @@ int partial_report(const std::string& dir, const ReportDirOptions& opt) {
   if (head.kind != "run")
     throw UsageError(dir + ": an unfinished hopbench merge, not a batch: run the merge again, then report");
   const std::string target =
-      output_file_target("--out", opt.out_file.empty() ? dir + "/report-partial.html" : opt.out_file);
+      output_file_beside_batches("--out", opt.out_file.empty() ? dir + "/report-partial.html" : opt.out_file);
   const std::string state = batch_state(dir);
   Config cfg = load_dir_config(dir);
   const Shard shard = parse_shard(head.shard);
@@ -126,7 +126,7 @@ int report_dir(const std::string& dir, const ReportDirOptions& opt) {
   if (!file_exists(dir + "/runs.csv"))
     throw UsageError(dir + "/runs.csv: missing (not a finished batch, and no journal.log of an unfinished one)");
   // an --out named by the user is checked before anything is written
-  const std::string page = opt.out_file.empty() ? "" : output_file_target("--out", opt.out_file);
+  const std::string page = opt.out_file.empty() ? "" : output_file_beside_batches("--out", opt.out_file);
   DirLock lock(dir);  // no other hopbench writes the batch meanwhile (a run resuming it, a merge reading it)
   Config cfg = load_dir_config(dir);
   std::vector<RunRow> runs;

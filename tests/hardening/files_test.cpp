@@ -476,3 +476,31 @@ TEST_CASE("journal: records check their header, and a damaged record and what fo
   write_text(d.file("other.log"), "my notes\n");
   CHECK(hop::read_journal_head(d.file("other.log")).version == 0);
 }
+
+TEST_CASE("hardening: an output file beside a batch never replaces one of the batch's own files", "[hardening][files]") {
+  TempDir d;
+  const std::string b = d.file("b");
+  std::string out;
+  REQUIRE(hopbench("run --terrains 2 --duration 1 --feet A --progress never --out " + b, &out) == 0);
+  const std::string runs = read_text(b + "/runs.csv"), summary = read_text(b + "/summary.csv");
+  // report --out, compare --out and replay --trace onto the batch's files: by name, through "..",
+  // through a link to the file and through a link to the folder
+  REQUIRE(symlink((b + "/summary.csv").c_str(), d.file("summary-link.csv").c_str()) == 0);
+  REQUIRE(symlink(b.c_str(), d.file("b-link").c_str()) == 0);
+  for (const std::string& cmd :
+       {"report " + b + " --out " + b + "/runs.csv", "compare " + b + " " + b + " --out " + d.file("summary-link.csv"),
+        "compare " + b + " " + b + " --out " + d.file("b-link") + "/../b/terrains/T0000.csv",
+        "replay " + b + " --terrain 0 --foot A --trace " + d.file("b-link") + "/events.csv"}) {
+    INFO(cmd);
+    CHECK(hopbench(cmd, &out) == 2);
+    CHECK_THAT(out, Catch::Contains("is one of the files of the hopbench batch"));
+  }
+  CHECK(read_text(b + "/runs.csv") == runs);
+  CHECK(read_text(b + "/summary.csv") == summary);
+  // a file of the user's own name beside the batch files is fine
+  CHECK(hopbench("compare " + b + " " + b + " --out " + b + "/verdict.csv", &out) == 0);
+  CHECK(read_text(b + "/verdict.csv").rfind("foot,variant", 0) == 0);
+  // the same check as a function
+  CHECK_THROWS_WITH(hop::output_file_beside_batches("--out", b + "/report.html"), Catch::Contains("hopbench batch"));
+  CHECK(hop::output_file_beside_batches("--out", d.file("report.html")) == d.file("report.html"));
+}
