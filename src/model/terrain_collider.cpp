@@ -104,6 +104,10 @@ int collide_sphere_polyline(const Terrain& t, double cx, double cy, double r, in
                             int skip) {
   if (t.segments.empty() || max <= 0) return 0;
   int i0 = first_seg(t, cx - r), i1 = first_seg(t, cx + r);
+  // the centre inside the ground (below the profile under it): a deep penetration, the distances
+  // count negative. (Until Dec 2026 the side was taken from each segment's own line, which a centre
+  // beside a step's top edge and above its tread is below: a phantom contact 15 cm deep.)
+  const bool inside = cx >= t.x_min() && cx <= t.x_max() && cy < ground_height_at(t, cx);
   int n = 0;
   // best clamped (vertex or end) contact, used only when no segment interior touches
   double best_d = r, bx = 0, by = 0, bnx = 0, bny = 1;
@@ -121,7 +125,7 @@ int collide_sphere_polyline(const Terrain& t, double cx, double cy, double r, in
     double ex = cx - qx, ey = cy - qy, d = std::sqrt(ex * ex + ey * ey);
     double nx, ny;
     seg_normal(s, &nx, &ny);
-    if (ex * nx + ey * ny < 0) d = -d;  // centre below the line: deep penetration
+    if (inside || (ex * nx + ey * ny < 0 && !clamped)) d = -d;
     if (d >= r) continue;
     if (!clamped) {
       if (n < max) put(at(out, n++, skip), qx, qy, nx, ny, r - d, i);

@@ -189,6 +189,34 @@ TEST_CASE("sim: sphere and box colliders against a crest", "[sim][physics]") {
   CHECK(c[0].side1 == 1);
 }
 
+TEST_CASE("sim: a sphere beside a step's top edge and above its tread does not touch", "[sim][physics]") {
+  // flat to x = 0, a riser of 0.2 m over 1 mm, a tread to x = 1
+  Terrain t;
+  Segment a, riser, tread;
+  a.x0 = -1; a.x1 = 0;
+  riser.x0 = 0; riser.y0 = 0; riser.x1 = 0.001; riser.y1 = 0.2;
+  tread.x0 = 0.001; tread.y0 = 0.2; tread.x1 = 1; tread.y1 = 0.2;
+  t.segments = {a, riser, tread};
+  dContactGeom c[8];
+  // 5 cm ball, its centre 1 cm past the edge and 10 cm above the tread: 5 cm clear of everything.
+  // (The riser's own line passes above the centre; the collider once took that for a centre
+  // inside the ground and made a contact 15 cm deep.)
+  CHECK(collide_sphere_polyline(t, 0.01, 0.3, 0.05, 8, c, sizeof(dContactGeom)) == 0);
+  // resting 1 cm into the tread: one contact, normal up
+  int n = collide_sphere_polyline(t, 0.5, 0.24, 0.05, 8, c, sizeof(dContactGeom));
+  REQUIRE(n == 1);
+  CHECK(c[0].depth == Approx(0.01));
+  CHECK(c[0].normal[1] == Approx(1.0));
+  // the centre 1 cm inside the step: a deep contact, r + 1 cm
+  n = collide_sphere_polyline(t, 0.5, 0.19, 0.05, 8, c, sizeof(dContactGeom));
+  REQUIRE(n >= 1);
+  CHECK(c[0].depth == Approx(0.06));
+  // just in front of the riser, touching it: a contact with the riser's normal (pointing back, -x)
+  n = collide_sphere_polyline(t, -0.045, 0.1, 0.05, 8, c, sizeof(dContactGeom));
+  REQUIRE(n == 1);
+  CHECK(c[0].normal[0] < -0.99);
+}
+
 TEST_CASE("sim: a long box resting across a step edge is not pushed by its far corner", "[sim][physics]") {
   // flat top to x = 0, then a 34 degree drop: a foot-A block lying on the top, its front end over
   // the edge, 0.2 mm into the ground
