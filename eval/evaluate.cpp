@@ -341,7 +341,9 @@ std::vector<Stance> find_stances(const std::vector<ServoSample>& s, int touchdow
       run_len = 0;
       continue;
     }
-    if (run_len++ == 0) run_start = i;
+    // counted in record periods: a sample of a flight step stands for several
+    if (run_len == 0) run_start = i;
+    run_len += std::max(1, static_cast<int>(s[i].steps));
     if (run_len < (raw ? need_on : need_off)) continue;
     // the flag held long enough: the state changes at the start of this run
     if (raw) out.push_back({run_start, s.size()});

@@ -34,6 +34,8 @@ struct Stance {
 /// Debounced stances: the raw contact flag must hold for `touchdown_samples` samples in a row to
 /// make a touchdown, and be absent for `liftoff_samples` (default: the same) to make a liftoff; each
 /// dated at the first sample of that run. A shorter break in contact (a bounce) stays in the stance.
+/// Runs are counted in record periods (ServoSample::steps), so a flight step's sample counts for the
+/// periods it stands for.
 std::vector<Stance> find_stances(const std::vector<ServoSample>& s, int touchdown_samples, int liftoff_samples = -1);
 
 /// Seed of a run's surrogate shuffles: a hash of (terrain, foot, variant), the same in `run` and

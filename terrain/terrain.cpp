@@ -31,6 +31,18 @@ double ground_slope_at(const Terrain& t, double x) {
   return std::atan2(s.y1 - s.y0, s.x1 - s.x0);
 }
 
+double ground_max_height(const Terrain& t, double xa, double xb) {
+  double top = std::max(ground_height_at(t, xa), ground_height_at(t, xb));
+  // the vertices strictly inside (xa, xb): the x0 of every segment after the one under xa
+  const int last = static_cast<int>(t.segments.size()) - 1;
+  for (int i = segment_index_at(t, xa) + 1; i <= last; ++i) {
+    const Segment& s = t.segments[static_cast<std::size_t>(i)];
+    if (s.x0 >= xb) break;
+    top = std::max(top, s.y0);
+  }
+  return top;
+}
+
 ObstaclePose obstacle_pose_at(const Terrain& terrain, const Obstacle& o, double t) {
   double x = o.x;
   if (o.vx != 0.0 && o.travel > 0.0) {

@@ -66,6 +66,8 @@ int segment_index_at(const Terrain& t, double x);
 double ground_height_at(const Terrain& t, double x);
 /// Slope angle of the bare profile at x, radians (positive = uphill towards +x).
 double ground_slope_at(const Terrain& t, double x);
+/// Highest point of the bare profile over [xa, xb] (xa <= xb), m: the ends and the vertices between.
+double ground_max_height(const Terrain& t, double xa, double xb);
 /// Pose of obstacle o at time t (moving obstacles move along the ground).
 ObstaclePose obstacle_pose_at(const Terrain& terrain, const Obstacle& o, double t);
 

@@ -408,6 +408,14 @@ void check_relations(const Config& c, const std::string& where, ConfigErrors& er
     errors.add(where + ": eval.lyapunov_fit_end (" + std::to_string(c.eval.lyapunov_fit_end) +
                ") must be greater than eval.lyapunov_fit_start (" +
                std::to_string(c.eval.lyapunov_fit_start) + ")");
+  // a flight step longer than sim.dt is made of whole physics steps (one not longer is no flight step)
+  if (c.sim.flight_dt > c.sim.dt) {
+    const double n = c.sim.flight_dt / c.sim.dt;
+    if (std::fabs(n - std::round(n)) > 1e-6)
+      errors.add(where + ": sim.flight_dt (" + format_real(c.sim.flight_dt) +
+                 " s) must be a whole multiple of sim.dt (" + format_real(c.sim.dt) +
+                 " s), or at most sim.dt for no flight step");
+  }
   // inertias a real body of that mass and size can have
   auto g3 = [](double v) {
     char b[32];

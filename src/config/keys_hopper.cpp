@@ -118,6 +118,11 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
 
   // [sim]
   HOP_REAL("sim.dt", "s", 1e-5, 0.01, "physics step (dWorldStep)", sim.dt);
+  HOP_REAL("sim.flight_dt", "s", 0, 0.05,
+           "longer physics step in free flight, when no part can reach the ground or an obstacle within it; a whole multiple of sim.dt (at most sim.dt, e.g. 0: none)",
+           sim.flight_dt);
+  HOP_REAL("sim.flight_margin_m", "m", 0, 1, "clearance from the ground every part keeps through a flight step",
+           sim.flight_margin_m);
   HOP_REAL("sim.stick_speed", "m/s", 0, 10,
            "a sliding contact slower than this goes back to static friction once held at mu_k or reversed",
            sim.stick_speed);

@@ -28,7 +28,12 @@ Actuation idle_actuation(const ControlLoopParams& p, const ControlState& s) {
   return a;
 }
 
-ControlTick controller_tick(const ControlLoopParams& p, const ControlState& state, const SensorReadings& s) {
+long steps_to_next_tick(const ControlLoopParams& p, const ControlState& state) {
+  return p.control_every - state.step % p.control_every;
+}
+
+ControlTick controller_tick(const ControlLoopParams& p, const ControlState& state, const SensorReadings& s,
+                            long steps) {
   const ControllerParams& cp = p.controller;
   ControlTick t{state, {}};
   ControlState& next = t.state;
@@ -38,7 +43,7 @@ ControlTick controller_tick(const ControlLoopParams& p, const ControlState& stat
   bool loaded = s.foot_axial > cp.touchdown_load;
   // the adaptive estimate learns only while the leg pushes (a toe dragging at liftoff is no limit)
   bool pushing = loaded && s.leg_force > cp.touchdown_load;
-  if (cp.friction_adaptive) adaptive_update(cp, next.adaptive, pushing, s.foot_slip_speed, p.dt);
+  if (cp.friction_adaptive) adaptive_update(cp, next.adaptive, pushing, s.foot_slip_speed, p.dt * static_cast<double>(steps));
   t.out.k_used = anti_slip_k(cp, next.adaptive);
   t.out.tb = next.held.tb;
   if (cp.anti_slip && loaded) {
@@ -48,7 +53,7 @@ ControlTick controller_tick(const ControlLoopParams& p, const ControlState& stat
   }
   // the leg servo: thrust toward the commanded hop height while the stance law is in force
   if (next.held.law == ControlLaw::stance) t.out.thrust = hop_thrust(cp, p.machine, s);
-  ++next.step;
+  next.step += steps;
   return t;
 }
 

@@ -46,11 +46,17 @@ struct Actuation {
 ControlState control_start(const ControlLoopParams& p);
 Actuation idle_actuation(const ControlLoopParams& p, const ControlState& s);
 
-/// One servo step: (parameters, state, sensors) -> (next state, actuation).
+/// One servo step: (parameters, state, sensors) -> (next state, actuation). A physics step of
+/// `steps` servo periods (a flight step, sim/flight_step.cpp) counts as that many servo steps; it
+/// must not pass over a controller tick (steps_to_next_tick).
 struct ControlTick {
   ControlState state;
   Actuation out;
 };
-ControlTick controller_tick(const ControlLoopParams& p, const ControlState& state, const SensorReadings& s);
+ControlTick controller_tick(const ControlLoopParams& p, const ControlState& state, const SensorReadings& s,
+                            long steps = 1);
+/// Servo periods from this step to the next locomotion-controller tick: a physics step of up to this
+/// many periods passes over no tick.
+long steps_to_next_tick(const ControlLoopParams& p, const ControlState& state);
 
 }  // namespace hop

@@ -105,12 +105,11 @@ void build_foot_c(dWorldID w, const FootCParams& p, const SolverParams& sp, doub
   m->heel_slider = dJointCreateSlider(w, nullptr);
   dJointAttach(m->heel_slider, m->lower, m->heel_body);
   dJointSetSliderAxis(m->heel_slider, -std::sin(psi), std::cos(psi), 0);
-  double erp, cfm;
-  soft_contact(dt, p.heel_stiffness, p.heel_damping, &erp, &cfm);
   dJointSetSliderParam(m->heel_slider, dParamLoStop, 0.0);
   dJointSetSliderParam(m->heel_slider, dParamHiStop, 0.0);
-  dJointSetSliderParam(m->heel_slider, dParamStopERP, erp);
-  dJointSetSliderParam(m->heel_slider, dParamStopCFM, cfm);
+  m->heel_stiffness = p.heel_stiffness;
+  m->heel_damping = p.heel_damping;
+  tune_soft_joints(m, dt);
   m->foot_parent = m->heel_body;
   add_geom(m, dCreateSphere(nullptr, rh), m->heel_body, PartKind::heel, 0, 0);
   double cx, cy;
@@ -139,6 +138,16 @@ void build_foot(dWorldID w, const FeetParams& f, const SolverParams& sp, double 
   if (m->foot == 'A') build_foot_a(w, f.A, sp, ax, ay, psi, m);
   else if (m->foot == 'B') build_foot_b(w, f.B, sp, ax, ay, psi, m);
   else build_foot_c(w, f.C, sp, dt, ax, ay, psi, m);
+  m->tuned_dt = dt;
+}
+
+void tune_soft_joints(HopperModel* m, double h) {
+  m->tuned_dt = h;
+  if (!m->heel_slider) return;
+  double erp, cfm;
+  soft_contact(h, m->heel_stiffness, m->heel_damping, &erp, &cfm);
+  dJointSetSliderParam(m->heel_slider, dParamStopERP, erp);
+  dJointSetSliderParam(m->heel_slider, dParamStopCFM, cfm);
 }
 
 double foot_joint_angle(const HopperModel& m) { return dJointGetHingeAngle(m.ankle) + m.joint_offset; }
@@ -152,14 +161,13 @@ void apply_foot_springs(const HopperModel& m) {
 
 }
 
-double foot_ground_angle(const HopperModel& m, const FeetParams& f, double leg_angle) {
-  double d = foot_joint_angle(m);
+double foot_ground_angle(const HopperModel& m, const FeetParams& f, double leg_angle, double d) {
   if (m.foot == 'B') return probe_ground_angle(leg_angle, d, f.B.heel_radius, f.B.probe_radius, f.B.probe_length);
   return sole_ground_angle(leg_angle, d);
 }
 
-double foot_spring_energy(const HopperModel& m, const FeetParams& f) {
-  const double d = foot_joint_angle(m) - m.joint_rest;
+double foot_spring_energy(const HopperModel& m, const FeetParams& f, double joint_angle) {
+  const double d = joint_angle - m.joint_rest;
   double e = 0.5 * m.joint_spring * d * d;
   // C's rubbery heel: the slider's coinciding stops are its spring (heel_stiffness)
   if (m.heel_slider) {

@@ -17,10 +17,11 @@ double foot_joint_angle(const HopperModel& m);
 void apply_foot_springs(const HopperModel& m);
 /// The foot's own estimate of the ground slope (rad, uphill towards +x > 0), from its joint sensor
 /// and the leg angle — never from the terrain (the geometry: control/ground_angle.h).
-double foot_ground_angle(const HopperModel& m, const FeetParams& f, double leg_angle);
+/// joint_angle: foot_joint_angle(m), read once per step by the sensors.
+double foot_ground_angle(const HopperModel& m, const FeetParams& f, double leg_angle, double joint_angle);
 /// J, the energy in the foot's springs as its sensors give it: the foot joint's spring from the
 /// joint encoder, and C's rubbery heel from its slider's deflection.
-double foot_spring_energy(const HopperModel& m, const FeetParams& f);
+double foot_spring_energy(const HopperModel& m, const FeetParams& f, double joint_angle);
 /// Outline points of the foot for drawing (up to 4; returns the count).
 int foot_outline(const HopperModel& m, const FeetParams& f, double* xs, double* ys);
 

@@ -39,15 +39,16 @@ void build_hopper(dWorldID w, const HopperParams& h, const FeetParams& f, const 
   double ux = -std::sin(p.leg_angle), uy = std::cos(p.leg_angle);
   double sphi = std::sin(p.body_pitch), cphi = std::cos(p.body_pitch);
 
-  // body: the balance arm, constrained to the plane
+  // body: the balance arm. Every body is kept in the plane by remove_drift after each step, not by
+  // a Plane2D joint: every force and joint axis of the hopper lies in (or along the normal of) the
+  // plane, so the in-plane motion is the same, and the joint's three constraint rows cost 11 % of a
+  // step's instructions (docs/performance.md, "Trimming the step")
   m->body = dBodyCreate(w);
   set_mass(m->body, h.body_mass, h.body_inertia);
   m->hip_in_body_y = -h.hip_offset;
   place(m->body, p.hip_x - h.hip_offset * sphi, p.hip_y + h.hip_offset * cphi, p.body_pitch);
-  m->plane = dJointCreatePlane2D(w, nullptr);
-  dJointAttach(m->plane, m->body, nullptr);
 
-  // upper leg (hip hinge) and lower leg (slider), split by lower_leg_fraction
+  // upper leg (hip joint) and lower leg (slider), split by lower_leg_fraction
   double fl = h.lower_leg_fraction;
   double cu = 0.3 * h.leg_rest_length, cl = 0.2 * h.leg_rest_length;
   m->hip_in_upper_y = cu;
@@ -60,10 +61,12 @@ void build_hopper(dWorldID w, const HopperParams& h, const FeetParams& f, const 
   set_mass(m->lower, h.leg_mass * fl, h.leg_inertia * fl);
   place(m->lower, ax + cl * ux, ay + cl * uy, p.leg_angle);
 
-  m->hip = dJointCreateHinge(w, nullptr);
+  // the hip: a ball joint. The plane is kept by remove_drift, and of a hinge's five rows only two act
+  // in the plane (the anchor's x and y); a ball joint has those and the anchor's z: two rows
+  // fewer for the solver (9 % of a step's instructions), and the same motion
+  m->hip = dJointCreateBall(w, nullptr);
   dJointAttach(m->hip, m->body, m->upper);
-  dJointSetHingeAnchor(m->hip, p.hip_x, p.hip_y, 0);
-  dJointSetHingeAxis(m->hip, 0, 0, 1);
+  dJointSetBallAnchor(m->hip, p.hip_x, p.hip_y, 0);
 
   // slider position = extension beyond full length (<= 0): stops at full extension and compression
   m->slider = dJointCreateSlider(w, nullptr);
@@ -125,13 +128,14 @@ void remove_drift(const HopperModel& m) {
     const dReal* p = dBodyGetPosition(b);
     const dReal* v = dBodyGetLinearVel(b);
     const dReal* wv = dBodyGetAngularVel(b);
-    double a = body_angle(b);
     dBodySetPosition(b, p[0], p[1], 0);
     dBodySetLinearVel(b, v[0], v[1], 0);
     dBodySetAngularVel(b, 0, 0, wv[2]);
-    dMatrix3 R;
-    dRFromAxisAndAngle(R, 0, 0, 1, a);
-    dBodySetRotation(b, R);
+    // the rotation about z nearest the body's: its quaternion (w, x, y, z) without the x and y parts
+    // (ODE normalises it), which is cheaper than the angle's atan2 and a rotation matrix
+    const dReal* q = dBodyGetQuaternion(b);
+    const dQuaternion planar = {q[0], 0, 0, q[3]};
+    dBodySetQuaternion(b, planar);
   }
 }
 

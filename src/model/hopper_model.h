@@ -42,7 +42,7 @@ struct HopperModel {
   dBodyID foot_body = nullptr;  ///< A: block, B: probe, C: foot (toe and sole)
   dBodyID heel_body = nullptr;  ///< C: the rubbery heel on its sprung slider (nullptr for A, B)
   dBodyID foot_parent = nullptr;  ///< the body the foot joint hangs from (lower leg; C: the heel)
-  dJointID plane = nullptr, hip = nullptr, slider = nullptr, ankle = nullptr;
+  dJointID hip = nullptr, slider = nullptr, ankle = nullptr;
   dJointID heel_slider = nullptr;  ///< C: heel slider along the leg axis
   HopperGeom geoms[kMaxHopperGeoms];
   int n_geoms = 0;
@@ -52,6 +52,9 @@ struct HopperModel {
   // foot joint spring (A: ankle, B: probe, C: ankle)
   double joint_spring = 0, joint_damping = 0, joint_rest = 0;
   double joint_offset = 0;  ///< rad, foot joint deflection when the hinge angle reads 0
+  // C's heel slider: an implicit spring whose stop ERP and CFM depend on the step (soft_contact)
+  double heel_stiffness = 0, heel_damping = 0;  ///< N/m, N·s/m
+  double tuned_dt = 0;  ///< s, the step the soft joints are tuned to now (tune_soft_joints)
 };
 
 constexpr int kMaxHopperBodies = 5;
@@ -67,6 +70,10 @@ double unsprung_mass(const HopperModel& m);
 /// dt: the physics step the soft elements are tuned to.
 void build_hopper(dWorldID w, const HopperParams& h, const FeetParams& f, const SolverParams& sp, double dt,
                   char foot, const HopperPose& p, HopperModel* m);
+
+/// Sets the step-dependent parameters of the soft joints (C's heel slider: stop ERP and CFM from its
+/// stiffness and damping) for a physics step of h seconds, so that the spring is the same at every step.
+void tune_soft_joints(HopperModel* m, double h);
 
 /// Planar angle of a body about z, rad.
 double body_angle(dBodyID b);

@@ -74,7 +74,7 @@ bool SimRun::diverged() {
   // ending the run (the exception cannot unwind through ODE's stepper jobs)
   for (int i = 0; i < n; ++i) {
     const dReal* av = dBodyGetAngularVel(bodies[i]);
-    if (std::sqrt(av[0] * av[0] + av[1] * av[1] + av[2] * av[2]) * setup.sim.dt > setup.sim.max_turn_per_step) {
+    if (std::sqrt(av[0] * av[0] + av[1] * av[1] + av[2] * av[2]) * w.last_dt > setup.sim.max_turn_per_step) {
       char buf[120];
       std::snprintf(buf, sizeof buf, "runaway rotation: a body turns more than %.3g rad per step",
                     setup.sim.max_turn_per_step);

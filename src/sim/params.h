@@ -8,6 +8,10 @@ namespace hop {
 /// Physics stepping, the solver's constants and the fall rules ([sim]; the fall thresholds are keyed eval.*).
 struct SimParams {
   double dt = 0.001;               ///< s, physics step (dWorldStep)
+  /// s, the longer step of free flight: taken when no part of the hopper can reach the ground or an
+  /// obstacle within it (sim/flight_step.cpp); a whole multiple of dt; at most dt (0): every step is dt
+  double flight_dt = 0.005;
+  double flight_margin_m = 0.01;   ///< m, clearance every part keeps from the ground through a flight step
   double stick_speed = 0.01;       ///< m/s, a sliding part sticks again below this (docs/controller.md, contact friction)
   double slide_speed = 0.02;       ///< m/s, a part faster than this slides (also: static friction at its limit)
   double arm_touch_force = 300.0;  ///< N, an arm touch above this normal force is a body-contact fall

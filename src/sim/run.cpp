@@ -69,15 +69,46 @@ void SimRun::place_hopper(const Terrain& terrain) {
 
 bool SimRun::harness_step() {
   if (ended_) return false;
-  ControlTick tick = controller_tick(loop_, ctl_, s_);
-  ctl_ = tick.state;
-  act_ = tick.out;
-  apply_actuators(act_.tb, act_.thrust);
-  w.physics_step();
+  const long n = flight_steps();
+  if (n > 1) {
+    // a flight step, kept only if every part is still clear of everything after it
+    const BodyStates before = save_bodies();
+    const ControlState ctl_before = ctl_;
+    step_with(n);
+    if (w.clearance(0.0) <= setup.sim.flight_margin_m) {
+      restore_bodies(before);
+      ctl_ = ctl_before;
+      ++flight_rejects_;
+      step_with(1);
+    }
+  } else {
+    step_with(1);
+  }
   read_contacts();
   read_sensors();
   record_sample();
   return !check_end();
+}
+
+// the control loop and one physics step of n servo periods
+void SimRun::step_with(long n) {
+  ControlTick tick = controller_tick(loop_, ctl_, s_, n);
+  ctl_ = tick.state;
+  act_ = tick.out;
+  apply_actuators(act_.tb, act_.thrust);
+  step_periods_ = n;
+  if (n == 1) {
+    w.physics_step(setup.sim.dt);
+    return;
+  }
+  const double h = setup.sim.dt * static_cast<double>(n);
+  w.physics_step(h, false);
+  // ODE's semi-implicit Euler lets a body fall g h² in a step under gravity, where it falls g h²/2:
+  // over a flight that lowers the path by g h t/2 (6 mm at the apex of a 0.3 m hop at 5 ms, against
+  // 1.2 mm at 1 ms). Raising every body by g h²/2 after the flight step makes the centre of mass
+  // follow the exact ballistic path at any step (the internal motion is untouched: a shift of the
+  // whole keeps every joint).
+  translate_hopper(w.model, 0, 0.5 * setup.sim.gravity * h * h);
 }
 
 void SimRun::apply_actuators(double tb, double thrust) {
@@ -141,6 +172,7 @@ void SimRun::record_sample() {
   if (ctl_.held.law == ControlLaw::stance) flags |= kStanceLaw;
   if (dJointGetSliderPosition(m.slider) <= end_of_travel_x_) flags |= kLegEndOfTravel;
   smp.flags = flags;
+  smp.steps = static_cast<std::uint8_t>(step_periods_);
   result.record.samples.push_back(smp);
 
   // trace at its own period
@@ -149,7 +181,10 @@ void SimRun::record_sample() {
 
 void SimRun::record_trace(const ServoSample& smp) {
   const HopperModel& m = w.model;
-  next_trace_ += trace_period_;
+  // the next row at the next point of the period's grid not yet passed (a flight step longer than
+  // the period passes several: its row stands for them)
+  do next_trace_ += trace_period_;
+  while (next_trace_ <= w.t + 1e-9 && trace_period_ >= setup.sim.dt);
   TraceSample tr;
   tr.t = w.t;
   dBodyID bodies[4] = {m.body, m.upper, m.lower, m.foot_body};

@@ -50,8 +50,8 @@ double SimRun::foot_slip_speed() const {
   double vt = v[0] * r.ny - v[1] * r.nx;
   if (r.obstacle >= 0) {
     const Obstacle& o = w.terrain->obstacles[static_cast<std::size_t>(r.obstacle)];
-    ObstaclePose p0 = obstacle_pose_at(*w.terrain, o, w.t - w.sim.dt), p1 = obstacle_pose_at(*w.terrain, o, w.t);
-    double ovx = (p1.x - p0.x) / w.sim.dt, ovy = (p1.y_bottom - p0.y_bottom) / w.sim.dt;
+    ObstaclePose p0 = obstacle_pose_at(*w.terrain, o, w.t - w.last_dt), p1 = obstacle_pose_at(*w.terrain, o, w.t);
+    double ovx = (p1.x - p0.x) / w.last_dt, ovy = (p1.y_bottom - p0.y_bottom) / w.last_dt;
     vt -= ovx * r.ny - ovy * r.nx;
   }
   return vt;
@@ -77,8 +77,9 @@ void SimRun::read_sensors() {
   // spring, bumper, damping and hop actuator — and the stops' constraint force on the lower leg
   const dReal* fs = w.leg_feedback.f2;
   s_.leg_force = leg_axial_applied_ - (fs[0] * ux + fs[1] * uy);
-  s_.ground_angle = foot_ground_angle(m, setup.feet, s_.leg_angle);
-  s_.foot_spring_energy = foot_spring_energy(m, setup.feet);
+  const double joint = foot_joint_angle(m);
+  s_.ground_angle = foot_ground_angle(m, setup.feet, s_.leg_angle, joint);
+  s_.foot_spring_energy = foot_spring_energy(m, setup.feet, joint);
   s_.foot_slip_speed = foot_slip_speed();
 }
 

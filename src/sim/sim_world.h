@@ -40,6 +40,13 @@ class SimWorld {
 
   /// Collide, step (dWorldStep), remove drift, read contact forces, empty the contact group.
   void physics_step();
+  /// The same for a step of h seconds; may_touch false (a flight step, sim/flight_step.cpp, which has
+  /// made sure that no part can touch anything) skips collision.
+  void physics_step(double h, bool may_touch = true);
+  /// The smallest gap, m, between any hopper part and the ground or an obstacle that the part could
+  /// close within `horizon` seconds: its bounding box against the highest ground under the box's
+  /// reach, less the reach (sim/flight_step.cpp). With horizon 0, the gap now.
+  double clearance(double horizon) const;
 
   dWorldID world = nullptr;
   HopperModel model;
@@ -48,6 +55,7 @@ class SimWorld {
   SolverParams solver;
   double t = 0;
   long steps = 0;
+  double last_dt = 0;  ///< s, the length of the last step
 
   // contacts of the last step and their force on the robot (world frame)
   int n_contacts = 0;
@@ -60,7 +68,7 @@ class SimWorld {
   void collide();
   int collide_part(int gi, int target);
   void add_contact(int gi, int target, const dContactGeom& g, bool first);
-  void move_obstacles();
+  void move_obstacles(double h);
 
   dJointGroupID group_ = nullptr;
   dThreadingImplementationID threading_ = nullptr;
@@ -68,6 +76,7 @@ class SimWorld {
   std::vector<dGeomID> obstacle_geoms_;
   std::vector<dBodyID> obstacle_bodies_;  ///< kinematic bodies of moving obstacles (nullptr = static)
   dContactGeom cg_[kPerPair];
+  double step_dt_ = 0;  ///< s, the step in progress (contact ERP and CFM are tuned to it)
 };
 
 /// A hand-built world for physics tests: one free body with a sphere or a box geom on the terrain.
@@ -116,7 +125,21 @@ class SimRun {
   void read_contacts();
   void read_sensors();
   double foot_slip_speed() const;
+  // flight_step.cpp: the longer step of free flight
+  struct BodyStates {
+    int n = 0;
+    dBodyID body[kMaxHopperBodies] = {};
+    dReal pos[kMaxHopperBodies][3], rot[kMaxHopperBodies][12], vel[kMaxHopperBodies][3], avel[kMaxHopperBodies][3];
+    double t = 0, last_dt = 0;
+    long steps = 0;
+    dJointFeedback leg_feedback;
+  };
+  /// Servo periods the next physics step may take: sim.flight_dt / sim.dt in free flight, else 1.
+  long flight_steps() const;
+  BodyStates save_bodies() const;
+  void restore_bodies(const BodyStates& s);
   // run.cpp
+  void step_with(long n);
   void record_sample();
   void record_trace(const ServoSample& smp);
   // falls.cpp
@@ -136,6 +159,8 @@ class SimRun {
   FootContact contact_;
   double next_trace_ = 0, trace_period_ = 0;
   double last_unloaded_t_ = 0, arm_touch_since_ = -1;
+  long step_periods_ = 1;  ///< servo periods of the last physics step (> 1: a flight step)
+  long flight_rejects_ = 0;  ///< flight steps taken back (a part came within the margin)
   bool ended_ = false;
 };
 

@@ -2,13 +2,14 @@
 #include <algorithm>
 #include <cstring>
 
+#include "model/feet.h"
 #include "model/terrain_collider.h"
 #include "sim/sim_world.h"
 
 namespace hop {
 
 SimWorld::SimWorld(const Terrain& terr, const SimParams& s, const SolverParams& sp)
-    : terrain(&terr), sim(s), solver(sp) {
+    : terrain(&terr), sim(s), solver(sp), last_dt(s.dt), step_dt_(s.dt) {
   world = dWorldCreate();
   dWorldSetGravity(world, 0, -sim.gravity, 0);
   dWorldSetERP(world, sim.world_erp);
@@ -44,15 +45,15 @@ SimWorld::~SimWorld() {
   if (threading_) dThreadingFreeImplementation(threading_);
 }
 
-void SimWorld::move_obstacles() {
-  // kinematic obstacles: velocity that brings them to their pose at t + dt
+void SimWorld::move_obstacles(double h) {
+  // kinematic obstacles: velocity that brings them to their pose at t + h
   for (std::size_t i = 0; i < obstacle_bodies_.size(); ++i) {
     dBodyID b = obstacle_bodies_[i];
     if (!b) continue;
     const Obstacle& o = terrain->obstacles[i];
-    ObstaclePose p0 = obstacle_pose_at(*terrain, o, t), p1 = obstacle_pose_at(*terrain, o, t + sim.dt);
+    ObstaclePose p0 = obstacle_pose_at(*terrain, o, t), p1 = obstacle_pose_at(*terrain, o, t + h);
     dBodySetPosition(b, p0.x, p0.y_bottom + 0.5 * o.height, 0);
-    dBodySetLinearVel(b, (p1.x - p0.x) / sim.dt, (p1.y_bottom - p0.y_bottom) / sim.dt, 0);
+    dBodySetLinearVel(b, (p1.x - p0.x) / h, (p1.y_bottom - p0.y_bottom) / h, 0);
   }
 }
 
@@ -126,7 +127,16 @@ void SimWorld::collide() {
 int SimWorld::collide_part(int gi, int target) {
   const int stride = static_cast<int>(sizeof(dContactGeom));
   dGeomID part = model.geoms[gi].geom;
-  if (target < 0) return dCollide(part, terrain_geom_, kPerPair, cg_, stride);
+  if (target < 0) {
+    // broad phase: a part whose box lies wholly above the highest ground under it cannot touch it
+    // (exact for the collider's contacts, which need a corner or the sphere below a segment, or a
+    // vertex inside the box); saves the narrow phase for the arm and for parts in flight
+    dReal a[6];
+    dGeomGetAABB(part, a);
+    if (a[0] >= terrain->x_min() && a[1] <= terrain->x_max() && a[2] > ground_max_height(*terrain, a[0], a[1]))
+      return 0;
+    return dCollide(part, terrain_geom_, kPerPair, cg_, stride);
+  }
   dGeomID box = obstacle_geoms_[static_cast<std::size_t>(target)];
   dReal a[6], b[6];
   dGeomGetAABB(part, a);
@@ -151,7 +161,7 @@ void SimWorld::add_contact(int gi, int target, const dContactGeom& g, bool first
     update_friction_state(f, sim.stick_speed, sim.slide_speed);
   }
   dContact c;
-  make_contact(c, g, mat, hg.material, friction[gi], sim.dt, solver.bounce_min_speed);
+  make_contact(c, g, mat, hg.material, friction[gi], step_dt_, solver.bounce_min_speed);
   dJointID j = dJointCreateContact(world, group_, &c);
   dJointAttach(j, hg.body, other);
   dJointFeedback* fb = &feedback[n_contacts];
@@ -168,10 +178,15 @@ void SimWorld::add_contact(int gi, int target, const dContactGeom& g, bool first
   r.depth = g.depth;
 }
 
-void SimWorld::physics_step() {
-  move_obstacles();
-  collide();
-  dWorldStep(world, sim.dt);
+void SimWorld::physics_step() { physics_step(sim.dt); }
+
+void SimWorld::physics_step(double h, bool may_touch) {
+  step_dt_ = h;
+  if (model.tuned_dt != h && model.body) tune_soft_joints(&model, h);
+  move_obstacles(h);
+  // a flight step has made sure nothing can touch (and the last step had no contact)
+  if (may_touch) collide();
+  dWorldStep(world, h);
   if (model.body) remove_drift(model);
   // free test bodies stay in the plane too
   for (int gi = 0; gi < model.n_geoms; ++gi) {
@@ -184,7 +199,8 @@ void SimWorld::physics_step() {
   }
   // contact forces are in `feedback` until the next step; the joints themselves go now
   dJointGroupEmpty(group_);
-  t += sim.dt;
+  t += h;
+  last_dt = h;
   ++steps;
 }
 

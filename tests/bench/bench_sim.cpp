@@ -3,7 +3,6 @@
 #include <benchmark/benchmark.h>
 
 #include <memory>
-#include <utility>
 #include <vector>
 
 #include "batch/batch.h"
@@ -38,11 +37,15 @@ void BM_OdeStepOnly(benchmark::State& state) {
   hop::Terrain t = bench_terrain();
   const hop::SimSetup c = bench_setup(static_cast<char>('A' + state.range(0)));
   const std::size_t n = 20000;  // 20 s of commands
-  std::vector<std::pair<double, double>> cmds;
+  // each step's commands and length (a flight step, sim.flight_dt, is longer and needs no collision)
+  struct Step {
+    double tb, thrust, h;
+  };
+  std::vector<Step> cmds;
   cmds.reserve(n);
   {
     hop::SimRun rec(t, c, hop::RunOptions{});
-    while (cmds.size() < n && rec.harness_step()) cmds.emplace_back(rec.last_tb(), rec.last_thrust());
+    while (cmds.size() < n && rec.harness_step()) cmds.push_back({rec.last_tb(), rec.last_thrust(), rec.w.last_dt});
   }
   auto run = std::make_unique<hop::SimRun>(t, c, hop::RunOptions{});
   std::size_t i = 0;
@@ -54,9 +57,9 @@ void BM_OdeStepOnly(benchmark::State& state) {
       i = 0;
       state.ResumeTiming();
     }
-    run->apply_actuators(cmds[i].first, cmds[i].second);
+    run->apply_actuators(cmds[i].tb, cmds[i].thrust);
+    run->w.physics_step(cmds[i].h, cmds[i].h == c.sim.dt);
     ++i;
-    run->w.physics_step();
     contacts += run->w.n_contacts;
   }
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),

@@ -112,6 +112,12 @@ TEST_CASE("config: errors name file, line and key", "[config]") {
     CHECK_THAT(e, Catch::Contains("hopper.leg_inertia") && Catch::Contains("0.25"));
     e = load_error("[hopper]\nbody_inertia = 10.0\n");  // 10 kg, 1.6 m arm: at most 6.4
     CHECK_THAT(e, Catch::Contains("hopper.body_inertia") && Catch::Contains("6.4"));
+    // the flight step is whole physics steps
+    e = load_error("[sim]\ndt = 0.001\nflight_dt = 0.0025\n");
+    CHECK_THAT(e, Catch::Contains("sim.flight_dt") && Catch::Contains("whole multiple of sim.dt"));
+    CHECK(load_error("[sim]\ndt = 0.0005\nflight_dt = 0.005\n").empty());
+    // one not longer than the step is no flight step, and no error (a coarse sim.dt alone is fine)
+    CHECK(load_error("[sim]\ndt = 0.01\n").empty());
   }
   SECTION("a variant whose overrides contradict each other") {
     std::string e = load_error("[[variants]]\nname = \"low\"\ncontroller.adaptive_ceiling = 0.01\n");

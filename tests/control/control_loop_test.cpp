@@ -57,6 +57,30 @@ TEST_CASE("control loop: the locomotion controller runs at its period, commands 
   CHECK(t.state.step == 51);
 }
 
+TEST_CASE("control loop: a step of several servo periods counts as that many, up to the next tick", "[control]") {
+  ControllerParams c;
+  c.anti_slip = false;
+  c.friction_adaptive = true;
+  ControlLoopParams p = make_control_loop(c, {}, 0.001);
+  ControlState st = control_start(p);
+  SensorReadings s;  // in flight: unloaded
+  CHECK(steps_to_next_tick(p, st) == 50);
+  ControlTick t = controller_tick(p, st, s);  // the tick at step 0
+  CHECK(steps_to_next_tick(p, t.state) == 49);
+  t = controller_tick(p, t.state, s, 4);
+  CHECK(t.state.step == 5);
+  CHECK(steps_to_next_tick(p, t.state) == 45);
+  // the adaptive estimate's clocks advance by the step's whole length
+  CHECK(t.state.adaptive.calm_s == Approx(0.005));
+  // five steps of 1 and one of 5 leave the same state (in flight, with the same sensors)
+  ControlTick a = t, b = t;
+  for (int i = 0; i < 5; ++i) a = controller_tick(p, a.state, s);
+  b = controller_tick(p, b.state, s, 5);
+  CHECK(a.state.step == b.state.step);
+  CHECK(a.state.adaptive.k == b.state.adaptive.k);
+  CHECK(a.out.tb == b.out.tb);
+}
+
 TEST_CASE("control loop: the anti-slip layer clips Tb only while the foot is loaded", "[control]") {
   ControllerParams c;
   c.friction_estimate = 0.1;

@@ -159,6 +159,21 @@ TEST_CASE("evaluate: find_stances on a hand-made flag pattern", "[eval][evaluate
   CHECK(find_stances(blip, 1).size() == 1);
 }
 
+TEST_CASE("evaluate: find_stances counts a flight step's sample for the periods it stands for", "[eval][evaluate]") {
+  // on 0..4, off 5..7 (three samples, but the middle one a 5-period flight step: 7 periods), on 8..12
+  std::vector<ServoSample> s(13);
+  for (int i : {0, 1, 2, 3, 4, 8, 9, 10, 11, 12}) s[static_cast<std::size_t>(i)].flags = kFootContact;
+  s[6].steps = 5;
+  // a liftoff needs 6 periods off: 1 + 5 + 1 = 7 of them, though only 3 samples
+  auto st = find_stances(s, 2, 6);
+  REQUIRE(st.size() == 2);
+  CHECK(st[0].liftoff == 5);
+  CHECK(st[1].touchdown == 8);
+  // counted in samples (each one period) the same break would be a bounce inside one stance
+  s[6].steps = 1;
+  CHECK(find_stances(s, 2, 6).size() == 1);
+}
+
 TEST_CASE("evaluate: torque-limited stances and arm touches", "[eval][evaluate]") {
   Terrain t = synth::flat_terrain();
   RunRecord rec = synth::hopping_run({0.5, 0.5, 0.5}, t);

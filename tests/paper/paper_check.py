@@ -16,7 +16,9 @@ import sys
 EXPECTED = {
     # measured on the sized hopper (Dec 2026: the leg sized for its hops, the hop-height law, the
     # load-cell Fh, touchdown skids counted apart from stance slips; Dec 18: the slope-compensated hop
-    # and the sprung-mass energy); docs/reproduction.md says what was measured for every False. Issue 15
+    # and the sprung-mass energy; then the 5 ms flight step and the fixed sphere collider, which changed
+    # the soft-gain hill climb's two penalty/slip rows); docs/reproduction.md says what was measured for
+    # every False. Issue 15
     # reads these findings strictly on this model.
     "hill-climb": {
         "hill.no_anti_slip_falls_on_climb": True,
@@ -27,10 +29,10 @@ EXPECTED = {
     },
     "hill-climb-default-gains": {
         "hill.no_anti_slip_falls_on_climb": True,
-        "hill.no_anti_slip_slips_and_falls": True,
+        "hill.no_anti_slip_slips_and_falls": False,
         "hill.shorter_strides_on_slope": False,
         "hill.constraint_shortens_slope_strides": False,
-        "hill.penalty_3d_costs_slope": False,
+        "hill.penalty_3d_costs_slope": True,
     },
     "hill-climb-wet": {
         "hill.no_anti_slip_falls_on_climb": False,

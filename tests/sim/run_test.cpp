@@ -67,7 +67,11 @@ TEST_CASE("sim: each foot hops 60 s on flat clay without falling", "[sim]") {
     RunResult r = simulate_run(t, sim_setup(config(60), foot), RunOptions{});
     CHECK(r.record.end.outcome == Outcome::completed);
     CHECK(r.record.end.sim_time_s == Approx(60.0).margin(0.002));
-    CHECK(r.record.samples.size() == 60000);
+    // every 1 ms period of the 60 s is in the record: a sample a step, a flight step's for its periods
+    long periods = 0;
+    for (const ServoSample& s : r.record.samples) periods += s.steps;
+    CHECK(periods == 60000);
+    CHECK(r.record.samples.size() < 40000);
     CHECK(r.record.foot == foot);
     // about one hop a second, moving forward
     CHECK(liftoffs(r.record) >= 40);

@@ -259,3 +259,23 @@ TEST_CASE("terrain: validate_terrain_params rejects bad relations", "[terrain]")
   runup.runup = 20;
   CHECK_THROWS_AS(validate_terrain_params(runup), std::invalid_argument);
 }
+
+TEST_CASE("terrain: ground_max_height is the highest point of the profile over an interval", "[terrain]") {
+  // a roof: up from (0, 0) to (1, 1), down to (3, 0), flat to (5, 0)
+  hop::Terrain t;
+  const double xs[4] = {0, 1, 3, 5}, ys[4] = {0, 1, 0, 0};
+  for (int i = 0; i < 3; ++i) {
+    hop::Segment s;
+    s.x0 = xs[i];
+    s.y0 = ys[i];
+    s.x1 = xs[i + 1];
+    s.y1 = ys[i + 1];
+    t.segments.push_back(s);
+  }
+  CHECK(hop::ground_max_height(t, 0.0, 0.5) == Approx(0.5));  // rising: the right end
+  CHECK(hop::ground_max_height(t, 0.5, 2.0) == Approx(1.0));  // the crest vertex between
+  CHECK(hop::ground_max_height(t, 2.0, 2.5) == Approx(0.5));  // falling: the left end
+  CHECK(hop::ground_max_height(t, 3.5, 4.0) == Approx(0.0));  // flat
+  CHECK(hop::ground_max_height(t, 1.0, 1.0) == Approx(1.0));  // a point
+  CHECK(hop::ground_max_height(t, -2.0, 10.0) == Approx(1.0));  // beyond both ends
+}

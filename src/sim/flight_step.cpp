@@ -1,0 +1,96 @@
+// flight_step.cpp: the longer physics step of free flight (sim.flight_dt).
+//
+// In flight nothing in the hopper is stiff to the integrator: the leg rests on its stop, the foot
+// springs swing at 6–18 Hz (A's ankle at 115 rad/s is the fastest) and C's heel slider is implicit
+// (tune_soft_joints keeps its spring the same at any step). What needs the short step is contact. So
+// a run takes a step of sim.flight_dt (a whole number of sim.dt; near the ground, or before a tick, a
+// shorter whole number) when
+//   - no part of the hopper is touching anything, and no part can reach within sim.flight_margin_m
+//     of the ground or an obstacle within the step at its present speed (SimWorld::clearance),
+//   - the step passes over no controller tick (it is shortened to end at the tick), and does not pass
+//     the end of the run,
+// and it keeps the step only if afterwards every part is still that far from everything; otherwise it
+// puts the hopper back as it was (positions, orientations, velocities) and takes a step of sim.dt.
+// Contacts, stances, slips and every fall by contact are therefore met at the step sim.dt, exactly as
+// without the flight step. After a flight step the whole hopper is raised by g h²/2, the first-order
+// error of ODE's integrator under gravity (SimRun::step_with), so that its flight path does not
+// depend on the step. docs/performance.md ("The flight step") has the study behind the default.
+#include <algorithm>
+#include <cmath>
+
+#include "sim/sim_world.h"
+
+namespace hop {
+
+double SimWorld::clearance(double horizon) const {
+  double gap = 1e300;
+  for (int gi = 0; gi < model.n_geoms; ++gi) {
+    const HopperGeom& hg = model.geoms[gi];
+    dReal box[6];
+    dGeomGetAABB(hg.geom, box);
+    // how far any point of the part can move in `horizon`: the body's speed, its spin times the
+    // farthest corner of the box from the body's centre, and a fall under gravity
+    const dReal* p = dBodyGetPosition(hg.body);
+    const dReal* v = dBodyGetLinearVel(hg.body);
+    const dReal* w = dBodyGetAngularVel(hg.body);
+    const double rx = std::max(std::fabs(box[0] - p[0]), std::fabs(box[1] - p[0]));
+    const double ry = std::max(std::fabs(box[2] - p[1]), std::fabs(box[3] - p[1]));
+    const double speed = std::hypot(v[0], v[1]) + std::fabs(w[2]) * std::hypot(rx, ry);
+    const double reach = speed * horizon + 0.5 * sim.gravity * horizon * horizon;
+    const double ground = ground_max_height(*terrain, box[0] - reach, box[1] + reach);
+    gap = std::min(gap, box[2] - reach - ground);
+    for (std::size_t k = 0; k < obstacle_geoms_.size(); ++k) {
+      dReal ob[6];
+      dGeomGetAABB(obstacle_geoms_[k], ob);
+      // a moving obstacle closes the gap by its own travel too
+      const double move = std::fabs(terrain->obstacles[k].vx) * horizon;
+      const double sep = std::max({ob[0] - box[1], box[0] - ob[1], ob[2] - box[3], box[2] - ob[3]});
+      gap = std::min(gap, sep - reach - move);
+    }
+  }
+  return gap;
+}
+
+long SimRun::flight_steps() const {
+  const SimParams& sp = setup.sim;
+  if (!(sp.flight_dt > sp.dt)) return 1;
+  // up to the next controller tick and no further than the end of the run
+  long n = std::min(std::lround(sp.flight_dt / sp.dt), steps_to_next_tick(loop_, ctl_));
+  n = std::min(n, static_cast<long>(std::floor((setup.duration_s - w.t) / sp.dt + 1e-6)));
+  if (n <= 1 || w.n_contacts > 0) return 1;
+  // the longest step that keeps every part clear (near the ground a shorter one may still be)
+  for (; n > 1; n = n > 2 ? n / 2 : 1)
+    if (w.clearance(sp.dt * static_cast<double>(n)) > sp.flight_margin_m) return n;
+  return 1;
+}
+
+SimRun::BodyStates SimRun::save_bodies() const {
+  BodyStates s;
+  s.n = hopper_bodies(w.model, s.body);
+  for (int i = 0; i < s.n; ++i) {
+    std::copy_n(dBodyGetPosition(s.body[i]), 3, s.pos[i]);
+    std::copy_n(dBodyGetRotation(s.body[i]), 12, s.rot[i]);
+    std::copy_n(dBodyGetLinearVel(s.body[i]), 3, s.vel[i]);
+    std::copy_n(dBodyGetAngularVel(s.body[i]), 3, s.avel[i]);
+  }
+  s.t = w.t;
+  s.steps = w.steps;
+  s.last_dt = w.last_dt;
+  s.leg_feedback = w.leg_feedback;
+  return s;
+}
+
+void SimRun::restore_bodies(const BodyStates& s) {
+  for (int i = 0; i < s.n; ++i) {
+    dBodySetPosition(s.body[i], s.pos[i][0], s.pos[i][1], s.pos[i][2]);
+    dBodySetRotation(s.body[i], s.rot[i]);
+    dBodySetLinearVel(s.body[i], s.vel[i][0], s.vel[i][1], s.vel[i][2]);
+    dBodySetAngularVel(s.body[i], s.avel[i][0], s.avel[i][1], s.avel[i][2]);
+  }
+  w.t = s.t;
+  w.steps = s.steps;
+  w.last_dt = s.last_dt;
+  w.leg_feedback = s.leg_feedback;
+}
+
+}  // namespace hop

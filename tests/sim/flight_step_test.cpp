@@ -1,0 +1,201 @@
+// flight_step_test.cpp: the longer step of free flight (sim.flight_dt, sim/flight_step.cpp) — the
+// clearance it is taken by, that every contact is still met at sim.dt, that the hop is the same, and
+// that C's heel spring keeps its stiffness at any step.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "batch/batch.h"
+#include "eval/evaluate.h"
+#include "model/feet.h"
+#include "sim/sim_world.h"
+#include "sim/simulation.h"
+
+using namespace hop;
+
+namespace {
+
+Segment segment(double x0, double y0, double x1, double y1) {
+  Segment s;
+  s.x0 = x0;
+  s.y0 = y0;
+  s.x1 = x1;
+  s.y1 = y1;
+  return s;
+}
+
+Terrain flat(double length) {
+  Terrain t;
+  t.terrain_class = "flat";
+  t.segments.push_back(segment(-5, 0, length, 0));
+  return t;
+}
+
+// flat to 3 m, a 15° descent of 4 m, a 10 cm box on the flat after it, flat to 40 m
+Terrain varied() {
+  Terrain t;
+  t.terrain_class = "file";
+  const double dx = 4 * std::cos(15 * M_PI / 180), dy = -4 * std::sin(15 * M_PI / 180);
+  t.segments.push_back(segment(-5, 0, 3, 0));
+  t.segments.push_back(segment(3, 0, 3 + dx, dy));
+  t.segments.push_back(segment(3 + dx, dy, 40, dy));
+  Obstacle o;
+  o.x = 3 + dx + 2.0;
+  o.width = 0.3;
+  o.height = 0.1;
+  t.obstacles.push_back(o);
+  return t;
+}
+
+SimSetup setup(char foot, double duration, double flight_dt) {
+  Config c = default_config();
+  c.batch.duration_s = duration;
+  c.sim.flight_dt = flight_dt;
+  return sim_setup(c, foot);
+}
+
+// hop figures of a run: apex of the hip over each flight, touchdown times, mean speed
+struct Hops {
+  std::vector<double> apex, touchdowns;
+  double speed = 0;
+};
+
+Hops hops(const RunRecord& r) {
+  // stances as the evaluator finds them (debounced: 10 ms on, 50 ms off), in record periods
+  Hops h;
+  const std::vector<Stance> st = find_stances(r.samples, 10, 50);
+  for (std::size_t k = 0; k < st.size(); ++k) {
+    h.touchdowns.push_back(r.samples[st[k].touchdown].t);
+    if (k + 1 == st.size()) break;
+    double apex = 0;
+    for (std::size_t i = st[k].liftoff; i < st[k + 1].touchdown; ++i)
+      apex = std::max(apex, static_cast<double>(r.samples[i].hip_y));
+    h.apex.push_back(apex);
+  }
+  const ServoSample& a = r.samples[r.samples.size() / 4];
+  const ServoSample& b = r.samples.back();
+  h.speed = (b.hip_x - a.hip_x) / (b.t - a.t);
+  return h;
+}
+
+double mean(const std::vector<double>& v, std::size_t from) {
+  double s = 0;
+  for (std::size_t i = from; i < v.size(); ++i) s += v[i];
+  return s / static_cast<double>(v.size() - from);
+}
+
+}  // namespace
+
+TEST_CASE("sim: clearance is the gap a part could close within the horizon", "[sim][flight]") {
+  ode_init_process();
+  ode_init_thread();
+  Terrain t = flat(10);
+  Obstacle o;
+  o.x = 1.0;
+  o.width = 0.3;
+  o.height = 0.5;
+  t.obstacles.push_back(o);
+  SimParams sp;
+  SimWorld w(t, sp, SolverParams{});
+  // a 5 cm ball with its centre 0.3 m up at x = 0: 0.25 m above the ground, far from the box
+  TestBody b = add_test_sphere(w, 1.0, 0.05, 0.0, 0.3);
+  CHECK(w.clearance(0.0) == Approx(0.25).margin(1e-9));
+  // falling at 2 m/s: 10 ms closes 2 cm and the fall under gravity
+  dBodySetLinearVel(b.body, 0, -2, 0);
+  CHECK(w.clearance(0.01) == Approx(0.25 - 0.02 - 0.5 * sp.gravity * 1e-4).margin(1e-9));
+  // beside the box (its left face at 0.85 m), lower than its top: the side gap counts
+  dBodySetLinearVel(b.body, 0, 0, 0);
+  dBodySetPosition(b.body, 0.7, 0.3, 0);
+  CHECK(w.clearance(0.0) == Approx(0.85 - 0.75).margin(1e-9));
+  // a spinning part reaches further: 10 rad/s over the box's corner distance from the centre
+  dBodySetAngularVel(b.body, 0, 0, 10);
+  CHECK(w.clearance(0.01) < w.clearance(0.0) - 0.01 * 10 * 0.05);
+}
+
+TEST_CASE("sim: a flight step is taken only clear of everything, and every contact is met at sim.dt",
+          "[sim][flight]") {
+  ode_init_process();
+  ode_init_thread();
+  const Terrain t = varied();
+  for (char foot : {'A', 'B', 'C'}) {
+    INFO("foot " << foot);
+    const SimSetup su = setup(foot, 30, 0.005);
+    SimRun run(t, su, RunOptions{});
+    long flight = 0, base = 0, contacts_after_flight = 0, touching = 0;
+    double prev_dt = su.sim.dt, worst_flight_gap = 1e9;
+    while (run.harness_step()) {
+      const bool long_step = run.w.last_dt > su.sim.dt * 1.5;
+      if (long_step) {
+        ++flight;
+        CHECK(run.w.last_dt <= su.sim.flight_dt + 1e-12);
+        worst_flight_gap = std::min(worst_flight_gap, run.w.clearance(0.0));
+      } else {
+        ++base;
+      }
+      if (run.w.n_contacts > 0) {
+        ++touching;
+        if (long_step || prev_dt > su.sim.dt * 1.5) ++contacts_after_flight;
+      }
+      prev_dt = run.w.last_dt;
+    }
+    // flight steps were taken, every one ended clear by the margin, and no contact came in or
+    // straight after one
+    CHECK(flight > 500);
+    CHECK(touching > 1000);
+    CHECK(worst_flight_gap > su.sim.flight_margin_m);
+    CHECK(contacts_after_flight == 0);
+    // every sample in contact is a sample of one step of sim.dt
+    for (const ServoSample& s : run.result.record.samples)
+      if (s.flags & kFootContact) CHECK(s.steps == 1);
+  }
+}
+
+TEST_CASE("sim: the flight step leaves the hop on flat clay as it was, in far fewer steps", "[sim][flight]") {
+  ode_init_process();
+  ode_init_thread();
+  const Terrain t = flat(60);
+  for (char foot : {'A', 'B', 'C'}) {
+    INFO("foot " << foot);
+    RunResult fine = simulate_run(t, setup(foot, 20, 0.0), RunOptions{});
+    RunResult coarse = simulate_run(t, setup(foot, 20, 0.005), RunOptions{});
+    REQUIRE(fine.record.end.outcome == Outcome::completed);
+    REQUIRE(coarse.record.end.outcome == Outcome::completed);
+    const Hops a = hops(fine.record), b = hops(coarse.record);
+    REQUIRE(a.apex.size() > 20);
+    REQUIRE(b.apex.size() > 20);
+    // the same hop: apex within 3 mm, period within 1 %, speed within 2 %
+    CHECK(mean(b.apex, 3) == Approx(mean(a.apex, 3)).margin(0.003));
+    const double pa = (a.touchdowns.back() - a.touchdowns[3]) / static_cast<double>(a.touchdowns.size() - 4);
+    const double pb = (b.touchdowns.back() - b.touchdowns[3]) / static_cast<double>(b.touchdowns.size() - 4);
+    CHECK(pb == Approx(pa).epsilon(0.01));
+    CHECK(b.speed == Approx(a.speed).epsilon(0.02));
+    // in at most 60 % of the physics steps (samples)
+    CHECK(coarse.record.samples.size() < 0.6 * fine.record.samples.size());
+  }
+}
+
+TEST_CASE("sim: C's heel spring has the same stiffness and damping at every step", "[sim][flight]") {
+  ode_init_process();
+  ode_init_thread();
+  const Terrain t = flat(10);
+  const SimSetup su = setup('C', 1, 0.0);
+  SimRun run(t, su, RunOptions{});
+  HopperModel& m = run.w.model;
+  REQUIRE(m.heel_slider);
+  for (double h : {0.0005, 0.001, 0.005}) {
+    INFO("step " << h);
+    tune_soft_joints(&m, h);
+    // ODE's soft stop: a spring of erp / (h cfm) and a damper of (1 - erp) / cfm
+    const double erp = dJointGetSliderParam(m.heel_slider, dParamStopERP);
+    const double cfm = dJointGetSliderParam(m.heel_slider, dParamStopCFM);
+    CHECK(erp / (h * cfm) == Approx(su.feet.C.heel_stiffness).epsilon(1e-9));
+    CHECK((1 - erp) / cfm == Approx(su.feet.C.heel_damping).epsilon(1e-9));
+  }
+  // a step of another length retunes it before stepping
+  run.w.physics_step(0.005, false);
+  CHECK(m.tuned_dt == 0.005);
+  run.w.physics_step();
+  CHECK(m.tuned_dt == su.sim.dt);
+}
