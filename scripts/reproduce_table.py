@@ -795,14 +795,15 @@ NOTES = {
         "not reproduced: on the same terrains the ascent strides are not shorter with the constraint (the "
         "difference's interval is at or above 0), although it clips Tb in almost every ascent stance",
     "hill-climb:hill.penalty_3d_costs_slope":
-        "on the terrains with the steepest ascents the 3D variant (K × 0.707) falls more often than anti_slip, "
-        "but with so few discordant pairs not significantly (see the pairs)",
+        "on the terrains with the steepest ascents the 3D variant (K × 0.707) falls as rarely as anti_slip "
+        "(see the pairs: no discordant pair): on dry clay the climb needs little of the friction cone",
     # hill-climb-default-gains (the control)
     "hill-climb-default-gains:hill.no_anti_slip_falls_on_climb":
         "with the default (soft) stance servo the constraint changes few runs (few discordant pairs, not "
         "significant)",
     "hill-climb-default-gains:hill.no_anti_slip_slips_and_falls":
-        "as above: with the soft servo the constraint changes few runs",
+        "over the whole run no_anti_slip falls more often than anti_slip, but not significantly (see the "
+        "discordant pairs and p), and it does not slip more per metre travelled",
     "hill-climb-default-gains:hill.shorter_strides_on_slope":
         "not reproduced: the ascent strides are longer than those on the flat (the slope-compensated hop is "
         "higher on an ascent, see hill-climb)",
@@ -850,7 +851,7 @@ NOTES = {
     "feet-steep:feet.c_below_a":
         "reversed: C falls significantly more often than A (see the verdict)",
     "feet-steep:feet.b_better_than_a":
-        "B falls more often than A on the 20–28° hills, but not significantly (see the verdict)",
+        "reversed: B falls significantly more often than A on the 20–28° hills (see the pairs and the verdict)",
     "feet-steep:feet.a_slips_most":
         "not reproduced: C slips most per 100 hops",
     "feet-steep:feet.c_fixes_crest_error":

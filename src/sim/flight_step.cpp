@@ -13,7 +13,7 @@
 // puts the hopper back as it was (positions, orientations, velocities) and takes a step of sim.dt.
 // Contacts, stances, slips and every fall by contact are therefore met at the step sim.dt, exactly as
 // without the flight step. After a flight step the whole hopper is raised by g h²/2, the first-order
-// error of ODE's integrator under gravity (SimRun::step_with), so that its flight path does not
+// error of ODE's integrator under gravity (SimWorld::physics_step), so that its flight path does not
 // depend on the step. docs/performance.md ("The flight step") has the study behind the default.
 #include <algorithm>
 #include <cmath>

@@ -97,18 +97,8 @@ void SimRun::step_with(long n) {
   act_ = tick.out;
   apply_actuators(act_.tb, act_.thrust);
   step_periods_ = n;
-  if (n == 1) {
-    w.physics_step(setup.sim.dt);
-    return;
-  }
-  const double h = setup.sim.dt * static_cast<double>(n);
-  w.physics_step(h, false);
-  // ODE's semi-implicit Euler lets a body fall g h² in a step under gravity, where it falls g h²/2:
-  // over a flight that lowers the path by g h t/2 (6 mm at the apex of a 0.3 m hop at 5 ms, against
-  // 1.2 mm at 1 ms). Raising every body by g h²/2 after the flight step makes the centre of mass
-  // follow the exact ballistic path at any step (the internal motion is untouched: a shift of the
-  // whole keeps every joint).
-  translate_hopper(w.model, 0, 0.5 * setup.sim.gravity * h * h);
+  if (n == 1) w.physics_step(setup.sim.dt);
+  else w.physics_step(setup.sim.dt * static_cast<double>(n), true);
 }
 
 void SimRun::apply_actuators(double tb, double thrust) {

@@ -40,9 +40,9 @@ class SimWorld {
 
   /// Collide, step (dWorldStep), remove drift, read contact forces, empty the contact group.
   void physics_step();
-  /// The same for a step of h seconds; may_touch false (a flight step, sim/flight_step.cpp, which has
-  /// made sure that no part can touch anything) skips collision.
-  void physics_step(double h, bool may_touch = true);
+  /// The same for a step of h seconds. A flight step (sim/flight_step.cpp, which has made sure that no
+  /// part can touch anything) skips collision and corrects the integrator's fall under gravity.
+  void physics_step(double h, bool flight = false);
   /// The smallest gap, m, between any hopper part and the ground or an obstacle that the part could
   /// close within `horizon` seconds: its bounding box against the highest ground under the box's
   /// reach, less the reach (sim/flight_step.cpp). With horizon 0, the gap now.

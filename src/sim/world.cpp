@@ -180,14 +180,20 @@ void SimWorld::add_contact(int gi, int target, const dContactGeom& g, bool first
 
 void SimWorld::physics_step() { physics_step(sim.dt); }
 
-void SimWorld::physics_step(double h, bool may_touch) {
+void SimWorld::physics_step(double h, bool flight) {
   step_dt_ = h;
   if (model.tuned_dt != h && model.body) tune_soft_joints(&model, h);
   move_obstacles(h);
   // a flight step has made sure nothing can touch (and the last step had no contact)
-  if (may_touch) collide();
+  if (!flight) collide();
   dWorldStep(world, h);
   if (model.body) remove_drift(model);
+  // ODE's semi-implicit Euler lets a body fall g h² in a step under gravity, where it falls g h²/2:
+  // over a flight that lowers the path by g h t/2 (6 mm at the apex of a 0.3 m hop at 5 ms, against
+  // 1.2 mm at 1 ms). Raising every body by g h²/2 after a flight step makes the centre of mass follow
+  // the exact ballistic path at any step (the internal motion is untouched: a shift of the whole
+  // keeps every joint).
+  if (flight && model.body) translate_hopper(model, 0, 0.5 * sim.gravity * h * h);
   // free test bodies stay in the plane too
   for (int gi = 0; gi < model.n_geoms; ++gi) {
     dBodyID b = model.geoms[gi].body;

@@ -37,7 +37,7 @@ void BM_OdeStepOnly(benchmark::State& state) {
   hop::Terrain t = bench_terrain();
   const hop::SimSetup c = bench_setup(static_cast<char>('A' + state.range(0)));
   const std::size_t n = 20000;  // 20 s of commands
-  // each step's commands and length (a flight step, sim.flight_dt, is longer and needs no collision)
+  // each step's commands and length (a flight step, sim.flight_dt, is longer)
   struct Step {
     double tb, thrust, h;
   };
@@ -58,7 +58,7 @@ void BM_OdeStepOnly(benchmark::State& state) {
       state.ResumeTiming();
     }
     run->apply_actuators(cmds[i].tb, cmds[i].thrust);
-    run->w.physics_step(cmds[i].h, cmds[i].h == c.sim.dt);
+    run->w.physics_step(cmds[i].h, cmds[i].h != c.sim.dt);
     ++i;
     contacts += run->w.n_contacts;
   }

@@ -194,7 +194,7 @@ TEST_CASE("sim: C's heel spring has the same stiffness and damping at every step
     CHECK((1 - erp) / cfm == Approx(su.feet.C.heel_damping).epsilon(1e-9));
   }
   // a step of another length retunes it before stepping
-  run.w.physics_step(0.005, false);
+  run.w.physics_step(0.005, true);
   CHECK(m.tuned_dt == 0.005);
   run.w.physics_step();
   CHECK(m.tuned_dt == su.sim.dt);
