@@ -106,7 +106,7 @@ check_shard_logs() {
 }
 
 # --- the batches: small, 3 shards of 4 runs, on slippery ground ---------------------------------
-night_config() {  # night_config FILE DURATION FRICTION_ESTIMATE
+night_config() {  # night_config FILE DURATION FRICTION_ESTIMATE [SIM.FLIGHT_DT]
   cat >"$1" <<EOF
 [batch]
 seed = 4
@@ -132,14 +132,18 @@ mu_k_ratio_max = 0.5
 
 [controller]
 friction_estimate = $3
+
+[sim]
+flight_dt = ${4:-0.005}
 EOF
 }
 # the baseline: last night's, with the friction estimate below the ground's (no slips, no falls);
 # night 1 estimates 0.3 (the hopper slips and falls: a regression), night 2 is long enough that a
-# shard is still running when it is killed
+# shard is still running when it is killed: 100 s runs at 1 ms throughout (with the 5 ms flight
+# step a shard of four 60 s runs took 0.6 s, over before its first progress line)
 night_config "$work/base.toml" 12.0 0.08
 night_config "$work/night1.toml" 12.0 0.3
-night_config "$work/night2.toml" 60.0 0.08
+night_config "$work/night2.toml" 100.0 0.08 0
 quiet=(--progress never --threads 2)
 "$hopbench" run "$work/base.toml" "${quiet[@]}" --out "$work/base" 2>/dev/null
 "$hopbench" run "$work/night1.toml" "${quiet[@]}" --out "$work/ref1" 2>/dev/null
@@ -199,8 +203,13 @@ merge=$(merge_of "$out")
 [ -n "$array" ] && [ -n "$merge" ] || fail "nightly.sbatch did not say which jobs it submitted: $out"
 task=${array}_1
 total=$(($(wc -l <"$work/ref2/runs.csv") - 1))
-part_done() { [ "$(field "$task" JobState)" = RUNNING ] && [ "$(journal_runs "$night2/shard-1")" -ge 1 ]; }
-wait_until 60 "task $task to have journalled a run" part_done
+log="$work/hopbench-${task}.log"
+# running, a run journalled and a progress line written: then killed part-way
+part_done() {
+  [ "$(field "$task" JobState)" = RUNNING ] && [ "$(journal_runs "$night2/shard-1")" -ge 1 ] &&
+    grep -q "elapsed, [0-9]*/$((total / 3)) runs" "$log" 2>/dev/null
+}
+wait_until 60 "task $task to have journalled a run and written a progress line" part_done
 scancel "$task"
 kept=$(journal_runs "$night2/shard-1")
 [ "$kept" -lt $((total / 3)) ] || fail "shard 1 had finished all its runs before scancel: make night 2 longer"
@@ -213,7 +222,6 @@ wait_until 60 "the requeued task $task" finished "$task"
 [ "$(field "$task" JobState) $(field "$task" ExitCode) $(field "$task" Restarts)" = "COMPLETED 0:0 1" ] ||
   fail "the requeued task: $(field "$task" JobState) exit $(field "$task" ExitCode), $(field "$task" Restarts) restarts"
 # its log holds both attempts (--open-mode=append): killed, then resumed with the runs it had kept
-log="$work/hopbench-${task}.log"
 grep -q "^nightly.sbatch: task 1 of job $array (restart 0)" "$log" || fail "$log lacks the first attempt"
 grep -q "^nightly.sbatch: task 1 of job $array (restart 1)" "$log" || fail "$log lacks the requeued attempt"
 grep -q "^hopbench: stopped with [0-9]* of $((total / 3)) runs done" "$log" || fail "$log: hopbench did not stop cleanly on scancel"
