@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <filesystem>
 
 #include "config/config.h"
 #include "tests/test_util.h"
@@ -38,6 +39,17 @@ TEST_CASE("config: defaults round-trip through the resolved TOML", "[config]") {
 TEST_CASE("config: data/configs/default.toml holds the built-in defaults", "[config]") {
   Config file = load_config(std::string(HOPBENCH_SOURCE_DIR) + "/data/configs/default.toml");
   CHECK(to_toml(file) == to_toml(default_config()));
+}
+
+TEST_CASE("config: every scenario of data/scenarios loads", "[config]") {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(HOPBENCH_SOURCE_DIR) + "/data/scenarios")) {
+    if (e.path().extension() != ".toml") continue;
+    INFO(e.path().string());
+    CHECK_NOTHROW(load_config(e.path().string()));
+    ++n;
+  }
+  CHECK(n >= 8);
 }
 
 TEST_CASE("config: a changed value round-trips and changes the hash", "[config]") {
