@@ -53,11 +53,8 @@ ObstaclePose obstacle_pose_at(const Terrain& terrain, const Obstacle& o, double 
     x = o.x + (o.vx > 0 ? 1.0 : -1.0) * o.travel * w;
   }
   // rest on the highest ground under the box footprint
-  double half = 0.5 * o.width;
-  double y = std::max(ground_height_at(terrain, x - half), ground_height_at(terrain, x + half));
-  int i0 = segment_index_at(terrain, x - half), i1 = segment_index_at(terrain, x + half);
-  for (int i = i0 + 1; i >= 0 && i <= i1; ++i) y = std::max(y, terrain.segments[static_cast<std::size_t>(i)].y0);
-  return {x, y};
+  const double half = 0.5 * o.width;
+  return {x, ground_max_height(terrain, x - half, x + half)};
 }
 
 }  // namespace hop

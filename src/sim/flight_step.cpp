@@ -53,11 +53,11 @@ double SimWorld::clearance(double horizon) const {
 
 long SimRun::flight_steps() const {
   const SimParams& sp = setup.sim;
-  if (!(sp.flight_dt > sp.dt)) return 1;
+  if (!(sp.flight_dt > sp.dt) || w.n_contacts > 0) return 1;
   // up to the next controller tick and no further than the end of the run
   long n = std::min(std::lround(sp.flight_dt / sp.dt), steps_to_next_tick(loop_, ctl_));
   n = std::min(n, static_cast<long>(std::floor((setup.duration_s - w.t) / sp.dt + 1e-6)));
-  if (n <= 1 || w.n_contacts > 0) return 1;
+  if (n <= 1) return 1;
   // the longest step that keeps every part clear (near the ground a shorter one may still be)
   for (; n > 1; n = n > 2 ? n / 2 : 1)
     if (w.clearance(sp.dt * static_cast<double>(n)) > sp.flight_margin_m) return n;

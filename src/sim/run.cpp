@@ -78,7 +78,6 @@ bool SimRun::harness_step() {
     if (w.clearance(0.0) <= setup.sim.flight_margin_m) {
       restore_bodies(before);
       ctl_ = ctl_before;
-      ++flight_rejects_;
       step_with(1);
     }
   } else {

@@ -55,7 +55,7 @@ class SimWorld {
   SolverParams solver;
   double t = 0;
   long steps = 0;
-  double last_dt = 0;  ///< s, the length of the last step
+  double last_dt = 0;  ///< s, the length of the step in progress, then of the last one
 
   // contacts of the last step and their force on the robot (world frame)
   int n_contacts = 0;
@@ -76,7 +76,6 @@ class SimWorld {
   std::vector<dGeomID> obstacle_geoms_;
   std::vector<dBodyID> obstacle_bodies_;  ///< kinematic bodies of moving obstacles (nullptr = static)
   dContactGeom cg_[kPerPair];
-  double step_dt_ = 0;  ///< s, the step in progress (contact ERP and CFM are tuned to it)
 };
 
 /// A hand-built world for physics tests: one free body with a sphere or a box geom on the terrain.
@@ -160,7 +159,6 @@ class SimRun {
   double next_trace_ = 0, trace_period_ = 0;
   double last_unloaded_t_ = 0, arm_touch_since_ = -1;
   long step_periods_ = 1;  ///< servo periods of the last physics step (> 1: a flight step)
-  long flight_rejects_ = 0;  ///< flight steps taken back (a part came within the margin)
   bool ended_ = false;
 };
 

@@ -9,7 +9,7 @@
 namespace hop {
 
 SimWorld::SimWorld(const Terrain& terr, const SimParams& s, const SolverParams& sp)
-    : terrain(&terr), sim(s), solver(sp), last_dt(s.dt), step_dt_(s.dt) {
+    : terrain(&terr), sim(s), solver(sp), last_dt(s.dt) {
   world = dWorldCreate();
   dWorldSetGravity(world, 0, -sim.gravity, 0);
   dWorldSetERP(world, sim.world_erp);
@@ -161,7 +161,7 @@ void SimWorld::add_contact(int gi, int target, const dContactGeom& g, bool first
     update_friction_state(f, sim.stick_speed, sim.slide_speed);
   }
   dContact c;
-  make_contact(c, g, mat, hg.material, friction[gi], step_dt_, solver.bounce_min_speed);
+  make_contact(c, g, mat, hg.material, friction[gi], last_dt, solver.bounce_min_speed);
   dJointID j = dJointCreateContact(world, group_, &c);
   dJointAttach(j, hg.body, other);
   dJointFeedback* fb = &feedback[n_contacts];
@@ -181,7 +181,7 @@ void SimWorld::add_contact(int gi, int target, const dContactGeom& g, bool first
 void SimWorld::physics_step() { physics_step(sim.dt); }
 
 void SimWorld::physics_step(double h, bool flight) {
-  step_dt_ = h;
+  last_dt = h;  // contact ERP and CFM are tuned to it
   if (model.tuned_dt != h && model.body) tune_soft_joints(&model, h);
   move_obstacles(h);
   // a flight step has made sure nothing can touch (and the last step had no contact)
@@ -206,7 +206,6 @@ void SimWorld::physics_step(double h, bool flight) {
   // contact forces are in `feedback` until the next step; the joints themselves go now
   dJointGroupEmpty(group_);
   t += h;
-  last_dt = h;
   ++steps;
 }
 
