@@ -785,8 +785,8 @@ NOTES = {
         "the hop lands at the flat hop's speed on a slope (controller.hop_slope_gain, Dec 18) the climb needs "
         "little of clay's 42° friction cone; with hop_slope_gain 0 this held (no_anti_slip fell more)",
     "hill-climb:hill.no_anti_slip_slips_and_falls":
-        "no_anti_slip falls as often as anti_slip over the whole run (see the discordant pairs), and it does "
-        "not slip more per metre",
+        "over the whole run no_anti_slip falls more often than anti_slip, but not significantly (see the "
+        "discordant pairs and p), and its extra slip distance per metre has an interval that includes 0",
     "hill-climb:hill.shorter_strides_on_slope":
         "not reproduced: the ascent strides are as long as those on the flat. The hop-height law raises the "
         "hop on an ascent so that it lands at the flat hop's speed, and the higher hop flies further "
@@ -795,8 +795,8 @@ NOTES = {
         "not reproduced: on the same terrains the ascent strides are not shorter with the constraint (the "
         "difference's interval is at or above 0), although it clips Tb in almost every ascent stance",
     "hill-climb:hill.penalty_3d_costs_slope":
-        "on the terrains with the steepest ascents the 3D variant (K × 0.707) falls as rarely as anti_slip "
-        "(see the pairs: no discordant pair): on dry clay the climb needs little of the friction cone",
+        "on the terrains with the steepest ascents the 3D variant (K × 0.707) does not fall more often than "
+        "anti_slip (see the pairs): on dry clay the climb needs little of the friction cone",
     # hill-climb-default-gains (the control)
     "hill-climb-default-gains:hill.no_anti_slip_falls_on_climb":
         "with the default (soft) stance servo the constraint changes few runs (few discordant pairs, not "
@@ -851,7 +851,7 @@ NOTES = {
     "feet-steep:feet.c_below_a":
         "reversed: C falls significantly more often than A (see the verdict)",
     "feet-steep:feet.b_better_than_a":
-        "reversed: B falls significantly more often than A on the 20–28° hills (see the pairs and the verdict)",
+        "B falls more often than A on the 20–28° hills, but not significantly (see the pairs and the verdict)",
     "feet-steep:feet.a_slips_most":
         "not reproduced: C slips most per 100 hops",
     "feet-steep:feet.c_fixes_crest_error":

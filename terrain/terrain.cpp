@@ -15,13 +15,21 @@ int segment_index_at(const Terrain& t, double x) {
   return static_cast<int>(it - t.segments.begin());
 }
 
-double ground_height_at(const Terrain& t, double x) {
-  int i = segment_index_at(t, x);
-  if (i < 0) return 0.0;
-  const Segment& s = t.segments[static_cast<std::size_t>(i)];
+namespace {
+
+// height of segment s's line at x, clamped to its ends
+double height_on(const Segment& s, double x) {
   double u = (x - s.x0) / (s.x1 - s.x0);
   u = std::clamp(u, 0.0, 1.0);
   return s.y0 + u * (s.y1 - s.y0);
+}
+
+}  // namespace
+
+double ground_height_at(const Terrain& t, double x) {
+  int i = segment_index_at(t, x);
+  if (i < 0) return 0.0;
+  return height_on(t.segments[static_cast<std::size_t>(i)], x);
 }
 
 double ground_slope_at(const Terrain& t, double x) {
@@ -32,15 +40,17 @@ double ground_slope_at(const Terrain& t, double x) {
 }
 
 double ground_max_height(const Terrain& t, double xa, double xb) {
-  double top = std::max(ground_height_at(t, xa), ground_height_at(t, xb));
-  // the vertices strictly inside (xa, xb): the x0 of every segment after the one under xa
+  // one search for xa, then a walk to the segment under xb over the vertices strictly inside
+  // (xa, xb): the broad phase and the flight step call this for every part at every step
+  int i = segment_index_at(t, xa);
+  if (i < 0) return 0.0;
+  double top = height_on(t.segments[static_cast<std::size_t>(i)], xa);
   const int last = static_cast<int>(t.segments.size()) - 1;
-  for (int i = segment_index_at(t, xa) + 1; i <= last; ++i) {
-    const Segment& s = t.segments[static_cast<std::size_t>(i)];
-    if (s.x0 >= xb) break;
-    top = std::max(top, s.y0);
+  while (i < last && t.segments[static_cast<std::size_t>(i)].x1 <= xb) {
+    const Segment& s = t.segments[static_cast<std::size_t>(++i)];
+    if (s.x0 < xb) top = std::max(top, s.y0);
   }
-  return top;
+  return std::max(top, height_on(t.segments[static_cast<std::size_t>(i)], xb));
 }
 
 ObstaclePose obstacle_pose_at(const Terrain& terrain, const Obstacle& o, double t) {

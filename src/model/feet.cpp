@@ -21,18 +21,28 @@ dBodyID make_body(dWorldID w, double x, double y, double angle, double mass, dou
   return b;
 }
 
-// hinge about -z so that the angle reads (body2 angle - body1 angle), limited to [lo, hi]
-dJointID make_hinge(dWorldID w, const SolverParams& sp, dBodyID b1, dBodyID b2, double x, double y, double lo,
-                    double hi) {
-  dJointID j = dJointCreateHinge(w, nullptr);
-  dJointAttach(j, b1, b2);
-  dJointSetHingeAnchor(j, x, y, 0);
-  dJointSetHingeAxis(j, 0, 0, -1);
-  dJointSetHingeParam(j, dParamLoStop, lo);
-  dJointSetHingeParam(j, dParamHiStop, hi);
-  dJointSetHingeParam(j, dParamStopERP, sp.joint_stop_erp);
-  dJointSetHingeParam(j, dParamStopCFM, sp.foot_stop_cfm);
-  return j;
+// The foot joint between b1 and b2 at (x, y), its deflection (b2's angle - b1's angle, 0 as built)
+// limited to [lo, hi]. A hinge would have five rows of which two act in the plane; this is a ball
+// joint (the anchor's x, y and z) plus a one-axis angular motor that only holds the stops: it adds
+// a row only while the deflection is at a stop, reading the deflection that set_foot_stop_angle
+// gives it before each step (the plane is kept by remove_drift)
+void make_foot_joint(dWorldID w, const SolverParams& sp, dBodyID b1, dBodyID b2, double x, double y, double lo,
+                     double hi, HopperModel* m) {
+  m->ankle = dJointCreateBall(w, nullptr);
+  dJointAttach(m->ankle, b1, b2);
+  dJointSetBallAnchor(m->ankle, x, y, 0);
+  m->ankle_zero = body_angle(b2) - body_angle(b1);
+  m->ankle_stops = dJointCreateAMotor(w, nullptr);
+  dJointAttach(m->ankle_stops, b1, b2);
+  dJointSetAMotorMode(m->ankle_stops, dAMotorUser);
+  dJointSetAMotorNumAxes(m->ankle_stops, 1);
+  // ODE's motor angle grows as b1 turns about the axis relative to b2: about -z it is b2 - b1
+  dJointSetAMotorAxis(m->ankle_stops, 0, 1, 0, 0, -1);
+  dJointSetAMotorParam(m->ankle_stops, dParamFMax, 0);
+  dJointSetAMotorParam(m->ankle_stops, dParamLoStop, lo);
+  dJointSetAMotorParam(m->ankle_stops, dParamHiStop, hi);
+  dJointSetAMotorParam(m->ankle_stops, dParamStopERP, sp.joint_stop_erp);
+  dJointSetAMotorParam(m->ankle_stops, dParamStopCFM, sp.foot_stop_cfm);
 }
 
 HopperGeom& add_geom(HopperModel* m, dGeomID g, dBodyID b, PartKind kind, double ox, double oy) {
@@ -58,7 +68,7 @@ void build_foot_a(dWorldID w, const FootAParams& p, const SolverParams& sp, doub
   double cx, cy;
   rot(ax, ay, psi, -p.toe_ahead, -0.5 * p.height, &cx, &cy);
   m->foot_body = make_body(w, cx, cy, psi, p.mass, p.mass * (p.length * p.length + p.height * p.height) / 12);
-  m->ankle = make_hinge(w, sp, m->lower, m->foot_body, ax, ay, -p.ankle_limit, p.ankle_limit);
+  make_foot_joint(w, sp, m->lower, m->foot_body, ax, ay, -p.ankle_limit, p.ankle_limit, m);
   m->joint_spring = p.ankle_spring;
   m->joint_damping = p.ankle_damping;
   m->joint_rest = 0;
@@ -76,7 +86,7 @@ void build_foot_b(dWorldID w, const FootBParams& p, const SolverParams& sp, doub
   double a = psi + p.probe_rest, l = p.probe_length;
   m->foot_body = make_body(w, hx + 0.5 * l * std::cos(a), hy + 0.5 * l * std::sin(a), a, p.probe_mass,
                            p.probe_mass * l * l / 12);
-  m->ankle = make_hinge(w, sp, m->lower, m->foot_body, hx, hy, -p.probe_limit, p.probe_limit);
+  make_foot_joint(w, sp, m->lower, m->foot_body, hx, hy, -p.probe_limit, p.probe_limit, m);
   m->joint_spring = p.probe_spring;
   m->joint_damping = p.probe_damping;
   m->joint_rest = p.probe_rest;
@@ -102,11 +112,13 @@ void build_foot_c(dWorldID w, const FootCParams& p, const SolverParams& sp, doub
   // damper (stop ERP and CFM from stiffness and damping, as soft contacts are): stable for a light
   // heel at any stiffness, where an explicit spring force would not be
   m->heel_body = make_body(w, hx, hy, psi, p.heel_mass, 0.4 * p.heel_mass * rh * rh);
-  m->heel_slider = dJointCreateSlider(w, nullptr);
+  // (a piston: a slider free to turn about its axis, which nothing in the plane excites; one row fewer)
+  m->heel_slider = dJointCreatePiston(w, nullptr);
   dJointAttach(m->heel_slider, m->lower, m->heel_body);
-  dJointSetSliderAxis(m->heel_slider, -std::sin(psi), std::cos(psi), 0);
-  dJointSetSliderParam(m->heel_slider, dParamLoStop, 0.0);
-  dJointSetSliderParam(m->heel_slider, dParamHiStop, 0.0);
+  dJointSetPistonAnchor(m->heel_slider, hx, hy, 0);
+  dJointSetPistonAxis(m->heel_slider, -std::sin(psi), std::cos(psi), 0);
+  dJointSetPistonParam(m->heel_slider, dParamLoStop, 0.0);
+  dJointSetPistonParam(m->heel_slider, dParamHiStop, 0.0);
   m->heel_stiffness = p.heel_stiffness;
   m->heel_damping = p.heel_damping;
   tune_soft_joints(m, dt);
@@ -115,7 +127,7 @@ void build_foot_c(dWorldID w, const FootCParams& p, const SolverParams& sp, doub
   double cx, cy;
   rot(hx, hy, a, 0.5 * len, 0, &cx, &cy);
   m->foot_body = make_body(w, cx, cy, a, p.mass, p.mass * len * len / 12);
-  m->ankle = make_hinge(w, sp, m->heel_body, m->foot_body, hx, hy, -p.rope_limit - d0, p.heel_limit - d0);
+  make_foot_joint(w, sp, m->heel_body, m->foot_body, hx, hy, -p.rope_limit - d0, p.heel_limit - d0, m);
   m->joint_spring = p.toe_spring;
   m->joint_damping = p.toe_damping;
   m->joint_rest = -p.toe_preload;
@@ -146,11 +158,22 @@ void tune_soft_joints(HopperModel* m, double h) {
   if (!m->heel_slider) return;
   double erp, cfm;
   soft_contact(h, m->heel_stiffness, m->heel_damping, &erp, &cfm);
-  dJointSetSliderParam(m->heel_slider, dParamStopERP, erp);
-  dJointSetSliderParam(m->heel_slider, dParamStopCFM, cfm);
+  dJointSetPistonParam(m->heel_slider, dParamStopERP, erp);
+  dJointSetPistonParam(m->heel_slider, dParamStopCFM, cfm);
 }
 
-double foot_joint_angle(const HopperModel& m) { return dJointGetHingeAngle(m.ankle) + m.joint_offset; }
+double foot_joint_angle(const HopperModel& m) { return foot_joint_deflection(m) + m.joint_offset; }
+
+double foot_joint_deflection(const HopperModel& m) {
+  // the turn from the parent to the foot about z, from the quaternions (w, x, y, z) of the two planar
+  // bodies: the z and w parts of conj(q_parent) q_foot, one atan2 (read three times a step)
+  const dReal* p = dBodyGetQuaternion(m.foot_parent);
+  const dReal* f = dBodyGetQuaternion(m.foot_body);
+  const double turn = 2 * std::atan2(p[0] * f[3] - p[3] * f[0], p[0] * f[0] + p[3] * f[3]);
+  return std::remainder(turn - m.ankle_zero, 2 * M_PI);
+}
+
+void set_foot_stop_angle(const HopperModel& m) { dJointSetAMotorAngle(m.ankle_stops, 0, foot_joint_deflection(m)); }
 
 void apply_foot_springs(const HopperModel& m) {
   double d = foot_joint_angle(m);
@@ -171,7 +194,7 @@ double foot_spring_energy(const HopperModel& m, const FeetParams& f, double join
   double e = 0.5 * m.joint_spring * d * d;
   // C's rubbery heel: the slider's coinciding stops are its spring (heel_stiffness)
   if (m.heel_slider) {
-    const double x = dJointGetSliderPosition(m.heel_slider);
+    const double x = dJointGetPistonPosition(m.heel_slider);
     e += 0.5 * f.C.heel_stiffness * x * x;
   }
   return e;

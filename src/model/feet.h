@@ -13,6 +13,10 @@ void build_foot(dWorldID w, const FeetParams& f, const SolverParams& sp, double 
                 double psi, HopperModel* m);
 /// Deflection of the foot joint (A, C: foot angle minus leg angle; B: probe angle from the leg normal), rad.
 double foot_joint_angle(const HopperModel& m);
+/// The foot joint's turn from its built pose (what a hinge there would read), rad in (-pi, pi].
+double foot_joint_deflection(const HopperModel& m);
+/// Gives the foot joint's stop motor the deflection it holds the stops on (call before every step).
+void set_foot_stop_angle(const HopperModel& m);
 /// Applies the foot joint's spring and damper torques (call every physics step).
 void apply_foot_springs(const HopperModel& m);
 /// The foot's own estimate of the ground slope (rad, uphill towards +x > 0), from its joint sensor

@@ -68,15 +68,20 @@ void build_hopper(dWorldID w, const HopperParams& h, const FeetParams& f, const 
   dJointAttach(m->hip, m->body, m->upper);
   dJointSetBallAnchor(m->hip, p.hip_x, p.hip_y, 0);
 
-  // slider position = extension beyond full length (<= 0): stops at full extension and compression
-  m->slider = dJointCreateSlider(w, nullptr);
+  // the leg: a piston (a slider that may also turn about its own axis). Its position = extension
+  // beyond full length (<= 0), with stops at full extension and compression. Of a slider's five rows
+  // only two act in the plane (across the axis, and the turn about z); the piston drops the row
+  // that stops the turn about the leg's own axis, which no force of the planar hopper excites
+  // (remove_drift keeps the plane): one row fewer for the solver
+  m->slider = dJointCreatePiston(w, nullptr);
   dJointAttach(m->slider, m->upper, m->lower);
-  dJointSetSliderAxis(m->slider, ux, uy, 0);
-  dJointSetSliderParam(m->slider, dParamLoStop, -h.leg_travel);
-  dJointSetSliderParam(m->slider, dParamHiStop, 0.0);
-  dJointSetSliderParam(m->slider, dParamStopERP, sp.joint_stop_erp);
-  dJointSetSliderParam(m->slider, dParamStopCFM, sp.leg_stop_cfm);
-  dJointSetSliderParam(m->slider, dParamBounce, 0.0);
+  dJointSetPistonAnchor(m->slider, ax, ay, 0);
+  dJointSetPistonAxis(m->slider, ux, uy, 0);
+  dJointSetPistonParam(m->slider, dParamLoStop, -h.leg_travel);
+  dJointSetPistonParam(m->slider, dParamHiStop, 0.0);
+  dJointSetPistonParam(m->slider, dParamStopERP, sp.joint_stop_erp);
+  dJointSetPistonParam(m->slider, dParamStopCFM, sp.leg_stop_cfm);
+  dJointSetPistonParam(m->slider, dParamBounce, 0.0);
 
   // arm collision box on the body
   HopperGeom& arm = m->geoms[m->n_geoms++];

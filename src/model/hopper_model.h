@@ -42,8 +42,11 @@ struct HopperModel {
   dBodyID foot_body = nullptr;  ///< A: block, B: probe, C: foot (toe and sole)
   dBodyID heel_body = nullptr;  ///< C: the rubbery heel on its sprung slider (nullptr for A, B)
   dBodyID foot_parent = nullptr;  ///< the body the foot joint hangs from (lower leg; C: the heel)
-  dJointID hip = nullptr, slider = nullptr, ankle = nullptr;
-  dJointID heel_slider = nullptr;  ///< C: heel slider along the leg axis
+  dJointID hip = nullptr;          ///< ball joint
+  dJointID slider = nullptr;       ///< the leg: a piston (a slider free to turn about its axis)
+  dJointID ankle = nullptr;        ///< the foot joint: a ball joint (A: ankle, B: probe, C: toe hinge)
+  dJointID ankle_stops = nullptr;  ///< the foot joint's stops: a one-axis angular motor (feet.cpp)
+  dJointID heel_slider = nullptr;  ///< C: heel slider along the leg axis (a piston)
   HopperGeom geoms[kMaxHopperGeoms];
   int n_geoms = 0;
   double hip_in_body_y = -0.4;  ///< hip in the body frame (0, this)
@@ -51,7 +54,8 @@ struct HopperModel {
   double ankle_in_lower_y = -0.2;  ///< ankle in the lower-leg frame (0, this)
   // foot joint spring (A: ankle, B: probe, C: ankle)
   double joint_spring = 0, joint_damping = 0, joint_rest = 0;
-  double joint_offset = 0;  ///< rad, foot joint deflection when the hinge angle reads 0
+  double joint_offset = 0;  ///< rad, foot joint angle when the joint is as built
+  double ankle_zero = 0;    ///< rad, foot body angle minus its parent's as built
   // C's heel slider: an implicit spring whose stop ERP and CFM depend on the step (soft_contact)
   double heel_stiffness = 0, heel_damping = 0;  ///< N/m, N·s/m
   double tuned_dt = 0;  ///< s, the step the soft joints are tuned to now (tune_soft_joints)

@@ -106,9 +106,9 @@ void SimRun::apply_actuators(double tb, double thrust) {
   dBodyAddTorque(m.upper, 0, 0, tb);
   dBodyAddTorque(m.body, 0, 0, -tb);
   // leg spring and bumper (model physics) plus the hop actuator
-  double x = dJointGetSliderPosition(m.slider), v = dJointGetSliderPositionRate(m.slider);
+  double x = dJointGetPistonPosition(m.slider), v = dJointGetPistonPositionRate(m.slider);
   leg_axial_applied_ = leg_passive_force(hp, x, v) - hp.leg_damping * v + thrust;
-  dJointAddSliderForce(m.slider, leg_axial_applied_);
+  dJointAddPistonForce(m.slider, leg_axial_applied_);
   apply_foot_springs(m);
 }
 
@@ -159,7 +159,7 @@ void SimRun::record_sample() {
   if (act_.clipped) flags |= kTbClipped;
   if (contact_.arm_fn > 0) flags |= kArmTouch;
   if (ctl_.held.law == ControlLaw::stance) flags |= kStanceLaw;
-  if (dJointGetSliderPosition(m.slider) <= end_of_travel_x_) flags |= kLegEndOfTravel;
+  if (leg_x_ <= end_of_travel_x_) flags |= kLegEndOfTravel;
   smp.flags = flags;
   smp.steps = static_cast<std::uint8_t>(step_periods_);
   result.record.samples.push_back(smp);

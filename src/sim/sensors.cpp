@@ -60,8 +60,9 @@ double SimRun::foot_slip_speed() const {
 void SimRun::read_sensors() {
   const HopperModel& m = w.model;
   const HopperParams& hp = setup.hopper;
-  s_.leg_length = hp.leg_rest_length + dJointGetSliderPosition(m.slider);
-  s_.leg_length_rate = dJointGetSliderPositionRate(m.slider);
+  leg_x_ = dJointGetPistonPosition(m.slider);
+  s_.leg_length = hp.leg_rest_length + leg_x_;
+  s_.leg_length_rate = dJointGetPistonPositionRate(m.slider);
   s_.leg_angle = body_angle(m.upper);
   s_.leg_angle_rate = dBodyGetAngularVel(m.upper)[2];
   s_.body_pitch = body_angle(m.body);

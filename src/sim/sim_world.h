@@ -150,6 +150,7 @@ class SimRun {
 
   double leg_axial_applied_ = 0;  ///< N, spring + bumper + damping + thrust applied in the last step
   double end_of_travel_x_ = 0;    ///< slider position at which the leg is at the end of its travel
+  double leg_x_ = 0;              ///< m, the leg slider's position at the last read_sensors
   double energy_limit_ = 0;       ///< J, above the local ground: beyond it the run is a sim_error
   ControlLoopParams loop_;
   ControlState ctl_;

@@ -186,6 +186,7 @@ void SimWorld::physics_step(double h, bool flight) {
   move_obstacles(h);
   // a flight step has made sure nothing can touch (and the last step had no contact)
   if (!flight) collide();
+  if (model.body) set_foot_stop_angle(model);
   dWorldStep(world, h);
   if (model.body) remove_drift(model);
   // ODE's semi-implicit Euler lets a body fall g h² in a step under gravity, where it falls g h²/2:

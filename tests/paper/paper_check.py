@@ -17,22 +17,23 @@ EXPECTED = {
     # measured on the sized hopper (Dec 2026: the leg sized for its hops, the hop-height law, the
     # load-cell Fh, touchdown skids counted apart from stance slips; Dec 18: the slope-compensated hop
     # and the sprung-mass energy; then the 5 ms flight step and the fixed sphere collider, which changed
-    # the soft-gain hill climb's two penalty/slip rows); docs/reproduction.md says what was measured for
-    # every False. Issue 15
+    # the soft-gain hill climb's two penalty/slip rows; then fewer constraint rows (ball and piston
+    # joints) and 144 hill terrains instead of 48, at which the hill rows had flipped under changes of
+    # rounding alone); docs/reproduction.md says what was measured for every False. Issue 15
     # reads these findings strictly on this model.
     "hill-climb": {
         "hill.no_anti_slip_falls_on_climb": True,
-        "hill.no_anti_slip_slips_and_falls": True,
+        "hill.no_anti_slip_slips_and_falls": False,
         "hill.shorter_strides_on_slope": True,
         "hill.constraint_shortens_slope_strides": False,
         "hill.penalty_3d_costs_slope": False,
     },
     "hill-climb-default-gains": {
         "hill.no_anti_slip_falls_on_climb": True,
-        "hill.no_anti_slip_slips_and_falls": False,
+        "hill.no_anti_slip_slips_and_falls": True,
         "hill.shorter_strides_on_slope": False,
         "hill.constraint_shortens_slope_strides": False,
-        "hill.penalty_3d_costs_slope": True,
+        "hill.penalty_3d_costs_slope": False,
     },
     "hill-climb-wet": {
         "hill.no_anti_slip_falls_on_climb": False,

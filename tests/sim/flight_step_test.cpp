@@ -188,8 +188,8 @@ TEST_CASE("sim: C's heel spring has the same stiffness and damping at every step
     INFO("step " << h);
     tune_soft_joints(&m, h);
     // ODE's soft stop: a spring of erp / (h cfm) and a damper of (1 - erp) / cfm
-    const double erp = dJointGetSliderParam(m.heel_slider, dParamStopERP);
-    const double cfm = dJointGetSliderParam(m.heel_slider, dParamStopCFM);
+    const double erp = dJointGetPistonParam(m.heel_slider, dParamStopERP);
+    const double cfm = dJointGetPistonParam(m.heel_slider, dParamStopCFM);
     CHECK(erp / (h * cfm) == Approx(su.feet.C.heel_stiffness).epsilon(1e-9));
     CHECK((1 - erp) / cfm == Approx(su.feet.C.heel_damping).epsilon(1e-9));
   }

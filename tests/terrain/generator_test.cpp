@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
 #include <stdexcept>
 
 #include "terrain/generator.h"
@@ -278,4 +279,35 @@ TEST_CASE("terrain: ground_max_height is the highest point of the profile over a
   CHECK(hop::ground_max_height(t, 3.5, 4.0) == Approx(0.0));  // flat
   CHECK(hop::ground_max_height(t, 1.0, 1.0) == Approx(1.0));  // a point
   CHECK(hop::ground_max_height(t, -2.0, 10.0) == Approx(1.0));  // beyond both ends
+}
+
+TEST_CASE("terrain: ground_max_height agrees with every vertex inside the interval on generated terrains",
+          "[terrain]") {
+  // the definition, read directly: the profile's height at both ends, and every segment end strictly
+  // between them (a step's vertical segment has both its ends there)
+  auto brute = [](const hop::Terrain& t, double xa, double xb) {
+    double top = std::max(hop::ground_height_at(t, xa), hop::ground_height_at(t, xb));
+    for (const hop::Segment& s : t.segments) {
+      if (s.x0 > xa && s.x0 < xb) top = std::max(top, s.y0);
+      if (s.x1 > xa && s.x1 < xb) top = std::max(top, s.y1);
+    }
+    return top;
+  };
+  TerrainParams p;
+  p.length = 30;
+  std::mt19937_64 rng(7);
+  int checked = 0;
+  for (int i = 0; i < 24; ++i) {
+    Terrain t = generate_terrain(p, 4242, i);
+    std::uniform_real_distribution<double> x(t.x_min() - 1, t.x_max() + 1), w(0, 0.6);
+    for (int k = 0; k < 400; ++k) {
+      double xa = x(rng), xb = xa + (k % 10 == 0 ? 0.0 : w(rng));
+      // on a vertex, at a step's x
+      if (k % 7 == 0 && !t.segments.empty()) xa = t.segments[static_cast<std::size_t>(k) % t.segments.size()].x0;
+      xb = std::max(xb, xa);
+      REQUIRE(hop::ground_max_height(t, xa, xb) == brute(t, xa, xb));
+      ++checked;
+    }
+  }
+  CHECK(checked == 24 * 400);
 }
