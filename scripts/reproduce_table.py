@@ -518,14 +518,19 @@ def slippery(run, foot):
             _k008_chaotic(s8, rows8), _k010_falls_after_strides(run, foot, s10)]
 
 
+# stance slips per 100 hops read as "near zero" (slip avoided); the touchdown skids are counted apart
+STANCE_SLIPS_NEAR_ZERO = 1.0
+
+
 def _k008_no_fall(foot, s8):
-    """k008 does not fall: the upper end of its fall rate's interval (summary.csv) below 0.25."""
+    """k008 does not fall (the upper end of its fall rate's interval below 0.25) and its stance slips
+    are near zero (summary.csv)."""
     return Claim(
         "slippery.k008_no_fall",
         "With K = 0.08 slip was avoided ... but the hopper didn't fall down.",
         "foot %s, k008: falls %s; stance slips per 100 hops %s (touchdown skids apart: %s)" % (
             foot, fmt_falls(s8), s8["slips_per_100_hops"], s8.get("skids_per_100_hops", "?")),
-        number(s8["fall_ci_high"]) < 0.25)
+        number(s8["fall_ci_high"]) < 0.25 and number(s8["slips_per_100_hops"]) < STANCE_SLIPS_NEAR_ZERO)
 
 
 def _k008_torque_limited(s8):
@@ -534,7 +539,8 @@ def _k008_torque_limited(s8):
     return Claim(
         "slippery.k008_torque_limited",
         "The balance servo was torque-limited on almost every hop; the arm even touched the ground twice.",
-        "k008: torque-limited share %.4f of %s hops; arm touches per 100 hops %s" % (
+        "k008: torque-limited share %.4f of %s hops; arm touches per 100 hops %s (why the arm does not "
+        "touch: docs/controller.md, 'Finding 2 on the sized hopper')" % (
             tl, s8["hops"], s8["arm_touches_per_100_hops"]),
         tl >= 0.9)
 
@@ -559,29 +565,71 @@ def _k008_irregular_strides(s8, rows):
         n > 0 and n_aper == n and float(s8["median_stride_cv"] or 0) > 0.1)
 
 
+# measured by the chaos test's scan (docs/evaluation.md, "Why linear surrogates as well")
+CHAOS_FALSE_ALARMS = ("3.6 % of 280 AR(1) series (phi -0.8 to 0.9, N = 100) flagged; white noise "
+                      "not flagged (docs/evaluation.md)")
+
+
 def _k008_chaotic(s8, rows):
     """Most k008 runs flagged chaotic (summary.csv's chaotic_share)."""
     return Claim(
         "slippery.k008_chaotic",
         "The stride length appears to have become chaotic (read as: most runs flagged chaotic by the "
         "Lyapunov exponent against shuffled and linear surrogates).",
-        "k008: chaotic flag %s; Lyapunov exponent %s per stride; sample entropy %s" % (
+        "k008: chaotic flag %s; Lyapunov exponent %s per stride; sample entropy %s. The flag's false-alarm "
+        "rate: %s" % (
             _chaotic_flags(rows), fmt_mean(mean_ci(column_values(rows, "stride_lyapunov"))),
-            fmt_mean(mean_ci(column_values(rows, "stride_sampen")))),
+            fmt_mean(mean_ci(column_values(rows, "stride_sampen"))), CHAOS_FALSE_ALARMS),
         number(s8["chaotic_share"]) >= 0.5)
 
 
 def _k010_falls_after_strides(run, foot, s10):
-    """k010 falls (summary.csv), after a median of 3 or more hops (runs.csv, the runs that fell)."""
+    """k010's stances slip (stance slips not near zero), and it falls (summary.csv), after a median of 3
+    or more hops (runs.csv, the runs that fell)."""
     nb = [int(r["hops"]) for _, r in sorted(runs_of(run, foot, "k010").items()) if fell(r)]
     return Claim(
         "slippery.k010_falls_after_strides",
         "If the friction estimate is set to 0.10, the hopper does slip and fall. It takes a few strides.",
-        "foot %s, k010: falls %s; hops before the fall %s; slips per 100 hops %s" % (
+        "foot %s, k010: falls %s; hops before the fall %s; stance slips per 100 hops %s (touchdown skids "
+        "apart: %s)" % (
             foot, fmt_falls(s10),
             ("median %d, range %d–%d" % (upper_median(nb), min(nb), max(nb))) if nb else "none",
-            s10["slips_per_100_hops"]),
-        number(s10["fall_ci_low"]) > 0.5 and bool(nb) and upper_median(nb) >= 3)
+            s10["slips_per_100_hops"], s10.get("skids_per_100_hops", "?")),
+        number(s10["slips_per_100_hops"]) >= STANCE_SLIPS_NEAR_ZERO and number(s10["fall_ci_low"]) > 0.5
+        and bool(nb) and upper_median(nb) >= 3)
+
+
+# finding 2, the K sweep: slippery-k-sweep -----------------------------------------------------
+
+def slippery_sweep(run, foot):
+    """The K at which the hopper on the slippery surface begins to fall (variants kNNN: K = 0.NNN)."""
+    ks = sorted({r["variant"] for r in run.runs if r["foot"] == foot}, key=_sweep_k)
+    cells, rows = [], {}
+    for v in ks:
+        row = summary_row(run, foot, v)
+        rows[v] = row
+        nb = [int(r["hops"]) for r in runs_of(run, foot, v).values() if fell(r)]
+        use = sorted(float(r["max_friction_use"]) for r in runs_of(run, foot, v).values())
+        cells.append("K %.3g: falls %s, hops before the fall %s, stance slips %s and touchdown skids %s per "
+                     "100 hops, median peak |Ft|/Fn %.3f" % (
+                         _sweep_k(v), fmt_falls(row), ("median %d" % upper_median(nb)) if nb else "none",
+                         row["slips_per_100_hops"], row.get("skids_per_100_hops", "?"),
+                         upper_median(use) if use else float("nan")))
+    at, above = [v for v in ks if _sweep_k(v) <= 0.10], [v for v in ks if _sweep_k(v) >= 0.11]
+    holds = (bool(at) and bool(above) and all(number(rows[v]["fall_ci_high"]) < 0.5 for v in at)
+             and all(number(rows[v]["fall_ci_low"]) > 0.5 for v in above))
+    return [Claim(
+        "slippery.falls_above_sliding_friction",
+        "If the friction estimate is set to 0.10, the hopper does slip and fall. It takes a few strides "
+        "(read as a boundary: the surface slides at 0.10; with K at or below 0.10 the hopper stays up, "
+        "with K from 0.11 up most runs fall).",
+        "; ".join(cells), holds)]
+
+
+def _sweep_k(variant):
+    """K of a sweep variant named kNNN (k010 = 0.10, k0105 = 0.105)."""
+    digits = variant[1:]
+    return int(digits) / 10 ** (len(digits) - 1)
 
 
 # finding 3: feet ------------------------------------------------------------------------------
@@ -717,6 +765,7 @@ SCENARIOS = [
     ("1a. Hill climb, default gains (control)", "hill-climb-default-gains", lambda r: hill_climb(r)),
     ("1b. Hill climb, wet clay", "hill-climb-wet", lambda r: hill_climb(r, "A")),
     ("2. Slippery", "slippery", lambda r: slippery(r, SLIPPERY_FOOT)),
+    ("2a. Slippery, K from 0.10 to 0.20", "slippery-k-sweep", lambda r: slippery_sweep(r, SLIPPERY_FOOT)),
     ("3. Feet", "feet", lambda r: feet(r)),
     ("3a. Feet, 20–28° hills", "feet-steep", lambda r: feet(r)),
 ]
@@ -829,8 +878,11 @@ NOTES = {
         "not reproduced: every k008 run is aperiodic, but against shuffled and AR(2) surrogates only a "
         "minority of the series is flagged chaotic",
     "slippery:slippery.k010_falls_after_strides":
-        "not reproduced: with K = 0.10 foot A does not fall either on the sized hopper (no stance slips: "
-        "every slip is a touchdown skid, and the constraint limits the torque in almost every stance)",
+        "not reproduced at K = 0.10 itself: no stance slips and no fall. Every touchdown skids, and while "
+        "the foot slides the ground gives only its sliding friction, 0.10; the K sweep (row 2a) finds the "
+        "falls just above it, by tilt after a few strides, with almost no stance slips",
+    "slippery-k-sweep:slippery.falls_above_sliding_friction":
+        "the boundary is not where this reading puts it (see each K's falls)",
     # feet
     "feet:feet.order_c_b_a":
         "not reproduced: A and B do not fall on the 14–23° hills, C falls most (docs/controller.md, 'Known "

@@ -49,6 +49,9 @@ EXPECTED = {
         "slippery.k008_chaotic": False,
         "slippery.k010_falls_after_strides": False,
     },
+    "slippery-k-sweep": {
+        "slippery.falls_above_sliding_friction": True,
+    },
     "feet": {
         "feet.order_c_b_a": False,
         "feet.c_below_a": False,

@@ -275,9 +275,9 @@ def test_hill_penalty_3d_does_not_hold_when_the_3d_variant_never_falls(tmp_path)
 
 # slippery -------------------------------------------------------------------------------------
 
-def slippery_dir(path, k008_falls=0, k010_hops="6", chaotic_share="0.8000"):
+def slippery_dir(path, k008_falls=0, k010_hops="6", chaotic_share="0.8000", k008_slips="0.100", k010_slips="5.000"):
     """Foot A on 20 flat terrains: k008 falls in k008_falls runs, 16 of its runs are flagged chaotic;
-    k010 falls in every run after k010_hops hops."""
+    k010 falls in every run after k010_hops hops. Stance slips per 100 hops: k008_slips, k010_slips."""
     runs = []
     for t in range(20):
         runs.append(run_row(t, "A", "k008", "fell" if t < k008_falls else "completed", stride_cv="0.30000",
@@ -286,8 +286,8 @@ def slippery_dir(path, k008_falls=0, k010_hops="6", chaotic_share="0.8000"):
         runs.append(run_row(t, "A", "k010", "fell", hops=k010_hops, fall_x_m="5.0"))
     lo, hi = R.wilson(k008_falls, 20)
     summary = [summary_row("A", "k008", 20, k008_falls, lo, hi, torque_limited_share="0.9800",
-                           median_stride_cv="0.30000", chaotic_share=chaotic_share),
-               summary_row("A", "k010", 20, 20, 0.8389, 1.0)]
+                           median_stride_cv="0.30000", chaotic_share=chaotic_share, slips_per_100_hops=k008_slips),
+               summary_row("A", "k010", 20, 20, 0.8389, 1.0, slips_per_100_hops=k010_slips)]
     comparisons = [comparison_row("A/k008", "A/k010", 0, 20, "0.000002", "0.000002", "a_better", pairs=20)]
     flat = {t: _profile((0, 0), (30, 0)) for t in range(20)}
     return write_run_dir(path, runs, [], summary, comparisons, terrains=flat)
@@ -310,6 +310,39 @@ def test_slippery_k008_no_fall_flips_when_k008_falls(tmp_path):
 def test_slippery_chaotic_reads_the_share_from_summary_csv(tmp_path):
     c = claims_by_key(R.slippery(slippery_dir(str(tmp_path), chaotic_share="0.4000"), "A"))["slippery.k008_chaotic"]
     assert not c.holds
+
+
+def test_slippery_slip_avoided_is_read_from_stance_slips(tmp_path):
+    # k008 with stance slips is not "slip was avoided"; k010 falling without stance slips is not "slip and fall"
+    c8 = claims_by_key(R.slippery(slippery_dir(str(tmp_path / "a"), k008_slips="2.000"), "A"))["slippery.k008_no_fall"]
+    assert not c8.holds
+    c10 = claims_by_key(R.slippery(slippery_dir(str(tmp_path / "b"), k010_slips="0.000"), "A"))[
+        "slippery.k010_falls_after_strides"]
+    assert not c10.holds
+
+
+def sweep_dir(path, falls_by_k):
+    """Foot A on 20 flat terrains, one variant per K (name kNNN), each falling in falls_by_k[name] runs."""
+    runs, summary = [], []
+    for v, falls in falls_by_k.items():
+        for t in range(20):
+            runs.append(run_row(t, "A", v, "fell" if t < falls else "completed", hops="6", max_friction_use="0.1500"))
+        lo, hi = R.wilson(falls, 20)
+        summary.append(summary_row("A", v, 20, falls, lo, hi, slips_per_100_hops="0.200"))
+    flat = {t: _profile((0, 0), (30, 0)) for t in range(20)}
+    return write_run_dir(path, runs, [], summary, [], terrains=flat)
+
+
+def test_slippery_sweep_holds_on_a_boundary_just_above_the_sliding_friction(tmp_path):
+    c = R.slippery_sweep(sweep_dir(str(tmp_path), {"k010": 0, "k0105": 5, "k011": 18, "k015": 20}), "A")[0]
+    assert c.holds
+    assert "K 0.105: falls 5/20" in c.measured and "hops before the fall median 6" in c.measured
+    assert "median peak |Ft|/Fn 0.150" in c.measured
+
+
+def test_slippery_sweep_fails_when_k010_falls_or_a_larger_k_stays_up(tmp_path):
+    assert not R.slippery_sweep(sweep_dir(str(tmp_path / "a"), {"k010": 15, "k011": 20}), "A")[0].holds
+    assert not R.slippery_sweep(sweep_dir(str(tmp_path / "b"), {"k010": 0, "k011": 20, "k020": 2}), "A")[0].holds
 
 
 def test_slippery_k010_does_not_hold_when_it_falls_at_once(tmp_path):
