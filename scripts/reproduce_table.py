@@ -75,6 +75,7 @@ def load(path):
     r.strides = _read(os.path.join(path, "strides.csv"))
     r.summary = _read(os.path.join(path, "summary.csv"))
     r.comparisons = _read(os.path.join(path, "comparisons.csv"))
+    r.events = _read(os.path.join(path, "events.csv")) if os.path.exists(os.path.join(path, "events.csv")) else []
     for t in _read(os.path.join(path, "terrains.csv")):
         i = int(t["terrain"])
         segs = _read(os.path.join(path, "terrains", "T%04d.csv" % i))
@@ -470,20 +471,62 @@ def _shorter_strides_on_slope(h):
         not math.isnan(m[2]) and m[2] < 0.0)
 
 
+def ascents(segs):
+    """The ascents of a profile: (x start, x end) of each maximal run of segments steeper than SLOPE_DEG."""
+    out = []
+    for x0, y0, x1, y1 in segs:
+        if segment_slope_deg((x0, y0, x1, y1)) > SLOPE_DEG:
+            if out and abs(out[-1][1] - x0) < 1e-9:
+                out[-1] = (out[-1][0], x1)
+            else:
+                out.append((x0, x1))
+    return out
+
+
+def paired_ascent_strides(h, on_strides, off_strides):
+    """Per terrain, the mean over its ascents that both runs crossed (each has a touchdown beyond the
+    ascent's end: neither fell on it) of (mean ascent stride with the constraint − without it), m."""
+    s_on, s_off = by_terrain(on_strides), by_terrain(off_strides)
+    per_terrain, n_ascents = [], 0
+    for t in h.common:
+        a, b = s_on.get(t, []), s_off.get(t, [])
+        reach = min(max((float(s["x_touchdown_m"]) for s in ss), default=-math.inf) for ss in (a, b))
+        diffs = []
+        for xa, xb in ascents(h.run.terrains[t]):
+            if reach < xb:
+                break
+            up = [[float(s["length_m"]) for s in ss if xa <= float(s["x_touchdown_m"]) < xb and on_ascent(s)]
+                  for ss in (a, b)]
+            if up[0] and up[1]:
+                diffs.append(sum(up[0]) / len(up[0]) - sum(up[1]) / len(up[1]))
+        if diffs:
+            per_terrain.append(sum(diffs) / len(diffs))
+            n_ascents += len(diffs)
+    return per_terrain, n_ascents
+
+
 def _constraint_shortens_slope_strides(h):
-    """The constraint's own effect on ascent strides: per terrain, anti_slip minus no_anti_slip."""
+    """The constraint's own effect on ascent strides, targeted: the same ascents with and without it,
+    only those that neither run falls on (both cross them), paired per ascent and averaged per terrain."""
     on_strides = strides_of(h.run, h.foot, ON)
-    s_on, s_off = by_terrain(on_strides), by_terrain(strides_of(h.run, h.foot, OFF))
-    pd = [ascent_mean(s_on.get(t, [])) - ascent_mean(s_off.get(t, [])) for t in h.common]
-    pd = [x for x in pd if not math.isnan(x)]
+    pd, n_ascents = paired_ascent_strides(h, on_strides, strides_of(h.run, h.foot, OFF))
     mp = mean_ci(pd)
     tl_up = [int(s["torque_limited"]) for s in on_strides if on_ascent(s)]
+    # how long each clip lasts (events.csv torque_limit, value = its duration in s), on the ascents
+    clips = sorted(1000 * float(e["value"]) for e in h.run.events
+                   if e["type"] == "torque_limit" and e["foot"] == h.foot and e["variant"] == ON
+                   and slope_deg_at(h.run.terrains[int(e["terrain"])], float(e["x_m"])) > SLOPE_DEG)
+    clip_txt = ("median %.0f ms, 90th percentile %.0f ms (%d clips)" % (
+        clips[len(clips) // 2], clips[int(0.9 * (len(clips) - 1))], len(clips))) if clips else "none"
     return Claim(
         "hill.constraint_shortens_slope_strides",
         "The shortened stride length on the hill is a consequence of the anti-slip constraint "
-        "(read as: with the constraint, ascent strides are shorter than without it).",
-        "mean ascent stride per terrain, %s − %s: %s m over %d terrains; the constraint clipped Tb in %s "
-        "of the ascent stances" % (ON, OFF, fmt_mean(mp), len(pd), fmt_share(sum(tl_up), len(tl_up))),
+        "(read as: on the same ascents, crossed by both runs, the strides are shorter with the constraint "
+        "than without it).",
+        "mean ascent stride, %s − %s, paired per ascent that neither run falls on (%d ascents), averaged "
+        "per terrain: %s m over %d terrains; the constraint clipped Tb in %s of the ascent stances, each "
+        "clip lasting %s" % (
+            ON, OFF, n_ascents, fmt_mean(mp), len(pd), fmt_share(sum(tl_up), len(tl_up)), clip_txt),
         not math.isnan(mp[2]) and mp[2] < 0.0)
 
 
@@ -841,8 +884,11 @@ NOTES = {
         "hop on an ascent so that it lands at the flat hop's speed, and the higher hop flies further "
         "(docs/controller.md, 'Hop height on slopes'); with hop_slope_gain 0 the ascent strides were shorter",
     "hill-climb:hill.constraint_shortens_slope_strides":
-        "not reproduced: on the same terrains the ascent strides are not shorter with the constraint (the "
-        "difference's interval is at or above 0), although it clips Tb in almost every ascent stance",
+        "not reproduced: on the same ascents the strides are as long with the constraint as without it "
+        "(the interval includes 0). The constraint clips Tb in almost every ascent stance, but only for "
+        "a few milliseconds (see the clips), mostly as the leg unloads: a 1 ms trace (terrain 3) has Tb clipped "
+        "in 1.6 % of its stance time, most of it in the last tenth of the stance. Too short to change "
+        "the stride",
     "hill-climb:hill.penalty_3d_costs_slope":
         "on the terrains with the steepest ascents the 3D variant (K × 0.707) does not fall more often than "
         "anti_slip (see the pairs): on dry clay the climb needs little of the friction cone",
@@ -857,7 +903,8 @@ NOTES = {
         "not reproduced: the ascent strides are longer than those on the flat (the slope-compensated hop is "
         "higher on an ascent, see hill-climb)",
     "hill-climb-default-gains:hill.constraint_shortens_slope_strides":
-        "not reproduced: on the same terrains the ascent strides are longer with the constraint, not shorter",
+        "not reproduced: on the same ascents the strides are as long with the constraint as without it "
+        "(the interval includes 0); its clips last a few milliseconds (see hill-climb)",
     "hill-climb-default-gains:hill.penalty_3d_costs_slope":
         "the 3D variant falls about as often as anti_slip on the steepest terrains (not significantly different)",
     # hill-climb-wet
@@ -866,7 +913,8 @@ NOTES = {
     "hill-climb-wet:hill.no_anti_slip_slips_and_falls":
         "the falls with and without the constraint do not differ significantly (discordant pairs)",
     "hill-climb-wet:hill.constraint_shortens_slope_strides":
-        "the ascent strides are the same with and without the constraint",
+        "on the same ascents the strides are as long with the constraint as without it (the interval "
+        "includes 0); its clips last a few milliseconds (see hill-climb)",
     "hill-climb-wet:hill.penalty_3d_costs_slope":
         "the 3D variant does not fall significantly more often than anti_slip on the steepest terrains "
         "(see the discordant pairs)",

@@ -224,6 +224,9 @@ def hill_dir(path, off_fall_x="12.0", ascent_on=0.80):
         for variant, ascent in (("anti_slip", ascent_on), ("no_anti_slip", 0.85)):
             strides += [stride_row(t, "C", variant, 1.0 + i, 0.0, 0.90) for i in range(4)]
             strides += [stride_row(t, "C", variant, 9.0 + i, 15.0, ascent) for i in range(4)]
+            # past the crest (x = 14): a run that fell on the ramp never got there
+            if variant == "anti_slip" or not fell or float(off_fall_x) > 21.0:
+                strides.append(stride_row(t, "C", variant, 21.0, 0.0, 0.90))
     summary = [summary_row("C", "anti_slip", 8, 0, 0.0, 0.3244),
                summary_row("C", "anti_slip_3d", 8, 0, 0.0, 0.3244),
                summary_row("C", "no_anti_slip", 8, 7, 0.5293, 0.9776)]
@@ -261,8 +264,14 @@ def test_hill_shorter_strides_on_slope_flips_with_the_ascent_stride(tmp_path):
     assert short["hill.shorter_strides_on_slope"].holds
     assert "per-run difference ascent − flat -0.100 [-0.100, -0.100] m over 8 runs" in \
         short["hill.shorter_strides_on_slope"].measured
-    # anti_slip's ascent strides (0.80 m) are shorter than no_anti_slip's (0.85 m)
-    assert short["hill.constraint_shortens_slope_strides"].holds
+    # no_anti_slip falls on the ramp in 7 of the 8 terrains: only one ascent is crossed by both runs
+    c = short["hill.constraint_shortens_slope_strides"]
+    assert not c.holds and "(1 ascents)" in c.measured
+    # falling after the hill, both runs cross every ascent: anti_slip's ascent strides (0.80 m) are
+    # shorter than no_anti_slip's (0.85 m) on each
+    after = claims_by_key(R.hill_climb(hill_dir(str(tmp_path / "after"), off_fall_x="25.0")))
+    c = after["hill.constraint_shortens_slope_strides"]
+    assert c.holds and "(8 ascents)" in c.measured and "-0.050 [-0.050, -0.050] m over 8 terrains" in c.measured
     long = claims_by_key(R.hill_climb(hill_dir(str(tmp_path / "long"), ascent_on=0.95)))
     assert not long["hill.shorter_strides_on_slope"].holds
 
