@@ -115,6 +115,7 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
   HOP_REAL("feet.C.rope_limit", "rad", 0.01, 1.5, "rope: furthest toe-down angle", feet.C.rope_limit);
   HOP_REAL("feet.C.heel_limit", "rad", 0.01, 1.5, "toe-up hard stop", feet.C.heel_limit);
   HOP_REAL("feet.C.sole_thickness", "m", 0.001, 0.1, "crest-sensing sole thickness", feet.C.sole_thickness);
+  HOP_BOOL("feet.C.sole", "the crest-sensing sole on or off (off: heel and toe only)", feet.C.sole);
 
   // [sim]
   HOP_REAL("sim.dt", "s", 1e-5, 0.01, "physics step (dWorldStep)", sim.dt);

@@ -136,6 +136,7 @@ void build_foot_c(dWorldID w, const FootCParams& p, const SolverParams& sp, doub
                              -rh + p.toe_radius);
   toe.material.mu_cap = p.toe_mu;
   // sole between heel and toe, recessed by half a heel radius: it touches only a crest
+  if (!p.sole) return;
   double sole_len = std::max(len - rh - p.toe_radius, 0.01);
   double sole_x = 0.5 * (rh - p.toe_radius);
   add_geom(m, dCreateBox(nullptr, sole_len, p.sole_thickness, 0.1), m->foot_body, PartKind::sole, sole_x,

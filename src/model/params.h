@@ -90,6 +90,7 @@ struct FootCParams {
   // terrains: feet scenario 9 (0.6) / 4 (0.8) / 4 (1.0); feet-bumper 103 / 45 / 44.
   double heel_limit = 0.8;       ///< rad, toe-up hard stop
   double sole_thickness = 0.01;  ///< m, crest-sensing sole box between heel and toe
+  bool sole = true;              ///< the sole on or off (its ablation: c-ablation.toml)
 };
 
 /// Solver constants of the hopper's joints and contacts (config keys sim.*).

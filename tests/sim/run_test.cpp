@@ -517,3 +517,42 @@ TEST_CASE("sim: down a 20 deg slope the slope-compensated hop lands at a few bod
     CHECK(slope_vy0 < slope_vy);
   }
 }
+
+TEST_CASE("sim: foot C's sole touches only at crests (feet.C.sole off: no sole; the same run on the flat)", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  Config on = config(10), off = config(10);
+  off.feet.C.sole = false;
+  auto parts = [](const Config& c) {
+    SimRun run(flat_clay(30), sim_setup(c, 'C'), RunOptions{});
+    int soles = 0;
+    for (int i = 0; i < run.w.model.n_geoms; ++i) soles += run.w.model.geoms[i].kind == PartKind::sole;
+    return std::make_pair(run.w.model.n_geoms, soles);
+  };
+  CHECK(parts(on).second == 1);
+  CHECK(parts(off).second == 0);
+  CHECK(parts(off).first == parts(on).first - 1);
+  // recessed by half a heel radius, the sole never reaches flat ground: the runs are the same
+  RunResult a = simulate_run(flat_clay(), sim_setup(on, 'C'), RunOptions{});
+  RunResult b = simulate_run(flat_clay(), sim_setup(off, 'C'), RunOptions{});
+  REQUIRE(a.record.samples.size() == b.record.samples.size());
+  CHECK(a.record.samples.back().hip_x == b.record.samples.back().hip_x);
+  // over a crest (a 20 deg ascent to a roof, then down) it touches, and the run changes
+  Terrain roof;
+  roof.terrain_class = "hills";
+  const double xs[5] = {-5, 3, 5, 7, 40}, ys[5] = {0, 0, 2 * std::tan(20 * M_PI / 180), 0, 0};
+  for (int i = 0; i < 4; ++i) {
+    Segment s;
+    s.x0 = xs[i];
+    s.y0 = ys[i];
+    s.x1 = xs[i + 1];
+    s.y1 = ys[i + 1];
+    s.material.mu_s = 0.9;
+    s.material.mu_k = 0.7;
+    roof.segments.push_back(s);
+  }
+  roof.start_x = 0;
+  RunResult c = simulate_run(roof, sim_setup(on, 'C'), RunOptions{});
+  RunResult d = simulate_run(roof, sim_setup(off, 'C'), RunOptions{});
+  CHECK(c.record.samples.back().hip_x != d.record.samples.back().hip_x);
+}
