@@ -807,6 +807,7 @@ SCENARIOS = [
     ("1. Hill climb", "hill-climb", lambda r: hill_climb(r)),
     ("1a. Hill climb, default gains (control)", "hill-climb-default-gains", lambda r: hill_climb(r)),
     ("1b. Hill climb, wet clay", "hill-climb-wet", lambda r: hill_climb(r, "A")),
+    ("1c. Hill climb, 26–32° on dry clay (foot A)", "hill-climb-steep", lambda r: hill_climb(r, "A")),
     ("2. Slippery", "slippery", lambda r: slippery(r, SLIPPERY_FOOT)),
     ("2a. Slippery, K from 0.10 to 0.20", "slippery-k-sweep", lambda r: slippery_sweep(r, SLIPPERY_FOOT)),
     ("3. Feet", "feet", lambda r: feet(r)),
@@ -921,6 +922,13 @@ NOTES = {
     "hill-climb-wet:hill.shorter_strides_on_slope":
         "not reproduced: the ascent strides are longer than those on the flat (the slope-compensated hop is "
         "higher on an ascent, see hill-climb)",
+    # hill-climb-steep (26–32°, foot A)
+    "hill-climb-steep:hill.no_anti_slip_slips_and_falls":
+        "no_anti_slip falls significantly more often than anti_slip (see the pairs and p), but its extra "
+        "slip distance per metre has an interval that includes 0",
+    "hill-climb-steep:hill.constraint_shortens_slope_strides":
+        "on the same ascents the strides are as long with the constraint as without it (the interval "
+        "includes 0); most of its clips last a few milliseconds (see the clips)",
     # slippery
     "slippery:slippery.k008_chaotic":
         "not reproduced: every k008 run is aperiodic, but against shuffled and AR(2) surrogates only a "

@@ -42,6 +42,13 @@ EXPECTED = {
         "hill.constraint_shortens_slope_strides": False,
         "hill.penalty_3d_costs_slope": True,
     },
+    "hill-climb-steep": {
+        "hill.no_anti_slip_falls_on_climb": True,
+        "hill.no_anti_slip_slips_and_falls": False,
+        "hill.shorter_strides_on_slope": True,
+        "hill.constraint_shortens_slope_strides": False,
+        "hill.penalty_3d_costs_slope": True,
+    },
     "slippery": {
         "slippery.k008_no_fall": True,
         "slippery.k008_torque_limited": True,
