@@ -892,7 +892,8 @@ NOTES = {
         "the stride",
     "hill-climb:hill.penalty_3d_costs_slope":
         "on the terrains with the steepest ascents the 3D variant (K × 0.707) does not fall more often than "
-        "anti_slip (see the pairs): on dry clay the climb needs little of the friction cone",
+        "anti_slip (see the pairs): these 12–22° climbs need less than the 3D share's cone. On 26–32° dry "
+        "clay (row 1c) the penalty does cost climbable hills",
     # hill-climb-default-gains (the control)
     "hill-climb-default-gains:hill.no_anti_slip_falls_on_climb":
         "with the default (soft) stance servo the constraint changes few runs (few discordant pairs, not "
@@ -907,7 +908,8 @@ NOTES = {
         "not reproduced: on the same ascents the strides are as long with the constraint as without it "
         "(the interval includes 0); its clips last a few milliseconds (see hill-climb)",
     "hill-climb-default-gains:hill.penalty_3d_costs_slope":
-        "the 3D variant falls about as often as anti_slip on the steepest terrains (not significantly different)",
+        "the 3D variant falls about as often as anti_slip on the steepest terrains (not significantly "
+        "different): these 12–22° climbs need less than the 3D share's cone; on 26–32° (row 1c) it costs them",
     # hill-climb-wet
     "hill-climb-wet:hill.no_anti_slip_falls_on_climb":
         "on wet clay almost no run falls on a climb, with or without the constraint: the falls are elsewhere",
@@ -941,8 +943,9 @@ NOTES = {
         "the boundary is not where this reading puts it (see each K's falls)",
     # feet
     "feet:feet.order_c_b_a":
-        "not reproduced: A and B do not fall on the 14–23° hills, C falls most (docs/controller.md, 'Known "
-        "limits': its toe lands first on an ascent and the stance begins late)",
+        "not reproduced: A and B do not fall on the 14–23° hills, C falls most. Its toe lands first on an "
+        "ascent: without the toe's preload C falls on 14 of these 300 terrains instead of 46, at the cost "
+        "of a ground angle three times worse (docs/controller.md, 'Foot C's features one at a time')",
     "feet:feet.c_below_a":
         "reversed: C falls significantly more often than A (see the verdict)",
     "feet:feet.b_better_than_a":
@@ -954,8 +957,9 @@ NOTES = {
         "A and B do not slip at all on the 14–23° hills",
     # feet-steep (20–28° hills)
     "feet-steep:feet.order_c_b_a":
-        "not reproduced: A < B < C; foot C falls on most of the 20–28° hills (docs/controller.md, 'Known "
-        "limits': its toe lands first on an ascent and the stance begins late)",
+        "not reproduced: A < B < C; foot C falls on most of the 20–28° hills: its toe lands first on an "
+        "ascent (on the 14–23° hills, without the toe's preload C falls a third as often; docs/controller.md, "
+        "'Foot C's features one at a time')",
     "feet-steep:feet.c_below_a":
         "reversed: C falls significantly more often than A (see the verdict)",
     "feet-steep:feet.b_better_than_a":
