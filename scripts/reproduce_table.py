@@ -608,9 +608,10 @@ def _k008_irregular_strides(s8, rows):
         n > 0 and n_aper == n and float(s8["median_stride_cv"] or 0) > 0.1)
 
 
-# measured by the chaos test's scan (docs/evaluation.md, "Why linear surrogates as well")
-CHAOS_FALSE_ALARMS = ("3.6 % of 280 AR(1) series (phi -0.8 to 0.9, N = 100) flagged; white noise "
-                      "not flagged (docs/evaluation.md)")
+# measured (docs/controller.md, "Finding 2 on the sized hopper"): `hopbench_chaos_null OUT/slippery k008`
+CHAOS_FALSE_ALARMS = ("28.6 % (55 of 192) on linear surrogates of these k008 series themselves (their values "
+                      "and correlation, no nonlinear structure); 3.0 % on Gaussian AR(1) series of their length "
+                      "(hopbench_chaos_null)")
 
 
 def _k008_chaotic(s8, rows):
@@ -933,8 +934,9 @@ NOTES = {
         "includes 0); most of its clips last a few milliseconds (see the clips)",
     # slippery
     "slippery:slippery.k008_chaotic":
-        "not reproduced: every k008 run is aperiodic, but against shuffled and AR(2) surrogates only a "
-        "minority of the series is flagged chaotic",
+        "not reproduced: every k008 run is aperiodic, but only a minority is flagged chaotic, and on these "
+        "series the flag is no evidence either way: linear surrogates of the same series are flagged as "
+        "often (the false-alarm rate above)",
     "slippery:slippery.k010_falls_after_strides":
         "not reproduced at K = 0.10 itself: no stance slips and no fall. Every touchdown skids, and while "
         "the foot slides the ground gives only its sliding friction, 0.10; the K sweep (row 2a) finds the "

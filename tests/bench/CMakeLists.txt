@@ -15,6 +15,14 @@ target_link_libraries(hopbench_bench PRIVATE hopbatch benchmark::benchmark hopbe
 # hopbench_power DIR: what a batch like DIR can detect (docs/evaluation.md, "Power of the nightly batch")
 add_executable(hopbench_power power_study.cpp)
 target_link_libraries(hopbench_power PRIVATE hopeval hopbench_warnings)
+# hopbench_chaos_null DIR VARIANT: the chaos flag's false alarms on linear surrogates of a batch's
+# own stride series (docs/controller.md, "Finding 2 on the sized hopper")
+add_executable(hopbench_chaos_null chaos_null.cpp)
+target_link_libraries(hopbench_chaos_null PRIVATE hopeval hopbench_warnings)
+add_test(NAME "chaos null: false alarms of the chaos flag on linear surrogates of a batch's own strides"
+         COMMAND bash -c "d=$(mktemp -d) && trap 'rm -rf $d' EXIT && \"$<TARGET_FILE:hopbench>\" run --terrains 2 --feet A --duration 60 --set batch.levels=0 --progress never --out $d/b >/dev/null && out=$(\"$<TARGET_FILE:hopbench_chaos_null>\" $d/b base 2) && echo \"$out\" && echo \"$out\" | grep -q 'linear surrogates of them: 4, flagged' && echo \"$out\" | grep -q 'Gaussian AR(1)' && ! \"$<TARGET_FILE:hopbench_chaos_null>\" $d/b nosuchvariant 2>/dev/null")
+set_tests_properties("chaos null: false alarms of the chaos flag on linear surrogates of a batch's own strides"
+                     PROPERTIES LABELS eval)
 # the default batch's own model (tests/data/nightly/runs.csv, `hopbench run` at seed 1): compare's
 # false-alarm rate under no change is at most alpha, and a 0.2 shift of every boundary is caught
 add_test(NAME "power: the default batch's false-alarm rate is at most alpha and it sees a 0.2 boundary shift"
