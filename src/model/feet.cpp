@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "control/ground_angle.h"
+#include "util/units.h"
 
 namespace hop {
 
@@ -171,7 +172,7 @@ double foot_joint_deflection(const HopperModel& m) {
   const dReal* p = dBodyGetQuaternion(m.foot_parent);
   const dReal* f = dBodyGetQuaternion(m.foot_body);
   const double turn = 2 * std::atan2(p[0] * f[3] - p[3] * f[0], p[0] * f[0] + p[3] * f[3]);
-  return std::remainder(turn - m.ankle_zero, 2 * M_PI);
+  return std::remainder(turn - m.ankle_zero, 2 * kPi);
 }
 
 void set_foot_stop_angle(const HopperModel& m) { dJointSetAMotorAngle(m.ankle_stops, 0, foot_joint_deflection(m)); }
