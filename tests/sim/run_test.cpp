@@ -427,11 +427,6 @@ TEST_CASE("sim: passive flight conserves energy to integration error", "[sim]") 
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
-
 // flat clay to x = 2 m, then a straight descent of `deg` degrees for `length` m, then flat again
 Terrain descent(double deg, double length) {
   Terrain t = flat_clay(2);
