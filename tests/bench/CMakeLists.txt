@@ -20,7 +20,7 @@ target_link_libraries(hopbench_power PRIVATE hopeval hopbench_warnings)
 add_executable(hopbench_chaos_null chaos_null.cpp)
 target_link_libraries(hopbench_chaos_null PRIVATE hopeval hopbench_warnings)
 add_test(NAME "chaos null: false alarms of the chaos flag on linear surrogates of a batch's own strides"
-         COMMAND bash -c "d=$(mktemp -d) && trap 'rm -rf $d' EXIT && \"$<TARGET_FILE:hopbench>\" run --terrains 2 --feet A --duration 60 --set batch.levels=0 --progress never --out $d/b >/dev/null && out=$(\"$<TARGET_FILE:hopbench_chaos_null>\" $d/b base 2) && echo \"$out\" && echo \"$out\" | grep -q 'linear surrogates of them: 4, flagged' && echo \"$out\" | grep -q 'Gaussian AR(1)' && ! \"$<TARGET_FILE:hopbench_chaos_null>\" $d/b nosuchvariant 2>/dev/null")
+         COMMAND bash -c "d=$(mktemp -d) && trap 'rm -rf $d' EXIT && \"$<TARGET_FILE:hopbench>\" run --terrains 2 --feet A --duration 60 --set batch.levels=0 --progress never --out $d/b >/dev/null && out=$(\"$<TARGET_FILE:hopbench_chaos_null>\" $d/b base 2) && echo \"$out\" && echo \"$out\" | grep -q 'linear surrogates of them: 4, flagged' && echo \"$out\" | grep -q 'Gaussian AR(1)' && { \"$<TARGET_FILE:hopbench_chaos_null>\" $d/b nosuchvariant 2>/dev/null; test $? -eq 2; } && { \"$<TARGET_FILE:hopbench_chaos_null>\" $d/nosuchdir base 2>/dev/null; test $? -eq 2; }")
 set_tests_properties("chaos null: false alarms of the chaos flag on linear surrogates of a batch's own strides"
                      PROPERTIES LABELS eval)
 # the default batch's own model (tests/data/nightly/runs.csv, `hopbench run` at seed 1): compare's

@@ -9,6 +9,7 @@
 // length (phi from -0.8 to 0.9, 25 each). docs/controller.md ("Finding 2 ...") quotes it:
 //   build/tests/bench/hopbench_chaos_null OUT/slippery k008
 #include <cstdio>
+#include <exception>
 #include <cstdlib>
 #include <map>
 #include <random>
@@ -48,9 +49,18 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "hopbench_chaos_null: SURROGATES must be at least 1, not %s\n", argv[3]);
     return 2;
   }
+  if (dir.empty()) {
+    std::fprintf(stderr, "hopbench_chaos_null: DIR is empty\n");
+    return 2;
+  }
   std::map<std::pair<int, std::string>, std::vector<double>> series;  // (terrain, foot) -> lengths
-  for (const hop::StrideRow& s : hop::read_strides_csv(dir + "/strides.csv"))
-    if (s.variant == variant) series[{s.terrain, s.foot}].push_back(s.length_m);
+  try {
+    for (const hop::StrideRow& s : hop::read_strides_csv(dir + "/strides.csv"))
+      if (s.variant == variant) series[{s.terrain, s.foot}].push_back(s.length_m);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hopbench_chaos_null: %s\n", e.what());
+    return 2;
+  }
   const hop::EvalParams p;
   int runs = 0, flagged = 0, sur = 0, sur_flagged = 0;
   std::size_t n_sum = 0;

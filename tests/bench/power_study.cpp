@@ -13,6 +13,7 @@
 // rule, by the d50 rule, and by either (the exit status of compare). docs/evaluation.md quotes it.
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <cstdlib>
 #include <map>
 #include <string>
@@ -104,8 +105,19 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: hopbench_power DIR [TRIALS]\n");
     return 2;
   }
-  const std::vector<RunRow> runs = hop::read_runs_csv(std::string(argv[1]) + "/runs.csv");
+  const std::string dir = argv[1];
   const int trials = argc > 2 ? std::atoi(argv[2]) : 200;
+  if (dir.empty() || trials < 1) {
+    std::fprintf(stderr, "hopbench_power: %s\n", dir.empty() ? "DIR is empty" : "TRIALS must be at least 1");
+    return 2;
+  }
+  std::vector<RunRow> runs;
+  try {
+    runs = hop::read_runs_csv(dir + "/runs.csv");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hopbench_power: %s\n", e.what());
+    return 2;
+  }
   const std::vector<RunModel> model = build_model(runs);
   hop::BoundaryParams bp;
   bp.replicates = 400;  // enough for the verdicts here; compare itself uses 1000
