@@ -48,8 +48,8 @@ struct ServoSample {
   float penetration = 0;    ///< deepest penetration of a foot part into the ground, m
   std::int32_t segment = -1;   ///< terrain segment under the main contact (or under the hip), -1 none
   std::uint8_t flags = 0;      ///< SampleFlag bits
-  std::uint8_t steps = 1;      ///< record periods (RunRecord::dt) this sample stands for: more than 1
-                               ///< after a longer step of free flight (sim.flight_dt)
+  std::uint16_t steps = 1;     ///< record periods (RunRecord::dt) this sample stands for: more than 1
+                               ///< after a longer step of free flight (sim.flight_dt; up to 0.01 / 1e-5)
 };
 
 /// How a run ended.

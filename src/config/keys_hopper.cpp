@@ -119,7 +119,9 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
 
   // [sim]
   HOP_REAL("sim.dt", "s", 1e-5, 0.01, "physics step (dWorldStep)", sim.dt);
-  HOP_REAL("sim.flight_dt", "s", 0, 0.05,
+  // at most 10 ms: the foot springs are explicit, and A's ankle (115 rad/s) needs omega h < 2; runs
+  // diverged at 20 ms and above (sim_error), and held at 10 ms
+  HOP_REAL("sim.flight_dt", "s", 0, 0.01,
            "longer physics step in free flight, when no part can reach the ground or an obstacle within it; a whole multiple of sim.dt (at most sim.dt, e.g. 0: none)",
            sim.flight_dt);
   HOP_REAL("sim.flight_margin_m", "m", 0, 1, "clearance from the ground every part keeps through a flight step",

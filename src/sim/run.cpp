@@ -161,7 +161,7 @@ void SimRun::record_sample() {
   if (ctl_.held.law == ControlLaw::stance) flags |= kStanceLaw;
   if (leg_x_ <= end_of_travel_x_) flags |= kLegEndOfTravel;
   smp.flags = flags;
-  smp.steps = static_cast<std::uint8_t>(step_periods_);
+  smp.steps = static_cast<std::uint16_t>(step_periods_);
   result.record.samples.push_back(smp);
 
   // trace at its own period

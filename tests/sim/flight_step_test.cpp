@@ -199,3 +199,23 @@ TEST_CASE("sim: C's heel spring has the same stiffness and damping at every step
   run.w.physics_step();
   CHECK(m.tuned_dt == su.sim.dt);
 }
+
+TEST_CASE("sim: a sample counts every period of a flight step: 500 of them at sim.dt 20 us", "[sim][flight]") {
+  ode_init_process();
+  ode_init_thread();
+  Config c = default_config();
+  c.batch.duration_s = 2;
+  c.sim.dt = 2e-5;
+  c.sim.flight_dt = 0.01;  // 500 periods: more than a byte holds
+  RunResult r = simulate_run(flat(30), sim_setup(c, 'A'), RunOptions{});
+  REQUIRE(r.record.end.outcome == Outcome::completed);
+  long periods = 0;
+  int longest = 0;
+  for (const ServoSample& s : r.record.samples) {
+    periods += s.steps;
+    longest = std::max(longest, static_cast<int>(s.steps));
+  }
+  CHECK(longest == 500);
+  // the samples' periods add up to the run's time
+  CHECK(static_cast<double>(periods) * c.sim.dt == Approx(r.record.end.sim_time_s).margin(1e-9));
+}
