@@ -9,10 +9,9 @@
 // length (phi from -0.8 to 0.9, 25 each). docs/controller.md ("Finding 2 ...") quotes it:
 //   build/tests/bench/hopbench_chaos_null OUT/slippery k008
 #include <cstdio>
-#include <exception>
 #include <cstdlib>
+#include <exception>
 #include <map>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -20,23 +19,8 @@
 #include "eval/csv.h"
 #include "eval/evaluate.h"
 #include "eval/params.h"
+#include "tests/eval/synthetic.h"
 
-namespace {
-
-// Gaussian AR(1) around 1 m, after a burn-in of 100
-std::vector<double> ar1(double phi, std::size_t n, std::uint64_t seed) {
-  std::mt19937_64 g(seed);
-  std::normal_distribution<double> d(0, 0.05);
-  std::vector<double> x;
-  double v = 0;
-  for (std::size_t i = 0; i < n + 100; ++i) {
-    v = phi * v + d(g);
-    if (i >= 100) x.push_back(1 + v);
-  }
-  return x;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {
@@ -87,7 +71,7 @@ int main(int argc, char** argv) {
               static_cast<double>(sur_flagged) / sur);
   int ar_n = 0, ar_flagged = 0;
   for (double phi : {-0.8, -0.5, -0.2, 0.0, 0.2, 0.5, 0.8, 0.9})
-    for (std::uint64_t s = 1; s <= 25; ++s, ++ar_n) ar_flagged += hop::stride_chaos(ar1(phi, n, s), p, s * 7).chaotic == 1;
+    for (std::uint64_t s = 1; s <= 25; ++s, ++ar_n) ar_flagged += hop::stride_chaos(hop::synth::ar1(phi, n, s), p, s * 7).chaotic == 1;
   std::printf("Gaussian AR(1), %zu strides, phi -0.8 to 0.9: %d, flagged %d (false-alarm rate %.3f)\n", n, ar_n,
               ar_flagged, static_cast<double>(ar_flagged) / ar_n);
   return 0;

@@ -13,8 +13,8 @@
 // rule, by the d50 rule, and by either (the exit status of compare). docs/evaluation.md quotes it.
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <cstdlib>
+#include <exception>
 #include <map>
 #include <string>
 #include <tuple>

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "eval/chaos.h"
+#include "tests/eval/synthetic.h"
 #include "util/units.h"
 
 using namespace hop;
@@ -197,19 +198,7 @@ TEST_CASE("chaos: surrogate comparison is deterministic for a seed", "[eval][cha
 
 namespace {
 
-// AR(1) noise around 1 m: x[n+1] - 1 = phi (x[n] - 1) + e, the kind of stride series a hopper
-// on rough ground gives (correlated, not chaotic)
-std::vector<double> ar1(double phi, int n, std::uint64_t seed) {
-  std::mt19937_64 g(seed);
-  std::normal_distribution<double> d(0, 0.05);
-  std::vector<double> x;
-  double v = 0;
-  for (int i = 0; i < n + 100; ++i) {
-    v = phi * v + d(g);
-    if (i >= 100) x.push_back(1 + v);
-  }
-  return x;
-}
+using synth::ar1;
 
 double lag1(const std::vector<double>& x) {
   double m = 0, num = 0, den = 0;

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -12,6 +14,20 @@
 #include "terrain/terrain.h"
 
 namespace hop::synth {
+
+/// AR(1) noise around 1 m, x[n+1] - 1 = phi (x[n] - 1) + e with e ~ N(0, 0.05), after a burn-in of
+/// 100: the kind of stride series a hopper on rough ground gives (correlated, not chaotic).
+inline std::vector<double> ar1(double phi, std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 g(seed);
+  std::normal_distribution<double> d(0, 0.05);
+  std::vector<double> x;
+  double v = 0;
+  for (std::size_t i = 0; i < n + 100; ++i) {
+    v = phi * v + d(g);
+    if (i >= 100) x.push_back(1 + v);
+  }
+  return x;
+}
 
 /// A flat terrain from -10 m to `length` m (one segment), or with a slope of `slope_rad` over
 /// [0, length] after a flat part on [-10, 0].
