@@ -1,6 +1,7 @@
 // hopper_model.cpp: building the ODE hopper and keeping it in the plane.
 #include "model/hopper_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -150,6 +151,62 @@ void translate_hopper(const HopperModel& m, double dx, double dy) {
     dBodyID b = bodies[i];
     const dReal* p = dBodyGetPosition(b);
     dBodySetPosition(b, p[0] + dx, p[1] + dy, 0);
+  }
+}
+
+PlanarVelocities planar_velocities(const HopperModel& m) {
+  PlanarVelocities pv;
+  dBodyID bodies[kMaxHopperBodies];
+  pv.n = hopper_bodies(m, bodies);
+  for (int i = 0; i < pv.n; ++i) {
+    const dReal* v = dBodyGetLinearVel(bodies[i]);
+    pv.v[i][0] = v[0];
+    pv.v[i][1] = v[1];
+    pv.v[i][2] = dBodyGetAngularVel(bodies[i])[2];
+  }
+  return pv;
+}
+
+void trapezoid_positions(const HopperModel& m, const PlanarVelocities& before, double h) {
+  const PlanarVelocities after = planar_velocities(m);
+  dBodyID bodies[kMaxHopperBodies];
+  const int n = std::min(hopper_bodies(m, bodies), before.n);
+  // Two rigid groups turn about the hip: the body, and the leg with its foot (upper leg's spin). The
+  // foot springs and the leg's stop keep ODE's own step: the mean-velocity position of an explicit
+  // spring gains energy every step (by (ω h)²/2; applied to every body, a run at 10 ms flight steps
+  // ended in sim_error).
+  double hx, hy;
+  hip_point(m, &hx, &hy);
+  const double turn[2] = {-0.5 * h * (after.v[0][2] - before.v[0][2]), -0.5 * h * (after.v[1][2] - before.v[1][2])};
+  double mass = 0, mvx = 0, mvy = 0, sx = 0, sy = 0;
+  double moved[kMaxHopperBodies][2];
+  for (int i = 0; i < n; ++i) {
+    dMass dm;
+    dBodyGetMass(bodies[i], &dm);
+    const double d = turn[i == 0 ? 0 : 1];
+    const dReal* p = dBodyGetPosition(bodies[i]);
+    const double rx = p[0] - hx, ry = p[1] - hy, c = std::cos(d), s = std::sin(d);
+    moved[i][0] = hx + c * rx - s * ry;
+    moved[i][1] = hy + s * rx + c * ry;
+    mass += dm.mass;
+    mvx += dm.mass * (after.v[i][0] - before.v[i][0]);
+    mvy += dm.mass * (after.v[i][1] - before.v[i][1]);
+    sx += dm.mass * (moved[i][0] - p[0]);
+    sy += dm.mass * (moved[i][1] - p[1]);
+  }
+  if (mass <= 0) return;
+  // the shift that puts the centre of mass at its own mean-velocity position (under gravity alone a
+  // rise of g h²/2)
+  const double dx = -0.5 * h * mvx / mass - sx / mass, dy = -0.5 * h * mvy / mass - sy / mass;
+  for (int i = 0; i < n; ++i) {
+    dBodyID b = bodies[i];
+    dBodySetPosition(b, moved[i][0] + dx, moved[i][1] + dy, 0);
+    // a turn by d about z: the planar quaternion (w, 0, 0, z) times (cos d/2, 0, 0, sin d/2)
+    const double d = turn[i == 0 ? 0 : 1];
+    const double c = std::cos(0.5 * d), s = std::sin(0.5 * d);
+    const dReal* q = dBodyGetQuaternion(b);
+    const dQuaternion turned = {q[0] * c - q[3] * s, 0, 0, q[3] * c + q[0] * s};
+    dBodySetQuaternion(b, turned);
   }
 }
 

@@ -85,6 +85,20 @@ double body_angle(dBodyID b);
 void remove_drift(const HopperModel& m);
 /// Moves every hopper body by (dx, dy) (joints follow).
 void translate_hopper(const HopperModel& m, double dx, double dy);
+
+/// Planar velocities of the hopper's bodies (x, y, spin about z), in hopper_bodies order.
+struct PlanarVelocities {
+  int n = 0;
+  double v[kMaxHopperBodies][3];
+};
+PlanarVelocities planar_velocities(const HopperModel& m);
+/// After a flight step of h seconds that began with velocities `before`: puts the hopper where the
+/// mean velocity over the step takes it rather than the end velocity (semi-implicit Euler's error
+/// under a constant acceleration: g h²/2 under gravity, likewise for a leg turned by a steady hip
+/// torque). The body and the leg (with the foot) each turn about the hip by -(their spin's change)
+/// h/2, and the whole moves so that its centre of mass gets -(its velocity's change) h/2. Every joint
+/// holds exactly; the foot springs and the leg's stop are left to ODE's step (see the .cpp).
+void trapezoid_positions(const HopperModel& m, const PlanarVelocities& before, double h);
 /// Lowest point of the hopper's foot geoms, m.
 double lowest_foot_point(const HopperModel& m);
 /// Hip and ankle in world coordinates.

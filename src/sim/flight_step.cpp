@@ -12,9 +12,11 @@
 // and it keeps the step only if afterwards every part is still that far from everything; otherwise it
 // puts the hopper back as it was (positions, orientations, velocities) and takes a step of sim.dt.
 // Contacts, stances, slips and every fall by contact are therefore met at the step sim.dt, exactly as
-// without the flight step. After a flight step the whole hopper is raised by g h²/2, the first-order
-// error of ODE's integrator under gravity (SimWorld::physics_step), so that its flight path does not
-// depend on the step. docs/performance.md ("The flight step") has the study behind the default.
+// without the flight step. After a flight step the body, the leg and the centre of mass are put where
+// their mean velocity over the step takes them (trapezoid_positions): ODE's integrator advances them
+// by the end velocity, which under gravity and the held hip torque is a first-order error (g h²/2 in
+// height, and the leg's turn per tick h/t too large), so that the flight does not depend on the step.
+// docs/performance.md ("The flight step") has the study behind the default.
 #include <algorithm>
 #include <cmath>
 

@@ -34,6 +34,8 @@ class SimWorld {
   static constexpr int kPerPair = 8;
 
   SimWorld(const Terrain& terrain, const SimParams& sim, const SolverParams& solver);
+  /// The world keeps a pointer to its terrain: a temporary one would be gone after this line.
+  SimWorld(const Terrain&& terrain, const SimParams& sim, const SolverParams& solver) = delete;
   ~SimWorld();
   SimWorld(const SimWorld&) = delete;
   SimWorld& operator=(const SimWorld&) = delete;
@@ -100,6 +102,7 @@ struct FootContact {
 class SimRun {
  public:
   SimRun(const Terrain& terrain, const SimSetup& setup, const RunOptions& opt);
+  SimRun(const Terrain&& terrain, const SimSetup& setup, const RunOptions& opt) = delete;  ///< see SimWorld
 
   /// One physics step of the full harness; false once the run has ended (see record.end).
   bool harness_step();

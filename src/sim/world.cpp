@@ -187,14 +187,18 @@ void SimWorld::physics_step(double h, bool flight) {
   // a flight step has made sure nothing can touch (and the last step had no contact)
   if (!flight) collide();
   if (model.body) set_foot_stop_angle(model);
+  PlanarVelocities before;
+  if (flight && model.body) before = planar_velocities(model);
   dWorldStep(world, h);
   if (model.body) remove_drift(model);
-  // ODE's semi-implicit Euler lets a body fall g h² in a step under gravity, where it falls g h²/2:
-  // over a flight that lowers the path by g h t/2 (6 mm at the apex of a 0.3 m hop at 5 ms, against
-  // 1.2 mm at 1 ms). Raising every body by g h²/2 after a flight step makes the centre of mass follow
-  // the exact ballistic path at any step (the internal motion is untouched: a shift of the whole
-  // keeps every joint).
-  if (flight && model.body) translate_hopper(model, 0, 0.5 * sim.gravity * h * h);
+  // ODE's semi-implicit Euler advances positions by the step's end velocity, where a constant
+  // acceleration advances them by the mean: under gravity a body falls g h² in a step where it falls
+  // g h²/2, and a leg turned by the hip torque (held for a controller tick) turns by α h² for α h²/2.
+  // Over a flight that lowers the path by g h t/2 (6 mm at the apex of a 0.3 m hop at 5 ms, against
+  // 1.2 mm at 1 ms) and turns the leg h/t further per tick (10 % of a 50 ms tick's turn at 5 ms).
+  // After a flight step the body, the leg and the centre of mass are put at their mean-velocity
+  // positions, so that flight under the held commands is the same at any step (docs/performance.md).
+  if (flight && model.body) trapezoid_positions(model, before, h);
   // free test bodies stay in the plane too
   for (int gi = 0; gi < model.n_geoms; ++gi) {
     dBodyID b = model.geoms[gi].body;

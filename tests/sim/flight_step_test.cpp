@@ -176,6 +176,55 @@ TEST_CASE("sim: the flight step leaves the hop on flat clay as it was, in far fe
   }
 }
 
+TEST_CASE("sim: a flight step turns the leg under a steady hip torque as fine steps do", "[sim][flight]") {
+  ode_init_process();
+  ode_init_thread();
+  // 50 ms (one controller tick) of a steady 20 N m hip torque, 5 m above flat clay, in 10 steps of
+  // 5 ms and in 500 of 0.1 ms. Semi-implicit Euler alone overshoots the turn by h/t = 10 % at 5 ms.
+  struct Pose {
+    double hip_angle, com_y, hip_gap;
+  };
+  const Terrain ground = flat(10);  // a run keeps a reference to its terrain
+  auto turn = [&ground](double h, int n, bool flight) {
+    SimRun run(ground, setup('A', 1, 0.005), RunOptions{});
+    HopperModel& m = run.w.model;
+    translate_hopper(m, 0, 5.0);
+    dBodyID bodies[kMaxHopperBodies];
+    const int nb = hopper_bodies(m, bodies);
+    for (int i = 0; i < nb; ++i) dBodySetLinearVel(bodies[i], 0, 0, 0);
+    const double a0 = body_angle(m.upper) - body_angle(m.body);
+    for (int k = 0; k < n; ++k) {
+      run.apply_actuators(20.0, 0.0);
+      run.w.physics_step(h, flight);
+    }
+    Pose p;
+    p.hip_angle = body_angle(m.upper) - body_angle(m.body) - a0;
+    double mass = 0, my = 0;
+    for (int i = 0; i < nb; ++i) {
+      dMass dm;
+      dBodyGetMass(bodies[i], &dm);
+      mass += dm.mass;
+      my += dm.mass * dBodyGetPosition(bodies[i])[1];
+    }
+    p.com_y = my / mass;
+    // the hip as the body and as the upper leg place it: the joint still holds
+    dVector3 hb, hu;
+    dBodyGetRelPointPos(m.body, 0, m.hip_in_body_y, 0, hb);
+    dBodyGetRelPointPos(m.upper, 0, m.hip_in_upper_y, 0, hu);
+    p.hip_gap = std::hypot(hb[0] - hu[0], hb[1] - hu[1]);
+    return p;
+  };
+  const Pose fine = turn(1e-4, 500, false), coarse = turn(0.005, 10, true);
+  REQUIRE(std::fabs(fine.hip_angle) > 0.05);
+  CHECK(coarse.hip_angle == Approx(fine.hip_angle).epsilon(0.01));
+  // the centre of mass falls g t^2 / 2 as in the fine steps (1.2 cm), to 0.1 mm
+  CHECK(coarse.com_y == Approx(fine.com_y).margin(1e-4));
+  // the hip holds as well as ODE's own 5 ms step holds it (0.1 mm, pulled back by the joint's ERP);
+  // a turn about any point but the hip would open it by millimetres
+  CHECK(coarse.hip_gap < 2e-4);
+  CHECK(fine.hip_gap < 1e-5);
+}
+
 TEST_CASE("sim: C's heel spring has the same stiffness and damping at every step", "[sim][flight]") {
   ode_init_process();
   ode_init_thread();

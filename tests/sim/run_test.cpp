@@ -518,8 +518,9 @@ TEST_CASE("sim: foot C's sole touches only at crests (feet.C.sole off: no sole; 
   ode_init_thread();
   Config on = config(10), off = config(10);
   off.feet.C.sole = false;
-  auto parts = [](const Config& c) {
-    SimRun run(flat_clay(30), sim_setup(c, 'C'), RunOptions{});
+  const Terrain flat30 = flat_clay(30);
+  auto parts = [&flat30](const Config& c) {
+    SimRun run(flat30, sim_setup(c, 'C'), RunOptions{});
     int soles = 0;
     for (int i = 0; i < run.w.model.n_geoms; ++i) soles += run.w.model.geoms[i].kind == PartKind::sole;
     return std::make_pair(run.w.model.n_geoms, soles);
