@@ -449,9 +449,8 @@ def _slips_and_falls(h):
         pf.x_only > pf.y_only and pf.p_exact < 0.05 and not math.isnan(ms[1]) and ms[1] > 0.0)
 
 
-def _shorter_strides_on_slope(h):
-    """Stride length on the ascents against the flat, per run, with the anti-slip constraint."""
-    strides = strides_of(h.run, h.foot, ON)
+def ascent_minus_flat(h, strides):
+    """Per run with the constraint: mean ascent stride − mean flat stride (runs with 3 of each), m."""
     per_terrain = by_terrain(strides)
     diffs = []
     for t in sorted(h.on):
@@ -459,6 +458,13 @@ def _shorter_strides_on_slope(h):
         flat, hill = lengths(ss, on_flat), lengths(ss, on_ascent)
         if len(flat) >= 3 and len(hill) >= 3:
             diffs.append(sum(hill) / len(hill) - sum(flat) / len(flat))
+    return diffs
+
+
+def _shorter_strides_on_slope(h):
+    """Stride length on the ascents against the flat, per run, with the anti-slip constraint."""
+    strides = strides_of(h.run, h.foot, ON)
+    diffs = ascent_minus_flat(h, strides)
     up, fl = lengths(strides, on_ascent), lengths(strides, on_flat)
     m = mean_ci(diffs)
     return Claim(
@@ -505,12 +511,25 @@ def paired_ascent_strides(h, on_strides, off_strides):
     return per_terrain, n_ascents
 
 
+# The constraint "causes" the shortening only if it accounts for a material part of it: at least this
+# share of the ascent-against-flat shortening (hill.shorter_strides_on_slope) in the same scenario. A
+# significant 1 mm on a 150 mm shortening is not the shortening's cause.
+CONSEQUENCE_SHARE = 0.1
+
+
 def _constraint_shortens_slope_strides(h):
     """The constraint's own effect on ascent strides, targeted: the same ascents with and without it,
-    only those that neither run falls on (both cross them), paired per ascent and averaged per terrain."""
+    only those that neither run falls on (both cross them), paired per ascent and averaged per terrain.
+    Holds if the strides are significantly shorter with it, by at least CONSEQUENCE_SHARE of the
+    ascent's shortening against the flat."""
     on_strides = strides_of(h.run, h.foot, ON)
     pd, n_ascents = paired_ascent_strides(h, on_strides, strides_of(h.run, h.foot, OFF))
     mp = mean_ci(pd)
+    diffs = ascent_minus_flat(h, on_strides)
+    shortening = sum(diffs) / len(diffs) if diffs else float("nan")
+    share = mp[0] / shortening if shortening < 0 and not math.isnan(mp[0]) else float("nan")
+    share_txt = ("%.0f %% of the ascent's shortening against the flat (%.3f m)" % (100 * share, shortening)
+                 if not math.isnan(share) else "the ascent strides are not shorter than the flat's")
     tl_up = [int(s["torque_limited"]) for s in on_strides if on_ascent(s)]
     # how long each clip lasts (events.csv torque_limit, value = its duration in s), on the ascents
     clips = sorted(1000 * float(e["value"]) for e in h.run.events
@@ -521,13 +540,15 @@ def _constraint_shortens_slope_strides(h):
     return Claim(
         "hill.constraint_shortens_slope_strides",
         "The shortened stride length on the hill is a consequence of the anti-slip constraint "
-        "(read as: on the same ascents, crossed by both runs, the strides are shorter with the constraint "
-        "than without it).",
+        "(read as: on the same ascents, crossed by both runs, the strides are significantly shorter with "
+        "the constraint than without it, by at least %.0f %% of the ascent's shortening against the flat)."
+        % (100 * CONSEQUENCE_SHARE),
         "mean ascent stride, %s − %s, paired per ascent that neither run falls on (%d ascents), averaged "
-        "per terrain: %s m over %d terrains; the constraint clipped Tb in %s of the ascent stances, each "
-        "clip lasting %s" % (
-            ON, OFF, n_ascents, fmt_mean(mp), len(pd), fmt_share(sum(tl_up), len(tl_up)), clip_txt),
-        not math.isnan(mp[2]) and mp[2] < 0.0)
+        "per terrain: %s m over %d terrains, %s; the constraint clipped Tb in %s of the ascent stances, "
+        "each clip lasting %s" % (
+            ON, OFF, n_ascents, fmt_mean(mp), len(pd), share_txt, fmt_share(sum(tl_up), len(tl_up)),
+            clip_txt),
+        not math.isnan(mp[2]) and mp[2] < 0.0 and not math.isnan(share) and share >= CONSEQUENCE_SHARE)
 
 
 def _penalty_3d_costs_slope(h):
@@ -930,8 +951,9 @@ NOTES = {
         "no_anti_slip falls significantly more often than anti_slip (see the pairs and p), but its extra "
         "slip distance per metre has an interval that includes 0",
     "hill-climb-steep:hill.constraint_shortens_slope_strides":
-        "on the same ascents the strides are as long with the constraint as without it (the interval "
-        "includes 0); most of its clips last a few milliseconds (see the clips)",
+        "not reproduced: on the same ascents the strides are at most millimetres shorter with the constraint, "
+        "a small part of the ascent's shortening against the flat (see the share): the shortening comes from "
+        "the climb itself, not from the constraint, whose clips mostly last a few milliseconds (see the clips)",
     # slippery
     "slippery:slippery.k008_chaotic":
         "not reproduced: every k008 run is aperiodic, but only a minority is flagged chaotic, and on these "

@@ -19,11 +19,13 @@ EXPECTED = {
     # and the sprung-mass energy; then the 5 ms flight step and the fixed sphere collider, which changed
     # the soft-gain hill climb's two penalty/slip rows; then fewer constraint rows (ball and piston
     # joints) and 144 hill terrains instead of 48, at which the hill rows had flipped under changes of
-    # rounding alone); docs/reproduction.md says what was measured for every False. Issue 15
+    # rounding alone; then the flight step's mean-velocity positions, which made both dry-clay
+    # slips-and-falls rows hold, and the constraint's share of the ascent shortening, which made
+    # 26-32°'s 1 mm "consequence" a no); docs/reproduction.md says what was measured for every False. Issue 15
     # reads these findings strictly on this model.
     "hill-climb": {
         "hill.no_anti_slip_falls_on_climb": True,
-        "hill.no_anti_slip_slips_and_falls": False,
+        "hill.no_anti_slip_slips_and_falls": True,
         "hill.shorter_strides_on_slope": True,
         "hill.constraint_shortens_slope_strides": False,
         "hill.penalty_3d_costs_slope": False,
@@ -44,7 +46,7 @@ EXPECTED = {
     },
     "hill-climb-steep": {
         "hill.no_anti_slip_falls_on_climb": True,
-        "hill.no_anti_slip_slips_and_falls": False,
+        "hill.no_anti_slip_slips_and_falls": True,
         "hill.shorter_strides_on_slope": True,
         "hill.constraint_shortens_slope_strides": False,
         "hill.penalty_3d_costs_slope": True,

@@ -272,6 +272,11 @@ def test_hill_shorter_strides_on_slope_flips_with_the_ascent_stride(tmp_path):
     after = claims_by_key(R.hill_climb(hill_dir(str(tmp_path / "after"), off_fall_x="25.0")))
     c = after["hill.constraint_shortens_slope_strides"]
     assert c.holds and "(8 ascents)" in c.measured and "-0.050 [-0.050, -0.050] m over 8 terrains" in c.measured
+    assert "50 % of the ascent's shortening against the flat (-0.100 m)" in c.measured
+    # significantly shorter, but by 5 mm of a 55 mm shortening (9 %): not the shortening's cause
+    small = claims_by_key(R.hill_climb(hill_dir(str(tmp_path / "small"), off_fall_x="25.0", ascent_on=0.845)))
+    c = small["hill.constraint_shortens_slope_strides"]
+    assert not c.holds and "-0.005 [-0.005, -0.005] m" in c.measured and "9 % of the ascent's shortening" in c.measured
     long = claims_by_key(R.hill_climb(hill_dir(str(tmp_path / "long"), ascent_on=0.95)))
     assert not long["hill.shorter_strides_on_slope"].holds
 
