@@ -59,6 +59,7 @@ struct RunEnd {
   double fall_time_s = 0;  ///< time of the fall (or sim_error), s; 0 when none
   double fall_x_m = 0;     ///< hip x at the fall, m
   double sim_time_s = 0;   ///< simulated time when the run ended, s
+  long physics_steps = 0;  ///< dWorldStep calls of the run (flight steps count one, substeps each)
   std::string message;     ///< for sim_error: what went wrong (ODE message, NaN, energy)
 };
 

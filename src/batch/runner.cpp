@@ -100,7 +100,7 @@ RunOutput execute_run(const BatchPlan& plan, const Terrain& terrain, const Batch
   for (const EventRow& e : ev.events) out.entry.event_lines.push_back(format_csv(e));
   out.outcome = rec.end.outcome;
   out.sim_time = rec.end.sim_time_s;
-  out.steps = static_cast<std::int64_t>(rec.samples.size());
+  out.steps = rec.end.physics_steps;
   return out;
 }
 

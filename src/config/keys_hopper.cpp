@@ -7,6 +7,8 @@ namespace hop {
 // one real key bound to a Config field, allowed in [[variants]]
 #define HOP_REAL(name, unit, lo, hi, doc, member) \
   k.push_back(variant_ok(real_key(name, unit, lo, hi, doc, [](Config& c) -> double& { return c.member; })))
+#define HOP_INT(name, unit, lo, hi, doc, member) \
+  k.push_back(variant_ok(int_key(name, unit, lo, hi, doc, [](Config& c) -> int& { return c.member; })))
 #define HOP_BOOL(name, doc, member) \
   k.push_back(variant_ok(bool_key(name, doc, [](Config& c) -> bool& { return c.member; })))
 
@@ -119,13 +121,23 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
 
   // [sim]
   HOP_REAL("sim.dt", "s", 1e-5, 0.01, "physics step (dWorldStep)", sim.dt);
-  // at most 10 ms: the foot springs are explicit, and A's ankle (115 rad/s) needs omega h < 2; runs
-  // diverged at 20 ms and above (sim_error), and held at 10 ms
-  HOP_REAL("sim.flight_dt", "s", 0, 0.01,
+  // at most 8 ms: the foot springs are explicit, and A's ankle (115 rad/s) swings in flight. The
+  // default batch at 10 ms (omega h 1.15) ended 3-6 of 360 runs in sim_error (seeds 1-3), nearly all
+  // foot A; at 8 ms (0.92) none of 1 080. 8 ms is the default: with the landing substeps it agrees
+  // with the finer reference as 5 ms does (docs/performance.md, "Landing substeps")
+  HOP_REAL("sim.flight_dt", "s", 0, 0.008,
            "longer physics step in free flight, when no part can reach the ground or an obstacle within it; a whole multiple of sim.dt (at most sim.dt, e.g. 0: none)",
            sim.flight_dt);
   HOP_REAL("sim.flight_margin_m", "m", 0, 1, "clearance from the ground every part keeps through a flight step",
            sim.flight_margin_m);
+  // 2 by the step study (docs/performance.md, "Landing substeps"): at one step of 1 ms foot A's
+  // stride CV was 0.03 lower than at 0.5 ms in each of three seeds; with 2 substeps for the first
+  // 10 ms of every contact it agrees with 0.5 ms
+  HOP_INT("sim.touchdown_substeps", "1", 1, 16,
+          "physics steps per sim.dt while a landing is resolved (the first sim.touchdown_window_s of every contact, and a step in which a part can come to touch); 1: none",
+          sim.touchdown_substeps);
+  HOP_REAL("sim.touchdown_window_s", "s", 0, 1, "how long after a contact begins its steps are split into sim.touchdown_substeps",
+           sim.touchdown_window_s);
   HOP_REAL("sim.stick_speed", "m/s", 0, 10,
            "a sliding contact slower than this goes back to static friction once held at mu_k or reversed",
            sim.stick_speed);

@@ -38,6 +38,7 @@ void SimRun::end(Outcome o, FallCause c, const std::string& msg) {
   e.outcome = o;
   e.cause = c;
   e.sim_time_s = w.t;
+  e.physics_steps = w.steps;
   e.message = msg;
   if (o != Outcome::completed) {
     e.fall_time_s = w.t;
@@ -55,6 +56,7 @@ void SimRun::fail(const std::string& msg) {
   e.outcome = Outcome::sim_error;
   e.cause = FallCause::sim_error;
   e.sim_time_s = e.fall_time_s = w.t;
+  e.physics_steps = w.steps;
   e.message = msg;
   ended_ = true;
 }

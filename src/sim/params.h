@@ -10,8 +10,12 @@ struct SimParams {
   double dt = 0.001;               ///< s, physics step (dWorldStep)
   /// s, the longer step of free flight: taken when no part of the hopper can reach the ground or an
   /// obstacle within it (sim/flight_step.cpp); a whole multiple of dt; at most dt (0): every step is dt
-  double flight_dt = 0.005;
+  double flight_dt = 0.008;
   double flight_margin_m = 0.01;   ///< m, clearance every part keeps from the ground through a flight step
+  /// physics steps per sim.dt while a landing is resolved: the first touchdown_window_s of every
+  /// contact, and a step in which a part can come to touch (SimRun::touchdown_substeps); 1: none
+  int touchdown_substeps = 2;
+  double touchdown_window_s = 0.01;  ///< s, how long after a contact begins its steps are substeps
   double stick_speed = 0.01;       ///< m/s, a sliding part sticks again below this (docs/controller.md, contact friction)
   double slide_speed = 0.02;       ///< m/s, a part faster than this slides (also: static friction at its limit)
   double arm_touch_force = 300.0;  ///< N, an arm touch above this normal force is a body-contact fall

@@ -84,6 +84,8 @@ bool SimRun::harness_step() {
     step_with(1);
   }
   read_contacts();
+  if (w.n_contacts == 0) contact_since_ = -1;
+  else if (contact_since_ < 0) contact_since_ = w.t;
   read_sensors();
   record_sample();
   return !check_end();
@@ -96,8 +98,28 @@ void SimRun::step_with(long n) {
   act_ = tick.out;
   apply_actuators(act_.tb, act_.thrust);
   step_periods_ = n;
-  if (n == 1) w.physics_step(setup.sim.dt);
-  else w.physics_step(setup.sim.dt * static_cast<double>(n), true);
+  if (n > 1) {
+    w.physics_step(setup.sim.dt * static_cast<double>(n), true);
+    return;
+  }
+  const int k = touchdown_substeps();
+  for (int i = 0; i < k; ++i) {
+    // ODE clears the forces after each step: the commands are held, the springs follow the motion
+    if (i > 0) apply_actuators(act_.tb, act_.thrust);
+    w.physics_step(setup.sim.dt / k);
+    if (i + 1 < k) add_substep();
+  }
+}
+
+// A landing is resolved in substeps: the first sim.touchdown_window_s of each contact (foot A's
+// block turns flat on the ground in about 10 ms, from a corner's impact to the sole's), and a step in
+// which a part can come to touch (its clearance within the step is gone).
+int SimRun::touchdown_substeps() const {
+  const SimParams& sp = setup.sim;
+  if (sp.touchdown_substeps <= 1) return 1;
+  const bool landing = w.n_contacts > 0 ? w.t - contact_since_ < sp.touchdown_window_s - 1e-9
+                                        : w.clearance(sp.dt) <= 0;
+  return landing ? sp.touchdown_substeps : 1;
 }
 
 void SimRun::apply_actuators(double tb, double thrust) {

@@ -17,26 +17,59 @@ double leg_passive_force(const HopperParams& hp, double x, double v) {
   return f;
 }
 
-void SimRun::read_contacts() {
+FootContact SimRun::step_contact() const {
   // foot total, arm normal force, the foot's main contact
   const HopperModel& m = w.model;
-  contact_ = FootContact{};
+  FootContact c;
   double best_fn = 0;
   for (int i = 0; i < w.n_contacts; ++i) {
     const ContactRec& r = w.recs[i];
     const dReal* f = w.feedback[i].f1;
     double fn = f[0] * r.nx + f[1] * r.ny;
     if (m.geoms[r.geom].is_foot) {
-      contact_.fx += f[0];
-      contact_.fy += f[1];
-      contact_.max_depth = std::max(contact_.max_depth, r.depth);
+      c.fx += f[0];
+      c.fy += f[1];
+      c.max_depth = std::max(c.max_depth, r.depth);
       if (fn > best_fn) {
         best_fn = fn;
-        contact_.main = i;
+        c.main = i;
       }
     } else {
-      contact_.arm_fn += fn;
+      c.arm_fn += fn;
     }
+  }
+  return c;
+}
+
+double SimRun::step_leg_force(double leg_angle) const {
+  // the leg's load cell (compression positive): the forces the leg applied in the last step —
+  // spring, bumper, damping and hop actuator — and the stops' constraint force on the lower leg
+  const double ux = -std::sin(leg_angle), uy = std::cos(leg_angle);
+  const dReal* fs = w.leg_feedback.f2;
+  return leg_axial_applied_ - (fs[0] * ux + fs[1] * uy);
+}
+
+void SimRun::add_substep() {
+  const FootContact c = step_contact();
+  period_.fx += c.fx;
+  period_.fy += c.fy;
+  period_.arm_fn += c.arm_fn;
+  period_.max_depth = std::max(period_.max_depth, c.max_depth);
+  period_.leg_force += step_leg_force(body_angle(w.model.upper));
+  ++period_.n;
+}
+
+void SimRun::read_contacts() {
+  // a sensor sampled once per servo period reads the period's mean force (the impulse over the
+  // period, as a load cell's anti-aliasing filter would): with landing substeps the last substep
+  // alone would catch only the sharpest part of the impact; the main contact is the last one's
+  contact_ = step_contact();
+  if (period_.n > 0) {
+    const double n = period_.n + 1;
+    contact_.fx = (period_.fx + contact_.fx) / n;
+    contact_.fy = (period_.fy + contact_.fy) / n;
+    contact_.arm_fn = (period_.arm_fn + contact_.arm_fn) / n;
+    contact_.max_depth = std::max(period_.max_depth, contact_.max_depth);
   }
 }
 
@@ -74,10 +107,10 @@ void SimRun::read_sensors() {
   double ux = -std::sin(s_.leg_angle), uy = std::cos(s_.leg_angle);
   s_.foot_axial = contact_.fx * ux + contact_.fy * uy;
   s_.foot_lateral = contact_.fx * uy - contact_.fy * ux;
-  // the leg's load cell (compression positive): the forces the leg applied in the last step —
-  // spring, bumper, damping and hop actuator — and the stops' constraint force on the lower leg
-  const dReal* fs = w.leg_feedback.f2;
-  s_.leg_force = leg_axial_applied_ - (fs[0] * ux + fs[1] * uy);
+  // the leg's load cell, over the servo period as the ground forces above
+  const double leg_force = step_leg_force(s_.leg_angle);
+  s_.leg_force = period_.n > 0 ? (period_.leg_force + leg_force) / (period_.n + 1) : leg_force;
+  period_ = PeriodSums{};
   const double joint = foot_joint_angle(m);
   s_.ground_angle = foot_ground_angle(m, setup.feet, s_.leg_angle, joint);
   s_.foot_spring_energy = foot_spring_energy(m, setup.feet, joint);

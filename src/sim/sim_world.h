@@ -124,6 +124,16 @@ class SimRun {
  private:
   void place_hopper(const Terrain& terrain);
   // sensors.cpp
+  /// The ground forces of the last physics step (contact_ and the load cell read their mean over
+  /// the servo period: with substeps, this step's and the earlier substeps' in period_).
+  FootContact step_contact() const;
+  double step_leg_force(double leg_angle) const;
+  struct PeriodSums {
+    double fx = 0, fy = 0, arm_fn = 0, max_depth = 0, leg_force = 0;
+    int n = 0;
+  };
+  PeriodSums period_;  ///< the earlier substeps of this servo period
+  void add_substep();
   void read_contacts();
   void read_sensors();
   double foot_slip_speed() const;
@@ -138,6 +148,9 @@ class SimRun {
   };
   /// Servo periods the next physics step may take: sim.flight_dt / sim.dt in free flight, else 1.
   long flight_steps() const;
+  /// Physics steps for the next servo period of sim.dt: sim.touchdown_substeps while a landing is
+  /// resolved, else 1 (run.cpp).
+  int touchdown_substeps() const;
   BodyStates save_bodies() const;
   void restore_bodies(const BodyStates& s);
   // run.cpp
@@ -151,6 +164,7 @@ class SimRun {
   void end(Outcome o, FallCause c, const std::string& msg);
   double energy_above_ground() const;
 
+  double contact_since_ = -1;     ///< s, when the present contact began (-1: none)
   double leg_axial_applied_ = 0;  ///< N, spring + bumper + damping + thrust applied in the last step
   double end_of_travel_x_ = 0;    ///< slider position at which the leg is at the end of its travel
   double leg_x_ = 0;              ///< m, the leg slider's position at the last read_sensors

@@ -249,13 +249,13 @@ TEST_CASE("sim: C's heel spring has the same stiffness and damping at every step
   CHECK(m.tuned_dt == su.sim.dt);
 }
 
-TEST_CASE("sim: a sample counts every period of a flight step: 500 of them at sim.dt 20 us", "[sim][flight]") {
+TEST_CASE("sim: a sample counts every period of a flight step: 400 of them at sim.dt 20 us", "[sim][flight]") {
   ode_init_process();
   ode_init_thread();
   Config c = default_config();
   c.batch.duration_s = 2;
   c.sim.dt = 2e-5;
-  c.sim.flight_dt = 0.01;  // 500 periods: more than a byte holds
+  c.sim.flight_dt = 0.008;  // 400 periods: more than a byte holds
   RunResult r = simulate_run(flat(30), sim_setup(c, 'A'), RunOptions{});
   REQUIRE(r.record.end.outcome == Outcome::completed);
   long periods = 0;
@@ -264,7 +264,48 @@ TEST_CASE("sim: a sample counts every period of a flight step: 500 of them at si
     periods += s.steps;
     longest = std::max(longest, static_cast<int>(s.steps));
   }
-  CHECK(longest == 500);
+  CHECK(longest == 400);
   // the samples' periods add up to the run's time
   CHECK(static_cast<double>(periods) * c.sim.dt == Approx(r.record.end.sim_time_s).margin(1e-9));
+}
+
+TEST_CASE("sim: a landing is stepped in substeps, and the sensors read the servo period's mean force",
+          "[sim][flight]") {
+  ode_init_process();
+  ode_init_thread();
+  const Terrain t = flat(30);
+  struct Landing {
+    long physics_steps, samples, touchdowns;
+    double peak_fn, deepest;
+  };
+  auto land = [&t](int substeps) {
+    Config c = default_config();
+    c.batch.duration_s = 6;
+    c.sim.touchdown_substeps = substeps;
+    const RunResult r = simulate_run(t, sim_setup(c, 'A'), RunOptions{});
+    REQUIRE(r.record.end.outcome == Outcome::completed);
+    Landing l{r.record.end.physics_steps, static_cast<long>(r.record.samples.size()), 0, 0, 0};
+    l.touchdowns = static_cast<long>(find_stances(r.record.samples, 10, 50).size());
+    for (const ServoSample& s : r.record.samples) {
+      l.peak_fn = std::max(l.peak_fn, static_cast<double>(s.fn));
+      l.deepest = std::max(l.deepest, static_cast<double>(s.penetration));
+    }
+    return l;
+  };
+  const Landing one = land(1), two = land(2), four = land(4);
+  // without substeps every sample is one physics step; with them each landing adds its substeps:
+  // the step in which the foot can come to touch and the first 10 ms of contact, (k - 1) per period
+  CHECK(one.physics_steps == one.samples);
+  REQUIRE(two.touchdowns >= 5);
+  const double extra_per_landing = static_cast<double>(two.physics_steps - two.samples) / two.touchdowns;
+  CHECK(extra_per_landing >= 10);
+  CHECK(extra_per_landing <= 20);
+  CHECK(four.physics_steps - four.samples == Approx(3 * (two.physics_steps - two.samples)).epsilon(0.2));
+  // the sensed force is the period's mean, so its peak is the same at any substep count (the last
+  // substep alone would read the sharpest part of the impact: 0.9 kN at 2, 1.5 kN at 4 substeps)
+  CHECK(two.peak_fn == Approx(four.peak_fn).epsilon(0.02));
+  CHECK(one.peak_fn == Approx(two.peak_fn).epsilon(0.05));
+  // the penetration converges with the substeps (2.9 mm in steps of 1 ms, 1.7 mm in substeps)
+  CHECK(two.deepest == Approx(four.deepest).margin(3e-4));
+  CHECK(two.deepest < one.deepest);
 }

@@ -190,7 +190,9 @@ TEST_CASE("sim: trace CSV and strobe SVG of a run", "[sim]") {
   Terrain t = flat_clay(30);
   RunOptions o;
   o.trace_period_s = 0.01;
-  RunResult r = simulate_run(t, sim_setup(config(3), 'B'), o);
+  Config c = config(3);
+  c.sim.flight_dt = 0.005;  // flight steps that end on the 10 ms grid (8 ms steps end between its points)
+  RunResult r = simulate_run(t, sim_setup(c, 'B'), o);
   REQUIRE(r.trace.size() == 301);
   CHECK(r.trace[0].t == 0.0);
   CHECK(r.trace[1].t == Approx(0.01).margin(1e-9));
