@@ -98,11 +98,13 @@ void SimRun::step_with(long n) {
   act_ = tick.out;
   apply_actuators(act_.tb, act_.thrust);
   step_periods_ = n;
+  substeps_ = 1;
   if (n > 1) {
     w.physics_step(setup.sim.dt * static_cast<double>(n), true);
     return;
   }
   const int k = touchdown_substeps();
+  substeps_ = k;
   for (int i = 0; i < k; ++i) {
     // ODE clears the forces after each step: the commands are held, the springs follow the motion
     if (i > 0) apply_actuators(act_.tb, act_.thrust);

@@ -114,6 +114,8 @@ class SimRun {
   /// The commands applied in the last harness step.
   double last_tb() const { return act_.tb; }
   double last_thrust() const { return act_.thrust; }
+  /// Physics steps the last harness step took (landing substeps; 1 otherwise), each of w.last_dt.
+  int last_substeps() const { return substeps_; }
   /// Ends the run as sim_error with `msg` (an exception escaped the step).
   void fail(const std::string& msg);
 
@@ -165,6 +167,7 @@ class SimRun {
   double energy_above_ground() const;
 
   double contact_since_ = -1;     ///< s, when the present contact began (-1: none)
+  int substeps_ = 1;              ///< physics steps of the last harness step
   double leg_axial_applied_ = 0;  ///< N, spring + bumper + damping + thrust applied in the last step
   double end_of_travel_x_ = 0;    ///< slider position at which the leg is at the end of its travel
   double leg_x_ = 0;              ///< m, the leg slider's position at the last read_sensors

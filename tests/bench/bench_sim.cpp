@@ -37,15 +37,18 @@ void BM_OdeStepOnly(benchmark::State& state) {
   hop::Terrain t = bench_terrain();
   const hop::SimSetup c = bench_setup(static_cast<char>('A' + state.range(0)));
   const std::size_t n = 20000;  // 20 s of commands
-  // each step's commands and length (a flight step, sim.flight_dt, is longer)
+  // each harness step's commands, step length (a flight step, sim.flight_dt, is longer) and count
+  // (a landing's substeps, sim.touchdown_substeps, each sim.dt / k)
   struct Step {
     double tb, thrust, h;
+    int k;
   };
   std::vector<Step> cmds;
   cmds.reserve(n);
   {
     hop::SimRun rec(t, c, hop::RunOptions{});
-    while (cmds.size() < n && rec.harness_step()) cmds.push_back({rec.last_tb(), rec.last_thrust(), rec.w.last_dt});
+    while (cmds.size() < n && rec.harness_step())
+      cmds.push_back({rec.last_tb(), rec.last_thrust(), rec.w.last_dt, rec.last_substeps()});
   }
   auto run = std::make_unique<hop::SimRun>(t, c, hop::RunOptions{});
   std::size_t i = 0;
@@ -57,8 +60,10 @@ void BM_OdeStepOnly(benchmark::State& state) {
       i = 0;
       state.ResumeTiming();
     }
-    run->apply_actuators(cmds[i].tb, cmds[i].thrust);
-    run->w.physics_step(cmds[i].h, cmds[i].h != c.sim.dt);
+    for (int k = 0; k < cmds[i].k; ++k) {
+      run->apply_actuators(cmds[i].tb, cmds[i].thrust);
+      run->w.physics_step(cmds[i].h, cmds[i].h > c.sim.dt * 1.5);
+    }
     ++i;
     contacts += run->w.n_contacts;
   }
