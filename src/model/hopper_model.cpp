@@ -177,15 +177,22 @@ void trapezoid_positions(const HopperModel& m, const PlanarVelocities& before, d
   // ended in sim_error).
   double hx, hy;
   hip_point(m, &hx, &hy);
-  const double turn[2] = {-0.5 * h * (after.v[0][2] - before.v[0][2]), -0.5 * h * (after.v[1][2] - before.v[1][2])};
+  // each group's turn d: cos and sin of d (positions) and of d/2 (quaternions), group 0 the body
+  struct Turn {
+    double c, s, half_c, half_s;
+  } turn[2];
+  for (int g = 0; g < 2; ++g) {
+    const double d = -0.5 * h * (after.v[g][2] - before.v[g][2]);
+    turn[g] = {std::cos(d), std::sin(d), std::cos(0.5 * d), std::sin(0.5 * d)};
+  }
   double mass = 0, mvx = 0, mvy = 0, sx = 0, sy = 0;
   double moved[kMaxHopperBodies][2];
   for (int i = 0; i < n; ++i) {
     dMass dm;
     dBodyGetMass(bodies[i], &dm);
-    const double d = turn[i == 0 ? 0 : 1];
+    const double c = turn[i == 0 ? 0 : 1].c, s = turn[i == 0 ? 0 : 1].s;
     const dReal* p = dBodyGetPosition(bodies[i]);
-    const double rx = p[0] - hx, ry = p[1] - hy, c = std::cos(d), s = std::sin(d);
+    const double rx = p[0] - hx, ry = p[1] - hy;
     moved[i][0] = hx + c * rx - s * ry;
     moved[i][1] = hy + s * rx + c * ry;
     mass += dm.mass;
@@ -202,8 +209,7 @@ void trapezoid_positions(const HopperModel& m, const PlanarVelocities& before, d
     dBodyID b = bodies[i];
     dBodySetPosition(b, moved[i][0] + dx, moved[i][1] + dy, 0);
     // a turn by d about z: the planar quaternion (w, 0, 0, z) times (cos d/2, 0, 0, sin d/2)
-    const double d = turn[i == 0 ? 0 : 1];
-    const double c = std::cos(0.5 * d), s = std::sin(0.5 * d);
+    const double c = turn[i == 0 ? 0 : 1].half_c, s = turn[i == 0 ? 0 : 1].half_s;
     const dReal* q = dBodyGetQuaternion(b);
     const dQuaternion turned = {q[0] * c - q[3] * s, 0, 0, q[3] * c + q[0] * s};
     dBodySetQuaternion(b, turned);
