@@ -24,7 +24,7 @@ struct TraceSample {
   double leg_length = 0;        ///< m
   int stance_law = 0;           ///< 1 = stance PD law in force, 0 = flight
   double ground_angle_est = 0;  ///< the foot's ground-slope estimate
-  double ground_angle_true = 0; ///< true slope under the foot (for plots only; the controller never sees it)
+  double ground_angle_true = 0; ///< true slope under the foot (the controller sees it only with controller.ground_angle_oracle)
   double k_used = 0;            ///< anti-slip K in use
   int clipped = 0;              ///< 1 when the anti-slip layer clipped Tb
   double penetration = 0;       ///< m, deepest penetration of a foot part into the ground

@@ -58,6 +58,10 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
   HOP_REAL("controller.max_leg_angle", "rad", 0, 1.5, "largest commanded leg angle from vertical in flight",
            controller.max_leg_angle);
   HOP_BOOL("controller.anti_slip", "the anti-slip torque constraint on or off", controller.anti_slip);
+  HOP_BOOL("controller.ground_angle_oracle",
+           "diagnostic: the controller reads the terrain's true slope under the foot instead of the foot's "
+           "ground-angle estimate (an ideal sensor, to tell a foot's sensing error from its mechanics)",
+           controller.ground_angle_oracle);
   KeyDef fe = real_key("controller.friction_estimate", "1", 0, 5,
                        "anti-slip friction estimate K, or \"adaptive\" (see controller.adaptive_*)",
                        [](Config& c) -> double& { return c.controller.friction_estimate; });

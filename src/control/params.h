@@ -28,6 +28,9 @@ struct ControllerParams {
   double speed_gain = 0.20;        ///< m per m/s, foot placement correction per speed error
   double touchdown_load = 20.0;    ///< N, foot axial load above which the stance law is chosen
   double max_leg_angle = 0.5;      ///< rad, largest commanded leg angle from vertical in flight
+  // a diagnostic, not a machine: the controller reads the terrain's true slope under the foot in
+  // place of the foot's estimate, so that an ablation can tell a foot's sensing from its mechanics
+  bool ground_angle_oracle = false; ///< ideal ground-angle sensor (the terrain's slope under the foot)
   // anti-slip
   bool anti_slip = true;           ///< the anti-slip torque constraint on or off
   bool friction_adaptive = false;  ///< friction_estimate = "adaptive"

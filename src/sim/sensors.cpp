@@ -90,6 +90,15 @@ double SimRun::foot_slip_speed() const {
   return vt;
 }
 
+double SimRun::oracle_ground_angle() const {
+  // the slope under the main contact point, or under the ankle in flight (the point the trace's
+  // ground_angle_true is taken at, so the stride's ground-angle error is then 0)
+  double x, y;
+  if (contact_.main >= 0) x = w.recs[contact_.main].px;
+  else ankle_point(w.model, &x, &y);
+  return ground_slope_at(*w.terrain, x);
+}
+
 void SimRun::read_sensors() {
   const HopperModel& m = w.model;
   const HopperParams& hp = setup.hopper;
@@ -112,7 +121,8 @@ void SimRun::read_sensors() {
   s_.leg_force = period_.n > 0 ? (period_.leg_force + leg_force) / (period_.n + 1) : leg_force;
   period_ = PeriodSums{};
   const double joint = foot_joint_angle(m);
-  s_.ground_angle = foot_ground_angle(m, setup.feet, s_.leg_angle, joint);
+  s_.ground_angle = setup.controller.ground_angle_oracle ? oracle_ground_angle()
+                                                         : foot_ground_angle(m, setup.feet, s_.leg_angle, joint);
   s_.foot_spring_energy = foot_spring_energy(m, setup.feet, joint);
   s_.foot_slip_speed = foot_slip_speed();
 }

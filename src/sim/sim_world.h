@@ -139,6 +139,7 @@ class SimRun {
   void read_contacts();
   void read_sensors();
   double foot_slip_speed() const;
+  double oracle_ground_angle() const;  ///< controller.ground_angle_oracle: the true slope under the foot
   // flight_step.cpp: the longer step of free flight
   struct BodyStates {
     int n = 0;

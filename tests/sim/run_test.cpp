@@ -554,3 +554,36 @@ TEST_CASE("sim: foot C's sole touches only at crests (feet.C.sole off: no sole; 
   RunResult d = simulate_run(roof, sim_setup(off, 'C'), RunOptions{});
   CHECK(c.record.samples.back().hip_x != d.record.samples.back().hip_x);
 }
+
+TEST_CASE("sim: the ground-angle oracle gives the controller the terrain's slope under the foot", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  // foot B down a 20 deg slope: its probe's estimate differs from the slope by degrees in stance
+  Terrain t = descent(20, 8);
+  RunOptions o;
+  o.trace_period_s = 0.001;
+  Config c = config(8);
+  c.sim.flight_dt = c.sim.dt;  // a trace row at every physics step
+  // the largest |estimate - slope under the foot| over the trace rows in contact, away from vertices
+  auto worst_error = [&](const RunResult& r) {
+    double worst = 0;
+    int rows = 0;
+    for (const TraceSample& s : r.trace) {
+      if (s.fn <= 0) continue;
+      bool near_vertex = false;
+      // (the contact point lies within the foot's reach of the ankle)
+      for (const Segment& g : t.segments) near_vertex |= std::abs(s.ankle[0] - g.x0) < 0.3;
+      if (near_vertex) continue;
+      worst = std::max(worst, std::abs(s.ground_angle_est - s.ground_angle_true));
+      ++rows;
+    }
+    INFO("rows in contact " << rows);
+    CHECK(rows > 1000);
+    return worst;
+  };
+  RunResult sensed = simulate_run(t, sim_setup(c, 'B'), o);
+  CHECK(worst_error(sensed) > 0.05);
+  c.controller.ground_angle_oracle = true;
+  RunResult oracle = simulate_run(t, sim_setup(c, 'B'), o);
+  CHECK(worst_error(oracle) < 1e-6);
+}
