@@ -54,7 +54,17 @@ struct FootBParams {
   double probe_radius = 0.01;  ///< m, probe tip radius
   double probe_mass = 0.02;    ///< kg
   double probe_spring = 0.6;   ///< N·m/rad, spring pushing the probe down
-  double probe_damping = 0.005;  ///< N·m·s/rad
+  // 0.03: the critical damping 2·sqrt(k·I) of the probe (k = probe_spring 0.6 N·m/rad, I = m·l²/3 =
+  // 4.2e-4 kg·m² about its hinge: 0.032). Until Dec 18 it was 0.005 (damping ratio 0.16, never
+  // measured): the probe rang after lift-off and on 20-28 deg ascents sometimes swung to its down-stop,
+  // then met the ground before the heel (feet-steep, terrains 0-39, 1 ms traces: 19 such swings in 40
+  // runs, and 7 of their 10 falls came 0.14-0.61 s after one; at 0.03 one swing, 3 falls). Falls of
+  // 300 on feet-steep by probe_damping: 0.005 67, 0.01 70, 0.02 45, 0.03 24, 0.04 24, 0.055 13,
+  // 0.08 13; on feet.toml's 14-23 deg hills none at any. More damping falls less still but lags the
+  // ground: B's |ground-angle error| over the first 10 ms of stance on feet.toml is 1.88 deg at 0.005,
+  // 2.15 at 0.03, 2.49 at 0.055 (A's 2.35). So the value is the probe's critical damping, from its k
+  // and I, not the damping with the fewest falls. (docs/controller.md, "The feet on 20-28 deg hills")
+  double probe_damping = 0.03;  ///< N·m·s/rad
   double probe_rest = -0.4;    ///< rad, probe rest angle below the sole line (negative = tip down)
   // 0.8: the probe's up-stop (rest + 0.8 = 0.4 rad above the leg normal) must clear the slopes the
   // probe meets. With 0.6 the probe hit its stop on grades above ~15 deg plus the leg tilt, became a
