@@ -986,15 +986,20 @@ NOTES = {
         "the rest (feet-crest-wet, docs/controller.md 'B's crest error on wet clay')",
     # feet-steep (20–28° hills)
     "feet-steep:feet.order_c_b_a":
-        "not reproduced: A < B < C; foot C falls on most of the 20–28° hills: its toe lands first on an "
-        "ascent (on the 14–23° hills, without the toe's preload C falls a third as often; docs/controller.md, "
-        "'Foot C's features one at a time')",
+        "not reproduced: B < A < C. B falls least, as the paper has it (row b_better_than_a), but C falls on "
+        "most of the 20–28° hills, and not for its sensing: with an ideal ground-angle sensor "
+        "(controller.ground_angle_oracle) it still falls on 211 of the 300. Its sprung toe touches the "
+        "ascents through 44 % of the flight time (A's block 5 %), 1.24 N·s per flight against A's 0.60; "
+        "without the toe spring 10 % and 0.75 N·s, and C falls on 113 (1 ms traces of terrains 0–39; "
+        "docs/controller.md, 'The feet on 20–28° hills')",
     "feet-steep:feet.c_below_a":
         "reversed: C falls significantly more often than A (see the verdict)",
-    "feet-steep:feet.b_better_than_a":
-        "B falls more often than A on the 20–28° hills, but not significantly (see the pairs and the verdict)",
     "feet-steep:feet.a_slips_most":
-        "not reproduced: C slips most per 100 hops",
+        "not reproduced: C slips most per 100 hops. Most of C's are its sprung toe dragging up an ascent "
+        "with more than the 20 N touchdown load, which makes it a stance: with controller.touchdown_load "
+        "60 N (above the toe spring's push) C slips 2.1 times per 100 hops instead of 11.6 and falls about "
+        "as often (251 against 261). A's slips do come with its early error (see the difference), "
+        "but A slips less than 1 per 100 hops (docs/controller.md, 'The feet on 20–28° hills')",
     "feet-steep:feet.c_fixes_crest_error":
         "C's signed error just before a crest is smaller than B's, but the interval of the difference "
         "includes 0 (few of C's touchdowns reach a crest before it falls)",

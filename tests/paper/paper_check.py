@@ -74,7 +74,7 @@ EXPECTED = {
     "feet-steep": {
         "feet.order_c_b_a": False,
         "feet.c_below_a": False,
-        "feet.b_better_than_a": False,
+        "feet.b_better_than_a": True,
         "feet.b_progress_like_a": True,
         "feet.a_wrong_angle_early": True,
         "feet.a_slips_most": False,
