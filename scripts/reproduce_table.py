@@ -975,14 +975,14 @@ NOTES = {
     "feet:feet.b_better_than_a":
         "A and B hardly fall on the 14–23° hills (see the pairs): not significantly different. B's crest "
         "error (row b_error_at_crests) fits inside clay's 42° cone; on wet clay's 27° cone too, none of B's "
-        "438 crest touchdowns slips (data/scenarios/feet-crest-wet.toml, docs/controller.md 'B's crest "
+        "439 crest touchdowns slips (data/scenarios/feet-crest-wet.toml, docs/controller.md 'B's crest "
         "error on wet clay')",
     "feet:feet.a_wrong_angle_early":
         "not reproduced: over the first 10 ms of stance B's |error| is as large as A's",
     "feet:feet.a_slips_most":
         "not reproduced: C slips most per 100 hops (stance slips; the touchdown skids are counted apart); "
         "A and B do not slip at all on the 14–23° hills, inside clay's 42° cone. On wet clay (27° cone) A's "
-        "early error does make slips: its 50 slipping touchdowns had a 6.4° early error against 0.73° for "
+        "early error does make slips: its 63 slipping touchdowns had a 5.2° early error against 0.74° for "
         "the rest (feet-crest-wet, docs/controller.md 'B's crest error on wet clay')",
     # feet-steep (20–28° hills)
     "feet-steep:feet.order_c_b_a":
