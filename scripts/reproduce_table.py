@@ -914,7 +914,10 @@ NOTES = {
         "the stride",
     "hill-climb:hill.penalty_3d_costs_slope":
         "on the terrains with the steepest ascents the 3D variant (K × 0.707) does not fall more often than "
-        "anti_slip (see the pairs): these 12–22° climbs need less than the 3D share's cone. On 26–32° dry "
+        "anti_slip (see the pairs): these climbs need less than its 0.64. Over a whole stance the ground "
+        "force's ratio |∫Ft| / ∫Fn follows the slope's tangent: on 14–21° ascents median 0.25, at most 0.54 "
+        "(767 stances), on 21–28° median 0.37, at most 0.62 (209 stances; 1 ms traces of terrains 0–29, "
+        "anti_slip, scripts/stance_stats.py --slope-bin 7). On 26–32° dry "
         "clay (row 1c) the penalty does cost climbable hills",
     # hill-climb-default-gains (the control)
     "hill-climb-default-gains:hill.no_anti_slip_falls_on_climb":
@@ -924,19 +927,26 @@ NOTES = {
         "over the whole run no_anti_slip falls more often than anti_slip, but not significantly (see the "
         "discordant pairs and p), and it does not slip more per metre travelled",
     "hill-climb-default-gains:hill.shorter_strides_on_slope":
-        "not reproduced: the ascent strides are longer than those on the flat (the slope-compensated hop is "
-        "higher on an ascent, see hill-climb)",
+        "not reproduced: the ascent strides are longer than those on the flat. The slope-compensated hop is "
+        "higher on an ascent: with controller.hop_slope_gain 0 (the same terrains) the ascent strides are "
+        "0.052 m [0.040, 0.065] shorter than the flat's",
     "hill-climb-default-gains:hill.constraint_shortens_slope_strides":
         "not reproduced: on the same ascents the strides are as long with the constraint as without it "
         "(the interval includes 0); its clips last a few milliseconds (see hill-climb)",
     "hill-climb-default-gains:hill.penalty_3d_costs_slope":
         "the 3D variant falls about as often as anti_slip on the steepest terrains (not significantly "
-        "different): these 12–22° climbs need less than the 3D share's cone; on 26–32° (row 1c) it costs them",
+        "different): these climbs need less than its 0.64 over a stance (see hill-climb); on 26–32° (row 1c) "
+        "it costs them",
     # hill-climb-wet
     "hill-climb-wet:hill.no_anti_slip_falls_on_climb":
-        "on wet clay almost no run falls on a climb, with or without the constraint: the falls are elsewhere",
+        "on these 6–16° wet climbs no run falls, with or without the constraint, and both slip 0.09 times "
+        "per 100 hops: there is no slip for the constraint to prevent. A stance needs a little more than "
+        "the slope's tangent (0.11–0.29 on 6–16°; 0.23 on dry 7–14° ascents, see hill-climb) of wet clay's "
+        "0.5. Nor is it the slope-compensated hop: with "
+        "controller.hop_slope_gain 0 no_anti_slip still falls on no climb (0 of 60; 11 falls on descents)",
     "hill-climb-wet:hill.no_anti_slip_slips_and_falls":
-        "the falls with and without the constraint do not differ significantly (discordant pairs)",
+        "no run falls, with or without the constraint, and both slip 0.09 times per 100 hops (see "
+        "no_anti_slip_falls_on_climb)",
     "hill-climb-wet:hill.constraint_shortens_slope_strides":
         "on the same ascents the strides are as long with the constraint as without it (the interval "
         "includes 0); its clips last a few milliseconds (see hill-climb)",
@@ -989,9 +999,9 @@ NOTES = {
         "not reproduced: B < A < C. B falls least, as the paper has it (row b_better_than_a), but C falls on "
         "most of the 20–28° hills, and not for its sensing: with an ideal ground-angle sensor "
         "(controller.ground_angle_oracle) it still falls on 211 of the 300. Its sprung toe touches the "
-        "ascents through 44 % of the flight time (A's block 5 %), 1.24 N·s per flight against A's 0.60; "
-        "without the toe spring 10 % and 0.75 N·s, and C falls on 113 (1 ms traces of terrains 0–39; "
-        "docs/controller.md, 'The feet on 20–28° hills')",
+        "ascents through 42 % of the flight time (A's block 5 %), 1.17 N·s per flight against A's 0.57; "
+        "without the toe spring 8 % and 0.68 N·s, and C falls on 113 (1 ms traces of terrains 0–39, "
+        "scripts/stance_stats.py --flights; docs/controller.md, 'The feet on 20–28° hills')",
     "feet-steep:feet.c_below_a":
         "reversed: C falls significantly more often than A (see the verdict)",
     "feet-steep:feet.a_slips_most":
