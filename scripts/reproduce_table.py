@@ -977,9 +977,11 @@ NOTES = {
         "the boundary is not where this reading puts it (see each K's falls)",
     # feet
     "feet:feet.order_c_b_a":
-        "not reproduced: A and B do not fall on the 14–23° hills, C falls most. Its toe lands first on an "
-        "ascent: without the toe's preload C falls on 14 of these 300 terrains instead of 46, at the cost "
-        "of a ground angle three times worse (docs/controller.md, 'Foot C's features one at a time')",
+        "not reproduced: A and B do not fall on the 14–23° hills, C falls most. Its slippery toe lands "
+        "first on an ascent: with the ground's friction on the toe C falls on 18 of these 300 terrains "
+        "instead of 40 (p_holm 0.033); without the toe's preload on 21, with a ground angle three times "
+        "worse; with an ideal ground-angle sensor on 22 (docs/controller.md, 'Foot C's features one at a "
+        "time')",
     "feet:feet.c_below_a":
         "reversed: C falls significantly more often than A (see the verdict)",
     "feet:feet.b_better_than_a":
