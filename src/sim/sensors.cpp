@@ -41,10 +41,10 @@ FootContact SimRun::step_contact() const {
   return c;
 }
 
-double SimRun::step_leg_force(double leg_angle) const {
-  // the leg's load cell (compression positive): the forces the leg applied in the last step —
-  // spring, bumper, damping and hop actuator — and the stops' constraint force on the lower leg
-  const double ux = -std::sin(leg_angle), uy = std::cos(leg_angle);
+double SimRun::step_leg_force(double ux, double uy) const {
+  // the leg's load cell (compression positive) along the leg's unit axis (ux, uy): the forces the
+  // leg applied in the last step — spring, bumper, damping and hop actuator — and the stops'
+  // constraint force on the lower leg
   const dReal* fs = w.leg_feedback.f2;
   return leg_axial_applied_ - (fs[0] * ux + fs[1] * uy);
 }
@@ -55,7 +55,8 @@ void SimRun::add_substep() {
   period_.fy += c.fy;
   period_.arm_fn += c.arm_fn;
   period_.max_depth = std::max(period_.max_depth, c.max_depth);
-  period_.leg_force += step_leg_force(body_angle(w.model.upper));
+  const double leg_angle = body_angle(w.model.upper);
+  period_.leg_force += step_leg_force(-std::sin(leg_angle), std::cos(leg_angle));
   ++period_.n;
 }
 
@@ -117,7 +118,7 @@ void SimRun::read_sensors() {
   s_.foot_axial = contact_.fx * ux + contact_.fy * uy;
   s_.foot_lateral = contact_.fx * uy - contact_.fy * ux;
   // the leg's load cell, over the servo period as the ground forces above
-  const double leg_force = step_leg_force(s_.leg_angle);
+  const double leg_force = step_leg_force(ux, uy);
   s_.leg_force = period_.n > 0 ? (period_.leg_force + leg_force) / (period_.n + 1) : leg_force;
   period_ = PeriodSums{};
   const double joint = foot_joint_angle(m);

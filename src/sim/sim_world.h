@@ -129,7 +129,7 @@ class SimRun {
   /// The ground forces of the last physics step (contact_ and the load cell read their mean over
   /// the servo period: with substeps, this step's and the earlier substeps' in period_).
   FootContact step_contact() const;
-  double step_leg_force(double leg_angle) const;
+  double step_leg_force(double ux, double uy) const;  ///< the load cell along the leg axis (ux, uy)
   struct PeriodSums {
     double fx = 0, fy = 0, arm_fn = 0, max_depth = 0, leg_force = 0;
     int n = 0;
