@@ -105,6 +105,7 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
   HOP_REAL("feet.B.probe_damping", "N*m*s/rad", 0, 100, "probe damping", feet.B.probe_damping);
   HOP_REAL("feet.B.probe_rest", "rad", -1.5, 0, "probe rest angle below the sole line", feet.B.probe_rest);
   HOP_REAL("feet.B.probe_limit", "rad", 0.01, 1.5, "probe stops at rest +- this", feet.B.probe_limit);
+  HOP_REAL("feet.B.probe_mu", "1", 0, 5, "probe tip friction (min with the ground's mu)", feet.B.probe_mu);
   // [feet.C]
   HOP_REAL("feet.C.length", "m", 0.02, 1, "heel centre to toe centre", feet.C.length);
   HOP_REAL("feet.C.heel_radius", "m", 0.005, 0.5, "rubbery heel radius", feet.C.heel_radius);

@@ -92,7 +92,8 @@ void build_foot_b(dWorldID w, const FootBParams& p, const SolverParams& sp, doub
   m->joint_damping = p.probe_damping;
   m->joint_rest = p.probe_rest;
   m->joint_offset = p.probe_rest;
-  add_geom(m, dCreateSphere(nullptr, p.probe_radius), m->foot_body, PartKind::probe, 0.5 * l, 0);
+  HopperGeom& tip = add_geom(m, dCreateSphere(nullptr, p.probe_radius), m->foot_body, PartKind::probe, 0.5 * l, 0);
+  tip.material.mu_cap = p.probe_mu;
 }
 
 // foot C: sprung toe, rubbery heel, slippery toe, crest-sensing sole and the rope

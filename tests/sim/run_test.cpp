@@ -555,6 +555,35 @@ TEST_CASE("sim: foot C's sole touches only at crests (feet.C.sole off: no sole; 
   CHECK(c.record.samples.back().hip_x != d.record.samples.back().hip_x);
 }
 
+TEST_CASE("sim: foot B's probe tip slides at min(ground mu and feet.B.probe_mu) and the heel grips", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  const Terrain flat30 = flat_clay(30);
+  const Material& clay = flat30.segments[0].material;
+  // the friction coefficient each of B's parts gets on clay while sticking
+  auto mus = [&](const Config& c) {
+    SimRun run(flat30, sim_setup(c, 'B'), RunOptions{});
+    double probe = -1, heel = -1;
+    for (int i = 0; i < run.w.model.n_geoms; ++i) {
+      const HopperGeom& g = run.w.model.geoms[i];
+      double mu = contact_mu(clay, g.material, FrictionState{});
+      if (g.kind == PartKind::probe) probe = mu;
+      if (g.kind == PartKind::heel) heel = mu;
+    }
+    return std::make_pair(probe, heel);
+  };
+  Config slippery = config(10), grippy = config(10);
+  grippy.feet.B.probe_mu = 5;
+  CHECK(mus(slippery).first == Approx(0.2));
+  CHECK(mus(slippery).second == Approx(0.9));
+  CHECK(mus(grippy).first == Approx(0.9));
+  // the tip touches the flat in every stance, so its friction changes the run
+  RunResult a = simulate_run(flat_clay(), sim_setup(slippery, 'B'), RunOptions{});
+  RunResult b = simulate_run(flat_clay(), sim_setup(grippy, 'B'), RunOptions{});
+  CHECK(a.record.end.outcome == Outcome::completed);
+  CHECK(a.record.samples.back().hip_x != b.record.samples.back().hip_x);
+}
+
 TEST_CASE("sim: the ground-angle oracle gives the controller the terrain's slope under the foot", "[sim]") {
   ode_init_process();
   ode_init_thread();
