@@ -987,7 +987,7 @@ NOTES = {
     "feet:feet.b_better_than_a":
         "A and B hardly fall on the 14–23° hills (see the pairs): not significantly different. B's crest "
         "error (row b_error_at_crests) fits inside clay's 42° cone; on wet clay's 27° cone too, none of B's "
-        "439 crest touchdowns slips (data/scenarios/feet-crest-wet.toml, docs/controller.md 'B's crest "
+        "445 crest touchdowns slips (data/scenarios/feet-crest-wet.toml, docs/controller.md 'B's crest "
         "error on wet clay')",
     "feet:feet.a_wrong_angle_early":
         "not reproduced: over the first 10 ms of stance B's |error| is as large as A's",
