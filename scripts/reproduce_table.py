@@ -863,9 +863,11 @@ def _commits(root):
     return commits
 
 
-def markdown(root, notes=None):
-    """docs/reproduction.md from the scenario outputs under root; notes by "scenario:key" or "key"."""
+def markdown(root, notes=None, caveats=None):
+    """docs/reproduction.md from the scenario outputs under root; notes by "scenario:key" or "key"
+    (shown when the claim does not hold), caveats by "scenario:key" (shown when it does)."""
     notes = notes or {}
+    caveats = caveats or {}
     lines = [
         "# Reproduction of Nagle (1995), anti-slip control",
         "",
@@ -881,8 +883,11 @@ def markdown(root, notes=None):
     for title, name, claims in all_claims(root):
         for c in claims:
             verdict = "yes" if c.holds else "**no**"
-            note = notes.get(name + ":" + c.key, notes.get(c.key, ""))
-            meas = c.measured + ((" — " + note) if (note and not c.holds) else "")
+            if c.holds:
+                note = caveats.get(name + ":" + c.key, "")
+            else:
+                note = notes.get(name + ":" + c.key, notes.get(c.key, ""))
+            meas = c.measured + ((" — " + note) if note else "")
             lines.append("| %s `%s` | %s | %s | %s | `hopbench run data/scenarios/%s.toml --out OUT/%s` |" % (
                 title, c.key, _cell(c.paper), _cell(meas), verdict, name, name))
     lines.append("")
@@ -1018,6 +1023,16 @@ NOTES = {
 }
 
 
+# what limits a claim that holds (shown only when it holds)
+CAVEATS = {
+    "feet-steep:feet.b_better_than_a":
+        "holds at every contact step tried (down to 16 substeps in all contact: B 14 against A 81), but at "
+        "the default step it rests on A's ankle range: with feet.A.ankle_limit 0.9 rad instead of 0.6 A "
+        "no longer stands on its ankle stop on the 28° faces and falls on 2 of 300, as B (docs/controller.md, "
+        "'A's ankle stop')",
+}
+
+
 def main(argv):
     """The command line (see the module's docstring)."""
     if len(argv) < 2:
@@ -1027,7 +1042,7 @@ def main(argv):
         print("\n".join(name for _, name, _ in SCENARIOS))
         return 0
     root = argv[1]
-    md = markdown(root, NOTES)
+    md = markdown(root, NOTES, CAVEATS)
     if len(argv) >= 4 and argv[2] == "--md":
         with open(argv[3], "w") as f:
             f.write(md)

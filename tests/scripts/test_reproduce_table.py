@@ -415,3 +415,18 @@ def test_feet_order_and_progress_use_summary_and_runs(tmp_path):
     assert "falls: A 6/8 = 0.75 [0.41, 0.93]" in claims["feet.order_c_b_a"].measured
     assert claims["feet.b_progress_like_a"].holds  # about 0.98 m/s against 1.0 commanded
     assert claims["feet.a_slips_most"].holds is False  # A's slipped touchdowns have the smaller error
+
+
+def test_markdown_shows_notes_on_claims_that_fail_and_caveats_on_claims_that_hold(tmp_path, monkeypatch):
+    run = feet_dir(str(tmp_path))
+    monkeypatch.setattr(R, "all_claims", lambda root: [("3. Feet", "feet", R.feet(run))])
+    monkeypatch.setattr(R, "_commits", lambda root: ["abc"])
+    notes = {"feet:feet.b_better_than_a": "NOTE-FAIL", "feet:feet.b_error_at_crests": "NOTE-HOLD"}
+    caveats = {"feet:feet.b_error_at_crests": "CAVEAT-HOLD", "feet:feet.b_better_than_a": "CAVEAT-FAIL"}
+    rows = {line.split("`")[1]: line for line in R.markdown("root", notes, caveats).splitlines()
+            if line.startswith("| 3. Feet")}
+    assert "NOTE-FAIL" in rows["feet.b_better_than_a"] and "CAVEAT-FAIL" not in rows["feet.b_better_than_a"]
+    assert "CAVEAT-HOLD" in rows["feet.b_error_at_crests"] and "NOTE-HOLD" not in rows["feet.b_error_at_crests"]
+    # without caveats a holding claim shows its figures alone
+    plain = [line for line in R.markdown("root", notes).splitlines() if "`feet.b_error_at_crests`" in line][0]
+    assert " — " not in plain
