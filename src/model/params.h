@@ -78,16 +78,17 @@ struct FootBParams {
   // scenario's 14-23 deg hills nothing changes (0.952 m/s either way).
   double probe_limit = 1.0;    ///< rad, probe hinge stops at rest ± this
   // 0.2, a slippery tip (the paper's K for foot C's slippery toe; a skid or a roller on a real probe).
-  // With the ground's friction (clay 0.9) the tip, dragged up an ascent ahead of the heel, jammed: its
-  // force lay within the friction cone and passed through the hinge, so the probe pushed on the leg as
-  // a strut 25 cm ahead of the heel, which its 0.6 N·m/rad spring cannot do. That was most of B's falls
-  // on 20-28 deg hills, and they grew as the contact step shrank (docs/performance.md, "16 substeps").
-  // feet-steep, 300 terrains, falls of B at the default step / all contact in 8 substeps: probe tip
-  // with no contact at all (an experiment build, ideal sensor) 0 / 2; tip mu 0.9 24 / 48; 0.4 6 / 23;
-  // 0.2 2 / 9 (16 substeps 14, against 70 at 0.9); 0.1 0 / 4. The tip's friction also drags the probe
-  // against the ground's line: B's |ground-angle error| over the first 10 ms of stance on feet.toml is
-  // 2.02 deg at 0.2 against 2.15 at 0.9, and its signed error uphill of a crest -13.3 against -13.6
-  // (the paper's crest error is kept). feet-crest-wet B falls 3 against 13.
+  // With the ground's friction (clay 0.9) the tip, dragged up an ascent ahead of the heel, wedged in
+  // its friction cone and pushed on the leg as a strut 25 cm ahead of the heel, which its 0.6 N·m/rad
+  // spring (about 1 N at the tip) cannot do: its ground force exceeded 50 N for 8.5 ms per 30 s run
+  // (1.1 ms at 0.2; an experiment build's counters, feet-steep terrains 0-99). That was most of B's
+  // falls on 20-28 deg hills, and of their step dependence (docs/performance.md, "The steep hills
+  // converge at 8 substeps"). feet-steep, 300 terrains, falls of B at the default step / with all
+  // contact in 8 substeps (8 ms flight step): tip mu 0.9 24 / 58; 0.4 6 / 23; 0.2 2 / 9; 0.1 0 / 4;
+  // the tip without ground contact (experiment build, ideal sensor) 0 / 2. The tip's friction also
+  // drags the probe off the ground's line: B's |ground-angle error| over the first 10 ms of stance on
+  // feet.toml is 2.02 deg at 0.2 against 2.15 at 0.9, and its signed error uphill of a crest -13.3
+  // against -13.6 (the paper's crest error is kept). feet-crest-wet: B falls on 3 of 300 against 13.
   double probe_mu = 0.2;       ///< 1, probe tip friction K (min with the ground's mu)
 };
 
