@@ -8,4 +8,9 @@ if(Python3_Interpreter_FOUND)
               $<TARGET_FILE:hopbench> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/paper-out)
     set_tests_properties(${test_name} PROPERTIES LABELS paper TIMEOUT 600)
   endforeach()
+  # the trends on terrains written outside the generator (--terrain-file profiles of its own)
+  add_test(NAME paper_external_terrains
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/external_terrains_check.py
+            $<TARGET_FILE:hopbench> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/paper-out)
+  set_tests_properties(paper_external_terrains PROPERTIES LABELS paper TIMEOUT 600)
 endif()
