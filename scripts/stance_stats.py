@@ -121,7 +121,7 @@ def main(argv):
     at_stop = sum(1 for st in all_st if st[0] < a.stop_length + 0.005)
     peaks = sorted(st[1] for st in all_st)
     print("stances %d; reaching the lower stop %d (%.2f); peak ground force median %.0f N, 90th percentile %.0f N"
-          % (len(all_st), at_stop, at_stop / len(all_st), peaks[len(peaks) // 2], peaks[int(0.9 * (len(peaks) - 1))]))
+          % (len(all_st), at_stop, at_stop / len(all_st), peaks[len(peaks) // 2], percentile(peaks, 0.9)))
     if a.slope_bin > 0:
         bins = {}
         for st in all_st:

@@ -63,9 +63,8 @@ struct FootBParams {
   // 0.08 13; on feet.toml's 14-23 deg hills none at any. More damping falls less still but lags the
   // ground: B's |ground-angle error| over the first 10 ms of stance on feet.toml is 1.88 deg at 0.005,
   // 2.15 at 0.03, 2.49 at 0.055 (A's 2.35). So the value is the probe's critical damping, from its k
-  // and I, not the damping with the fewest falls. These falls are at the default step; on those hills
-  // they are not converged in the step (docs/performance.md, "16 substeps"; docs/controller.md, "The
-  // feet on 20-28 deg hills").
+  // and I, not the damping with the fewest falls. These falls are with the tip at the ground's
+  // friction, before probe_mu below (docs/controller.md, "The feet on 20-28 deg hills").
   double probe_damping = 0.03;  ///< N·m·s/rad
   double probe_rest = -0.4;    ///< rad, probe rest angle below the sole line (negative = tip down)
   // 0.8: the probe's up-stop (rest + 0.8 = 0.4 rad above the leg normal) must clear the slopes the

@@ -21,8 +21,10 @@ and those of hills with flat tops, on which the falls trend is weaker.)
 import math
 import os
 import random
-import subprocess
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from paper_check import scenario_claims  # noqa: E402
 
 HEADER = "x0,y0,x1,y1,mu_s,mu_k,restitution,stiffness,damping\n"
 
@@ -83,24 +85,13 @@ def main(argv):
         print(__doc__, file=sys.stderr)
         return 2
     hopbench, src, out = argv[1:]
-    sys.path.insert(0, os.path.join(src, "scripts"))
-    import reproduce_table as R
-
-    claims_of = {scenario: fn for _, scenario, fn in R.SCENARIOS}
     bad = 0
     for scenario, profiles, keys in CHECKS:
         files = profiles(os.path.join(out, "external-terrains", scenario))
-        run_dir = os.path.join(out, "external-" + scenario)
-        cmd = [hopbench, "run", os.path.join(src, "data", "scenarios", scenario + ".toml"), "--out", run_dir,
-               "--force", "--progress", "never"]
-        for f in files:
-            cmd += ["--terrain-file", f]
-        print("%s ... (%d terrain files)" % (" ".join(cmd[:8]), len(files)), flush=True)
-        rc = subprocess.call(cmd)
-        if rc != 0:
-            print("hopbench exited with %d" % rc)
+        extra = [arg for f in files for arg in ("--terrain-file", f)]
+        claims = scenario_claims(hopbench, src, scenario, os.path.join(out, "external-" + scenario), extra)
+        if claims is None:
             return 1
-        claims = {c.key: c for c in claims_of[scenario](R.load(run_dir))}
         for key in keys:
             c = claims.get(key)
             if c is None:

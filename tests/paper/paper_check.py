@@ -84,25 +84,31 @@ EXPECTED = {
 }
 
 
+def scenario_claims(hopbench, src, name, run_dir, extra_args=()):
+    """Runs SOURCE/data/scenarios/NAME.toml into run_dir (with extra_args) and returns its claims of
+    scripts/reproduce_table.py by key, or None when hopbench fails."""
+    sys.path.insert(0, os.path.join(src, "scripts"))
+    import reproduce_table as R
+
+    cmd = [hopbench, "run", os.path.join(src, "data", "scenarios", name + ".toml"),
+           "--out", run_dir, "--force", "--progress", "never"]
+    print(" ".join(cmd) + (" ... (%d more arguments)" % len(extra_args) if extra_args else ""), flush=True)
+    rc = subprocess.call(cmd + list(extra_args))
+    if rc != 0:
+        print("hopbench exited with %d" % rc)
+        return None
+    fn = {scenario: claims_of for _, scenario, claims_of in R.SCENARIOS}[name]
+    return {c.key: c for c in fn(R.load(run_dir))}
+
+
 def main(argv):
     if len(argv) != 5 or argv[1] not in EXPECTED:
         print(__doc__, file=sys.stderr)
         return 2
     name, hopbench, src, out = argv[1:]
-    sys.path.insert(0, os.path.join(src, "scripts"))
-    import reproduce_table as R
-
-    run_dir = os.path.join(out, name)
-    cmd = [hopbench, "run", os.path.join(src, "data", "scenarios", name + ".toml"),
-           "--out", run_dir, "--force", "--progress", "never"]
-    print(" ".join(cmd), flush=True)
-    rc = subprocess.call(cmd)
-    if rc != 0:
-        print("hopbench exited with %d" % rc)
+    claims = scenario_claims(hopbench, src, name, os.path.join(out, name))
+    if claims is None:
         return 1
-    run = R.load(run_dir)
-    fn = {scenario: claims_of for _, scenario, claims_of in R.SCENARIOS}[name]
-    claims = {c.key: c for c in fn(run)}
     bad = 0
     for key, want in EXPECTED[name].items():
         c = claims.get(key)
