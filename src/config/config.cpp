@@ -460,8 +460,12 @@ void validate(const Config& c, const std::string& where) {
       errors.add(where + ": variant name '" + n + "' may hold only letters, digits, '_' and '-'");
     if (!names.insert(n).second) errors.add(where + ": variant name '" + n + "' is used twice");
   }
-  for (const std::string& f : c.batch.terrain_files)
+  for (const std::string& f : c.batch.terrain_files) {
     if (f.empty()) errors.add(where + ": key 'batch.terrain_files': an empty path");
+    // the system's calls would read the path up to its first NUL: another file than the one named
+    if (f.find('\0') != std::string::npos)
+      errors.add(where + ": key 'batch.terrain_files': a path with a NUL byte (no file name can hold one)");
+  }
   const std::size_t before = errors.count();
   check_relations(c, where, errors);
   // each override must be valid, and each variant's resolved config consistent (a relation the
@@ -479,7 +483,7 @@ void validate(const Config& c, const std::string& where) {
 void resolve_terrain_paths(Config& c, const std::string& base_dir) {
   namespace fs = std::filesystem;
   for (std::string& f : c.batch.terrain_files) {
-    if (f.empty()) continue;  // refused by validate
+    if (f.empty() || f.find('\0') != std::string::npos) continue;  // refused by validate
     fs::path p(f);
     if (p.is_relative()) p = fs::path(base_dir.empty() ? "." : base_dir) / p;
     std::error_code ec;

@@ -66,6 +66,16 @@ TEST_CASE("config input: terrain files in a config are relative to its folder, s
   resolve_terrain_paths(e, d.path);
   CHECK(e.batch.terrain_files[0].empty());
   CHECK_THROWS_WITH(validate(e, "x.toml"), Catch::Contains("batch.terrain_files': an empty path"));
+  // a path with a NUL byte is refused, not resolved to the file named by its part before the NUL
+  // (a fuzz finding: --set batch.terrain_files=b followed by NUL bytes)
+  Config z = default_config();
+  z.batch.terrain_files = {std::string("hill.csv\0\0", 10)};
+  resolve_terrain_paths(z, d.path);
+  CHECK(z.batch.terrain_files[0] == std::string("hill.csv\0\0", 10));
+  CHECK_THROWS_WITH(validate(z, "x.toml"), Catch::Contains("batch.terrain_files': a path with a NUL byte"));
+  Config s = default_config();
+  CHECK_THROWS_WITH((apply_setting(s, std::string("batch.terrain_files=b\0\0\0", 24), "--set"), validate(s, "--set")),
+                    Catch::Contains("a path with a NUL byte"));
 }
 
 TEST_CASE("config input: the [terrain] material keys have the bounds of a terrain file", "[config][input]") {
