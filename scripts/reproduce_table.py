@@ -1005,17 +1005,17 @@ NOTES = {
     "feet-steep:feet.order_c_b_a":
         "not reproduced: B < A < C. B falls least, as the paper has it (row b_better_than_a), but C falls on "
         "most of the 20–28° hills, and not for its sensing: with an ideal ground-angle sensor "
-        "(controller.ground_angle_oracle) it still falls on 211 of the 300. Its sprung toe touches the "
-        "ascents through 42 % of the flight time (A's block 5 %), 1.17 N·s per flight against A's 0.57; "
-        "without the toe spring 8 % and 0.68 N·s, and C falls on 113 (1 ms traces of terrains 0–39, "
+        "(controller.ground_angle_oracle) it still falls on 221 of the 300. Its sprung toe touches the "
+        "ascents through 42 % of the flight time (A's block 5 %), 1.10 N·s per flight against A's 0.56; "
+        "without the toe spring 8 % and 0.57 N·s, and C falls on 117 (1 ms traces of terrains 0–39, "
         "scripts/stance_stats.py --flights; docs/controller.md, 'The feet on 20–28° hills')",
     "feet-steep:feet.c_below_a":
         "reversed: C falls significantly more often than A (see the verdict)",
     "feet-steep:feet.a_slips_most":
         "not reproduced: C slips most per 100 hops. Most of C's are its sprung toe dragging up an ascent "
         "with more than the 20 N touchdown load, which makes it a stance: with controller.touchdown_load "
-        "60 N (above the toe spring's push) C slips 2.1 times per 100 hops instead of 11.6 and falls about "
-        "as often (251 against 261). A's slips do come with its early error (see the difference), "
+        "60 N (above the toe spring's push) C slips 1.8 times per 100 hops instead of 10.9 and falls as "
+        "often (243 against 244). A's slips do come with its early error (see the difference), "
         "but A slips less than 1 per 100 hops (docs/controller.md, 'The feet on 20–28° hills')",
     "feet-steep:feet.c_fixes_crest_error":
         "C's signed error just before a crest is smaller than B's, but the interval of the difference "
@@ -1026,10 +1026,15 @@ NOTES = {
 # what limits a claim that holds (shown only when it holds)
 CAVEATS = {
     "feet-steep:feet.b_better_than_a":
-        "holds at every contact step tried (down to 16 substeps in all contact: B 14 against A 81), but at "
-        "the default step it rests on A's ankle range: with feet.A.ankle_limit 0.9 rad instead of 0.6 A "
-        "no longer stands on its ankle stop on the 28° faces and falls on 2 of 300, as B (docs/controller.md, "
-        "'A's ankle stop')",
+        "holds at every contact step tried (16 substeps in all contact: B 14 against A 81; the default "
+        "step: B 2 against A 46), but it rests on A's ankle range: with feet.A.ankle_limit 0.9 rad instead "
+        "of 0.6 A no longer stands on its ankle stop on the 28° faces and falls on 15 of 300, B on 11 "
+        "(15 / 11 discordant, no difference; docs/controller.md, 'A's ankle stop')",
+    "hill-climb-steep:hill.no_anti_slip_slips_and_falls":
+        "holds at this scenario's step (8 substeps in all contact) and at the default step, but at 16 "
+        "substeps the extra slip distance per metre has an interval that includes 0 (no_anti_slip still "
+        "falls significantly more often: 127 against 107 of 144, p = 0.0008; docs/performance.md, 'The "
+        "steep scenarios run at the converged contact step')",
 }
 
 
