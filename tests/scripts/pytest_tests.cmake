@@ -1,4 +1,4 @@
-# scripts/reproduce_table.py's unit tests (test_reproduce_table.py): pytest, under a second, no hopbench
+# scripts/reproduce_table.py's and scripts/compare_verdicts.py's unit tests: pytest, under a second, no hopbench
 # binary. Included from tests/scripts/CMakeLists.txt once Python3 is found. Registered only where pytest
 # imports (Debian's python3-pytest: scripts/setup installs it with HOPBENCH_TEST_PACKAGES=1).
 #
@@ -21,6 +21,11 @@ if(_pytest_python)
     COMMAND ${_pytest_python} -m pytest -q -p no:cacheprovider
             ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduce_table.py)
   set_tests_properties(scripts_reproduce_table_pytest PROPERTIES TIMEOUT 60 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+  # scripts/compare_verdicts.py (scripts/step-study's reading of compare's verdicts, both directions)
+  add_test(NAME scripts_compare_verdicts_pytest
+    COMMAND ${_pytest_python} -m pytest -q -p no:cacheprovider
+            ${CMAKE_CURRENT_SOURCE_DIR}/test_compare_verdicts.py)
+  set_tests_properties(scripts_compare_verdicts_pytest PROPERTIES TIMEOUT 60 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 else()
-  message(STATUS "pytest not importable (install python3-pytest): scripts_reproduce_table_pytest not registered")
+  message(STATUS "pytest not importable (install python3-pytest): scripts_reproduce_table_pytest and scripts_compare_verdicts_pytest not registered")
 endif()
