@@ -115,13 +115,19 @@ void SimRun::step_with(long n) {
 
 // A landing is resolved in substeps: the first sim.touchdown_window_s of each contact (foot A's
 // block turns flat on the ground in about 10 ms, from a corner's impact to the sole's), and a step in
-// which a part can come to touch (its clearance within the step is gone).
+// which a part can come to touch (its clearance within the step is gone). With sim.slide_substeps,
+// so is a step after one in which loaded parts slid: the stick/slip switch (model/contact.h) is
+// decided on the last step's forces, and on steep or slippery ground it is what the step changes.
 int SimRun::touchdown_substeps() const {
   const SimParams& sp = setup.sim;
-  if (sp.touchdown_substeps <= 1) return 1;
-  const bool landing = w.n_contacts > 0 ? w.t - contact_since_ < sp.touchdown_window_s - 1e-9
-                                        : w.clearance(sp.dt) <= 0;
-  return landing ? sp.touchdown_substeps : 1;
+  int k = 1;
+  if (sp.touchdown_substeps > 1) {
+    const bool landing = w.n_contacts > 0 ? w.t - contact_since_ < sp.touchdown_window_s - 1e-9
+                                          : w.clearance(sp.dt) <= 0;
+    if (landing) k = sp.touchdown_substeps;
+  }
+  if (sp.slide_substeps > k && w.n_contacts > 0 && w.sliding_load() > sp.slide_load) k = sp.slide_substeps;
+  return k;
 }
 
 void SimRun::apply_actuators(double tb, double thrust) {

@@ -49,6 +49,8 @@ class SimWorld {
   /// close within `horizon` seconds: its bounding box against the highest ground under the box's
   /// reach, less the reach (sim/flight_step.cpp). With horizon 0, the gap now.
   double clearance(double horizon) const;
+  /// N, the normal force of the last step's contacts whose part slides (friction state sliding).
+  double sliding_load() const;
 
   dWorldID world = nullptr;
   HopperModel model;
@@ -152,7 +154,7 @@ class SimRun {
   /// Servo periods the next physics step may take: sim.flight_dt / sim.dt in free flight, else 1.
   long flight_steps() const;
   /// Physics steps for the next servo period of sim.dt: sim.touchdown_substeps while a landing is
-  /// resolved, else 1 (run.cpp).
+  /// resolved, sim.slide_substeps while loaded parts slide (the larger if both), else 1 (run.cpp).
   int touchdown_substeps() const;
   BodyStates save_bodies() const;
   void restore_bodies(const BodyStates& s);

@@ -124,6 +124,17 @@ void SimWorld::collide() {
   }
 }
 
+double SimWorld::sliding_load() const {
+  double fn = 0;
+  for (int i = 0; i < n_contacts; ++i) {
+    const ContactRec& r = recs[i];
+    if (!friction[r.geom].sliding) continue;
+    const dReal* f = feedback[i].f1;
+    fn += f[0] * r.nx + f[1] * r.ny;
+  }
+  return fn;
+}
+
 int SimWorld::collide_part(int gi, int target) {
   const int stride = static_cast<int>(sizeof(dContactGeom));
   dGeomID part = model.geoms[gi].geom;

@@ -309,3 +309,37 @@ TEST_CASE("sim: a landing is stepped in substeps, and the sensors read the servo
   CHECK(two.deepest == Approx(four.deepest).margin(3e-4));
   CHECK(two.deepest < one.deepest);
 }
+
+TEST_CASE("sim: with sim.slide_substeps a step after loaded parts slid is substepped, a light skid's is not",
+          "[sim][flight]") {
+  ode_init_process();
+  ode_init_thread();
+  // a slippery flat (the paper's 0.20 / 0.10): every touchdown skids, and the stance slides under load
+  Terrain ice = flat(30);
+  ice.segments[0].material.mu_s = 0.2;
+  ice.segments[0].material.mu_k = 0.1;
+  const Terrain clay = flat(30);
+  auto steps = [](const Terrain& t, char foot, int substeps, double load) {
+    Config c = default_config();
+    c.batch.duration_s = 6;
+    c.controller.friction_estimate = 0.08;
+    c.sim.slide_substeps = substeps;
+    c.sim.slide_load = load;
+    const RunResult r = simulate_run(t, sim_setup(c, foot), RunOptions{});
+    REQUIRE(r.record.end.outcome == Outcome::completed);
+    return r.record.end.physics_steps;
+  };
+  const long ice_off = steps(ice, 'A', 1, 20), ice_on = steps(ice, 'A', 8, 20);
+  INFO("foot A on ice: " << ice_off << " physics steps without, " << ice_on << " with slide substeps");
+  // off by default; a load above any stance's is the same as off, step for step
+  CHECK(SimParams{}.slide_substeps == 1);
+  CHECK(steps(ice, 'A', 8, 1e6) == ice_off);
+  // the sliding stances are split into 8: 7 more physics steps per period of a loaded slide (2 351
+  // more in these 6 s, about 30 ms of each stance)
+  CHECK(ice_on - ice_off > 1000);
+  // on clay the stance sticks; B's probe tip slides there, lightly, and is not substepped
+  const long clay_off = steps(clay, 'B', 1, 20), clay_on = steps(clay, 'B', 8, 20);
+  INFO("foot B on clay: " << clay_off << " physics steps without, " << clay_on << " with slide substeps");
+  CHECK(clay_on - clay_off < (ice_on - ice_off) / 10);
+  CHECK(steps(clay, 'B', 8, 0) - clay_off > clay_on - clay_off);
+}
