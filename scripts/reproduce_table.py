@@ -630,8 +630,9 @@ def _k008_irregular_strides(s8, rows):
 
 
 # measured (docs/controller.md, "Finding 2 on the sized hopper"): `hopbench_chaos_null OUT/slippery k008`
-CHAOS_FALSE_ALARMS = ("28.6 % (55 of 192) on linear surrogates of these k008 series themselves (their values "
-                      "and correlation, no nonlinear structure); 3.0 % on Gaussian AR(1) series of their length "
+# (Dec 22, slippery.toml at 8 substeps in all contact; at the default step it was 28.6 %, 55 of 192, and 3.0 %)
+CHAOS_FALSE_ALARMS = ("37.5 % (72 of 192) on linear surrogates of these k008 series themselves (their values "
+                      "and correlation, no nonlinear structure); 2.5 % on Gaussian AR(1) series of their length "
                       "(hopbench_chaos_null)")
 
 
@@ -1033,8 +1034,8 @@ CAVEATS = {
     "hill-climb-steep:hill.no_anti_slip_slips_and_falls":
         "holds at this scenario's step (8 substeps in all contact) and at the default step, but at 16 "
         "substeps the extra slip distance per metre has an interval that includes 0 (no_anti_slip still "
-        "falls significantly more often: 127 against 107 of 144, p = 0.0008; docs/performance.md, 'The "
-        "steep scenarios run at the converged contact step')",
+        "falls significantly more often: 127 against 107 of 144, p = 0.0008; docs/performance.md, 'Four "
+        "paper scenarios run at the converged contact step')",
 }
 
 
