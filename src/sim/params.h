@@ -18,8 +18,9 @@ struct SimParams {
   double touchdown_window_s = 0.01;  ///< s, how long after a contact begins its steps are substeps
   /// physics steps per sim.dt while the parts that slide on the ground (friction state sliding, mu_k
   /// in use) bear more than slide_load together (SimRun::touchdown_substeps); 1: none. Off by default:
-  /// 8 with a 20 N load makes the paper scenarios' falls agree with 8 substeps in all contact, at 6 %
-  /// of the default batch's throughput (docs/performance.md, "Substeps while a loaded part slides")
+  /// 8 with a 20 N load makes the paper scenarios' falls agree with 8 substeps in all contact and
+  /// costs 6 % of the default batch's throughput (docs/performance.md, "Substeps while a loaded part
+  /// slides")
   int slide_substeps = 1;
   double slide_load = 20.0;        ///< N, the sliding parts' normal force above which sim.slide_substeps apply
   double stick_speed = 0.01;       ///< m/s, a sliding part sticks again below this (docs/controller.md, contact friction)

@@ -126,7 +126,7 @@ int SimRun::touchdown_substeps() const {
                                           : w.clearance(sp.dt) <= 0;
     if (landing) k = sp.touchdown_substeps;
   }
-  if (sp.slide_substeps > k && w.n_contacts > 0 && w.sliding_load() > sp.slide_load) k = sp.slide_substeps;
+  if (sp.slide_substeps > k && w.sliding_load() > sp.slide_load) k = sp.slide_substeps;
   return k;
 }
 

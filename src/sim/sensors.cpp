@@ -25,7 +25,7 @@ FootContact SimRun::step_contact() const {
   for (int i = 0; i < w.n_contacts; ++i) {
     const ContactRec& r = w.recs[i];
     const dReal* f = w.feedback[i].f1;
-    double fn = f[0] * r.nx + f[1] * r.ny;
+    const double fn = w.normal_force(i);
     if (m.geoms[r.geom].is_foot) {
       c.fx += f[0];
       c.fy += f[1];

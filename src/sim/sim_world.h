@@ -51,6 +51,11 @@ class SimWorld {
   double clearance(double horizon) const;
   /// N, the normal force of the last step's contacts whose part slides (friction state sliding).
   double sliding_load() const;
+  /// N, the normal force on the robot of the last step's contact i (its feedback along its normal).
+  double normal_force(int i) const {
+    const dReal* f = feedback[i].f1;
+    return f[0] * recs[i].nx + f[1] * recs[i].ny;
+  }
 
   dWorldID world = nullptr;
   HopperModel model;

@@ -91,7 +91,7 @@ void SimWorld::collide() {
   for (int i = 0; i < n_contacts; ++i) {
     const ContactRec& r = recs[i];
     const dReal* f = feedback[i].f1;
-    double fn = f[0] * r.nx + f[1] * r.ny;
+    const double fn = normal_force(i);
     ft[r.geom] += f[0] * r.ny - f[1] * r.nx;  // along fdir1
     limit[r.geom] += contact_mu(contact_material(*terrain, r.segment, r.obstacle), model.geoms[r.geom].material,
                                 friction[r.geom]) *
@@ -126,12 +126,8 @@ void SimWorld::collide() {
 
 double SimWorld::sliding_load() const {
   double fn = 0;
-  for (int i = 0; i < n_contacts; ++i) {
-    const ContactRec& r = recs[i];
-    if (!friction[r.geom].sliding) continue;
-    const dReal* f = feedback[i].f1;
-    fn += f[0] * r.nx + f[1] * r.ny;
-  }
+  for (int i = 0; i < n_contacts; ++i)
+    if (friction[recs[i].geom].sliding) fn += normal_force(i);
   return fn;
 }
 
