@@ -430,3 +430,40 @@ def test_markdown_shows_notes_on_claims_that_fail_and_caveats_on_claims_that_hol
     # without caveats a holding claim shows its figures alone
     plain = [line for line in R.markdown("root", notes).splitlines() if "`feet.b_error_at_crests`" in line][0]
     assert " — " not in plain
+
+
+# --md: where the table may be written (md_target_problem, write_table, --check-md)
+
+def test_md_target_refuses_what_is_not_a_new_file_or_an_earlier_table(tmp_path):
+    user = tmp_path / "notes.md"
+    user.write_text("# my notes\n")
+    table = tmp_path / "old-table.md"
+    table.write_text(R.TABLE_TITLE + "\n\nold\n")
+    link = tmp_path / "link.md"
+    link.symlink_to(table)
+    fifo = tmp_path / "fifo.md"
+    os.mkfifo(fifo)
+    assert "empty path" in R.md_target_problem("")
+    assert "a directory" in R.md_target_problem(str(tmp_path))
+    assert "symlink" in R.md_target_problem(str(link))
+    assert "not a regular file" in R.md_target_problem(str(fifo))
+    assert "does not exist" in R.md_target_problem(str(tmp_path / "no" / "t.md"))
+    assert "not replaced" in R.md_target_problem(str(user))
+    assert R.md_target_problem(str(table)) is None
+    assert R.md_target_problem(str(tmp_path / "new.md")) is None
+    # the command line says so with exit 2, and the user's file is untouched
+    assert R.main(["reproduce_table.py", "--check-md", str(user)]) == 2
+    assert R.main(["reproduce_table.py", "--check-md", str(tmp_path / "new.md")]) == 0
+    assert R.main(["reproduce_table.py", str(tmp_path), "--md", str(user)]) == 2
+    assert R.main(["reproduce_table.py", str(tmp_path), "--md", str(link)]) == 2
+    assert user.read_text() == "# my notes\n"
+    assert table.read_text() == R.TABLE_TITLE + "\n\nold\n"
+
+
+def test_write_table_replaces_an_earlier_table_whole_and_leaves_no_temporary(tmp_path):
+    target = tmp_path / "t.md"
+    R.write_table(str(target), R.TABLE_TITLE + "\nfirst\n")
+    assert R.md_target_problem(str(target)) is None
+    R.write_table(str(target), R.TABLE_TITLE + "\nsecond\n")
+    assert target.read_text() == R.TABLE_TITLE + "\nsecond\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["t.md"]
