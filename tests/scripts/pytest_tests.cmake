@@ -1,4 +1,4 @@
-# scripts/reproduce_table.py's and scripts/compare_verdicts.py's unit tests: pytest, under a second, no hopbench
+# scripts/reproduce_table.py's, compare_verdicts.py's and paired_differences.py's unit tests: pytest, under a second, no hopbench
 # binary. Included from tests/scripts/CMakeLists.txt once Python3 is found. Registered only where pytest
 # imports (Debian's python3-pytest: scripts/setup installs it with HOPBENCH_TEST_PACKAGES=1).
 #
@@ -26,6 +26,11 @@ if(_pytest_python)
     COMMAND ${_pytest_python} -m pytest -q -p no:cacheprovider
             ${CMAKE_CURRENT_SOURCE_DIR}/test_compare_verdicts.py)
   set_tests_properties(scripts_compare_verdicts_pytest PROPERTIES TIMEOUT 60 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+  # scripts/paired_differences.py (scripts/step-study's paired intervals; pooling seeds)
+  add_test(NAME scripts_paired_differences_pytest
+    COMMAND ${_pytest_python} -m pytest -q -p no:cacheprovider
+            ${CMAKE_CURRENT_SOURCE_DIR}/test_paired_differences.py)
+  set_tests_properties(scripts_paired_differences_pytest PROPERTIES TIMEOUT 60 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 else()
-  message(STATUS "pytest not importable (install python3-pytest): scripts_reproduce_table_pytest and scripts_compare_verdicts_pytest not registered")
+  message(STATUS "pytest not importable (install python3-pytest): the scripts_*_pytest tests not registered")
 endif()
