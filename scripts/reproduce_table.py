@@ -923,15 +923,15 @@ NOTES = {
     "hill-climb:hill.constraint_shortens_slope_strides":
         "not reproduced: on the same ascents the strides are as long with the constraint as without it "
         "(the interval includes 0). The constraint clips Tb in almost every ascent stance, but only for "
-        "a few milliseconds (see the clips), mostly as the leg unloads: a 1 ms trace (terrain 3) has Tb clipped "
-        "in 1.6 % of its stance time, most of it in the last tenth of the stance. Too short to change "
-        "the stride",
+        "a few milliseconds (see the clips), often as the leg unloads: 1 ms traces of terrains 0–29 "
+        "(anti_slip) have Tb clipped in 0.7 % of the loaded stance time (fn > 20 N), 42 % of that in the "
+        "last tenth of the stance. Too short to change the stride",
     "hill-climb:hill.penalty_3d_costs_slope":
         "on the terrains with the steepest ascents the 3D variant (K × 0.707) does not fall more often than "
         "anti_slip (see the pairs): these climbs need less than its 0.64. Over a whole stance the ground "
-        "force's ratio |∫Ft| / ∫Fn follows the slope's tangent: on 14–21° ascents median 0.25, at most 0.54 "
-        "(767 stances), on 21–28° median 0.37, at most 0.62 (209 stances; 1 ms traces of terrains 0–29, "
-        "anti_slip, scripts/stance_stats.py --slope-bin 7). On 26–32° dry "
+        "force's ratio |∫Ft| / ∫Fn follows the slope's tangent: on 14–21° ascents median 0.25, at most 0.53 "
+        "(768 stances), on 21–28° half the stances near 0.2 and half near 0.4, at most 0.62 (220 stances; "
+        "1 ms traces of terrains 0–29, anti_slip, scripts/stance_stats.py --slope-bin 7). On 26–32° dry "
         "clay (row 1c) the penalty does cost climbable hills",
     # hill-climb-default-gains (the control)
     "hill-climb-default-gains:hill.no_anti_slip_falls_on_climb":
@@ -943,7 +943,7 @@ NOTES = {
     "hill-climb-default-gains:hill.shorter_strides_on_slope":
         "not reproduced: the ascent strides are longer than those on the flat. The slope-compensated hop is "
         "higher on an ascent: with controller.hop_slope_gain 0 (the same terrains) the ascent strides are "
-        "0.052 m [0.040, 0.065] shorter than the flat's",
+        "0.053 m [0.044, 0.063] shorter than the flat's",
     "hill-climb-default-gains:hill.constraint_shortens_slope_strides":
         "not reproduced: on the same ascents the strides are as long with the constraint as without it "
         "(the interval includes 0); its clips last a few milliseconds (see hill-climb)",
@@ -953,13 +953,13 @@ NOTES = {
         "it costs them",
     # hill-climb-wet
     "hill-climb-wet:hill.no_anti_slip_falls_on_climb":
-        "on these 6–16° wet climbs no run falls, with or without the constraint, and both slip 0.09 times "
-        "per 100 hops: there is no slip for the constraint to prevent. A stance needs a little more than "
+        "on these 6–16° wet climbs no run falls, with or without the constraint, and both slip about once "
+        "in 1 000 hops: there is no slip for the constraint to prevent. A stance needs a little more than "
         "the slope's tangent (0.11–0.29 on 6–16°; 0.23 on dry 7–14° ascents, see hill-climb) of wet clay's "
         "0.5. Nor is it the slope-compensated hop: with "
-        "controller.hop_slope_gain 0 no_anti_slip still falls on no climb (0 of 60; 11 falls on descents)",
+        "controller.hop_slope_gain 0 no_anti_slip still falls on no climb (0 of 60; 14 falls on descents)",
     "hill-climb-wet:hill.no_anti_slip_slips_and_falls":
-        "no run falls, with or without the constraint, and both slip 0.09 times per 100 hops (see "
+        "no run falls, with or without the constraint, and both slip about once in 1 000 hops (see "
         "no_anti_slip_falls_on_climb)",
     "hill-climb-wet:hill.constraint_shortens_slope_strides":
         "on the same ascents the strides are as long with the constraint as without it (the interval "
@@ -992,30 +992,30 @@ NOTES = {
     # feet
     "feet:feet.order_c_b_a":
         "not reproduced: A and B do not fall on the 14–23° hills, C falls most. Its slippery toe lands "
-        "first on an ascent: with the ground's friction on the toe C falls on 18 of these 300 terrains "
-        "instead of 40 (p_holm 0.033); without the toe's preload on 21, with a ground angle three times "
-        "worse; with an ideal ground-angle sensor on 22 (docs/controller.md, 'Foot C's features one at a "
-        "time')",
+        "first on an ascent: with the ground's friction on the toe C falls on 29 of these 300 terrains "
+        "instead of 54 (p_holm 0.039); without the toe spring on 16 (p_holm 2·10⁻⁵); without the toe's "
+        "preload on 30, with a ground angle three times worse; with an ideal ground-angle sensor on 24 "
+        "(docs/controller.md, 'Foot C's features one at a time')",
     "feet:feet.c_below_a":
         "reversed: C falls significantly more often than A (see the verdict)",
     "feet:feet.b_better_than_a":
         "A and B hardly fall on the 14–23° hills (see the pairs): not significantly different. B's crest "
         "error (row b_error_at_crests) fits inside clay's 42° cone; on wet clay's 27° cone too, none of B's "
-        "445 crest touchdowns slips (data/scenarios/feet-crest-wet.toml, docs/controller.md 'B's crest "
+        "444 crest touchdowns slips (data/scenarios/feet-crest-wet.toml, docs/controller.md 'B's crest "
         "error on wet clay')",
     "feet:feet.a_wrong_angle_early":
         "not reproduced: over the first 10 ms of stance B's |error| is as large as A's",
     "feet:feet.a_slips_most":
         "not reproduced: C slips most per 100 hops (stance slips; the touchdown skids are counted apart); "
         "A and B do not slip at all on the 14–23° hills, inside clay's 42° cone. On wet clay (27° cone) A's "
-        "early error does make slips: its 63 slipping touchdowns had a 5.2° early error against 0.74° for "
+        "early error does make slips: its 66 slipping touchdowns had a 4.4° early error against 0.75° for "
         "the rest (feet-crest-wet, docs/controller.md 'B's crest error on wet clay')",
     # feet-steep (20–28° hills)
     "feet-steep:feet.order_c_b_a":
         "not reproduced: B < A < C. B falls least, as the paper has it (row b_better_than_a), but C falls on "
         "most of the 20–28° hills, and not for its sensing: with an ideal ground-angle sensor "
         "(controller.ground_angle_oracle) it still falls on 221 of the 300. Its sprung toe touches the "
-        "ascents through 42 % of the flight time (A's block 5 %), 1.10 N·s per flight against A's 0.56; "
+        "ascents through 42 % of the flight time (A's block 5 %), 1.09 N·s per flight against A's 0.56; "
         "without the toe spring 8 % and 0.57 N·s, and C falls on 117 (1 ms traces of terrains 0–39, "
         "scripts/stance_stats.py --flights; docs/controller.md, 'The feet on 20–28° hills')",
     "feet-steep:feet.c_below_a":
@@ -1023,7 +1023,7 @@ NOTES = {
     "feet-steep:feet.a_slips_most":
         "not reproduced: C slips most per 100 hops. Most of C's are its sprung toe dragging up an ascent "
         "with more than the 20 N touchdown load, which makes it a stance: with controller.touchdown_load "
-        "60 N (above the toe spring's push) C slips 1.8 times per 100 hops instead of 10.9 and falls as "
+        "60 N (above the toe spring's push) C slips 1.8 times per 100 hops instead of 11.1 and falls as "
         "often (243 against 244). A's slips do come with its early error (see the difference), "
         "but A slips less than 1 per 100 hops (docs/controller.md, 'The feet on 20–28° hills')",
     "feet-steep:feet.c_fixes_crest_error":
@@ -1037,8 +1037,8 @@ CAVEATS = {
     "feet-steep:feet.b_better_than_a":
         "holds at every contact step tried (16 substeps in all contact: B 14 against A 81; the default "
         "step: B 2 against A 46), but it rests on A's ankle range: with feet.A.ankle_limit 0.9 rad instead "
-        "of 0.6 A no longer stands on its ankle stop on the 28° faces and falls on 15 of 300, B on 11 "
-        "(15 / 11 discordant, no difference; docs/controller.md, 'A's ankle stop')",
+        "of 0.6 A no longer stands on its ankle stop on the 28° faces and falls on 15 of 300, B on 8 "
+        "(15 / 8 discordant, no difference; docs/controller.md, 'A's ankle stop')",
     "hill-climb-steep:hill.no_anti_slip_slips_and_falls":
         "holds at this scenario's step (8 substeps in all contact) and at the default step, but at 16 "
         "substeps the extra slip distance per metre has an interval that includes 0 (no_anti_slip still "

@@ -143,14 +143,20 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
           sim.touchdown_substeps);
   HOP_REAL("sim.touchdown_window_s", "s", 0, 1, "how long after a contact begins its steps are split into sim.touchdown_substeps",
            sim.touchdown_window_s);
-  // off (1) by default; 8 with 20 N agrees in falls with 8 substeps in all contact on every paper
-  // scenario and removes the default batch's lean to fewer falls (docs/performance.md, "Substeps
-  // while a loaded part slides"); a light skid (B's probe tip, C's toe: a few N) is not substepped
+  // 8 substeps above 20 N, counting holding parts from 0.75 of their friction bound: the default
+  // batch agrees with 8 substeps in all contact in falls and in 35 of 36 paired intervals (sliding
+  // parts alone: fewer stance slips of A), and the paper scenarios' falls with 8 or 16 substeps
+  // (docs/performance.md, "Substeps where a slip starts or goes on"); a light skid (B's probe tip,
+  // C's toe: a few N) is not substepped
   HOP_INT("sim.slide_substeps", "1", 1, 16,
-          "physics steps per sim.dt while the parts sliding on the ground (at mu_k) bear more than sim.slide_load; 1: none",
+          "physics steps per sim.dt while the parts that slide on the ground (at mu_k), or hold with friction of at least sim.slide_near_limit times its bound, bear more than sim.slide_load; 1: none",
           sim.slide_substeps);
   HOP_REAL("sim.slide_load", "N", 0, 1e6,
-           "normal force of the sliding parts above which their steps are split into sim.slide_substeps", sim.slide_load);
+           "normal force of the sliding (or nearly sliding) parts above which their steps are split into sim.slide_substeps",
+           sim.slide_load);
+  HOP_REAL("sim.slide_near_limit", "1", 0, 1,
+           "friction over its Coulomb bound (mu_s Fn) from which a holding part counts for sim.slide_substeps, as one about to slip; 1: sliding parts only",
+           sim.slide_near_limit);
   HOP_REAL("sim.stick_speed", "m/s", 0, 10,
            "a sliding contact slower than this goes back to static friction once held at mu_k or reversed",
            sim.stick_speed);

@@ -17,12 +17,14 @@ struct SimParams {
   int touchdown_substeps = 2;
   double touchdown_window_s = 0.01;  ///< s, how long after a contact begins its steps are substeps
   /// physics steps per sim.dt while the parts that slide on the ground (friction state sliding, mu_k
-  /// in use) bear more than slide_load together (SimRun::touchdown_substeps); 1: none. Off by default:
-  /// 8 with a 20 N load makes the paper scenarios' falls agree with 8 substeps in all contact and
-  /// costs 6 % of the default batch's throughput (docs/performance.md, "Substeps while a loaded part
-  /// slides")
-  int slide_substeps = 1;
-  double slide_load = 20.0;        ///< N, the sliding parts' normal force above which sim.slide_substeps apply
+  /// in use) or hold with friction of at least slide_near_limit × their Coulomb bound bear more than
+  /// slide_load together (SimRun::touchdown_substeps); 1: none. 8, 20 N and 0.75 make the default
+  /// batch agree with 8 substeps in all contact (falls, and 35 of 36 paired intervals) and the paper
+  /// scenarios' falls with 8 or 16, for about a tenth of the batch's throughput (docs/performance.md,
+  /// "Substeps where a slip starts or goes on")
+  int slide_substeps = 8;
+  double slide_load = 20.0;        ///< N, those parts' normal force above which sim.slide_substeps apply
+  double slide_near_limit = 0.75;  ///< 1, friction / its bound from which a holding part counts (1: sliding only)
   double stick_speed = 0.01;       ///< m/s, a sliding part sticks again below this (docs/controller.md, contact friction)
   double slide_speed = 0.02;       ///< m/s, a part faster than this slides (also: static friction at its limit)
   double arm_touch_force = 300.0;  ///< N, an arm touch above this normal force is a body-contact fall

@@ -116,8 +116,9 @@ void SimRun::step_with(long n) {
 // A landing is resolved in substeps: the first sim.touchdown_window_s of each contact (foot A's
 // block turns flat on the ground in about 10 ms, from a corner's impact to the sole's), and a step in
 // which a part can come to touch (its clearance within the step is gone). With sim.slide_substeps,
-// so is a step after one in which loaded parts slid: the stick/slip switch (model/contact.h) is
-// decided on the last step's forces, and on steep or slippery ground it is what the step changes.
+// so is a step after one in which loaded parts slid, or held with friction near their bound: the
+// stick/slip switch (model/contact.h) is decided on the last step's forces, so a 1 ms step starts
+// and ends slips late, and on steep or slippery ground that is what the step changes.
 int SimRun::touchdown_substeps() const {
   const SimParams& sp = setup.sim;
   int k = 1;
@@ -126,7 +127,7 @@ int SimRun::touchdown_substeps() const {
                                           : w.clearance(sp.dt) <= 0;
     if (landing) k = sp.touchdown_substeps;
   }
-  if (sp.slide_substeps > k && w.sliding_load() > sp.slide_load) k = sp.slide_substeps;
+  if (sp.slide_substeps > k && w.slip_risk_load(sp.slide_near_limit) > sp.slide_load) k = sp.slide_substeps;
   return k;
 }
 

@@ -49,8 +49,18 @@ class SimWorld {
   /// close within `horizon` seconds: its bounding box against the highest ground under the box's
   /// reach, less the reach (sim/flight_step.cpp). With horizon 0, the gap now.
   double clearance(double horizon) const;
-  /// N, the normal force of the last step's contacts whose part slides (friction state sliding).
-  double sliding_load() const;
+  /// What each part's contacts did in the last step (collide, slip_risk_load).
+  struct PartFriction {
+    double ft[kMaxHopperGeoms] = {};     ///< N, summed friction force along the ground (fdir1)
+    double limit[kMaxHopperGeoms] = {};  ///< N, summed mu·max(Fn, 0), with the mu each contact had
+    double fn[kMaxHopperGeoms] = {};     ///< N, summed normal force
+    int loaded[kMaxHopperGeoms];         ///< the part's most loaded contact, -1: none
+  };
+  PartFriction part_friction() const;
+  /// N, the normal force of the last step's parts that slid (friction state sliding) or whose friction
+  /// reached near_limit × its Coulomb bound (a stick about to slip): the load that sim.slide_substeps
+  /// is for (SimRun::touchdown_substeps).
+  double slip_risk_load(double near_limit) const;
   /// N, the normal force on the robot of the last step's contact i (its feedback along its normal).
   double normal_force(int i) const {
     const dReal* f = feedback[i].f1;
@@ -159,7 +169,8 @@ class SimRun {
   /// Servo periods the next physics step may take: sim.flight_dt / sim.dt in free flight, else 1.
   long flight_steps() const;
   /// Physics steps for the next servo period of sim.dt: sim.touchdown_substeps while a landing is
-  /// resolved, sim.slide_substeps while loaded parts slide (the larger if both), else 1 (run.cpp).
+  /// resolved, sim.slide_substeps while loaded parts slide or are about to (the larger if both), else
+  /// 1 (run.cpp).
   int touchdown_substeps() const;
   BodyStates save_bodies() const;
   void restore_bodies(const BodyStates& s);

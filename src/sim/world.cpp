@@ -80,35 +80,41 @@ double tangential_speed(dBodyID body, dBodyID other, double px, double py, doubl
 
 }  // namespace
 
+SimWorld::PartFriction SimWorld::part_friction() const {
+  PartFriction p;
+  double fn_max[kMaxHopperGeoms] = {};
+  for (int gi = 0; gi < kMaxHopperGeoms; ++gi) p.loaded[gi] = -1;
+  for (int i = 0; i < n_contacts; ++i) {
+    const ContactRec& r = recs[i];
+    const dReal* f = feedback[i].f1;
+    const double fn = normal_force(i);
+    p.ft[r.geom] += f[0] * r.ny - f[1] * r.nx;  // along fdir1
+    p.limit[r.geom] += contact_mu(contact_material(*terrain, r.segment, r.obstacle), model.geoms[r.geom].material,
+                                  friction[r.geom]) *
+                       std::max(fn, 0.0);
+    p.fn[r.geom] += fn;
+    if (p.loaded[r.geom] < 0 || fn > fn_max[r.geom]) {
+      p.loaded[r.geom] = i;
+      fn_max[r.geom] = fn;
+    }
+  }
+  return p;
+}
+
 void SimWorld::collide() {
   // What each part's contacts did in the last step, read before this step's contacts overwrite
   // them (model/contact.h): the summed friction force along the ground against the summed mu·Fn
   // (with the mu each contact had: friction[] is still the state they were made with), and the
   // slip speed now at the most loaded of those contacts.
-  double ft[kMaxHopperGeoms] = {}, limit[kMaxHopperGeoms] = {}, fn_max[kMaxHopperGeoms] = {};
-  int loaded[kMaxHopperGeoms];
-  for (int gi = 0; gi < kMaxHopperGeoms; ++gi) loaded[gi] = -1;
-  for (int i = 0; i < n_contacts; ++i) {
-    const ContactRec& r = recs[i];
-    const dReal* f = feedback[i].f1;
-    const double fn = normal_force(i);
-    ft[r.geom] += f[0] * r.ny - f[1] * r.nx;  // along fdir1
-    limit[r.geom] += contact_mu(contact_material(*terrain, r.segment, r.obstacle), model.geoms[r.geom].material,
-                                friction[r.geom]) *
-                     std::max(fn, 0.0);
-    if (loaded[r.geom] < 0 || fn > fn_max[r.geom]) {
-      loaded[r.geom] = i;
-      fn_max[r.geom] = fn;
-    }
-  }
+  const PartFriction p = part_friction();
   for (int gi = 0; gi < model.n_geoms; ++gi) {
     FrictionState& f = friction[gi];
-    f.had_contact = loaded[gi] >= 0;
+    f.had_contact = p.loaded[gi] >= 0;
     if (!f.had_contact) continue;
-    const ContactRec& r = recs[loaded[gi]];
+    const ContactRec& r = recs[p.loaded[gi]];
     dBodyID other = r.obstacle < 0 ? nullptr : obstacle_bodies_[static_cast<std::size_t>(r.obstacle)];
     f.speed = tangential_speed(model.geoms[gi].body, other, r.px, r.py, r.nx, r.ny);
-    f.at_limit = friction_at_limit(ft[gi], limit[gi], f.speed);
+    f.at_limit = friction_at_limit(p.ft[gi], p.limit[gi], f.speed);
   }
   n_contacts = 0;
   // each part: one pass for the ground, then one per obstacle whose box overlaps
@@ -124,10 +130,15 @@ void SimWorld::collide() {
   }
 }
 
-double SimWorld::sliding_load() const {
+double SimWorld::slip_risk_load(double near_limit) const {
+  if (n_contacts == 0) return 0;
+  const PartFriction p = part_friction();
   double fn = 0;
-  for (int i = 0; i < n_contacts; ++i)
-    if (friction[recs[i].geom].sliding) fn += normal_force(i);
+  for (int gi = 0; gi < model.n_geoms; ++gi) {
+    if (p.loaded[gi] < 0) continue;
+    const bool near_bound = p.limit[gi] > 0 && std::fabs(p.ft[gi]) >= near_limit * p.limit[gi];
+    if (friction[gi].sliding || near_bound) fn += p.fn[gi];
+  }
   return fn;
 }
 

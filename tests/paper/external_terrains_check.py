@@ -6,9 +6,11 @@ Usage: external_terrains_check.py HOPBENCH SOURCE_DIR OUT_DIR
 The paper scenarios run on terrains from hopbench's own (CGAL) generator. Here the profiles come from
 the few formulas below instead, written as `--terrain-file` CSVs (the format of terrains/T*.csv), and
 the same scenarios run on them:
-- hill climb (data/scenarios/hill-climb.toml): 144 profiles of clay (mu_s 0.9, mu_k 0.7) with an 8 m
+- hill climb (data/scenarios/hill-climb.toml): 288 profiles of clay (mu_s 0.9, mu_k 0.7) with an 8 m
   run-up, then sharp-crested hills, each side 4-10 m long at 12-22 deg, with 2-6 m of flat between;
-  ground stiffness 120-200 kN/m and restitution 0-0.1 per profile;
+  ground stiffness 120-200 kN/m and restitution 0-0.1 per profile (288: on the first 144 the
+  interval of the extra slip distance per metre had its lower end within 0.001 m/m of 0 at every
+  contact step tried, docs/controller.md);
 - slippery K sweep (data/scenarios/slippery-k-sweep.toml): 48 flat 700 m profiles of mu_s 0.20,
   mu_k 0.10, stiffness 120-200 kN/m.
 The trends that must hold on them (scripts/reproduce_table.py's claims, as in docs/reproduction.md):
@@ -38,7 +40,7 @@ def write_profile(path, points, mu_s, mu_k, restitution, stiffness):
                                                                    stiffness))
 
 
-def hill_profiles(out, n=144, seed=20261218):
+def hill_profiles(out, n=288, seed=20261218):
     """Sharp-crested hills on clay (see the module's docstring); returns the file paths."""
     rng = random.Random(seed)
     os.makedirs(out, exist_ok=True)

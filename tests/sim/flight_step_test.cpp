@@ -282,6 +282,7 @@ TEST_CASE("sim: a landing is stepped in substeps, and the sensors read the servo
     Config c = default_config();
     c.batch.duration_s = 6;
     c.sim.touchdown_substeps = substeps;
+    c.sim.slide_substeps = 1;  // the landing's substeps alone
     const RunResult r = simulate_run(t, sim_setup(c, 'A'), RunOptions{});
     REQUIRE(r.record.end.outcome == Outcome::completed);
     Landing l{r.record.end.physics_steps, static_cast<long>(r.record.samples.size()), 0, 0, 0};
@@ -310,7 +311,7 @@ TEST_CASE("sim: a landing is stepped in substeps, and the sensors read the servo
   CHECK(two.deepest < one.deepest);
 }
 
-TEST_CASE("sim: with sim.slide_substeps a step after loaded parts slid is substepped, a light skid's is not",
+TEST_CASE("sim: with sim.slide_substeps a step after a loaded slip or near-slip is substepped, a light skid's is not",
           "[sim][flight]") {
   ode_init_process();
   ode_init_thread();
@@ -319,27 +320,44 @@ TEST_CASE("sim: with sim.slide_substeps a step after loaded parts slid is subste
   ice.segments[0].material.mu_s = 0.2;
   ice.segments[0].material.mu_k = 0.1;
   const Terrain clay = flat(30);
-  auto steps = [](const Terrain& t, char foot, int substeps, double load) {
+  auto steps = [](const Terrain& t, char foot, int substeps, double load, double near_limit, double k = 0.08) {
     Config c = default_config();
     c.batch.duration_s = 6;
-    c.controller.friction_estimate = 0.08;
+    c.controller.friction_estimate = k;
     c.sim.slide_substeps = substeps;
     c.sim.slide_load = load;
+    c.sim.slide_near_limit = near_limit;
     const RunResult r = simulate_run(t, sim_setup(c, foot), RunOptions{});
     REQUIRE(r.record.end.outcome == Outcome::completed);
     return r.record.end.physics_steps;
   };
-  const long ice_off = steps(ice, 'A', 1, 20), ice_on = steps(ice, 'A', 8, 20);
+  // wet ice, 0.10 / 0.10: with K = 0.08 a stance that holds uses up to 0.8 of its friction bound
+  Terrain wet_ice = flat(30);
+  wet_ice.segments[0].material.mu_s = 0.1;
+  wet_ice.segments[0].material.mu_k = 0.1;
+  // on by default: 8 substeps above 20 N, a holding part counted from 0.75 of its friction bound
+  CHECK(SimParams{}.slide_substeps == 8);
+  CHECK(SimParams{}.slide_load == 20.0);
+  CHECK(SimParams{}.slide_near_limit == 0.75);
+  const long ice_off = steps(ice, 'A', 1, 20, 1), ice_on = steps(ice, 'A', 8, 20, 1);
   INFO("foot A on ice: " << ice_off << " physics steps without, " << ice_on << " with slide substeps");
-  // off by default; a load above any stance's is the same as off, step for step
-  CHECK(SimParams{}.slide_substeps == 1);
-  CHECK(steps(ice, 'A', 8, 1e6) == ice_off);
+  // a load above any stance's is the same as off, step for step
+  CHECK(steps(ice, 'A', 8, 1e6, 0.75) == ice_off);
   // the sliding stances are split into 8: 7 more physics steps per period of a loaded slide (2 351
   // more in these 6 s, about 30 ms of each stance)
   CHECK(ice_on - ice_off > 1000);
+  // on wet ice the stance holds near its bound: counting a holding part from 0.75 of it adds the
+  // steps where a slip may start (1 254 more than the sliding parts alone), and counting every
+  // loaded part adds the rest of the stance (10 000 more)
+  const long wet_sliding = steps(wet_ice, 'A', 8, 20, 1), wet_near = steps(wet_ice, 'A', 8, 20, 0.75),
+             wet_all = steps(wet_ice, 'A', 8, 20, 0);
+  INFO("foot A on wet ice, physics steps: sliding parts " << wet_sliding << ", from 0.75 of the bound " << wet_near
+                                                          << ", every loaded part " << wet_all);
+  CHECK(wet_near - wet_sliding > 500);
+  CHECK(wet_all - wet_near > 5000);
   // on clay the stance sticks; B's probe tip slides there, lightly, and is not substepped
-  const long clay_off = steps(clay, 'B', 1, 20), clay_on = steps(clay, 'B', 8, 20);
+  const long clay_off = steps(clay, 'B', 1, 20, 1), clay_on = steps(clay, 'B', 8, 20, 1);
   INFO("foot B on clay: " << clay_off << " physics steps without, " << clay_on << " with slide substeps");
   CHECK(clay_on - clay_off < (ice_on - ice_off) / 10);
-  CHECK(steps(clay, 'B', 8, 0) - clay_off > clay_on - clay_off);
+  CHECK(steps(clay, 'B', 8, 0, 1) - clay_off > clay_on - clay_off);
 }
