@@ -23,6 +23,9 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from reproduce_table import mcnemar_exact  # noqa: E402  (the table's exact McNemar, as comparisons.csv's)
+
 MEASURES = ("stride_mean_m", "stride_cv", "slips/100 hops", "skids/100 hops")
 
 
@@ -75,14 +78,6 @@ def fmt_interval(iv):
         return "n/a"
     m, lo, hi = iv
     return "%+.4f [%+.4f, %+.4f]%s" % (m, lo, hi, "" if lo <= 0 <= hi else " *")
-
-
-def mcnemar_exact(b, c):
-    """Two-sided exact McNemar p of b and c discordant pairs: min(1, 2·P(X ≤ min(b, c))), X ~ Bin(b + c, 1/2)."""
-    n = b + c
-    if n == 0:
-        return 1.0
-    return min(1.0, 2 * sum(math.comb(n, i) for i in range(min(b, c) + 1)) / 2 ** n)
 
 
 def paired(pairs):

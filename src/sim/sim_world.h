@@ -8,6 +8,9 @@
 
 #include <ode/ode.h>
 
+#include <algorithm>
+#include <iterator>
+
 #include <string>
 #include <vector>
 
@@ -49,14 +52,6 @@ class SimWorld {
   /// close within `horizon` seconds: its bounding box against the highest ground under the box's
   /// reach, less the reach (sim/flight_step.cpp). With horizon 0, the gap now.
   double clearance(double horizon) const;
-  /// What each part's contacts did in the last step (collide, slip_risk_load).
-  struct PartFriction {
-    double ft[kMaxHopperGeoms] = {};     ///< N, summed friction force along the ground (fdir1)
-    double limit[kMaxHopperGeoms] = {};  ///< N, summed mu·max(Fn, 0), with the mu each contact had
-    double fn[kMaxHopperGeoms] = {};     ///< N, summed normal force
-    int loaded[kMaxHopperGeoms];         ///< the part's most loaded contact, -1: none
-  };
-  PartFriction part_friction() const;
   /// N, the normal force of the last step's parts that slid (friction state sliding) or whose friction
   /// reached near_limit × its Coulomb bound (a stick about to slip): the load that sim.slide_substeps
   /// is for (SimRun::touchdown_substeps).
@@ -84,6 +79,17 @@ class SimWorld {
   dJointFeedback leg_feedback;  ///< the leg slider's constraint force (its stops) in the last step
 
  private:
+  /// What each part's contacts did in a step: summed once after it (physics_step), read by the next
+  /// step's collide and by slip_risk_load.
+  struct PartFriction {
+    double ft[kMaxHopperGeoms] = {};     ///< N, summed friction force along the ground (fdir1)
+    double limit[kMaxHopperGeoms] = {};  ///< N, summed mu·max(Fn, 0), with the mu each contact had
+    double fn[kMaxHopperGeoms] = {};     ///< N, summed normal force
+    int loaded[kMaxHopperGeoms];         ///< the part's most loaded contact, -1: none
+    PartFriction() { std::fill(std::begin(loaded), std::end(loaded), -1); }
+  };
+  PartFriction parts_;  ///< the last step's
+  void sum_part_friction();
   void collide();
   int collide_part(int gi, int target);
   void add_contact(int gi, int target, const dContactGeom& g, bool first);

@@ -80,7 +80,7 @@ double tangential_speed(dBodyID body, dBodyID other, double px, double py, doubl
 
 }  // namespace
 
-SimWorld::PartFriction SimWorld::part_friction() const {
+void SimWorld::sum_part_friction() {
   PartFriction p;
   double fn_max[kMaxHopperGeoms] = {};
   for (int gi = 0; gi < kMaxHopperGeoms; ++gi) p.loaded[gi] = -1;
@@ -98,15 +98,15 @@ SimWorld::PartFriction SimWorld::part_friction() const {
       fn_max[r.geom] = fn;
     }
   }
-  return p;
+  parts_ = p;
 }
 
 void SimWorld::collide() {
   // What each part's contacts did in the last step, read before this step's contacts overwrite
   // them (model/contact.h): the summed friction force along the ground against the summed mu·Fn
   // (with the mu each contact had: friction[] is still the state they were made with), and the
-  // slip speed now at the most loaded of those contacts.
-  const PartFriction p = part_friction();
+  // slip speed now at the most loaded of those contacts (parts_, summed after the last step).
+  const PartFriction& p = parts_;
   for (int gi = 0; gi < model.n_geoms; ++gi) {
     FrictionState& f = friction[gi];
     f.had_contact = p.loaded[gi] >= 0;
@@ -132,7 +132,7 @@ void SimWorld::collide() {
 
 double SimWorld::slip_risk_load(double near_limit) const {
   if (n_contacts == 0) return 0;
-  const PartFriction p = part_friction();
+  const PartFriction& p = parts_;
   double fn = 0;
   for (int gi = 0; gi < model.n_geoms; ++gi) {
     if (p.loaded[gi] < 0) continue;
@@ -227,6 +227,7 @@ void SimWorld::physics_step(double h, bool flight) {
     remove_drift(single);
   }
   // contact forces are in `feedback` until the next step; the joints themselves go now
+  sum_part_friction();
   dJointGroupEmpty(group_);
   t += h;
   ++steps;
