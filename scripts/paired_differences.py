@@ -142,8 +142,8 @@ def main(argv):
         print(__doc__, file=sys.stderr)
         return 2
     for d in dirs:
-        if not os.path.isfile(os.path.join(d, "runs.csv")):
-            print("paired_differences: %s: no runs.csv (not a batch directory)" % d, file=sys.stderr)
+        if not d or not os.path.isfile(os.path.join(d, "runs.csv")):
+            print("paired_differences: %r: no runs.csv (not a batch directory)" % d, file=sys.stderr)
             return 2
     try:
         print(report(list(zip(dirs[0::2], dirs[1::2]))))

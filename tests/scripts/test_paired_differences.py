@@ -75,7 +75,7 @@ def test_seeds_pool_by_pairing_within_each_seed(tmp_path):
     assert lo > 0
 
 
-def test_the_command_line(tmp_path, capsys):
+def test_the_command_line(tmp_path, capsys, monkeypatch):
     ref = batch(tmp_path, "ref", [(t, "C", "completed", 100, 0, 0, 0.6, 0.1) for t in range(3)])
     cand = batch(tmp_path, "cand", [(t, "C", "completed", 100, 0, 0, 0.6, 0.1) for t in range(3)], 1200.0)
     assert P.main(["paired_differences.py", ref, cand]) == 0
@@ -86,6 +86,9 @@ def test_the_command_line(tmp_path, capsys):
     # an odd number of directories, a directory without runs.csv, runs that do not match: exit 2
     assert P.main(["paired_differences.py", ref]) == 2
     assert P.main(["paired_differences.py", ref, str(tmp_path)]) == 2
+    # an empty path is no directory, even where the working directory holds a runs.csv
+    monkeypatch.chdir(ref)
+    assert P.main(["paired_differences.py", ref, ""]) == 2
     other = batch(tmp_path, "other", [(t, "C", "completed", 100, 0, 0, 0.6, 0.1) for t in range(4)])
     assert P.main(["paired_differences.py", ref, other]) == 2
     err = capsys.readouterr().err
