@@ -15,6 +15,15 @@ int segment_index_at(const Terrain& t, double x) {
   return static_cast<int>(it - t.segments.begin());
 }
 
+int segment_index_after(const Terrain& t, int from, double x) {
+  if (t.segments.empty()) return -1;
+  // the first segment whose x1 is beyond x, as the search's (a NaN walks to the last, as there)
+  const int last = static_cast<int>(t.segments.size()) - 1;
+  int i = std::max(from, 0);
+  while (i < last && !(x < t.segments[static_cast<std::size_t>(i)].x1)) ++i;
+  return i;
+}
+
 namespace {
 
 // height of segment s's line at x, clamped to its ends

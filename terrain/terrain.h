@@ -62,6 +62,9 @@ struct Terrain {
 
 /// Index of the segment under x (clamped to the first/last segment outside the profile).
 int segment_index_at(const Terrain& t, double x);
+/// The same index, found by a walk forward from segment `from`, which must not lie beyond it (the
+/// segment of a point left of x): cheaper than the search over the few segments under a part.
+int segment_index_after(const Terrain& t, int from, double x);
 /// Ground height of the bare profile at x, m.
 double ground_height_at(const Terrain& t, double x);
 /// Slope angle of the bare profile at x, radians (positive = uphill towards +x).

@@ -165,21 +165,23 @@ void tune_soft_joints(HopperModel* m, double h) {
   dJointSetPistonParam(m->heel_slider, dParamStopCFM, cfm);
 }
 
-double foot_joint_angle(const HopperModel& m) { return foot_joint_deflection(m) + m.joint_offset; }
+double foot_joint_angle(const HopperModel& m, double deflection) { return deflection + m.joint_offset; }
 
 double foot_joint_deflection(const HopperModel& m) {
   // the turn from the parent to the foot about z, from the quaternions (w, x, y, z) of the two planar
-  // bodies: the z and w parts of conj(q_parent) q_foot, one atan2 (read three times a step)
+  // bodies: the z and w parts of conj(q_parent) q_foot, one atan2 (read once a step: SimWorld::joints)
   const dReal* p = dBodyGetQuaternion(m.foot_parent);
   const dReal* f = dBodyGetQuaternion(m.foot_body);
   const double turn = 2 * std::atan2(p[0] * f[3] - p[3] * f[0], p[0] * f[0] + p[3] * f[3]);
   return std::remainder(turn - m.ankle_zero, 2 * kPi);
 }
 
-void set_foot_stop_angle(const HopperModel& m) { dJointSetAMotorAngle(m.ankle_stops, 0, foot_joint_deflection(m)); }
+void set_foot_stop_angle(const HopperModel& m, double deflection) {
+  dJointSetAMotorAngle(m.ankle_stops, 0, deflection);
+}
 
-void apply_foot_springs(const HopperModel& m) {
-  double d = foot_joint_angle(m);
+void apply_foot_springs(const HopperModel& m, double deflection) {
+  const double d = foot_joint_angle(m, deflection);
   double rate = dBodyGetAngularVel(m.foot_body)[2] - dBodyGetAngularVel(m.foot_parent)[2];
   double tau = -m.joint_spring * (d - m.joint_rest) - m.joint_damping * rate;
   dBodyAddTorque(m.foot_body, 0, 0, tau);

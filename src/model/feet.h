@@ -11,17 +11,19 @@ namespace hop {
 /// dt: the physics step (C's heel spring is an implicit soft constraint, tuned to it).
 void build_foot(dWorldID w, const FeetParams& f, const SolverParams& sp, double dt, double ax, double ay,
                 double psi, HopperModel* m);
-/// Deflection of the foot joint (A, C: foot angle minus leg angle; B: probe angle from the leg normal), rad.
-double foot_joint_angle(const HopperModel& m);
+/// Deflection of the foot joint (A, C: foot angle minus leg angle; B: probe angle from the leg normal),
+/// rad, from the joint's turn from its built pose (deflection: foot_joint_deflection(m)).
+double foot_joint_angle(const HopperModel& m, double deflection);
 /// The foot joint's turn from its built pose (what a hinge there would read), rad in (-pi, pi].
 double foot_joint_deflection(const HopperModel& m);
-/// Gives the foot joint's stop motor the deflection it holds the stops on (call before every step).
-void set_foot_stop_angle(const HopperModel& m);
-/// Applies the foot joint's spring and damper torques (call every physics step).
-void apply_foot_springs(const HopperModel& m);
+/// Gives the foot joint's stop motor the deflection it holds the stops on (call before every step);
+/// deflection: foot_joint_deflection(m) now.
+void set_foot_stop_angle(const HopperModel& m, double deflection);
+/// Applies the foot joint's spring and damper torques (call every physics step); deflection as above.
+void apply_foot_springs(const HopperModel& m, double deflection);
 /// The foot's own estimate of the ground slope (rad, uphill towards +x > 0), from its joint sensor
 /// and the leg angle — never from the terrain (the geometry: control/ground_angle.h).
-/// joint_angle: foot_joint_angle(m), read once per step by the sensors.
+/// joint_angle: foot_joint_angle, read once per step by the sensors.
 double foot_ground_angle(const HopperModel& m, const FeetParams& f, double leg_angle, double joint_angle);
 /// J, the energy in the foot's springs as its sensors give it: the foot joint's spring from the
 /// joint encoder, and C's rubbery heel from its slider's deflection.

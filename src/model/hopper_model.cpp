@@ -127,6 +127,12 @@ double unsprung_mass(const HopperModel& m) {
   return total;
 }
 
+namespace {
+
+bool plus_zero(double x) { return x == 0 && !std::signbit(x); }
+
+}  // namespace
+
 void remove_drift(const HopperModel& m) {
   dBodyID bodies[kMaxHopperBodies];
   for (int i = 0, n = hopper_bodies(m, bodies); i < n; ++i) {
@@ -134,9 +140,11 @@ void remove_drift(const HopperModel& m) {
     const dReal* p = dBodyGetPosition(b);
     const dReal* v = dBodyGetLinearVel(b);
     const dReal* wv = dBodyGetAngularVel(b);
-    dBodySetPosition(b, p[0], p[1], 0);
-    dBodySetLinearVel(b, v[0], v[1], 0);
-    dBodySetAngularVel(b, 0, 0, wv[2]);
+    // every force and joint row of the model lies in the plane or along its normal, so these are
+    // exactly +0 after a step (counted over whole runs); set only when they are not
+    if (!plus_zero(p[2])) dBodySetPosition(b, p[0], p[1], 0);
+    if (!plus_zero(v[2])) dBodySetLinearVel(b, v[0], v[1], 0);
+    if (!plus_zero(wv[0]) || !plus_zero(wv[1])) dBodySetAngularVel(b, 0, 0, wv[2]);
     // the rotation about z nearest the body's: its quaternion (w, x, y, z) without the x and y parts
     // (ODE normalises it), which is cheaper than the angle's atan2 and a rotation matrix
     const dReal* q = dBodyGetQuaternion(b);

@@ -32,9 +32,6 @@ void seg_normal(const Segment& s, double* nx, double* ny) {
   *nx = -dy / l; *ny = dx / l;
 }
 
-// first segment index whose x1 > x (clamped), as terrain.h's segment_index_at
-int first_seg(const Terrain& t, double x) { return segment_index_at(t, x); }
-
 // ODE callbacks: the terrain geom is o1, the other geom o2; normals point from o2 into o1
 int collide_with(dGeomID o1, dGeomID o2, int flags, dContactGeom* contact, int skip) {
   const Terrain& t = *static_cast<TerrainGeomData*>(dGeomGetClassData(o1))->terrain;
@@ -103,7 +100,7 @@ dGeomID create_terrain_geom(const Terrain* terrain) {
 int collide_sphere_polyline(const Terrain& t, double cx, double cy, double r, int max, dContactGeom* out,
                             int skip) {
   if (t.segments.empty() || max <= 0) return 0;
-  int i0 = first_seg(t, cx - r), i1 = first_seg(t, cx + r);
+  const int i0 = segment_index_at(t, cx - r), i1 = segment_index_after(t, i0, cx + r);
   // the centre inside the ground (below the profile under it): a deep penetration, the distances
   // count negative. (Until Dec 2026 the side was taken from each segment's own line, which a centre
   // beside a step's top edge and above its tread is below: a phantom contact 15 cm deep.)
@@ -154,9 +151,11 @@ int collide_box_polyline(const Terrain& t, double cx, double cy, double angle, d
     xmax = std::max(xmax, px[k]);
   }
   int n = 0;
+  // the segments under the box: one search, then walks (every corner lies right of xmin)
+  const int i0 = segment_index_at(t, xmin), i1 = segment_index_after(t, i0, xmax);
   // box corners below the segment under them
   for (int k = 0; k < 4 && n < max; ++k) {
-    int i = first_seg(t, px[k]);
+    int i = segment_index_after(t, i0, px[k]);
     const Segment& g = t.segments[static_cast<std::size_t>(i)];
     double nx, ny;
     seg_normal(g, &nx, &ny);
@@ -164,7 +163,6 @@ int collide_box_polyline(const Terrain& t, double cx, double cy, double angle, d
     if (d < 0) put(at(out, n++, skip), px[k], py[k], nx, ny, -d, i);
   }
   // profile vertices (crests) inside the box
-  int i0 = first_seg(t, xmin), i1 = first_seg(t, xmax);
   for (int i = i0 + 1; i <= i1 && n < max; ++i) {
     const Segment& a = t.segments[static_cast<std::size_t>(i - 1)];
     const Segment& b = t.segments[static_cast<std::size_t>(i)];

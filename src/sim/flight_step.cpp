@@ -93,6 +93,7 @@ void SimRun::restore_bodies(const BodyStates& s) {
   w.steps = s.steps;
   w.last_dt = s.last_dt;
   w.leg_feedback = s.leg_feedback;
+  w.state_set();
 }
 
 }  // namespace hop

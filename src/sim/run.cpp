@@ -34,14 +34,20 @@ SimRun::SimRun(const Terrain& terrain, const SimSetup& su, const RunOptions& opt
   rec.weight_n = mm.mass * mm.gravity;
   energy_limit_ = setup.sim.max_energy_ratio * rec.weight_n * hp.leg_rest_length;
   end_of_travel_x_ = -(hp.leg_bumper_travel > 0 ? hp.leg_travel - hp.leg_bumper_travel : hp.leg_travel - 1e-3);
-  double hx, hy;
-  hip_point(w.model, &hx, &hy);
-  rec.start_x = hx;
+  n_bodies_ = hopper_bodies(w.model, bodies_);
+  for (int i = 0; i < n_bodies_; ++i) {
+    dMass m;
+    dBodyGetMass(bodies_[i], &m);
+    body_mass_[i] = m.mass;
+    body_izz_[i] = m.I[10];
+  }
+  hip_point(w.model, &hip_x_, &hip_y_);
+  rec.start_x = hip_x_;
   read_sensors();
   if (trace_period_ > 0) {
     // the start pose is the first trace row
     ServoSample smp;
-    smp.foot_x = static_cast<float>(hx);
+    smp.foot_x = static_cast<float>(hip_x_);
     record_trace(smp);
   }
 }
@@ -87,6 +93,7 @@ bool SimRun::harness_step() {
   if (w.n_contacts == 0) contact_since_ = -1;
   else if (contact_since_ < 0) contact_since_ = w.t;
   read_sensors();
+  hip_point(w.model, &hip_x_, &hip_y_);
   record_sample();
   return !check_end();
 }
@@ -137,10 +144,11 @@ void SimRun::apply_actuators(double tb, double thrust) {
   dBodyAddTorque(m.upper, 0, 0, tb);
   dBodyAddTorque(m.body, 0, 0, -tb);
   // leg spring and bumper (model physics) plus the hop actuator
-  double x = dJointGetPistonPosition(m.slider), v = dJointGetPistonPositionRate(m.slider);
+  const SimWorld::JointReadings& j = w.joints();
+  const double x = j.leg_x, v = j.leg_rate;
   leg_axial_applied_ = leg_passive_force(hp, x, v) - hp.leg_damping * v + thrust;
   dJointAddPistonForce(m.slider, leg_axial_applied_);
-  apply_foot_springs(m);
+  apply_foot_springs(m, j.foot_deflection);
 }
 
 void SimRun::run() {
@@ -154,10 +162,9 @@ void SimRun::record_sample() {
   const HopperModel& m = w.model;
   ServoSample smp;
   smp.t = w.t;
-  double hx, hy;
-  hip_point(m, &hx, &hy);
+  const double hx = hip_x_;
   smp.hip_x = static_cast<float>(hx);
-  smp.hip_y = static_cast<float>(hy);
+  smp.hip_y = static_cast<float>(hip_y_);
   smp.body_pitch = static_cast<float>(s_.body_pitch);
   smp.leg_angle = static_cast<float>(s_.leg_angle);
   double nx = 0, ny = 1;

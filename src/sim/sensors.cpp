@@ -103,9 +103,10 @@ double SimRun::oracle_ground_angle() const {
 void SimRun::read_sensors() {
   const HopperModel& m = w.model;
   const HopperParams& hp = setup.hopper;
-  leg_x_ = dJointGetPistonPosition(m.slider);
+  const SimWorld::JointReadings& j = w.joints();
+  leg_x_ = j.leg_x;
   s_.leg_length = hp.leg_rest_length + leg_x_;
-  s_.leg_length_rate = dJointGetPistonPositionRate(m.slider);
+  s_.leg_length_rate = j.leg_rate;
   s_.leg_angle = body_angle(m.upper);
   s_.leg_angle_rate = dBodyGetAngularVel(m.upper)[2];
   s_.body_pitch = body_angle(m.body);
@@ -121,7 +122,7 @@ void SimRun::read_sensors() {
   const double leg_force = step_leg_force(ux, uy);
   s_.leg_force = period_.n > 0 ? (period_.leg_force + leg_force) / (period_.n + 1) : leg_force;
   period_ = PeriodSums{};
-  const double joint = foot_joint_angle(m);
+  const double joint = foot_joint_angle(m, j.foot_deflection);
   s_.ground_angle = setup.controller.ground_angle_oracle ? oracle_ground_angle()
                                                          : foot_ground_angle(m, setup.feet, s_.leg_angle, joint);
   s_.foot_spring_energy = foot_spring_energy(m, setup.feet, joint);

@@ -16,6 +16,7 @@
 
 #include "control/control_loop.h"
 #include "model/contact.h"
+#include "model/feet.h"
 #include "model/hopper_model.h"
 #include "sim/simulation.h"
 
@@ -56,6 +57,24 @@ class SimWorld {
   /// reached near_limit × its Coulomb bound (a stick about to slip): the load that sim.slide_substeps
   /// is for (SimRun::touchdown_substeps).
   double slip_risk_load(double near_limit) const;
+  /// Joint readings of the present state, read once after each physics step and shared by the
+  /// sensors and the next step's springs, leg force and foot stop motor.
+  struct JointReadings {
+    double foot_deflection = 0;  ///< rad, foot_joint_deflection
+    double leg_x = 0;            ///< m, the leg slider's position (<= 0 compressed)
+    double leg_rate = 0;         ///< m/s, its rate
+  };
+  const JointReadings& joints() {
+    if (!joints_read_) {
+      joints_.foot_deflection = foot_joint_deflection(model);
+      joints_.leg_x = dJointGetPistonPosition(model.slider);
+      joints_.leg_rate = dJointGetPistonPositionRate(model.slider);
+      joints_read_ = true;
+    }
+    return joints_;
+  }
+  /// The bodies were moved or turned outside a physics step (a flight step taken back).
+  void state_set() { joints_read_ = false; }
   /// N, the normal force on the robot of the last step's contact i (its feedback along its normal).
   double normal_force(int i) const {
     const dReal* f = feedback[i].f1;
@@ -89,6 +108,8 @@ class SimWorld {
     PartFriction() { std::fill(std::begin(loaded), std::end(loaded), -1); }
   };
   PartFriction parts_;  ///< the last step's
+  JointReadings joints_;
+  bool joints_read_ = false;  ///< joints_ are the present state's
   void sum_part_friction();
   void collide();
   int collide_part(int gi, int target);
@@ -185,11 +206,11 @@ class SimRun {
   void record_sample();
   void record_trace(const ServoSample& smp);
   // falls.cpp
+  /// The fall rules and the end of the run, on the hip point and the ground under it (hip_).
   bool check_end();
-  bool diverged();
-  bool fell();
+  bool diverged(double ground);
+  bool fell(double ground);
   void end(Outcome o, FallCause c, const std::string& msg);
-  double energy_above_ground() const;
 
   double contact_since_ = -1;     ///< s, when the present contact began (-1: none)
   int substeps_ = 1;              ///< physics steps of the last harness step
@@ -197,6 +218,11 @@ class SimRun {
   double end_of_travel_x_ = 0;    ///< slider position at which the leg is at the end of its travel
   double leg_x_ = 0;              ///< m, the leg slider's position at the last read_sensors
   double energy_limit_ = 0;       ///< J, above the local ground: beyond it the run is a sim_error
+  /// The hopper's bodies and their masses (fixed for the run), for the divergence checks.
+  int n_bodies_ = 0;
+  dBodyID bodies_[kMaxHopperBodies] = {};
+  double body_mass_[kMaxHopperBodies] = {}, body_izz_[kMaxHopperBodies] = {};
+  double hip_x_ = 0, hip_y_ = 0;  ///< m, the hip after the last step (read once for the record and the rules)
   ControlLoopParams loop_;
   ControlState ctl_;
   Actuation act_;

@@ -204,7 +204,7 @@ void SimWorld::physics_step(double h, bool flight) {
   move_obstacles(h);
   // a flight step has made sure nothing can touch (and the last step had no contact)
   if (!flight) collide();
-  if (model.body) set_foot_stop_angle(model);
+  if (model.body) set_foot_stop_angle(model, joints().foot_deflection);
   PlanarVelocities before;
   if (flight && model.body) before = planar_velocities(model);
   dWorldStep(world, h);
@@ -229,6 +229,7 @@ void SimWorld::physics_step(double h, bool flight) {
   // contact forces are in `feedback` until the next step; the joints themselves go now
   sum_part_friction();
   dJointGroupEmpty(group_);
+  joints_read_ = false;
   t += h;
   ++steps;
 }

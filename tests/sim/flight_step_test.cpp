@@ -361,3 +361,63 @@ TEST_CASE("sim: with sim.slide_substeps a step after a loaded slip or near-slip 
   CHECK(clay_on - clay_off < (ice_on - ice_off) / 10);
   CHECK(steps(clay, 'B', 8, 0, 1) - clay_off > clay_on - clay_off);
 }
+
+TEST_CASE("sim: the joint readings shared within a step are the present state's", "[sim][flight]") {
+  ode_init_process();
+  ode_init_thread();
+  // SimWorld::joints is read once after each step and reused by the sensors, the springs, the leg
+  // force and the foot stop motor; a step, or bodies set outside one (state_set), reads it again
+  const Terrain ground = flat(10);
+  for (char foot : {'A', 'B', 'C'}) {
+    INFO("foot " << foot);
+    SimRun run(ground, setup(foot, 1, 0.005), RunOptions{});
+    HopperModel& m = run.w.model;
+    auto matches_state = [&m](const SimWorld::JointReadings& j) {
+      return j.foot_deflection == foot_joint_deflection(m) && j.leg_x == dJointGetPistonPosition(m.slider) &&
+             j.leg_rate == dJointGetPistonPositionRate(m.slider);
+    };
+    CHECK(matches_state(run.w.joints()));
+    const double x0 = run.w.joints().leg_x;
+    for (int k = 0; k < 300; ++k) run.harness_step();  // flight, a landing, stance
+    CHECK(matches_state(run.w.joints()));
+    CHECK(run.w.joints().leg_x != x0);
+    // turn the foot and push the leg outside a step
+    const dReal* q = dBodyGetQuaternion(m.foot_body);
+    const double half = 0.5 * 0.2, c = std::cos(half), s = std::sin(half);
+    const dQuaternion turned = {q[0] * c - q[3] * s, 0, 0, q[3] * c + q[0] * s};
+    dBodySetQuaternion(m.foot_body, turned);
+    const dReal* v = dBodyGetLinearVel(m.lower);
+    dBodySetLinearVel(m.lower, v[0], v[1] + 0.5, 0);
+    run.w.state_set();
+    CHECK(matches_state(run.w.joints()));
+  }
+}
+
+TEST_CASE("sim: remove_drift puts a body that left the plane back into it", "[sim][flight]") {
+  ode_init_process();
+  ode_init_thread();
+  // the hopper's own forces keep z, vz, wx and wy exactly 0; remove_drift sets only what is not
+  const Terrain ground = flat(10);
+  SimRun run(ground, setup('A', 1, 0.005), RunOptions{});
+  HopperModel& m = run.w.model;
+  const dReal* p = dBodyGetPosition(m.lower);
+  const double x = p[0], y = p[1];
+  dBodySetPosition(m.lower, x, y, 0.01);
+  dBodySetLinearVel(m.lower, 0.3, -0.2, 0.1);
+  dBodySetAngularVel(m.lower, 0.2, -0.1, 1.5);
+  dBodySetPosition(m.body, dBodyGetPosition(m.body)[0], dBodyGetPosition(m.body)[1], -0.0);
+  remove_drift(m);
+  p = dBodyGetPosition(m.lower);
+  const dReal* v = dBodyGetLinearVel(m.lower);
+  const dReal* w = dBodyGetAngularVel(m.lower);
+  CHECK(p[0] == x);
+  CHECK(p[1] == y);
+  CHECK(p[2] == 0);
+  CHECK(v[0] == 0.3);
+  CHECK(v[1] == -0.2);
+  CHECK(v[2] == 0);
+  CHECK(w[0] == 0);
+  CHECK(w[1] == 0);
+  CHECK(w[2] == 1.5);
+  CHECK_FALSE(std::signbit(dBodyGetPosition(m.body)[2]));  // -0 is set to +0 too
+}

@@ -311,3 +311,30 @@ TEST_CASE("terrain: ground_max_height agrees with every vertex inside the interv
   }
   CHECK(checked == 24 * 400);
 }
+
+TEST_CASE("terrain: a walk from a segment left of x finds the segment the search finds", "[terrain]") {
+  // segment_index_after serves the colliders, which search once per part and walk from there
+  TerrainParams p;  // defaults
+  std::mt19937_64 rng(7);
+  int walked = 0;
+  for (int i = 0; i < 24; ++i) {
+    const Terrain t = generate_terrain(p, 4242, i);
+    std::uniform_real_distribution<double> at(t.x_min() - 1.0, t.x_max() + 1.0), ahead(0.0, 0.6);
+    for (int k = 0; k < 500; ++k) {
+      const double xa = at(rng), xb = xa + ahead(rng);
+      const int from = segment_index_at(t, xa);
+      INFO("terrain " << i << " xa " << xa << " xb " << xb);
+      CHECK(segment_index_after(t, from, xb) == segment_index_at(t, xb));
+      CHECK(segment_index_after(t, 0, xb) == segment_index_at(t, xb));
+      CHECK(segment_index_after(t, from, xa) == from);
+      walked += segment_index_at(t, xb) > from;
+    }
+    // a vertex itself, and a NaN (the last segment, as the search gives)
+    const double v = t.segments[t.segments.size() / 2].x0;
+    CHECK(segment_index_after(t, 0, v) == segment_index_at(t, v));
+    CHECK(segment_index_after(t, 0, std::nan("")) == segment_index_at(t, std::nan("")));
+  }
+  CHECK(walked > 500);  // the walks did cross segments
+  Terrain empty;
+  CHECK(segment_index_after(empty, 0, 1.0) == -1);
+}
