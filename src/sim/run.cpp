@@ -197,7 +197,7 @@ void SimRun::record_sample() {
   if (act_.clipped) flags |= kTbClipped;
   if (contact_.arm_fn > 0) flags |= kArmTouch;
   if (ctl_.held.law == ControlLaw::stance) flags |= kStanceLaw;
-  if (leg_x_ <= end_of_travel_x_) flags |= kLegEndOfTravel;
+  if (w.joints().leg_x <= end_of_travel_x_) flags |= kLegEndOfTravel;
   smp.flags = flags;
   smp.steps = static_cast<std::uint16_t>(step_periods_);
   result.record.samples.push_back(smp);

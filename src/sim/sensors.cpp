@@ -104,8 +104,7 @@ void SimRun::read_sensors() {
   const HopperModel& m = w.model;
   const HopperParams& hp = setup.hopper;
   const SimWorld::JointReadings& j = w.joints();
-  leg_x_ = j.leg_x;
-  s_.leg_length = hp.leg_rest_length + leg_x_;
+  s_.leg_length = hp.leg_rest_length + j.leg_x;
   s_.leg_length_rate = j.leg_rate;
   s_.leg_angle = body_angle(m.upper);
   s_.leg_angle_rate = dBodyGetAngularVel(m.upper)[2];

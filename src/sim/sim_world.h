@@ -216,7 +216,6 @@ class SimRun {
   int substeps_ = 1;              ///< physics steps of the last harness step
   double leg_axial_applied_ = 0;  ///< N, spring + bumper + damping + thrust applied in the last step
   double end_of_travel_x_ = 0;    ///< slider position at which the leg is at the end of its travel
-  double leg_x_ = 0;              ///< m, the leg slider's position at the last read_sensors
   double energy_limit_ = 0;       ///< J, above the local ground: beyond it the run is a sim_error
   /// The hopper's bodies and their masses (fixed for the run), for the divergence checks.
   int n_bodies_ = 0;
