@@ -20,3 +20,14 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties("install: gen-man reads CLI11's help layouts into the man page and the completion"
                        PROPERTIES LABELS install TIMEOUT 60 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 endif()
+# scripts/setup and a busy package manager: it waits for the dpkg lock, naming the holder once, and past
+# HOPBENCH_APT_LOCK_TIMEOUT says what to do (root only; the first installs and removes Debian's `hello`)
+set(_lock_test ${CMAKE_CURRENT_SOURCE_DIR}/setup_lock_test.sh)
+add_test(NAME "install: setup waits for a package lock another process holds, then installs"
+         COMMAND bash ${_lock_test} wait ${CMAKE_SOURCE_DIR})
+add_test(NAME "install: setup gives up on a package lock held past its timeout, naming the holder"
+         COMMAND bash ${_lock_test} timeout ${CMAKE_SOURCE_DIR})
+set_tests_properties(
+  "install: setup waits for a package lock another process holds, then installs"
+  "install: setup gives up on a package lock held past its timeout, naming the holder"
+  PROPERTIES LABELS install TIMEOUT 600 SKIP_RETURN_CODE 77 RESOURCE_LOCK dpkg)
