@@ -513,17 +513,17 @@ std::map<RunKey, std::pair<const RunRow*, const RunRow*>> pair_batches(const std
   for (const RunRow& r : candidate) {
     const RunKey k{r.terrain, r.foot, r.variant};
     auto it = m.find(k);
-    if (it == m.end()) throw NotComparable("not comparable: " + key_text(k) + " is in the candidate only");
+    if (it == m.end()) throw NotComparable(key_text(k) + " is in the candidate only");
     if (it->second.second) throw NotComparable("candidate holds " + key_text(k) + " twice");
     const RunRow& b = *it->second.first;
     if (r.terrain_class != b.terrain_class || !same(r.difficulty, b.difficulty))
-      throw NotComparable("not comparable: " + key_text(k) + " has class/difficulty " + b.terrain_class + "/" +
+      throw NotComparable(key_text(k) + " has class/difficulty " + b.terrain_class + "/" +
                           std::to_string(b.difficulty) + " in the baseline but " + r.terrain_class + "/" +
                           std::to_string(r.difficulty) + " in the candidate");
     it->second.second = &r;
   }
   for (const auto& [k, runs] : m)
-    if (!runs.second) throw NotComparable("not comparable: " + key_text(k) + " is in the baseline only");
+    if (!runs.second) throw NotComparable(key_text(k) + " is in the baseline only");
   return m;
 }
 

@@ -62,12 +62,12 @@ RegressionReport compare_batches(const std::vector<RunRow>& baseline, const std:
   auto cand = index_runs(candidate, "candidate");
   // the run sets must be the same
   for (const auto& [k, r] : base)
-    if (!cand.count(k)) throw NotComparable("not comparable: " + key_text(k) + " is in the baseline only");
+    if (!cand.count(k)) throw NotComparable(key_text(k) + " is in the baseline only");
   for (const auto& [k, r] : cand)
-    if (!base.count(k)) throw NotComparable("not comparable: " + key_text(k) + " is in the candidate only");
+    if (!base.count(k)) throw NotComparable(key_text(k) + " is in the candidate only");
   for (const auto& [k, r] : base)
     if (cand[k]->terrain_class != r->terrain_class)
-      throw NotComparable("not comparable: " + key_text(k) + " is class " + r->terrain_class +
+      throw NotComparable(key_text(k) + " is class " + r->terrain_class +
                           " in the baseline but " + cand[k]->terrain_class + " in the candidate");
 
   // (foot, variant) -> class -> row
@@ -151,6 +151,38 @@ std::string format_regression_table(const RegressionReport& rep) {
   }
   out += rep.regression ? "REGRESSION\n" : "no regression\n";
   return out;
+}
+
+DetectableRise smallest_flaggable_rise(int pairs, int labels, double alpha, double margin) {
+  DetectableRise d;
+  // Holm's first step multiplies the smallest p by the number of rows
+  for (int c = 1; c <= pairs; ++c)
+    if (static_cast<double>(std::max(labels, 1)) * mcnemar_exact_p(0, c) < alpha) {
+      d.falls = c;
+      d.rise = std::max(static_cast<double>(c) / pairs, margin);
+      return d;
+    }
+  return d;
+}
+
+std::string describe_detectable_rise(int pairs, int labels, double alpha, double margin) {
+  constexpr double kUsefulRise = 0.25;
+  const DetectableRise d = smallest_flaggable_rise(pairs, labels, alpha, margin);
+  char buf[400];
+  if (d.falls == 0) {
+    std::snprintf(buf, sizeof buf,
+                  "warning: with %d terrains per foot and variant no change of the fall rate can be flagged "
+                  "(McNemar, Holm over %d at alpha %g): a comparison of such batches always says no regression; "
+                  "run more terrains\n", pairs, labels, alpha);
+  } else {
+    std::snprintf(buf, sizeof buf,
+                  "%sa comparison of batches like this can flag a fall-rate rise of %.1f points or more per foot "
+                  "and variant (at least %d more falls of %d terrains; McNemar, Holm over %d at alpha %g): "
+                  "smaller changes pass unseen%s\n",
+                  d.rise > kUsefulRise ? "warning: " : "", 100 * d.rise, d.falls, pairs, labels, alpha,
+                  d.rise > kUsefulRise ? "; run more terrains" : "");
+  }
+  return buf;
 }
 
 }  // namespace hop

@@ -54,4 +54,18 @@ RegressionRow parse_regression_row(const std::string& line, const std::string& w
 /// Human-readable verdict table for stdout, ending with a line "REGRESSION" or "no regression".
 std::string format_regression_table(const RegressionReport& r);
 
+/// The most a comparison of two batches can see: the fewest candidate-only falls among `pairs`
+/// terrains that McNemar's exact test, Holm-adjusted over `labels` (foot, variant) rows, flags at
+/// `alpha`, and the fall-rate rise that makes (at least `margin`). Every discordant terrain going
+/// one way is the most favourable case, so no smaller change is ever flagged. `falls` is 0 when no
+/// change can be flagged at all (too few terrains).
+struct DetectableRise {
+  int falls = 0;
+  double rise = 1;
+};
+DetectableRise smallest_flaggable_rise(int pairs, int labels, double alpha, double margin);
+/// One line for the user: what `compare` can flag between batches of this size, and a warning when
+/// that is coarser than `useful_rise` (a rise of 0.25: a quarter of the runs more falling).
+std::string describe_detectable_rise(int pairs, int labels, double alpha, double margin);
+
 }  // namespace hop

@@ -12,6 +12,9 @@
 #include <cstdio>
 #include <cstring>
 #include <initializer_list>
+#include <vector>
+#include <string>
+#include <fstream>
 #include <sstream>
 
 #include "generator.h"
@@ -307,12 +310,70 @@ std::string obstacles_path_for(const std::string& segments_path) {
   return base + ".obstacles.csv";
 }
 
+namespace {
+
+// the cells of one CSV line (terrains.csv needs no quoting: its writer refuses such names)
+std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::size_t from = 0;
+  for (std::size_t at; (at = line.find(',', from)) != std::string::npos; from = at + 1)
+    cells.push_back(line.substr(from, at - from));
+  cells.push_back(line.substr(from));
+  return cells;
+}
+
+// A terrain file a batch wrote, DIR/terrains/TNNNN.csv beside DIR/terrains.csv, keeps the class and
+// difficulty of terrain NNNN there, so that a re-imported set can be fitted for boundaries as the
+// batch was. Any other file stays class "file" with no difficulty.
+void adopt_batch_labels(const std::string& path, Terrain& t) {
+  const std::size_t slash = path.rfind('/');
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::string folder = slash == std::string::npos ? "." : path.substr(0, slash);
+  int number = -1;
+  if (name.size() < 6 || name[0] != 'T' || name.compare(name.size() - 4, 4, ".csv") != 0) return;
+  const std::string digits = name.substr(1, name.size() - 5);
+  if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) return;
+  if (std::from_chars(digits.data(), digits.data() + digits.size(), number).ec != std::errc{}) return;
+  const std::size_t up = folder.rfind('/');
+  if ((up == std::string::npos ? folder : folder.substr(up + 1)) != "terrains") return;
+  const std::string table = (up == std::string::npos ? std::string(".") : folder.substr(0, up)) + "/terrains.csv";
+  struct stat st {};  // only a regular file: a fifo there would block the read
+  if (stat(table.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || static_cast<std::uint64_t>(st.st_size) > kMaxTerrainFileBytes)
+    return;
+  std::ifstream in(table, std::ios::binary);
+  std::string line;
+  if (!in || !std::getline(in, line)) return;
+  const std::vector<std::string> head = csv_cells(line);
+  auto column = [&head](const char* n) { return std::find(head.begin(), head.end(), n) - head.begin(); };
+  const std::size_t c_terrain = column("terrain"), c_class = column("terrain_class"), c_d = column("difficulty");
+  if (c_terrain >= head.size() || c_class >= head.size()) return;
+  for (long n = 2; std::getline(in, line); ++n) {
+    const std::vector<std::string> cells = csv_cells(line);
+    if (cells.size() != head.size() || cells[c_terrain] != std::to_string(number)) continue;
+    const std::string where = table + ":" + std::to_string(n) + ": terrain " + std::to_string(number) + ": ";
+    if (cells[c_class].empty() || cells[c_class].find_first_not_of("abcdefghijklmnopqrstuvwxyz_") != std::string::npos)
+      throw TerrainFileError(where + "terrain_class '" + cells[c_class] + "' is not a class name");
+    t.terrain_class = cells[c_class];
+    if (c_d < head.size() && !cells[c_d].empty()) {
+      double d = NAN;
+      const auto r = std::from_chars(cells[c_d].data(), cells[c_d].data() + cells[c_d].size(), d);
+      if (r.ec != std::errc{} || r.ptr != cells[c_d].data() + cells[c_d].size() || !(d >= 0 && d <= 1))
+        throw TerrainFileError(where + "difficulty '" + cells[c_d] + "' is not a number in [0, 1]");
+      t.difficulty = d;
+    }
+    return;
+  }
+}
+
+}  // namespace
+
 Terrain read_terrain_file(const std::string& path, int index) {
   Terrain t;
   t.index = index;
   t.terrain_class = "file";
   t.seed = 0;
   read_segments(path, t);
+  adopt_batch_labels(path, t);
   // obstacles, when the companion file exists
   // (anything at that name: a directory or a dangling link there is refused, not overlooked)
   const std::string opath = obstacles_path_for(path);
@@ -335,7 +396,7 @@ std::string terrains_csv_header() {
 }
 
 std::string terrain_source_cell(const std::string& path) {
-  std::string name = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
+  std::string name = path;  // the path as the batch was given it: T0000.csv of two batches stay apart
   for (char& ch : name) {
     if (ch == ',') ch = ';';
     else if (ch == '"') ch = '\'';

@@ -25,7 +25,8 @@ void write_obstacles_csv(const Terrain& t, std::ostream& out);
 constexpr std::uint64_t kMaxTerrainFileBytes = std::uint64_t{64} << 20;
 
 /// Reads PATH (segments) and, when it exists, PATH minus ".csv" plus ".obstacles.csv". The terrain
-/// gets class "file", seed 0 and the given index. Validates everything (also exactly, with CGAL).
+/// gets class "file", seed 0 and the given index — except a file a batch wrote (DIR/terrains/TNNNN.csv
+/// beside DIR/terrains.csv), which keeps terrain NNNN's class and difficulty from that terrains.csv. Validates everything (also exactly, with CGAL).
 /// Each file must be a regular file of at most kMaxTerrainFileBytes. Throws TerrainFileError.
 Terrain read_terrain_file(const std::string& path, int index);
 /// The obstacle file that belongs to a segment file ("a/T0001.csv" -> "a/T0001.obstacles.csv").
@@ -36,7 +37,7 @@ std::string terrains_csv_header();
 /// One terrains.csv line for t, with '\n'. `source`: the name of the file the terrain was read from
 /// (`--terrain-file`), empty for a generated terrain; written as terrain_source_cell(source).
 std::string terrains_csv_row(const Terrain& t, const std::string& source = "");
-/// The source cell of a file path: its last component, with commas, quotes and control characters
+/// The source cell of a file path: the path as given, with commas, quotes and control characters
 /// replaced (';', '\'', ' ') so that the cell needs no quoting.
 std::string terrain_source_cell(const std::string& path);
 /// A terrains.csv header or row without its last column (source): the bytes the terrain-set hash

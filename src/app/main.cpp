@@ -14,9 +14,21 @@ using namespace hop;
 
 namespace {
 
+// one argument as a POSIX shell reads it back: as it is when it holds only safe characters, else in
+// single quotes (a quote inside as '\''), so spaces, newlines and $ survive a copy into a shell
+std::string shell_quoted(const std::string& a) {
+  const bool safe = !a.empty() && a.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                                      "0123456789_@%+=:,./-") == std::string::npos;
+  if (safe) return a;
+  std::string q = "'";
+  for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// the command line for manifest.json and the resume hint, shell-quoted
 std::string joined_args(int argc, char** argv) {
   std::string s;
-  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
+  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + shell_quoted(argv[i]);
   return s;
 }
 

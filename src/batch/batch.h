@@ -18,7 +18,6 @@ namespace hop {
 struct Shard {
   int index = 1;  ///< 1-based, K of K/N
   int count = 1;  ///< N
-  bool contains(std::int64_t run) const { return run % count == index - 1; }
   std::string str() const { return std::to_string(index) + "/" + std::to_string(count); }
 };
 /// Parses "K/N" (1 <= K <= N). Throws UsageError.
@@ -64,6 +63,15 @@ struct BatchPlan {
     int terrain, foot, variant;
   };
   RunId decode(std::int64_t run) const;
+  /// The shard (0-based, of `count`) that holds run `run`: (place in its terrain's block + terrain)
+  /// mod count. Consecutive runs go to consecutive shards, and the block's start moves one shard on
+  /// with each terrain, so every foot and variant spreads evenly over the shards (with run mod N,
+  /// three feet in three shards put one foot in each, and the slowest foot's shard kept an array
+  /// waiting).
+  int shard_of(std::int64_t run, int count) const;
+  bool in_shard(std::int64_t run, const Shard& shard) const { return shard_of(run, shard.count) == shard.index - 1; }
+  /// The runs of `shard`, in run order.
+  std::vector<std::int64_t> shard_runs(const Shard& shard) const;
   /// Terrain i of the batch: generated from (seed, i) or read from the i-th terrain file.
   Terrain terrain(int i) const;
   /// What the simulator needs for run `id`: its variant's model, controller and solver, its foot,

@@ -1,4 +1,5 @@
 // compare.cpp: `hopbench compare` — the regression verdict of a candidate batch against a baseline.
+#include <algorithm>
 #include <cstdio>
 
 #include "batch/batch.h"
@@ -43,15 +44,24 @@ int compare_dirs(const std::string& baseline, const std::string& candidate, cons
   }
   std::fputs(format_regression_table(rep).c_str(), stdout);
   if (!brep.rows.empty()) std::fputs(("\n" + format_boundary_regression_table(brep)).c_str(), stdout);
+  // what a comparison of this size can see at all: a "no regression" of a small batch says little
+  int labels = 0, pairs = 0;
+  for (const RegressionRow& r : rep.rows)
+    if (r.terrain_class == "all") {
+      pairs = labels++ == 0 ? r.pairs : std::min(pairs, r.pairs);
+    }
+  if (labels > 0) std::fputs(describe_detectable_rise(pairs, labels, alpha, margin).c_str(), stdout);
   if (!out_csv.empty()) {
     std::string s = regression_csv_header();
     for (const RegressionRow& r : rep.rows) s += format_csv(r);
     write_output_file(out_target, s);
+    std::fprintf(stderr, "hopbench: compare: wrote %s\n", out_csv.c_str());
   }
   if (!out_d_target.empty()) {
     std::string s = boundary_regression_csv_header();
     for (const BoundaryRegressionRow& r : brep.rows) s += format_csv(r);
     write_output_file(out_d_target, s);
+    std::fprintf(stderr, "hopbench: compare: wrote %s\n", opt.out_boundaries_csv.c_str());
   }
   return rep.regression || brep.regression ? 1 : 0;
 }

@@ -95,9 +95,7 @@ void check_shard_rows(const std::string& path, const std::string& header, int fo
   std::string line;
   if (!std::getline(in, line) || line + "\n" != header)
     throw UsageError("merge: " + path + ":1: header differs from '" + header.substr(0, header.size() - 1) + "'");
-  std::vector<std::int64_t> expected;
-  for (std::int64_t r = 0; r < keys.plan.run_count(); ++r)
-    if (shard.contains(r)) expected.push_back(r);
+  const std::vector<std::int64_t> expected = keys.plan.shard_runs(shard);
   std::size_t next = 0;  // runs.csv: the index in `expected` of the row to come
   std::int64_t last = -1;
   long n = 1;
@@ -107,7 +105,7 @@ void check_shard_rows(const std::string& path, const std::string& header, int fo
     const std::string where = "merge: " + path + ":" + std::to_string(n);
     const LineKey k = line_key(line, foot_col, keys.variant_index, where);
     const std::int64_t r = keys.run_of(k);
-    if (r < 0 || !shard.contains(r))
+    if (r < 0 || !keys.plan.in_shard(r, shard))
       throw UsageError(where + ": a row of " + keys.describe(k) + ", which is not a run of " + of_shard +
                        " (a file of another shard?)");
     if (r < last || (one_per_run && r == last))

@@ -82,6 +82,19 @@ BatchPlan::RunId BatchPlan::decode(std::int64_t run) const {
   return id;
 }
 
+int BatchPlan::shard_of(std::int64_t run, int count) const {
+  const std::int64_t block = static_cast<std::int64_t>(feet.size() * variant_configs.size());
+  if (count <= 1 || block <= 0) return 0;
+  return static_cast<int>((run % block + run / block) % count);
+}
+
+std::vector<std::int64_t> BatchPlan::shard_runs(const Shard& shard) const {
+  std::vector<std::int64_t> runs;
+  for (std::int64_t r = 0; r < run_count(); ++r)
+    if (in_shard(r, shard)) runs.push_back(r);
+  return runs;
+}
+
 Terrain BatchPlan::terrain(int i) const {
   if (from_files) return read_terrain_file(config.batch.terrain_files[static_cast<std::size_t>(i)], i);
   double d = difficulties.empty() ? NAN : difficulties[static_cast<std::size_t>(i)];

@@ -100,11 +100,11 @@ void say_what_run(const ReplayOptions& opt, const BatchPlan* plan, const std::st
   const std::int64_t foot = std::find(plan->feet.begin(), plan->feet.end(), replayed.foot) - plan->feet.begin();
   const std::int64_t run = (static_cast<std::int64_t>(opt.terrain_index) * feet + foot) * variants +
                            replay_variant(plan->config, replayed.variant, "the batch");
-  if (!shard.contains(run)) {
+  if (!plan->in_shard(run, shard)) {
     std::fprintf(stderr, "hopbench: %s: the batch's run, but not one of shard %s that %s holds (its row is in "
                          "shard %d/%d's runs.csv)\n",
                  label.c_str(), shard.str().c_str(), opt.dir.c_str(),
-                 static_cast<int>(run % shard.count) + 1, shard.count);
+                 plan->shard_of(run, shard.count) + 1, shard.count);
     return;
   }
   if (path_kind(runs_csv) != PathKind::regular) {

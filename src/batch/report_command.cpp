@@ -70,14 +70,14 @@ int partial_report(const std::string& dir, const ReportDirOptions& opt) {
   const Shard shard = parse_shard(head.shard);
   const BatchPlan plan = make_plan(cfg);
   const std::int64_t runs = plan.run_count();
-  const std::int64_t total = runs >= shard.index ? (runs - shard.index) / shard.count + 1 : 0;
+  const std::int64_t total = static_cast<std::int64_t>(plan.shard_runs(shard).size());
 
   // a snapshot of the finished runs: the journal read as it is now, without writing to it
   Journal journal(journal_path, true);
   std::string runs_csv = runs_csv_header(), strides_csv = strides_csv_header();
   std::int64_t done = 0;
   for (std::int64_t i : journal.done()) {  // in run order: the order of the CSV rows
-    if (i < 0 || i >= runs || !shard.contains(i)) continue;
+    if (i < 0 || i >= runs || !plan.in_shard(i, shard)) continue;
     JournalEntry e = journal.read(i);
     runs_csv += e.runs_line;
     for (const std::string& l : e.stride_lines) strides_csv += l;

@@ -23,6 +23,7 @@
 #include "batch/progress.h"
 #include "eval/csv.h"
 #include "eval/evaluate.h"
+#include "eval/regression.h"
 #include "eval/summary.h"
 #include "terrain/terrain_io.h"
 
@@ -344,10 +345,16 @@ int print_summary(const BatchPlan& plan, const std::vector<RunRow>& rows, double
   for (const RunRow& r : rows) errors += is_sim_error(r) ? 1 : 0;
   const long long kept = static_cast<long long>(rows.size()) - static_cast<long long>(run_now);
   const std::string what = shard.count > 1 ? "shard " + shard.str() + " done" : "done";
+  // what a nightly comparison of batches like this can see, before the last line (which names the report)
+  const CompareOptions compare_defaults;
+  const int labels = static_cast<int>(plan.feet.size() * plan.variant_configs.size());
+  std::fputs(("hopbench: " + describe_detectable_rise(plan.terrain_count, labels, plan.config.eval.alpha,
+                                                       compare_defaults.margin)).c_str(),
+             stderr);
   std::fprintf(stderr, "hopbench: %s, %zu runs (%lld run now, %lld kept from before; %lld sim_error), "
-               "falls by foot:%s, %.1f s wall -> %s\n",
+               "falls by foot:%s, %.1f s wall -> %s (open %s/report.html)\n",
                what.c_str(), rows.size(), static_cast<long long>(run_now), kept, static_cast<long long>(errors),
-               by_foot.c_str(), wall, dir.c_str());
+               by_foot.c_str(), wall, dir.c_str(), dir.c_str());
   return errors == static_cast<std::int64_t>(rows.size()) && !rows.empty() ? 3 : 0;
 }
 
@@ -400,12 +407,10 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   nlohmann::ordered_json manifest = start_batch_files(plan, dir, hash, terrain_hash, threads, opt, start_time);
 
   // the runs of this shard that the journal does not hold yet
-  std::vector<std::int64_t> shard_runs, todo;
-  for (std::int64_t r = 0; r < plan.run_count(); ++r)
-    if (opt.shard.contains(r)) {
-      shard_runs.push_back(r);
-      if (!journal.has(r)) todo.push_back(r);
-    }
+  const std::vector<std::int64_t> shard_runs = plan.shard_runs(opt.shard);
+  std::vector<std::int64_t> todo;
+  for (std::int64_t r : shard_runs)
+    if (!journal.has(r)) todo.push_back(r);
 
   ode_init_process();
   Progress progress(opt.progress, static_cast<std::int64_t>(shard_runs.size()),
@@ -443,6 +448,8 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   const std::vector<RunRow> rows = write_summaries(dir, plan.config.eval.alpha);
   manifest["runs_done"] = shard_runs.size();
   manifest["runs_failed_this_invocation"] = totals.failed.load();
+  // the report shows this one: the page cannot know the peak of its own writing (peak_rss_mb, below)
+  manifest["runs_peak_rss_mb"] = peak_rss_mb();
   manifest["complete"] = true;
   write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n");
   std::remove(journal.path().c_str());  // the CSVs hold everything now

@@ -131,7 +131,7 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
   // foot A; at 8 ms (0.92) none of 1 080. 8 ms is the default: with the landing substeps it agrees
   // with the finer reference as 5 ms does (docs/performance.md, "Landing substeps")
   HOP_REAL("sim.flight_dt", "s", 0, 0.008,
-           "longer physics step in free flight, when no part can reach the ground or an obstacle within it; a whole multiple of sim.dt (at most sim.dt, e.g. 0: none)",
+           "longer physics step in free flight, taken when no part can reach the ground or an obstacle within it: a whole multiple of sim.dt; a value of sim.dt or less (e.g. 0) turns it off",
            sim.flight_dt);
   HOP_REAL("sim.flight_margin_m", "m", 0, 1, "clearance from the ground every part keeps through a flight step",
            sim.flight_margin_m);

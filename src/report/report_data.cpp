@@ -96,7 +96,7 @@ void read_manifest(const std::string& dir, ReportData& d) {
       {"simulated_seconds", "simulated (s)"},
       {"physics_steps", "physics steps"},
       {"steps_per_second", "steps per second"},
-      {"peak_rss_mb", "peak memory (MB)"},
+      {"runs_peak_rss_mb", "peak memory of the runs (MB)"},
       {"start_time", "started"},
       {"end_time", "finished"},
       {"complete", "complete"},

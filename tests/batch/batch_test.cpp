@@ -245,7 +245,16 @@ TEST_CASE("cli: compare finds a constructed regression and refuses other terrain
   REQUIRE(hopbench("run " + cfg + " --seed 99 --progress never --out " + d.file("other")) == 0);
   CHECK(hopbench("compare " + d.file("base") + " " + d.file("other"), &out) == 2);
   CHECK_THAT(out, Catch::Contains("not comparable"));
+  // without a manifest the runs themselves are compared: the refusal says "not comparable" once
+  std::remove((d.file("other") + "/manifest.json").c_str());
+  CHECK(hopbench("compare " + d.file("base") + " " + d.file("other"), &out) == 2);
+  CHECK_THAT(out, Catch::Contains("compare: not comparable: ") && !Catch::Contains("not comparable: not comparable"));
   CHECK(hopbench("compare " + d.file("base") + " " + d.file("nowhere"), &out) == 2);
+  // --out: the verdict file is written and the command says where
+  CHECK(hopbench("compare " + d.file("base") + " " + d.file("base") + " --out " + d.file("verdict.csv"), &out) == 0);
+  CHECK_THAT(out, Catch::Contains("hopbench: compare: wrote " + d.file("verdict.csv")));
+  CHECK_THAT(out, Catch::Contains("can flag a fall-rate rise of") || Catch::Contains("no change of the fall rate can be flagged"));
+  CHECK(access(d.file("verdict.csv").c_str(), F_OK) == 0);
 }
 
 TEST_CASE("cli: docs/config.md is the key table's own reference", "[cli][docs]") {

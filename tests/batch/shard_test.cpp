@@ -2,7 +2,10 @@
 // in a log file: the plain progress line at --progress-interval and the summary that ends the log.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstdlib>
 #include <map>
+#include <vector>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -50,6 +53,38 @@ Env without(Env env, const std::string& name) {
 }
 
 }  // namespace
+
+TEST_CASE("shard: shards are disjoint, cover every run and each holds every foot in equal shares", "[shard]") {
+  // the default batch's layout: 120 terrains, each a block of (foot, variant) runs. With run mod N,
+  // three feet in three shards put one foot in each shard.
+  for (int feet : {1, 2, 3})
+    for (int variants : {1, 2, 3, 4}) {
+      hop::BatchPlan plan;
+      plan.feet.assign(static_cast<std::size_t>(feet), "A");
+      plan.variant_configs.resize(static_cast<std::size_t>(variants));
+      plan.terrain_count = 120;
+      const int block = feet * variants;
+      for (int n = 1; n <= 16; ++n) {
+        std::vector<std::vector<int>> of_place(static_cast<std::size_t>(n), std::vector<int>(block, 0));
+        std::size_t covered = 0;
+        for (int k = 1; k <= n; ++k) {
+          const std::vector<std::int64_t> runs = plan.shard_runs(hop::Shard{k, n});
+          covered += runs.size();
+          for (std::int64_t r : runs) {
+            REQUIRE(plan.shard_of(r, n) == k - 1);
+            ++of_place[static_cast<std::size_t>(k - 1)][static_cast<std::size_t>(r % block)];
+          }
+        }
+        REQUIRE(covered == static_cast<std::size_t>(plan.run_count()));  // disjoint (shard_of is one value)
+        // each place of the block (a foot, a variant) within one run of its even share, terrains / n
+        for (int k = 0; k < n; ++k)
+          for (int j = 0; j < block; ++j) {
+            INFO(feet << " feet, " << variants << " variants, shard " << k + 1 << "/" << n << ", place " << j);
+            CHECK(std::abs(of_place[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] * n - 120) <= n);
+          }
+      }
+    }
+}
 
 TEST_CASE("shard: --shard auto is K = ID - MIN + 1 of N = COUNT", "[shard]") {
   hop::Shard s = shard_of(kTask2of3);
@@ -141,14 +176,18 @@ TEST_CASE("cli: --progress plain prints a line every --progress-interval, the su
     if (!line.empty()) last = line;
   }
   CHECK(progress_lines >= 1);
-  // the feet of runs 1, 3, 5, 7 (foot C of each terrain) only
+  // runs 1, 2, 5, 6 (run mod 2 + terrain is odd): feet C, A, C, A
   CHECK(std::regex_match(last, std::regex(R"(hopbench: shard 2/2 done, 4 runs \(4 run now, 0 kept from before; )"
-                                          R"(0 sim_error\), falls by foot: C \d/4, [0-9.]+ s wall -> .*/o)")));
+                                          R"(0 sim_error\), falls by foot: A \d/2 C \d/2, [0-9.]+ s wall -> .*/o )"
+                                          R"(\(open .*/o/report.html\))")));
 
-  // the default interval (10 s) prints no line in a batch this short: only the summary
+  // the default interval (10 s) prints no line in a batch this short: only what compare can see
+  // between such batches, and the summary
   REQUIRE(run_command(run + " --progress plain --out " + d.file("p"), &out) == 0);
   CHECK(out.find(" elapsed, ") == std::string::npos);
-  CHECK_THAT(out, Catch::StartsWith("hopbench: shard 2/2 done, 4 runs"));
+  CHECK_THAT(out, Catch::StartsWith("hopbench: warning: with 4 terrains per foot and variant no change") &&
+                      Catch::Contains("\nhopbench: shard 2/2 done, 4 runs"));
+  CHECK(std::count(out.begin(), out.end(), '\n') == 2);
 
   CHECK(run_command(run + " --progress plain --progress-interval 0 --out " + d.file("q"), &out) == 2);
   CHECK_THAT(out, Catch::Contains("--progress-interval"));

@@ -105,3 +105,16 @@ TEST_CASE("cli: an output folder that is in use suggests only the command's own 
     check_suggestions("terrain", out.substr(out.find('\n') + 1));  // the line after CLI11's own
   }
 }
+
+TEST_CASE("cli: manifest.json's command is shell-quoted, so a shell reads back the same arguments",
+          "[cli][messages]") {
+  TempDir d;
+  std::string out;
+  REQUIRE(hopbench_in(d.path, "run --terrains 1 --feet A --duration 1 --out \"it's a dir\"", &out) == 0);
+  // a batch of one terrain cannot see any change, and says so before its last line
+  CHECK_THAT(out, Catch::Contains("warning: with 1 terrains per foot and variant no change of the fall rate can be flagged"));
+  const std::string manifest = read_text(d.file("it's a dir") + "/manifest.json");
+  // JSON's escaping of the quoted argument 'it'\''s a dir'
+  CHECK_THAT(manifest, Catch::Contains(R"(--out 'it'\\''s a dir')"));
+  CHECK_THAT(manifest, Catch::Contains("run --terrains 1 --feet A --duration 1"));  // safe words as they are
+}

@@ -5,7 +5,9 @@
 
 #include <sys/stat.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <regex>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -142,4 +144,23 @@ TEST_CASE("cli: report of a running batch neither waits for nor blocks it, nor c
   // the writer's lock was never taken from it: another writer is still refused
   CHECK(hopbench_in(d.path, "run p/config.toml --out p --resume", &out) == 2);
   CHECK_THAT(out, Catch::Contains("in use by another hopbench"));
+}
+
+TEST_CASE("cli: the report's peak memory is the manifest's, with the same name", "[cli][report]") {
+  TempDir d;
+  std::string out;
+  REQUIRE(hopbench_in(d.path, "run --terrains 1 --feet A --duration 2 --out b", &out) == 0);
+  const std::string manifest = read_text(d.file("b/manifest.json"));
+  const std::smatch m = [&] {
+    std::smatch s;
+    std::regex_search(manifest, s, std::regex("\"runs_peak_rss_mb\": ([0-9.]+)"));
+    return s;
+  }();
+  REQUIRE(m.size() == 2);
+  const std::string page = read_text(d.file("b/report.html"));
+  std::smatch p;
+  REQUIRE(std::regex_search(page, p, std::regex("peak memory of the runs \\(MB\\)</dt><dd>([0-9.]+)<")));
+  // four significant digits on the page
+  CHECK(std::fabs(std::stod(p[1]) - std::stod(m[1])) <= 5e-4 * std::stod(m[1]));
+  CHECK(page.find(">peak memory (MB)<") == std::string::npos);  // the process's peak is not the page's to know
 }

@@ -110,3 +110,24 @@ TEST_CASE("regression: batches with different run sets are not comparable", "[ev
   twice.push_back(twice[0]);
   CHECK_THROWS_WITH(compare_batches(base, twice, 0.05, 0.02), Catch::Contains("twice"));
 }
+
+TEST_CASE("regression: the smallest flaggable rise is the fewest one-way falls McNemar and Holm flag",
+          "[eval][regression]") {
+  // 120 terrains, three feet: 6 one-way falls give p = 2 / 64, times 3 = 0.094; 7 give 0.047
+  hop::DetectableRise d = hop::smallest_flaggable_rise(120, 3, 0.05, 0.02);
+  CHECK(d.falls == 7);
+  CHECK(d.rise == Approx(7.0 / 120));
+  // one label: 6 falls (p 0.031)
+  CHECK(hop::smallest_flaggable_rise(120, 1, 0.05, 0.02).falls == 6);
+  // the margin is a floor: 1 000 terrains see 7 falls, but a rise under 0.02 is never a regression
+  CHECK(hop::smallest_flaggable_rise(1000, 3, 0.05, 0.02).rise == Approx(0.02));
+  // 6 terrains and three feet: nothing can be flagged
+  CHECK(hop::smallest_flaggable_rise(6, 3, 0.05, 0.02).falls == 0);
+  // and the words: a warning for a batch that sees only large changes, none for the default's size
+  CHECK_THAT(hop::describe_detectable_rise(12, 3, 0.05, 0.02),
+             Catch::StartsWith("warning: ") && Catch::Contains("58.3 points") && Catch::Contains("run more terrains"));
+  CHECK_THAT(hop::describe_detectable_rise(6, 3, 0.05, 0.02),
+             Catch::StartsWith("warning: ") && Catch::Contains("always says no regression"));
+  CHECK_THAT(hop::describe_detectable_rise(120, 3, 0.05, 0.02),
+             !Catch::Contains("warning") && Catch::Contains("5.8 points") && Catch::Contains("7 more falls of 120"));
+}

@@ -9,7 +9,9 @@ add_dependencies(hardening_sim_fault_test hopbench)
 # fuzz smoke: its own clang build directory (libFuzzer), 30 s per target after replaying the saved
 # crash inputs; label fuzz. Needs clang and libclang-rt-14-dev (scripts/setup installs them).
 add_test(NAME fuzz_smoke COMMAND ${CMAKE_SOURCE_DIR}/tests/fuzz/run_smoke.sh 30 ${CMAKE_BINARY_DIR}/fuzz-clang)
-set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 1800 ENVIRONMENT HOPBENCH_FUZZ_JOBS=2)
+# about 800 s in CI (mostly the instrumented clang build; 3 x 30 s of fuzzing), and past 1 800 s on a
+# machine loaded about 5x by other work: the limit is for a hang, not for a slow machine
+set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 4800 ENVIRONMENT HOPBENCH_FUZZ_JOBS=2)
 # issue 18: never destroy a user's files — resume, lock, merge checks, signals in the report (docs/hardening.md)
 hopbench_test(hardening_files_test SOURCES files_test.cpp LIBS hopbatch LABELS hardening)
 add_dependencies(hardening_files_test hopbench)

@@ -6,11 +6,13 @@ if(Python3_Interpreter_FOUND)
     add_test(NAME ${test_name}
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/paper_check.py ${scenario}
               $<TARGET_FILE:hopbench> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/paper-out)
-    set_tests_properties(${test_name} PROPERTIES LABELS paper TIMEOUT 600)
+    # the slowest of these took about 300 s in CI on an idle machine and reached 600 s on one loaded
+    # about 5x by other work: the limit is for a hang, not for a slow machine
+    set_tests_properties(${test_name} PROPERTIES LABELS paper TIMEOUT 2400)
   endforeach()
   # the trends on terrains written outside the generator (--terrain-file profiles of its own)
   add_test(NAME paper_external_terrains
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/external_terrains_check.py
             $<TARGET_FILE:hopbench> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/paper-out)
-  set_tests_properties(paper_external_terrains PROPERTIES LABELS paper TIMEOUT 600)
+  set_tests_properties(paper_external_terrains PROPERTIES LABELS paper TIMEOUT 2400)
 endif()

@@ -126,7 +126,7 @@ TEST_CASE("report: terrains read from files are named, backward hops counted per
   hoptest::write_file(d.path + "/terrains.csv", terrains);
   ReportData data = read_report_data(d.path);
   REQUIRE(data.terrain_sources.size() == 1);
-  CHECK(data.terrain_sources.at(1) == "my-hill.csv");
+  CHECK(data.terrain_sources.at(1) == "/home/u/my-hill.csv");  // the path as the batch was given it
   // one run with two backward hops, one of them 0.8 m
   for (RunRow& r : data.runs)
     if (r.terrain == 2 && r.foot == "A" && r.variant == "base") r.backward_hops = 2;
@@ -135,7 +135,7 @@ TEST_CASE("report: terrains read from files are named, backward hops counted per
   const std::string page = report_html(data);
   const std::size_t src = page.find("<section id=\"terrain-sources\">");
   REQUIRE(src != std::string::npos);
-  CHECK(page.find("<td>T0001</td><td>my-hill.csv</td>", src) != std::string::npos);
+  CHECK(page.find("<td>T0001</td><td>/home/u/my-hill.csv</td>", src) != std::string::npos);
   const std::size_t bh = page.find("<section id=\"backward-hops\">");
   REQUIRE(bh != std::string::npos);
   const std::size_t row = page.find("<tr><td>A/base</td>", bh);

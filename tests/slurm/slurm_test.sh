@@ -100,7 +100,7 @@ check_shard_logs() {
     [ -f "$log" ] || fail "no log $log"
     last=$(tail -n 1 "$log")
     runs=$(($(wc -l <"$night/shard-$k/runs.csv") - 1))
-    [[ "$last" == "hopbench: shard $k/3 done, $runs runs ("*" s wall -> $night/shard-$k" ]] ||
+    [[ "$last" == "hopbench: shard $k/3 done, $runs runs ("*" s wall -> $night/shard-$k (open $night/shard-$k/report.html)" ]] ||
       fail "the last line of $log is not shard $k/3's summary of $runs runs with its wall time: '$last'"
   done
 }

@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -125,4 +126,35 @@ TEST_CASE("terrain input: a terrain written reads back exactly, sub-micrometre s
     CHECK(a.material.stiffness == b.material.stiffness);
     CHECK(a.material.damping == b.material.damping);
   }
+}
+
+TEST_CASE("terrain input: a file a batch wrote keeps its class and difficulty from the batch's terrains.csv",
+          "[terrain][input]") {
+  Dir d;
+  const std::string profile = std::string(kHeader) + "0,0,30,0,0.9,0.7,0.05,100000,2000\n";
+  mkdir(d.file("batch").c_str(), 0755);
+  mkdir(d.file("batch/terrains").c_str(), 0755);
+  write_text(d.file("batch/terrains/T0003.csv"), profile);
+  write_text(d.file("batch/terrains.csv"), terrains_csv_header() +
+                                               "2,flat,1,30,0,0,0,0.9,0.9,0.05,0,0.1000,\n"
+                                               "3,hills,7,30,0,0,0,0.9,0.9,0.05,0,0.4000,\n");
+  Terrain t = read_terrain_file(d.file("batch/terrains/T0003.csv"), 0);
+  CHECK(t.terrain_class == "hills");
+  CHECK(t.difficulty == Approx(0.4));
+  // the same profile anywhere else is a plain file terrain
+  write_text(d.file("T0003.csv"), profile);
+  t = read_terrain_file(d.file("T0003.csv"), 0);
+  CHECK(t.terrain_class == "file");
+  CHECK(std::isnan(t.difficulty));
+  // a terrain the table does not list stays a file terrain; an unlevelled one keeps its class only
+  write_text(d.file("batch/terrains/T0009.csv"), profile);
+  CHECK(read_terrain_file(d.file("batch/terrains/T0009.csv"), 0).terrain_class == "file");
+  write_text(d.file("batch/terrains.csv"), terrains_csv_header() + "3,rough,7,30,0,0,0,0.9,0.9,0.05,0,,\n");
+  t = read_terrain_file(d.file("batch/terrains/T0003.csv"), 0);
+  CHECK(t.terrain_class == "rough");
+  CHECK(std::isnan(t.difficulty));
+  // a table that says nonsense about the terrain is refused with its line
+  write_text(d.file("batch/terrains.csv"), terrains_csv_header() + "3,hills,7,30,0,0,0,0.9,0.9,0.05,0,1.5,\n");
+  CHECK_THAT(read_error(d.file("batch/terrains/T0003.csv")),
+             Catch::Contains("terrains.csv:2: terrain 3: difficulty '1.5' is not a number in [0, 1]"));
 }

@@ -48,7 +48,7 @@ std::vector<std::pair<double, double>> ticks(const std::string& svg, const std::
 TEST_CASE("terrain output: terrains.csv keeps a file terrain's source, the hash bytes do not", "[terrain]") {
   Terrain t = read_terrain_file(kData + "good.csv", 3);
   const std::string row = terrains_csv_row(t, kData + "good.csv");
-  CHECK(row.substr(row.size() - 10) == ",good.csv\n");                    // the file's name, not its path
+  CHECK(row.substr(row.size() - (kData.size() + 10)) == "," + kData + "good.csv\n");  // the path as given
   CHECK(terrains_csv_row(t).back() == '\n');
   CHECK(terrains_csv_row(t).substr(terrains_csv_row(t).size() - 2) == ",\n");  // generated: empty source
   // the hashed bytes are the row without its source: the same for another path and for no source
@@ -59,7 +59,7 @@ TEST_CASE("terrain output: terrains.csv keeps a file terrain's source, the hash 
         "terrain,terrain_class,seed,length_m,mean_slope_deg,max_slope_deg,roughness_m,mu_s_min,mu_s_max,"
         "restitution_max,obstacles,difficulty\n");
   // a name that would break the CSV is made safe, never written raw
-  CHECK(terrain_source_cell("dir/my,\"odd\"\tname.csv") == "my;'odd' name.csv");
+  CHECK(terrain_source_cell("dir/my,\"odd\"\tname.csv") == "dir/my;'odd' name.csv");
   CHECK(terrain_source_cell("plain.csv") == "plain.csv");
   const std::string odd = terrains_csv_row(t, "a/b,c.csv");
   CHECK(std::count(odd.begin(), odd.end(), ',') == std::count(row.begin(), row.end(), ','));
