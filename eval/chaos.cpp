@@ -1,12 +1,13 @@
-// chaos.cpp: CV, return map, period, sample entropy, Rosenstein exponent, AR fit, surrogates.
+// chaos.cpp: CV, return map, period, sample entropy, Rosenstein exponent, prediction error, AR fit,
+// Gaussian-copula surrogates and the chaos test.
 #include "chaos.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <random>
 
 #include <Eigen/Dense>
+#include <boost/math/distributions/normal.hpp>
 
 namespace hop {
 
@@ -30,21 +31,7 @@ double sd_of(const std::vector<double>& x, bool sample) {
   return std::sqrt(s / static_cast<double>(sample ? x.size() - 1 : x.size()));
 }
 
-// uniform integer in [0, n) from a 64-bit generator, without modulo bias
-std::uint64_t uniform_below(std::mt19937_64& g, std::uint64_t n) {
-  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() -
-                              std::numeric_limits<std::uint64_t>::max() % n;
-  std::uint64_t v;
-  do v = g(); while (v >= limit);
-  return v % n;
-}
-
 }  // namespace
-
-void shuffle_series(std::vector<double>& x, std::uint64_t seed) {
-  std::mt19937_64 g(seed);
-  for (std::size_t i = x.size(); i > 1; --i) std::swap(x[i - 1], x[uniform_below(g, i)]);
-}
 
 std::vector<double> ar_coefficients(const std::vector<double>& y, int order) {
   if (order < 1 || y.size() <= static_cast<std::size_t>(order)) return {};
@@ -69,39 +56,79 @@ std::vector<double> ar_coefficients(const std::vector<double>& y, int order) {
   return std::vector<double>(a.data(), a.data() + q);
 }
 
-std::vector<double> linear_surrogate(const std::vector<double>& x, int order, std::uint64_t seed) {
+double standard_normal(TerrainRng& rng) {
+  const double u = (static_cast<double>(rng.next() >> 11) + 0.5) * 0x1.0p-53;
+  return boost::math::quantile(boost::math::normal_distribution<double>(), u);
+}
+
+namespace {
+
+// positions of x in ascending order of value, ties by position (deterministic)
+std::vector<std::size_t> rank_order(const std::vector<double>& x) {
+  std::vector<std::size_t> idx(x.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  std::stable_sort(idx.begin(), idx.end(), [&](std::size_t i, std::size_t j) { return x[i] < x[j]; });
+  return idx;
+}
+
+// whether every root of the AR model lies inside the unit circle (companion matrix eigenvalues)
+bool stationary(const std::vector<double>& a) {
+  const Eigen::Index q = static_cast<Eigen::Index>(a.size());
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(q, q);
+  for (Eigen::Index k = 0; k < q; ++k) c(0, k) = a[static_cast<std::size_t>(k)];
+  for (Eigen::Index k = 1; k < q; ++k) c(k, k - 1) = 1;
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(c, false);
+  if (es.info() != Eigen::Success) return false;
+  return es.eigenvalues().cwiseAbs().maxCoeff() < 1;
+}
+
+// burn-in of a surrogate's AR run, from zero
+constexpr std::size_t kBurnIn = 200;
+
+}  // namespace
+
+CopulaNull::CopulaNull(const std::vector<double>& x, int order) {
   const std::size_t n = x.size(), q = static_cast<std::size_t>(std::max(order, 1));
-  if (n <= 2 * q + 2) return x;
-  const double m = mean_of(x);
-  std::vector<double> y(n);
-  for (std::size_t i = 0; i < n; ++i) y[i] = x[i] - m;
-  // least-squares AR(q) fit about the mean
-  const std::vector<double> a = ar_coefficients(y, static_cast<int>(q));
-  if (a.empty()) return x;
-  // residuals, shuffled, drive the model from the series' own first values
-  std::vector<double> e;
-  for (std::size_t t = q; t < n; ++t) {
-    double pred = 0;
-    for (std::size_t k = 0; k < q; ++k) pred += a[k] * y[t - 1 - k];
-    e.push_back(y[t] - pred);
-  }
-  shuffle_series(e, seed);
-  std::vector<double> s(y.begin(), y.begin() + static_cast<long>(q));
-  for (std::size_t t = q; t < n; ++t) {
-    double v = e[t - q];
-    for (std::size_t k = 0; k < q; ++k) v += a[k] * s[t - 1 - k];
+  if (n <= 2 * q + 2) return;
+  for (double v : x)
+    if (!std::isfinite(v)) return;
+  // ranks to Gaussian quantiles
+  const std::vector<std::size_t> idx = rank_order(x);
+  std::vector<double> z(n);
+  const boost::math::normal_distribution<double> normal;
+  for (std::size_t r = 0; r < n; ++r)
+    z[idx[r]] = boost::math::quantile(normal, (static_cast<double>(r) + 0.5) / static_cast<double>(n));
+  std::vector<double> a = ar_coefficients(z, static_cast<int>(q));
+  if (a.empty() || !stationary(a)) return;
+  a_ = std::move(a);
+  sorted_ = x;
+  std::sort(sorted_.begin(), sorted_.end());
+}
+
+std::vector<double> CopulaNull::draw(TerrainRng& rng) const {
+  if (!ok()) return {};
+  const std::size_t n = sorted_.size(), q = a_.size();
+  // AR(q) with Gaussian innovations, the burn-in dropped
+  std::vector<double> s(q, 0.0);
+  s.reserve(kBurnIn + n + q);
+  for (std::size_t t = q; t < q + kBurnIn + n; ++t) {
+    double v = standard_normal(rng);
+    for (std::size_t k = 0; k < q; ++k) v += a_[k] * s[t - 1 - k];
     s.push_back(v);
   }
-  for (double v : s)
-    if (!std::isfinite(v)) return x;  // an explosive fit: no surrogate
-  // rank-remap onto the original values (ties by position: deterministic)
-  std::vector<std::size_t> idx(n);
-  for (std::size_t i = 0; i < n; ++i) idx[i] = i;
-  std::stable_sort(idx.begin(), idx.end(), [&](std::size_t i, std::size_t j) { return s[i] < s[j]; });
-  std::vector<double> sorted = x, out(n);
-  std::sort(sorted.begin(), sorted.end());
-  for (std::size_t r = 0; r < n; ++r) out[idx[r]] = sorted[r];
+  s.erase(s.begin(), s.begin() + static_cast<long>(q + kBurnIn));
+  // its ranks onto the series' own values
+  const std::vector<std::size_t> idx = rank_order(s);
+  std::vector<double> out(n);
+  for (std::size_t r = 0; r < n; ++r) out[idx[r]] = sorted_[r];
   return out;
+}
+
+std::vector<double> copula_surrogate(const std::vector<double>& x, int order, std::uint64_t seed) {
+  const CopulaNull null(x, order);
+  if (!null.ok()) return x;
+  TerrainRng rng(seed);
+  return null.draw(rng);
 }
 
 double return_map_slope(const std::vector<double>& x) {
@@ -116,14 +143,17 @@ double return_map_slope(const std::vector<double>& x) {
 
 int smallest_period(const std::vector<double>& x, int kmax, double tol) {
   const std::size_t n = x.size();
-  if (kmax < 1 || n < 2 * static_cast<std::size_t>(kmax) || n < 2) return -1;
-  double sd = sd_of(x, false);
-  if (!(sd > 0)) return 1;  // constant series
-  for (int k = 1; k <= kmax; ++k) {
+  if (n < 8) return -1;
+  const std::vector<double> h(x.begin() + static_cast<long>(n / 2), x.end());
+  std::size_t kcap = n / 4;
+  if (kmax > 0) kcap = std::min(kcap, static_cast<std::size_t>(kmax));
+  const double sd = sd_of(h, false);
+  if (!(sd > 0)) return 1;  // constant second half
+  for (std::size_t k = 1; k <= kcap; ++k) {
     double s = 0;
-    for (std::size_t i = 0; i + k < n; ++i) s += (x[i + k] - x[i]) * (x[i + k] - x[i]);
-    double rms = std::sqrt(s / static_cast<double>(n - k));
-    if (rms / sd < tol) return k;
+    for (std::size_t i = 0; i + k < h.size(); ++i) s += (h[i + k] - h[i]) * (h[i + k] - h[i]);
+    const double rms = std::sqrt(s / static_cast<double>(h.size() - k));
+    if (rms / sd < tol) return static_cast<int>(k);
   }
   return 0;
 }
@@ -194,57 +224,81 @@ double lyapunov_rosenstein(const std::vector<double>& x, const LyapunovOptions& 
   return den > 0 ? (n * sky - sk * sy) / den : kNaN;
 }
 
+double prediction_error(const std::vector<double>& x, const LyapunovOptions& o, int neighbours) {
+  if (o.dim < 1 || o.delay < 1 || neighbours < 1 || o.theiler < 0) return kNaN;
+  const long n = static_cast<long>(x.size()), span = static_cast<long>(o.dim - 1) * o.delay;
+  // points i = span .. n - 2: the vector (x[i], x[i - delay], ...) and its next value x[i + 1]
+  const long first = span, last = n - 2;
+  if (last - first + 1 < neighbours + 2 * o.theiler + 2) return kNaN;
+  const double sd = sd_of(x, false);
+  if (!(sd > 0)) return kNaN;
+  auto dist2 = [&](long i, long j) {
+    double s = 0;
+    for (int d = 0; d < o.dim; ++d) {
+      const double e = x[static_cast<std::size_t>(i - d * o.delay)] - x[static_cast<std::size_t>(j - d * o.delay)];
+      s += e * e;
+    }
+    return s;
+  };
+  const std::size_t k = static_cast<std::size_t>(neighbours);
+  std::vector<std::pair<double, long>> best;  // the k nearest so far, ascending by (distance, index)
+  double sum2 = 0;
+  long count = 0;
+  for (long i = first; i <= last; ++i) {
+    best.clear();
+    for (long j = first; j <= last; ++j) {
+      if (std::labs(i - j) <= o.theiler || j == i) continue;
+      const std::pair<double, long> c{dist2(i, j), j};
+      if (best.size() == k && !(c < best.back())) continue;
+      best.insert(std::upper_bound(best.begin(), best.end(), c), c);
+      if (best.size() > k) best.pop_back();
+    }
+    double pred = 0;
+    for (const auto& b : best) pred += x[static_cast<std::size_t>(b.second + 1)];
+    const double e = x[static_cast<std::size_t>(i + 1)] - pred / static_cast<double>(best.size());
+    sum2 += e * e;
+    ++count;
+  }
+  return std::sqrt(sum2 / static_cast<double>(count)) / sd;
+}
+
+double chaos_test_p(int surrogates, int lyapunov_rank, int prediction_rank) {
+  if (surrogates < 1 || lyapunov_rank < 0 || prediction_rank < 0) return kNaN;
+  const double s1 = static_cast<double>(surrogates) + 1;
+  return std::max(1 + lyapunov_rank, 1 + prediction_rank) / s1;
+}
+
 namespace {
 
-// mean and sample SD of the values into mean and sd; left as they are for fewer than two
-void set_mean_sd(const std::vector<double>& v, double& mean, double& sd) {
-  if (v.size() < 2) return;
-  mean = mean_of(v);
-  sd = sd_of(v, true);
-}
-
-// exponents of `surrogates` shuffled and (when on) linear surrogates of the series into c
-void compare_surrogates(const std::vector<double>& lengths, const EvalParams& p, const LyapunovOptions& o,
-                        std::uint64_t seed, ChaosMetrics& c) {
-  std::vector<double> s, ex, lin;
-  std::mt19937_64 seeds(seed);
+// the rank test of the exponent and of the prediction error against the Gaussian-copula surrogates
+// into c; a surrogate whose statistic is undefined counts against the series
+void rank_against_surrogates(const std::vector<double>& lengths, const EvalParams& p, const LyapunovOptions& o,
+                             std::uint64_t seed, ChaosMetrics& c) {
+  const CopulaNull null(lengths, p.linear_surrogate_order);
+  if (!null.ok() || p.surrogates < 1) return;
+  TerrainRng rng(seed);
+  c.surrogates = p.surrogates;
+  c.lyapunov_rank = c.prediction_rank = 0;
   for (int k = 0; k < p.surrogates; ++k) {
-    // shuffled: same values, no order
-    s = lengths;
-    shuffle_series(s, seeds());
-    double l = lyapunov_rosenstein(s, o);
-    if (std::isfinite(l)) ex.push_back(l);
-    // linear: same values and autocorrelation, no nonlinear structure
-    std::uint64_t lin_seed = seeds();
-    if (p.linear_surrogate_order > 0) {
-      double ll = lyapunov_rosenstein(linear_surrogate(lengths, p.linear_surrogate_order, lin_seed), o);
-      if (std::isfinite(ll)) lin.push_back(ll);
-    }
+    const std::vector<double> s = null.draw(rng);
+    c.lyapunov_rank += !(lyapunov_rosenstein(s, o) < c.lyapunov);
+    c.prediction_rank += !(prediction_error(s, o, p.prediction_neighbours) > c.prediction_error);
   }
-  set_mean_sd(ex, c.surrogate_mean, c.surrogate_sd);
-  set_mean_sd(lin, c.linear_mean, c.linear_sd);
+  c.p_value = chaos_test_p(c.surrogates, c.lyapunov_rank, c.prediction_rank);
 }
 
-// chaotic: aperiodic and an exponent positive and above both kinds of surrogates; -1 undefined
+// chaotic: no period, a positive exponent and the test's p-value at most eval.chaos_alpha; -1 undefined
 int chaotic_verdict(const ChaosMetrics& c, const EvalParams& p) {
-  const bool linear_on = p.linear_surrogate_order > 0;
   if (c.period > 0) return 0;
-  if (!(c.period == 0 && std::isfinite(c.lyapunov) && std::isfinite(c.surrogate_mean) &&
-        (!linear_on || std::isfinite(c.linear_mean))))
-    return -1;
-  bool above = c.lyapunov > 0 && c.lyapunov > c.surrogate_mean + p.surrogate_sigma * c.surrogate_sd;
-  if (linear_on) above = above && c.lyapunov > c.linear_mean + p.surrogate_sigma * c.linear_sd;
-  return above ? 1 : 0;
+  if (c.period < 0 || !std::isfinite(c.lyapunov) || std::isnan(c.p_value)) return -1;
+  return c.lyapunov > 0 && c.p_value <= p.chaos_alpha ? 1 : 0;
 }
 
 }  // namespace
 
 ChaosMetrics stride_chaos(const std::vector<double>& lengths, const EvalParams& p, std::uint64_t seed) {
   ChaosMetrics c;
-  c.mean = c.cv = c.return_slope = c.sampen = c.lyapunov = c.surrogate_mean = c.surrogate_sd = kNaN;
-  c.linear_mean = c.linear_sd = kNaN;
-  c.period = -1;
-  c.chaotic = -1;
+  c.mean = c.cv = c.return_slope = c.sampen = c.lyapunov = c.prediction_error = c.p_value = kNaN;
   const std::size_t n = lengths.size();
   if (n == 0) return c;
   for (double v : lengths)
@@ -261,12 +315,13 @@ ChaosMetrics stride_chaos(const std::vector<double>& lengths, const EvalParams& 
   // sample entropy
   if (n >= static_cast<std::size_t>(p.sampen_min_n)) c.sampen = sample_entropy(lengths, p.sampen_m, p.sampen_r * sd);
 
-  // Lyapunov exponent against shuffled and linear surrogates
+  // Lyapunov exponent and prediction error, ranked against the surrogates when there is no period
   if (n >= static_cast<std::size_t>(p.lyapunov_min_n)) {
     LyapunovOptions o{p.lyapunov_dim, p.lyapunov_delay, p.lyapunov_theiler, p.lyapunov_fit_start,
                       p.lyapunov_fit_end};
     c.lyapunov = lyapunov_rosenstein(lengths, o);
-    if (std::isfinite(c.lyapunov) && p.surrogates >= 2) compare_surrogates(lengths, p, o, seed, c);
+    c.prediction_error = prediction_error(lengths, o, p.prediction_neighbours);
+    if (std::isfinite(c.lyapunov) && c.period == 0) rank_against_surrogates(lengths, p, o, seed, c);
   }
   c.chaotic = chaotic_verdict(c, p);
   return c;

@@ -207,8 +207,8 @@ const std::vector<std::string> kVerdicts = {"a_better", "b_better", "no_differen
 const std::vector<std::string> kEventUnits = {"m", "s", "cause_code"};
 
 // the older layouts the readers still accept (docs/schema.md): runs.csv of schema 3 (before
-// backward_hops), events.csv of schema 2 (before unit)
-const std::vector<Layout> kRunLayouts = {{3, 28}};
+// backward_hops) and 4 (before chaos_p), events.csv of schema 2 (before unit)
+const std::vector<Layout> kRunLayouts = {{3, 28}, {4, 29}};
 const std::vector<Layout> kEventLayouts = {{2, 9}};
 
 // What a batch can write, so what a reader accepts (docs/evaluation.md, "What the readers refuse")
@@ -240,7 +240,7 @@ const std::vector<Column<RunRow>>& run_cols() {
       in_range(opt_real_col<R>("stride_mean_m", 4, &R::stride_mean_m), -kMaxLengthM, kMaxLengthM),
       in_range(opt_real_col<R>("stride_cv", 5, &R::stride_cv), 0, kMaxValue),
       opt_real_col<R>("stride_return_slope", 4, &R::stride_return_slope),
-      in_range(opt_int_col<R>("stride_period", &R::stride_period), 0, 64),  // eval.period_max <= 64
+      in_range(opt_int_col<R>("stride_period", &R::stride_period), 0, kMaxIndex),  // at most a quarter of the strides
       opt_real_col<R>("stride_lyapunov", 4, &R::stride_lyapunov),
       in_range(opt_real_col<R>("stride_sampen", 4, &R::stride_sampen), 0, kMaxValue),
       in_range(opt_int_col<R>("chaotic", &R::chaotic), 0, 1),
@@ -253,6 +253,8 @@ const std::vector<Column<RunRow>>& run_cols() {
       str_col<R>("chaos_note", &R::chaos_note, kChaosNotes, true),
       // backward hops (issue 19); empty when unknown (a batch written before this column)
       in_range(opt_int_col<R>("backward_hops", &R::backward_hops), 0, kMaxCount),
+      // the chaos test's p-value; empty when periodic or undefined (or a batch written before it)
+      in_range(opt_real_col<R>("chaos_p", 4, &R::chaos_p), 0, 1),
   };
   return c;
 }

@@ -45,6 +45,7 @@ void set_stride_metrics(RunRow& run, const std::vector<double>& lengths, const E
   run.stride_lyapunov = c.lyapunov;
   run.stride_sampen = c.sampen;
   run.chaotic = c.chaotic;
+  run.chaos_p = c.p_value;
   run.chaos_note = chaos_note(run, static_cast<int>(lengths.size()), p);
   // a backward hop: the next touchdown behind this one (as written in strides.csv)
   run.backward_hops = static_cast<int>(std::count_if(lengths.begin(), lengths.end(), [](double l) { return l < 0; }));

@@ -23,8 +23,8 @@ struct EvalParams {
 
   // --- stride chaos ---
   int stride_min_n = 10;        ///< strides needed for CV, return-map slope and period
-  int period_max = 8;           ///< largest period k tested
-  double period_tol = 0.05;     ///< period k when RMS(x[n+k] - x[n]) / SD below this
+  int period_max = 0;           ///< largest period tested, 0 = N/4 (periods are sought in the second half)
+  double period_tol = 0.05;     ///< period k when RMS(h[n+k] - h[n]) / SD(h) below this, h the second half
   int sampen_m = 2;             ///< sample entropy template length
   double sampen_r = 0.2;        ///< sample entropy tolerance as a fraction of the SD
   int sampen_min_n = 100;       ///< strides needed for sample entropy
@@ -34,9 +34,10 @@ struct EvalParams {
   int lyapunov_theiler = 1;     ///< nearest neighbours at least this many strides apart (|i - j| > it)
   int lyapunov_fit_start = 1;   ///< first divergence step of the slope fit, strides
   int lyapunov_fit_end = 4;     ///< last divergence step of the slope fit, strides
-  int surrogates = 19;          ///< shuffled surrogates for the Lyapunov comparison
-  double surrogate_sigma = 2.0; ///< chaotic when the exponent exceeds surrogate mean + this many SD
-  int linear_surrogate_order = 2;  ///< AR order of the linear surrogates (also required to be exceeded), 0 = shuffles only
+  int prediction_neighbours = 4;  ///< neighbours averaged by the local-constant one-step prediction
+  int surrogates = 39;          ///< Gaussian-copula AR surrogates of the chaos test (19 or more for chaos_alpha 0.05)
+  int linear_surrogate_order = 2;  ///< AR order of the Gaussian-copula null
+  double chaos_alpha = 0.05;    ///< chaotic when the test's p-value is at most this (39 surrogates: at most one beats the series)
 
   // --- statistics ---
   double alpha = 0.05;          ///< significance level of the paired comparisons in comparisons.csv

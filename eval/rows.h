@@ -32,10 +32,10 @@ struct RunRow {
   double stride_mean_m = 0;        ///< NaN without strides
   double stride_cv = 0;            ///< NaN when too few strides (eval.stride_min_n)
   double stride_return_slope = 0;  ///< NaN when too few strides
-  int stride_period = -1;          ///< 1..period_max, 0 aperiodic, -1 undefined
+  int stride_period = -1;          ///< smallest period of the second half, up to N/4; 0 none, -1 undefined
   double stride_lyapunov = 0;      ///< per stride; NaN when too few strides (eval.lyapunov_min_n)
   double stride_sampen = 0;        ///< NaN when too few strides (eval.sampen_min_n) or undefined
-  int chaotic = -1;                ///< 1 / 0, -1 undefined
+  int chaotic = -1;                ///< the chaos test: 1 no period, exponent > 0, chaos_p <= eval.chaos_alpha; 0 not; -1 undefined
   // --- columns after the spec's key columns (issue 14) ---
   int skid_events = 0;             ///< touchdown skids (slip episodes that start before the leg is loaded)
   int stop_stances = 0;            ///< stances in which the leg reached the end of its travel
@@ -45,6 +45,8 @@ struct RunRow {
   std::string chaos_note;          ///< why the chaos columns are empty ("" when they are computed)
   // --- backward hops (issue 19) ---
   int backward_hops = -1;          ///< strides with a negative length_m (landed behind the last touchdown); -1 unknown
+  // --- the chaos test (schema 5) ---
+  double chaos_p = NAN;            ///< the chaos test's p-value; NaN when periodic, undefined or unknown
 };
 
 /// strides.csv: one stride, from one touchdown to the next.

@@ -38,11 +38,15 @@ std::vector<CsvSchema> make_schemas() {
   s.push_back({"terrains/T*.obstacles.csv", 1,
                first_line([](const Terrain& t, std::ostream& o) { write_obstacles_csv(t, o); }), true, "1",
                {"1: box obstacles, moving ones with vx and travel"}});
-  s.push_back({"runs.csv", 4, cols(runs_csv_header()), true, "3, 4",
+  s.push_back({"runs.csv", 5, cols(runs_csv_header()), true, "3, 4, 5",
                {"1: the spec's 23 key columns", "2: `skid_events`, `stop_stances`, `peak_force_bw` (issue 14)",
                 "3: `difficulty`, `chaos_note` (issue 16)",
                 "4: `backward_hops` (issue 19); read from a version 3 file it is empty (unknown) until "
-                "`hopbench report` recomputes it from strides.csv"}});
+                "`hopbench report` recomputes it from strides.csv",
+                "5: `chaos_p`, the chaos test's p-value; `stride_period` is now the smallest period up to a "
+                "quarter of the strides in the second half of the series (was: up to 8, whole series) and "
+                "`chaotic` the rank test against Gaussian-copula surrogates (issue 37); read from a version 4 "
+                "file `chaos_p` is empty until `hopbench report` recomputes the chaos columns"}});
   s.push_back({"strides.csv", 1, cols(strides_csv_header()), true, "1",
                {"1: the spec's columns and `friction_use`"}});
   s.push_back({"events.csv", 3, cols(events_csv_header()), true, "2, 3",

@@ -52,7 +52,7 @@ add_dependencies(hopbatch hopbench_version)
 # the executable: the only target that sees CLI11
 add_executable(hopbench
   app/main.cpp app/cli_common.cpp app/cmd_run.cpp app/cmd_terrain.cpp app/cmd_replay.cpp app/cmd_report.cpp
-  app/cmd_compare.cpp app/cmd_merge.cpp app/cmd_config.cpp)
+  app/cmd_compare.cpp app/cmd_merge.cpp app/cmd_config.cpp app/cmd_chaos.cpp)
 target_include_directories(hopbench PRIVATE ${CMAKE_BINARY_DIR}/generated)
 add_dependencies(hopbench hopbench_version)
 target_link_libraries(hopbench PRIVATE hopbatch CLI11::CLI11 hopbench_warnings)

@@ -46,10 +46,11 @@ void add_eval_keys(std::vector<KeyDef>& k) {
   k.push_back(int_key("eval.stride_min_n", "1", 3, 100000,
                       "strides needed for stride CV, return-map slope and period",
                       [](Config& c) -> int& { return c.eval.stride_min_n; }));
-  k.push_back(int_key("eval.period_max", "1", 1, 64, "largest stride period tested",
+  k.push_back(int_key("eval.period_max", "1", 0, 100000,
+                      "largest stride period tested in the second half of the series (0 = a quarter of the strides)",
                       [](Config& c) -> int& { return c.eval.period_max; }));
   k.push_back(real_key("eval.period_tol", "1", 0, 1,
-                       "period k when RMS(x[n+k] - x[n]) / SD is below this",
+                       "period k when RMS(h[n+k] - h[n]) / SD(h) is below this, h the second half of the series",
                        [](Config& c) -> double& { return c.eval.period_tol; }));
   k.push_back(int_key("eval.sampen_m", "1", 1, 10, "sample entropy template length",
                       [](Config& c) -> int& { return c.eval.sampen_m; }));
@@ -70,15 +71,17 @@ void add_eval_keys(std::vector<KeyDef>& k) {
                       [](Config& c) -> int& { return c.eval.lyapunov_fit_start; }));
   k.push_back(int_key("eval.lyapunov_fit_end", "1", 1, 50, "Lyapunov: last divergence step of the slope fit",
                       [](Config& c) -> int& { return c.eval.lyapunov_fit_end; }));
-  k.push_back(int_key("eval.surrogates", "1", 0, 1000, "shuffled surrogates for the Lyapunov comparison",
+  k.push_back(int_key("eval.prediction_neighbours", "1", 1, 50,
+                      "chaos test: neighbours averaged by the local-constant one-step prediction",
+                      [](Config& c) -> int& { return c.eval.prediction_neighbours; }));
+  k.push_back(int_key("eval.surrogates", "1", 0, 1000,
+                      "chaos test: Gaussian-copula AR surrogates the exponent and the prediction error are ranked against",
                       [](Config& c) -> int& { return c.eval.surrogates; }));
-  k.push_back(real_key("eval.surrogate_sigma", "1", 0, 10,
-                       "chaotic when the exponent exceeds the surrogate mean by this many SD",
-                       [](Config& c) -> double& { return c.eval.surrogate_sigma; }));
-
-  k.push_back(int_key("eval.linear_surrogate_order", "1", 0, 10,
-                      "AR order of the linear surrogates the exponent must also exceed (0 = shuffles only)",
+  k.push_back(int_key("eval.linear_surrogate_order", "1", 1, 10, "chaos test: AR order of the Gaussian-copula null",
                       [](Config& c) -> int& { return c.eval.linear_surrogate_order; }));
+  k.push_back(real_key("eval.chaos_alpha", "1", 1e-6, 0.5,
+                       "chaos test: chaotic when its p-value is at most this",
+                       [](Config& c) -> double& { return c.eval.chaos_alpha; }));
 
   // statistics
   k.push_back(real_key("eval.alpha", "1", 1e-6, 0.5,

@@ -15,13 +15,13 @@ target_link_libraries(hopbench_bench PRIVATE hopbatch benchmark::benchmark hopbe
 # hopbench_power DIR: what a batch like DIR can detect (docs/evaluation.md, "Power of the nightly batch")
 add_executable(hopbench_power power_study.cpp)
 target_link_libraries(hopbench_power PRIVATE hopeval hopbench_warnings)
-# hopbench_chaos_null DIR VARIANT: the chaos flag's false alarms on linear surrogates of a batch's
-# own stride series (docs/controller.md, "Finding 2 on the sized hopper")
+# hopbench_chaos_null [M] [--strides N,...] [DIR VARIANT]: the chaos test's self-consistency, false
+# alarms on linear nulls and power on chaotic maps (docs/evaluation.md, "The chaos test")
 add_executable(hopbench_chaos_null chaos_null.cpp)
 target_link_libraries(hopbench_chaos_null PRIVATE hopeval hopbench_warnings)
-add_test(NAME "chaos null: false alarms of the chaos flag on linear surrogates of a batch's own strides"
-         COMMAND bash -c "d=$(mktemp -d) && trap 'rm -rf $d' EXIT && \"$<TARGET_FILE:hopbench>\" run --terrains 2 --feet A --duration 60 --set batch.levels=0 --progress never --out $d/b >/dev/null && out=$(\"$<TARGET_FILE:hopbench_chaos_null>\" $d/b base 2) && echo \"$out\" && echo \"$out\" | grep -q 'linear surrogates of them: 4, flagged' && echo \"$out\" | grep -q 'Gaussian AR(1)' && { \"$<TARGET_FILE:hopbench_chaos_null>\" $d/b nosuchvariant 2>/dev/null; test $? -eq 2; } && { \"$<TARGET_FILE:hopbench_chaos_null>\" $d/nosuchdir base 2>/dev/null; test $? -eq 2; }")
-set_tests_properties("chaos null: false alarms of the chaos flag on linear surrogates of a batch's own strides"
+add_test(NAME "chaos null: the benchmark reports self-consistency, false alarms and power, and a batch's own strides"
+         COMMAND bash -c "d=$(mktemp -d) && trap 'rm -rf $d' EXIT && \"$<TARGET_FILE:hopbench>\" run --terrains 2 --feet A --duration 60 --set batch.levels=0 --progress never --out $d/b >/dev/null && out=$(\"$<TARGET_FILE:hopbench_chaos_null>\" 2 --strides 100 $d/b base) && echo \"$out\" && echo \"$out\" | grep -q '^self,white,100,2,' && echo \"$out\" | grep -q '^null,exp-AR(1) 0.7,100,2,' && echo \"$out\" | grep -q '^power,Henon,100,2,' && echo \"$out\" | grep -q '^batch_self,base,' && { \"$<TARGET_FILE:hopbench_chaos_null>\" 0 $d/b nosuchvariant 2>/dev/null; test $? -eq 2; } && { \"$<TARGET_FILE:hopbench_chaos_null>\" 0 $d/nosuchdir base 2>/dev/null; test $? -eq 2; }")
+set_tests_properties("chaos null: the benchmark reports self-consistency, false alarms and power, and a batch's own strides"
                      PROPERTIES LABELS eval)
 # the default batch's own model (tests/data/nightly/runs.csv, `hopbench run` at seed 1): compare's
 # false-alarm rate under no change is at most alpha, and a 0.2 shift of every boundary is caught

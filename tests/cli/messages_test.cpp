@@ -14,7 +14,7 @@ namespace {
 // Every flag `message` suggests is one `cmd` takes; a quoted "hopbench SUB ..." is checked against SUB.
 void check_suggestions(const std::string& cmd, const std::string& message) {
   INFO(cmd << ": " << message);
-  static const std::regex quoted("hopbench (run|terrain|replay|report|compare|merge|config)([^'\\n]*)");
+  static const std::regex quoted("hopbench (run|terrain|replay|report|compare|merge|config|chaos)([^'\\n]*)");
   std::string rest;
   std::size_t from = 0;
   for (std::sregex_iterator it(message.begin(), message.end(), quoted), end; it != end; ++it) {

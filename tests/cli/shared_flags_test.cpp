@@ -18,9 +18,9 @@ const std::string kFlat = std::string(HOPBENCH_SOURCE_DIR) + "/data/terrains/cre
 
 TEST_CASE("cli: a shared flag has the same help in every command that takes it", "[cli][shared]") {
   const std::vector<std::pair<std::string, std::vector<std::string>>> shared = {
-      {"--set", {"run", "terrain", "replay", "config"}},
+      {"--set", {"run", "terrain", "replay", "config", "chaos"}},
       {"--terrains", {"run", "terrain"}},
-      {"--seed", {"run", "terrain"}},
+      {"--seed", {"run", "terrain", "chaos"}},
       {"--out", {"run", "terrain"}},
   };
   for (const auto& [flag, commands] : shared) {
@@ -52,7 +52,7 @@ TEST_CASE("cli: typed options show their type in --help, and the footer is only 
   std::string top;
   REQUIRE(run_command(hopbench_exe() + " --help", &top) == 0);
   CHECK_THAT(top, Catch::Contains(footer));
-  for (const char* sub : {"run", "terrain", "replay", "report", "compare", "merge", "config"}) {
+  for (const char* sub : {"run", "terrain", "replay", "report", "compare", "merge", "config", "chaos"}) {
     std::string help;
     REQUIRE(run_command(hopbench_exe() + " " + sub + " --help", &help) == 0);
     INFO(sub);

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "eval/chaos.h"
+#include "tests/eval/chaos_series.h"
 #include "tests/eval/synthetic.h"
 #include "util/units.h"
 
@@ -73,36 +74,74 @@ TEST_CASE("chaos: too short series give no exponent", "[eval][chaos]") {
   CHECK(std::isnan(lyapunov_rosenstein({}, defaults())));
 }
 
-TEST_CASE("chaos: white noise is not chaotic against shuffled surrogates", "[eval][chaos]") {
+TEST_CASE("chaos: white noise has a positive exponent but is not chaotic", "[eval][chaos]") {
   EvalParams p;
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     ChaosMetrics c = stride_chaos(white_noise(300, seed), p, 77 + seed);
     REQUIRE(std::isfinite(c.lyapunov));
     CHECK(c.lyapunov > 0);  // noise has a positive Rosenstein slope too...
     CHECK(c.period == 0);
-    CHECK(c.chaotic == 0);  // ...but no more than its shuffles
-    CHECK(c.surrogate_sd > 0);
+    CHECK(c.surrogates == 39);
+    CHECK(c.p_value > p.chaos_alpha);  // ...but no more than its surrogates
+    CHECK(c.chaotic == 0);
+    CHECK(c.prediction_error > 0.9);   // and nothing to predict
   }
 }
 
-TEST_CASE("chaos: the logistic map r = 4 is chaotic against shuffled surrogates", "[eval][chaos]") {
+TEST_CASE("chaos: the logistic map r = 4 is chaotic: both ranks are 0", "[eval][chaos]") {
   EvalParams p;
   ChaosMetrics c = stride_chaos(logistic(4.0, 300), p, 5);
   CHECK(c.period == 0);
-  CHECK(c.lyapunov > c.surrogate_mean + 2 * c.surrogate_sd);
+  CHECK(c.lyapunov_rank == 0);
+  CHECK(c.prediction_rank == 0);
+  CHECK(c.p_value == Approx(1.0 / 40));
+  CHECK(c.prediction_error < 0.2);
   CHECK(c.chaotic == 1);
   CHECK(std::isfinite(c.sampen));
 }
 
+TEST_CASE("chaos: the test's p-value is the larger of the two rank p-values", "[eval][chaos]") {
+  CHECK(chaos_test_p(39, 0, 0) == Approx(0.025));
+  CHECK(chaos_test_p(39, 1, 0) == Approx(0.05));
+  CHECK(chaos_test_p(39, 0, 2) == Approx(0.075));
+  CHECK(chaos_test_p(19, 19, 3) == Approx(1.0));
+  CHECK(std::isnan(chaos_test_p(0, 0, 0)));
+  CHECK(std::isnan(chaos_test_p(39, -1, 0)));
+}
+
 TEST_CASE("chaos: logistic orbits r = 3.2 and 3.5 have periods 2 and 4", "[eval][chaos]") {
   auto p2 = logistic(3.2, 64);
-  CHECK(smallest_period(p2, 8, 0.05) == 2);
+  CHECK(smallest_period(p2, 0, 0.05) == 2);
   CHECK(std::min(p2[0], p2[1]) == Approx(0.5130).margin(1e-4));
   CHECK(std::max(p2[0], p2[1]) == Approx(0.7995).margin(1e-4));
-  CHECK(smallest_period(logistic(3.5, 64), 8, 0.05) == 4);
-  CHECK(smallest_period(logistic(4.0, 64), 8, 0.05) == 0);
-  CHECK(smallest_period(std::vector<double>(20, 0.5), 8, 0.05) == 1);
-  CHECK(smallest_period(logistic(3.2, 15), 8, 0.05) == -1);  // shorter than 2 * kmax
+  CHECK(smallest_period(logistic(3.5, 64), 0, 0.05) == 4);
+  CHECK(smallest_period(logistic(4.0, 64), 0, 0.05) == 0);
+  CHECK(smallest_period(std::vector<double>(20, 0.5), 0, 0.05) == 1);
+  CHECK(smallest_period(logistic(3.2, 7), 0, 0.05) == -1);  // fewer than 8 strides
+  CHECK(smallest_period(logistic(3.5, 64), 3, 0.05) == 0);  // kmax caps the periods tried
+}
+
+TEST_CASE("chaos: periods 2, 3, 14 and 60 are found at 400 strides with 3 % noise", "[eval][chaos]") {
+  for (int period : {2, 3, 14, 60})
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      INFO("period " << period << " seed " << seed);
+      CHECK(smallest_period(chaos_series::noisy_period(period, 0.03, 400, seed), 0, 0.05) == period);
+    }
+  // 60 is more than a quarter of 200 strides: not sought there
+  CHECK(smallest_period(chaos_series::noisy_period(60, 0.03, 200, 1), 0, 0.05) == 0);
+  // 20 % noise is no period
+  CHECK(smallest_period(chaos_series::noisy_period(14, 0.2, 400, 1), 0, 0.05) == 0);
+}
+
+TEST_CASE("chaos: the period is sought in the second half, where the run has settled", "[eval][chaos]") {
+  // a chaotic first half, then a period-5 orbit
+  std::vector<double> x = logistic(4.0, 200), tail = chaos_series::noisy_period(5, 0.0, 200, 3);
+  x.insert(x.end(), tail.begin(), tail.end());
+  CHECK(smallest_period(x, 0, 0.05) == 5);
+  ChaosMetrics c = stride_chaos(x, EvalParams{}, 1);
+  CHECK(c.period == 5);
+  CHECK(c.chaotic == 0);
+  CHECK(std::isnan(c.p_value));  // no test of a periodic series
 }
 
 TEST_CASE("chaos: periodic stride series is periodic, not chaotic", "[eval][chaos]") {
@@ -181,19 +220,19 @@ TEST_CASE("chaos: CV and return-map slope by hand", "[eval][chaos]") {
   CHECK(c.period == -1);  // 6 < 2 * 8
 }
 
-TEST_CASE("chaos: surrogate comparison is deterministic for a seed", "[eval][chaos]") {
+TEST_CASE("chaos: the test is deterministic for a seed", "[eval][chaos]") {
   EvalParams p;
-  auto x = logistic(4.0, 120);
-  ChaosMetrics a = stride_chaos(x, p, 42), b = stride_chaos(x, p, 42), c = stride_chaos(x, p, 43);
-  CHECK(a.surrogate_mean == b.surrogate_mean);
-  CHECK(a.surrogate_sd == b.surrogate_sd);
-  CHECK(a.surrogate_mean != c.surrogate_mean);
-  std::vector<double> s = {1, 2, 3, 4, 5, 6, 7, 8};
-  shuffle_series(s, 11);
-  std::vector<double> sorted = s;
-  std::sort(sorted.begin(), sorted.end());
-  CHECK(sorted == std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8});
-  CHECK(s != sorted);
+  auto x = chaos_series::stride_map(130, 4);
+  ChaosMetrics a = stride_chaos(x, p, 42), b = stride_chaos(x, p, 42);
+  CHECK(a.lyapunov_rank == b.lyapunov_rank);
+  CHECK(a.prediction_rank == b.prediction_rank);
+  CHECK(a.p_value == b.p_value);
+  // another seed draws other surrogates
+  TerrainRng g1(1), g2(1), g3(2);
+  const CopulaNull null(x, 2);
+  const auto s1 = null.draw(g1), s2 = null.draw(g2), s3 = null.draw(g3);
+  CHECK(s1 == s2);
+  CHECK(s1 != s3);
 }
 
 namespace {
@@ -210,9 +249,9 @@ double lag1(const std::vector<double>& x) {
 
 }  // namespace
 
-TEST_CASE("chaos: a linear surrogate keeps the values and the autocorrelation", "[eval][chaos]") {
+TEST_CASE("chaos: a copula surrogate keeps the values and the autocorrelation", "[eval][chaos]") {
   auto x = ar1(-0.7, 400, 3);
-  auto s = linear_surrogate(x, 2, 9);
+  auto s = copula_surrogate(x, 2, 9);
   auto xs = x, ss = s;
   std::sort(xs.begin(), xs.end());
   std::sort(ss.begin(), ss.end());
@@ -220,31 +259,103 @@ TEST_CASE("chaos: a linear surrogate keeps the values and the autocorrelation", 
   CHECK(s != x);
   CHECK(lag1(s) == Approx(lag1(x)).margin(0.12));
   CHECK(lag1(x) < -0.6);
-  // too short for an AR(2) fit: the series itself
+  // of a skewed series (exp of AR(1) 0.9) too: the ranks carry the correlation
+  auto e = chaos_series::exp_ar1(0.9, 400, 5);
+  CHECK(lag1(copula_surrogate(e, 2, 3)) == Approx(lag1(e)).margin(0.12));
+  // too short for an AR(2) fit, or constant: the series itself
   std::vector<double> tiny = {1, 2, 3, 4, 5};
-  CHECK(linear_surrogate(tiny, 2, 1) == tiny);
+  CHECK(copula_surrogate(tiny, 2, 1) == tiny);
+  CHECK(!CopulaNull(std::vector<double>(50, 0.5), 2).ok());
 }
 
-TEST_CASE("chaos: correlated noise is not chaotic once linear surrogates are used", "[eval][chaos]") {
-  // shuffles alone mistake strongly correlated noise for chaos; AR(2) surrogates do not
-  EvalParams with, without;
-  without.linear_surrogate_order = 0;
-  int flagged_with = 0, flagged_without = 0;
-  for (double phi : {-0.8, 0.9})
-    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-      auto x = ar1(phi, 100, seed);
-      flagged_with += stride_chaos(x, with, seed * 7).chaotic == 1;
-      flagged_without += stride_chaos(x, without, seed * 7).chaotic == 1;
-    }
-  CHECK(flagged_without >= 15);  // of 40
-  CHECK(flagged_with <= 4);
+TEST_CASE("chaos: the copula null fits the Gaussianised ranks and refuses a non-stationary fit", "[eval][chaos]") {
+  // a monotone transform does not change the null
+  auto x = ar1(0.6, 2000, 8);
+  std::vector<double> ex;
+  for (double v : x) ex.push_back(std::exp(10 * v));
+  const CopulaNull a(x, 2), b(ex, 2);
+  REQUIRE(a.ok());
+  REQUIRE(b.ok());
+  CHECK(a.coefficients() == b.coefficients());
+  CHECK(a.coefficients()[0] == Approx(0.6).margin(0.05));
+  CHECK(a.coefficients()[1] == Approx(0.0).margin(0.05));
+  // a linear trend fits a unit root: no stationary null
+  std::vector<double> trend;
+  for (int i = 0; i < 200; ++i) trend.push_back(0.01 * i);
+  CHECK(!CopulaNull(trend, 2).ok());
 }
 
-TEST_CASE("chaos: the Henon map is chaotic against both surrogates", "[eval][chaos]") {
+TEST_CASE("chaos: standard_normal has mean 0, SD 1 and normal tails", "[eval][chaos]") {
+  TerrainRng g(12);
+  const int n = 200000;
+  double s = 0, s2 = 0;
+  int beyond = 0;
+  for (int i = 0; i < n; ++i) {
+    const double z = standard_normal(g);
+    s += z, s2 += z * z, beyond += std::fabs(z) > 1.959964;
+  }
+  CHECK(s / n == Approx(0).margin(0.01));
+  CHECK(s2 / n == Approx(1).margin(0.01));
+  CHECK(static_cast<double>(beyond) / n == Approx(0.05).margin(0.003));
+}
+
+TEST_CASE("chaos: the local-constant prediction error is small on maps and about 1 on noise", "[eval][chaos]") {
+  const LyapunovOptions o = defaults();
+  CHECK(prediction_error(logistic(4.0, 400), o, 4) < 0.1);
+  CHECK(prediction_error(henon_x(400), o, 4) < 0.25);
+  CHECK(prediction_error(white_noise(400, 2), o, 4) > 0.95);
+  CHECK(std::isnan(prediction_error(std::vector<double>(100, 0.5), o, 4)));  // no variance
+  CHECK(std::isnan(prediction_error(logistic(4.0, 6), o, 4)));              // too short
+}
+
+namespace {
+
+// false alarms allowed among m series at level alpha: alpha + 2 standard errors
+int allowed(int m, double alpha) { return static_cast<int>(std::floor(m * alpha + 2 * std::sqrt(m * alpha * (1 - alpha)))); }
+
+}  // namespace
+
+TEST_CASE("chaos: false alarms on the linear nulls are at most alpha + 2 SE at 130 strides", "[eval][chaos]") {
+  const EvalParams p;
+  const int m = 100;
+  for (const chaos_series::Generator& g : chaos_series::linear_nulls()) {
+    INFO(g.name);
+    CHECK(chaos_series::flagged(g, 130, m, p) <= allowed(m, p.chaos_alpha));
+  }
+}
+
+TEST_CASE("chaos: false alarms on the linear nulls are at most alpha + 2 SE at 400 strides", "[eval][chaos]") {
+  const EvalParams p;
+  const int m = 30;
+  for (const chaos_series::Generator& g : chaos_series::linear_nulls()) {
+    INFO(g.name);
+    CHECK(chaos_series::flagged(g, 400, m, p) <= allowed(m, p.chaos_alpha));
+  }
+}
+
+TEST_CASE("chaos: the surrogate generator does not reject its own output more than alpha + 2 SE", "[eval][chaos]") {
+  // surrogates of the null fitted to a linear and to a chaotic series, tested again
+  const EvalParams p;
+  const int m = 100;
+  CHECK(chaos_series::self_flagged(chaos_series::ar2(0.9, 0, 130, 3), m, p) <= allowed(m, p.chaos_alpha));
+  CHECK(chaos_series::self_flagged(chaos_series::logistic(4.0, 130, 3), m, p) <= allowed(m, p.chaos_alpha));
+}
+
+TEST_CASE("chaos: the test finds the logistic map r = 4 and the Henon map at 130 strides in 90 %", "[eval][chaos]") {
+  const EvalParams p;
+  const int m = 50;
+  for (std::size_t k : {0u, 1u}) {
+    const chaos_series::Generator& g = chaos_series::chaotic_maps()[k];
+    INFO(g.name);
+    CHECK(chaos_series::flagged(g, 130, m, p) >= 45);
+  }
+}
+
+TEST_CASE("chaos: the Henon map is chaotic, its exponent above every surrogate's", "[eval][chaos]") {
   ChaosMetrics c = stride_chaos(henon_x(300), EvalParams{}, 3);
   CHECK(c.chaotic == 1);
-  CHECK(std::isfinite(c.linear_mean));
-  CHECK(c.lyapunov > c.linear_mean + 2 * c.linear_sd);
+  CHECK(c.lyapunov_rank == 0);
+  CHECK(c.p_value <= 0.05);
 }
 
 namespace {
