@@ -1,8 +1,8 @@
 # tests of src/app/ and the commands it drives, through build/hopbench (issue 19): the flags run,
 # terrain and replay share, what messages suggest, replay's batch run against a new run, the trace
-# and its documented columns, and partial reports. Label `cli`.
+# and its documented columns, partial reports, and `chaos` on a user's series. Label `cli`.
 hopbench_test(cli_test
-  SOURCES shared_flags_test.cpp messages_test.cpp replay_test.cpp report_test.cpp
+  SOURCES shared_flags_test.cpp messages_test.cpp replay_test.cpp report_test.cpp chaos_test.cpp
   LIBS hopbatch
   LABELS cli)
 add_dependencies(cli_test hopbench)
