@@ -313,24 +313,23 @@ namespace {
 // false alarms allowed among m series at level alpha: alpha + 2 standard errors
 int allowed(int m, double alpha) { return static_cast<int>(std::floor(m * alpha + 2 * std::sqrt(m * alpha * (1 - alpha)))); }
 
-}  // namespace
-
-TEST_CASE("chaos: false alarms on the linear nulls are at most alpha + 2 SE at 130 strides", "[eval][chaos]") {
+// every linear null of chaos_series, m series of n strides: at most alpha + 2 SE flagged
+void check_false_alarms(std::size_t n, int m) {
   const EvalParams p;
-  const int m = 100;
   for (const chaos_series::Generator& g : chaos_series::linear_nulls()) {
-    INFO(g.name);
-    CHECK(chaos_series::flagged(g, 130, m, p) <= allowed(m, p.chaos_alpha));
+    INFO(g.name << ", " << n << " strides");
+    CHECK(chaos_series::flagged(g, n, m, p) <= allowed(m, p.chaos_alpha));
   }
 }
 
+}  // namespace
+
+TEST_CASE("chaos: false alarms on the linear nulls are at most alpha + 2 SE at 130 strides", "[eval][chaos]") {
+  check_false_alarms(130, 100);
+}
+
 TEST_CASE("chaos: false alarms on the linear nulls are at most alpha + 2 SE at 400 strides", "[eval][chaos]") {
-  const EvalParams p;
-  const int m = 30;
-  for (const chaos_series::Generator& g : chaos_series::linear_nulls()) {
-    INFO(g.name);
-    CHECK(chaos_series::flagged(g, 400, m, p) <= allowed(m, p.chaos_alpha));
-  }
+  check_false_alarms(400, 30);
 }
 
 TEST_CASE("chaos: the surrogate generator does not reject its own output more than alpha + 2 SE", "[eval][chaos]") {
