@@ -623,36 +623,47 @@ def _chaotic_flags(rows):
     return fmt_share(n_ch, n) if n else "undefined"
 
 
+def _periods(rows):
+    """"P/N periodic (periods a–b)" of the runs.csv stride_period cells: the runs whose stride series
+    repeats in its second half."""
+    per = sorted(int(r["stride_period"]) for r in rows if r["stride_period"] not in ("", "0"))
+    n = sum(1 for r in rows if r["stride_period"] != "")
+    return "%s%s" % (fmt_share(len(per), n), " (periods %d–%d)" % (per[0], per[-1]) if per else "")
+
+
 def _k008_irregular_strides(s8, rows):
-    """Every k008 run aperiodic (runs.csv stride_period 0) and the median stride CV (summary.csv) above 0.1."""
+    """Every k008 run aperiodic (runs.csv stride_period 0: no period up to a quarter of the strides in the
+    second half) and the median stride CV (summary.csv) above 0.1."""
     n_aper, n = flag_counts(rows, "stride_period", 0)
     nstr = sorted(int(r["hops"]) for r in rows)
     return Claim(
         "slippery.k008_irregular_strides",
         "The stride length appears to have become chaotic (read as: irregular — aperiodic, high CV).",
-        "k008: median stride CV %s (runs' CV mean %s); aperiodic (period 0) %s; chaotic flag %s; "
-        "strides per run %d–%d" % (
+        "k008: median stride CV %s (runs' CV mean %s); aperiodic (period 0) %s; periodic in the second half %s; "
+        "chaotic flag %s; strides per run %d–%d" % (
             s8["median_stride_cv"], fmt_mean(mean_ci(column_values(rows, "stride_cv"))), fmt_share(n_aper, n),
-            _chaotic_flags(rows), nstr[0] if nstr else 0, nstr[-1] if nstr else 0),
+            _periods(rows), _chaotic_flags(rows), nstr[0] if nstr else 0, nstr[-1] if nstr else 0),
         n > 0 and n_aper == n and float(s8["median_stride_cv"] or 0) > 0.1)
 
 
-# measured (docs/controller.md, "Finding 2 on the sized hopper"): `hopbench_chaos_null OUT/slippery k008`
-# (Dec 22, slippery.toml at 8 substeps in all contact; at the default step it was 28.6 %, 55 of 192, and 3.0 %)
-CHAOS_FALSE_ALARMS = ("37.5 % (72 of 192) on linear surrogates of these k008 series themselves (their values "
-                      "and correlation, no nonlinear structure); 2.5 % on Gaussian AR(1) series of their length "
-                      "(hopbench_chaos_null)")
+# measured: `hopbench_chaos_null 0 OUT/slippery k008` (4 Gaussian-copula surrogates of each k008 series,
+# tested again) and `hopbench_chaos_null 100 --strides 100,130`, `hopbench_chaos_null 40 --strides 400,800`
+# (linear Gaussian nulls; docs/evaluation.md, "The chaos test"), Dec 23
+CHAOS_FALSE_ALARMS = ("0 % (0 of 192) on Gaussian-copula surrogates of these k008 series themselves (their values and "
+                      "linear correlation, no nonlinear structure); 0–2.5 % on linear Gaussian nulls of 100–800 "
+                      "strides (hopbench_chaos_null)")
 
 
 def _k008_chaotic(s8, rows):
-    """Most k008 runs flagged chaotic (summary.csv's chaotic_share)."""
+    """Most k008 runs flagged chaotic (summary.csv's chaotic_share) by the chaos test."""
     return Claim(
         "slippery.k008_chaotic",
-        "The stride length appears to have become chaotic (read as: most runs flagged chaotic by the "
-        "Lyapunov exponent against shuffled and linear surrogates).",
-        "k008: chaotic flag %s; Lyapunov exponent %s per stride; sample entropy %s. The flag's false-alarm "
-        "rate: %s" % (
-            _chaotic_flags(rows), fmt_mean(mean_ci(column_values(rows, "stride_lyapunov"))),
+        "The stride length appears to have become chaotic (read as: most runs flagged chaotic by the chaos "
+        "test: no period, and the Lyapunov exponent and the prediction error beyond all but one of 39 "
+        "Gaussian-copula surrogates).",
+        "k008: chaotic flag %s; periodic in the second half %s; Lyapunov exponent %s per stride; sample "
+        "entropy %s. The test's false-alarm rate: %s" % (
+            _chaotic_flags(rows), _periods(rows), fmt_mean(mean_ci(column_values(rows, "stride_lyapunov"))),
             fmt_mean(mean_ci(column_values(rows, "stride_sampen"))), CHAOS_FALSE_ALARMS),
         number(s8["chaotic_share"]) >= 0.5)
 
@@ -979,10 +990,15 @@ NOTES = {
         "a small part of the ascent's shortening against the flat (see the share): the shortening comes from "
         "the climb itself, not from the constraint, whose clips mostly last a few milliseconds (see the clips)",
     # slippery
+    "slippery:slippery.k008_irregular_strides":
+        "not reproduced on the period detector up to a quarter of the strides: nearly half of the k008 series "
+        "repeat in their second half with a long period (RMS/SD < 0.05; see the periods), so the stride is "
+        "irregular in the other runs only (high CV in all of them)",
     "slippery:slippery.k008_chaotic":
-        "not reproduced: every k008 run is aperiodic, but only a minority is flagged chaotic, and on these "
-        "series the flag is no evidence either way: linear surrogates of the same series are flagged as "
-        "often (the false-alarm rate above)",
+        "not reproduced: a minority of the k008 runs is chaotic by the test (aperiodic, and both the exponent "
+        "and the prediction error beyond every one of the 39 surrogates), nearly half are periodic; on "
+        "surrogates of the same series the test fires about as rarely as on linear noise (the false-alarm "
+        "rate above), so those runs are evidence of chaos in some runs, not in most",
     "slippery:slippery.k010_falls_after_strides":
         "not reproduced at K = 0.10 itself: no stance slips and no fall. Every touchdown skids, and while "
         "the foot slides the ground gives only its sliding friction, 0.10; the K sweep (row 2a) finds the "

@@ -54,7 +54,9 @@ EXPECTED = {
     "slippery": {
         "slippery.k008_no_fall": True,
         "slippery.k008_torque_limited": True,
-        "slippery.k008_irregular_strides": True,
+        # 23 of the 48 k008 series are periodic in their second half (periods 14-181) once periods up to
+        # N/4 are sought; 14 are chaotic by the rank test against Gaussian-copula surrogates
+        "slippery.k008_irregular_strides": False,
         "slippery.k008_chaotic": False,
         "slippery.k010_falls_after_strides": False,
     },
