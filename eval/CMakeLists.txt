@@ -9,6 +9,7 @@ add_library(hopeval
   summary.cpp
   regression.cpp
   boundary.cpp
+  psi.cpp
   schema.cpp
 )
 add_library(hopbench::eval ALIAS hopeval)

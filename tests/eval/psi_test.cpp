@@ -1,0 +1,171 @@
+// psi_test.cpp: the posterior over (d50, slope, lapse) and the Psi choice — against brute force, and
+// on synthetic designs whose falls are drawn from known logistic curves with a lapse: interval
+// coverage of both samplers over 200 seeds, and the interval width at equal runs.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "eval/boundary.h"
+#include "eval/psi.h"
+#include "terrain/difficulty.h"
+
+using namespace hop;
+
+namespace {
+
+double uniform01(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
+
+// the test's own model: P(fall | d) = lapse / 2 + (1 - lapse) logistic(slope (d - d50))
+struct Curve {
+  double d50, slope, lapse;
+  double p(double d) const { return 0.5 * lapse + (1 - lapse) / (1 + std::exp(-slope * (d - d50))); }
+};
+
+// three designs of one class, as a foot comparison would have them
+const std::vector<Curve> kDesigns = {{0.35, 25, 0.04}, {0.5, 25, 0.04}, {0.62, 25, 0.04}};
+
+// the grid sampler: terrain t at level t's van der Corput order over 11 levels, as batch_difficulties does
+std::vector<double> grid_levels(int terrains) {
+  std::vector<double> d;
+  for (int t = 0; t < terrains; ++t) d.push_back(class_level(t, 11) / 10.0);
+  return d;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct SamplerResult {
+  int rows = 0, covered = 0, with_d50 = 0, closed = 0;
+  std::vector<double> widths;  // closed intervals only; an open or missing one counts as width 1.5
+};
+
+// every design's trials on the same difficulties (one per terrain), falls drawn independently
+std::vector<std::vector<Trial>> draw(const std::vector<double>& d, std::mt19937_64& g) {
+  std::vector<std::vector<Trial>> out(kDesigns.size());
+  for (double x : d)
+    for (std::size_t k = 0; k < kDesigns.size(); ++k) out[k].push_back({x, uniform01(g) < kDesigns[k].p(x)});
+  return out;
+}
+
+void score(SamplerResult& res, const BoundaryRow& row, const Curve& truth) {
+  ++res.rows;
+  const bool closed = std::isfinite(row.d50_low) && std::isfinite(row.d50_high);
+  res.with_d50 += std::isfinite(row.d50);
+  res.closed += closed;
+  res.covered += closed && row.d50_low <= truth.d50 && truth.d50 <= row.d50_high;
+  res.widths.push_back(closed ? row.d50_high - row.d50_low : 1.5);
+}
+
+// the adaptive sampler: rounds of `round` terrains, each round's difficulties by psi_choose from
+// the posteriors of all designs so far
+std::vector<std::vector<Trial>> adaptive_trials(const PsiGrid& grid, int terrains, int round, std::mt19937_64& g) {
+  std::vector<std::vector<Trial>> trials(kDesigns.size());
+  for (int done = 0; done < terrains; done += round) {
+    std::vector<std::vector<double>> post;
+    for (const std::vector<Trial>& t : trials) post.push_back(psi_posterior(grid, aggregate_levels(t)));
+    const std::vector<double> d = psi_choose(grid, post, std::min(round, terrains - done));
+    const std::vector<std::vector<Trial>> now = draw(d, g);
+    for (std::size_t k = 0; k < trials.size(); ++k) trials[k].insert(trials[k].end(), now[k].begin(), now[k].end());
+  }
+  return trials;
+}
+
+}  // namespace
+
+TEST_CASE("psi: the posterior equals a brute-force likelihood on the grid", "[eval][psi]") {
+  PsiParams p;
+  p.d50_points = 11, p.slope_points = 3, p.lapse_points = 2;
+  const PsiGrid g(p);
+  const std::vector<DoseLevel> lv = {{0.2, 5, 0}, {0.5, 6, 3}, {0.8, 4, 4}};
+  const std::vector<double> post = psi_posterior(g, lv);
+  std::vector<double> brute;
+  for (double d50 : g.d50_values())
+    for (double s : g.slope_values())
+      for (double lapse : g.lapse_values()) {
+        const Curve c{d50, s, lapse};
+        double l = 1;
+        for (const DoseLevel& x : lv) l *= std::pow(c.p(x.d), x.k) * std::pow(1 - c.p(x.d), x.n - x.k);
+        brute.push_back(l);
+      }
+  double z = 0;
+  for (double v : brute) z += v;
+  REQUIRE(post.size() == brute.size());
+  for (std::size_t t = 0; t < post.size(); ++t) CHECK(post[t] == Approx(brute[t] / z).margin(1e-12));
+}
+
+TEST_CASE("psi: the summaries of a posterior concentrated on one grid point", "[eval][psi]") {
+  const PsiGrid g;
+  std::vector<double> post(g.size(), 0.0);
+  const std::size_t i = 60, j = 8, l = 2;  // d50 0.5, slope 16, lapse 0.05
+  post[g.index(i, j, l)] = 1;
+  const PsiSummary s = summarize_posterior(g, post);
+  const double h = g.d50_values()[1] - g.d50_values()[0];
+  CHECK(s.d50 == Approx(0.5));
+  CHECK(s.d50_low == Approx(0.5 - 0.5 * h + 0.025 * h));
+  CHECK(s.d50_high == Approx(0.5 - 0.5 * h + 0.975 * h));
+  CHECK(s.slope == Approx(16));
+  CHECK(s.lapse == Approx(0.05));
+  // at the edge of the grid the interval is open
+  std::fill(post.begin(), post.end(), 0.0);
+  post[g.index(0, j, l)] = 1;
+  CHECK(std::isnan(summarize_posterior(g, post).d50_low));
+}
+
+TEST_CASE("psi: the choice picks where the outcome is uncertain, and is a function of its inputs", "[eval][psi]") {
+  const PsiGrid g;
+  // a design known to have d50 near 0.3: the next difficulty is near it, not at an end
+  std::mt19937_64 rng(7);
+  std::vector<Trial> t;
+  for (int k = 0; k < 40; ++k) {
+    const double d = (k % 11) / 10.0;
+    t.push_back({d, uniform01(rng) < Curve{0.3, 20, 0}.p(d)});
+  }
+  const std::vector<double> post = psi_posterior(g, aggregate_levels(t));
+  const std::vector<double> d = psi_choose(g, {post}, 3);
+  REQUIRE(d.size() == 3);
+  for (double x : d) CHECK(std::abs(x - 0.3) < 0.25);
+  CHECK(psi_choose(g, {post}, 3) == d);
+  // the chosen candidate has the least expected entropy of all
+  double best = 1e300;
+  for (std::size_t c = 0; c < g.candidates().size(); ++c) best = std::min(best, psi_expected_entropy(g, post, c));
+  const auto first = static_cast<std::size_t>(std::lround(d[0] * 20));
+  CHECK(psi_expected_entropy(g, post, first) == best);
+}
+
+TEST_CASE("psi: both samplers' 95 % intervals cover the true d50 in at least 90 % of 200 seeds", "[eval][psi]") {
+  const PsiGrid grid;
+  const int terrains = 40;  // per class and design: about the default batch's 120 terrains over 3 classes
+  SamplerResult fixed, fixed_psi, adaptive;
+  for (int seed = 0; seed < 200; ++seed) {
+    std::mt19937_64 g(5000 + seed);
+    const std::vector<std::vector<Trial>> a = draw(grid_levels(terrains), g);
+    const std::vector<std::vector<Trial>> b = adaptive_trials(grid, terrains, 4, g);
+    for (std::size_t k = 0; k < kDesigns.size(); ++k) {
+      score(fixed, fit_boundary(a[k]), kDesigns[k]);
+      score(fixed_psi, psi_boundary(grid, a[k]), kDesigns[k]);
+      score(adaptive, psi_boundary(grid, b[k]), kDesigns[k]);
+    }
+  }
+  const double wf = median(fixed.widths), wfp = median(fixed_psi.widths), wa = median(adaptive.widths);
+  INFO("grid, logistic: " << fixed.covered << "/" << fixed.rows << " covered, " << fixed.closed
+                          << " closed intervals, median width " << wf);
+  INFO("grid, posterior: " << fixed_psi.covered << "/" << fixed_psi.rows << " covered, median width " << wfp);
+  INFO("adaptive: " << adaptive.covered << "/" << adaptive.rows << " covered, median width " << wa);
+  // the grid's logistic fit has no interval where its data are degenerate (separation, too few
+  // falls); where it has one, it covers
+  CHECK(fixed.covered >= 0.9 * fixed.closed);
+  CHECK(fixed_psi.covered >= 0.9 * fixed_psi.rows);
+  CHECK(adaptive.covered >= 0.9 * adaptive.rows);
+  CHECK(adaptive.covered <= 0.99 * adaptive.rows);  // an interval that always covers is too wide
+  CHECK(adaptive.with_d50 == adaptive.rows);
+  CHECK(adaptive.closed == adaptive.rows);
+  // at equal runs the adaptive interval is narrower: measured 0.52 x the grid's logistic interval
+  // (a missing one counted as wider than any) and 0.73 x the grid posterior's (docs/evaluation.md)
+  CHECK(wa <= 0.6 * wf);
+  CHECK(wa <= 0.8 * wfp);
+}
