@@ -375,6 +375,8 @@ const std::vector<csv_detail::Column<BoundaryRow>>& boundary_cols() {
       opt_real_col<R>("d50_high", 4, &R::d50_high),
       opt_real_col<R>("slope", 4, &R::slope),
       str_col<R>("note", &R::note, {}, true),
+      opt_real_col<R>("lapse", 4, &R::lapse),
+      str_col<R>("method", &R::method, {"logistic", "psi"}),
   };
   return c;
 }
@@ -640,6 +642,11 @@ BoundaryRow fit_boundary(const std::vector<Trial>& trials, const BoundaryParams&
 }
 
 std::vector<BoundaryRow> compute_boundaries(const std::vector<RunRow>& runs, const BoundaryParams& p) {
+  return compute_boundaries_by(runs, [&p](const std::vector<Trial>& t) { return fit_boundary(t, p); });
+}
+
+std::vector<BoundaryRow> compute_boundaries_by(const std::vector<RunRow>& runs,
+                                               const std::function<BoundaryRow(const std::vector<Trial>&)>& fit) {
   const std::set<std::string> classes = boundary_classes(runs);
   std::map<std::tuple<std::string, std::string, std::string>, std::vector<Trial>> groups;
   for (const RunRow& r : runs) {
@@ -649,7 +656,7 @@ std::vector<BoundaryRow> compute_boundaries(const std::vector<RunRow>& runs, con
   }
   std::vector<BoundaryRow> out;
   for (const auto& [key, trials] : groups) {
-    BoundaryRow row = fit_boundary(trials, p);
+    BoundaryRow row = fit(trials);
     std::tie(row.foot, row.variant, row.terrain_class) = key;
     out.push_back(std::move(row));
   }

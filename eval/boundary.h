@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -92,6 +93,8 @@ struct BoundaryRow {
   double d50_high = std::numeric_limits<double>::quiet_NaN();
   double slope = std::numeric_limits<double>::quiet_NaN();     ///< b1, logit per unit difficulty
   std::string note;   ///< "" or notes joined by ';' (docs/evaluation.md)
+  double lapse = std::numeric_limits<double>::quiet_NaN();     ///< psi: posterior mean lapse rate
+  std::string method = "logistic";  ///< logistic (profile interval) or psi (posterior, credible interval)
 };
 
 /// The fit, interval and notes of one group of trials (labels left empty). sim_error runs must
@@ -101,6 +104,10 @@ BoundaryRow fit_boundary(const std::vector<Trial>& trials, const BoundaryParams&
 /// One row per (foot, variant, terrain class), sorted by foot, variant, class (class_order). The
 /// class "file" and classes where no run has a difficulty are skipped; sim_error runs left out.
 std::vector<BoundaryRow> compute_boundaries(const std::vector<RunRow>& runs, const BoundaryParams& p = {});
+
+/// compute_boundaries with another fit of each group's trials (sim_error runs already left out).
+std::vector<BoundaryRow> compute_boundaries_by(const std::vector<RunRow>& runs,
+                                               const std::function<BoundaryRow(const std::vector<Trial>&)>& fit);
 
 /// boundary_comparisons.csv: d50 of label b minus d50 of label a on the same terrains of one class.
 struct D50ComparisonRow {

@@ -56,7 +56,8 @@ std::vector<CsvSchema> make_schemas() {
   s.push_back({"comparisons.csv", 2, cols(comparisons_csv_header()), true, "2",
                {"1: the spec's columns (labels `FOOT/VARIANT` in `a`, `b`)",
                 "2: `a_foot`, `a_variant`, `b_foot`, `b_variant`, named as in runs.csv (issue 19)"}});
-  s.push_back({"boundaries.csv", 1, cols(boundaries_csv_header()), true, "1", {"1: issue 16"}});
+  s.push_back({"boundaries.csv", 2, cols(boundaries_csv_header()), true, "2",
+               {"1: issue 16", "2: `lapse`, `method` (logistic or psi: the adaptive sampler's posterior)"}});
   s.push_back({"boundary_comparisons.csv", 1, cols(boundary_comparisons_csv_header()), true, "1", {"1: issue 16"}});
   s.push_back({"regression.csv", 2, cols(regression_csv_header()), false, "",
                {"1: discordant counts named `b`, `c`",

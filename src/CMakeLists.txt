@@ -35,7 +35,7 @@ hopbench_layer(hopreport SOURCES
   PUBLIC hopeval hopterrain hopconfig hoputil
   PRIVATE nlohmann_json::nlohmann_json)
 hopbench_layer(hopbatch SOURCES
-  batch/plan.cpp batch/runner.cpp batch/progress.cpp batch/batch_files.cpp batch/journal.cpp batch/out_dir.cpp
+  batch/plan.cpp batch/adaptive.cpp batch/runner.cpp batch/progress.cpp batch/batch_files.cpp batch/journal.cpp batch/out_dir.cpp
   batch/strobes.cpp batch/merge.cpp batch/compare.cpp batch/replay.cpp batch/report_command.cpp
   batch/terrain_command.cpp
   PUBLIC hopsim hopreport hopconfig hopeval hopterrain hoputil OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "eval/boundary.h"
+#include "eval/psi.h"
 #include "eval/csv.h"
 #include "eval/schema.h"
 #include "eval/summary.h"
@@ -73,7 +74,8 @@ nlohmann::ordered_json manifest_head(const Config& cfg, const std::string& confi
   return m;
 }
 
-std::vector<RunRow> write_summaries(const std::string& dir, double alpha) {
+std::vector<RunRow> write_summaries(const std::string& dir, const Config& cfg) {
+  const double alpha = cfg.eval.alpha;
   std::vector<RunRow> runs = read_runs_csv(dir + "/runs.csv");
   std::string s = summary_csv_header();
   for (const SummaryRow& r : summarize(runs)) s += format_csv(r);
@@ -83,7 +85,7 @@ std::vector<RunRow> write_summaries(const std::string& dir, double alpha) {
   write_file_atomic(dir + "/comparisons.csv", c);
   // failure boundaries against difficulty (issue 16), and their paired differences
   std::string b = boundaries_csv_header();
-  for (const BoundaryRow& r : compute_boundaries(runs)) b += format_csv(r);
+  for (const BoundaryRow& r : sampler_boundaries(runs, cfg.batch.sampler)) b += format_csv(r);
   write_file_atomic(dir + "/boundaries.csv", b);
   std::string bc = boundary_comparisons_csv_header();
   for (const D50ComparisonRow& r : compare_d50(runs)) bc += format_csv(r);

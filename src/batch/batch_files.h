@@ -28,9 +28,9 @@ nlohmann::ordered_json manifest_head(const Config& cfg, const std::string& confi
                                      const std::string& terrain_set_hash, const nlohmann::json& threads,
                                      const std::string& shard);
 /// summary.csv, comparisons.csv, boundaries.csv and boundary_comparisons.csv from DIR/runs.csv;
-/// `alpha` for the comparisons' verdicts.
+/// eval.alpha for the comparisons' verdicts, batch.sampler for the boundaries' method.
 /// Returns the rows of runs.csv it read.
-std::vector<RunRow> write_summaries(const std::string& dir, double alpha);
+std::vector<RunRow> write_summaries(const std::string& dir, const Config& cfg);
 /// DIR/manifest.json, checked for the keys every batch has. Throws UsageError.
 nlohmann::json read_manifest(const std::string& dir);
 /// DIR/config.toml. Throws UsageError.

@@ -272,7 +272,7 @@ int merge_batches(const std::vector<std::string>& dirs, const std::string& out_d
     files["runs.csv"] = merge_csv(dirs, "runs.csv", 2, keys.variant_index, out_dir);
     files["strides.csv"] = merge_csv(dirs, "strides.csv", 1, keys.variant_index, out_dir);
     files["events.csv"] = merge_csv(dirs, "events.csv", 1, keys.variant_index, out_dir);
-    write_summaries(out_dir, cfg.eval.alpha);
+    write_summaries(out_dir, cfg);
 
     nlohmann::ordered_json m = manifest_head(cfg, hash, thash, nullptr, "1/1");
     double wall = 0, cpu = 0, simulated = 0;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "batch/adaptive.h"
 #include "batch/batch.h"
 #include "batch/batch_files.h"
 #include "batch/output.h"
@@ -181,7 +182,10 @@ int replay_run(const ReplayOptions& opt) {
   Config cfg = with_settings(base, opt);
   const int var = replay_variant(cfg, opt.variant, from_dir ? "the batch" : "the config");
   std::unique_ptr<BatchPlan> plan;
-  if (from_dir) plan = std::make_unique<BatchPlan>(make_plan(cfg));
+  if (from_dir) {
+    plan = std::make_unique<BatchPlan>(make_plan(cfg));
+    load_chosen_difficulties(*plan, opt.dir);
+  }
   Terrain terrain = replay_terrain(plan.get(), opt);
   Config vc = resolve_variant(cfg, cfg.variants[static_cast<std::size_t>(var)]);
   if (!from_dir) check_terrain_room(terrain, vc.sim, opt.terrain_file);

@@ -155,7 +155,7 @@ int report_dir(const std::string& dir, const ReportDirOptions& opt) {
       write_file_atomic(manifest_path, m.dump(2) + "\n");
     }
   }
-  write_summaries(dir, cfg.eval.alpha);
+  write_summaries(dir, cfg);
   // the page, with --strobes sample runs re-simulated for its strobe pictures
   ReportOptions ro;
   ro.strobe_runs = opt.strobes;

@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "batch/adaptive.h"
 #include "batch/batch.h"
 #include "batch/batch_files.h"
 #include "batch/output.h"
@@ -361,7 +362,8 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   const std::time_t start_time = std::time(nullptr);
 
   // everything that can be wrong with the input is found before anything is written
-  const BatchPlan plan = make_plan(cfg_in);
+  BatchPlan plan = make_plan(cfg_in);  // an adaptive batch sets its difficulties round by round
+  check_adaptive(plan, opt.shard);
   const std::string& dir = opt.out_dir;
   const std::string hash = config_hash(plan.config);
   OutputDir out(dir, opt.resume ? OutDirMode::resume : opt.force ? OutDirMode::force : OutDirMode::fresh, "run");
@@ -393,7 +395,8 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   if (found.journal.version != kJournalVersion) Journal::create(dir + "/journal.log", "run", hash, opt.shard.str());
   Journal journal(dir + "/journal.log");
   std::string terrain_hash = journal.head().terrain_set_hash;
-  if (terrain_hash.empty() || !terrain_files_present(plan, dir)) {
+  // an adaptive batch's terrains are known when its last round is chosen: written at the end
+  if (!is_adaptive(plan) && (terrain_hash.empty() || !terrain_files_present(plan, dir))) {
     terrain_hash = write_terrains(plan, dir, true);
     if (journal.head().terrain_set_hash.empty()) journal.set_terrain_set_hash(terrain_hash);
   }
@@ -411,7 +414,13 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   Progress progress(opt.progress, static_cast<std::int64_t>(shard_runs.size()),
                     static_cast<std::int64_t>(shard_runs.size() - todo.size()), opt.progress_interval_s);
   RunTotals totals;
-  run_parallel(plan, todo, threads, journal, progress, totals);
+  auto run = [&](const BatchPlan& p, const std::vector<std::int64_t>& runs) {
+    run_parallel(p, runs, threads, journal, progress, totals);
+  };
+  if (is_adaptive(plan))
+    run_rounds(plan, journal, run);
+  else
+    run(plan, todo);
   progress.finish();
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -439,8 +448,9 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
     return g_stop_signal ? 128 + static_cast<int>(g_stop_signal) : 3;
   }
 
+  if (is_adaptive(plan)) manifest["terrain_set_hash"] = write_terrains(plan, dir, true);
   manifest["files"] = assemble_csvs(plan, dir, journal, shard_runs);
-  const std::vector<RunRow> rows = write_summaries(dir, plan.config.eval.alpha);
+  const std::vector<RunRow> rows = write_summaries(dir, plan.config);
   manifest["runs_done"] = shard_runs.size();
   manifest["runs_failed_this_invocation"] = totals.failed.load();
   manifest["complete"] = true;

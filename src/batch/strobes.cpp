@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "batch/adaptive.h"
 #include "batch/batch.h"
 #include "batch/batch_files.h"
 #include "util/files.h"
@@ -48,6 +49,7 @@ std::vector<StrobePicture> strobe_pictures(const std::string& dir, const std::ve
   std::string plan_error;
   try {
     plan = make_plan(load_config(dir + "/config.toml"));
+    load_chosen_difficulties(plan, dir);
   } catch (const std::exception& e) {
     plan_error = std::string("cannot re-simulate: ") + e.what();
   }

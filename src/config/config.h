@@ -32,6 +32,8 @@ struct BatchParams {
   int levels = 11;                ///< difficulty levels per terrain class (terrain/difficulty.h); 0 = none
   double jitter = 0;              ///< SD of each run's start position and height, m; 0 = off
   std::uint64_t jitter_seed = 0;  ///< mixed into each run's jitter draw (a new sample of the same batch)
+  std::string sampler = "grid";   ///< grid: the fixed levels; adaptive: Psi-chosen difficulties in rounds
+  int round_size = 12;            ///< adaptive: terrains per round (docs/evaluation.md, "Adaptive sampling")
 };
 
 /// A config value as written in TOML or on the command line.

@@ -39,6 +39,15 @@ void add_batch_keys(std::vector<KeyDef>& k) {
   k.push_back(seed_key("batch.jitter_seed",
                        "mixed into every run's jitter draw: another value gives another sample of the same batch",
                        [](Config& c) -> std::uint64_t& { return c.batch.jitter_seed; }));
+  k.push_back(choice_key("batch.sampler", {"grid", "adaptive"},
+                         "how terrain difficulties are set: grid = batch.levels fixed levels; adaptive = in rounds, "
+                         "each class's next difficulties chosen from the failure-boundary posterior of every design "
+                         "(Psi method, docs/evaluation.md); needs batch.levels > 0",
+                         [](Config& c) -> std::string& { return c.batch.sampler; }));
+  k.push_back(int_key("batch.round_size", "", 1, 100000,
+                      "batch.sampler = adaptive: terrains per round; the difficulties of a round are chosen from "
+                      "the results of all earlier rounds",
+                      [](Config& c) -> int& { return c.batch.round_size; }));
 }
 
 }  // namespace hop

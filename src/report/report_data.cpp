@@ -14,6 +14,7 @@
 
 #include "config/config.h"
 #include "eval/csv.h"
+#include "eval/psi.h"
 #include "eval/summary.h"
 #include "report/svg_chart.h"
 #include "terrain/terrain_io.h"
@@ -162,10 +163,12 @@ ReportData read_report_data(const std::string& dir) {
   read_manifest(dir, d);
   const std::string cfg_path = dir + "/config.toml";
   double alpha = EvalParams{}.alpha;
+  std::string sampler = BatchParams{}.sampler;
   if (exists(cfg_path)) {
     d.config_toml = slurp(cfg_path);
     try {
-      alpha = load_config(cfg_path).eval.alpha;
+      const Config cfg = load_config(cfg_path);
+      alpha = cfg.eval.alpha, sampler = cfg.batch.sampler;
     } catch (const std::exception& e) {
       d.warnings.push_back(std::string("config.toml: ") + e.what());
     }
@@ -199,7 +202,7 @@ ReportData read_report_data(const std::string& dir) {
       !read_rows<BoundaryRow>(dir + "/boundaries.csv", boundaries_csv_header(), parse_boundary_row, d.boundaries,
                               err)) {
     if (!err.empty()) d.warnings.push_back(err + " (recomputed from runs.csv)");
-    d.boundaries = compute_boundaries(d.runs);
+    d.boundaries = sampler_boundaries(d.runs, sampler);
   }
   // fall sites on the terrain profiles of the falls
   std::map<int, Terrain> terrains;

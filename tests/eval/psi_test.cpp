@@ -164,8 +164,8 @@ TEST_CASE("psi: both samplers' 95 % intervals cover the true d50 in at least 90 
   CHECK(adaptive.covered <= 0.99 * adaptive.rows);  // an interval that always covers is too wide
   CHECK(adaptive.with_d50 == adaptive.rows);
   CHECK(adaptive.closed == adaptive.rows);
-  // at equal runs the adaptive interval is narrower: measured 0.52 x the grid's logistic interval
-  // (a missing one counted as wider than any) and 0.73 x the grid posterior's (docs/evaluation.md)
+  // at equal runs the adaptive interval is narrower: measured 0.54 x the grid's logistic interval
+  // (a missing one counted as wider than any) and 0.72 x the grid posterior's (docs/evaluation.md)
   CHECK(wa <= 0.6 * wf);
   CHECK(wa <= 0.8 * wfp);
 }

@@ -1,0 +1,136 @@
+// adaptive.cpp: an adaptive batch in rounds — the Psi choice of each round's difficulties per class
+// from the journal's results of the earlier rounds.
+#include "batch/adaptive.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "eval/csv.h"
+#include "eval/psi.h"
+#include "eval/summary.h"
+#include "terrain/generator.h"
+#include "util/files.h"
+
+namespace hop {
+
+namespace {
+
+// the runs of terrains [first, last), in run index order
+std::vector<std::int64_t> runs_of_terrains(const BatchPlan& plan, int first, int last) {
+  const std::int64_t per = static_cast<std::int64_t>(plan.feet.size() * plan.variant_configs.size());
+  std::vector<std::int64_t> r;
+  for (std::int64_t i = first * per; i < last * per; ++i) r.push_back(i);
+  return r;
+}
+
+std::string design_label(const BatchPlan& plan, std::size_t foot, std::size_t variant) {
+  return run_label(plan.feet[foot], plan.variant_configs[variant].variants.front().name);
+}
+
+}  // namespace
+
+void check_adaptive(const BatchPlan& plan, const Shard& shard) {
+  if (!is_adaptive(plan)) return;
+  if (plan.from_files)
+    throw UsageError("batch.sampler = \"adaptive\" chooses the difficulty of generated terrains; it cannot run on "
+                     "--terrain-file / batch.terrain_files (use batch.sampler = \"grid\")");
+  if (plan.config.batch.levels == 0)
+    throw UsageError("batch.sampler = \"adaptive\" needs terrains with a difficulty: batch.levels = 0 turns them off");
+  if (shard.count > 1)
+    throw UsageError("--shard " + shard.str() + ": an adaptive batch (batch.sampler = \"adaptive\") cannot be "
+                     "sharded: each round's difficulties depend on every earlier run; run it whole, or use "
+                     "batch.sampler = \"grid\" for a sharded batch");
+}
+
+std::vector<double> choose_round(const BatchPlan& plan, const std::vector<RunRow>& earlier, int first, int last) {
+  static const PsiGrid grid;  // the default grid: immutable, built once
+  const Config& cfg = plan.config;
+  // the trials of each (class, design) so far
+  std::map<std::pair<std::string, std::string>, std::vector<Trial>> trials;
+  for (const RunRow& r : earlier)
+    if (!is_sim_error(r) && std::isfinite(r.difficulty))
+      trials[{r.terrain_class, run_label(r.foot, r.variant)}].push_back({r.difficulty, is_fall(r)});
+  // the round's terrains of each class, in index order
+  std::map<std::string, std::vector<int>> by_class;
+  std::vector<double> out(static_cast<std::size_t>(last - first), 0.0);
+  for (int i = first; i < last; ++i) {
+    const std::string cls = terrain_class_of(cfg.terrain, cfg.batch.seed, i);
+    if (cls != "flat") by_class[cls].push_back(i);  // flat ground has no difficulty knob: d = 0
+  }
+  for (const auto& [cls, terrains] : by_class) {
+    std::vector<std::vector<double>> posteriors;
+    for (std::size_t f = 0; f < plan.feet.size(); ++f)
+      for (std::size_t v = 0; v < plan.variant_configs.size(); ++v) {
+        auto it = trials.find({cls, design_label(plan, f, v)});
+        const std::vector<Trial> none;
+        posteriors.push_back(psi_posterior(grid, aggregate_levels(it == trials.end() ? none : it->second)));
+      }
+    const std::vector<double> d = psi_choose(grid, posteriors, static_cast<int>(terrains.size()));
+    for (std::size_t k = 0; k < terrains.size(); ++k) out[static_cast<std::size_t>(terrains[k] - first)] = d[k];
+  }
+  return out;
+}
+
+void load_chosen_difficulties(BatchPlan& plan, const std::string& dir) {
+  if (!is_adaptive(plan)) return;
+  const std::string path = dir + "/terrains.csv";
+  if (path_kind(path) != PathKind::regular)
+    throw UsageError(path + ": missing; an adaptive batch's terrains are written when its last round is done");
+  std::istringstream in(read_file_nofollow(path));
+  std::string line;
+  auto fields = [](const std::string& l) {
+    std::vector<std::string> f;
+    std::stringstream ss(l);
+    for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+    return f;
+  };
+  std::getline(in, line);
+  const std::vector<std::string> head = fields(line);
+  const auto col = static_cast<std::size_t>(std::find(head.begin(), head.end(), "difficulty") - head.begin());
+  std::vector<bool> seen(plan.difficulties.size(), false);
+  for (int n = 2; std::getline(in, line); ++n) {
+    const std::vector<std::string> f = fields(line);
+    char* end = nullptr;
+    const long i = f.empty() ? -1 : std::strtol(f[0].c_str(), &end, 10);
+    const double d = col < f.size() ? std::strtod(f[col].c_str(), nullptr) : NAN;
+    if (i < 0 || i >= plan.terrain_count || *end || !(d >= 0 && d <= 1))
+      throw UsageError(path + ": line " + std::to_string(n) + ": not a terrain of this batch with a difficulty");
+    plan.difficulties[static_cast<std::size_t>(i)] = d;
+    seen[static_cast<std::size_t>(i)] = true;
+  }
+  for (std::size_t i = 0; i < seen.size(); ++i)
+    if (!seen[i]) throw UsageError(path + ": terrain " + std::to_string(i) + " missing");
+}
+
+bool run_rounds(BatchPlan& plan, const Journal& journal,
+                const std::function<void(const BatchPlan&, const std::vector<std::int64_t>&)>& run) {
+  const int size = plan.config.batch.round_size;
+  std::vector<RunRow> earlier;
+  for (int first = 0; first < plan.terrain_count; first += size) {
+    const int last = std::min(plan.terrain_count, first + size);
+    const std::vector<double> d = choose_round(plan, earlier, first, last);
+    std::copy(d.begin(), d.end(), plan.difficulties.begin() + first);
+    const std::vector<std::int64_t> runs = runs_of_terrains(plan, first, last);
+    std::vector<std::int64_t> todo;
+    for (std::int64_t r : runs)
+      if (!journal.has(r)) todo.push_back(r);
+    if (!todo.empty()) run(plan, todo);
+    for (std::int64_t r : runs) {
+      if (!journal.has(r)) return false;
+      RunRow row = parse_run_row(journal.read(r).runs_line, journal.path() + ": run " + std::to_string(r));
+      const double want = plan.difficulties[static_cast<std::size_t>(row.terrain)];
+      if (!(std::abs(row.difficulty - want) < 5e-5))  // runs.csv writes the difficulty to 4 decimals
+        throw RuntimeFailure(journal.path() + ": run " + std::to_string(r) + " ran terrain " +
+                             std::to_string(row.terrain) + " at difficulty " + std::to_string(row.difficulty) +
+                             ", but the adaptive sequence chooses " + std::to_string(want) +
+                             "; start the batch over with --force");
+      earlier.push_back(std::move(row));
+    }
+  }
+  return true;
+}
+
+}  // namespace hop

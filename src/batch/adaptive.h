@@ -1,0 +1,41 @@
+// adaptive.h: `batch.sampler = "adaptive"` — a batch run in rounds of batch.round_size terrains; before
+// each round every terrain class's next difficulties are chosen by the Psi method (eval/psi.h) from
+// the results of all earlier rounds, one difficulty per terrain for every design (foot, variant).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "batch/batch.h"
+#include "batch/output.h"
+#include "eval/rows.h"
+
+namespace hop {
+
+/// Whether a plan samples its difficulties adaptively.
+inline bool is_adaptive(const BatchPlan& plan) { return plan.config.batch.sampler == "adaptive"; }
+
+/// Refuses (UsageError) what an adaptive batch cannot do: terrain files, batch.levels = 0, a shard.
+void check_adaptive(const BatchPlan& plan, const Shard& shard);
+
+/// The difficulties of terrains [first, last) of an adaptive plan (flat: 0), chosen from `earlier`,
+/// the runs of the terrains before `first` (sim_error runs left out). Deterministic: a function of
+/// the plan's config and `earlier` alone.
+std::vector<double> choose_round(const BatchPlan& plan, const std::vector<RunRow>& earlier, int first, int last);
+
+/// For an adaptive plan, the difficulties its batch chose, from DIR/terrains.csv (its `difficulty`
+/// column), so that replay and the report's strobe runs make the terrains the batch ran. Nothing for
+/// a grid plan. Throws UsageError naming the file when it is missing or lacks a terrain.
+void load_chosen_difficulties(BatchPlan& plan, const std::string& dir);
+
+/// Runs an adaptive batch round by round. Before each round: the rows of the earlier rounds are read
+/// from the journal, the round's difficulties chosen and set in `plan`, then `run` runs the round's
+/// runs that the journal does not hold (a resumed batch makes the same choices, so it continues the
+/// same sequence). A record whose difficulty is not the chosen one is a RuntimeFailure. Stops after a
+/// round with a run missing (a stop signal): returns false; true when every round is done.
+bool run_rounds(BatchPlan& plan, const Journal& journal,
+                const std::function<void(const BatchPlan&, const std::vector<std::int64_t>&)>& run);
+
+}  // namespace hop

@@ -1,0 +1,141 @@
+// adaptive_test.cpp: batch.sampler = "adaptive" end to end — rounds, the same bytes at any thread
+// count, replay of a chosen terrain, a killed batch resumed into the same sequence, and refusals.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "tests/test_util.h"
+
+using namespace hoptest;
+
+namespace {
+
+// 9 terrains in rounds of 3, two feet, short runs
+const char* kAdaptiveConfig = R"([batch]
+seed = 3
+terrains = 9
+duration_s = 5.0
+feet = ["A", "C"]
+sampler = "adaptive"
+round_size = 3
+)";
+
+const std::vector<std::string> kFiles = {"runs.csv", "strides.csv", "events.csv", "summary.csv", "boundaries.csv",
+                                         "terrains.csv", "terrains/T0008.csv"};
+
+int hopbench(const std::string& args, std::string* out = nullptr) {
+  return run_command(hopbench_exe() + " " + args, out);
+}
+
+void require_same_files(const std::string& a, const std::string& b) {
+  for (const std::string& f : kFiles) {
+    INFO(f);
+    const std::string x = read_text(a + "/" + f);
+    REQUIRE_FALSE(x.empty());
+    REQUIRE(x == read_text(b + "/" + f));
+  }
+}
+
+// the difficulty column of terrains.csv, one per terrain
+std::vector<std::string> difficulties(const std::string& dir) {
+  std::istringstream in(read_text(dir + "/terrains.csv"));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> d;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+    d.push_back(f.at(11));
+  }
+  return d;
+}
+
+// how many run records the journal holds
+std::size_t journal_records(const std::string& dir) {
+  const std::string j = read_text(dir + "/journal.log");
+  std::size_t n = 0;
+  for (std::size_t p = j.find("\n@run "); p != std::string::npos; p = j.find("\n@run ", p + 1)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("adaptive: the same bytes at 1 and 2 threads, psi boundaries, replay of a chosen terrain",
+          "[cli][adaptive]") {
+  TempDir d;
+  const std::string cfg = d.file("a.toml");
+  write_text(cfg, kAdaptiveConfig);
+  REQUIRE(hopbench("run " + cfg + " --threads 1 --progress never --out " + d.file("t1")) == 0);
+  REQUIRE(hopbench("run " + cfg + " --threads 2 --progress never --out " + d.file("t2")) == 0);
+  require_same_files(d.file("t1"), d.file("t2"));
+
+  // every non-flat terrain has a chosen difficulty on the candidate grid (multiples of 0.05)
+  const std::vector<std::string> dif = difficulties(d.file("t1"));
+  REQUIRE(dif.size() == 9);
+  for (const std::string& s : dif) {
+    INFO(s);
+    const double v = std::stod(s);
+    CHECK(std::abs(v * 20 - std::round(v * 20)) < 1e-9);
+  }
+  const std::string b = read_text(d.file("t1") + "/boundaries.csv");
+  CHECK_THAT(b, Catch::StartsWith("foot,variant,terrain_class,runs,falls,d50,d50_low,d50_high,slope,note,lapse,method\n"));
+  CHECK_THAT(b, Catch::Contains(",psi\n"));
+  CHECK_THAT(b, !Catch::Contains(",logistic\n"));
+
+  std::string out;
+  REQUIRE(hopbench("replay " + d.file("t1") + " --terrain 7 --foot C", &out) == 0);
+  CHECK_THAT(out, Catch::Contains("the batch's run, the same as its row of"));
+  SECTION("report rewrites boundaries.csv to the same bytes") {
+    REQUIRE(hopbench("report " + d.file("t1")) == 0);
+    CHECK(read_text(d.file("t1") + "/boundaries.csv") == b);
+  }
+}
+
+TEST_CASE("adaptive: a batch killed after its first round resumes into the same sequence", "[cli][adaptive]") {
+  TempDir d;
+  const std::string cfg = d.file("a.toml");
+  write_text(cfg, kAdaptiveConfig);
+  REQUIRE(hopbench("run " + cfg + " --progress never --out " + d.file("ref")) == 0);
+  const std::string dir = d.file("killed");
+  pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    std::vector<std::string> args = {hopbench_exe(), "run", cfg, "--progress", "never", "--threads", "1", "--out", dir};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    freopen("/dev/null", "w", stderr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  // a round is 3 terrains x 2 feet = 6 runs: kill once the second round has begun
+  int status = 0;
+  while (journal_records(dir) < 7 && waitpid(pid, &status, WNOHANG) == 0)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  const bool killed = waitpid(pid, &status, WNOHANG) == 0;
+  if (killed) kill(pid, SIGKILL), waitpid(pid, &status, 0);
+  CHECK(killed);
+  REQUIRE(hopbench("run " + cfg + " --progress never --resume --out " + dir) == 0);
+  require_same_files(d.file("ref"), dir);
+}
+
+TEST_CASE("adaptive: refused with --shard and with terrain files, nothing written", "[cli][adaptive]") {
+  TempDir d;
+  const std::string cfg = d.file("a.toml");
+  write_text(cfg, kAdaptiveConfig);
+  std::string out;
+  CHECK(hopbench("run " + cfg + " --shard 1/2 --progress never --out " + d.file("s"), &out) == 2);
+  CHECK_THAT(out, Catch::Contains("--shard 1/2") && Catch::Contains("cannot be sharded"));
+  CHECK(read_text(d.file("s") + "/journal.log").empty());
+  CHECK(hopbench("run " + cfg + " --set batch.levels=0 --progress never --out " + d.file("l"), &out) == 2);
+  CHECK_THAT(out, Catch::Contains("batch.levels = 0"));
+}
