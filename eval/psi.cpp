@@ -45,6 +45,12 @@ double cell_quantile(const std::vector<double>& x, const std::vector<double>& m,
   return x.back() + 0.5 * h;
 }
 
+// log P(fall) and log P(no fall) of fall probabilities pf
+void log_fall_safe(const std::vector<double>& pf, std::vector<double>& lf, std::vector<double>& ls) {
+  lf.resize(pf.size()), ls.resize(pf.size());
+  for (std::size_t t = 0; t < pf.size(); ++t) lf[t] = std::log(pf[t]), ls[t] = std::log1p(-pf[t]);
+}
+
 // One outcome combination of the pending picks of a design: its probability and the posterior
 // given it (normalised).
 struct Branch {
@@ -113,7 +119,18 @@ PsiGrid::PsiGrid(const PsiParams& p) : p_(p) {
   for (double& s : slope_) s = std::exp(s);
   lapse_ = linspace(0, p.lapse_high, p.lapse_points);
   cand_ = linspace(0, 1, p.candidates);
-  for (double d : cand_) cand_fall_.push_back(fall_probabilities(d));
+  for (double d : cand_) {
+    cand_fall_.push_back(fall_probabilities(d));
+    std::vector<double> lf, ls;
+    log_fall_safe(cand_fall_.back(), lf, ls);
+    cand_log_fall_.push_back(std::move(lf));
+    cand_log_safe_.push_back(std::move(ls));
+  }
+}
+
+int PsiGrid::candidate_of(double d) const {
+  auto it = std::lower_bound(cand_.begin(), cand_.end(), d);
+  return it != cand_.end() && *it == d ? static_cast<int>(it - cand_.begin()) : -1;
 }
 
 std::vector<double> PsiGrid::fall_probabilities(double d) const {
@@ -127,17 +144,18 @@ std::vector<double> PsiGrid::fall_probabilities(double d) const {
 }
 
 std::vector<double> psi_posterior(const PsiGrid& g, const std::vector<DoseLevel>& levels) {
-  std::vector<double> lp(g.size(), 0.0);
+  std::vector<double> lp(g.size(), 0.0), own_lf, own_ls;
   for (const DoseLevel& lv : levels) {
     if (!std::isfinite(lv.d) || lv.n <= 0) continue;
-    const std::vector<double> pf = g.fall_probabilities(lv.d);
-    for (std::size_t t = 0; t < lp.size(); ++t) {
-      // a probability of exactly 0 or 1 (lapse 0, saturated logistic) with the opposite outcome
-      // rules the grid point out
-      const double a = lv.k > 0 ? lv.k * std::log(pf[t]) : 0.0;
-      const double b = lv.n - lv.k > 0 ? (lv.n - lv.k) * std::log1p(-pf[t]) : 0.0;
-      lp[t] += a + b;
-    }
+    // log P(fall) and log P(no fall): a candidate's tables, else computed for this d (the same numbers)
+    const int c = g.candidate_of(lv.d);
+    if (c < 0) log_fall_safe(g.fall_probabilities(lv.d), own_lf, own_ls);
+    const std::vector<double>& lf = c >= 0 ? g.candidate_log_fall(static_cast<std::size_t>(c)) : own_lf;
+    const std::vector<double>& ls = c >= 0 ? g.candidate_log_safe(static_cast<std::size_t>(c)) : own_ls;
+    // a probability of exactly 0 or 1 (lapse 0, saturated logistic) with the opposite outcome rules
+    // the grid point out; a count of 0 adds nothing (not 0 x -inf)
+    const double safe = lv.n - lv.k;
+    for (std::size_t t = 0; t < lp.size(); ++t) lp[t] += (lv.k > 0 ? lv.k * lf[t] : 0.0) + (safe > 0 ? safe * ls[t] : 0.0);
   }
   const double mx = *std::max_element(lp.begin(), lp.end());
   double z = 0;

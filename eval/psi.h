@@ -54,11 +54,16 @@ class PsiGrid {
   std::vector<double> fall_probabilities(double d) const;
   /// P(fall | candidate c) at every grid point (precomputed).
   const std::vector<double>& candidate_fall(std::size_t c) const { return cand_fall_[c]; }
+  /// The candidate whose difficulty is exactly d, or -1.
+  int candidate_of(double d) const;
+  /// log P(fall | candidate c) and log P(no fall | candidate c) at every grid point (precomputed).
+  const std::vector<double>& candidate_log_fall(std::size_t c) const { return cand_log_fall_[c]; }
+  const std::vector<double>& candidate_log_safe(std::size_t c) const { return cand_log_safe_[c]; }
 
  private:
   PsiParams p_;
   std::vector<double> d50_, slope_, lapse_, cand_;
-  std::vector<std::vector<double>> cand_fall_;
+  std::vector<std::vector<double>> cand_fall_, cand_log_fall_, cand_log_safe_;
 };
 
 /// The posterior of one design: probabilities over the grid, normalised, from the uniform prior

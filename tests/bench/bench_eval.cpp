@@ -1,13 +1,15 @@
-// bench_eval.cpp: cost of evaluating one 40 s run, of stride chaos, of a 10 000-run summary, and of
-// the failure boundaries of 100 000 runs.
+// bench_eval.cpp: cost of evaluating one 40 s run, of stride chaos, of a 10 000-run summary, of
+// the failure boundaries of 100 000 runs, and of an adaptive round's choice.
 #include <benchmark/benchmark.h>
 
+#include "batch/adaptive.h"
 #include "eval/boundary.h"
 #include "eval/chaos.h"
 #include "eval/evaluate.h"
 #include "eval/regression.h"
 #include "eval/summary.h"
 #include "tests/eval/synthetic.h"
+#include "terrain/generator.h"
 #include "util/hash.h"
 
 using namespace hop;
@@ -129,3 +131,27 @@ static void BM_BoundaryRegression100k(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(compare_boundaries(base, cand, 0.02));
 }
 BENCHMARK(BM_BoundaryRegression100k)->Unit(benchmark::kMillisecond);
+
+// The adaptive sampler's work before the last round of the default batch (120 terrains, feet A, B,
+// C, rounds of 12): the posteriors of every (class, foot) from the 108 earlier terrains' runs, and
+// the Psi choice of the round's difficulties. Compare with a round's simulation: 36 runs of the
+// default batch, about 0.15 CPU s each (manifest.json cpu_seconds / runs).
+static void BM_AdaptiveRoundChoice(benchmark::State& state) {
+  Config cfg;
+  cfg.batch.sampler = "adaptive";
+  const BatchPlan plan = make_plan(cfg);
+  const int round = cfg.batch.round_size, first = cfg.batch.terrains - round;
+  std::vector<RunRow> earlier;
+  for (int t = 0; t < first; ++t) {
+    const std::string cls = terrain_class_of(cfg.terrain, cfg.batch.seed, t);
+    const double d = cls == "flat" ? 0.0 : (t * 7 % 21) / 20.0;
+    for (const std::string& f : plan.feet) {
+      const bool fall = (t * 7919 + f[0]) % 100 < 100 * d;  // falls growing with d
+      RunRow r = synth::run_row(t, cls, f, "base", fall ? "fell" : "completed");
+      r.difficulty = d;
+      earlier.push_back(r);
+    }
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(choose_round(plan, earlier, first, cfg.batch.terrains));
+}
+BENCHMARK(BM_AdaptiveRoundChoice)->Unit(benchmark::kMillisecond);

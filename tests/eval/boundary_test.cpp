@@ -458,14 +458,16 @@ TEST_CASE("boundary: compare_boundaries refuses batches of different terrains", 
 }
 
 TEST_CASE("boundary: CSV round trips of boundaries, comparisons and regressions", "[eval][boundary]") {
-  CHECK(boundaries_csv_header() == "foot,variant,terrain_class,runs,falls,d50,d50_low,d50_high,slope,note\n");
+  CHECK(boundaries_csv_header() == "foot,variant,terrain_class,runs,falls,d50,d50_low,d50_high,slope,note,lapse,method\n");
   CHECK(boundary_comparisons_csv_header() ==
         "a,b,terrain_class,terrains,d50_a,d50_b,diff,diff_low,diff_high,replicates,note\n");
   CHECK(boundary_regression_csv_header() ==
         "foot,variant,terrain_class,pairs,base_d50,cand_d50,diff,diff_low,diff_high,verdict,note\n");
 
   BoundaryRow b{"C", "base", "steps", 120, 47, 0.55123456, 0.5, NAN, 9.87654, "open_interval"};
-  CHECK(format_csv(b) == "C,base,steps,120,47,0.5512,0.5000,,9.8765,open_interval\n");
+  CHECK(format_csv(b) == "C,base,steps,120,47,0.5512,0.5000,,9.8765,open_interval,,logistic\n");
+  BoundaryRow psi{"C", "base", "hills", 40, 12, 0.5, 0.45, 0.56, 22.6, "", 0.0312, "psi"};
+  CHECK(format_csv(psi) == "C,base,hills,40,12,0.5000,0.4500,0.5600,22.6000,,0.0312,psi\n");
   BoundaryRow empty{"C", "base", "hills", 5, 0, NAN, NAN, NAN, NAN, "too_few_runs"};
   BoundaryRow two{"C", "base", "rough", 120, 60, 1.25, 1.1, NAN, 2, "outside_range;open_interval"};
   D50ComparisonRow c{"A/base", "B/base", "steps", 120, 0.45, 0.65, 0.2, 0.1, 0.3, 998, ""};
@@ -487,24 +489,25 @@ TEST_CASE("boundary: CSV round trips of boundaries, comparisons and regressions"
     for (const auto& row : back) again += format_csv(row);
     CHECK(again == text);
   };
-  round_trip("boundaries.csv", boundaries_csv_header(), std::vector<BoundaryRow>{b, empty, two}, parse_boundary_row,
+  round_trip("boundaries.csv", boundaries_csv_header(), std::vector<BoundaryRow>{b, empty, two, psi}, parse_boundary_row,
              read_boundaries_csv);
   round_trip("boundary_comparisons.csv", boundary_comparisons_csv_header(), std::vector<D50ComparisonRow>{c, cn},
              parse_d50_comparison_row, read_boundary_comparisons_csv);
   round_trip("boundary_regression.csv", boundary_regression_csv_header(), std::vector<BoundaryRegressionRow>{r, rn},
              parse_boundary_regression_row, read_boundary_regression_csv);
 
-  BoundaryRow parsed = parse_boundary_row("C,base,steps,120,47,0.5512,,,9.8765,open_interval\n", "x:2");
+  BoundaryRow parsed = parse_boundary_row("C,base,steps,120,47,0.5512,,,9.8765,open_interval,,logistic\n", "x:2");
   CHECK(std::isnan(parsed.d50_low));
   CHECK(parsed.d50 == 0.5512);
   // strict: unknown notes and verdicts, missing columns, bad headers
-  CHECK_THROWS_AS(parse_boundary_row("C,base,steps,120,47,0.5,,,1,made_up\n", "x:2"), CsvError);
-  CHECK_THROWS_AS(parse_boundary_row("C,base,steps,120,47,0.5,,,1,a_no_falls\n", "x:2"), CsvError);
-  CHECK_THROWS_AS(parse_boundary_row("C,base,steps,120,47,0.5,,,1\n", "x:2"), CsvError);
+  CHECK_THROWS_AS(parse_boundary_row("C,base,steps,120,47,0.5,,,1,made_up,,logistic\n", "x:2"), CsvError);
+  CHECK_THROWS_AS(parse_boundary_row("C,base,steps,120,47,0.5,,,1,a_no_falls,,logistic\n", "x:2"), CsvError);
+  CHECK_THROWS_AS(parse_boundary_row("C,base,steps,120,47,0.5,,,1,,\n", "x:2"), CsvError);
+  CHECK_THROWS_AS(parse_boundary_row("C,base,steps,120,47,0.5,,,1,,,bayes\n", "x:2"), CsvError);  // unknown method
   CHECK_THROWS_AS(parse_d50_comparison_row("A/base,B/base,steps,1,,,,,,0,no_falls\n", "x:2"), CsvError);
-  CHECK_THROWS_AS(parse_boundary_row("C,base,steps,10,11,0.5,,,1,\n", "x:2"), CsvError);        // falls > runs
-  CHECK_THROWS_AS(parse_boundary_row("C,base,steps,10,-1,0.5,,,1,\n", "x:2"), CsvError);        // negative
-  CHECK_THROWS_AS(parse_boundary_row("C,base,steps,10,5,0.5,0.6,0.7,1,\n", "x:2"), CsvError);   // low > d50
+  CHECK_THROWS_AS(parse_boundary_row("C,base,steps,10,11,0.5,,,1,,,logistic\n", "x:2"), CsvError);        // falls > runs
+  CHECK_THROWS_AS(parse_boundary_row("C,base,steps,10,-1,0.5,,,1,,,logistic\n", "x:2"), CsvError);        // negative
+  CHECK_THROWS_AS(parse_boundary_row("C,base,steps,10,5,0.5,0.6,0.7,1,,,logistic\n", "x:2"), CsvError);   // low > d50
   CHECK_THROWS_AS(parse_d50_comparison_row("A/base,B/base,steps,1,,,,0.2,0.1,5,\n", "x:2"), CsvError);
   CHECK_THROWS_AS(parse_boundary_regression_row("A,base,steps,1,,,,,,worse,\n", "x:2"), CsvError);
   hoptest::write_text(dir.file("bad.csv"), "foot,variant\n");
