@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -49,5 +50,33 @@ inline int run_command(const std::string& cmd, std::string* out = nullptr) {
 
 /// The hopbench executable of this build.
 inline std::string hopbench_exe() { return std::string(HOPBENCH_BINARY_DIR) + "/hopbench"; }
+
+/// Runs `hopbench ARGS`; its exit status, and its stdout+stderr in `out`.
+inline int run_hopbench(const std::string& args, std::string* out = nullptr) {
+  return run_command(hopbench_exe() + " " + args, out);
+}
+
+/// Starts `args` (args[0] the executable) as a child process with stderr to /dev/null; its pid, or
+/// -1 when fork fails.
+inline pid_t spawn_quiet(std::vector<std::string> args) {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  if (!std::freopen("/dev/null", "w", stderr)) _exit(126);
+  execv(argv[0], argv.data());
+  _exit(127);
+}
+
+/// The first of `files` that is empty in batch folder a or differs between a and b; "" when none.
+inline std::string first_differing_file(const std::string& a, const std::string& b,
+                                        const std::vector<std::string>& files) {
+  for (const std::string& f : files) {
+    const std::string x = read_text(a + "/" + f);
+    if (x.empty() || x != read_text(b + "/" + f)) return f;
+  }
+  return "";
+}
 
 }  // namespace hoptest

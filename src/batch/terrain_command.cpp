@@ -18,6 +18,10 @@ int terrain_command(const Config& cfg, std::uint64_t seed, int count, const std:
     throw UsageError(std::string("config: [terrain]: ") + e.what());
   }
   if (count < 1) throw UsageError("--terrains " + std::to_string(count) + ": must be at least 1");
+  if (cfg.batch.sampler == "adaptive")
+    throw UsageError("batch.sampler = \"adaptive\": each terrain's difficulty is chosen by the batch from its "
+                     "results, so only the batch has them: DIR/terrains/T*.csv of a finished batch (hopbench replay "
+                     "DIR --terrain I re-runs one); --set batch.sampler=grid gives the grid's levels");
   OutputDir out(out_dir, OutDirMode::fresh, "terrain");  // held (locked) until the terrains are written
   out.writing();
   const std::vector<double> levels = batch_difficulties(cfg.terrain, seed, count, cfg.batch.levels);

@@ -70,12 +70,13 @@ std::string class_chart(const ReportData& d, const std::string& cls, const std::
       if (b->d50 >= -0.04 && b->d50 <= 1.04)
         c.polyline({{b->d50, 0.44}, {b->d50, 0.56}}, colour, 2.5);
     }
-    // the fitted curve: logit p = slope (d - d50)
+    // the fitted curve: logit p = slope (d - d50), with the lapse of a posterior
     if (std::isfinite(b->d50) && std::isfinite(b->slope)) {
       std::vector<std::pair<double, double>> pts;
       for (int i = 0; i <= 60; ++i) {
         double x = static_cast<double>(i) / 60.0;
-        pts.push_back({x, 1.0 / (1.0 + std::exp(-b->slope * (x - b->d50)))});
+        const double lapse = std::isfinite(b->lapse) ? b->lapse : 0.0;  // method psi: lapse / 2 at each end
+        pts.push_back({x, 0.5 * lapse + (1 - lapse) / (1.0 + std::exp(-b->slope * (x - b->d50)))});
       }
       c.polyline(pts, colour, 1.5, dashed);
     }
@@ -117,6 +118,12 @@ std::string boundaries_html(const ReportData& d) {
                               "runs. boundaries.csv holds the table, boundary_comparisons.csv the paired "
                               "differences.") +
                   "</p>\n";
+  if (std::any_of(d.boundaries.begin(), d.boundaries.end(), [](const BoundaryRow& b) { return b.method == "psi"; }))
+    o += "<p class=\"how\">" +
+         html_escape("An adaptive batch (batch.sampler = \"adaptive\", method psi): its difficulties were chosen "
+                     "round by round where they tell most about each boundary; d50 is the posterior median with "
+                     "its 95 % credible interval, the curve includes the posterior lapse rate.") +
+         "</p>\n";
   if (d.boundaries.empty())
     return o + "<p class=\"empty\">" +
            html_escape("No failure boundaries: the terrains have no difficulty levels (batch.levels = 0, or "

@@ -18,30 +18,19 @@ using namespace hoptest;
 
 namespace {
 
-// 9 terrains in rounds of 3, two feet, short runs
-const char* kAdaptiveConfig = R"([batch]
-seed = 3
-terrains = 9
-duration_s = 5.0
-feet = ["A", "C"]
-sampler = "adaptive"
-round_size = 3
-)";
+// an adaptive batch of 9 terrains in rounds of 3, two feet, short runs, written into `d`
+std::string adaptive_config(const TempDir& d) {
+  const std::string path = d.file("a.toml");
+  write_text(path, "[batch]\nseed = 3\nterrains = 9\nduration_s = 5.0\nfeet = [\"A\", \"C\"]\n"
+                   "sampler = \"adaptive\"\nround_size = 3\n");
+  return path;
+}
 
 const std::vector<std::string> kFiles = {"runs.csv", "strides.csv", "events.csv", "summary.csv", "boundaries.csv",
                                          "terrains.csv", "terrains/T0008.csv"};
 
-int hopbench(const std::string& args, std::string* out = nullptr) {
-  return run_command(hopbench_exe() + " " + args, out);
-}
-
 void require_same_files(const std::string& a, const std::string& b) {
-  for (const std::string& f : kFiles) {
-    INFO(f);
-    const std::string x = read_text(a + "/" + f);
-    REQUIRE_FALSE(x.empty());
-    REQUIRE(x == read_text(b + "/" + f));
-  }
+  REQUIRE(first_differing_file(a, b, kFiles) == "");
 }
 
 // the difficulty column of terrains.csv, one per terrain
@@ -72,10 +61,9 @@ std::size_t journal_records(const std::string& dir) {
 TEST_CASE("adaptive: the same bytes at 1 and 2 threads, psi boundaries, replay of a chosen terrain",
           "[cli][adaptive]") {
   TempDir d;
-  const std::string cfg = d.file("a.toml");
-  write_text(cfg, kAdaptiveConfig);
-  REQUIRE(hopbench("run " + cfg + " --threads 1 --progress never --out " + d.file("t1")) == 0);
-  REQUIRE(hopbench("run " + cfg + " --threads 2 --progress never --out " + d.file("t2")) == 0);
+  const std::string cfg = adaptive_config(d);
+  REQUIRE(run_hopbench("run " + cfg + " --threads 1 --progress never --out " + d.file("t1")) == 0);
+  REQUIRE(run_hopbench("run " + cfg + " --threads 2 --progress never --out " + d.file("t2")) == 0);
   require_same_files(d.file("t1"), d.file("t2"));
 
   // every non-flat terrain has a chosen difficulty on the candidate grid (multiples of 0.05)
@@ -90,33 +78,24 @@ TEST_CASE("adaptive: the same bytes at 1 and 2 threads, psi boundaries, replay o
   CHECK_THAT(b, Catch::StartsWith("foot,variant,terrain_class,runs,falls,d50,d50_low,d50_high,slope,note,lapse,method\n"));
   CHECK_THAT(b, Catch::Contains(",psi\n"));
   CHECK_THAT(b, !Catch::Contains(",logistic\n"));
+  CHECK_THAT(read_text(d.file("t1") + "/report.html"), Catch::Contains("95 % credible interval"));
 
   std::string out;
-  REQUIRE(hopbench("replay " + d.file("t1") + " --terrain 7 --foot C", &out) == 0);
+  REQUIRE(run_hopbench("replay " + d.file("t1") + " --terrain 7 --foot C", &out) == 0);
   CHECK_THAT(out, Catch::Contains("the batch's run, the same as its row of"));
   SECTION("report rewrites boundaries.csv to the same bytes") {
-    REQUIRE(hopbench("report " + d.file("t1")) == 0);
+    REQUIRE(run_hopbench("report " + d.file("t1")) == 0);
     CHECK(read_text(d.file("t1") + "/boundaries.csv") == b);
   }
 }
 
 TEST_CASE("adaptive: a batch killed after its first round resumes into the same sequence", "[cli][adaptive]") {
   TempDir d;
-  const std::string cfg = d.file("a.toml");
-  write_text(cfg, kAdaptiveConfig);
-  REQUIRE(hopbench("run " + cfg + " --progress never --out " + d.file("ref")) == 0);
+  const std::string cfg = adaptive_config(d);
+  REQUIRE(run_hopbench("run " + cfg + " --progress never --out " + d.file("ref")) == 0);
   const std::string dir = d.file("killed");
-  pid_t pid = fork();
+  const pid_t pid = spawn_quiet({hopbench_exe(), "run", cfg, "--progress", "never", "--threads", "1", "--out", dir});
   REQUIRE(pid >= 0);
-  if (pid == 0) {
-    std::vector<std::string> args = {hopbench_exe(), "run", cfg, "--progress", "never", "--threads", "1", "--out", dir};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    freopen("/dev/null", "w", stderr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
   // a round is 3 terrains x 2 feet = 6 runs: kill once the second round has begun
   int status = 0;
   while (journal_records(dir) < 7 && waitpid(pid, &status, WNOHANG) == 0)
@@ -124,18 +103,23 @@ TEST_CASE("adaptive: a batch killed after its first round resumes into the same 
   const bool killed = waitpid(pid, &status, WNOHANG) == 0;
   if (killed) kill(pid, SIGKILL), waitpid(pid, &status, 0);
   CHECK(killed);
-  REQUIRE(hopbench("run " + cfg + " --progress never --resume --out " + dir) == 0);
+  REQUIRE(run_hopbench("run " + cfg + " --progress never --resume --out " + dir) == 0);
   require_same_files(d.file("ref"), dir);
 }
 
-TEST_CASE("adaptive: refused with --shard and with terrain files, nothing written", "[cli][adaptive]") {
+TEST_CASE("adaptive: refused with --shard, terrain files, batch.levels = 0, and by the terrain command", "[cli][adaptive]") {
   TempDir d;
-  const std::string cfg = d.file("a.toml");
-  write_text(cfg, kAdaptiveConfig);
+  const std::string cfg = adaptive_config(d);
   std::string out;
-  CHECK(hopbench("run " + cfg + " --shard 1/2 --progress never --out " + d.file("s"), &out) == 2);
+  CHECK(run_hopbench("run " + cfg + " --shard 1/2 --progress never --out " + d.file("s"), &out) == 2);
   CHECK_THAT(out, Catch::Contains("--shard 1/2") && Catch::Contains("cannot be sharded"));
   CHECK(read_text(d.file("s") + "/journal.log").empty());
-  CHECK(hopbench("run " + cfg + " --set batch.levels=0 --progress never --out " + d.file("l"), &out) == 2);
+  CHECK(run_hopbench("run " + cfg + " --set batch.levels=0 --progress never --out " + d.file("l"), &out) == 2);
   CHECK_THAT(out, Catch::Contains("batch.levels = 0"));
+  const std::string terrain = std::string(HOPBENCH_SOURCE_DIR) + "/tests/data/terrain/good.csv";
+  CHECK(run_hopbench("run " + cfg + " --terrain-file " + terrain + " --progress never --out " + d.file("f"), &out) == 2);
+  CHECK_THAT(out, Catch::Contains("--terrain-file"));
+  CHECK(read_text(d.file("f") + "/journal.log").empty());
+  CHECK(run_hopbench("terrain " + cfg + " --out " + d.file("t"), &out) == 2);
+  CHECK_THAT(out, Catch::Contains("chosen by the batch"));
 }

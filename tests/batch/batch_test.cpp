@@ -38,17 +38,10 @@ const std::vector<std::string> kResultFiles = {"boundaries.csv", "boundary_compa
 
 std::string hb() { return hopbench_exe(); }
 
-int hopbench(const std::string& args, std::string* out = nullptr) {
-  return run_command(hb() + " " + args, out);
-}
+int hopbench(const std::string& args, std::string* out = nullptr) { return run_hopbench(args, out); }
 
 void require_same_files(const std::string& a, const std::string& b) {
-  for (const std::string& f : kResultFiles) {
-    INFO(f);
-    std::string x = read_text(a + "/" + f), y = read_text(b + "/" + f);
-    REQUIRE_FALSE(x.empty());
-    REQUIRE(x == y);
-  }
+  REQUIRE(first_differing_file(a, b, kResultFiles) == "");
 }
 
 std::string small_config(const TempDir& d) {
@@ -166,18 +159,10 @@ TEST_CASE("cli: a batch killed with SIGKILL and resumed equals an uninterrupted 
   std::string dir = d.file("killed");
   int kills = 0;
   for (int attempt = 0; attempt < 3; ++attempt) {
-    pid_t pid = fork();
+    std::vector<std::string> args = {hb(), "run", cfg, "--progress", "never", "--threads", "2", "--out", dir};
+    if (attempt > 0) args.push_back("--resume");
+    const pid_t pid = spawn_quiet(args);
     REQUIRE(pid >= 0);
-    if (pid == 0) {
-      std::vector<std::string> args = {hb(), "run", cfg, "--progress", "never", "--threads", "2", "--out", dir};
-      if (attempt > 0) args.push_back("--resume");
-      std::vector<char*> argv;
-      for (auto& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      freopen("/dev/null", "w", stderr);
-      execv(argv[0], argv.data());
-      _exit(127);
-    }
     // let it journal a run or more, then kill it without warning
     int status = 0;
     for (int i = 0; i < 4000; ++i) {
