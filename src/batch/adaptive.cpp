@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <map>
 #include <sstream>
 #include <string>
@@ -24,6 +25,12 @@ std::vector<std::int64_t> runs_of_terrains(const BatchPlan& plan, int first, int
   std::vector<std::int64_t> r;
   for (std::int64_t i = first * per; i < last * per; ++i) r.push_back(i);
   return r;
+}
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 std::string design_label(const BatchPlan& plan, std::size_t foot, std::size_t variant) {
@@ -106,18 +113,23 @@ void load_chosen_difficulties(BatchPlan& plan, const std::string& dir) {
 }
 
 bool run_rounds(BatchPlan& plan, const Journal& journal,
-                const std::function<void(const BatchPlan&, const std::vector<std::int64_t>&)>& run) {
+                const std::function<void(const BatchPlan&, const std::vector<std::int64_t>&)>& run,
+                double& choice_cpu_s) {
   const int size = plan.config.batch.round_size;
   std::vector<RunRow> earlier;
+  choice_cpu_s = 0;
   for (int first = 0; first < plan.terrain_count; first += size) {
     const int last = std::min(plan.terrain_count, first + size);
+    const double t0 = thread_cpu_seconds();
     const std::vector<double> d = choose_round(plan, earlier, first, last);
+    choice_cpu_s += thread_cpu_seconds() - t0;
     std::copy(d.begin(), d.end(), plan.difficulties.begin() + first);
     const std::vector<std::int64_t> runs = runs_of_terrains(plan, first, last);
     std::vector<std::int64_t> todo;
     for (std::int64_t r : runs)
       if (!journal.has(r)) todo.push_back(r);
     if (!todo.empty()) run(plan, todo);
+    const double t1 = thread_cpu_seconds();
     for (std::int64_t r : runs) {
       if (!journal.has(r)) return false;
       RunRow row = parse_run_row(journal.read(r).runs_line, journal.path() + ": run " + std::to_string(r));
@@ -129,6 +141,7 @@ bool run_rounds(BatchPlan& plan, const Journal& journal,
                              "; start the batch over with --force");
       earlier.push_back(std::move(row));
     }
+    choice_cpu_s += thread_cpu_seconds() - t1;
   }
   return true;
 }

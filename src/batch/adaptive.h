@@ -35,7 +35,9 @@ void load_chosen_difficulties(BatchPlan& plan, const std::string& dir);
 /// runs that the journal does not hold (a resumed batch makes the same choices, so it continues the
 /// same sequence). A record whose difficulty is not the chosen one is a RuntimeFailure. Stops after a
 /// round with a run missing (a stop signal): returns false; true when every round is done.
+/// `choice_cpu_s` receives the CPU seconds spent reading the journal and choosing (this thread's).
 bool run_rounds(BatchPlan& plan, const Journal& journal,
-                const std::function<void(const BatchPlan&, const std::vector<std::int64_t>&)>& run);
+                const std::function<void(const BatchPlan&, const std::vector<std::int64_t>&)>& run,
+                double& choice_cpu_s);
 
 }  // namespace hop

@@ -417,8 +417,9 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   auto run = [&](const BatchPlan& p, const std::vector<std::int64_t>& runs) {
     run_parallel(p, runs, threads, journal, progress, totals);
   };
+  double choice_cpu_s = 0;
   if (is_adaptive(plan))
-    run_rounds(plan, journal, run);
+    run_rounds(plan, journal, run, choice_cpu_s);
   else
     run(plan, todo);
   progress.finish();
@@ -433,6 +434,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   manifest["runs_in_shard"] = shard_runs.size();
   manifest["runs_this_invocation"] = totals.done_now.load();
   manifest["peak_rss_mb"] = peak_rss_mb();
+  if (is_adaptive(plan)) manifest["adaptive_choice_cpu_seconds"] = choice_cpu_s;
 
   // done: every run of the shard has its record (only the shard's runs count)
   std::size_t done = 0;
