@@ -146,4 +146,14 @@ bool run_rounds(BatchPlan& plan, const Journal& journal,
   return true;
 }
 
+double run_plan(BatchPlan& plan, const std::vector<std::int64_t>& todo, const Journal& journal,
+                const std::function<void(const BatchPlan&, const std::vector<std::int64_t>&)>& run) {
+  double choice_cpu_s = 0;
+  if (is_adaptive(plan))
+    run_rounds(plan, journal, run, choice_cpu_s);
+  else
+    run(plan, todo);
+  return choice_cpu_s;
+}
+
 }  // namespace hop

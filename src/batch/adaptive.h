@@ -40,4 +40,9 @@ bool run_rounds(BatchPlan& plan, const Journal& journal,
                 const std::function<void(const BatchPlan&, const std::vector<std::int64_t>&)>& run,
                 double& choice_cpu_s);
 
+/// The runs of a batch: run(plan, todo) for a grid plan, run_rounds for an adaptive one (which
+/// chooses its own runs round by round). Returns the adaptive choice's CPU seconds (grid: 0).
+double run_plan(BatchPlan& plan, const std::vector<std::int64_t>& todo, const Journal& journal,
+                const std::function<void(const BatchPlan&, const std::vector<std::int64_t>&)>& run);
+
 }  // namespace hop

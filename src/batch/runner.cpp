@@ -417,11 +417,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   auto run = [&](const BatchPlan& p, const std::vector<std::int64_t>& runs) {
     run_parallel(p, runs, threads, journal, progress, totals);
   };
-  double choice_cpu_s = 0;
-  if (is_adaptive(plan))
-    run_rounds(plan, journal, run, choice_cpu_s);
-  else
-    run(plan, todo);
+  const double choice_cpu_s = run_plan(plan, todo, journal, run);
   progress.finish();
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
