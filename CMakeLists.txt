@@ -55,10 +55,11 @@ if(HOPBENCH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# the layers (docs/architecture.md); cmake/layers.cmake refuses an include across a forbidden edge
+# the layers (docs/architecture.md): cmake/layers.cmake checks every include against its table and
+# gives each target the include roots of the layers it may see (hopbench_layer_view)
 include(cmake/layers.cmake)
 add_library(hoputil src/util/hash.cpp src/util/files.cpp)
-target_include_directories(hoputil PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
+hopbench_layer_view(hoputil util)
 target_link_libraries(hoputil PRIVATE hopbench_warnings)
 add_subdirectory(terrain)
 add_subdirectory(eval)

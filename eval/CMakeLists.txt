@@ -12,5 +12,6 @@ add_library(hopeval
   schema.cpp
 )
 add_library(hopbench::eval ALIAS hopeval)
-target_include_directories(hopeval PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(hopeval PUBLIC hopterrain hoputil PRIVATE hopbench_warnings Eigen3::Eigen)
+hopbench_layer_view(hopeval eval)
+# its headers take terrain types (evaluate.h: Terrain); util and Eigen are used inside
+target_link_libraries(hopeval PUBLIC hopterrain PRIVATE hoputil hopbench_warnings Eigen3::Eigen)

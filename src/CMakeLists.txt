@@ -9,37 +9,46 @@
 #   batch    plan, parallel runs, journal, assembly, manifest, shards, merge, compare, replay
 #   app      the hopbench executable: one file per subcommand (the only target that sees CLI11)
 #
-# cmake/layers.cmake checks at configure time that no source includes a layer it may not see.
+# cmake/layers.cmake holds the table of which layer may see which. It checks every include at
+# configure time, and hopbench_layer_view gives each target the include roots of its own layer and
+# of the layers it may see: the libraries export no include directories, so a forbidden include does
+# not compile. Links are PUBLIC where a library's headers take the other library's types, PRIVATE
+# where it only calls it.
 
-function(hopbench_layer name)
+# hopbench_layer(TARGET LAYER SOURCES... [PUBLIC libs...] [PRIVATE libs...])
+function(hopbench_layer name layer)
   cmake_parse_arguments(L "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(${name} ${L_SOURCES})
-  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
+  hopbench_layer_view(${name} ${layer})
   target_link_libraries(${name} PUBLIC ${L_PUBLIC} PRIVATE hopbench_warnings ${L_PRIVATE})
 endfunction()
 
-hopbench_layer(hopcontrol SOURCES
+hopbench_layer(hopcontrol control SOURCES
   control/controller.cpp control/anti_slip.cpp control/control_loop.cpp control/ground_angle.cpp)
-hopbench_layer(hopconfig SOURCES
+hopbench_layer(hopconfig config SOURCES
   config/config.cpp config/writer.cpp config/keys_batch.cpp config/keys_terrain.cpp config/keys_hopper.cpp config/keys_eval.cpp
-  PUBLIC hoputil hopterrain
-  PRIVATE tomlplusplus::tomlplusplus)
-hopbench_layer(hopmodel SOURCES
+  PRIVATE hoputil tomlplusplus::tomlplusplus)
+# ODE stays PUBLIC here: model's headers (contact.h, feet.h, hopper_model.h, terrain_collider.h)
+# declare ODE handles (dBodyID, dGeomID, dJointID, dWorldID), so a user of them compiles and links
+# ODE too. sim, its only user, links model PRIVATE: ODE goes no further up.
+hopbench_layer(hopmodel model SOURCES
   model/contact.cpp model/terrain_collider.cpp model/hopper_model.cpp model/feet.cpp
-  PUBLIC hopterrain hopcontrol PkgConfig::ODE)
-hopbench_layer(hopsim SOURCES
+  PUBLIC hopterrain PkgConfig::ODE
+  PRIVATE hopcontrol)
+hopbench_layer(hopsim sim SOURCES
   sim/world.cpp sim/run.cpp sim/sensors.cpp sim/falls.cpp sim/simulation.cpp sim/flight_step.cpp
-  PUBLIC hopmodel hopcontrol hopeval hoputil)
-hopbench_layer(hopreport SOURCES
+  PUBLIC hopeval hopterrain
+  PRIVATE hopmodel hopcontrol hoputil PkgConfig::ODE)
+hopbench_layer(hopreport report SOURCES
   report/report_html.cpp report/report_boundary.cpp report/report_css.cpp report/report_data.cpp report/svg_chart.cpp report/strobe_svg.cpp
-  PUBLIC hopeval hopterrain hopconfig hoputil
-  PRIVATE nlohmann_json::nlohmann_json)
-hopbench_layer(hopbatch SOURCES
+  PUBLIC hopeval hopterrain
+  PRIVATE hopconfig hoputil nlohmann_json::nlohmann_json)
+hopbench_layer(hopbatch batch SOURCES
   batch/plan.cpp batch/runner.cpp batch/progress.cpp batch/batch_files.cpp batch/journal.cpp batch/out_dir.cpp
   batch/strobes.cpp batch/merge.cpp batch/compare.cpp batch/replay.cpp batch/report_command.cpp
   batch/terrain_command.cpp
-  PUBLIC hopsim hopreport hopconfig hopeval hopterrain hoputil OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
-target_include_directories(hopbatch PRIVATE ${CMAKE_BINARY_DIR}/generated)
+  PUBLIC hopsim hopreport hopconfig hopeval hopterrain hoputil
+  PRIVATE OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 
 # generated/version.h: version and git commit, refreshed at every build (cmake/version.cmake)
 add_custom_target(hopbench_version
@@ -53,7 +62,7 @@ add_dependencies(hopbatch hopbench_version)
 add_executable(hopbench
   app/main.cpp app/cli_common.cpp app/cmd_run.cpp app/cmd_terrain.cpp app/cmd_replay.cpp app/cmd_report.cpp
   app/cmd_compare.cpp app/cmd_merge.cpp app/cmd_config.cpp)
-target_include_directories(hopbench PRIVATE ${CMAKE_BINARY_DIR}/generated)
+hopbench_layer_view(hopbench app)
 add_dependencies(hopbench hopbench_version)
 target_link_libraries(hopbench PRIVATE hopbatch CLI11::CLI11 hopbench_warnings)
 set_target_properties(hopbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -11,6 +11,6 @@ add_library(hopterrain
   simplify.cpp
 )
 add_library(hopbench::terrain ALIAS hopterrain)
-target_include_directories(hopterrain PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(hopterrain PUBLIC hoputil PRIVATE hopbench_warnings CGAL::CGAL)
+hopbench_layer_view(hopterrain terrain)
+target_link_libraries(hopterrain PRIVATE hoputil hopbench_warnings CGAL::CGAL)
 set_source_files_properties(geometry.cpp simplify.cpp PROPERTIES COMPILE_OPTIONS "-g0")

@@ -6,12 +6,17 @@ include(Catch)
 add_library(hopbench_catch_main STATIC catch_main.cpp)
 target_link_libraries(hopbench_catch_main PUBLIC Catch2::Catch2)
 
-# hopbench_test(NAME SOURCES... LIBS libs... [LABELS labels...])
+# hopbench_test(NAME SEES layers... SOURCES... LIBS libs... [LABELS labels...]): a test folder sees
+# what its layer sees (cmake/layers.cmake) and the test helpers; the folders that drive the whole
+# executable (cli, hardening) see what the app sees
 function(hopbench_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SEES;SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT T_SEES)
+    message(FATAL_ERROR "hopbench_test(${name}): name the layer whose view the test has (SEES layer)")
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE hopbench_catch_main ${T_LIBS} hopbench_warnings)
-  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
+  hopbench_test_view(${name} ${T_SEES})
   target_compile_definitions(${name} PRIVATE
     HOPBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HOPBENCH_BINARY_DIR="${CMAKE_BINARY_DIR}")
   if(T_LABELS)
@@ -22,6 +27,7 @@ function(hopbench_test name)
 endfunction()
 
 find_package(Python3 COMPONENTS Interpreter)
+hopbench_require(Python3_Interpreter_FOUND python3 "Python 3 (the paper, scripts and install tests)")
 
 add_subdirectory(terrain)
 add_subdirectory(eval)
@@ -41,6 +47,19 @@ if(HOPBENCH_BENCH)
   add_subdirectory(bench)
 endif()
 
-# the layering rules of cmake/layers.cmake hold for the tree and refuse a forbidden include
-add_test(NAME "layers: the dependency rules hold and refuse a forbidden include"
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${CMAKE_SOURCE_DIR})
+# one probe per layer, built only by layers_test.sh: a source that it writes, compiled with exactly
+# the include roots the layer's own sources get
+foreach(layer IN LISTS HOPBENCH_LAYERS)
+  set(_probe ${CMAKE_CURRENT_BINARY_DIR}/layer-probes/${layer}.cpp)
+  if(NOT EXISTS ${_probe})
+    file(WRITE ${_probe} "// written by tests/layers_test.sh\n")
+  endif()
+  add_library(hopbench_layer_probe_${layer} OBJECT EXCLUDE_FROM_ALL ${_probe})
+  hopbench_layer_view(hopbench_layer_probe_${layer} ${layer})
+endforeach()
+# the layer table of cmake/layers.cmake holds for the tree; the source check refuses each planted
+# way round it and the compiler refuses a forbidden include in every layer
+add_test(NAME "layers: the source check and the compiler refuse a forbidden include in every layer"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties("layers: the source check and the compiler refuse a forbidden include in every layer"
+                     PROPERTIES TIMEOUT 300)

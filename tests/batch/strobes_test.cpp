@@ -8,6 +8,8 @@
 #include "batch/batch_files.h"
 #include "config/config.h"
 #include "report/report_html.h"
+#include "report/strobe_svg.h"
+#include "sim/simulation.h"
 #include "tests/report/browser/report_sample.h"
 #include "tests/test_util.h"
 
@@ -68,4 +70,32 @@ TEST_CASE("batch: strobe pictures re-simulate a run of the batch's config", "[ba
   REQUIRE(p.size() == 1);
   CHECK(p[0].svg.empty());
   CHECK(p[0].note.find("not in this batch") != std::string::npos);
+}
+
+TEST_CASE("batch: a simulated run's strobe picture draws the arm once per 50 ms frame", "[batch]") {
+  hop::ode_init_process();
+  hop::ode_init_thread();
+  hop::Terrain t;
+  t.terrain_class = "flat";
+  hop::Segment seg;
+  seg.x0 = -5;
+  seg.x1 = 30;
+  seg.material.mu_s = 0.9;
+  seg.material.mu_k = 0.7;
+  t.segments.push_back(seg);
+  t.start_x = 0;
+  hop::Config c = hop::default_config();
+  c.batch.duration_s = 3;
+  c.sim.flight_dt = 0.005;  // flight steps that end on the 10 ms grid of the trace
+  hop::RunOptions o;
+  o.trace_period_s = 0.01;
+  const hop::RunResult r = hop::simulate_run(t, hop::sim_setup(c, 'B'), o);
+  REQUIRE(r.trace.size() == 301);
+  const std::string svg = hop::strobe_svg(t, r.trace, 0.05, "B on clay");
+  CHECK(svg.rfind("<svg", 0) == 0);
+  CHECK(svg.find("</svg>") != std::string::npos);
+  // one arm line per strobe frame (3 s / 50 ms)
+  const int lines = count_of(svg, "stroke-width=\"2\"/>");
+  CHECK(lines >= 59);
+  CHECK(lines <= 61);
 }

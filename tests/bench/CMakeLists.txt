@@ -10,14 +10,19 @@ add_executable(hopbench_bench
   bench_terrain.cpp
   bench_sim.cpp
 )
-target_link_libraries(hopbench_bench PRIVATE hopbatch benchmark::benchmark hopbench_warnings)
+# the benchmarks measure the whole harness and bare ODE stepping of the model: they see the batch's
+# layers and the simulator's inside (sim/sim_world.h with model and control)
+hopbench_test_view(hopbench_bench batch sim)
+target_link_libraries(hopbench_bench PRIVATE hopbatch hopsim hopmodel OpenMP::OpenMP_CXX benchmark::benchmark hopbench_warnings)
 
 # hopbench_power DIR: what a batch like DIR can detect (docs/evaluation.md, "Power of the nightly batch")
 add_executable(hopbench_power power_study.cpp)
+hopbench_test_view(hopbench_power eval)
 target_link_libraries(hopbench_power PRIVATE hopeval hopbench_warnings)
 # hopbench_chaos_null DIR VARIANT: the chaos flag's false alarms on linear surrogates of a batch's
 # own stride series (docs/controller.md, "Finding 2 on the sized hopper")
 add_executable(hopbench_chaos_null chaos_null.cpp)
+hopbench_test_view(hopbench_chaos_null eval)
 target_link_libraries(hopbench_chaos_null PRIVATE hopeval hopbench_warnings)
 add_test(NAME "chaos null: false alarms of the chaos flag on linear surrogates of a batch's own strides"
          COMMAND bash -c "d=$(mktemp -d) && trap 'rm -rf $d' EXIT && \"$<TARGET_FILE:hopbench>\" run --terrains 2 --feet A --duration 60 --set batch.levels=0 --progress never --out $d/b >/dev/null && out=$(\"$<TARGET_FILE:hopbench_chaos_null>\" $d/b base 2) && echo \"$out\" && echo \"$out\" | grep -q 'linear surrogates of them: 4, flagged' && echo \"$out\" | grep -q 'Gaussian AR(1)' && { \"$<TARGET_FILE:hopbench_chaos_null>\" $d/b nosuchvariant 2>/dev/null; test $? -eq 2; } && { \"$<TARGET_FILE:hopbench_chaos_null>\" $d/nosuchdir base 2>/dev/null; test $? -eq 2; }")

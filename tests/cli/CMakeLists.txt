@@ -1,7 +1,7 @@
-# tests of src/app/ and the commands it drives, through build/hopbench (issue 19): the flags run,
+# tests of src/app/ and the commands it drives, through build/hopbench: the flags run,
 # terrain and replay share, what messages suggest, replay's batch run against a new run, the trace
 # and its documented columns, and partial reports. Label `cli`.
-hopbench_test(cli_test
+hopbench_test(cli_test SEES app
   SOURCES shared_flags_test.cpp messages_test.cpp replay_test.cpp report_test.cpp
   LIBS hopbatch
   LABELS cli)

@@ -5,12 +5,12 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "HOPBENCH_FUZZ needs clang (CXX=clang++; Debian: clang libclang-rt-14-dev)")
 endif()
 
-# hopbench_fuzzer(NAME SOURCE LIBS...)
+# hopbench_fuzzer(NAME SOURCE LIBS...): the shared harness (fuzz_harness.h) reads config and terrain
+# files, so every fuzzer sees what config and terrain see
 function(hopbench_fuzzer name source)
   add_executable(${name} ${source})
-  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
+  hopbench_test_view(${name} config terrain)
   target_link_libraries(${name} PRIVATE ${ARGN} hopbench_warnings)
-  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)

@@ -7,11 +7,11 @@
 #include <cmath>
 #include <vector>
 
-#include "batch/batch.h"
 #include "eval/evaluate.h"
 #include "model/feet.h"
 #include "sim/sim_world.h"
 #include "sim/simulation.h"
+#include "tests/sim/sim_setup.h"
 
 using namespace hop;
 
@@ -50,8 +50,7 @@ Terrain varied() {
 }
 
 SimSetup setup(char foot, double duration, double flight_dt) {
-  Config c = default_config();
-  c.batch.duration_s = duration;
+  SimSetup c = default_setup(duration);
   c.sim.flight_dt = flight_dt;
   return sim_setup(c, foot);
 }
@@ -252,8 +251,7 @@ TEST_CASE("sim: C's heel spring has the same stiffness and damping at every step
 TEST_CASE("sim: a sample counts every period of a flight step: 400 of them at sim.dt 20 us", "[sim][flight]") {
   ode_init_process();
   ode_init_thread();
-  Config c = default_config();
-  c.batch.duration_s = 2;
+  SimSetup c = default_setup(2);
   c.sim.dt = 2e-5;
   c.sim.flight_dt = 0.008;  // 400 periods: more than a byte holds
   RunResult r = simulate_run(flat(30), sim_setup(c, 'A'), RunOptions{});
@@ -279,8 +277,7 @@ TEST_CASE("sim: a landing is stepped in substeps, and the sensors read the servo
     double peak_fn, deepest;
   };
   auto land = [&t](int substeps) {
-    Config c = default_config();
-    c.batch.duration_s = 6;
+    SimSetup c = default_setup(6);
     c.sim.touchdown_substeps = substeps;
     c.sim.slide_substeps = 1;  // the landing's substeps alone
     const RunResult r = simulate_run(t, sim_setup(c, 'A'), RunOptions{});
@@ -321,8 +318,7 @@ TEST_CASE("sim: with sim.slide_substeps a step after a loaded slip or near-slip 
   ice.segments[0].material.mu_k = 0.1;
   const Terrain clay = flat(30);
   auto steps = [](const Terrain& t, char foot, int substeps, double load, double near_limit, double k = 0.08) {
-    Config c = default_config();
-    c.batch.duration_s = 6;
+    SimSetup c = default_setup(6);
     c.controller.friction_estimate = k;
     c.sim.slide_substeps = substeps;
     c.sim.slide_load = load;

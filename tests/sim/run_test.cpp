@@ -1,5 +1,6 @@
 // run_test.cpp: whole runs through simulate_run — hopping on flat clay with each foot, speed
-// tracking, the anti-slip bound, determinism across threads, divergence as sim_error, trace output.
+// tracking, the anti-slip bound, determinism across threads, divergence as sim_error, trace output
+// (a run's strobe picture: tests/batch/strobes_test.cpp).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -7,10 +8,9 @@
 #include <sstream>
 #include <thread>
 
-#include "batch/batch.h"
-#include "report/strobe_svg.h"
 #include "sim/sim_world.h"
 #include "sim/simulation.h"
+#include "tests/sim/sim_setup.h"
 
 using namespace hop;
 
@@ -29,11 +29,7 @@ Terrain flat_clay(double length = 200) {
   return t;
 }
 
-Config config(double duration) {
-  Config c = default_config();
-  c.batch.duration_s = duration;
-  return c;
-}
+SimSetup config(double duration) { return default_setup(duration); }
 
 // mean hip speed between t0 and the end of the run
 double mean_speed(const RunRecord& r, double t0) {
@@ -86,7 +82,7 @@ TEST_CASE("sim: the mean speed follows the desired speed", "[sim]") {
   for (double v : {0.5, 1.5}) {
     for (char foot : {'A', 'C'}) {
       INFO("foot " << foot << " desired " << v);
-      Config c = config(40);
+      SimSetup c = config(40);
       c.controller.desired_speed = v;
       RunResult r = simulate_run(t, sim_setup(c, foot), RunOptions{});
       REQUIRE(r.record.end.outcome == Outcome::completed);
@@ -100,7 +96,7 @@ TEST_CASE("sim: with anti-slip on, no stance on flat clay exceeds |Ft|/Fn = K", 
   ode_init_thread();
   Terrain t = flat_clay();
   for (char foot : {'B', 'C'}) {
-    Config c = config(30);
+    SimSetup c = config(30);
     RunResult r = simulate_run(t, sim_setup(c, foot), RunOptions{});
     REQUIRE(r.record.end.outcome == Outcome::completed);
     double K = c.controller.friction_estimate * c.controller.friction_share;
@@ -120,7 +116,7 @@ TEST_CASE("sim: the anti-slip layer clips Tb only when on and the foot is loaded
   ode_init_process();
   ode_init_thread();
   Terrain t = flat_clay();
-  Config c = config(20);
+  SimSetup c = config(20);
   c.controller.friction_estimate = 0.1;  // a timid estimate: the layer has to act
   RunResult on = simulate_run(t, sim_setup(c, 'C'), RunOptions{});
   c.controller.anti_slip = false;
@@ -148,7 +144,7 @@ TEST_CASE("sim: a run is deterministic sequentially and in 4 threads", "[sim]") 
   ode_init_process();
   ode_init_thread();
   Terrain t = flat_clay();
-  Config c = config(8);
+  SimSetup c = config(8);
   const char feet[4] = {'A', 'B', 'C', 'C'};
   std::uint64_t seq[4];
   for (int i = 0; i < 4; ++i) seq[i] = record_hash(simulate_run(t, sim_setup(c, feet[i]), RunOptions{}).record);
@@ -171,7 +167,7 @@ TEST_CASE("sim: a diverging run ends as sim_error with a message", "[sim]") {
   ode_init_process();
   ode_init_thread();
   Terrain t = flat_clay();
-  Config c = config(5);
+  SimSetup c = config(5);
   c.hopper.leg_spring = 1e6;  // absurd stiffness on a near-massless leg, huge thrust
   c.hopper.leg_mass = 0.01;
   c.hopper.leg_inertia = 0.001;
@@ -184,13 +180,13 @@ TEST_CASE("sim: a diverging run ends as sim_error with a message", "[sim]") {
   CHECK(r.record.end.sim_time_s < 5.0);
 }
 
-TEST_CASE("sim: trace CSV and strobe SVG of a run", "[sim]") {
+TEST_CASE("sim: trace CSV of a run", "[sim]") {
   ode_init_process();
   ode_init_thread();
   Terrain t = flat_clay(30);
   RunOptions o;
   o.trace_period_s = 0.01;
-  Config c = config(3);
+  SimSetup c = config(3);
   c.sim.flight_dt = 0.005;  // flight steps that end on the 10 ms grid (8 ms steps end between its points)
   RunResult r = simulate_run(t, sim_setup(c, 'B'), o);
   REQUIRE(r.trace.size() == 301);
@@ -201,23 +197,13 @@ TEST_CASE("sim: trace CSV and strobe SVG of a run", "[sim]") {
   std::string s = csv.str();
   CHECK(s.rfind("t,body_x,body_y,body_angle,", 0) == 0);
   CHECK(std::count(s.begin(), s.end(), '\n') == static_cast<long>(r.trace.size()) + 1);
-  std::string svg = strobe_svg(t, r.trace, 0.05, "B on clay");
-  CHECK(svg.rfind("<svg", 0) == 0);
-  CHECK(svg.find("</svg>") != std::string::npos);
-  // one arm line per strobe frame (3 s / 50 ms)
-  std::size_t lines = 0;
-  for (std::size_t p = svg.find("stroke-width=\"2\"/>"); p != std::string::npos;
-       p = svg.find("stroke-width=\"2\"/>", p + 1))
-    ++lines;
-  CHECK(lines >= 59);
-  CHECK(lines <= 61);
 }
 
 TEST_CASE("sim: falls are detected (tilt with the balance loop off)", "[sim]") {
   ode_init_process();
   ode_init_thread();
   Terrain t = flat_clay();
-  Config c = config(20);
+  SimSetup c = config(20);
   c.controller.stance_kp = 0;
   c.controller.stance_kd = 0;
   RunResult r = simulate_run(t, sim_setup(c, 'C'), RunOptions{});
@@ -229,7 +215,7 @@ TEST_CASE("sim: falls are detected (tilt with the balance loop off)", "[sim]") {
 TEST_CASE("sim: adaptive K rises on clay and backs off when the foot slips", "[sim]") {
   ode_init_process();
   ode_init_thread();
-  Config c = config(20);
+  SimSetup c = config(20);
   c.controller.friction_adaptive = true;
   c.controller.adaptive_initial = 0.6;
   c.controller.adaptive_rate = 0.05;
@@ -258,7 +244,7 @@ TEST_CASE("sim: adaptive K rises on clay and backs off when the foot slips", "[s
 TEST_CASE("sim: an ODE error becomes sim_error and not an abort", "[sim]") {
   ode_init_process();
   ode_init_thread();
-  Config c = config(2);
+  SimSetup c = config(2);
   c.hopper.leg_inertia = 0;  // outside the key range: ODE's mass check fails in dBodySetMass
   RunResult r = simulate_run(flat_clay(), sim_setup(c, 'A'), RunOptions{});
   CHECK(r.record.end.outcome == Outcome::sim_error);
@@ -323,7 +309,7 @@ TEST_CASE("sim: the sized leg regulates the hop on flat clay, off its end of tra
   Terrain t = flat_clay(60);
   RunOptions o;
   o.trace_period_s = 0.001;  // every physics step
-  Config c = config(20);
+  SimSetup c = config(20);
   // the height of the ankle above the ground in stance: the apex clearance is hip - L0 - this
   const double foot_height[3] = {c.feet.A.height, 2 * c.feet.B.heel_radius, 2 * c.feet.C.heel_radius};
   for (char foot : {'A', 'B', 'C'}) {
@@ -358,7 +344,7 @@ TEST_CASE("sim: the sensed leg force follows the real force through a hard landi
   Terrain t = flat_clay(30);
   RunOptions o;
   o.trace_period_s = 0.001;
-  Config c = config(1.5);
+  SimSetup c = config(1.5);
   c.hopper.start_height = 1.2;  // lands at 4.9 m/s: onto the bumper
   c.controller.desired_speed = 0;
   RunResult r = simulate_run(t, sim_setup(c, 'B'), o);
@@ -396,7 +382,7 @@ TEST_CASE("sim: passive flight conserves energy to integration error", "[sim]") 
   ode_init_process();
   ode_init_thread();
   Terrain t = flat_clay(30);
-  Config c = config(2);
+  SimSetup c = config(2);
   c.hopper.start_height = 20;  // far above the ground: one second of flight, no contact
   SimRun run(t, sim_setup(c, 'C'), RunOptions{});
   // a swing of the leg, then nothing: only the passive springs act
@@ -488,7 +474,7 @@ TEST_CASE("sim: down a 20 deg slope the slope-compensated hop lands at a few bod
   const double slope_end = t.segments[1].x1;
   RunOptions o;
   o.trace_period_s = 0.001;
-  Config c = config(22);
+  SimSetup c = config(22);
   for (char foot : {'A', 'B', 'C'}) {
     INFO("foot " << foot);
     RunResult on = simulate_run(t, sim_setup(c, foot), o);
@@ -505,7 +491,7 @@ TEST_CASE("sim: down a 20 deg slope the slope-compensated hop lands at a few bod
     REQUIRE(flat_vy < -2);
     CHECK(slope_vy / flat_vy < 1.3);
     // without the compensation every hop on the slope lands faster (or the run falls: B does)
-    Config off = c;
+    SimSetup off = c;
     off.controller.hop_slope_gain = 0;
     RunResult r0 = simulate_run(t, sim_setup(off, foot), o);
     const double slope_vy0 = mean_vy(touchdown_speeds(r0, 0.1), 4, slope_end - 1);
@@ -518,10 +504,10 @@ TEST_CASE("sim: down a 20 deg slope the slope-compensated hop lands at a few bod
 TEST_CASE("sim: foot C's sole touches only at crests (feet.C.sole off: no sole; the same run on the flat)", "[sim]") {
   ode_init_process();
   ode_init_thread();
-  Config on = config(10), off = config(10);
+  SimSetup on = config(10), off = config(10);
   off.feet.C.sole = false;
   const Terrain flat30 = flat_clay(30);
-  auto parts = [&flat30](const Config& c) {
+  auto parts = [&flat30](const SimSetup& c) {
     SimRun run(flat30, sim_setup(c, 'C'), RunOptions{});
     int soles = 0;
     for (int i = 0; i < run.w.model.n_geoms; ++i) soles += run.w.model.geoms[i].kind == PartKind::sole;
@@ -561,7 +547,7 @@ TEST_CASE("sim: foot B's probe tip slides at min(ground mu and feet.B.probe_mu) 
   const Terrain flat30 = flat_clay(30);
   const Material& clay = flat30.segments[0].material;
   // the friction coefficient each of B's parts gets on clay while sticking
-  auto mus = [&](const Config& c) {
+  auto mus = [&](const SimSetup& c) {
     SimRun run(flat30, sim_setup(c, 'B'), RunOptions{});
     double probe = -1, heel = -1;
     for (int i = 0; i < run.w.model.n_geoms; ++i) {
@@ -572,7 +558,7 @@ TEST_CASE("sim: foot B's probe tip slides at min(ground mu and feet.B.probe_mu) 
     }
     return std::make_pair(probe, heel);
   };
-  Config slippery = config(10), grippy = config(10);
+  SimSetup slippery = config(10), grippy = config(10);
   grippy.feet.B.probe_mu = 5;
   CHECK(mus(slippery).first == Approx(0.2));
   CHECK(mus(slippery).second == Approx(0.9));
@@ -591,7 +577,7 @@ TEST_CASE("sim: the ground-angle oracle gives the controller the terrain's slope
   Terrain t = descent(20, 8);
   RunOptions o;
   o.trace_period_s = 0.001;
-  Config c = config(8);
+  SimSetup c = config(8);
   c.sim.flight_dt = c.sim.dt;  // a trace row at every physics step
   // the largest |estimate - slope under the foot| over the trace rows in contact, away from vertices
   auto worst_error = [&](const RunResult& r) {
