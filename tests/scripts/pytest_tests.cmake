@@ -1,6 +1,7 @@
-# scripts/reproduce_table.py's, compare_verdicts.py's and paired_differences.py's unit tests: pytest, under a second, no hopbench
-# binary. Included from tests/scripts/CMakeLists.txt once Python3 is found. Registered only where pytest
-# imports (Debian's python3-pytest: scripts/setup installs it with HOPBENCH_TEST_PACKAGES=1).
+# The pytest tests of scripts/ (reproduce_table.py, compare_verdicts.py, paired_differences.py):
+# under a second each, no hopbench binary. They are always registered: where pytest does not import,
+# each of them fails and says what to install (scripts/setup installs Debian's python3-pytest with
+# HOPBENCH_TEST_PACKAGES=1, as scripts/test and CI do), so a missing pytest fails the suite.
 #
 # python3-pytest installs for Debian's /usr/bin/python3; when another python3 comes first in PATH (pyenv,
 # a venv) and has no pytest, that one is tried next.
@@ -14,23 +15,25 @@ foreach(_py IN ITEMS "${Python3_EXECUTABLE}" /usr/bin/python3)
     endif()
   endif()
 endforeach()
-
-if(_pytest_python)
-  # no .pytest_cache or __pycache__ in the source tree
-  add_test(NAME scripts_reproduce_table_pytest
-    COMMAND ${_pytest_python} -m pytest -q -p no:cacheprovider
-            ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduce_table.py)
-  set_tests_properties(scripts_reproduce_table_pytest PROPERTIES TIMEOUT 60 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
-  # scripts/compare_verdicts.py (scripts/step-study's reading of compare's verdicts, both directions)
-  add_test(NAME scripts_compare_verdicts_pytest
-    COMMAND ${_pytest_python} -m pytest -q -p no:cacheprovider
-            ${CMAKE_CURRENT_SOURCE_DIR}/test_compare_verdicts.py)
-  set_tests_properties(scripts_compare_verdicts_pytest PROPERTIES TIMEOUT 60 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
-  # scripts/paired_differences.py (scripts/step-study's paired intervals; pooling seeds)
-  add_test(NAME scripts_paired_differences_pytest
-    COMMAND ${_pytest_python} -m pytest -q -p no:cacheprovider
-            ${CMAKE_CURRENT_SOURCE_DIR}/test_paired_differences.py)
-  set_tests_properties(scripts_paired_differences_pytest PROPERTIES TIMEOUT 60 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
-else()
-  message(STATUS "pytest not importable (install python3-pytest): the scripts_*_pytest tests not registered")
+if(NOT _pytest_python)
+  message(WARNING "pytest does not import (install the Debian package python3-pytest): the scripts_*_pytest "
+                  "tests will fail")
 endif()
+
+# hopbench_pytest(NAME FILE): FILE's tests, no .pytest_cache or __pycache__ in the source tree
+function(hopbench_pytest name file)
+  if(_pytest_python)
+    set(cmd ${_pytest_python} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${file})
+  else()
+    set(cmd ${Python3_EXECUTABLE} -c "import sys; sys.exit('FAIL: pytest does not import: install python3-pytest \
+(scripts/setup with HOPBENCH_TEST_PACKAGES=1), then configure again')")
+  endif()
+  add_test(NAME ${name} COMMAND ${cmd})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 60 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+endfunction()
+
+hopbench_pytest(scripts_reproduce_table_pytest test_reproduce_table.py)
+# scripts/compare_verdicts.py (scripts/step-study's reading of compare's verdicts, both directions)
+hopbench_pytest(scripts_compare_verdicts_pytest test_compare_verdicts.py)
+# scripts/paired_differences.py (scripts/step-study's paired intervals; pooling seeds)
+hopbench_pytest(scripts_paired_differences_pytest test_paired_differences.py)
