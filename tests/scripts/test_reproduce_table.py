@@ -198,7 +198,7 @@ def write_run_dir(path, runs, strides, summary, comparisons, terrains=None, conf
         _write_csv(os.path.join(path, "terrains", "T%04d.csv" % t), ["x0", "y0", "x1", "y1"],
                    [dict(x0=s[0], y0=s[1], x1=s[2], y1=s[3]) for s in segs])
     with open(os.path.join(path, "config.toml"), "w") as f:
-        f.write(config or "[controller]\ndesired_speed = 1.0\n[eval]\nground_angle_window_s = 0.01\n")
+        f.write(config or "[controller]\ndesired_speed = 1.0\n[eval]\nalpha = 0.05\nground_angle_window_s = 0.01\n")
     return R.load(path)
 
 
@@ -257,6 +257,71 @@ def test_hill_slips_and_falls_reads_the_paired_test_from_comparisons_csv(tmp_pat
     run.comparisons = [comparison_row("C/anti_slip", "C/no_anti_slip", 0, 7, "0.200000", "0.400000",
                                       "no_difference")]
     assert not claims_by_key(R.hill_climb(run))["hill.no_anti_slip_slips_and_falls"].holds
+
+
+def _with_alpha(run, alpha):
+    """The run's config.toml with eval.alpha set to alpha."""
+    with open(os.path.join(run.path, "config.toml"), "w") as f:
+        f.write("[controller]\ndesired_speed = 1.0\n[eval]\nalpha = %s\nground_angle_window_s = 0.01\n" % alpha)
+    return run
+
+
+def test_tests_are_decided_at_the_batchs_eval_alpha(tmp_path):
+    run = hill_dir(str(tmp_path))
+    assert R.alpha(run) == 0.05
+    # the climb falls' own test (p = 0.0156) and the tool's comparison (p_holm = 0.03125) hold at 0.05 ...
+    assert claims_by_key(R.hill_climb(run))["hill.no_anti_slip_falls_on_climb"].holds
+    # ... and not at the batch's stricter 0.01
+    claims = claims_by_key(R.hill_climb(_with_alpha(run, 0.01)))
+    assert not claims["hill.no_anti_slip_falls_on_climb"].holds
+    assert not claims["hill.no_anti_slip_slips_and_falls"].holds
+    assert "not adjusted" in claims["hill.no_anti_slip_falls_on_climb"].measured
+
+
+def test_the_tools_comparison_is_decided_on_its_holm_adjusted_p(tmp_path):
+    run = hill_dir(str(tmp_path))
+    # significant alone (p_exact 0.0156), not after Holm's adjustment (0.06)
+    run.comparisons = [comparison_row("C/anti_slip", "C/no_anti_slip", 0, 7, "0.015625", "0.060000",
+                                      "no_difference")]
+    c = claims_by_key(R.hill_climb(run))["hill.no_anti_slip_slips_and_falls"]
+    assert not c.holds and "Holm-adjusted 0.0600" in c.measured
+
+
+def test_a_config_without_eval_alpha_is_refused_by_name(tmp_path):
+    run = hill_dir(str(tmp_path))
+    with open(os.path.join(run.path, "config.toml"), "w") as f:
+        f.write("[controller]\ndesired_speed = 1.0\n")
+    with pytest.raises(KeyError, match="config.toml has no eval.alpha"):
+        R.hill_climb(run)
+
+
+def test_read_notes_points_each_row_to_its_entry(tmp_path):
+    doc = tmp_path / "notes.md"
+    doc.write_text("# t\n\n## Notes\n\n### feet:feet.a_slips_most\n\ntext 1.5\n\n"
+                   "## Caveats\n\n### feet-steep:feet.b_better_than_a\n\ntext\n### not a key\n")
+    notes, caveats = R.read_notes(str(doc))
+    assert notes == {"feet:feet.a_slips_most": "note: docs/reproduction-notes.md, `feet:feet.a_slips_most`"}
+    assert list(caveats) == ["feet-steep:feet.b_better_than_a"]
+
+
+def test_every_entry_of_the_notes_doc_names_a_scenario_and_a_claim_of_it():
+    notes, caveats = R.read_notes()
+    assert notes and caveats
+    names = [name for _, name, _ in R.SCENARIOS]
+    with open(os.path.join(os.path.dirname(R.__file__), "repro_findings.py")) as f:
+        findings = f.read()
+    for key in list(notes) + list(caveats):
+        scenario, claim = key.split(":")
+        assert scenario in names, key
+        assert '"%s"' % claim in findings, key
+
+
+def test_the_script_types_in_no_measured_figure():
+    # the prose with measured numbers lives in docs/reproduction-notes.md, beside its commands
+    for name in ("reproduce_table.py", "repro_findings.py"):
+        with open(os.path.join(os.path.dirname(R.__file__), name)) as f:
+            text = f.read()
+        assert "NOTES = {" not in text and "CAVEATS = {" not in text and "p = 0.0008" not in text
 
 
 def test_hill_shorter_strides_on_slope_flips_with_the_ascent_stride(tmp_path):
