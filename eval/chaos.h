@@ -1,4 +1,4 @@
-// chaos.h: stride chaos metrics on a stride-length series (spec section 8).
+// chaos.h: stride chaos metrics on a stride-length series (docs/evaluation.md defines each).
 //
 // All functions are pure and deterministic. Undefined results (series too short, zero variance
 // where it matters) are NaN for reals and -1 for integers: they become empty CSV cells.

@@ -244,14 +244,14 @@ const std::vector<Column<RunRow>>& run_cols() {
       opt_real_col<R>("stride_lyapunov", 4, &R::stride_lyapunov),
       in_range(opt_real_col<R>("stride_sampen", 4, &R::stride_sampen), 0, kMaxValue),
       in_range(opt_int_col<R>("chaotic", &R::chaotic), 0, 1),
-      // model health and touchdown skids (issue 14), after the spec's key columns
+      // model health and touchdown skids, after the pinned key columns (docs/schema.md)
       in_range(int_col<R>("skid_events", &R::skid_events), 0, kMaxCount),
       in_range(int_col<R>("stop_stances", &R::stop_stances), 0, kMaxCount),
       in_range(opt_real_col<R>("peak_force_bw", 3, &R::peak_force_bw), 0, kMaxValue),
-      // difficulty and chaos coverage (issue 16)
+      // difficulty and chaos coverage
       in_range(opt_real_col<R>("difficulty", 4, &R::difficulty), 0, 1),
       str_col<R>("chaos_note", &R::chaos_note, kChaosNotes, true),
-      // backward hops (issue 19); empty when unknown (a batch written before this column)
+      // backward hops; empty when unknown (a batch written before this column)
       in_range(opt_int_col<R>("backward_hops", &R::backward_hops), 0, kMaxCount),
   };
   return c;
@@ -290,7 +290,7 @@ const std::vector<Column<EventRow>>& event_cols() {
       str_col<R>("type", &R::type, kEventTypes),
       in_range(real_col<R>("value", 5, &R::value), 0, kMaxValue),
       str_col<R>("detail", &R::detail, {}, true),
-      str_col<R>("unit", &R::unit, kEventUnits),  // issue 19
+      str_col<R>("unit", &R::unit, kEventUnits),  // the unit of value
   };
   return c;
 }
@@ -317,7 +317,7 @@ const std::vector<Column<SummaryRow>>& summary_cols() {
       in_range(opt_real_col<R>("skids_per_100_hops", 3, &R::skids_per_100_hops), 0, kMaxValue),
       in_range(opt_real_col<R>("stop_stance_share", 4, &R::stop_stance_share), 0, kMaxValue),
       in_range(opt_real_col<R>("peak_force_bw", 3, &R::peak_force_bw), 0, kMaxValue),
-      // backward hops (issue 19)
+      // backward hops
       in_range(opt_int_col<R>("backward_hops", &R::backward_hops), 0, kMaxCount),
       in_range(opt_real_col<R>("backward_hops_per_100_hops", 3, &R::backward_hops_per_100_hops), 0, 100),
   };
@@ -338,7 +338,7 @@ const std::vector<Column<ComparisonRow>>& comparison_cols() {
       in_range(real_col<R>("p_exact", 6, &R::p_exact), 0, 1),
       in_range(real_col<R>("p_holm", 6, &R::p_holm), 0, 1),
       str_col<R>("verdict", &R::verdict, kVerdicts),
-      // the labels' parts, named as in runs.csv (issue 19)
+      // the labels' parts, named as in runs.csv
       str_col<R>("a_foot", &R::a_foot),
       str_col<R>("a_variant", &R::a_variant),
       str_col<R>("b_foot", &R::b_foot),

@@ -59,7 +59,7 @@ std::string csv_safe_text(const std::string& text);
 /// Decimals of strides.csv length_m (the precision csv_rounded uses for stride lengths).
 constexpr int kStrideLengthPrecision = 4;
 
-// --- sorting (spec section 6: rows sorted by terrain, foot, variant[, stride or t]) ---
+// --- sorting: every file's rows by terrain, foot, variant[, stride or t] ---
 bool run_order(const RunRow& a, const RunRow& b);
 bool stride_order(const StrideRow& a, const StrideRow& b);
 bool event_order(const EventRow& a, const EventRow& b);

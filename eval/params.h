@@ -1,4 +1,4 @@
-// params.h: the [eval] section — thresholds of the evaluator (spec sections 7 and 8).
+// params.h: the [eval] section — thresholds of the evaluator (docs/evaluation.md).
 //
 // Every field is a config key `eval.<name>` (src/config/keys_eval.cpp); docs/evaluation.md gives
 // the reason for each default.

@@ -45,7 +45,7 @@ const std::vector<csv_detail::Column<RegressionRow>>& regression_cols() {
       int_col<R>("cand_falls", &R::cand_falls),
       opt_real_col<R>("base_fall_rate", 4, &R::base_fall_rate),
       opt_real_col<R>("cand_fall_rate", 4, &R::cand_fall_rate),
-      int_col<R>("base_only_falls", &R::base_only_falls),  // issue 19: was b
+      int_col<R>("base_only_falls", &R::base_only_falls),  // named `b` before version 2
       int_col<R>("cand_only_falls", &R::cand_only_falls),  // was c
       real_col<R>("p_exact", 6, &R::p_exact),
       real_col<R>("p_holm", 6, &R::p_holm),

@@ -1,7 +1,7 @@
-// rows.h: one struct per CSV row of the output directory (spec section 6), fields in column order.
+// rows.h: one struct per CSV row of the output directory (docs/schema.md), fields in column order.
 //
 // Undefined values are NaN (reals) and -1 (the integers stride_period and chaotic); they are
-// written as empty cells. Extra columns beyond the spec's key columns come last and are marked.
+// written as empty cells. Extra columns beyond the pinned key columns come last and are marked.
 #pragma once
 
 #include <cmath>
@@ -36,14 +36,14 @@ struct RunRow {
   double stride_lyapunov = 0;      ///< per stride; NaN when too few strides (eval.lyapunov_min_n)
   double stride_sampen = 0;        ///< NaN when too few strides (eval.sampen_min_n) or undefined
   int chaotic = -1;                ///< 1 / 0, -1 undefined
-  // --- columns after the spec's key columns (issue 14) ---
+  // --- columns after the pinned key columns: model health, skids ---
   int skid_events = 0;             ///< touchdown skids (slip episodes that start before the leg is loaded)
   int stop_stances = 0;            ///< stances in which the leg reached the end of its travel
   double peak_force_bw = 0;        ///< peak ground normal force on the foot / the hopper's weight; NaN without a weight
-  // --- difficulty and chaos coverage (issue 16) ---
+  // --- difficulty and chaos coverage ---
   double difficulty = NAN;         ///< the terrain's difficulty in [0, 1] (terrains.csv); NaN when unknown
   std::string chaos_note;          ///< why the chaos columns are empty ("" when they are computed)
-  // --- backward hops (issue 19) ---
+  // --- backward hops ---
   int backward_hops = -1;          ///< strides with a negative length_m (landed behind the last touchdown); -1 unknown
 };
 
@@ -78,8 +78,8 @@ struct EventRow {
   double value = 0;    ///< slip, skid: distance m; arm_touch, torque_limit: duration s; fall, sim_error: cause code
   // --- extra columns ---
   std::string detail;  ///< fall: the cause; sim_error: what went wrong (commas and quotes replaced); slip, skid,
-                       ///< torque_limit: what the foot is on, ground or obstacle (issue 19); arm_touch: empty
-  std::string unit;    ///< the unit of value, event_value_unit(type): m, s or cause_code (issue 19)
+                       ///< torque_limit: what the foot is on, ground or obstacle; arm_touch: empty
+  std::string unit;    ///< the unit of value, event_value_unit(type): m, s or cause_code
 };
 
 /// summary.csv: one (foot, variant, terrain_class) group; terrain_class "all" = every class.
@@ -104,7 +104,7 @@ struct SummaryRow {
   double skids_per_100_hops = 0;      ///< touchdown skids; NaN without hops
   double stop_stance_share = 0;       ///< stances that reached the end of leg travel / hops; NaN without hops
   double peak_force_bw = 0;           ///< median over the runs of their peak_force_bw; NaN when no run has one
-  // --- backward hops (issue 19) ---
+  // --- backward hops ---
   int backward_hops = -1;             ///< Σ backward_hops of the non-sim_error runs; -1 when a run's is unknown
   double backward_hops_per_100_hops = 0;  ///< 100 · backward_hops / hops; NaN without hops or when unknown
 };
@@ -122,7 +122,7 @@ struct ComparisonRow {
   double p_exact = 0;         ///< McNemar exact, two-sided
   double p_holm = 0;          ///< Holm-adjusted across the pairs of this terrain class
   std::string verdict;        ///< a_better, b_better, no_difference
-  // --- extra columns (issue 19): the labels' parts, named as in runs.csv ---
+  // --- extra columns: the labels' parts, named as in runs.csv ---
   std::string a_foot;
   std::string a_variant;
   std::string b_foot;

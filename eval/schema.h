@@ -1,6 +1,6 @@
-// schema.h: the layout version of every file hopbench writes (issue 19), for scripts that check
+// schema.h: the layout version of every file hopbench writes, for scripts that check
 // what they read: manifest.json `csv_schema` maps each batch file to its version, and
-// docs/schema.md is schema_markdown() (checked by tests/eval/schema_test.cpp).
+// docs/schema.md is schema_markdown() (checked by tests/eval/output_files_test.cpp).
 //
 // A file's version goes up whenever its columns change (one added, renamed or given another
 // meaning); the readers of the tool accept the versions in `read_versions` and refuse the others.

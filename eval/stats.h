@@ -1,4 +1,4 @@
-// stats.h: fall-rate intervals and paired tests (spec section 8).
+// stats.h: fall-rate intervals (Wilson) and paired tests (McNemar exact, Holm).
 #pragma once
 
 #include <vector>

@@ -106,7 +106,7 @@ std::vector<SummaryRow> summarize(const std::vector<RunRow>& runs) {
       s.skids_per_100_hops = a.hops > 0 ? 100.0 * a.skids / hops : kNaN;
       s.stop_stance_share = a.hops > 0 ? a.stops / hops : kNaN;
       s.peak_force_bw = median(a.peaks);
-      // backward hops (issue 19): unknown when a run of the group does not know its count
+      // backward hops: unknown when a run of the group does not know its count
       s.backward_hops = a.backward_known ? static_cast<int>(a.backward) : -1;
       s.backward_hops_per_100_hops = a.backward_known && a.hops > 0 ? 100.0 * a.backward / hops : kNaN;
       out.push_back(s);

@@ -221,7 +221,7 @@ std::string num(double v) {
   return buf;
 }
 
-/// Material columns start at `c0`; checks ranges (spec section 9) and mu_k <= mu_s.
+/// Material columns start at `c0`; checks ranges (docs/terrain.md, file formats) and mu_k <= mu_s.
 Material read_material(const CsvReader& r, const std::vector<double>& v, std::size_t c0, int line,
                        const std::vector<std::string>& cols) {
   Material m{v[c0], v[c0 + 1], v[c0 + 2], v[c0 + 3], v[c0 + 4]};

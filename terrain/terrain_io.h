@@ -1,4 +1,4 @@
-// terrain_io.h: terrain CSV files (spec section 6) — writing them byte-stably and reading them
+// terrain_io.h: terrain CSV files (docs/terrain.md) — writing them byte-stably and reading them
 // back with a one-line error naming file, line and column. Formats: docs/terrain.md.
 #pragma once
 
@@ -31,7 +31,7 @@ Terrain read_terrain_file(const std::string& path, int index);
 /// The obstacle file that belongs to a segment file ("a/T0001.csv" -> "a/T0001.obstacles.csv").
 std::string obstacles_path_for(const std::string& segments_path);
 
-/// terrains.csv header (spec section 6 columns, in order, then difficulty and source), with '\n'.
+/// terrains.csv header (the pinned columns, in order, then difficulty and source), with '\n'.
 std::string terrains_csv_header();
 /// One terrains.csv line for t, with '\n'. `source`: the name of the file the terrain was read from
 /// (`--terrain-file`), empty for a generated terrain; written as terrain_source_cell(source).

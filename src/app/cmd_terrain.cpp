@@ -11,7 +11,7 @@ Subcommand add_terrain_command(CLI::App& app) {
   struct Args {
     std::string config, out;
     ConfigArgs cfg;     // --terrains, --seed, --set: the same options as run's (app/cli_common.cpp)
-    std::string count;  // --count: --terrains by its older name (the spec's), kept as an alias
+    std::string count;  // --count: --terrains by its older, documented name, kept as an alias
     bool svg = false;
   };
   auto a = std::make_shared<Args>();

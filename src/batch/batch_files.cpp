@@ -81,7 +81,7 @@ std::vector<RunRow> write_summaries(const std::string& dir, double alpha) {
   std::string c = comparisons_csv_header();
   for (const ComparisonRow& r : compare_pairs(runs, alpha)) c += format_csv(r);
   write_file_atomic(dir + "/comparisons.csv", c);
-  // failure boundaries against difficulty (issue 16), and their paired differences
+  // failure boundaries against difficulty, and their paired differences
   std::string b = boundaries_csv_header();
   for (const BoundaryRow& r : compute_boundaries(runs)) b += format_csv(r);
   write_file_atomic(dir + "/boundaries.csv", b);

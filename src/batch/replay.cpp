@@ -115,7 +115,7 @@ void say_what_run(const ReplayOptions& opt, const BatchPlan* plan, const std::st
   try {
     for (const RunRow& r : read_runs_csv(runs_csv))
       if (r.terrain == replayed.terrain && r.foot == replayed.foot && r.variant == replayed.variant) {
-        // a row of the previous runs.csv version does not know its backward hops (issue 19)
+        // a row of the previous runs.csv version does not know its backward hops
         RunRow same = replayed;
         if (r.backward_hops < 0) same.backward_hops = -1;
         if (format_csv(r) == format_csv(same))
@@ -206,7 +206,7 @@ int replay_run(const ReplayOptions& opt) {
                         (new_because.empty() ? "" : " (new run)");
     // the strobe rows only: a finer --trace-ms changes neither the outlines nor the picture's extent
     write_output_file(svg_target, strobe_svg(terrain, every(rr.trace, strobe_s), strobe_s, title,
-                                             strobe_end_of(ev.run)));  // issue 19: the fall marked
+                                             strobe_end_of(ev.run)));  // the fall marked
   }
   std::fputs(runs_csv_header().c_str(), stdout);
   std::fputs(format_csv(ev.run).c_str(), stdout);

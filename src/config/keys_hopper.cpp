@@ -1,5 +1,5 @@
 // keys_hopper.cpp: the [hopper], [controller], [feet.*] and [sim] keys (owner: simulator).
-// Units and ranges match the field comments in src/hopper_params.h.
+// Units and ranges match the field comments in src/model/params.h, src/control/params.h, src/sim/params.h.
 #include "config/config.h"
 
 namespace hop {

@@ -1,4 +1,4 @@
-// report_boundary.cpp: the report's failure-boundary section (issue 16) — per terrain class, the
+// report_boundary.cpp: the report's failure-boundary section — per terrain class, the
 // fall rate at each difficulty level with its Wilson interval, the fitted logistic curve of each
 // design, its d50 marked with the 95 % profile interval as a band, and the boundary table.
 #include <algorithm>

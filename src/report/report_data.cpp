@@ -107,7 +107,7 @@ void read_manifest(const std::string& dir, ReportData& d) {
     if (m.contains(key)) d.facts.emplace_back(label, json_value(m[key]));
 }
 
-// terrains.csv `source` cells by terrain (issue 19); the columns are found by name, so a
+// terrains.csv `source` cells by terrain; the columns are found by name, so a
 // terrains.csv written before the column (schema 2) simply has no sources
 void read_terrain_sources(const std::string& dir, ReportData& d) {
   const std::string path = dir + "/terrains.csv";

@@ -23,7 +23,7 @@ namespace hop {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// peak ground force the leg, spring and thrust are sized to stay under (issue 14), body weights
+// peak ground force the leg, spring and thrust are sized to stay under (docs/controller.md), body weights
 constexpr double kPeakForceBoundBw = 6.0;
 
 // bounds of the page, whatever the batch (docs/report.md): a batch of 1000 variants wrote 173 MB
@@ -618,7 +618,7 @@ std::string strobe_html(const ReportData& d) {
 
 }  // namespace
 
-// --- issue 19: terrains read from files, backward hops -------------------------------------------
+// --- terrains read from files, backward hops --------------------------------------------------
 
 // the terrains read with --terrain-file and their files (terrains.csv source); "" when none
 std::string terrain_sources_html(const ReportData& d) {
@@ -697,14 +697,14 @@ std::string report_html(const ReportData& d) {
   o += "</style>\n</head>\n<body>\n<main>\n";
   o += partial_banner_html(d);
   o += header_html(d);
-  o += terrain_sources_html(d);  // issue 19
+  o += terrain_sources_html(d);  // which file each terrain came from
   o += fall_rate_html(d, labels);
   o += boundaries_html(d);
   o += slips_html(d, labels);
   o += model_health_html(d, labels);
   o += comparisons_html(d);
   o += return_maps_html(d);
-  o += backward_hops_html(d, labels);  // issue 19
+  o += backward_hops_html(d, labels);  // strides that land behind the last touchdown
   o += fall_sites_html(d);
   o += strobe_html(d);
   o += "<footer>Written by hopbench from the files of this directory (runs.csv, strides.csv, summary.csv, "

@@ -1,7 +1,7 @@
 // report_html.h: DIR/report.html — one self-contained page of plots over a batch directory
-// (spec section 8, issue 8): fall rates with Wilson intervals, stance slips, touchdown skids and
+// (docs/report.md): fall rates with Wilson intervals, stance slips, touchdown skids and
 // torque-limited stances, model health (stances at the end of leg travel, peak ground force in body
-// weights; issue 14), the paired comparisons, stride return maps, where falls happen, and strobe
+// weights), the paired comparisons, stride return maps, where falls happen, and strobe
 // pictures.
 //
 // Reading and drawing are pure functions over the batch's files and eval/; the report never
@@ -50,11 +50,11 @@ struct ReportData {
   std::vector<StrideRow> strides;
   std::vector<SummaryRow> summary;           ///< summary.csv, or computed from runs
   std::vector<ComparisonRow> comparisons;    ///< comparisons.csv, or computed from runs
-  std::vector<BoundaryRow> boundaries;       ///< boundaries.csv, or computed from runs (issue 16)
+  std::vector<BoundaryRow> boundaries;       ///< boundaries.csv, or computed from runs
   std::vector<FallSite> fall_sites;          ///< falls whose terrain profile could be read
   std::vector<std::string> warnings;         ///< files that could not be read (shown on the page)
   std::vector<StrobePicture> strobes;
-  /// terrains.csv `source` (issue 19): terrain -> the name of the file it was read from
+  /// terrains.csv `source`: terrain -> the name of the file it was read from
   /// (`--terrain-file`); generated terrains are not in it.
   std::map<int, std::string> terrain_sources;
   /// Set by `hopbench report` for an unfinished batch (running, or stopped before its end): the

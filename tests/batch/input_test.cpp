@@ -1,4 +1,4 @@
-// input_test.cpp: the batch side of issue 18 (bad input) on inputs that are good — a terrain path
+// input_test.cpp: the batch side of bad input (docs/hardening.md) on inputs that are good — a terrain path
 // with a comma, config.toml run from another folder, a terrain file of sub-micrometre segments
 // whose copy in terrains/ reads back, and manifest.json written after report.html.
 #include <catch2/catch.hpp>

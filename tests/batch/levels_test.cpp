@@ -1,4 +1,4 @@
-// levels_test.cpp: difficulty levels and start jitter through the whole batch (issue 16):
+// levels_test.cpp: difficulty levels and start jitter through the whole batch:
 // terrains.csv and runs.csv carry the difficulty, a jittered batch is another sample of the same
 // terrains, and a replay of a jittered run is the run the batch made.
 #include <algorithm>
@@ -45,7 +45,7 @@ TEST_CASE("levels: terrains.csv and runs.csv carry each terrain's difficulty", "
   std::vector<std::string> t = lines(read_text(d.file("out/terrains.csv")));
   REQUIRE(t.size() == 7);
   CHECK(t[0].rfind("terrain,terrain_class,", 0) == 0);
-  // the difficulty column by name (issue 19 added `source` after it)
+  // the difficulty column by name (`source` comes after it since terrains.csv version 3)
   const std::size_t di = static_cast<std::size_t>(std::count(t[0].begin(), t[0].begin() + t[0].find(",difficulty"), ',') + 1);
   for (std::size_t i = 1; i < t.size(); ++i) {
     std::string cell = t[i];

@@ -1,5 +1,5 @@
 // chaos_null.cpp: hopbench_chaos_null DIR VARIANT [SURROGATES] — the false-alarm rate of the chaos
-// flag (eval/chaos.h) on linear noise shaped like a batch's own stride series (issue 15).
+// flag (eval/chaos.h) on linear noise shaped like a batch's own stride series.
 //
 // For every run of VARIANT in DIR/strides.csv with at least eval.lyapunov_min_n strides, it flags
 // the stride-length series as the evaluator does, then SURROGATES (default 4) linear surrogates of

@@ -1,4 +1,4 @@
-// power_study.cpp: hopbench_power DIR [TRIALS] — what a nightly batch can detect (issue 16).
+// power_study.cpp: hopbench_power DIR [TRIALS] — what a nightly batch can detect.
 //
 // From a finished batch (DIR/runs.csv) it builds a model of each run's fall probability: the
 // logistic fit of its (foot, variant, class) against difficulty where the fit exists, else the fall

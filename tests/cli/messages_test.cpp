@@ -1,4 +1,4 @@
-// messages_test.cpp: what the refusals of each command say (issue 19, items 1 and 6): a message
+// messages_test.cpp: what the refusals of each command say (docs/cli.md, messages): a message
 // suggests only flags its command takes (a command line it quotes, only flags of that command).
 #include <catch2/catch.hpp>
 

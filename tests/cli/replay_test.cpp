@@ -1,4 +1,4 @@
-// replay_test.cpp: replay of the batch's run against a new run (issue 19, item 4), the trace's own
+// replay_test.cpp: replay of the batch's run against a new run (docs/replay.md), the trace's own
 // period --trace-ms and its documented columns (item 9).
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-// report_test.cpp: `hopbench report` options and partial reports (issue 19, item 5): --out,
+// report_test.cpp: `hopbench report` options and partial reports (docs/report.md): --out,
 // --strobes, what it prints, and a page of an unfinished batch — stopped or still running — read
 // from its journal without writing anything of the batch's and without holding its lock.
 #include <catch2/catch.hpp>

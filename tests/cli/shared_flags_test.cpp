@@ -1,6 +1,6 @@
 // shared_flags_test.cpp: the flags that run, terrain and replay (and config) share are one
 // definition each (app/cli_common.cpp): accepted by every command that has them, with the same
-// meaning, the same checks and the same help (issue 19, items 2 and 6).
+// meaning, the same checks and the same help (docs/cli.md).
 #include <catch2/catch.hpp>
 
 #include <string>

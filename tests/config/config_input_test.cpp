@@ -1,4 +1,4 @@
-// config_input_test.cpp: the config side of issue 18 (bad input) — terrain paths that mean the same
+// config_input_test.cpp: the config side of bad input (docs/hardening.md) — terrain paths that mean the same
 // files from any working directory, the material bounds shared with terrain files, and configs of
 // many variants read in linear time.
 #include <catch2/catch.hpp>

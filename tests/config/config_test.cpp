@@ -190,7 +190,7 @@ TEST_CASE("config: every key is documented with a unit or type", "[config]") {
   for (const KeyDef& k : key_table()) CHECK_THAT(md, Catch::Contains("`" + k.name + "`"));
 }
 
-// issue 19, item 6: messages in English, values listed, every error of a file named
+// messages (docs/cli.md): in English, values listed, every error of a file named
 
 TEST_CASE("config: messages say 'an integer', and every type has its article", "[config][messages]") {
   CHECK(load_error("[batch]\nterrains = 1.5\n").find("expected an integer") != std::string::npos);

@@ -1,5 +1,5 @@
 // compare_pairs_test.cpp: which pairs compare_pairs compares — every pair of a small batch, a
-// linear number for a batch of many variants (issue 18, bad input: 1000 variants wrote a 60 MB
+// linear number for a batch of many variants (bad input: 1000 variants once wrote a 60 MB
 // comparisons.csv).
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-// csv_input_test.cpp: the CSV readers refuse impossible values (issue 18, bad input): negative
+// csv_input_test.cpp: the CSV readers refuse impossible values (docs/hardening.md, bad input): negative
 // counts, times and distances, values beyond what a batch can write, rows whose outcome, fall cause
 // and fall time disagree, files that are not regular files; each error names file, line, column.
 #include <catch2/catch.hpp>
@@ -176,7 +176,7 @@ TEST_CASE("csv input: summary and comparison rows refuse impossible values", "[e
   c.a_foot = "A", c.a_variant = "base", c.b_foot = "B", c.b_variant = "base";
   const std::string cl = format_csv(c), ch = comparisons_csv_header();
   CHECK(format_csv(parse_comparison_row(cl, "x")) == cl);
-  // the label and its parts must agree (issue 19)
+  // the label and its parts must agree
   CHECK_THROWS_WITH(parse_comparison_row(edited(ch, cl, "b_foot=C"), "comparisons.csv:2"),
                     Catch::Contains("comparisons.csv:2: column b_foot: 'C' and b_variant 'base' do not make b 'B/base'"));
   CHECK_THROWS_WITH(parse_comparison_row(edited(ch, cl, "p_holm=1.2"), "comparisons.csv:2"),

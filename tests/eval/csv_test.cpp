@@ -24,7 +24,7 @@ TEST_CASE("csv: headers are the spec's columns in order", "[eval][csv]") {
   CHECK(summary_csv_header().rfind(
             "foot,variant,terrain_class,runs,falls,fall_rate,fall_ci_low,fall_ci_high,slips_per_100_hops,"
             "torque_limited_share,arm_touches_per_100_hops,mean_distance_m,median_stride_cv,chaotic_share", 0) == 0);
-  // issue 14's columns come after the spec's key columns and the earlier extra ones
+  // the model-health columns come after the pinned key columns and the earlier extra ones
   const std::string sh = summary_csv_header(),
                     tail = ",sim_errors,hops,skids_per_100_hops,stop_stance_share,peak_force_bw,backward_hops,"
                            "backward_hops_per_100_hops\n";
@@ -45,7 +45,7 @@ TEST_CASE("csv: a run row with fixed precision and empty cells", "[eval][csv]") 
   r.difficulty = NAN;  // a terrain from a file
   r.chaos_note = "too_few_strides";
   CHECK(format_csv(r).substr(format_csv(r).size() - 25) == ",30,1,,,too_few_strides,\n");
-  r.backward_hops = 3;  // issue 19: strides that land behind the last touchdown
+  r.backward_hops = 3;  // strides that land behind the last touchdown
   CHECK(format_csv(r).substr(format_csv(r).size() - 26) == ",30,1,,,too_few_strides,3\n");
   CHECK(parse_run_row(format_csv(r), "x").backward_hops == 3);
   r.backward_hops = 41;  // more than the 40 hops: refused when read back
@@ -177,7 +177,7 @@ TEST_CASE("csv: whole files check the header and line ends", "[eval][csv]") {
   }
   CHECK_THROWS_WITH(read_runs_csv(path), Catch::Contains("eval_csv_test_runs.csv:3: expected 29 columns"));
   {
-    // runs.csv of a version before issue 14 (no skid_events, stop_stances, peak_force_bw): refused
+    // runs.csv of version 1 (no skid_events, stop_stances, peak_force_bw): refused
     std::ofstream f(path, std::ios::binary);
     std::string old = runs_csv_header();
     old.erase(old.find(",skid_events"));

@@ -1,5 +1,5 @@
 // health_test.cpp: touchdown skids against stance slips, stances at the end of leg travel and the
-// peak ground force in body weights, from synthetic run records (issue 14).
+// peak ground force in body weights, from synthetic run records.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -192,5 +192,5 @@ TEST_CASE("health: summary rates of skids, stop stances and the median peak forc
   CHECK(std::isnan(e.stop_stance_share));
   CHECK(std::isnan(e.peak_force_bw));
   std::string line = format_csv(e);
-  CHECK(line.substr(line.size() - 6) == ",,,0,\n");  // then backward_hops 0 of 0 hops, no rate (issue 19)
+  CHECK(line.substr(line.size() - 6) == ",,,0,\n");  // then backward_hops 0 of 0 hops, no rate
 }

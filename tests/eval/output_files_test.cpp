@@ -1,4 +1,4 @@
-// output_files_test.cpp: the file items of issue 19 at the evaluator — backward hops, the unit of
+// output_files_test.cpp: what the evaluator's files tell a reader — backward hops, the unit of
 // events.csv value, the parts of comparison labels, the renamed discordant counts, schema versions
 // (manifest and docs/schema.md), and reading the files of the previous version.
 #include <catch2/catch.hpp>
@@ -152,7 +152,7 @@ TEST_CASE("output files: compare reads last night's runs.csv, written before bac
   std::getline(lines, head);
   std::getline(lines, row);
   CHECK(format_csv(old_rows[0]) == row + ",\n");
-  // and a runs.csv older than that (before issue 16's columns) is still refused
+  // and a runs.csv older than that (before version 3's columns) is still refused
   std::string older = text.substr(0, text.find(",difficulty")) + "\n";
   TempFile g("runs_v2.csv", older);
   CHECK_THROWS_WITH(read_runs_csv(g.path), Catch::Contains(":1: header differs"));

@@ -1,4 +1,4 @@
-// hardening_files_test.cpp: issue 18, "never destroy a user's files" — the cases that need more than
+// hardening_files_test.cpp: "never destroy a user's files" (docs/hardening.md) — the cases that need more than
 // one command: a stopped batch resumed only as it started (a planted link, a damaged journal
 // record, an edited terrain file, a config changed with manifest.json gone, an old journal), one
 // writer per folder (a second process refused, a SIGKILLed holder's lock never blocks), merge

@@ -1,4 +1,4 @@
-// report_bounds_test.cpp: report.html stays bounded whatever the batch (issue 18, bad input: 1000
+// report_bounds_test.cpp: report.html stays bounded whatever the batch (bad input: 1000
 // variants wrote a 173 MB page): the per-variant charts and tables, the comparisons and the fall
 // sites are capped, and the page says what it left out.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// strobe_svg_test.cpp: what the strobe picture and report.html tell a reader (issue 19): metre axes
+// strobe_svg_test.cpp: what the strobe picture and report.html tell a reader: metre axes
 // at equal scales, the stance/flight legend, the time span, the fall's place and cause; the source
 // files of terrains read with --terrain-file, and the backward hops per design.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// file_input_test.cpp: what the terrain reader refuses beyond malformed CSV (issue 18, bad input) —
+// file_input_test.cpp: what the terrain reader refuses beyond malformed CSV (docs/hardening.md, bad input) —
 // physically meaningless materials, files that are not regular files or are too large — and that a
 // written terrain always reads back, also one with sub-micrometre segments.
 #include <catch2/catch.hpp>

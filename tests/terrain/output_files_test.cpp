@@ -1,4 +1,4 @@
-// output_files_test.cpp: what terrains.csv and the terrain pictures tell a reader (issue 19):
+// output_files_test.cpp: what terrains.csv and the terrain pictures tell a reader:
 // the source file of a --terrain-file terrain, the terrain-set hash without it, the vertical
 // exaggeration factor, and the legend of the obstacle symbols.
 #include <catch2/catch.hpp>
