@@ -61,5 +61,7 @@ endforeach()
 # way round it and the compiler refuses a forbidden include in every layer
 add_test(NAME "layers: the source check and the compiler refuse a forbidden include in every layer"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+# it builds the probes in this build tree: never at the same time as another test that builds or
+# packs it (RESOURCE_LOCK build_tree, also on the install tests)
 set_tests_properties("layers: the source check and the compiler refuse a forbidden include in every layer"
-                     PROPERTIES TIMEOUT 300)
+                     PROPERTIES TIMEOUT 300 RESOURCE_LOCK build_tree)

@@ -11,7 +11,7 @@ add_test(NAME "install: cpack -G DEB builds a package whose Depends cover its li
 set_tests_properties(
   "install: cmake --install gives the binary, man page, completion, data and docs; it runs"
   "install: cpack -G DEB builds a package whose Depends cover its libraries; its binary runs"
-  PROPERTIES LABELS install TIMEOUT 300 SKIP_RETURN_CODE 77)
+  PROPERTIES LABELS install TIMEOUT 300 SKIP_RETURN_CODE 77 RESOURCE_LOCK build_tree)
 # scripts/gen-man on a fake binary: CLI11's layouts, troff escapes, completion, a failing binary
 if(Python3_Interpreter_FOUND)
   add_test(NAME "install: gen-man reads CLI11's help layouts into the man page and the completion"
