@@ -25,7 +25,8 @@ function(hopbench_pytest name file)
   if(_pytest_python)
     set(cmd ${_pytest_python} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${file})
   else()
-    set(cmd ${Python3_EXECUTABLE} -c "import sys; sys.exit('FAIL: pytest does not import: install python3-pytest \
+    # one Python statement: a ";" would split the CMake argument
+    set(cmd ${Python3_EXECUTABLE} -c "raise SystemExit('FAIL: pytest does not import: install python3-pytest \
 (scripts/setup with HOPBENCH_TEST_PACKAGES=1), then configure again')")
   endif()
   add_test(NAME ${name} COMMAND ${cmd})
