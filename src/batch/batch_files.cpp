@@ -83,7 +83,7 @@ std::vector<RunRow> write_summaries(const std::string& dir, const Config& cfg) {
   std::string c = comparisons_csv_header();
   for (const ComparisonRow& r : compare_pairs(runs, alpha)) c += format_csv(r);
   write_file_atomic(dir + "/comparisons.csv", c);
-  // failure boundaries against difficulty (issue 16), and their paired differences
+  // failure boundaries against difficulty, and their paired differences
   std::string b = boundaries_csv_header();
   for (const BoundaryRow& r : sampler_boundaries(runs, cfg.batch.sampler)) b += format_csv(r);
   write_file_atomic(dir + "/boundaries.csv", b);
