@@ -28,7 +28,7 @@ hopbench_layer(hopmodel SOURCES
   model/contact.cpp model/terrain_collider.cpp model/hopper_model.cpp model/feet.cpp
   PUBLIC hopterrain hopcontrol PkgConfig::ODE)
 hopbench_layer(hopsim SOURCES
-  sim/world.cpp sim/run.cpp sim/sensors.cpp sim/falls.cpp sim/simulation.cpp sim/flight_step.cpp
+  sim/world.cpp sim/run.cpp sim/sensors.cpp sim/record.cpp sim/falls.cpp sim/simulation.cpp sim/flight_step.cpp
   PUBLIC hopmodel hopcontrol hopeval hoputil)
 hopbench_layer(hopreport SOURCES
   report/report_html.cpp report/report_boundary.cpp report/report_css.cpp report/report_data.cpp report/svg_chart.cpp report/strobe_svg.cpp

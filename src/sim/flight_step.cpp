@@ -20,7 +20,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/sim_world.h"
+#include "sim/run.h"
 
 namespace hop {
 
@@ -53,12 +53,12 @@ double SimWorld::clearance(double horizon) const {
   return gap;
 }
 
-long SimRun::flight_steps() const {
-  const SimParams& sp = setup.sim;
+long flight_steps(const RunModel& m, const SimWorld& w, const RunState& s) {
+  const SimParams& sp = m.setup.sim;
   if (!(sp.flight_dt > sp.dt) || w.n_contacts > 0) return 1;
   // up to the next controller tick and no further than the end of the run
-  long n = std::min(std::lround(sp.flight_dt / sp.dt), steps_to_next_tick(loop_, ctl_));
-  n = std::min(n, static_cast<long>(std::floor((setup.duration_s - w.t) / sp.dt + 1e-6)));
+  long n = std::min(std::lround(sp.flight_dt / sp.dt), steps_to_next_tick(m.loop, s.ctl));
+  n = std::min(n, static_cast<long>(std::floor((m.setup.duration_s - w.t) / sp.dt + 1e-6)));
   if (n <= 1) return 1;
   // the longest step that keeps every part clear (near the ground a shorter one may still be)
   for (; n > 1; n = n > 2 ? n / 2 : 1)
@@ -66,8 +66,22 @@ long SimRun::flight_steps() const {
   return 1;
 }
 
-SimRun::BodyStates SimRun::save_bodies() const {
-  BodyStates s;
+namespace {
+
+/// What a flight step changes and its take-back puts back: the hopper's bodies, the world's clock and
+/// the leg's stop force, and the control loop's state.
+struct BeforeFlight {
+  int n = 0;
+  dBodyID body[kMaxHopperBodies] = {};
+  dReal pos[kMaxHopperBodies][3], rot[kMaxHopperBodies][12], vel[kMaxHopperBodies][3], avel[kMaxHopperBodies][3];
+  double t = 0, last_dt = 0;
+  long steps = 0;
+  dJointFeedback leg_feedback;
+  ControlState ctl;
+};
+
+BeforeFlight save_before_flight(const SimWorld& w, const RunState& st) {
+  BeforeFlight s;
   s.n = hopper_bodies(w.model, s.body);
   for (int i = 0; i < s.n; ++i) {
     std::copy_n(dBodyGetPosition(s.body[i]), 3, s.pos[i]);
@@ -79,10 +93,13 @@ SimRun::BodyStates SimRun::save_bodies() const {
   s.steps = w.steps;
   s.last_dt = w.last_dt;
   s.leg_feedback = w.leg_feedback;
+  s.ctl = st.ctl;
   return s;
 }
 
-void SimRun::restore_bodies(const BodyStates& s) {
+/// The take-back stage: the world and the control loop as they were before the flight step. The
+/// commands, the leg force applied and the step counts are left: the step that follows sets them.
+void take_back(SimWorld& w, RunState& st, const BeforeFlight& s) {
   for (int i = 0; i < s.n; ++i) {
     dBodySetPosition(s.body[i], s.pos[i][0], s.pos[i][1], s.pos[i][2]);
     dBodySetRotation(s.body[i], s.rot[i]);
@@ -94,6 +111,19 @@ void SimRun::restore_bodies(const BodyStates& s) {
   w.last_dt = s.last_dt;
   w.leg_feedback = s.leg_feedback;
   w.state_set();
+  st.ctl = s.ctl;
+}
+
+}  // namespace
+
+void flight_step(const RunModel& m, SimWorld& w, RunState& s, long periods) {
+  // kept only if every part is still clear of everything after it
+  const BeforeFlight before = save_before_flight(w, s);
+  advance(m, w, s, periods);
+  if (w.clearance(0.0) <= m.setup.sim.flight_margin_m) {
+    take_back(w, s, before);
+    advance(m, w, s, 1);
+  }
 }
 
 }  // namespace hop

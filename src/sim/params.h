@@ -13,12 +13,12 @@ struct SimParams {
   double flight_dt = 0.008;
   double flight_margin_m = 0.01;   ///< m, clearance every part keeps from the ground through a flight step
   /// physics steps per sim.dt while a landing is resolved: the first touchdown_window_s of every
-  /// contact, and a step in which a part can come to touch (SimRun::touchdown_substeps); 1: none
+  /// contact, and a step in which a part can come to touch (touchdown_substeps, sim/run.cpp); 1: none
   int touchdown_substeps = 2;
   double touchdown_window_s = 0.01;  ///< s, how long after a contact begins its steps are substeps
   /// physics steps per sim.dt while the parts that slide on the ground (friction state sliding, mu_k
   /// in use) or hold with friction of at least slide_near_limit × their Coulomb bound bear more than
-  /// slide_load together (SimRun::touchdown_substeps); 1: none. 8, 20 N and 0.75 make the default
+  /// slide_load together (touchdown_substeps, sim/run.cpp); 1: none. 8, 20 N and 0.75 make the default
   /// batch agree with 8 substeps in all contact (falls, and 35 of 36 paired intervals) and the paper
   /// scenarios' falls with 8 or 16, for about a tenth of the batch's throughput (docs/performance.md,
   /// "Substeps where a slip starts or goes on")

@@ -1,11 +1,11 @@
-// sensors.cpp: what the hopper's own sensors read after a physics step — the contact forces on the
-// foot (the 2-axis "ankle" sensor), the leg's length and force, joint angles and rates, the foot's
-// ground-angle estimate and the slip speed of its loaded part.
+// sensors.cpp: the sense stage — what the hopper's own sensors read after a physics step: the
+// contact forces on the foot (the 2-axis "ankle" sensor), the leg's length and force, joint angles
+// and rates, the foot's ground-angle estimate and the slip speed of its loaded part.
 #include <algorithm>
 #include <cmath>
 
 #include "model/feet.h"
-#include "sim/sim_world.h"
+#include "sim/run.h"
 
 namespace hop {
 
@@ -17,8 +17,10 @@ double leg_passive_force(const HopperParams& hp, double x, double v) {
   return f;
 }
 
-FootContact SimRun::step_contact() const {
-  // foot total, arm normal force, the foot's main contact
+namespace {
+
+// the ground forces of the last physics step: foot total, arm normal force, the foot's main contact
+FootContact step_contact(const SimWorld& w) {
   const HopperModel& m = w.model;
   FootContact c;
   double best_fn = 0;
@@ -41,44 +43,51 @@ FootContact SimRun::step_contact() const {
   return c;
 }
 
-double SimRun::step_leg_force(double ux, double uy) const {
+double step_leg_force(const SimWorld& w, const RunState& st, double ux, double uy) {
   // the leg's load cell (compression positive) along the leg's unit axis (ux, uy): the forces the
   // leg applied in the last step — spring, bumper, damping and hop actuator — and the stops'
   // constraint force on the lower leg
   const dReal* fs = w.leg_feedback.f2;
-  return leg_axial_applied_ - (fs[0] * ux + fs[1] * uy);
+  return st.leg_axial_applied - (fs[0] * ux + fs[1] * uy);
 }
 
-void SimRun::add_substep() {
-  const FootContact c = step_contact();
-  period_.fx += c.fx;
-  period_.fy += c.fy;
-  period_.arm_fn += c.arm_fn;
-  period_.max_depth = std::max(period_.max_depth, c.max_depth);
+}  // namespace
+
+void sense_substep(const SimWorld& w, RunState& st) {
+  PeriodSums& sums = st.period;
+  const FootContact c = step_contact(w);
+  sums.fx += c.fx;
+  sums.fy += c.fy;
+  sums.arm_fn += c.arm_fn;
+  sums.max_depth = std::max(sums.max_depth, c.max_depth);
   const double leg_angle = body_angle(w.model.upper);
-  period_.leg_force += step_leg_force(-std::sin(leg_angle), std::cos(leg_angle));
-  ++period_.n;
+  sums.leg_force += step_leg_force(w, st, -std::sin(leg_angle), std::cos(leg_angle));
+  ++sums.n;
 }
 
-void SimRun::read_contacts() {
+namespace {
+
+void read_contacts(const SimWorld& w, RunState& st) {
+  FootContact& contact = st.contact;
+  const PeriodSums& sums = st.period;
   // a sensor sampled once per servo period reads the period's mean force (the impulse over the
   // period, as a load cell's anti-aliasing filter would): with landing substeps the last substep
   // alone would catch only the sharpest part of the impact; the main contact is the last one's
-  contact_ = step_contact();
-  if (period_.n > 0) {
-    const double n = period_.n + 1;
-    contact_.fx = (period_.fx + contact_.fx) / n;
-    contact_.fy = (period_.fy + contact_.fy) / n;
-    contact_.arm_fn = (period_.arm_fn + contact_.arm_fn) / n;
-    contact_.max_depth = std::max(period_.max_depth, contact_.max_depth);
+  contact = step_contact(w);
+  if (sums.n > 0) {
+    const double n = sums.n + 1;
+    contact.fx = (sums.fx + contact.fx) / n;
+    contact.fy = (sums.fy + contact.fy) / n;
+    contact.arm_fn = (sums.arm_fn + contact.arm_fn) / n;
+    contact.max_depth = std::max(sums.max_depth, contact.max_depth);
   }
 }
 
-double SimRun::foot_slip_speed() const {
+double foot_slip_speed(const SimWorld& w, const FootContact& contact) {
   // tangential speed of the loaded foot part at its main contact point (leg and foot kinematics),
   // relative to a moving obstacle when it stands on one
-  if (contact_.main < 0) return 0;
-  const ContactRec& r = w.recs[contact_.main];
+  if (contact.main < 0) return 0;
+  const ContactRec& r = w.recs[contact.main];
   dVector3 v;
   dBodyGetPointVel(w.model.geoms[r.geom].body, r.px, r.py, 0, v);
   double vt = v[0] * r.ny - v[1] * r.nx;
@@ -91,41 +100,55 @@ double SimRun::foot_slip_speed() const {
   return vt;
 }
 
-double SimRun::oracle_ground_angle() const {
+// controller.ground_angle_oracle: the true slope under the foot
+double oracle_ground_angle(const SimWorld& w, const FootContact& contact) {
   // the slope under the main contact point, or under the ankle in flight (the point the trace's
   // ground_angle_true is taken at, so the stride's ground-angle error is then 0)
   double x, y;
-  if (contact_.main >= 0) x = w.recs[contact_.main].px;
+  if (contact.main >= 0) x = w.recs[contact.main].px;
   else ankle_point(w.model, &x, &y);
   return ground_slope_at(*w.terrain, x);
 }
 
-void SimRun::read_sensors() {
+void read_sensors(const RunModel& rm, SimWorld& w, RunState& st) {
+  const SimSetup& setup = rm.setup;
+  const FootContact& contact = st.contact;
+  SensorReadings& rd = st.sensors;
   const HopperModel& m = w.model;
   const HopperParams& hp = setup.hopper;
   const SimWorld::JointReadings& j = w.joints();
-  s_.leg_length = hp.leg_rest_length + j.leg_x;
-  s_.leg_length_rate = j.leg_rate;
-  s_.leg_angle = body_angle(m.upper);
-  s_.leg_angle_rate = dBodyGetAngularVel(m.upper)[2];
-  s_.body_pitch = body_angle(m.body);
-  s_.body_pitch_rate = dBodyGetAngularVel(m.body)[2];
+  rd.leg_length = hp.leg_rest_length + j.leg_x;
+  rd.leg_length_rate = j.leg_rate;
+  rd.leg_angle = body_angle(m.upper);
+  rd.leg_angle_rate = dBodyGetAngularVel(m.upper)[2];
+  rd.body_pitch = body_angle(m.body);
+  rd.body_pitch_rate = dBodyGetAngularVel(m.body)[2];
   const dReal* v = dBodyGetLinearVel(m.body);
-  s_.body_vx = v[0];
-  s_.body_vy = v[1];
+  rd.body_vx = v[0];
+  rd.body_vy = v[1];
   // the 2-axis "ankle" sensor: ground force on the foot in the leg frame
-  double ux = -std::sin(s_.leg_angle), uy = std::cos(s_.leg_angle);
-  s_.foot_axial = contact_.fx * ux + contact_.fy * uy;
-  s_.foot_lateral = contact_.fx * uy - contact_.fy * ux;
+  double ux = -std::sin(rd.leg_angle), uy = std::cos(rd.leg_angle);
+  rd.foot_axial = contact.fx * ux + contact.fy * uy;
+  rd.foot_lateral = contact.fx * uy - contact.fy * ux;
   // the leg's load cell, over the servo period as the ground forces above
-  const double leg_force = step_leg_force(ux, uy);
-  s_.leg_force = period_.n > 0 ? (period_.leg_force + leg_force) / (period_.n + 1) : leg_force;
-  period_ = PeriodSums{};
+  const double leg_force = step_leg_force(w, st, ux, uy);
+  rd.leg_force = st.period.n > 0 ? (st.period.leg_force + leg_force) / (st.period.n + 1) : leg_force;
+  st.period = PeriodSums{};
   const double joint = foot_joint_angle(m, j.foot_deflection);
-  s_.ground_angle = setup.controller.ground_angle_oracle ? oracle_ground_angle()
-                                                         : foot_ground_angle(m, setup.feet, s_.leg_angle, joint);
-  s_.foot_spring_energy = foot_spring_energy(m, setup.feet, joint);
-  s_.foot_slip_speed = foot_slip_speed();
+  rd.ground_angle = setup.controller.ground_angle_oracle ? oracle_ground_angle(w, contact)
+                                                         : foot_ground_angle(m, setup.feet, rd.leg_angle, joint);
+  rd.foot_spring_energy = foot_spring_energy(m, setup.feet, joint);
+  rd.foot_slip_speed = foot_slip_speed(w, contact);
+}
+
+}  // namespace
+
+void sense(const RunModel& m, SimWorld& w, RunState& s) {
+  read_contacts(w, s);
+  if (w.n_contacts == 0) s.contact_since = -1;
+  else if (s.contact_since < 0) s.contact_since = w.t;
+  read_sensors(m, w, s);
+  hip_point(w.model, &s.hip_x, &s.hip_y);
 }
 
 }  // namespace hop

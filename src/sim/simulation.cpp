@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "model/terrain_collider.h"
-#include "sim/sim_world.h"
+#include "sim/run.h"
 #include "util/hash.h"
 
 namespace hop {
@@ -50,9 +50,9 @@ RunResult simulate_run(const Terrain& terrain, const SimSetup& setup, const RunO
     try {
       run.run();
     } catch (const std::exception& e) {
-      run.fail(e.what());
+      fail(run.w, run.state, e.what());
     }
-    out = std::move(run.result);
+    out = std::move(run.state.result);
   } catch (const std::exception& e) {
     out.record = sim_error_record(terrain.index, terrain.terrain_class, setup.foot, setup.variant, setup.sim.dt,
                                   std::string("set-up failed: ") + e.what());

@@ -4,7 +4,7 @@
 
 #include "model/feet.h"
 #include "model/terrain_collider.h"
-#include "sim/sim_world.h"
+#include "sim/world.h"
 
 namespace hop {
 
@@ -232,41 +232,6 @@ void SimWorld::physics_step(double h, bool flight) {
   joints_read_ = false;
   t += h;
   ++steps;
-}
-
-namespace {
-
-TestBody add_test_geom(SimWorld& w, double mass, dGeomID g, double x, double y, double angle, double inertia) {
-  TestBody tb;
-  tb.body = dBodyCreate(w.world);
-  dMass m;
-  dMassSetZero(&m);
-  dMassSetParameters(&m, mass, 0, 0, 0, inertia, inertia, inertia, 0, 0, 0);
-  dBodySetMass(tb.body, &m);
-  dBodySetPosition(tb.body, x, y, 0);
-  dMatrix3 R;
-  dRFromAxisAndAngle(R, 0, 0, 1, angle);
-  dBodySetRotation(tb.body, R);
-  dJointID p = dJointCreatePlane2D(w.world, nullptr);
-  dJointAttach(p, tb.body, nullptr);
-  tb.geom = g;
-  dGeomSetBody(g, tb.body);
-  HopperGeom& hg = w.model.geoms[w.model.n_geoms++];
-  hg.geom = g;
-  hg.body = tb.body;
-  hg.kind = PartKind::block;
-  hg.is_foot = true;
-  return tb;
-}
-
-}  // namespace
-
-TestBody add_test_sphere(SimWorld& w, double mass, double r, double x, double y) {
-  return add_test_geom(w, mass, dCreateSphere(nullptr, r), x, y, 0, 0.4 * mass * r * r);
-}
-
-TestBody add_test_box(SimWorld& w, double mass, double lx, double ly, double x, double y, double angle) {
-  return add_test_geom(w, mass, dCreateBox(nullptr, lx, ly, 0.1), x, y, angle, mass * (lx * lx + ly * ly) / 12);
 }
 
 }  // namespace hop

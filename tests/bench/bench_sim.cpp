@@ -7,7 +7,7 @@
 
 #include "batch/batch.h"
 #include "config/config.h"
-#include "sim/sim_world.h"
+#include "sim/run.h"
 #include "sim/simulation.h"
 
 namespace {
@@ -48,7 +48,7 @@ void BM_OdeStepOnly(benchmark::State& state) {
   {
     hop::SimRun rec(t, c, hop::RunOptions{});
     while (cmds.size() < n && rec.harness_step())
-      cmds.push_back({rec.last_tb(), rec.last_thrust(), rec.w.last_dt, rec.last_substeps()});
+      cmds.push_back({rec.state.act.tb, rec.state.act.thrust, rec.w.last_dt, rec.state.substeps});
   }
   auto run = std::make_unique<hop::SimRun>(t, c, hop::RunOptions{});
   std::size_t i = 0;
@@ -61,7 +61,7 @@ void BM_OdeStepOnly(benchmark::State& state) {
       state.ResumeTiming();
     }
     for (int k = 0; k < cmds[i].k; ++k) {
-      run->apply_actuators(cmds[i].tb, cmds[i].thrust);
+      hop::actuate(run->model, run->w, run->state, cmds[i].tb, cmds[i].thrust);
       run->w.physics_step(cmds[i].h, cmds[i].h > c.sim.dt * 1.5);
     }
     ++i;

@@ -10,10 +10,13 @@
 #include "batch/batch.h"
 #include "eval/evaluate.h"
 #include "model/feet.h"
-#include "sim/sim_world.h"
+#include "sim/run.h"
 #include "sim/simulation.h"
+#include "test_bodies.h"
 
 using namespace hop;
+using hoptest::TestBody;
+using hoptest::add_test_sphere;
 
 namespace {
 
@@ -147,7 +150,7 @@ TEST_CASE("sim: a flight step is taken only clear of everything, and every conta
     CHECK(worst_flight_gap > su.sim.flight_margin_m);
     CHECK(contacts_after_flight == 0);
     // every sample in contact is a sample of one step of sim.dt
-    for (const ServoSample& s : run.result.record.samples)
+    for (const ServoSample& s : run.state.result.record.samples)
       if (s.flags & kFootContact) CHECK(s.steps == 1);
   }
 }
@@ -194,7 +197,7 @@ TEST_CASE("sim: a flight step turns the leg under a steady hip torque as fine st
     for (int i = 0; i < nb; ++i) dBodySetLinearVel(bodies[i], 0, 0, 0);
     const double a0 = body_angle(m.upper) - body_angle(m.body);
     for (int k = 0; k < n; ++k) {
-      run.apply_actuators(20.0, 0.0);
+      actuate(run.model, run.w, run.state, 20.0, 0.0);
       run.w.physics_step(h, flight);
     }
     Pose p;

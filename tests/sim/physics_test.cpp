@@ -7,11 +7,15 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/sim_world.h"
+#include "sim/world.h"
 #include "sim/simulation.h"
+#include "test_bodies.h"
 #include "model/terrain_collider.h"
 
 using namespace hop;
+using hoptest::TestBody;
+using hoptest::add_test_box;
+using hoptest::add_test_sphere;
 
 namespace {
 

@@ -9,7 +9,7 @@
 
 #include "batch/batch.h"
 #include "report/strobe_svg.h"
-#include "sim/sim_world.h"
+#include "sim/run.h"
 #include "sim/simulation.h"
 
 using namespace hop;
@@ -414,12 +414,12 @@ TEST_CASE("sim: passive flight conserves energy to integration error", "[sim]") 
     return e;
   };
   for (int i = 0; i < 100; ++i) {
-    run.apply_actuators(5.0, 0.0);
+    actuate(run.model, run.w, run.state, 5.0, 0.0);
     run.w.physics_step();
   }
   double e0 = energy();
   for (int i = 0; i < 900; ++i) {
-    run.apply_actuators(0.0, 0.0);
+    actuate(run.model, run.w, run.state, 0.0, 0.0);
     run.w.physics_step();
   }
   REQUIRE(run.w.n_contacts == 0);
