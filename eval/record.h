@@ -18,6 +18,9 @@ const char* to_string(FallCause c);  ///< "", "body_contact", "tilt", "collapse"
 /// The value whose name is s (as to_string writes it); false when there is none.
 bool parse_outcome(const std::string& s, Outcome* out);
 bool parse_fall_cause(const std::string& s, FallCause* out);
+/// The fall rule of the reports: a run that fell or stalled is a fall; completed is not, and a
+/// sim_error is neither (it is counted apart).
+inline bool is_fall(Outcome o) { return o == Outcome::fell || o == Outcome::stalled; }
 
 /// Bits of ServoSample::flags.
 enum SampleFlag : std::uint8_t {

@@ -59,7 +59,7 @@ struct Acc {
 }  // namespace
 
 std::string run_label(const std::string& foot, const std::string& variant) { return foot + "/" + variant; }
-bool is_fall(const RunRow& r) { return r.outcome == Outcome::fell || r.outcome == Outcome::stalled; }
+bool is_fall(const RunRow& r) { return is_fall(r.outcome); }
 bool is_sim_error(const RunRow& r) { return r.outcome == Outcome::sim_error; }
 
 bool class_order(const std::string& a, const std::string& b) {

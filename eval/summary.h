@@ -27,7 +27,7 @@ std::vector<ComparisonRow> compare_pairs(const std::vector<RunRow>& runs, double
 /// "FOOT/VARIANT", e.g. "C/base".
 std::string run_label(const std::string& foot, const std::string& variant);
 
-/// True when the run counts as a fall (outcome fell or stalled).
+/// True when the run counts as a fall (is_fall of its outcome, eval/record.h).
 bool is_fall(const RunRow& r);
 /// True when the run ended in sim_error.
 bool is_sim_error(const RunRow& r);

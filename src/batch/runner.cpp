@@ -104,8 +104,6 @@ RunOutput execute_run(const BatchPlan& plan, const Terrain& terrain, const Batch
   return out;
 }
 
-bool counts_as_fall(Outcome o) { return o == Outcome::fell || o == Outcome::stalled; }
-
 // --- the stages of a batch --------------------------------------------------------------------
 
 /// --resume: the batch in the folder must be one this command continues — a journal of this format,
@@ -232,7 +230,7 @@ void run_parallel(const BatchPlan& plan, const std::vector<std::int64_t>& todo, 
         ++totals.done_now;
         totals.steps += out.steps;
         totals.sim_ms += std::llround(out.sim_time * 1000.0);
-        progress.tick(counts_as_fall(out.outcome));
+        progress.tick(is_fall(out.outcome));
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (io_error.empty()) io_error = e.what();

@@ -25,7 +25,7 @@ namespace hop {
 struct BatchParams {
   std::uint64_t seed = 1;         ///< batch seed
   int terrains = 120;             ///< number of generated terrains
-  double duration_s = 100.0;      ///< simulated seconds per run at most, s
+  double duration_s = kDefaultRunDurationS;  ///< simulated seconds per run at most, s
   std::vector<std::string> feet = {"A", "B", "C"};  ///< foot designs to run
   int threads = 0;                ///< worker threads, 0 = all cores
   std::vector<std::string> terrain_files;  ///< user profiles to run instead of generated terrains

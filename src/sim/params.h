@@ -5,6 +5,10 @@
 
 namespace hop {
 
+/// s, how long a run lasts at most: the one default of batch.duration_s (BatchParams) and of a
+/// SimSetup built without a config.
+inline constexpr double kDefaultRunDurationS = 100.0;
+
 /// Physics stepping, the solver's constants and the fall rules ([sim]; the fall thresholds are keyed eval.*).
 struct SimParams {
   double dt = 0.001;               ///< s, physics step (dWorldStep)

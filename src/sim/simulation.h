@@ -43,7 +43,7 @@ struct SimSetup {
   ControllerParams controller;
   SimParams sim;                   ///< stepping, solver constants and the fall rules
   SolverParams solver;             ///< joint stops and contact constants of the model
-  double duration_s = 40.0;        ///< s, the run ends here at the latest
+  double duration_s = kDefaultRunDurationS;  ///< s, the run ends here at the latest
   StartJitter jitter;              ///< perturbation of the start state (batch.jitter), 0 = none
 };
 
