@@ -70,7 +70,7 @@ class RunEvaluator {
  public:
   RunEvaluator(const RunRecord& rec, const Terrain& terrain, const EvalParams& p)
       : rec_(rec), terrain_(terrain), p_(p), s_(rec.samples), dt_(rec.dt > 0 ? rec.dt : 0.001),
-        foot_(1, rec.foot),
+        foot_(foot_name(rec.foot)),
         min_slip_samples_(p.slip_min_s / dt_ - 1e-9),
         angle_window_(static_cast<std::size_t>(std::max(1LL, std::llround(p.ground_angle_window_s / dt_)))),
         skid_window_(static_cast<std::size_t>(std::max(0LL, std::llround(p.skid_window_s / dt_)))),

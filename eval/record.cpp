@@ -38,7 +38,7 @@ bool parse_fall_cause(const std::string& s, FallCause* out) {
   return false;
 }
 
-RunRecord sim_error_record(int terrain, const std::string& terrain_class, char foot, const std::string& variant,
+RunRecord sim_error_record(int terrain, const std::string& terrain_class, Foot foot, const std::string& variant,
                            double dt, const std::string& message) {
   RunRecord r;
   r.terrain = terrain;

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "util/foot.h"
+
 namespace hop {
 
 enum class Outcome : std::uint8_t { completed, fell, stalled, sim_error };
@@ -70,7 +72,7 @@ struct RunEnd {
 struct RunRecord {
   int terrain = 0;
   std::string terrain_class;
-  char foot = 'A';
+  Foot foot = Foot::A;
   std::string variant = "base";
   double dt = 0.001;                 ///< physics step, s
   double start_x = 0;                ///< hip x at t = 0, m
@@ -81,7 +83,7 @@ struct RunRecord {
 
 /// The record of a run that failed outside its physics (set-up, an exception): outcome sim_error,
 /// no samples, `message` saying what went wrong.
-RunRecord sim_error_record(int terrain, const std::string& terrain_class, char foot, const std::string& variant,
+RunRecord sim_error_record(int terrain, const std::string& terrain_class, Foot foot, const std::string& variant,
                            double dt, const std::string& message);
 
 }  // namespace hop

@@ -74,8 +74,8 @@ struct BatchPlan {
 /// Builds the plan; validates the config, terrain params and every terrain file (UsageError).
 BatchPlan make_plan(const Config& cfg);
 
-/// The simulator's set-up from a variant-resolved config and a foot letter.
-SimSetup sim_setup(const Config& cfg, char foot);
+/// The simulator's set-up from a variant-resolved config and a foot.
+SimSetup sim_setup(const Config& cfg, Foot foot);
 
 /// The least ground a run needs between its start and sim.end_margin_m before the profile's end.
 constexpr double kMinRunTravelM = 2.0;
@@ -86,7 +86,7 @@ void check_terrain_room(const Terrain& t, const SimParams& sim, const std::strin
 
 /// The start perturbation of run (terrain, foot, variant) for batch.jitter (none when it is 0):
 /// x and height with SD = jitter, pitch and leg angle jitter / leg length, speed jitter / 0.1 s.
-StartJitter start_jitter(const Config& cfg, int terrain, char foot, const std::string& variant);
+StartJitter start_jitter(const Config& cfg, int terrain, Foot foot, const std::string& variant);
 
 /// `hopbench run`. Returns the exit status (0 ok, 3 every run failed or I/O, 130 interrupted).
 /// Throws UsageError (exit 2) for bad input found before anything is written.

@@ -161,7 +161,7 @@ BatchPlan make_plan(const Config& cfg) {
   return p;
 }
 
-SimSetup sim_setup(const Config& cfg, char foot) {
+SimSetup sim_setup(const Config& cfg, Foot foot) {
   SimSetup s;
   s.foot = foot;
   s.variant = cfg.variants.front().name;
@@ -174,12 +174,12 @@ SimSetup sim_setup(const Config& cfg, char foot) {
   return s;
 }
 
-StartJitter start_jitter(const Config& cfg, int terrain, char foot, const std::string& variant) {
+StartJitter start_jitter(const Config& cfg, int terrain, Foot foot, const std::string& variant) {
   StartJitter j;
   const double sd = cfg.batch.jitter;
   if (!(sd > 0)) return j;
   // the run's own seed: batch seed, terrain, foot, variant and batch.jitter_seed
-  const std::string key = "jitter|" + std::to_string(cfg.batch.seed) + "|" + std::to_string(terrain) + "|" + foot +
+  const std::string key = "jitter|" + std::to_string(cfg.batch.seed) + "|" + std::to_string(terrain) + "|" + foot_letter(foot) +
                           "|" + variant + "|" + std::to_string(cfg.batch.jitter_seed);
   TerrainRng rng(fnv1a(key));
   j.x_m = sd * rng.normal();
@@ -193,7 +193,10 @@ StartJitter start_jitter(const Config& cfg, int terrain, char foot, const std::s
 
 SimSetup BatchPlan::setup(const RunId& id) const {
   const Config& cfg = variant_configs[static_cast<std::size_t>(id.variant)];
-  SimSetup s = sim_setup(cfg, feet[static_cast<std::size_t>(id.foot)][0]);
+  Foot foot = Foot::A;
+  const std::string& name = feet[static_cast<std::size_t>(id.foot)];
+  if (!parse_foot(name, &foot)) throw std::logic_error("the plan's feet hold '" + name + "', not a foot");
+  SimSetup s = sim_setup(cfg, foot);
   s.jitter = start_jitter(cfg, id.terrain, s.foot, s.variant);
   return s;
 }

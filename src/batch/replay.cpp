@@ -159,9 +159,10 @@ int replay_run(const ReplayOptions& opt) {
   if (!(opt.strobe_ms > 0)) throw UsageError("--strobe-ms must be positive");
   if (!(opt.trace_ms >= 0)) throw UsageError("--trace-ms must be positive");
   const double strobe_s = opt.strobe_ms / 1000.0, trace_s = (opt.trace_ms > 0 ? opt.trace_ms : opt.strobe_ms) / 1000.0;
-  std::string foot = opt.foot;
-  if (foot.size() == 1) foot[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(foot[0])));
-  if (foot != "A" && foot != "B" && foot != "C") throw UsageError("--foot '" + opt.foot + "': must be A, B or C");
+  Foot replayed_foot = Foot::A;
+  if (!parse_foot(opt.foot, &replayed_foot))
+    throw UsageError("--foot '" + opt.foot + "': must be one of " + joined(foot_names()));
+  const std::string foot = foot_name(replayed_foot);
 
   const Config base = replay_base_config(opt);
   const bool from_dir = !opt.dir.empty();
@@ -190,7 +191,7 @@ int replay_run(const ReplayOptions& opt) {
   ode_init_thread();
   RunOptions ro;
   ro.trace_period_s = std::min(strobe_s, trace_s);  // the finer one; the other is taken from it
-  SimSetup su = sim_setup(vc, foot[0]);
+  SimSetup su = sim_setup(vc, replayed_foot);
   su.jitter = start_jitter(vc, terrain.index, su.foot, su.variant);  // the batch's run, as it ran
   RunResult rr = simulate_run(terrain, su, ro);
   RunEvaluation ev = evaluate_run(rr.record, terrain, vc.eval);

@@ -18,6 +18,7 @@
 #include "control/params.h"
 #include "model/params.h"
 #include "sim/params.h"
+#include "util/foot.h"
 
 namespace hop {
 
@@ -26,7 +27,7 @@ struct BatchParams {
   std::uint64_t seed = 1;         ///< batch seed
   int terrains = 120;             ///< number of generated terrains
   double duration_s = kDefaultRunDurationS;  ///< simulated seconds per run at most, s
-  std::vector<std::string> feet = {"A", "B", "C"};  ///< foot designs to run
+  std::vector<std::string> feet = foot_names();  ///< foot designs to run (their letters, util/foot.h)
   int threads = 0;                ///< worker threads, 0 = all cores
   std::vector<std::string> terrain_files;  ///< user profiles to run instead of generated terrains
   int levels = 11;                ///< difficulty levels per terrain class (terrain/difficulty.h); 0 = none

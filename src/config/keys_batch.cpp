@@ -15,7 +15,7 @@ void add_batch_keys(std::vector<KeyDef>& k) {
   feet.name = "batch.feet";
   feet.type = KeyType::StringList;
   feet.doc = "foot designs to run, each of A, B, C (either case: stored as A, B, C)";
-  feet.choices = {"A", "B", "C"};
+  feet.choices = foot_names();
   feet.list_field = [](Config& c) -> std::vector<std::string>& { return c.batch.feet; };
   k.push_back(feet);
   KeyDef files;

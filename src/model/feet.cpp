@@ -145,14 +145,24 @@ void build_foot_c(dWorldID w, const FootCParams& p, const SolverParams& sp, doub
            -0.5 * rh + 0.5 * p.sole_thickness);
 }
 
+// each foot's builder, in the order of the foot table (util/foot.h)
+using FootBuilder = void (*)(dWorldID w, const FeetParams& f, const SolverParams& sp, double dt, double ax,
+                             double ay, double psi, HopperModel* m);
+constexpr FootBuilder kFootBuilders[kFootCount] = {
+    [](dWorldID w, const FeetParams& f, const SolverParams& sp, double, double ax, double ay, double psi,
+       HopperModel* m) { build_foot_a(w, f.A, sp, ax, ay, psi, m); },
+    [](dWorldID w, const FeetParams& f, const SolverParams& sp, double, double ax, double ay, double psi,
+       HopperModel* m) { build_foot_b(w, f.B, sp, ax, ay, psi, m); },
+    [](dWorldID w, const FeetParams& f, const SolverParams& sp, double dt, double ax, double ay, double psi,
+       HopperModel* m) { build_foot_c(w, f.C, sp, dt, ax, ay, psi, m); },
+};
+
 }  // namespace
 
 void build_foot(dWorldID w, const FeetParams& f, const SolverParams& sp, double dt, double ax, double ay,
                 double psi, HopperModel* m) {
   m->foot_parent = m->lower;
-  if (m->foot == 'A') build_foot_a(w, f.A, sp, ax, ay, psi, m);
-  else if (m->foot == 'B') build_foot_b(w, f.B, sp, ax, ay, psi, m);
-  else build_foot_c(w, f.C, sp, dt, ax, ay, psi, m);
+  kFootBuilders[static_cast<int>(m->foot)](w, f, sp, dt, ax, ay, psi, m);
   m->tuned_dt = dt;
 }
 
@@ -190,7 +200,7 @@ void apply_foot_springs(const HopperModel& m, double deflection) {
 }
 
 double foot_ground_angle(const HopperModel& m, const FeetParams& f, double leg_angle, double d) {
-  if (m.foot == 'B') return probe_ground_angle(leg_angle, d, f.B.heel_radius, f.B.probe_radius, f.B.probe_length);
+  if (m.foot == Foot::B) return probe_ground_angle(leg_angle, d, f.B.heel_radius, f.B.probe_radius, f.B.probe_length);
   return sole_ground_angle(leg_angle, d);
 }
 
@@ -208,13 +218,13 @@ double foot_spring_energy(const HopperModel& m, const FeetParams& f, double join
 int foot_outline(const HopperModel& m, const FeetParams& f, double* xs, double* ys) {
   const dReal* p = dBodyGetPosition(m.foot_body);
   double a = body_angle(m.foot_body);
-  if (m.foot == 'A') {
+  if (m.foot == Foot::A) {
     double hx = 0.5 * f.A.length, hy = 0.5 * f.A.height;
     const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
     for (int k = 0; k < 4; ++k) rot(p[0], p[1], a, sx[k] * hx, sy[k] * hy, &xs[k], &ys[k]);
     return 4;
   }
-  if (m.foot == 'B') {
+  if (m.foot == Foot::B) {
     double l = f.B.probe_length;
     ankle_point(m, &xs[0], &ys[0]);
     rot(p[0], p[1], a, -0.5 * l, 0, &xs[1], &ys[1]);

@@ -33,8 +33,7 @@ double body_angle(dBodyID b) {
 }
 
 void build_hopper(dWorldID w, const HopperParams& h, const FeetParams& f, const SolverParams& sp, double dt,
-                  char foot, const HopperPose& p, HopperModel* m) {
-  if (foot != 'A' && foot != 'B' && foot != 'C') throw std::invalid_argument("unknown foot design");
+                  Foot foot, const HopperPose& p, HopperModel* m) {
   *m = HopperModel{};
   m->foot = foot;
   double ux = -std::sin(p.leg_angle), uy = std::cos(p.leg_angle);

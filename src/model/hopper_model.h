@@ -10,6 +10,7 @@
 
 #include "model/contact.h"
 #include "model/params.h"
+#include "util/foot.h"
 
 namespace hop {
 
@@ -37,7 +38,7 @@ constexpr int kMaxHopperGeoms = 6;
 
 /// The built hopper: ODE handles (owned by the world) plus the geometry the sensors need.
 struct HopperModel {
-  char foot = 'C';
+  Foot foot = Foot::C;
   dBodyID body = nullptr, upper = nullptr, lower = nullptr;
   dBodyID foot_body = nullptr;  ///< A: block, B: probe, C: foot (toe and sole)
   dBodyID heel_body = nullptr;  ///< C: the rubbery heel on its sprung slider (nullptr for A, B)
@@ -69,11 +70,10 @@ double hopper_mass(const HopperModel& m);
 /// Mass below the leg spring (lower leg, foot body, C's heel), kg.
 double unsprung_mass(const HopperModel& m);
 
-/// Builds the hopper with foot `foot` ('A', 'B', 'C') at pose `p` in world w.
-/// Geoms are created in no space. Throws std::invalid_argument on an unknown foot.
+/// Builds the hopper with foot `foot` at pose `p` in world w. Geoms are created in no space.
 /// dt: the physics step the soft elements are tuned to.
 void build_hopper(dWorldID w, const HopperParams& h, const FeetParams& f, const SolverParams& sp, double dt,
-                  char foot, const HopperPose& p, HopperModel* m);
+                  Foot foot, const HopperPose& p, HopperModel* m);
 
 /// Sets the step-dependent parameters of the soft joints (C's heel slider: stop ERP and CFM from its
 /// stiffness and damping) for a physics step of h seconds, so that the spring is the same at every step.

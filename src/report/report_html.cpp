@@ -152,8 +152,8 @@ std::string header_html(const ReportData& d) {
   }
   // the feet's colours, once for the whole page
   o += "<p class=\"key\">Colours: ";
-  for (const char* f : {"A", "B", "C"})
-    o += "<span class=\"chip\" style=\"background:" + foot_colour(f) + "\"></span>foot " + std::string(f) + " ";
+  for (const FootInfo& f : kFeet)
+    o += "<span class=\"chip\" style=\"background:" + std::string(f.colour) + "\"></span>foot " + f.letter + " ";
   o += "&#8212; variants are told apart by fill: solid, hatched, dotted, cross-hatched.</p>\n";
   if (!d.warnings.empty()) {
     o += "<ul class=\"warnings\">\n";

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "util/foot.h"
+
 namespace hop {
 
 std::string html_escape(const std::string& s) {
@@ -100,17 +102,13 @@ int tick_decimals(const std::vector<double>& ticks) {
 }
 
 std::string foot_colour(const std::string& foot) {
-  if (foot == "A") return "#E69F00";  // orange
-  if (foot == "B") return "#0072B2";  // blue
-  if (foot == "C") return "#009E73";  // bluish green
-  return "#777777";
+  Foot f;
+  return parse_foot(foot, &f) ? foot_info(f).colour : "#777777";
 }
 
 std::string foot_tint(const std::string& foot) {
-  if (foot == "A") return "#FBE3B3";
-  if (foot == "B") return "#BFD9EC";
-  if (foot == "C") return "#B3E2D5";
-  return "#E4E4E4";
+  Foot f;
+  return parse_foot(foot, &f) ? foot_info(f).tint : "#E4E4E4";
 }
 
 namespace {

@@ -17,6 +17,7 @@
 #include "model/params.h"
 #include "sim/params.h"
 #include "terrain/terrain.h"
+#include "util/foot.h"
 
 namespace hop {
 
@@ -36,7 +37,7 @@ struct StartJitter {
 };
 
 struct SimSetup {
-  char foot = 'C';                 ///< 'A', 'B' or 'C'
+  Foot foot = Foot::C;
   std::string variant = "base";    ///< recorded in the run record
   HopperParams hopper;
   FeetParams feet;

@@ -22,7 +22,7 @@ hop::Terrain bench_terrain() {
   return t;
 }
 
-hop::SimSetup bench_setup(char foot, double duration_s = 300) {
+hop::SimSetup bench_setup(hop::Foot foot, double duration_s = 300) {
   hop::Config c = hop::default_config();
   c.batch.duration_s = duration_s;
   return hop::sim_setup(c, foot);
@@ -35,7 +35,7 @@ void BM_OdeStepOnly(benchmark::State& state) {
   hop::ode_init_process();
   hop::ode_init_thread();
   hop::Terrain t = bench_terrain();
-  const hop::SimSetup c = bench_setup(static_cast<char>('A' + state.range(0)));
+  const hop::SimSetup c = bench_setup(static_cast<hop::Foot>(state.range(0)));
   const std::size_t n = 20000;  // 20 s of commands
   // each harness step's commands, step length (a flight step, sim.flight_dt, is longer) and count
   // (a landing's substeps, sim.touchdown_substeps, each sim.dt / k)
@@ -78,7 +78,7 @@ void BM_HarnessStep(benchmark::State& state) {
   hop::ode_init_process();
   hop::ode_init_thread();
   hop::Terrain t = bench_terrain();
-  const hop::SimSetup c = bench_setup(static_cast<char>('A' + state.range(0)));
+  const hop::SimSetup c = bench_setup(static_cast<hop::Foot>(state.range(0)));
   auto run = std::make_unique<hop::SimRun>(t, c, hop::RunOptions{});
   for (auto _ : state) {
     if (!run->harness_step()) {
@@ -97,7 +97,7 @@ void BM_SimulateRun10s(benchmark::State& state) {
   hop::ode_init_process();
   hop::ode_init_thread();
   hop::Terrain t = bench_terrain();
-  const hop::SimSetup c = bench_setup('C', 10);
+  const hop::SimSetup c = bench_setup(hop::Foot::C, 10);
   for (auto _ : state) {
     hop::RunResult r = hop::simulate_run(t, c, hop::RunOptions{});
     benchmark::DoNotOptimize(r.record.samples.data());

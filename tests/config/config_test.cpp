@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 
 #include "config/config.h"
@@ -211,6 +212,27 @@ TEST_CASE("config: messages say 'an integer', and every type has its article", "
     CHECK(msg.find("expected a") != std::string::npos);
     CHECK(msg.find(" a integer") == std::string::npos);
     CHECK(msg.find(" a adaptive") == std::string::npos);
+  }
+}
+
+TEST_CASE("config: batch.feet runs every foot of the foot table by default, each parsed back in either case", "[config]") {
+  CHECK(default_config().batch.feet == std::vector<std::string>{"A", "B", "C"});
+  for (const FootInfo& f : kFeet) {
+    INFO("foot " << f.letter);
+    Foot parsed = f.foot == Foot::A ? Foot::B : Foot::A;
+    REQUIRE(parse_foot(std::string(1, f.letter), &parsed));
+    CHECK(parsed == f.foot);
+    parsed = f.foot == Foot::A ? Foot::B : Foot::A;
+    REQUIRE(parse_foot(std::string(1, static_cast<char>(std::tolower(f.letter))), &parsed));
+    CHECK(parsed == f.foot);
+    CHECK(foot_name(f.foot) == std::string(1, f.letter));
+    CHECK(&foot_info(f.foot) == &f);  // the table is in the enum's order
+  }
+  Foot unchanged = Foot::C;
+  for (const char* bad : {"", "D", "AB", "a ", "1"}) {
+    INFO("name '" << bad << "'");
+    CHECK_FALSE(parse_foot(bad, &unchanged));
+    CHECK(unchanged == Foot::C);
   }
 }
 

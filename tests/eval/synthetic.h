@@ -70,7 +70,7 @@ inline RunRecord hopping_run(const std::vector<double>& lengths, const Terrain& 
   RunRecord r;
   r.terrain = 3;
   r.terrain_class = terrain.terrain_class;
-  r.foot = 'B';
+  r.foot = Foot::B;
   r.variant = "base";
   r.dt = g.dt;
   r.weight_n = g.weight_n;

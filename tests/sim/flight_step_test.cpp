@@ -52,7 +52,7 @@ Terrain varied() {
   return t;
 }
 
-SimSetup setup(char foot, double duration, double flight_dt) {
+SimSetup setup(Foot foot, double duration, double flight_dt) {
   Config c = default_config();
   c.batch.duration_s = duration;
   c.sim.flight_dt = flight_dt;
@@ -122,8 +122,8 @@ TEST_CASE("sim: a flight step is taken only clear of everything, and every conta
   ode_init_process();
   ode_init_thread();
   const Terrain t = varied();
-  for (char foot : {'A', 'B', 'C'}) {
-    INFO("foot " << foot);
+  for (Foot foot : {Foot::A, Foot::B, Foot::C}) {
+    INFO("foot " << foot_letter(foot));
     const SimSetup su = setup(foot, 30, 0.005);
     SimRun run(t, su, RunOptions{});
     long flight = 0, base = 0, contacts_after_flight = 0, touching = 0;
@@ -159,8 +159,8 @@ TEST_CASE("sim: the flight step leaves the hop on flat clay as it was, in far fe
   ode_init_process();
   ode_init_thread();
   const Terrain t = flat(60);
-  for (char foot : {'A', 'B', 'C'}) {
-    INFO("foot " << foot);
+  for (Foot foot : {Foot::A, Foot::B, Foot::C}) {
+    INFO("foot " << foot_letter(foot));
     RunResult fine = simulate_run(t, setup(foot, 20, 0.0), RunOptions{});
     RunResult coarse = simulate_run(t, setup(foot, 20, 0.005), RunOptions{});
     REQUIRE(fine.record.end.outcome == Outcome::completed);
@@ -189,7 +189,7 @@ TEST_CASE("sim: a flight step turns the leg under a steady hip torque as fine st
   };
   const Terrain ground = flat(10);  // a run keeps a reference to its terrain
   auto turn = [&ground](double h, int n, bool flight) {
-    SimRun run(ground, setup('A', 1, 0.005), RunOptions{});
+    SimRun run(ground, setup(Foot::A, 1, 0.005), RunOptions{});
     HopperModel& m = run.w.model;
     translate_hopper(m, 0, 5.0);
     dBodyID bodies[kMaxHopperBodies];
@@ -232,7 +232,7 @@ TEST_CASE("sim: C's heel spring has the same stiffness and damping at every step
   ode_init_process();
   ode_init_thread();
   const Terrain t = flat(10);
-  const SimSetup su = setup('C', 1, 0.0);
+  const SimSetup su = setup(Foot::C, 1, 0.0);
   SimRun run(t, su, RunOptions{});
   HopperModel& m = run.w.model;
   REQUIRE(m.heel_slider);
@@ -259,7 +259,7 @@ TEST_CASE("sim: a sample counts every period of a flight step: 400 of them at si
   c.batch.duration_s = 2;
   c.sim.dt = 2e-5;
   c.sim.flight_dt = 0.008;  // 400 periods: more than a byte holds
-  RunResult r = simulate_run(flat(30), sim_setup(c, 'A'), RunOptions{});
+  RunResult r = simulate_run(flat(30), sim_setup(c, Foot::A), RunOptions{});
   REQUIRE(r.record.end.outcome == Outcome::completed);
   long periods = 0;
   int longest = 0;
@@ -286,7 +286,7 @@ TEST_CASE("sim: a landing is stepped in substeps, and the sensors read the servo
     c.batch.duration_s = 6;
     c.sim.touchdown_substeps = substeps;
     c.sim.slide_substeps = 1;  // the landing's substeps alone
-    const RunResult r = simulate_run(t, sim_setup(c, 'A'), RunOptions{});
+    const RunResult r = simulate_run(t, sim_setup(c, Foot::A), RunOptions{});
     REQUIRE(r.record.end.outcome == Outcome::completed);
     Landing l{r.record.end.physics_steps, static_cast<long>(r.record.samples.size()), 0, 0, 0};
     l.touchdowns = static_cast<long>(find_stances(r.record.samples, 10, 50).size());
@@ -323,7 +323,7 @@ TEST_CASE("sim: with sim.slide_substeps a step after a loaded slip or near-slip 
   ice.segments[0].material.mu_s = 0.2;
   ice.segments[0].material.mu_k = 0.1;
   const Terrain clay = flat(30);
-  auto steps = [](const Terrain& t, char foot, int substeps, double load, double near_limit, double k = 0.08) {
+  auto steps = [](const Terrain& t, Foot foot, int substeps, double load, double near_limit, double k = 0.08) {
     Config c = default_config();
     c.batch.duration_s = 6;
     c.controller.friction_estimate = k;
@@ -342,27 +342,27 @@ TEST_CASE("sim: with sim.slide_substeps a step after a loaded slip or near-slip 
   CHECK(SimParams{}.slide_substeps == 8);
   CHECK(SimParams{}.slide_load == 20.0);
   CHECK(SimParams{}.slide_near_limit == 0.75);
-  const long ice_off = steps(ice, 'A', 1, 20, 1), ice_on = steps(ice, 'A', 8, 20, 1);
+  const long ice_off = steps(ice, Foot::A, 1, 20, 1), ice_on = steps(ice, Foot::A, 8, 20, 1);
   INFO("foot A on ice: " << ice_off << " physics steps without, " << ice_on << " with slide substeps");
   // a load above any stance's is the same as off, step for step
-  CHECK(steps(ice, 'A', 8, 1e6, 0.75) == ice_off);
+  CHECK(steps(ice, Foot::A, 8, 1e6, 0.75) == ice_off);
   // the sliding stances are split into 8: 7 more physics steps per period of a loaded slide (2 351
   // more in these 6 s, about 30 ms of each stance)
   CHECK(ice_on - ice_off > 1000);
   // on wet ice the stance holds near its bound: counting a holding part from 0.75 of it adds the
   // steps where a slip may start (1 254 more than the sliding parts alone), and counting every
   // loaded part adds the rest of the stance (10 000 more)
-  const long wet_sliding = steps(wet_ice, 'A', 8, 20, 1), wet_near = steps(wet_ice, 'A', 8, 20, 0.75),
-             wet_all = steps(wet_ice, 'A', 8, 20, 0);
+  const long wet_sliding = steps(wet_ice, Foot::A, 8, 20, 1), wet_near = steps(wet_ice, Foot::A, 8, 20, 0.75),
+             wet_all = steps(wet_ice, Foot::A, 8, 20, 0);
   INFO("foot A on wet ice, physics steps: sliding parts " << wet_sliding << ", from 0.75 of the bound " << wet_near
                                                           << ", every loaded part " << wet_all);
   CHECK(wet_near - wet_sliding > 500);
   CHECK(wet_all - wet_near > 5000);
   // on clay the stance sticks; B's probe tip slides there, lightly, and is not substepped
-  const long clay_off = steps(clay, 'B', 1, 20, 1), clay_on = steps(clay, 'B', 8, 20, 1);
+  const long clay_off = steps(clay, Foot::B, 1, 20, 1), clay_on = steps(clay, Foot::B, 8, 20, 1);
   INFO("foot B on clay: " << clay_off << " physics steps without, " << clay_on << " with slide substeps");
   CHECK(clay_on - clay_off < (ice_on - ice_off) / 10);
-  CHECK(steps(clay, 'B', 8, 0, 1) - clay_off > clay_on - clay_off);
+  CHECK(steps(clay, Foot::B, 8, 0, 1) - clay_off > clay_on - clay_off);
 }
 
 TEST_CASE("sim: the joint readings shared within a step are the present state's", "[sim][flight]") {
@@ -371,8 +371,8 @@ TEST_CASE("sim: the joint readings shared within a step are the present state's"
   // SimWorld::joints is read once after each step and reused by the sensors, the springs, the leg
   // force and the foot stop motor; a step, or bodies set outside one (state_set), reads it again
   const Terrain ground = flat(10);
-  for (char foot : {'A', 'B', 'C'}) {
-    INFO("foot " << foot);
+  for (Foot foot : {Foot::A, Foot::B, Foot::C}) {
+    INFO("foot " << foot_letter(foot));
     SimRun run(ground, setup(foot, 1, 0.005), RunOptions{});
     HopperModel& m = run.w.model;
     auto matches_state = [&m](const SimWorld::JointReadings& j) {
@@ -401,7 +401,7 @@ TEST_CASE("sim: remove_drift puts a body that left the plane back into it", "[si
   ode_init_thread();
   // the hopper's own forces keep z, vz, wx and wy exactly 0; remove_drift sets only what is not
   const Terrain ground = flat(10);
-  SimRun run(ground, setup('A', 1, 0.005), RunOptions{});
+  SimRun run(ground, setup(Foot::A, 1, 0.005), RunOptions{});
   HopperModel& m = run.w.model;
   const dReal* p = dBodyGetPosition(m.lower);
   const double x = p[0], y = p[1];

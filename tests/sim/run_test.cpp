@@ -62,8 +62,8 @@ TEST_CASE("sim: each foot hops 60 s on flat clay without falling", "[sim]") {
   ode_init_process();
   ode_init_thread();
   Terrain t = flat_clay();
-  for (char foot : {'A', 'B', 'C'}) {
-    INFO("foot " << foot);
+  for (Foot foot : {Foot::A, Foot::B, Foot::C}) {
+    INFO("foot " << foot_letter(foot));
     RunResult r = simulate_run(t, sim_setup(config(60), foot), RunOptions{});
     CHECK(r.record.end.outcome == Outcome::completed);
     CHECK(r.record.end.sim_time_s == Approx(60.0).margin(0.002));
@@ -84,8 +84,8 @@ TEST_CASE("sim: the mean speed follows the desired speed", "[sim]") {
   ode_init_thread();
   Terrain t = flat_clay();
   for (double v : {0.5, 1.5}) {
-    for (char foot : {'A', 'C'}) {
-      INFO("foot " << foot << " desired " << v);
+    for (Foot foot : {Foot::A, Foot::C}) {
+      INFO("foot " << foot_letter(foot) << " desired " << v);
       Config c = config(40);
       c.controller.desired_speed = v;
       RunResult r = simulate_run(t, sim_setup(c, foot), RunOptions{});
@@ -99,7 +99,7 @@ TEST_CASE("sim: with anti-slip on, no stance on flat clay exceeds |Ft|/Fn = K", 
   ode_init_process();
   ode_init_thread();
   Terrain t = flat_clay();
-  for (char foot : {'B', 'C'}) {
+  for (Foot foot : {Foot::B, Foot::C}) {
     Config c = config(30);
     RunResult r = simulate_run(t, sim_setup(c, foot), RunOptions{});
     REQUIRE(r.record.end.outcome == Outcome::completed);
@@ -110,7 +110,7 @@ TEST_CASE("sim: with anti-slip on, no stance on flat clay exceeds |Ft|/Fn = K", 
       ++stance;
       if (std::fabs(s.ft) > K * s.fn) ++over;
     }
-    INFO("foot " << foot << " stance samples " << stance);
+    INFO("foot " << foot_letter(foot) << " stance samples " << stance);
     CHECK(stance > 1000);
     CHECK(over == 0);
   }
@@ -122,9 +122,9 @@ TEST_CASE("sim: the anti-slip layer clips Tb only when on and the foot is loaded
   Terrain t = flat_clay();
   Config c = config(20);
   c.controller.friction_estimate = 0.1;  // a timid estimate: the layer has to act
-  RunResult on = simulate_run(t, sim_setup(c, 'C'), RunOptions{});
+  RunResult on = simulate_run(t, sim_setup(c, Foot::C), RunOptions{});
   c.controller.anti_slip = false;
-  RunResult off = simulate_run(t, sim_setup(c, 'C'), RunOptions{});
+  RunResult off = simulate_run(t, sim_setup(c, Foot::C), RunOptions{});
   int clipped_on = 0, clipped_off = 0;
   for (const ServoSample& s : on.record.samples) {
     // clipped: the applied torque differs from the command (the bounds may even force a torque
@@ -149,11 +149,11 @@ TEST_CASE("sim: a run is deterministic sequentially and in 4 threads", "[sim]") 
   ode_init_thread();
   Terrain t = flat_clay();
   Config c = config(8);
-  const char feet[4] = {'A', 'B', 'C', 'C'};
+  const Foot feet[4] = {Foot::A, Foot::B, Foot::C, Foot::C};
   std::uint64_t seq[4];
   for (int i = 0; i < 4; ++i) seq[i] = record_hash(simulate_run(t, sim_setup(c, feet[i]), RunOptions{}).record);
   // twice in a row
-  CHECK(record_hash(simulate_run(t, sim_setup(c, 'A'), RunOptions{}).record) == seq[0]);
+  CHECK(record_hash(simulate_run(t, sim_setup(c, Foot::A), RunOptions{}).record) == seq[0]);
   CHECK(seq[0] != seq[1]);
   // four at once
   std::uint64_t par[4] = {0, 0, 0, 0};
@@ -177,7 +177,7 @@ TEST_CASE("sim: a diverging run ends as sim_error with a message", "[sim]") {
   c.hopper.leg_inertia = 0.001;
   c.controller.hop_height_m = 2.0;
   c.hopper.max_thrust = 1e6;
-  RunResult r = simulate_run(t, sim_setup(c, 'C'), RunOptions{});
+  RunResult r = simulate_run(t, sim_setup(c, Foot::C), RunOptions{});
   CHECK(r.record.end.outcome == Outcome::sim_error);
   CHECK(r.record.end.cause == FallCause::sim_error);
   CHECK_FALSE(r.record.end.message.empty());
@@ -192,7 +192,7 @@ TEST_CASE("sim: trace CSV and strobe SVG of a run", "[sim]") {
   o.trace_period_s = 0.01;
   Config c = config(3);
   c.sim.flight_dt = 0.005;  // flight steps that end on the 10 ms grid (8 ms steps end between its points)
-  RunResult r = simulate_run(t, sim_setup(c, 'B'), o);
+  RunResult r = simulate_run(t, sim_setup(c, Foot::B), o);
   REQUIRE(r.trace.size() == 301);
   CHECK(r.trace[0].t == 0.0);
   CHECK(r.trace[1].t == Approx(0.01).margin(1e-9));
@@ -220,7 +220,7 @@ TEST_CASE("sim: falls are detected (tilt with the balance loop off)", "[sim]") {
   Config c = config(20);
   c.controller.stance_kp = 0;
   c.controller.stance_kd = 0;
-  RunResult r = simulate_run(t, sim_setup(c, 'C'), RunOptions{});
+  RunResult r = simulate_run(t, sim_setup(c, Foot::C), RunOptions{});
   CHECK(r.record.end.outcome == Outcome::fell);
   CHECK(r.record.end.fall_time_s > 0);
   CHECK(r.record.end.fall_time_s < 20);
@@ -237,7 +237,7 @@ TEST_CASE("sim: adaptive K rises on clay and backs off when the foot slips", "[s
   RunOptions o;
   o.trace_period_s = 0.01;
   // foot A barely slips on clay: K climbs (about rate × stance time)
-  RunResult clay = simulate_run(flat_clay(), sim_setup(c, 'A'), o);
+  RunResult clay = simulate_run(flat_clay(), sim_setup(c, Foot::A), o);
   REQUIRE(clay.trace.size() > 100);
   CHECK(clay.record.end.outcome == Outcome::completed);
   CHECK(clay.trace.front().k_used == Approx(0.6));
@@ -248,7 +248,7 @@ TEST_CASE("sim: adaptive K rises on clay and backs off when the foot slips", "[s
   ice.segments[0].material.mu_s = 0.25;
   ice.segments[0].material.mu_k = 0.12;
   c.controller.adaptive_initial = 0.8;
-  RunResult r = simulate_run(ice, sim_setup(c, 'C'), o);
+  RunResult r = simulate_run(ice, sim_setup(c, Foot::C), o);
   bool backed_off = false;
   for (std::size_t i = 1; i < r.trace.size(); ++i)
     if (r.trace[i].k_used < r.trace[i - 1].k_used * 0.9) backed_off = true;
@@ -260,11 +260,11 @@ TEST_CASE("sim: an ODE error becomes sim_error and not an abort", "[sim]") {
   ode_init_thread();
   Config c = config(2);
   c.hopper.leg_inertia = 0;  // outside the key range: ODE's mass check fails in dBodySetMass
-  RunResult r = simulate_run(flat_clay(), sim_setup(c, 'A'), RunOptions{});
+  RunResult r = simulate_run(flat_clay(), sim_setup(c, Foot::A), RunOptions{});
   CHECK(r.record.end.outcome == Outcome::sim_error);
   CHECK(r.record.end.message.find("ODE") != std::string::npos);
   // the process goes on: a normal run still works
-  RunResult ok = simulate_run(flat_clay(), sim_setup(config(2), 'A'), RunOptions{});
+  RunResult ok = simulate_run(flat_clay(), sim_setup(config(2), Foot::A), RunOptions{});
   CHECK(ok.record.end.outcome == Outcome::completed);
 }
 
@@ -326,8 +326,8 @@ TEST_CASE("sim: the sized leg regulates the hop on flat clay, off its end of tra
   Config c = config(20);
   // the height of the ankle above the ground in stance: the apex clearance is hip - L0 - this
   const double foot_height[3] = {c.feet.A.height, 2 * c.feet.B.heel_radius, 2 * c.feet.C.heel_radius};
-  for (char foot : {'A', 'B', 'C'}) {
-    INFO("foot " << foot);
+  for (Foot foot : {Foot::A, Foot::B, Foot::C}) {
+    INFO("foot " << foot_letter(foot));
     RunResult r = simulate_run(t, sim_setup(c, foot), o);
     REQUIRE(r.record.end.outcome == Outcome::completed);
     StanceFigures f = stance_figures(r, 0.1);
@@ -341,7 +341,7 @@ TEST_CASE("sim: the sized leg regulates the hop on flat clay, off its end of tra
     CHECK(depth < 0.1 * c.feet.C.heel_radius);
     // apex within 5 % of the commanded hop height after the third hop
     for (std::size_t k = 3; k < f.apex_hip.size(); ++k) {
-      double clearance = f.apex_hip[k] - c.hopper.leg_rest_length - foot_height[foot - 'A'];
+      double clearance = f.apex_hip[k] - c.hopper.leg_rest_length - foot_height[static_cast<int>(foot)];
       CHECK(clearance == Approx(c.controller.hop_height_m).epsilon(0.05));
     }
     // hop period 0.5-1.1 s; mean speed within 10 % of the desired speed
@@ -361,7 +361,7 @@ TEST_CASE("sim: the sensed leg force follows the real force through a hard landi
   Config c = config(1.5);
   c.hopper.start_height = 1.2;  // lands at 4.9 m/s: onto the bumper
   c.controller.desired_speed = 0;
-  RunResult r = simulate_run(t, sim_setup(c, 'B'), o);
+  RunResult r = simulate_run(t, sim_setup(c, Foot::B), o);
   double peak_fn = 0, peak_err = 0, peak_fh = 0, touchdown = -1, t_err = 0;
   bool end_of_travel = false;
   for (std::size_t i = 1; i < r.trace.size(); ++i) {
@@ -398,7 +398,7 @@ TEST_CASE("sim: passive flight conserves energy to integration error", "[sim]") 
   Terrain t = flat_clay(30);
   Config c = config(2);
   c.hopper.start_height = 20;  // far above the ground: one second of flight, no contact
-  SimRun run(t, sim_setup(c, 'C'), RunOptions{});
+  SimRun run(t, sim_setup(c, Foot::C), RunOptions{});
   // a swing of the leg, then nothing: only the passive springs act
   auto energy = [&run] {
     dBodyID b[kMaxHopperBodies];
@@ -489,8 +489,8 @@ TEST_CASE("sim: down a 20 deg slope the slope-compensated hop lands at a few bod
   RunOptions o;
   o.trace_period_s = 0.001;
   Config c = config(22);
-  for (char foot : {'A', 'B', 'C'}) {
-    INFO("foot " << foot);
+  for (Foot foot : {Foot::A, Foot::B, Foot::C}) {
+    INFO("foot " << foot_letter(foot));
     RunResult on = simulate_run(t, sim_setup(c, foot), o);
     REQUIRE(on.record.end.outcome == Outcome::completed);
     StanceFigures f = stance_figures(on, 0.1);
@@ -522,7 +522,7 @@ TEST_CASE("sim: foot C's sole touches only at crests (feet.C.sole off: no sole; 
   off.feet.C.sole = false;
   const Terrain flat30 = flat_clay(30);
   auto parts = [&flat30](const Config& c) {
-    SimRun run(flat30, sim_setup(c, 'C'), RunOptions{});
+    SimRun run(flat30, sim_setup(c, Foot::C), RunOptions{});
     int soles = 0;
     for (int i = 0; i < run.w.model.n_geoms; ++i) soles += run.w.model.geoms[i].kind == PartKind::sole;
     return std::make_pair(run.w.model.n_geoms, soles);
@@ -531,8 +531,8 @@ TEST_CASE("sim: foot C's sole touches only at crests (feet.C.sole off: no sole; 
   CHECK(parts(off).second == 0);
   CHECK(parts(off).first == parts(on).first - 1);
   // recessed by half a heel radius, the sole never reaches flat ground: the runs are the same
-  RunResult a = simulate_run(flat_clay(), sim_setup(on, 'C'), RunOptions{});
-  RunResult b = simulate_run(flat_clay(), sim_setup(off, 'C'), RunOptions{});
+  RunResult a = simulate_run(flat_clay(), sim_setup(on, Foot::C), RunOptions{});
+  RunResult b = simulate_run(flat_clay(), sim_setup(off, Foot::C), RunOptions{});
   REQUIRE(a.record.samples.size() == b.record.samples.size());
   CHECK(a.record.samples.back().hip_x == b.record.samples.back().hip_x);
   // over a crest (a 20 deg ascent to a roof, then down) it touches, and the run changes
@@ -550,8 +550,8 @@ TEST_CASE("sim: foot C's sole touches only at crests (feet.C.sole off: no sole; 
     roof.segments.push_back(s);
   }
   roof.start_x = 0;
-  RunResult c = simulate_run(roof, sim_setup(on, 'C'), RunOptions{});
-  RunResult d = simulate_run(roof, sim_setup(off, 'C'), RunOptions{});
+  RunResult c = simulate_run(roof, sim_setup(on, Foot::C), RunOptions{});
+  RunResult d = simulate_run(roof, sim_setup(off, Foot::C), RunOptions{});
   CHECK(c.record.samples.back().hip_x != d.record.samples.back().hip_x);
 }
 
@@ -562,7 +562,7 @@ TEST_CASE("sim: foot B's probe tip slides at min(ground mu and feet.B.probe_mu) 
   const Material& clay = flat30.segments[0].material;
   // the friction coefficient each of B's parts gets on clay while sticking
   auto mus = [&](const Config& c) {
-    SimRun run(flat30, sim_setup(c, 'B'), RunOptions{});
+    SimRun run(flat30, sim_setup(c, Foot::B), RunOptions{});
     double probe = -1, heel = -1;
     for (int i = 0; i < run.w.model.n_geoms; ++i) {
       const HopperGeom& g = run.w.model.geoms[i];
@@ -578,8 +578,8 @@ TEST_CASE("sim: foot B's probe tip slides at min(ground mu and feet.B.probe_mu) 
   CHECK(mus(slippery).second == Approx(0.9));
   CHECK(mus(grippy).first == Approx(0.9));
   // the tip touches the flat in every stance, so its friction changes the run
-  RunResult a = simulate_run(flat_clay(), sim_setup(slippery, 'B'), RunOptions{});
-  RunResult b = simulate_run(flat_clay(), sim_setup(grippy, 'B'), RunOptions{});
+  RunResult a = simulate_run(flat_clay(), sim_setup(slippery, Foot::B), RunOptions{});
+  RunResult b = simulate_run(flat_clay(), sim_setup(grippy, Foot::B), RunOptions{});
   CHECK(a.record.end.outcome == Outcome::completed);
   CHECK(a.record.samples.back().hip_x != b.record.samples.back().hip_x);
 }
@@ -610,9 +610,40 @@ TEST_CASE("sim: the ground-angle oracle gives the controller the terrain's slope
     CHECK(rows > 1000);
     return worst;
   };
-  RunResult sensed = simulate_run(t, sim_setup(c, 'B'), o);
+  RunResult sensed = simulate_run(t, sim_setup(c, Foot::B), o);
   CHECK(worst_error(sensed) > 0.05);
   c.controller.ground_angle_oracle = true;
-  RunResult oracle = simulate_run(t, sim_setup(c, 'B'), o);
+  RunResult oracle = simulate_run(t, sim_setup(c, Foot::B), o);
   CHECK(worst_error(oracle) < 1e-6);
+}
+
+TEST_CASE("sim: a run stepped stage by stage is the run simulate_run gives", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  const Terrain t = flat_clay();
+  const SimSetup su = sim_setup(config(3), Foot::B);
+  const RunResult whole = simulate_run(t, su, RunOptions{});
+  SimRun run(t, su, RunOptions{});
+  const RunModel& m = run.model;
+  long flights = 0, servo_steps = 0;
+  for (;;) {
+    const long n = flight_steps(m, run.w, run.state);
+    if (n > 1) {
+      flight_step(m, run.w, run.state, n);
+      ++flights;
+    } else {
+      control(m, run.state, 1);
+      actuate(m, run.w, run.state, run.state.act.tb, run.state.act.thrust);
+      step(m, run.w, run.state, 1);
+      ++servo_steps;
+    }
+    sense(m, run.w, run.state);
+    record(m, run.w, run.state);
+    if (end_of_run(m, run.w, run.state)) break;
+  }
+  CHECK(flights > 0);
+  CHECK(servo_steps > 0);
+  CHECK(run.state.result.record.samples.size() == whole.record.samples.size());
+  CHECK(record_hash(run.state.result.record) == record_hash(whole.record));
+  CHECK_FALSE(harness_step(m, run.w, run.state));  // an ended run takes no further step
 }

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
     hop::ode_init_thread();
     hop::RunOptions ro;
     ro.trace_period_s = 0.05;
-    hop::RunResult rr = hop::simulate_run(t, hop::sim_setup(cfg, 'C'), ro);
+    hop::RunResult rr = hop::simulate_run(t, hop::sim_setup(cfg, hop::Foot::C), ro);
     hop::StrobePicture p;
     p.caption = "T0000 (hills), foot C, variant base: a real 5 s run (sample)";
     p.foot = "C";
