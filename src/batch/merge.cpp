@@ -203,6 +203,48 @@ bool same_folder(const std::string& a, const std::string& b) {
   return stat(a.c_str(), &x) == 0 && stat(b.c_str(), &y) == 0 && x.st_dev == y.st_dev && x.st_ino == y.st_ino;
 }
 
+/// Each shard folder held (shared) while it is read: none is resumed or re-reported meanwhile.
+std::vector<std::unique_ptr<DirLock>> lock_shards(const std::vector<std::string>& dirs) {
+  std::vector<std::unique_ptr<DirLock>> locks;
+  for (const std::string& d : dirs)
+    if (is_directory(d)) {
+      try {
+        locks.push_back(std::make_unique<DirLock>(d, DirLock::Mode::shared));
+      } catch (const RuntimeFailure& e) {
+        throw UsageError(std::string("merge: ") + e.what());
+      }
+    }
+  return locks;
+}
+
+/// The merged batch's manifest: the shards' times and steps summed (start and end times the first
+/// shard's), the whole batch's run count, the shards it came from and the merged files' hashes.
+nlohmann::ordered_json merged_manifest(const Config& cfg, const std::string& hash, const std::string& thash,
+                                       const std::vector<nlohmann::json>& ms, const BatchPlan& plan,
+                                       const std::vector<std::string>& dirs, const nlohmann::ordered_json& files) {
+  nlohmann::ordered_json m = manifest_head(cfg, hash, thash, nullptr, "1/1");
+  double wall = 0, cpu = 0, simulated = 0;
+  long long steps = 0;
+  for (const auto& sm : ms) {
+    wall += sm.value("wall_seconds", 0.0);
+    cpu += sm.value("cpu_seconds", 0.0);
+    simulated += sm.value("simulated_seconds", 0.0);
+    steps += sm.value("physics_steps", 0LL);
+  }
+  m["start_time"] = ms[0].value("start_time", std::string());
+  m["end_time"] = ms[0].value("end_time", std::string());
+  m["wall_seconds"] = wall;  // summed over shards
+  m["cpu_seconds"] = cpu;
+  m["simulated_seconds"] = simulated;
+  m["physics_steps"] = steps;
+  m["steps_per_second"] = wall > 0 ? static_cast<double>(steps) / wall : 0.0;
+  m["runs_total"] = plan.run_count();
+  m["complete"] = true;
+  m["merged_from"] = dirs;
+  m["files"] = files;
+  return m;
+}
+
 }  // namespace
 
 int merge_batches(const std::vector<std::string>& dirs, const std::string& out_dir, bool force) {
@@ -210,16 +252,7 @@ int merge_batches(const std::vector<std::string>& dirs, const std::string& out_d
   if (dirs.empty()) throw UsageError("merge: no shard directories given");
   for (const std::string& d : dirs)
     if (same_folder(d, out_dir)) throw UsageError("merge: --out " + out_dir + " is one of the shards (" + d + ")");
-  // the shards are held (shared) while they are read: none is resumed or re-reported meanwhile
-  std::vector<std::unique_ptr<DirLock>> shard_locks;
-  for (const std::string& d : dirs)
-    if (is_directory(d)) {
-      try {
-        shard_locks.push_back(std::make_unique<DirLock>(d, DirLock::Mode::shared));
-      } catch (const RuntimeFailure& e) {
-        throw UsageError(std::string("merge: ") + e.what());
-      }
-    }
+  const std::vector<std::unique_ptr<DirLock>> shard_locks = lock_shards(dirs);
   std::vector<nlohmann::json> ms;
   for (const std::string& d : dirs) ms.push_back(read_manifest(d));
   const std::string hash = ms[0]["config_hash"], thash = ms[0]["terrain_set_hash"];
@@ -274,26 +307,7 @@ int merge_batches(const std::vector<std::string>& dirs, const std::string& out_d
     files["events.csv"] = merge_csv(dirs, "events.csv", 1, keys.variant_index, out_dir);
     write_summaries(out_dir, cfg.eval.alpha);
 
-    nlohmann::ordered_json m = manifest_head(cfg, hash, thash, nullptr, "1/1");
-    double wall = 0, cpu = 0, simulated = 0;
-    long long steps = 0;
-    for (const auto& sm : ms) {
-      wall += sm.value("wall_seconds", 0.0);
-      cpu += sm.value("cpu_seconds", 0.0);
-      simulated += sm.value("simulated_seconds", 0.0);
-      steps += sm.value("physics_steps", 0LL);
-    }
-    m["start_time"] = ms[0].value("start_time", std::string());
-    m["end_time"] = ms[0].value("end_time", std::string());
-    m["wall_seconds"] = wall;  // summed over shards
-    m["cpu_seconds"] = cpu;
-    m["simulated_seconds"] = simulated;
-    m["physics_steps"] = steps;
-    m["steps_per_second"] = wall > 0 ? static_cast<double>(steps) / wall : 0.0;
-    m["runs_total"] = plan.run_count();
-    m["complete"] = true;
-    m["merged_from"] = dirs;
-    m["files"] = files;
+    const nlohmann::ordered_json m = merged_manifest(cfg, hash, thash, ms, plan, dirs, files);
     write_file_atomic(out_dir + "/manifest.json", m.dump(2) + "\n");
     write_report(out_dir);
     // last: until here a killed merge is recognised as this command's own unfinished output

@@ -349,6 +349,56 @@ int print_summary(const BatchPlan& plan, const std::vector<RunRow>& rows, double
   return errors == static_cast<std::int64_t>(rows.size()) && !rows.empty() ? 3 : 0;
 }
 
+/// --resume of a batch whose manifest says complete (it stopped between the manifest and the end):
+/// the tidying that was left — the journal removed, report.html written if it is missing.
+int finish_complete_batch(OutputDir& out, const std::string& dir, const BatchOptions& opt) {
+  out.writing();
+  std::remove((dir + "/journal.log").c_str());
+  std::fprintf(stderr, "hopbench: %s is complete; nothing to resume\n", dir.c_str());
+  if (path_kind(dir + "/report.html") != PathKind::regular) {
+    SignalScope signals;
+    return write_report_stoppable(dir, opt);
+  }
+  return 0;
+}
+
+/// The runs of the shard, and those of them that the journal does not hold yet.
+void shard_runs_to_do(const BatchPlan& plan, const Shard& shard, const Journal& journal,
+                      std::vector<std::int64_t>* shard_runs, std::vector<std::int64_t>* todo) {
+  for (std::int64_t r = 0; r < plan.run_count(); ++r)
+    if (shard.contains(r)) {
+      shard_runs->push_back(r);
+      if (!journal.has(r)) todo->push_back(r);
+    }
+}
+
+/// The manifest's measured keys after the runs: times, simulated seconds, steps, runs, memory.
+void add_run_totals(nlohmann::ordered_json& manifest, double wall, double cpu, const RunTotals& totals,
+                    std::size_t runs_in_shard) {
+  manifest["end_time"] = iso_time(std::time(nullptr));
+  manifest["wall_seconds"] = wall;
+  manifest["cpu_seconds"] = cpu;
+  manifest["simulated_seconds"] = static_cast<double>(totals.sim_ms.load()) / 1000.0;
+  manifest["physics_steps"] = totals.steps.load();
+  manifest["steps_per_second"] = wall > 0 ? static_cast<double>(totals.steps.load()) / wall : 0.0;
+  manifest["runs_in_shard"] = runs_in_shard;
+  manifest["runs_this_invocation"] = totals.done_now.load();
+  manifest["peak_rss_mb"] = peak_rss_mb();
+}
+
+/// A batch stopped (a signal) or left runs undone: the manifest says how far it got, stderr how to
+/// resume. Returns the exit status: 128 + signal, or 3.
+int stopped_early(nlohmann::ordered_json& manifest, const std::string& dir, std::size_t done, std::size_t runs,
+                  const Shard& shard) {
+  manifest["runs_done"] = done;
+  write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n");
+  std::fprintf(stderr,
+               "hopbench: stopped with %zu of %zu runs done; finished runs are kept. Resume with:\n"
+               "  hopbench run %s/config.toml --out %s --resume%s\n",
+               done, runs, dir.c_str(), dir.c_str(), shard.count > 1 ? (" --shard " + shard.str()).c_str() : "");
+  return g_stop_signal ? 128 + static_cast<int>(g_stop_signal) : 3;
+}
+
 }  // namespace
 
 // --- run --------------------------------------------------------------------------------------
@@ -368,17 +418,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   if (found.state == FolderContents::State::batch) {  // --resume (a fresh run refuses, --force cleared it)
     recorded_terrains = check_resume(found, dir, hash, opt);
     if (!recorded_terrains.empty()) check_terrain_set(plan, dir, recorded_terrains);
-    if (found.has_manifest && found.manifest["complete"].get<bool>()) {
-      // stopped between the manifest and the end: finish the tidying
-      out.writing();
-      std::remove((dir + "/journal.log").c_str());
-      std::fprintf(stderr, "hopbench: %s is complete; nothing to resume\n", dir.c_str());
-      if (path_kind(dir + "/report.html") != PathKind::regular) {
-        SignalScope signals;
-        return write_report_stoppable(dir, opt);
-      }
-      return 0;
-    }
+    if (found.has_manifest && found.manifest["complete"].get<bool>()) return finish_complete_batch(out, dir, opt);
   }
   const int threads = opt.threads > 0           ? opt.threads
                       : plan.config.batch.threads > 0 ? plan.config.batch.threads
@@ -399,11 +439,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
 
   // the runs of this shard that the journal does not hold yet
   std::vector<std::int64_t> shard_runs, todo;
-  for (std::int64_t r = 0; r < plan.run_count(); ++r)
-    if (opt.shard.contains(r)) {
-      shard_runs.push_back(r);
-      if (!journal.has(r)) todo.push_back(r);
-    }
+  shard_runs_to_do(plan, opt.shard, journal, &shard_runs, &todo);
 
   ode_init_process();
   Progress progress(opt.progress, static_cast<std::int64_t>(shard_runs.size()),
@@ -413,29 +449,12 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   progress.finish();
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  manifest["end_time"] = iso_time(std::time(nullptr));
-  manifest["wall_seconds"] = wall;
-  manifest["cpu_seconds"] = cpu_seconds() - cpu_start;
-  manifest["simulated_seconds"] = static_cast<double>(totals.sim_ms.load()) / 1000.0;
-  manifest["physics_steps"] = totals.steps.load();
-  manifest["steps_per_second"] = wall > 0 ? static_cast<double>(totals.steps.load()) / wall : 0.0;
-  manifest["runs_in_shard"] = shard_runs.size();
-  manifest["runs_this_invocation"] = totals.done_now.load();
-  manifest["peak_rss_mb"] = peak_rss_mb();
+  add_run_totals(manifest, wall, cpu_seconds() - cpu_start, totals, shard_runs.size());
 
   // done: every run of the shard has its record (only the shard's runs count)
   std::size_t done = 0;
   for (std::int64_t r : shard_runs) done += journal.has(r) ? 1 : 0;
-  if (g_stop_signal || done < shard_runs.size()) {
-    manifest["runs_done"] = done;
-    write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n");
-    std::fprintf(stderr,
-                 "hopbench: stopped with %zu of %zu runs done; finished runs are kept. Resume with:\n"
-                 "  hopbench run %s/config.toml --out %s --resume%s\n",
-                 done, shard_runs.size(), dir.c_str(), dir.c_str(),
-                 opt.shard.count > 1 ? (" --shard " + opt.shard.str()).c_str() : "");
-    return g_stop_signal ? 128 + static_cast<int>(g_stop_signal) : 3;
-  }
+  if (g_stop_signal || done < shard_runs.size()) return stopped_early(manifest, dir, done, shard_runs.size(), opt.shard);
 
   manifest["files"] = assemble_csvs(plan, dir, journal, shard_runs);
   const std::vector<RunRow> rows = write_summaries(dir, plan.config.eval.alpha);

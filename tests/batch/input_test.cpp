@@ -5,6 +5,7 @@
 
 #include <sys/stat.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -89,4 +90,20 @@ TEST_CASE("input: manifest.json is written after report.html and times it", "[cl
   struct stat t1 {}, t2 {};
   CHECK(stat(d.file("t/terrains/T0001.csv").c_str(), &t1) == 0);
   CHECK(stat(d.file("t/terrains/T0002.csv").c_str(), &t2) != 0);
+}
+
+TEST_CASE("input: --resume of a complete batch changes no result, and writes report.html if it is missing", "[cli][input]") {
+  TempDir d;
+  std::string out;
+  REQUIRE(hopbench_in(d.path, "run --terrains 1 --feet A --duration 1 --out b", &out) == 0);
+  const std::string runs = read_text(d.file("b/runs.csv")), manifest = read_text(d.file("b/manifest.json"));
+  REQUIRE(hopbench_in(d.path, "run b/config.toml --out b --resume", &out) == 0);
+  CHECK(out.find("is complete; nothing to resume") != std::string::npos);
+  CHECK(read_text(d.file("b/runs.csv")) == runs);
+  CHECK(read_text(d.file("b/manifest.json")) == manifest);  // nothing re-run, nothing re-timed
+  REQUIRE(std::remove(d.file("b/report.html").c_str()) == 0);
+  REQUIRE(hopbench_in(d.path, "run b/config.toml --out b --resume", &out) == 0);
+  struct stat r {};
+  CHECK(stat(d.file("b/report.html").c_str(), &r) == 0);
+  CHECK(read_text(d.file("b/runs.csv")) == runs);
 }
