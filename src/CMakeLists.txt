@@ -36,7 +36,7 @@ hopbench_layer(hopmodel model SOURCES
   PUBLIC hopterrain PkgConfig::ODE
   PRIVATE hopcontrol)
 hopbench_layer(hopsim sim SOURCES
-  sim/world.cpp sim/run.cpp sim/sensors.cpp sim/falls.cpp sim/simulation.cpp sim/flight_step.cpp
+  sim/world.cpp sim/run.cpp sim/sensors.cpp sim/record.cpp sim/falls.cpp sim/simulation.cpp sim/flight_step.cpp
   PUBLIC hopeval hopterrain
   PRIVATE hopmodel hopcontrol hoputil PkgConfig::ODE)
 hopbench_layer(hopreport report SOURCES

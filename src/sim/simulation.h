@@ -17,6 +17,7 @@
 #include "model/params.h"
 #include "sim/params.h"
 #include "terrain/terrain.h"
+#include "util/foot.h"
 
 namespace hop {
 
@@ -36,14 +37,14 @@ struct StartJitter {
 };
 
 struct SimSetup {
-  char foot = 'C';                 ///< 'A', 'B' or 'C'
+  Foot foot = Foot::C;
   std::string variant = "base";    ///< recorded in the run record
   HopperParams hopper;
   FeetParams feet;
   ControllerParams controller;
   SimParams sim;                   ///< stepping, solver constants and the fall rules
   SolverParams solver;             ///< joint stops and contact constants of the model
-  double duration_s = 40.0;        ///< s, the run ends here at the latest
+  double duration_s = kDefaultRunDurationS;  ///< s, the run ends here at the latest
   StartJitter jitter;              ///< perturbation of the start state (batch.jitter), 0 = none
 };
 

@@ -15,8 +15,8 @@ inline SimSetup default_setup(double duration_s) {
   return s;
 }
 
-/// `s` for foot `foot` ('A', 'B' or 'C').
-inline SimSetup sim_setup(SimSetup s, char foot) {
+/// `s` for foot `foot`.
+inline SimSetup sim_setup(SimSetup s, Foot foot) {
   s.foot = foot;
   return s;
 }
