@@ -18,6 +18,7 @@
 #include "regression.h"
 #include "summary.h"
 #include "util/hash.h"
+#include "util/rng.h"
 
 namespace hop {
 
@@ -149,18 +150,6 @@ double interval_end(const std::vector<DoseLevel>& lv, const LogisticFit& fit, co
 }
 
 // --- the paired bootstrap ---
-
-// splitmix64 (Steele, Lea and Flood 2014): a counter-based generator with no global state, whose
-// output is defined bit for bit (unlike std::uniform_int_distribution's)
-struct SplitMix64 {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-};
 
 // 32-bit draws, the upper then the lower half of each 64-bit output (half the generator calls)
 struct Draw32 {

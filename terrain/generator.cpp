@@ -10,7 +10,7 @@
 
 #include "difficulty.h"
 #include "geometry.h"
-#include "rng.h"
+#include "util/rng.h"
 #include "util/units.h"
 
 namespace hop {
@@ -65,7 +65,7 @@ bool add_until(Polyline& pl, double x, double y, double end) {
 
 Polyline flat_profile(double x0, double end) { return {{x0, 0.0}, {end, 0.0}}; }
 
-Polyline hills_profile(const HillParams& h, double x0, double end, TerrainRng& rng) {
+Polyline hills_profile(const HillParams& h, double x0, double end, SplitMix64& rng) {
   Polyline pl{{x0, 0.0}};
   double y = 0;
   // gap, up ramp, down ramp: every hill has a crest
@@ -87,7 +87,7 @@ Polyline hills_profile(const HillParams& h, double x0, double end, TerrainRng& r
 /// Fractional Brownian profile by random midpoint displacement: the variance of height differences
 /// over a lag d is amplitude^2 * d^(2H) (d in metres), then slope-limited to max_grade.
 Polyline fbm_profile(double amplitude, double hurst, double segment, double max_grade_deg, double x0,
-                     double end, TerrainRng& rng) {
+                     double end, SplitMix64& rng) {
   double span = end - x0;
   int levels = static_cast<int>(std::ceil(std::log2(std::max(1.0, span / segment))));
   levels = std::clamp(levels, 1, 20);
@@ -112,7 +112,7 @@ Polyline fbm_profile(double amplitude, double hurst, double segment, double max_
   return pl;
 }
 
-Polyline steps_profile(const StepParams& s, double x0, double end, TerrainRng& rng) {
+Polyline steps_profile(const StepParams& s, double x0, double end, SplitMix64& rng) {
   Polyline pl{{x0, 0.0}};
   double y = 0;
   // flat, then a riser up or down
@@ -129,7 +129,7 @@ Polyline steps_profile(const StepParams& s, double x0, double end, TerrainRng& r
 
 // --- materials ----------------------------------------------------------------------------------
 
-Material ground_material(const TerrainMaterialParams& m, TerrainRng& rng) {
+Material ground_material(const TerrainMaterialParams& m, SplitMix64& rng) {
   Material g;
   g.mu_s = m.mu_s;
   g.mu_k = m.mu_k;
@@ -140,7 +140,7 @@ Material ground_material(const TerrainMaterialParams& m, TerrainRng& rng) {
   return g;
 }
 
-Material slippery_material(const SlipperyParams& s, const Material& base, TerrainRng& rng) {
+Material slippery_material(const SlipperyParams& s, const Material& base, SplitMix64& rng) {
   Material m = base;
   m.mu_s = rng.uniform(s.mu_s_min, s.mu_s_max);
   m.mu_k = m.mu_s * rng.uniform(s.mu_k_ratio_min, s.mu_k_ratio_max);
@@ -149,7 +149,7 @@ Material slippery_material(const SlipperyParams& s, const Material& base, Terrai
 
 /// Friction patches of the slippery class; coverage 1 makes the whole profile slippery.
 std::vector<Patch> slippery_patches(const SlipperyParams& s, const Material& base, double runup, double end,
-                                    TerrainRng& rng) {
+                                    SplitMix64& rng) {
   std::vector<Patch> patches;
   bool everywhere = s.coverage >= 1.0;
   patches.push_back({0.0, runup, everywhere ? slippery_material(s, base, rng) : base});
@@ -169,7 +169,7 @@ std::vector<Patch> slippery_patches(const SlipperyParams& s, const Material& bas
 /// Boxes in equal slots after the run-up, each swept footprint inside its slot with spacing_min_m
 /// of free ground between slots. Only x extents here; the ground decides their height.
 std::vector<Obstacle> place_obstacles(const ObstacleParams& o, const Material& m, double runup, double end,
-                                      TerrainRng& rng) {
+                                      SplitMix64& rng) {
   std::vector<Obstacle> out;
   int count = rng.uniform_int(o.count_min, o.count_max);
   double a0 = runup + o.spacing_min_m, a1 = end - o.spacing_min_m;
@@ -228,7 +228,7 @@ const Material& material_at(const std::vector<Patch>& patches, const Material& b
   return base;
 }
 
-const char* pick_class(const TerrainClassWeights& w, TerrainRng& rng) {
+const char* pick_class(const TerrainClassWeights& w, SplitMix64& rng) {
   const double weights[] = {w.flat, w.hills, w.rough, w.steps, w.slippery, w.obstacles};
   const char* names[] = {"flat", "hills", "rough", "steps", "slippery", "obstacles"};
   double total = 0;
@@ -308,7 +308,7 @@ void validate_terrain_params(const TerrainParams& p) {
 }
 
 std::string terrain_class_of(const TerrainParams& p, std::uint64_t batch_seed, int index) {
-  TerrainRng rng(terrain_seed(batch_seed, index));
+  SplitMix64 rng(terrain_seed(batch_seed, index));
   return pick_class(p.classes, rng);
 }
 
@@ -316,7 +316,7 @@ Terrain generate_terrain(const TerrainParams& params, std::uint64_t batch_seed, 
   Terrain t;
   t.index = index;
   t.seed = terrain_seed(batch_seed, index);
-  TerrainRng rng(t.seed);
+  SplitMix64 rng(t.seed);
   t.terrain_class = pick_class(params.classes, rng);
   const std::string& cls = t.terrain_class;
   // a levelled terrain: its class's knobs at that difficulty

@@ -23,6 +23,7 @@ endfunction()
 
 find_package(Python3 COMPONENTS Interpreter)
 
+add_subdirectory(util)
 add_subdirectory(terrain)
 add_subdirectory(eval)
 add_subdirectory(control)

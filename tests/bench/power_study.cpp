@@ -24,21 +24,13 @@
 #include "eval/csv.h"
 #include "eval/regression.h"
 #include "eval/summary.h"
+#include "util/rng.h"
 
 namespace {
 
 using hop::RunRow;
 
-/// splitmix64: a small, platform-independent generator for the draws
-struct Rng {
-  std::uint64_t s;
-  double uniform() {
-    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-  }
-};
+using Rng = hop::SplitMix64;
 
 double logistic(double x) { return 1.0 / (1.0 + std::exp(-x)); }
 

@@ -1,5 +1,6 @@
-// rng.h: the terrain generator's own random numbers (SplitMix64), stable across standard
-// libraries: no std::*_distribution, no std::random_device. Internal to terrain/.
+// rng.h: the project's one random generator (SplitMix64, Steele, Lea and Flood 2014). Its output is
+// defined bit for bit on every platform: no std::*_distribution, no std::random_device, no global
+// state. The terrain generator, the start jitter and the boundary bootstrap all draw from it.
 #pragma once
 
 #include <cstdint>
@@ -14,9 +15,9 @@ inline std::uint64_t mix64(std::uint64_t z) {
 }
 
 /// SplitMix64 generator with tiny, portable conversions.
-class TerrainRng {
+class SplitMix64 {
  public:
-  explicit TerrainRng(std::uint64_t seed) : state_(seed) {}
+  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
   std::uint64_t next() {
     state_ += 0x9E3779B97F4A7C15ull;
     return mix64(state_);
