@@ -253,8 +253,8 @@ class RunEvaluator {
     r.x_touchdown_m = a.foot_x;
     // an obstacle is an axis-aligned box: its top is level
     const double slope = (a.flags & kObstacle) ? 0.0 : ground_slope_at(terrain_, a.foot_x);
-    r.slope_deg = slope * kDegPerRad;
-    r.ground_angle_error_deg = (in.angle_est - slope) * kDegPerRad;  // NaN when no estimate
+    r.slope_deg = deg_from_rad(slope);
+    r.ground_angle_error_deg = deg_from_rad(in.angle_est - slope);  // NaN when no estimate
     r.length_m = static_cast<double>(b.foot_x) - a.foot_x;
     r.period_s = b.t - a.t;
     r.apex_m = apex_between(st.liftoff, next.touchdown);

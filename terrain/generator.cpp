@@ -30,7 +30,7 @@ struct Patch {
   Material m;
 };
 
-double tan_deg(double deg) { return std::tan(deg * kPi / 180.0); }
+double tan_deg(double deg) { return std::tan(rad_from_deg(deg)); }
 
 // rounds to a multiple of q so that "%.6f" (or "%.1f") prints it exactly and reading it back
 // gives the same double

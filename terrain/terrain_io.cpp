@@ -360,7 +360,7 @@ TerrainStats terrain_stats(const Terrain& t) {
   double weighted = 0;
   for (const Segment& s : t.segments) {
     double dx = s.x1 - s.x0;
-    double deg = std::fabs(std::atan2(s.y1 - s.y0, dx)) * 180.0 / kPi;
+    double deg = deg_from_rad(std::fabs(std::atan2(s.y1 - s.y0, dx)));
     weighted += deg * dx;
     st.max_slope_deg = std::max(st.max_slope_deg, deg);
     st.mu_s_min = std::min(st.mu_s_min, s.material.mu_s);

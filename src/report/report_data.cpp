@@ -226,7 +226,7 @@ ReportData read_report_data(const std::string& dir) {
     f.variant = r.variant;
     f.cause = to_string(r.fall_cause);
     f.x_m = r.fall_x_m;
-    f.slope_deg = ground_slope_at(t, r.fall_x_m) * 180.0 / kPi;
+    f.slope_deg = deg_from_rad(ground_slope_at(t, r.fall_x_m));
     f.mu_s = t.segments[static_cast<std::size_t>(segment_index_at(t, r.fall_x_m))].material.mu_s;
     d.fall_sites.push_back(f);
   }
