@@ -5,6 +5,7 @@ add_library(hopeval
   chaos.cpp
   stats.cpp
   csv.cpp
+  csv_boundary.cpp
   evaluate.cpp
   summary.cpp
   regression.cpp

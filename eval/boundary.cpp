@@ -22,6 +22,11 @@
 
 namespace hop {
 
+// the notes a fit gives instead of a number (docs/evaluation.md)
+const std::vector<std::string> kFitNotes = {"unknown_difficulty", "too_few_runs", "no_falls", "all_falls",
+                                            "no_spread", "separation", "not_converged", "not_increasing"};
+const std::string kBootstrapNote = "bootstrap_degenerate";
+
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -29,11 +34,6 @@ constexpr int kMaxNewton = 100;       // Newton converges in < 10 steps on data 
 constexpr double kLoglikTolerance = 1e-12;  // relative rounding of a log-likelihood sum
 constexpr double kProfileStep = 0.025;  // difficulty step of the interval bracketing
 const std::string kFileClass = "file";  // terrains read from files: no difficulty
-
-// the notes a fit gives instead of a number (docs/evaluation.md)
-const std::vector<std::string> kFitNotes = {"unknown_difficulty", "too_few_runs", "no_falls", "all_falls",
-                                            "no_spread", "separation", "not_converged", "not_increasing"};
-const std::string kBootstrapNote = "bootstrap_degenerate";
 
 // --- the likelihood ---
 
@@ -319,114 +319,6 @@ PairedResult paired_comparison(const std::vector<Pair>& pairs, const BoundaryPar
   return res;
 }
 
-// --- the CSV tables ---
-
-// a note cell: tokens joined by ';', each known (with an allowed prefix where given)
-void check_note(const std::string& note, const std::vector<std::string>& prefixes,
-                const std::vector<std::string>& extra, const std::string& where) {
-  if (note.empty()) return;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t end = note.find(';', start);
-    const std::string tok = note.substr(start, end == std::string::npos ? std::string::npos : end - start);
-    bool ok = std::find(extra.begin(), extra.end(), tok) != extra.end();
-    for (const std::string& pre : prefixes)
-      for (const std::string& n : kFitNotes) ok = ok || tok == (pre.empty() ? n : pre + "_" + n);
-    if (!ok) throw CsvError(where + ": column note: unknown note '" + tok + "'");
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-}
-
-// a count: a non-negative integer
-template <class Row>
-csv_detail::Column<Row> count_col(const char* name, int Row::*f) {
-  return csv_detail::in_range(csv_detail::int_col<Row>(name, f), 0, csv_detail::kCellMagnitudeMax);
-}
-
-// an interval that is not ordered, or a point outside its interval, was not written by this code
-void check_order(double low, double mid, double high, const char* what, const std::string& where) {
-  auto above = [](double x, double y) { return std::isfinite(x) && std::isfinite(y) && x > y; };
-  if (above(low, mid) || above(mid, high) || above(low, high)) throw CsvError(where + ": " + what + " out of order");
-}
-
-const std::vector<csv_detail::Column<BoundaryRow>>& boundary_cols() {
-  using namespace csv_detail;
-  using R = BoundaryRow;
-  static const std::vector<Column<R>> c = {
-      str_col<R>("foot", &R::foot),
-      str_col<R>("variant", &R::variant),
-      str_col<R>("terrain_class", &R::terrain_class),
-      count_col<R>("runs", &R::runs),
-      count_col<R>("falls", &R::falls),
-      opt_real_col<R>("d50", 4, &R::d50),
-      opt_real_col<R>("d50_low", 4, &R::d50_low),
-      opt_real_col<R>("d50_high", 4, &R::d50_high),
-      opt_real_col<R>("slope", 4, &R::slope),
-      str_col<R>("note", &R::note, {}, true),
-  };
-  return c;
-}
-
-const std::vector<csv_detail::Column<D50ComparisonRow>>& comparison_cols() {
-  using namespace csv_detail;
-  using R = D50ComparisonRow;
-  static const std::vector<Column<R>> c = {
-      str_col<R>("a", &R::a),
-      str_col<R>("b", &R::b),
-      str_col<R>("terrain_class", &R::terrain_class),
-      count_col<R>("terrains", &R::terrains),
-      opt_real_col<R>("d50_a", 4, &R::d50_a),
-      opt_real_col<R>("d50_b", 4, &R::d50_b),
-      opt_real_col<R>("diff", 4, &R::diff),
-      opt_real_col<R>("diff_low", 4, &R::diff_low),
-      opt_real_col<R>("diff_high", 4, &R::diff_high),
-      count_col<R>("replicates", &R::replicates),
-      str_col<R>("note", &R::note, {}, true),
-  };
-  return c;
-}
-
-const std::vector<csv_detail::Column<BoundaryRegressionRow>>& regression_cols() {
-  using namespace csv_detail;
-  using R = BoundaryRegressionRow;
-  static const std::vector<Column<R>> c = {
-      str_col<R>("foot", &R::foot),
-      str_col<R>("variant", &R::variant),
-      str_col<R>("terrain_class", &R::terrain_class),
-      count_col<R>("pairs", &R::pairs),
-      opt_real_col<R>("base_d50", 4, &R::base_d50),
-      opt_real_col<R>("cand_d50", 4, &R::cand_d50),
-      opt_real_col<R>("diff", 4, &R::diff),
-      opt_real_col<R>("diff_low", 4, &R::diff_low),
-      opt_real_col<R>("diff_high", 4, &R::diff_high),
-      str_col<R>("verdict", &R::verdict, {"regression", "improvement", "no_difference", ""}, true),
-      str_col<R>("note", &R::note, {}, true),
-  };
-  return c;
-}
-
-BoundaryRow parse_boundary(const std::string& line, const std::string& where) {
-  BoundaryRow r = csv_detail::parse(boundary_cols(), line, where);
-  check_note(r.note, {""}, {"outside_range", "open_interval"}, where);
-  if (r.falls > r.runs) throw CsvError(where + ": column falls: more falls than runs");
-  check_order(r.d50_low, r.d50, r.d50_high, "d50_low, d50, d50_high", where);
-  return r;
-}
-D50ComparisonRow parse_comparison(const std::string& line, const std::string& where) {
-  D50ComparisonRow r = csv_detail::parse(comparison_cols(), line, where);
-  check_note(r.note, {"a", "b"}, {kBootstrapNote}, where);
-  check_order(r.diff_low, kNaN, r.diff_high, "diff_low, diff_high", where);
-  return r;
-}
-BoundaryRegressionRow parse_regression(const std::string& line, const std::string& where) {
-  BoundaryRegressionRow r = csv_detail::parse(regression_cols(), line, where);
-  check_note(r.note, {"base", "cand"}, {kBootstrapNote}, where);
-  check_order(r.diff_low, kNaN, r.diff_high, "diff_low, diff_high", where);
-  return r;
-}
-
-
 // --- grouping runs ---
 
 bool same(double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); }
@@ -711,35 +603,6 @@ BoundaryRegressionReport compare_boundaries(const std::vector<RunRow>& baseline,
   }
   std::stable_sort(rep.rows.begin(), rep.rows.end(), foot_variant_class_order<BoundaryRegressionRow>);
   return rep;
-}
-
-// --- CSV ---
-
-std::string boundaries_csv_header() { return csv_detail::header(boundary_cols()); }
-std::string format_csv(const BoundaryRow& r) { return csv_detail::format(boundary_cols(), r); }
-BoundaryRow parse_boundary_row(const std::string& line, const std::string& where) {
-  return parse_boundary(line, where);
-}
-std::vector<BoundaryRow> read_boundaries_csv(const std::string& path) {
-  return read_table(boundary_cols(), path, parse_boundary);
-}
-
-std::string boundary_comparisons_csv_header() { return csv_detail::header(comparison_cols()); }
-std::string format_csv(const D50ComparisonRow& r) { return csv_detail::format(comparison_cols(), r); }
-D50ComparisonRow parse_d50_comparison_row(const std::string& line, const std::string& where) {
-  return parse_comparison(line, where);
-}
-std::vector<D50ComparisonRow> read_boundary_comparisons_csv(const std::string& path) {
-  return read_table(comparison_cols(), path, parse_comparison);
-}
-
-std::string boundary_regression_csv_header() { return csv_detail::header(regression_cols()); }
-std::string format_csv(const BoundaryRegressionRow& r) { return csv_detail::format(regression_cols(), r); }
-BoundaryRegressionRow parse_boundary_regression_row(const std::string& line, const std::string& where) {
-  return parse_regression(line, where);
-}
-std::vector<BoundaryRegressionRow> read_boundary_regression_csv(const std::string& path) {
-  return read_table(regression_cols(), path, parse_regression);
 }
 
 std::string format_boundary_regression_table(const BoundaryRegressionReport& rep) {

@@ -152,7 +152,13 @@ BoundaryRegressionReport compare_boundaries(const std::vector<RunRow>& baseline,
                                             const std::vector<RunRow>& candidate, double margin_d,
                                             const BoundaryParams& p = {});
 
-// --- CSV (4 decimals for every d50, interval end, difference and slope) ---
+/// The notes a fit gives instead of a number (docs/evaluation.md); a comparison's cells carry them
+/// with the side as a prefix (a_, b_, base_, cand_).
+extern const std::vector<std::string> kFitNotes;
+/// The note of a paired interval with too many bootstrap replicates dropped.
+extern const std::string kBootstrapNote;
+
+// --- CSV (eval/csv_boundary.cpp; 4 decimals for every d50, interval end, difference and slope) ---
 std::string boundaries_csv_header();
 std::string format_csv(const BoundaryRow& r);
 BoundaryRow parse_boundary_row(const std::string& line, const std::string& where);

@@ -1,5 +1,5 @@
-// csv.cpp: column tables of runs, strides, events, summary and comparisons; cell formatting and
-// strict parsing.
+// csv.cpp: column tables of runs, strides, events, summary, comparisons and compare's regression
+// verdicts; cell formatting and strict parsing (the boundary tables: csv_boundary.cpp).
 #include "csv.h"
 
 #include <sys/stat.h>
@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include "csv_columns.h"
+#include "regression.h"
 
 namespace hop {
 
@@ -185,15 +186,6 @@ std::vector<std::string> split_line(const std::string& line) {
   return cells;
 }
 
-template <class Row>
-std::vector<Row> read_file(const std::vector<Column<Row>>& cols, const std::vector<Layout>& older,
-                           const std::string& path) {
-  return read_table_layouts(cols, older, path,
-                            [&cols](const std::string& line, const std::string& where, std::size_t ncols) {
-                              return parse(cols, line, where, ncols);
-                            });
-}
-
 }  // namespace csv_detail
 
 using namespace csv_detail;
@@ -231,11 +223,11 @@ const std::vector<Column<RunRow>>& run_cols() {
       in_range(opt_real_col<R>("fall_x_m", 4, &R::fall_x_m), -kMaxLengthM, kMaxLengthM),
       in_range(real_col<R>("sim_time_s", 4, &R::sim_time_s), 0, kMaxTimeS),
       in_range(opt_real_col<R>("distance_m", 4, &R::distance_m), -kMaxLengthM, kMaxLengthM),
-      in_range(in_range(int_col<R>("hops", &R::hops), 0, kMaxCount), 0, kMaxCount),
-      in_range(int_col<R>("slip_events", &R::slip_events), 0, kMaxCount),
+      count_col<R>("hops", &R::hops),
+      count_col<R>("slip_events", &R::slip_events),
       in_range(real_col<R>("slip_distance_m", 5, &R::slip_distance_m), 0, kMaxLengthM),
-      in_range(int_col<R>("torque_limited_stances", &R::torque_limited_stances), 0, kMaxCount),
-      in_range(int_col<R>("arm_touches", &R::arm_touches), 0, kMaxCount),
+      count_col<R>("torque_limited_stances", &R::torque_limited_stances),
+      count_col<R>("arm_touches", &R::arm_touches),
       in_range(opt_real_col<R>("max_friction_use", 4, &R::max_friction_use), 0, kMaxValue),
       in_range(opt_real_col<R>("stride_mean_m", 4, &R::stride_mean_m), -kMaxLengthM, kMaxLengthM),
       in_range(opt_real_col<R>("stride_cv", 5, &R::stride_cv), 0, kMaxValue),
@@ -245,8 +237,8 @@ const std::vector<Column<RunRow>>& run_cols() {
       in_range(opt_real_col<R>("stride_sampen", 4, &R::stride_sampen), 0, kMaxValue),
       in_range(opt_int_col<R>("chaotic", &R::chaotic), 0, 1),
       // model health and touchdown skids (issue 14), after the spec's key columns
-      in_range(int_col<R>("skid_events", &R::skid_events), 0, kMaxCount),
-      in_range(int_col<R>("stop_stances", &R::stop_stances), 0, kMaxCount),
+      count_col<R>("skid_events", &R::skid_events),
+      count_col<R>("stop_stances", &R::stop_stances),
       in_range(opt_real_col<R>("peak_force_bw", 3, &R::peak_force_bw), 0, kMaxValue),
       // difficulty and chaos coverage (issue 16)
       in_range(opt_real_col<R>("difficulty", 4, &R::difficulty), 0, 1),
@@ -301,8 +293,8 @@ const std::vector<Column<SummaryRow>>& summary_cols() {
       str_col<R>("foot", &R::foot),
       str_col<R>("variant", &R::variant),
       str_col<R>("terrain_class", &R::terrain_class),
-      in_range(int_col<R>("runs", &R::runs), 0, kMaxCount),
-      in_range(int_col<R>("falls", &R::falls), 0, kMaxCount),
+      count_col<R>("runs", &R::runs),
+      count_col<R>("falls", &R::falls),
       in_range(opt_real_col<R>("fall_rate", 4, &R::fall_rate), 0, 1),
       in_range(opt_real_col<R>("fall_ci_low", 4, &R::fall_ci_low), 0, 1),
       in_range(opt_real_col<R>("fall_ci_high", 4, &R::fall_ci_high), 0, 1),
@@ -312,7 +304,7 @@ const std::vector<Column<SummaryRow>>& summary_cols() {
       in_range(opt_real_col<R>("mean_distance_m", 3, &R::mean_distance_m), -kMaxLengthM, kMaxLengthM),
       in_range(opt_real_col<R>("median_stride_cv", 5, &R::median_stride_cv), 0, kMaxValue),
       in_range(opt_real_col<R>("chaotic_share", 4, &R::chaotic_share), 0, 1),
-      in_range(int_col<R>("sim_errors", &R::sim_errors), 0, kMaxCount),
+      count_col<R>("sim_errors", &R::sim_errors),
       int_col<R>("hops", &R::hops),
       in_range(opt_real_col<R>("skids_per_100_hops", 3, &R::skids_per_100_hops), 0, kMaxValue),
       in_range(opt_real_col<R>("stop_stance_share", 4, &R::stop_stance_share), 0, kMaxValue),
@@ -330,11 +322,11 @@ const std::vector<Column<ComparisonRow>>& comparison_cols() {
       str_col<R>("a", &R::a),
       str_col<R>("b", &R::b),
       str_col<R>("terrain_class", &R::terrain_class),
-      in_range(int_col<R>("pairs", &R::pairs), 0, kMaxCount),
-      in_range(int_col<R>("a_only_falls", &R::a_only_falls), 0, kMaxCount),
-      in_range(int_col<R>("b_only_falls", &R::b_only_falls), 0, kMaxCount),
-      in_range(int_col<R>("both_fall", &R::both_fall), 0, kMaxCount),
-      in_range(int_col<R>("neither", &R::neither), 0, kMaxCount),
+      count_col<R>("pairs", &R::pairs),
+      count_col<R>("a_only_falls", &R::a_only_falls),
+      count_col<R>("b_only_falls", &R::b_only_falls),
+      count_col<R>("both_fall", &R::both_fall),
+      count_col<R>("neither", &R::neither),
       in_range(real_col<R>("p_exact", 6, &R::p_exact), 0, 1),
       in_range(real_col<R>("p_holm", 6, &R::p_holm), 0, 1),
       str_col<R>("verdict", &R::verdict, kVerdicts),
@@ -343,6 +335,26 @@ const std::vector<Column<ComparisonRow>>& comparison_cols() {
       str_col<R>("a_variant", &R::a_variant),
       str_col<R>("b_foot", &R::b_foot),
       str_col<R>("b_variant", &R::b_variant),
+  };
+  return c;
+}
+
+const std::vector<Column<RegressionRow>>& regression_cols() {
+  using R = RegressionRow;
+  static const std::vector<Column<R>> c = {
+      str_col<R>("foot", &R::foot),
+      str_col<R>("variant", &R::variant),
+      str_col<R>("terrain_class", &R::terrain_class),
+      count_col<R>("pairs", &R::pairs),
+      count_col<R>("base_falls", &R::base_falls),
+      count_col<R>("cand_falls", &R::cand_falls),
+      in_range(opt_real_col<R>("base_fall_rate", 4, &R::base_fall_rate), 0, 1),
+      in_range(opt_real_col<R>("cand_fall_rate", 4, &R::cand_fall_rate), 0, 1),
+      count_col<R>("base_only_falls", &R::base_only_falls),
+      count_col<R>("cand_only_falls", &R::cand_only_falls),
+      in_range(real_col<R>("p_exact", 6, &R::p_exact), 0, 1),
+      in_range(real_col<R>("p_holm", 6, &R::p_holm), 0, 1),
+      str_col<R>("verdict", &R::verdict, {"regression", "improvement", "no_difference"}),
   };
   return c;
 }
@@ -370,6 +382,12 @@ SummaryRow parse_summary_row(const std::string& line, const std::string& where) 
 }
 ComparisonRow parse_comparison_row(const std::string& line, const std::string& where) {
   return parse(comparison_cols(), line, where);
+}
+
+std::string regression_csv_header() { return header(regression_cols()); }
+std::string format_csv(const RegressionRow& r) { return format(regression_cols(), r); }
+RegressionRow parse_regression_row(const std::string& line, const std::string& where) {
+  return parse(regression_cols(), line, where);
 }
 
 std::vector<RunRow> read_runs_csv(const std::string& path) { return read_file(run_cols(), kRunLayouts, path); }

@@ -1,4 +1,4 @@
-// csv_columns.h: the column-table machinery behind csv.cpp and regression.cpp (internal).
+// csv_columns.h: the column-table machinery behind every CSV table (csv.cpp, csv_boundary.cpp; internal).
 //
 // Each CSV file is a table of columns: name, kind, precision and the row field it reads and
 // writes. Formatting and strict parsing both walk the same table, so they cannot drift apart.
@@ -9,12 +9,18 @@
 #include <algorithm>
 #include <cstddef>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "csv.h"
 
 namespace hop {
+
+struct BoundaryRow;
+struct D50ComparisonRow;
+struct BoundaryRegressionRow;
+
 namespace csv_detail {
 
 enum class Kind { Int, OptInt, Real, OptReal, Str, Outcome, Cause };
@@ -65,6 +71,12 @@ Column<Row> str_col(const char* n, std::string Row::*f, std::vector<std::string>
   return c;
 }
 
+/// A count: a non-negative int.
+template <class Row>
+Column<Row> count_col(const char* n, int Row::*f) {
+  return in_range(int_col<Row>(n, f), 0, std::numeric_limits<int>::max());
+}
+
 template <class Row>
 Column<Row> outcome_col(const char* n, Outcome Row::*f) { Column<Row> c{n, Kind::Outcome}; c.o = f; return c; }
 template <class Row>
@@ -88,6 +100,9 @@ void check_row(const Row&, const std::string&) {}
 void check_row(const RunRow& r, const std::string& where);
 void check_row(const EventRow& r, const std::string& where);
 void check_row(const ComparisonRow& r, const std::string& where);
+void check_row(const BoundaryRow& r, const std::string& where);
+void check_row(const D50ComparisonRow& r, const std::string& where);
+void check_row(const BoundaryRegressionRow& r, const std::string& where);
 
 /// Fills the fields of columns that an older layout of the file does not have, where they follow
 /// from the others (events.csv unit from type); the others keep the row's defaults ("unknown").
@@ -190,12 +205,6 @@ Row parse(const std::vector<Column<Row>>& cols, const std::string& line, const s
   return r;
 }
 
-/// Reads a whole file: the exact header (or that of a layout in `older`), then one row per line
-/// (the last line ends with '\n').
-template <class Row>
-std::vector<Row> read_file(const std::vector<Column<Row>>& cols, const std::vector<Layout>& older,
-                           const std::string& path);
-
 /// A whole CSV file: the exact header, then one row per line, the last ending with '\n'; only a
 /// regular file is read. `parse_line(line, where)` parses one row (where = "PATH:LINE").
 /// The same, also accepting the header of an older layout in `older`: then
@@ -233,11 +242,14 @@ std::vector<Row> read_table_layouts(const std::vector<Column<Row>>& cols, const 
   return rows;
 }
 
-template <class Row, class ParseLine>
-std::vector<Row> read_table(const std::vector<Column<Row>>& cols, const std::string& path, ParseLine parse_line) {
-  return read_table_layouts(cols, {}, path,
-                            [&parse_line](const std::string& line, const std::string& where, std::size_t) {
-                              return parse_line(line, where);
+/// Reads a whole file: the exact header (or that of a layout in `older`), then one row per line
+/// (the last line ends with '\n').
+template <class Row>
+std::vector<Row> read_file(const std::vector<Column<Row>>& cols, const std::vector<Layout>& older,
+                           const std::string& path) {
+  return read_table_layouts(cols, older, path,
+                            [&cols](const std::string& line, const std::string& where, std::size_t ncols) {
+                              return parse(cols, line, where, ncols);
                             });
 }
 

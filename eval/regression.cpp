@@ -33,27 +33,6 @@ std::string key_text(const Key& k) {
   return "terrain " + std::to_string(std::get<0>(k)) + " " + run_label(std::get<1>(k), std::get<2>(k));
 }
 
-const std::vector<csv_detail::Column<RegressionRow>>& regression_cols() {
-  using namespace csv_detail;
-  using R = RegressionRow;
-  static const std::vector<Column<R>> c = {
-      str_col<R>("foot", &R::foot),
-      str_col<R>("variant", &R::variant),
-      str_col<R>("terrain_class", &R::terrain_class),
-      int_col<R>("pairs", &R::pairs),
-      int_col<R>("base_falls", &R::base_falls),
-      int_col<R>("cand_falls", &R::cand_falls),
-      opt_real_col<R>("base_fall_rate", 4, &R::base_fall_rate),
-      opt_real_col<R>("cand_fall_rate", 4, &R::cand_fall_rate),
-      int_col<R>("base_only_falls", &R::base_only_falls),  // issue 19: was b
-      int_col<R>("cand_only_falls", &R::cand_only_falls),  // was c
-      real_col<R>("p_exact", 6, &R::p_exact),
-      real_col<R>("p_holm", 6, &R::p_holm),
-      str_col<R>("verdict", &R::verdict, {"regression", "improvement", "no_difference"}),
-  };
-  return c;
-}
-
 }  // namespace
 
 RegressionReport compare_batches(const std::vector<RunRow>& baseline, const std::vector<RunRow>& candidate,
@@ -122,12 +101,6 @@ RegressionReport compare_batches(const std::vector<RunRow>& baseline, const std:
     return class_order(x.terrain_class, y.terrain_class);
   });
   return rep;
-}
-
-std::string regression_csv_header() { return csv_detail::header(regression_cols()); }
-std::string format_csv(const RegressionRow& r) { return csv_detail::format(regression_cols(), r); }
-RegressionRow parse_regression_row(const std::string& line, const std::string& where) {
-  return csv_detail::parse(regression_cols(), line, where);
 }
 
 std::string format_regression_table(const RegressionReport& rep) {

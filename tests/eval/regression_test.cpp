@@ -1,6 +1,7 @@
 // regression_test.cpp: compare_batches on a constructed regression and non-comparable pairs.
 #include <catch2/catch.hpp>
 
+#include "eval/csv.h"
 #include "eval/regression.h"
 #include "eval/stats.h"
 #include "tests/eval/synthetic.h"
@@ -109,4 +110,21 @@ TEST_CASE("regression: batches with different run sets are not comparable", "[ev
   CHECK_THROWS_WITH(compare_batches(base, renamed, 0.05, 0.02), Catch::Contains("class"));
   twice.push_back(twice[0]);
   CHECK_THROWS_WITH(compare_batches(base, twice, 0.05, 0.02), Catch::Contains("twice"));
+}
+
+TEST_CASE("regression: regression.csv refuses a negative count or a p-value outside [0, 1]", "[eval][regression]") {
+  const std::string good = "A,base,all,100,10,30,0.1000,0.3000,0,20,0.000002,0.000004,regression";
+  CHECK(parse_regression_row(good, "r.csv:2").pairs == 100);
+  auto refuses = [](const std::string& line, const std::string& what) {
+    try {
+      parse_regression_row(line, "r.csv:2");
+      FAIL("accepted " << line);
+    } catch (const hop::CsvError& e) {
+      CHECK_THAT(e.what(), Catch::Matchers::Contains("r.csv:2: column " + what));
+    }
+  };
+  refuses("A,base,all,100,10,30,0.1000,0.3000,-1,20,0.000002,0.000004,regression", "base_only_falls");
+  refuses("A,base,all,-5,10,30,0.1000,0.3000,0,20,0.000002,0.000004,regression", "pairs");
+  refuses("A,base,all,100,10,30,0.1000,0.3000,0,20,1.500000,0.000004,regression", "p_exact");
+  refuses("A,base,all,100,10,30,1.1000,0.3000,0,20,0.000002,0.000004,regression", "base_fall_rate");
 }
