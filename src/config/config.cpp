@@ -74,6 +74,25 @@ KeyDef choice_key(const char* name, std::vector<std::string> choices, const char
   return k;
 }
 
+KeyDef list_key(const char* name, std::vector<std::string> choices, const char* doc,
+                std::vector<std::string>& (*field)(Config&)) {
+  KeyDef k;
+  k.name = name;
+  k.type = KeyType::StringList;
+  k.doc = doc;
+  k.choices = std::move(choices);
+  k.list_field = field;
+  return k;
+}
+
+KeyDef real_or_adaptive_key(const char* name, const char* unit, double lo, double hi, const char* doc,
+                            double& (*field)(Config&), bool& (*adaptive)(Config&)) {
+  KeyDef k = real_key(name, unit, lo, hi, doc, field);
+  k.type = KeyType::RealOrAdaptive;
+  k.adaptive_flag = adaptive;
+  return k;
+}
+
 KeyDef variant_ok(KeyDef k) {
   k.in_variants = true;
   return k;

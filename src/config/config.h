@@ -3,7 +3,7 @@
 // Every config key is declared once, in a KeyDef (name, type, unit, range, doc, and the field it
 // sets). The TOML reader, `--set`, `[[variants]]`, the resolved `config.toml` writer and
 // docs/config.md all come from that one table. Module owners add their keys in
-// src/config/keys_<module>.cpp.
+// src/config/keys_<module>.cpp, each key with one macro of src/config/key_decl.h.
 #pragma once
 
 #include <cstdint>
@@ -119,7 +119,7 @@ struct KeyDef {
   bool& (*adaptive_flag)(Config&) = nullptr;  ///< RealOrAdaptive: set when the value is "adaptive"
 };
 
-// builders used by the keys_*.cpp files
+// builders behind the macros of config/key_decl.h (the keys_*.cpp files use those)
 KeyDef real_key(const char* name, const char* unit, double lo, double hi, const char* doc,
                 double& (*field)(Config&));
 KeyDef int_key(const char* name, const char* unit, int lo, int hi, const char* doc,
@@ -128,6 +128,10 @@ KeyDef bool_key(const char* name, const char* doc, bool& (*field)(Config&));
 KeyDef seed_key(const char* name, const char* doc, std::uint64_t& (*field)(Config&));
 KeyDef choice_key(const char* name, std::vector<std::string> choices, const char* doc,
                   std::string& (*field)(Config&));
+KeyDef list_key(const char* name, std::vector<std::string> choices, const char* doc,
+                std::vector<std::string>& (*field)(Config&));
+KeyDef real_or_adaptive_key(const char* name, const char* unit, double lo, double hi, const char* doc,
+                            double& (*field)(Config&), bool& (*adaptive)(Config&));
 
 /// Marks a key as allowed in [[variants]] (any key of [controller], [hopper], [feet.*], [sim]).
 KeyDef variant_ok(KeyDef k);
