@@ -291,15 +291,15 @@ std::string where_line(const std::string& file, const toml::node& n) {
   return file + ":" + std::to_string(n.source().begin.line);
 }
 
-// every leaf under `t` as (dotted key, node)
-void flatten(const toml::table& t, const std::string& prefix,
+// every leaf under `t` as (dotted key, node), a renamed key under its current name
+void flatten(const toml::table& t, const std::string& prefix, const std::string& file,
              std::vector<std::pair<std::string, const toml::node*>>& out) {
   for (auto&& [k, v] : t) {
     std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
     if (auto sub = v.as_table())
-      flatten(*sub, key, out);
+      flatten(*sub, key, file, out);
     else
-      out.emplace_back(key, &v);
+      out.emplace_back(current_key_name(key, where_line(file, v)), &v);
   }
 }
 
@@ -399,7 +399,7 @@ void apply_setting(Config& c, const std::string& kv, const std::string& where) {
   auto eq = kv.find('=');
   if (eq == std::string::npos || eq == 0)
     throw ConfigError(where + ": '" + kv + "' is not KEY=VALUE");
-  std::string key = kv.substr(0, eq), val = kv.substr(eq + 1);
+  std::string key = current_key_name(kv.substr(0, eq), where), val = kv.substr(eq + 1);
   const KeyDef* k = find_key(key);
   if (!k) throw ConfigError(where + ": " + unknown_key_message(key));
   if (!valid_utf8(val)) throw ConfigError(where + ": key '" + key + "': value is not valid UTF-8");
@@ -540,9 +540,9 @@ Config load_config(const std::string& path) {
       continue;
     }
     if (auto t = v.as_table())
-      flatten(*t, std::string(k.str()), leaves);
+      flatten(*t, std::string(k.str()), path, leaves);
     else
-      leaves.emplace_back(std::string(k.str()), &v);
+      leaves.emplace_back(current_key_name(std::string(k.str()), where_line(path, v)), &v);
   }
   // in file order (toml++ keeps a table's keys sorted by name), so the errors come line by line
   std::stable_sort(leaves.begin(), leaves.end(), [](const auto& a, const auto& b) {
@@ -571,7 +571,7 @@ Config load_config(const std::string& path) {
       Variant var;
       var.name.clear();
       std::vector<std::pair<std::string, const toml::node*>> ov;
-      flatten(vt, "", ov);
+      flatten(vt, "", path, ov);
       reject_duplicates(ov, path, errors);
       bool named = false, bad_name = false;
       for (const auto& entry : ov) {

@@ -146,6 +146,16 @@ void add_terrain_keys(std::vector<KeyDef>& keys);
 void add_hopper_keys(std::vector<KeyDef>& keys);  ///< [hopper], [controller], [feet.*], [sim]
 void add_eval_keys(std::vector<KeyDef>& keys);
 
+/// A key that was renamed: the old name is still read (with a deprecation message).
+struct KeyRename {
+  const char* old_name;
+  const char* new_name;
+};
+const std::vector<KeyRename>& renamed_keys();
+/// The current name of `name`: itself, or the new name of a renamed key, after a message on stderr
+/// "WHERE: key 'OLD' is deprecated: it is now 'NEW'".
+std::string current_key_name(const std::string& name, const std::string& where);
+
 /// Built-in defaults (the same values as data/configs/default.toml).
 Config default_config();
 /// Reads a TOML file on top of the defaults. Throws ConfigError naming file, line and key of every

@@ -5,7 +5,7 @@
 namespace hop {
 
 void add_eval_keys(std::vector<KeyDef>& k) {
-  // falls (the simulator ends a run on them)
+  // slips
   k.push_back(HOP_REAL_KEY("eval.slip_speed", "m/s", 0.001, 10,
                            "tangential foot speed in stance above which the foot slips", eval.slip_speed));
   k.push_back(
@@ -19,12 +19,6 @@ void add_eval_keys(std::vector<KeyDef>& k) {
                            "the leg counts as loaded at the latest this long after touchdown (the whole rule for "
                            "records without the hopper's weight)",
                            eval.skid_window_s));
-  k.push_back(HOP_REAL_KEY("eval.max_tilt_deg", "deg", 5, 180, "body tilt beyond which the hopper has fallen",
-                           sim.max_tilt_deg));
-  k.push_back(HOP_REAL_KEY("eval.collapse_fraction", "1", 0, 1,
-                           "leg collapse: hip lower than this fraction of the leg rest length above the ground",
-                           sim.collapse_fraction));
-  k.push_back(HOP_REAL_KEY("eval.stall_s", "s", 0.1, 600, "stall: no liftoff for this long", sim.stall_s));
 
   // events and strides
   k.push_back(HOP_REAL_KEY("eval.contact_debounce_s", "s", 0, 0.1,

@@ -1,4 +1,4 @@
-// keys_hopper.cpp: the [hopper], [controller], [feet.*] and [sim] keys (owner: simulator).
+// keys_hopper.cpp: the [hopper], [controller], [feet.*], [sim] and [solver] keys (owner: simulator).
 // Units and ranges match the field comments in src/hopper_params.h.
 #include "config/key_decl.h"
 
@@ -185,25 +185,34 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
                     "energy above the ground under the hip, in units of weight x leg rest length, beyond which the run "
                     "is a sim_error",
                     sim.max_energy_ratio));
-  // solver constants
-  vary(HOP_REAL_KEY("sim.gravity", "m/s^2", 0, 100, "gravity, downwards", sim.gravity));
-  vary(HOP_REAL_KEY("sim.world_erp", "1", 0, 1, "ODE world error reduction per step (joint drift correction)",
-                    sim.world_erp));
-  vary(HOP_REAL_KEY("sim.world_cfm", "1", 0, 1, "ODE world constraint force mixing", sim.world_cfm));
-  vary(HOP_REAL_KEY("sim.joint_stop_erp", "1", 0, 1, "error reduction of the leg-slider and foot-hinge stops",
-                    solver.joint_stop_erp));
-  vary(HOP_REAL_KEY("sim.leg_stop_cfm", "1", 0, 1, "constraint force mixing (softness) of the leg-slider stops",
-                    solver.leg_stop_cfm));
-  vary(HOP_REAL_KEY("sim.foot_stop_cfm", "1", 0, 1, "constraint force mixing (softness) of the foot-hinge stops",
-                    solver.foot_stop_cfm));
-  vary(HOP_REAL_KEY("sim.bounce_min_speed", "m/s", 0, 10, "contacts slower than this do not bounce",
-                    solver.bounce_min_speed));
   vary(HOP_REAL_KEY("sim.end_margin_m", "m", 0, 100,
                     "the run completes when the hip is this far from the terrain's end", sim.end_margin_m));
   vary(HOP_REAL_KEY("sim.start_margin_m", "m", 0, 100,
                     "the run completes when the hip is this far from the terrain's start", sim.start_margin_m));
   vary(HOP_REAL_KEY("sim.max_turn_per_step", "rad", 0.01, 100, "a body turning more than this per step is a sim_error",
                     sim.max_turn_per_step));
+  // the world
+  vary(HOP_REAL_KEY("sim.gravity", "m/s^2", 0, 100, "gravity, downwards", sim.gravity));
+  vary(HOP_REAL_KEY("sim.world_erp", "1", 0, 1, "ODE world error reduction per step (joint drift correction)",
+                    sim.world_erp));
+  vary(HOP_REAL_KEY("sim.world_cfm", "1", 0, 1, "ODE world constraint force mixing", sim.world_cfm));
+  // falls (the simulator ends a run on them; not varied within a batch)
+  k.push_back(HOP_REAL_KEY("sim.max_tilt_deg", "deg", 5, 180, "body tilt beyond which the hopper has fallen",
+                           sim.max_tilt_deg));
+  k.push_back(HOP_REAL_KEY("sim.collapse_fraction", "1", 0, 1,
+                           "leg collapse: hip lower than this fraction of the leg rest length above the ground",
+                           sim.collapse_fraction));
+  k.push_back(HOP_REAL_KEY("sim.stall_s", "s", 0.1, 600, "stall: no liftoff for this long", sim.stall_s));
+
+  // [solver]: ODE's joint stops and contacts
+  vary(HOP_REAL_KEY("solver.joint_stop_erp", "1", 0, 1, "error reduction of the leg-slider and foot-hinge stops",
+                    solver.joint_stop_erp));
+  vary(HOP_REAL_KEY("solver.leg_stop_cfm", "1", 0, 1, "constraint force mixing (softness) of the leg-slider stops",
+                    solver.leg_stop_cfm));
+  vary(HOP_REAL_KEY("solver.foot_stop_cfm", "1", 0, 1, "constraint force mixing (softness) of the foot-hinge stops",
+                    solver.foot_stop_cfm));
+  vary(HOP_REAL_KEY("solver.bounce_min_speed", "m/s", 0, 10, "contacts slower than this do not bounce",
+                    solver.bounce_min_speed));
 }
 
 }  // namespace hop

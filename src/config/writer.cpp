@@ -166,6 +166,11 @@ std::string config_markdown() {
     out += "| `" + k.name + "` | " + type_name(k.type) + " | " + k.unit + " | " + range + " | `" + def +
            "` | " + (k.in_variants ? "yes" : "") + " | " + doc + " |\n";
   }
+  out += "\n## Renamed keys\n\nEach key is named after the parameter struct that holds it. These old names are still "
+         "read, with a deprecation message on stderr; the resolved `config.toml` writes the new ones.\n\n"
+         "| old name | new name |\n|---|---|\n";
+  for (const KeyRename& r : renamed_keys())
+    out += "| `" + std::string(r.old_name) + "` | `" + r.new_name + "` |\n";
   return out;
 }
 
