@@ -36,21 +36,23 @@ std::vector<int> level_order(int levels) {
 TerrainParams params_at_difficulty(const TerrainParams& p, const std::string& terrain_class, double d) {
   if (!(d >= 0 && d <= 1)) throw std::invalid_argument("difficulty must be in [0, 1]");
   TerrainParams q = p;
+  const DifficultyParams& r = p.difficulty;
   if (terrain_class == "hills") {
-    q.hills.grade_max_deg = 8.0 + 24.0 * d;
-    q.hills.grade_min_deg = 0.6 * q.hills.grade_max_deg;
+    q.hills.grade_max_deg = r.hills_grade_max_deg + r.hills_grade_max_span_deg * d;
+    q.hills.grade_min_deg = r.hills_grade_min_share * q.hills.grade_max_deg;
   } else if (terrain_class == "rough") {
-    q.rough.amplitude_m = 0.01 + 0.24 * d;
-    q.max_grade_deg = 10.0 + 35.0 * d;  // the slope limit of the profile grows with it
+    q.rough.amplitude_m = r.rough_amplitude_m + r.rough_amplitude_span_m * d;
+    q.max_grade_deg = r.rough_max_grade_deg + r.rough_max_grade_span_deg * d;  // the slope limit grows with it
   } else if (terrain_class == "steps") {
-    q.steps.height_max_m = 0.02 + 0.23 * d;
-    q.steps.height_min_m = 0.5 * q.steps.height_max_m;
+    q.steps.height_max_m = r.steps_height_max_m + r.steps_height_max_span_m * d;
+    q.steps.height_min_m = r.steps_height_min_share * q.steps.height_max_m;
   } else if (terrain_class == "slippery") {
-    q.slippery.mu_s_min = q.slippery.mu_s_max = 0.9 - 0.85 * std::sqrt(d);
+    q.slippery.mu_s_min = q.slippery.mu_s_max = r.slippery_mu_s - r.slippery_mu_s_drop * std::sqrt(d);
   } else if (terrain_class == "obstacles") {
-    q.obstacles.height_max_m = 0.02 + 0.20 * d;
-    q.obstacles.height_min_m = 0.7 * q.obstacles.height_max_m;
-    q.obstacles.count_min = q.obstacles.count_max = 1 + static_cast<int>(std::lround(6.0 * d));
+    q.obstacles.height_max_m = r.obstacles_height_max_m + r.obstacles_height_max_span_m * d;
+    q.obstacles.height_min_m = r.obstacles_height_min_share * q.obstacles.height_max_m;
+    q.obstacles.count_min = q.obstacles.count_max =
+        r.obstacles_count + static_cast<int>(std::lround(r.obstacles_count_span * d));
   }
   return q;
 }

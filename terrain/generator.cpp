@@ -305,6 +305,8 @@ void validate_terrain_params(const TerrainParams& p) {
                 "obstacles.speed_max_m_s");
   require_range(p.obstacles.travel_min_m, p.obstacles.travel_max_m, "obstacles.travel_min_m",
                 "obstacles.travel_max_m");
+  require_range(p.difficulty.slippery_mu_s_drop, p.difficulty.slippery_mu_s, "difficulty.slippery_mu_s_drop",
+                "difficulty.slippery_mu_s");  // friction stays >= 0 at difficulty 1
 }
 
 std::string terrain_class_of(const TerrainParams& p, std::uint64_t batch_seed, int index) {

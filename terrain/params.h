@@ -93,6 +93,29 @@ struct ObstacleParams {
 };
 
 /// Generator parameters ([terrain] in the config).
+/// [terrain.difficulty]: the ramps that set each class's knobs at difficulty d in [0, 1] when the
+/// batch has levels (batch.levels > 0), in place of that class's [terrain] ranges: a knob is its
+/// value at d = 0 plus its span times d (docs/terrain.md, "Difficulty levels").
+struct DifficultyParams {
+  double hills_grade_max_deg = 8.0;          ///< hills: steepest ramp at d = 0, deg
+  double hills_grade_max_span_deg = 24.0;    ///< hills: added to the steepest ramp at d = 1, deg
+  double hills_grade_min_share = 0.6;        ///< hills: each ramp at least this share of the steepest, 1
+  double rough_amplitude_m = 0.01;           ///< rough: fBm amplitude at d = 0, m
+  double rough_amplitude_span_m = 0.24;      ///< rough: added to the amplitude at d = 1, m
+  double rough_max_grade_deg = 10.0;         ///< rough: the profile's slope limit at d = 0, deg
+  double rough_max_grade_span_deg = 35.0;    ///< rough: added to the slope limit at d = 1, deg
+  double steps_height_max_m = 0.02;          ///< steps: highest step at d = 0, m
+  double steps_height_max_span_m = 0.23;     ///< steps: added to the highest step at d = 1, m
+  double steps_height_min_share = 0.5;       ///< steps: each step at least this share of the highest, 1
+  double slippery_mu_s = 0.9;                ///< slippery: the patches' static friction at d = 0, 1
+  double slippery_mu_s_drop = 0.85;          ///< slippery: taken off times sqrt(d), 1
+  double obstacles_height_max_m = 0.02;      ///< obstacles: highest box at d = 0, m
+  double obstacles_height_max_span_m = 0.20; ///< obstacles: added to the highest box at d = 1, m
+  double obstacles_height_min_share = 0.7;   ///< obstacles: each box at least this share of the highest, 1
+  int obstacles_count = 1;                   ///< obstacles: boxes at d = 0, 1
+  double obstacles_count_span = 6.0;         ///< obstacles: added to the count at d = 1 (rounded), 1
+};
+
 struct TerrainParams {
   double length = 100.0;  ///< profile length, m
   double runup = 8.0;     ///< flat run-up at the start, m
@@ -105,6 +128,7 @@ struct TerrainParams {
   StepParams steps;
   SlipperyParams slippery;
   ObstacleParams obstacles;
+  DifficultyParams difficulty;
 };
 
 }  // namespace hop

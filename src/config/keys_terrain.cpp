@@ -134,6 +134,54 @@ void add_terrain_keys(std::vector<KeyDef>& k) {
   k.push_back(HOP_REAL_KEY("terrain.obstacles.ground_roughness_m", "m", 0, 1,
                            "fBm amplitude (as rough.amplitude_m) of the ground under the obstacles",
                            terrain.obstacles.ground_roughness_m));
+
+  // difficulty ramps (batch.levels > 0): each class's knobs at difficulty d in [0, 1], in place of
+  // its ranges above: the value at d = 0 plus the span times d
+  k.push_back(HOP_REAL_KEY("terrain.difficulty.hills_grade_max_deg", "deg", 0, 45,
+                           "hills: steepest ramp at difficulty 0", terrain.difficulty.hills_grade_max_deg));
+  k.push_back(HOP_REAL_KEY("terrain.difficulty.hills_grade_max_span_deg", "deg", 0, 45,
+                           "hills: added to the steepest ramp at difficulty 1 (times d in between)",
+                           terrain.difficulty.hills_grade_max_span_deg));
+  k.push_back(HOP_REAL_KEY("terrain.difficulty.hills_grade_min_share", "1", 0, 1,
+                           "hills: each ramp's grade at least this share of the steepest",
+                           terrain.difficulty.hills_grade_min_share));
+  k.push_back(HOP_REAL_KEY("terrain.difficulty.rough_amplitude_m", "m", 0, 1, "rough: fBm amplitude at difficulty 0",
+                           terrain.difficulty.rough_amplitude_m));
+  k.push_back(HOP_REAL_KEY("terrain.difficulty.rough_amplitude_span_m", "m", 0, 1,
+                           "rough: added to the amplitude at difficulty 1", terrain.difficulty.rough_amplitude_span_m));
+  k.push_back(HOP_REAL_KEY("terrain.difficulty.rough_max_grade_deg", "deg", 0, 60,
+                           "rough: the profile's slope limit (max_grade_deg) at difficulty 0",
+                           terrain.difficulty.rough_max_grade_deg));
+  k.push_back(HOP_REAL_KEY("terrain.difficulty.rough_max_grade_span_deg", "deg", 0, 60,
+                           "rough: added to the slope limit at difficulty 1",
+                           terrain.difficulty.rough_max_grade_span_deg));
+  k.push_back(HOP_REAL_KEY("terrain.difficulty.steps_height_max_m", "m", 0, 1, "steps: highest step at difficulty 0",
+                           terrain.difficulty.steps_height_max_m));
+  k.push_back(HOP_REAL_KEY("terrain.difficulty.steps_height_max_span_m", "m", 0, 1,
+                           "steps: added to the highest step at difficulty 1",
+                           terrain.difficulty.steps_height_max_span_m));
+  k.push_back(HOP_REAL_KEY("terrain.difficulty.steps_height_min_share", "1", 0, 1,
+                           "steps: each step at least this share of the highest",
+                           terrain.difficulty.steps_height_min_share));
+  k.push_back(HOP_REAL_KEY("terrain.difficulty.slippery_mu_s", "1", 0, kMaterialMuMax,
+                           "slippery: static friction of the slippery patches at difficulty 0",
+                           terrain.difficulty.slippery_mu_s));
+  k.push_back(HOP_REAL_KEY("terrain.difficulty.slippery_mu_s_drop", "1", 0, kMaterialMuMax,
+                           "slippery: taken off the patches' static friction times sqrt(d), <= slippery_mu_s",
+                           terrain.difficulty.slippery_mu_s_drop));
+  k.push_back(HOP_REAL_KEY("terrain.difficulty.obstacles_height_max_m", "m", 0, 1,
+                           "obstacles: highest box at difficulty 0", terrain.difficulty.obstacles_height_max_m));
+  k.push_back(HOP_REAL_KEY("terrain.difficulty.obstacles_height_max_span_m", "m", 0, 1,
+                           "obstacles: added to the highest box at difficulty 1",
+                           terrain.difficulty.obstacles_height_max_span_m));
+  k.push_back(HOP_REAL_KEY("terrain.difficulty.obstacles_height_min_share", "1", 0, 1,
+                           "obstacles: each box at least this share of the highest",
+                           terrain.difficulty.obstacles_height_min_share));
+  k.push_back(HOP_INT_KEY("terrain.difficulty.obstacles_count", "1", 0, 1000, "obstacles: boxes at difficulty 0",
+                          terrain.difficulty.obstacles_count));
+  k.push_back(HOP_REAL_KEY("terrain.difficulty.obstacles_count_span", "1", 0, 1000,
+                           "obstacles: added to the box count at difficulty 1 (rounded)",
+                           terrain.difficulty.obstacles_count_span));
 }
 
 }  // namespace hop

@@ -124,3 +124,29 @@ TEST_CASE("difficulty: levels spread each class evenly, in a prefix-stable order
   CHECK(level_difficulty("hills", 0, 1) == 0.5);
   CHECK(level_difficulty("flat", 4, 5) == 0.0);
 }
+
+TEST_CASE("difficulty: the ramps are the terrain.difficulty parameters, not constants", "[terrain][difficulty]") {
+  TerrainParams p = only("hills");
+  p.difficulty.hills_grade_max_deg = 2.0;
+  p.difficulty.hills_grade_max_span_deg = 4.0;
+  p.difficulty.hills_grade_min_share = 0.5;
+  const TerrainParams q = params_at_difficulty(p, "hills", 0.5);
+  CHECK(q.hills.grade_max_deg == 4.0);
+  CHECK(q.hills.grade_min_deg == 2.0);
+  CHECK(max_abs_slope_deg(generate_terrain(p, 3, 0, 1.0)) <= 6.0 + 1e-3);
+
+  TerrainParams s = only("slippery");
+  s.difficulty.slippery_mu_s = 0.6;
+  s.difficulty.slippery_mu_s_drop = 0.4;
+  CHECK(min_mu_s(generate_terrain(s, 3, 0, 1.0)) == Approx(0.2));
+
+  TerrainParams o = only("obstacles");
+  o.difficulty.obstacles_count = 2;
+  o.difficulty.obstacles_count_span = 0;
+  CHECK(generate_terrain(o, 5, 1, 1.0).obstacles.size() == 2u);
+
+  // a drop larger than the friction at difficulty 0 would leave negative friction: refused
+  TerrainParams bad;
+  bad.difficulty.slippery_mu_s_drop = 1.0;
+  CHECK_THROWS_WITH(validate_terrain_params(bad), Catch::Matchers::Contains("terrain.difficulty.slippery_mu_s_drop"));
+}
