@@ -25,7 +25,7 @@ struct ControllerParams {
   double flight_kp = 40.0;        ///< N·m/rad, flight law: leg-angle stiffness
   double flight_kd = 4.0;         ///< N·m·s/rad, flight law: leg-angle damping
   double stance_time = 0.23;       ///< s, expected stance duration Ts for the neutral point v·Ts/2
-  double speed_gain = 0.20;        ///< m per m/s, foot placement correction per speed error
+  double speed_gain = 0.20;        ///< m/(m/s), foot placement correction per speed error
   double touchdown_load = 20.0;    ///< N, foot axial load above which the stance law is chosen
   double max_leg_angle = 0.5;      ///< rad, largest commanded leg angle from vertical in flight
   // a diagnostic, not a machine: the controller reads the terrain's true slope under the foot in
