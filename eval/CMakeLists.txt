@@ -10,6 +10,7 @@ add_library(hopeval
   summary.cpp
   regression.cpp
   boundary.cpp
+  boundary_bootstrap.cpp
   schema.cpp
 )
 add_library(hopbench::eval ALIAS hopeval)
