@@ -5,11 +5,13 @@ add_library(hopeval
   chaos.cpp
   stats.cpp
   csv.cpp
+  csv_boundary.cpp
   evaluate.cpp
   summary.cpp
   regression.cpp
   boundary.cpp
   psi.cpp
+  boundary_bootstrap.cpp
   schema.cpp
 )
 add_library(hopbench::eval ALIAS hopeval)

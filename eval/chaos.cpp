@@ -56,7 +56,7 @@ std::vector<double> ar_coefficients(const std::vector<double>& y, int order) {
   return std::vector<double>(a.data(), a.data() + q);
 }
 
-double standard_normal(TerrainRng& rng) {
+double standard_normal(SplitMix64& rng) {
   const double u = (static_cast<double>(rng.next() >> 11) + 0.5) * 0x1.0p-53;
   return boost::math::quantile(boost::math::normal_distribution<double>(), u);
 }
@@ -105,7 +105,7 @@ CopulaNull::CopulaNull(const std::vector<double>& x, int order) {
   std::sort(sorted_.begin(), sorted_.end());
 }
 
-std::vector<double> CopulaNull::draw(TerrainRng& rng) const {
+std::vector<double> CopulaNull::draw(SplitMix64& rng) const {
   if (!ok()) return {};
   const std::size_t n = sorted_.size(), q = a_.size();
   // AR(q) with Gaussian innovations, the burn-in dropped
@@ -127,7 +127,7 @@ std::vector<double> CopulaNull::draw(TerrainRng& rng) const {
 std::vector<double> copula_surrogate(const std::vector<double>& x, int order, std::uint64_t seed) {
   const CopulaNull null(x, order);
   if (!null.ok()) return x;
-  TerrainRng rng(seed);
+  SplitMix64 rng(seed);
   return null.draw(rng);
 }
 
@@ -276,7 +276,7 @@ void rank_against_surrogates(const std::vector<double>& lengths, const EvalParam
                              std::uint64_t seed, ChaosMetrics& c) {
   const CopulaNull null(lengths, p.linear_surrogate_order);
   if (!null.ok() || p.surrogates < 1) return;
-  TerrainRng rng(seed);
+  SplitMix64 rng(seed);
   c.surrogates = p.surrogates;
   c.lyapunov_rank = c.prediction_rank = 0;
   for (int k = 0; k < p.surrogates; ++k) {

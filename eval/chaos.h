@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "params.h"
-#include "terrain/rng.h"
+#include "util/rng.h"
 
 namespace hop {
 
@@ -91,7 +91,7 @@ class CopulaNull {
   CopulaNull(const std::vector<double>& x, int order);
   bool ok() const { return !a_.empty(); }
   /// A surrogate drawn with random numbers from `rng` (SplitMix64); empty when !ok().
-  std::vector<double> draw(TerrainRng& rng) const;
+  std::vector<double> draw(SplitMix64& rng) const;
   /// The fitted AR coefficients of the Gaussianised ranks (a[0] the lag-1 one); empty when !ok().
   const std::vector<double>& coefficients() const { return a_; }
 
@@ -106,6 +106,6 @@ std::vector<double> copula_surrogate(const std::vector<double>& x, int order, st
 
 /// Standard normal variate from a SplitMix64 generator: Phi^-1 of a uniform in (0, 1) (53 bits, a
 /// half-step away from 0 and 1), so the same on every platform.
-double standard_normal(TerrainRng& rng);
+double standard_normal(SplitMix64& rng);
 
 }  // namespace hop

@@ -26,7 +26,7 @@ endfunction()
 hopbench_layer(hopcontrol control SOURCES
   control/controller.cpp control/anti_slip.cpp control/control_loop.cpp control/ground_angle.cpp)
 hopbench_layer(hopconfig config SOURCES
-  config/config.cpp config/writer.cpp config/keys_batch.cpp config/keys_terrain.cpp config/keys_hopper.cpp config/keys_eval.cpp
+  config/config.cpp config/key_table.cpp config/writer.cpp config/keys_batch.cpp config/keys_terrain.cpp config/keys_hopper.cpp config/keys_eval.cpp config/renamed_keys.cpp
   PRIVATE hoputil tomlplusplus::tomlplusplus)
 # ODE stays PUBLIC here: model's headers (contact.h, feet.h, hopper_model.h, terrain_collider.h)
 # declare ODE handles (dBodyID, dGeomID, dJointID, dWorldID), so a user of them compiles and links

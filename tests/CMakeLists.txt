@@ -29,6 +29,7 @@ endfunction()
 find_package(Python3 COMPONENTS Interpreter)
 hopbench_require(Python3_Interpreter_FOUND python3 "Python 3 (the paper, scripts and install tests)")
 
+add_subdirectory(util)
 add_subdirectory(terrain)
 add_subdirectory(eval)
 add_subdirectory(control)

@@ -1,4 +1,5 @@
-// config.cpp: the key table, the TOML reader (toml++), --set and variants.
+// config.cpp: the TOML reader (toml++), --set, variants and the relations between keys (the key
+// table and its builders: key_table.cpp).
 #include "config/config.h"
 
 #include <algorithm>
@@ -16,86 +17,6 @@
 #include "config/format.h"
 
 namespace hop {
-
-// --- builders ---------------------------------------------------------------------------------
-
-KeyDef real_key(const char* name, const char* unit, double lo, double hi, const char* doc,
-                double& (*field)(Config&)) {
-  KeyDef k;
-  k.name = name;
-  k.type = KeyType::Real;
-  k.unit = unit;
-  k.min = lo;
-  k.max = hi;
-  k.doc = doc;
-  k.real_field = field;
-  return k;
-}
-
-KeyDef int_key(const char* name, const char* unit, int lo, int hi, const char* doc,
-               int& (*field)(Config&)) {
-  KeyDef k;
-  k.name = name;
-  k.type = KeyType::Int;
-  k.unit = unit;
-  k.min = lo;
-  k.max = hi;
-  k.doc = doc;
-  k.int_field = field;
-  return k;
-}
-
-KeyDef seed_key(const char* name, const char* doc, std::uint64_t& (*field)(Config&)) {
-  KeyDef k;
-  k.name = name;
-  k.type = KeyType::Seed;
-  k.doc = doc;
-  k.seed_field = field;
-  return k;
-}
-
-KeyDef bool_key(const char* name, const char* doc, bool& (*field)(Config&)) {
-  KeyDef k;
-  k.name = name;
-  k.type = KeyType::Bool;
-  k.doc = doc;
-  k.bool_field = field;
-  return k;
-}
-
-KeyDef choice_key(const char* name, std::vector<std::string> choices, const char* doc,
-                  std::string& (*field)(Config&)) {
-  KeyDef k;
-  k.name = name;
-  k.type = KeyType::Choice;
-  k.doc = doc;
-  k.choices = std::move(choices);
-  k.string_field = field;
-  return k;
-}
-
-KeyDef variant_ok(KeyDef k) {
-  k.in_variants = true;
-  return k;
-}
-
-const std::vector<KeyDef>& key_table() {
-  static const std::vector<KeyDef> table = [] {
-    std::vector<KeyDef> keys;
-    add_batch_keys(keys);
-    add_terrain_keys(keys);
-    add_hopper_keys(keys);
-    add_eval_keys(keys);
-    return keys;
-  }();
-  return table;
-}
-
-const KeyDef* find_key(const std::string& name) {
-  for (const KeyDef& k : key_table())
-    if (k.name == name) return &k;
-  return nullptr;
-}
 
 // --- errors -----------------------------------------------------------------------------------
 
@@ -272,15 +193,15 @@ std::string where_line(const std::string& file, const toml::node& n) {
   return file + ":" + std::to_string(n.source().begin.line);
 }
 
-// every leaf under `t` as (dotted key, node)
-void flatten(const toml::table& t, const std::string& prefix,
+// every leaf under `t` as (dotted key, node), a renamed key under its current name
+void flatten(const toml::table& t, const std::string& prefix, const std::string& file,
              std::vector<std::pair<std::string, const toml::node*>>& out) {
   for (auto&& [k, v] : t) {
     std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
     if (auto sub = v.as_table())
-      flatten(*sub, key, out);
+      flatten(*sub, key, file, out);
     else
-      out.emplace_back(key, &v);
+      out.emplace_back(current_key_name(key, where_line(file, v)), &v);
   }
 }
 
@@ -380,7 +301,7 @@ void apply_setting(Config& c, const std::string& kv, const std::string& where) {
   auto eq = kv.find('=');
   if (eq == std::string::npos || eq == 0)
     throw ConfigError(where + ": '" + kv + "' is not KEY=VALUE");
-  std::string key = kv.substr(0, eq), val = kv.substr(eq + 1);
+  std::string key = current_key_name(kv.substr(0, eq), where), val = kv.substr(eq + 1);
   const KeyDef* k = find_key(key);
   if (!k) throw ConfigError(where + ": " + unknown_key_message(key));
   if (!valid_utf8(val)) throw ConfigError(where + ": key '" + key + "': value is not valid UTF-8");
@@ -521,9 +442,9 @@ Config load_config(const std::string& path) {
       continue;
     }
     if (auto t = v.as_table())
-      flatten(*t, std::string(k.str()), leaves);
+      flatten(*t, std::string(k.str()), path, leaves);
     else
-      leaves.emplace_back(std::string(k.str()), &v);
+      leaves.emplace_back(current_key_name(std::string(k.str()), where_line(path, v)), &v);
   }
   // in file order (toml++ keeps a table's keys sorted by name), so the errors come line by line
   std::stable_sort(leaves.begin(), leaves.end(), [](const auto& a, const auto& b) {
@@ -552,7 +473,7 @@ Config load_config(const std::string& path) {
       Variant var;
       var.name.clear();
       std::vector<std::pair<std::string, const toml::node*>> ov;
-      flatten(vt, "", ov);
+      flatten(vt, "", path, ov);
       reject_duplicates(ov, path, errors);
       bool named = false, bad_name = false;
       for (const auto& entry : ov) {

@@ -3,7 +3,7 @@
 // Every config key is declared once, in a KeyDef (name, type, unit, range, doc, and the field it
 // sets). The TOML reader, `--set`, `[[variants]]`, the resolved `config.toml` writer and
 // docs/config.md all come from that one table. Module owners add their keys in
-// src/config/keys_<module>.cpp.
+// src/config/keys_<module>.cpp, each key with one macro of src/config/key_decl.h.
 #pragma once
 
 #include <cstdint>
@@ -122,7 +122,7 @@ struct KeyDef {
   bool& (*adaptive_flag)(Config&) = nullptr;  ///< RealOrAdaptive: set when the value is "adaptive"
 };
 
-// builders used by the keys_*.cpp files
+// builders behind the macros of config/key_decl.h (the keys_*.cpp files use those)
 KeyDef real_key(const char* name, const char* unit, double lo, double hi, const char* doc,
                 double& (*field)(Config&));
 KeyDef int_key(const char* name, const char* unit, int lo, int hi, const char* doc,
@@ -131,6 +131,10 @@ KeyDef bool_key(const char* name, const char* doc, bool& (*field)(Config&));
 KeyDef seed_key(const char* name, const char* doc, std::uint64_t& (*field)(Config&));
 KeyDef choice_key(const char* name, std::vector<std::string> choices, const char* doc,
                   std::string& (*field)(Config&));
+KeyDef list_key(const char* name, std::vector<std::string> choices, const char* doc,
+                std::vector<std::string>& (*field)(Config&));
+KeyDef real_or_adaptive_key(const char* name, const char* unit, double lo, double hi, const char* doc,
+                            double& (*field)(Config&), bool& (*adaptive)(Config&));
 
 /// Marks a key as allowed in [[variants]] (any key of [controller], [hopper], [feet.*], [sim]).
 KeyDef variant_ok(KeyDef k);
@@ -144,6 +148,16 @@ void add_batch_keys(std::vector<KeyDef>& keys);
 void add_terrain_keys(std::vector<KeyDef>& keys);
 void add_hopper_keys(std::vector<KeyDef>& keys);  ///< [hopper], [controller], [feet.*], [sim]
 void add_eval_keys(std::vector<KeyDef>& keys);
+
+/// A key that was renamed: the old name is still read (with a deprecation message).
+struct KeyRename {
+  const char* old_name;
+  const char* new_name;
+};
+const std::vector<KeyRename>& renamed_keys();
+/// The current name of `name`: itself, or the new name of a renamed key, after a message on stderr
+/// "WHERE: key 'OLD' is deprecated: it is now 'NEW'".
+std::string current_key_name(const std::string& name, const std::string& where);
 
 /// Built-in defaults (the same values as data/configs/default.toml).
 Config default_config();

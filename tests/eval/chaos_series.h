@@ -1,7 +1,7 @@
 // chaos_series.h: seeded test series for the chaos test — linear nulls, chaotic maps, noisy periodic
 // patterns — shared by tests/eval/chaos_test.cpp and the null benchmark (tests/bench/chaos_null.cpp).
 //
-// Random numbers come from SplitMix64 (terrain/rng.h) and standard_normal (eval/chaos.h), so every
+// Random numbers come from SplitMix64 (util/rng.h) and standard_normal (eval/chaos.h), so every
 // series is the same on every platform.
 #pragma once
 
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "eval/chaos.h"
-#include "terrain/rng.h"
+#include "util/rng.h"
 
 namespace hop::chaos_series {
 
@@ -20,7 +20,7 @@ constexpr int kBurnIn = 500;
 
 /// Gaussian AR(2) y[t] = a1 y[t-1] + a2 y[t-2] + e, e ~ N(0, 1) (AR(1) with a2 = 0, white with both 0).
 inline std::vector<double> ar2(double a1, double a2, std::size_t n, std::uint64_t seed) {
-  TerrainRng g(seed);
+  SplitMix64 g(seed);
   std::vector<double> y;
   double y1 = 0, y2 = 0;
   for (std::size_t i = 0; i < n + kBurnIn; ++i) {
@@ -42,7 +42,7 @@ inline std::vector<double> exp_ar1(double phi, std::size_t n, std::uint64_t seed
 
 /// Logistic map x -> r x (1 - x), from a seeded start in (0.1, 0.9).
 inline std::vector<double> logistic(double r, std::size_t n, std::uint64_t seed) {
-  TerrainRng g(seed);
+  SplitMix64 g(seed);
   double x = g.uniform(0.1, 0.9);
   std::vector<double> out;
   for (std::size_t i = 0; i < n + kBurnIn; ++i) {
@@ -54,7 +54,7 @@ inline std::vector<double> logistic(double r, std::size_t n, std::uint64_t seed)
 
 /// x of the Henon map (a = 1.4, b = 0.3), from a seeded start near the origin.
 inline std::vector<double> henon(std::size_t n, std::uint64_t seed) {
-  TerrainRng g(seed);
+  SplitMix64 g(seed);
   double a = g.uniform(-0.1, 0.1), b = g.uniform(-0.1, 0.1);
   std::vector<double> out;
   for (std::size_t i = 0; i < n + kBurnIn; ++i) {
@@ -70,7 +70,7 @@ inline std::vector<double> henon(std::size_t n, std::uint64_t seed) {
 /// r = 3.8 with dynamic noise N(0, 0.005) (kept inside (0.001, 0.999)), observed with noise of 10 %
 /// of the signal's SD (0.1 * 0.1 * 0.27 m).
 inline std::vector<double> stride_map(std::size_t n, std::uint64_t seed) {
-  TerrainRng g(seed);
+  SplitMix64 g(seed);
   double u = g.uniform(0.1, 0.9);
   std::vector<double> out;
   for (std::size_t i = 0; i < n + kBurnIn; ++i) {
@@ -84,7 +84,7 @@ inline std::vector<double> stride_map(std::size_t n, std::uint64_t seed) {
 /// A periodic pattern of `period` values drawn uniformly in [0.4, 0.6], repeated over n strides, with
 /// Gaussian noise of `noise` times the pattern's SD added to every stride.
 inline std::vector<double> noisy_period(int period, double noise, std::size_t n, std::uint64_t seed) {
-  TerrainRng g(seed);
+  SplitMix64 g(seed);
   std::vector<double> pattern;
   double m = 0, ss = 0;
   for (int k = 0; k < period; ++k) pattern.push_back(g.uniform(0.4, 0.6));
@@ -142,7 +142,7 @@ inline int self_flagged(const std::vector<double>& x, int m, const EvalParams& p
   const CopulaNull null(x, p.linear_surrogate_order);
   int f = 0;
   for (int s = 1; s <= m; ++s) {
-    TerrainRng g(mix64(static_cast<std::uint64_t>(s)));
+    SplitMix64 g(mix64(static_cast<std::uint64_t>(s)));
     f += stride_chaos(null.draw(g), p, mix64(static_cast<std::uint64_t>(s) + 0x51u)).chaotic == 1;
   }
   return f;

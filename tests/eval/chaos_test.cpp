@@ -228,7 +228,7 @@ TEST_CASE("chaos: the test is deterministic for a seed", "[eval][chaos]") {
   CHECK(a.prediction_rank == b.prediction_rank);
   CHECK(a.p_value == b.p_value);
   // another seed draws other surrogates
-  TerrainRng g1(1), g2(1), g3(2);
+  SplitMix64 g1(1), g2(1), g3(2);
   const CopulaNull null(x, 2);
   const auto s1 = null.draw(g1), s2 = null.draw(g2), s3 = null.draw(g3);
   CHECK(s1 == s2);
@@ -286,7 +286,7 @@ TEST_CASE("chaos: the copula null fits the Gaussianised ranks and refuses a non-
 }
 
 TEST_CASE("chaos: standard_normal has mean 0, SD 1 and normal tails", "[eval][chaos]") {
-  TerrainRng g(12);
+  SplitMix64 g(12);
   const int n = 200000;
   double s = 0, s2 = 0;
   int beyond = 0;
