@@ -195,7 +195,7 @@ std::uint32_t uniform_below(Draw32& g, std::uint32_t n) {
 // which other rows exist)
 std::uint64_t row_seed(std::uint64_t base, const std::string& key) {
   SplitMix64 g{base};
-  return fnv1a(key) ^ g.next();
+  return seed_hash(key) ^ g.next();
 }
 
 // One paired terrain: the two runs' trials.

@@ -324,8 +324,7 @@ class RunEvaluator {
 int fall_cause_code(FallCause c) { return static_cast<int>(c); }
 
 std::uint64_t chaos_seed(int terrain, const std::string& foot, const std::string& variant) {
-  // FNV-1a over "terrain/foot/variant"
-  return fnv1a(std::to_string(terrain) + "/" + foot + "/" + variant);
+  return seed_hash(std::to_string(terrain) + "/" + foot + "/" + variant);
 }
 
 std::vector<Stance> find_stances(const std::vector<ServoSample>& s, int touchdown_samples, int liftoff_samples) {

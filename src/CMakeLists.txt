@@ -37,7 +37,7 @@ hopbench_layer(hopreport SOURCES
 hopbench_layer(hopbatch SOURCES
   batch/plan.cpp batch/runner.cpp batch/progress.cpp batch/batch_files.cpp batch/journal.cpp batch/out_dir.cpp
   batch/strobes.cpp batch/merge.cpp batch/compare.cpp batch/replay.cpp batch/report_command.cpp
-  batch/terrain_command.cpp
+  batch/terrain_command.cpp batch/verify.cpp
   PUBLIC hopsim hopreport hopconfig hopeval hopterrain hoputil OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 target_include_directories(hopbatch PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
@@ -52,7 +52,7 @@ add_dependencies(hopbatch hopbench_version)
 # the executable: the only target that sees CLI11
 add_executable(hopbench
   app/main.cpp app/cli_common.cpp app/cmd_run.cpp app/cmd_terrain.cpp app/cmd_replay.cpp app/cmd_report.cpp
-  app/cmd_compare.cpp app/cmd_merge.cpp app/cmd_config.cpp)
+  app/cmd_compare.cpp app/cmd_merge.cpp app/cmd_config.cpp app/cmd_verify.cpp)
 target_include_directories(hopbench PRIVATE ${CMAKE_BINARY_DIR}/generated)
 add_dependencies(hopbench hopbench_version)
 target_link_libraries(hopbench PRIVATE hopbatch CLI11::CLI11 hopbench_warnings)

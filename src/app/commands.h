@@ -28,6 +28,7 @@ Subcommand add_report_command(CLI::App& app);
 Subcommand add_compare_command(CLI::App& app);
 Subcommand add_merge_command(CLI::App& app);
 Subcommand add_config_command(CLI::App& app);
+Subcommand add_verify_command(CLI::App& app);
 
 /// A shorthand option for a config key: `--terrains 100` sets batch.terrains (messages name the option).
 struct Shorthand {

@@ -1,7 +1,7 @@
 // main.cpp: the hopbench command line (CLI11). Parses, then runs the chosen subcommand (app/cmd_*.cpp).
 //
 // Exit status: 0 success; 1 `compare` found a regression; 2 bad usage or bad input (nothing
-// written); 3 runtime failure (I/O, every run failed); 128+signal when stopped by SIGINT/SIGTERM.
+// written); 3 runtime failure (I/O, every run failed); 128+signal when stopped by SIGINT/SIGTERM/SIGHUP.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -29,7 +29,7 @@ int parse_failure(const CLI::App& app, const CLI::ParseError& e, int argc, char*
     std::fprintf(stderr, "hopbench: unknown subcommand '%s'\n", first.c_str());
   else
     std::fprintf(stderr, "hopbench: %s\n", e.what());
-  std::fprintf(stderr, "usage: hopbench {run|terrain|replay|report|compare|merge|config} [ARGS] "
+  std::fprintf(stderr, "usage: hopbench {run|terrain|replay|report|compare|merge|config|verify} [ARGS] "
                        "(see 'hopbench --help')\n");
   return 2;
 }
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<Subcommand> subcommands = {
       add_run_command(app, joined_args(argc, argv)), add_terrain_command(app), add_replay_command(app),
-      add_report_command(app), add_compare_command(app), add_merge_command(app), add_config_command(app)};
+      add_report_command(app), add_compare_command(app), add_merge_command(app), add_config_command(app), add_verify_command(app)};
   // after the subcommands: CLI11 copies a parent's footer into each subcommand made after it
   app.footer("Run 'hopbench SUBCOMMAND --help' for the flags of each subcommand.");
   try {

@@ -93,9 +93,11 @@ StartJitter start_jitter(const Config& cfg, int terrain, char foot, const std::s
 int run_batch(const Config& cfg, const BatchOptions& opt);
 
 /// `hopbench merge`: shard directories → one directory with the bytes of the unsharded batch. Every
-/// shard is checked first (its rows exactly its runs, in order, its files unchanged since it
-/// finished); `force` replaces a batch in out_dir (a merge's own unfinished output is replaced anyway).
-int merge_batches(const std::vector<std::string>& shard_dirs, const std::string& out_dir, bool force = false);
+/// shard is checked first (its rows exactly its runs, in order, its files what its manifest claims,
+/// one hopbench build for all unless `allow_mixed`); `force` replaces a batch in out_dir (a merge's
+/// own unfinished output is replaced anyway).
+int merge_batches(const std::vector<std::string>& shard_dirs, const std::string& out_dir, bool force = false,
+                  bool allow_mixed = false);
 
 /// `hopbench compare` options (docs/evaluation.md, "Regression verdict").
 struct CompareOptions {
@@ -137,6 +139,8 @@ struct ReplayOptions {
   double trace_ms = 0;   ///< period of the trace CSV, ms; 0 = strobe_ms
   bool new_run = false;  ///< --new-run: simulate a run the batch did not make (another foot, --set)
 };
+/// Returns 0, or 1 when the run is the batch's and differs from its row of runs.csv; UsageError for
+/// bad options (a period below the physics step, ...).
 int replay_run(const ReplayOptions& opt);
 
 /// `hopbench terrain`.

@@ -15,9 +15,18 @@
 
 namespace hop {
 
+void TerrainSetHash::add(const std::string& segments_csv, const std::string& obstacles_csv) {
+  h_ = fnv1a(segments_csv, h_);
+  h_ = fnv1a(obstacles_csv, h_);
+}
+
+std::string TerrainSetHash::finish(const std::string& terrains_csv_without_source) {
+  return hex64(fnv1a(terrains_csv_without_source, h_));
+}
+
 std::string write_terrains(const std::function<Terrain(int)>& terrain, int count, const std::string& dir,
                            bool write, bool svg, const std::vector<std::string>& sources) {
-  std::uint64_t h = kFnvOffset;
+  TerrainSetHash h;
   std::string table = terrains_csv_header();
   // the hash covers terrains.csv without its source column: the same terrains read from another
   // path, and a terrain set hashed before the column existed (schema 2), keep their hash
@@ -28,8 +37,7 @@ std::string write_terrains(const std::function<Terrain(int)>& terrain, int count
     std::ostringstream seg, obs;
     write_segments_csv(t, seg);
     write_obstacles_csv(t, obs);
-    h = fnv1a(seg.str(), h);
-    h = fnv1a(obs.str(), h);
+    h.add(seg.str(), obs.str());
     const std::string row =
         terrains_csv_row(t, static_cast<std::size_t>(i) < sources.size() ? sources[static_cast<std::size_t>(i)] : "");
     table += row;
@@ -42,15 +50,19 @@ std::string write_terrains(const std::function<Terrain(int)>& terrain, int count
       if (svg) write_file_atomic(base + ".svg", terrain_svg(t));
     }
   }
-  h = fnv1a(hashed, h);
   if (write) write_file_atomic(dir + "/terrains.csv", table);
-  return hex64(h);
+  return h.finish(hashed);
 }
 
-std::string write_terrains(const BatchPlan& plan, const std::string& dir, bool write) {
+std::string write_terrains(const BatchPlan& plan, const std::string& dir, bool write,
+                           const std::function<bool()>& stop) {
   // terrains read with --terrain-file keep their file's name (terrains.csv source)
   const std::vector<std::string> none;
-  return write_terrains([&plan](int i) { return plan.terrain(i); }, plan.terrain_count, dir, write, false,
+  auto terrain = [&plan, &stop](int i) {
+    if (stop && stop()) throw TerrainsStopped{};
+    return plan.terrain(i);
+  };
+  return write_terrains(terrain, plan.terrain_count, dir, write, false,
                         plan.from_files ? plan.config.batch.terrain_files : none);
 }
 
@@ -60,6 +72,7 @@ nlohmann::ordered_json manifest_head(const Config& cfg, const std::string& confi
   nlohmann::ordered_json m;
   m["version"] = HOPBENCH_VERSION;
   m["git_commit"] = HOPBENCH_GIT_COMMIT;
+  m["hash_scheme"] = kHashScheme;
   m["config_hash"] = config_hash;
   m["terrain_set_hash"] = terrain_set_hash;
   m["seed"] = cfg.batch.seed;

@@ -10,8 +10,22 @@
 #include "batch/batch.h"
 #include "eval/rows.h"
 #include "report/report_html.h"
+#include "util/hash.h"
 
 namespace hop {
+
+/// The terrain-set hash (manifest.json terrain_set_hash): FNV-1a from `basis` over each terrain's
+/// segment file and obstacle file (the header alone when it has none) in index order, then
+/// terrains.csv without its source column.
+class TerrainSetHash {
+ public:
+  explicit TerrainSetHash(std::uint64_t basis = kFnvOffset) : h_(basis) {}
+  void add(const std::string& segments_csv, const std::string& obstacles_csv);
+  std::string finish(const std::string& terrains_csv_without_source);
+
+ private:
+  std::uint64_t h_;
+};
 
 /// The project's one terrain-set writer: terrains.csv and terrains/T*.csv (+ .obstacles.csv, and
 /// .svg pictures with `svg`) of terrain(0) .. terrain(count - 1), when `write`; `sources[i]` is the
@@ -20,10 +34,16 @@ namespace hop {
 /// column, as manifest.json records it.
 std::string write_terrains(const std::function<Terrain(int)>& terrain, int count, const std::string& dir,
                            bool write, bool svg = false, const std::vector<std::string>& sources = {});
-/// The same for the terrains of a plan.
-std::string write_terrains(const BatchPlan& plan, const std::string& dir, bool write);
-/// The keys every manifest.json starts with: version, commit, hashes, seed, threads, shard, and
-/// csv_schema (file -> layout version, docs/schema.md).
+/// The same for the terrains of a plan; `stop` is asked before each terrain, and when it says so
+/// the writing ends with TerrainsStopped (the files written so far are whole, terrains.csv is not).
+struct TerrainsStopped {};
+std::string write_terrains(const BatchPlan& plan, const std::string& dir, bool write,
+                           const std::function<bool()>& stop = {});
+/// The hash scheme of manifest.json's and the journal's hashes: 2 = standard FNV-1a (kFnvOffset);
+/// 1 (a manifest without "hash_scheme") = the older basis kSeedBasis.
+constexpr int kHashScheme = 2;
+/// The keys every manifest.json starts with: version, commit, hash_scheme, hashes, seed, threads,
+/// shard, and csv_schema (file -> layout version, docs/schema.md).
 nlohmann::ordered_json manifest_head(const Config& cfg, const std::string& config_hash,
                                      const std::string& terrain_set_hash, const nlohmann::json& threads,
                                      const std::string& shard);

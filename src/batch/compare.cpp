@@ -4,12 +4,29 @@
 #include "batch/batch.h"
 #include "batch/batch_files.h"
 #include "batch/output.h"
+#include "batch/verify.h"
 #include "eval/boundary.h"
 #include "eval/csv.h"
 #include "eval/regression.h"
 #include "util/files.h"
 
 namespace hop {
+
+namespace {
+
+// a finished batch whose files are what its manifest.json claims (without a manifest nothing says
+// which terrains its runs were made on)
+BatchCheck verify_comparable(const std::string& dir) {
+  BatchCheck c = verify_batch(dir);
+  if (!c.has_manifest && c.ok())
+    c.problems.push_back(dir + "/manifest.json: missing: nothing says what terrain set and config the runs were made on");
+  else if (c.has_manifest && !c.complete && c.ok())
+    c.problems.push_back(dir + "/manifest.json: the batch is unfinished (\"complete\": false); finish it with --resume");
+  require_verified(c, "compare");
+  return c;
+}
+
+}  // namespace
 
 int compare_dirs(const std::string& baseline, const std::string& candidate, const CompareOptions& opt) {
   const double alpha = opt.alpha, margin = opt.margin;
@@ -23,23 +40,25 @@ int compare_dirs(const std::string& baseline, const std::string& candidate, cons
       opt.out_boundaries_csv.empty() ? "" : output_file_beside_batches("--out-boundaries", opt.out_boundaries_csv);
   for (const std::string& d : {baseline, candidate})
     if (!file_exists(d + "/runs.csv")) throw UsageError(d + "/runs.csv: missing (not a finished batch?)");
-  if (file_exists(baseline + "/manifest.json") && file_exists(candidate + "/manifest.json")) {
-    auto a = read_manifest(baseline), b = read_manifest(candidate);
-    if (a["terrain_set_hash"] != b["terrain_set_hash"])
-      throw UsageError("compare: not comparable: the terrain sets differ (terrain_set_hash " +
-                       a["terrain_set_hash"].get<std::string>() + " vs " +
-                       b["terrain_set_hash"].get<std::string>() + ")");
+  std::vector<RunRow> base, cand;
+  try {
+    base = read_runs_csv(baseline + "/runs.csv");
+    cand = read_runs_csv(candidate + "/runs.csv");
+  } catch (const CsvError& e) {
+    throw UsageError(e.what());
   }
+  // each batch is what its manifest claims, and the two ran on one terrain set
+  const BatchCheck a = verify_comparable(baseline), b = verify_comparable(candidate);
+  if (a.terrain_set_hash != b.terrain_set_hash)
+    throw UsageError("compare: not comparable: the terrain sets differ (the terrain copies of " + baseline + " hash to " +
+                     a.terrain_set_hash + ", of " + candidate + " to " + b.terrain_set_hash + ")");
   RegressionReport rep;
   BoundaryRegressionReport brep;
   try {
-    const std::vector<RunRow> base = read_runs_csv(baseline + "/runs.csv"), cand = read_runs_csv(candidate + "/runs.csv");
     rep = compare_batches(base, cand, alpha, margin);
     brep = compare_boundaries(base, cand, opt.margin_d);  // failure boundaries: d50 against difficulty
   } catch (const NotComparable& e) {
     throw UsageError(std::string("compare: not comparable: ") + e.what());
-  } catch (const CsvError& e) {
-    throw UsageError(e.what());
   }
   std::fputs(format_regression_table(rep).c_str(), stdout);
   if (!brep.rows.empty()) std::fputs(("\n" + format_boundary_regression_table(brep)).c_str(), stdout);

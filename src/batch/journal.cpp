@@ -1,11 +1,13 @@
 // journal.cpp: the append-only journal of finished runs.
 //
-// Format 2 (every line's last field is an FNV-1a over the rest of its record, header included):
-//   hopbench-journal 2 <kind> <config hash> <K/N> <hash of "hopbench-journal 2 <kind> <config> <K/N>">
+// Format 3 (every line's last field is an FNV-1a over the rest of its record, header included):
+//   hopbench-journal 3 <kind> <config hash> <K/N> <hash of "hopbench-journal 3 <kind> <config> <K/N>">
 //   @terrains <terrain-set hash> <hash of "@terrains <terrain-set hash>">
 //   @run <index> <strides> <events> <bytes> <hash of "@run <index> <strides> <events> <bytes>\n" + lines>
 //   <bytes> bytes of lines: the runs.csv line, the strides.csv lines, the events.csv lines
-// Format 1 (hopbench before December 2026) had no head and hashed only the lines of a record.
+// Format 2 was the same with FNV-1a from the older basis (util/hash.h, kSeedBasis); format 1
+// (hopbench before December 2026) had no head and hashed only the lines of a record. Both are
+// refused as an older hopbench's.
 #include "batch/output.h"
 
 #include <algorithm>

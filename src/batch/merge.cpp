@@ -4,8 +4,10 @@
 // split, complete), its config.toml (the config its manifest names), and its CSVs — runs.csv holds
 // exactly the shard's runs in (terrain, foot, variant) order and parses, strides.csv and events.csv
 // hold only rows of those runs in order, and each file has the hash its manifest recorded when the
-// shard finished. The merge then writes its journal's head first (so a killed merge is recognised
-// and redone by the next one), the files, the manifest and the report, and removes the journal.
+// shard finished (verify_batch), and one hopbench build made them all (or --allow-mixed). The
+// terrain files are copied from the first shard, whose copies hash to the recorded terrain set.
+// The merge then writes its journal's head first (so a killed merge is recognised and redone by the
+// next one), the files, the manifest and the report, and removes the journal.
 #include <fstream>
 #include <map>
 #include <memory>
@@ -18,6 +20,7 @@
 #include "batch/batch.h"
 #include "batch/batch_files.h"
 #include "batch/output.h"
+#include "batch/verify.h"
 #include "eval/csv.h"
 
 namespace hop {
@@ -126,8 +129,8 @@ void check_shard_rows(const std::string& path, const std::string& header, int fo
                      " is missing");
 }
 
-/// One shard's CSVs, before anything is written.
-void check_shard(const std::string& dir, const Shard& shard, const nlohmann::json& manifest, const BatchKeys& keys) {
+/// One shard's CSVs, before anything is written (their bytes: verify_batch).
+void check_shard(const std::string& dir, const Shard& shard, const BatchKeys& keys) {
   try {
     (void)read_runs_csv(dir + "/runs.csv");  // every cell parses: the summaries are computed from it
   } catch (const CsvError& e) {
@@ -136,14 +139,18 @@ void check_shard(const std::string& dir, const Shard& shard, const nlohmann::jso
   check_shard_rows(dir + "/runs.csv", runs_csv_header(), 2, true, shard, keys);
   check_shard_rows(dir + "/strides.csv", strides_csv_header(), 1, false, shard, keys);
   check_shard_rows(dir + "/events.csv", events_csv_header(), 1, false, shard, keys);
-  // the bytes it finished with (manifests of hopbench before December 2026 have no "files")
-  if (manifest.contains("files") && manifest["files"].is_object())
-    for (const auto& [name, want] : manifest["files"].items()) {
-      const std::string path = dir + "/" + name;
-      if (!want.is_string() || fnv1a_hex(read_file(path)) != want.get<std::string>())
-        throw UsageError("merge: " + path + " has changed since " + dir +
-                         " finished (its hash is not the one in its manifest.json)");
-    }
+}
+
+/// Shards made by one hopbench (version and commit), or `allow_mixed`. Throws UsageError.
+void check_makers(const std::vector<std::string>& dirs, const std::vector<nlohmann::json>& ms, bool allow_mixed) {
+  if (allow_mixed || makers_of(ms).size() < 2) return;
+  std::string who;
+  for (std::size_t i = 0; i < dirs.size(); ++i)
+    who += "\n  " + dirs[i] + ": hopbench " + ms[i].value("version", std::string("?")) + " (" +
+           ms[i].value("git_commit", std::string("?")) + ")";
+  throw UsageError("merge: the shards were made by different hopbench builds, whose runs may differ:" + who +
+                   "\nrun them again with one build, or merge them anyway with --allow-mixed (the merged manifest.json "
+                   "then names every build under \"made_by\")");
 }
 
 // k-way merge of one CSV file over shards whose rows are sorted by (terrain, foot, variant);
@@ -196,8 +203,6 @@ std::string merge_csv(const std::vector<std::string>& dirs, const std::string& n
   return h;
 }
 
-void copy_file(const std::string& from, const std::string& to) { write_file_atomic(to, read_file(from)); }
-
 bool same_folder(const std::string& a, const std::string& b) {
   struct stat x {}, y {};
   return stat(a.c_str(), &x) == 0 && stat(b.c_str(), &y) == 0 && x.st_dev == y.st_dev && x.st_ino == y.st_ino;
@@ -205,7 +210,7 @@ bool same_folder(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-int merge_batches(const std::vector<std::string>& dirs, const std::string& out_dir, bool force) {
+int merge_batches(const std::vector<std::string>& dirs, const std::string& out_dir, bool force, bool allow_mixed) {
   if (out_dir.empty()) throw UsageError("--out: empty path (give a folder)");
   if (dirs.empty()) throw UsageError("merge: no shard directories given");
   for (const std::string& d : dirs)
@@ -250,31 +255,34 @@ int merge_batches(const std::vector<std::string>& dirs, const std::string& out_d
     if (!seen.count(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(n);
   if (!missing.empty()) throw UsageError("merge: shard(s) missing: " + missing);
 
-  Config cfg = load_dir_config(dirs[0]);
-  for (std::size_t i = 0; i < dirs.size(); ++i)
-    if (config_hash(i == 0 ? cfg : load_dir_config(dirs[i])) != hash)
-      throw UsageError("merge: " + dirs[i] + "/config.toml is not the config its manifest.json names (config_hash " +
-                       hash + "): edited since the shard ran?");
-  BatchPlan plan = make_plan(cfg);
+  // the plan of the first shard's config on its own terrain copies (the originals may have moved or changed)
+  const Config cfg = load_dir_config(dirs[0]);
+  BatchPlan plan = make_plan(with_terrain_copies(cfg, dirs[0]));
   const BatchKeys keys(plan);
-  for (std::size_t i = 0; i < dirs.size(); ++i) check_shard(dirs[i], shards[i], ms[i], keys);
+  for (std::size_t i = 0; i < dirs.size(); ++i) check_shard(dirs[i], shards[i], keys);
+  // then each shard's files against its manifest: config.toml, terrain copies, CSV bytes
+  std::vector<BatchCheck> checks;
+  for (const std::string& d : dirs) {
+    checks.push_back(verify_batch(d));
+    require_verified(checks.back(), "merge");
+  }
+  check_makers(dirs, ms, allow_mixed);
 
   // every shard checked: now the output folder (refused when not empty, unless --force or a
   // merge's own unfinished output)
   OutputDir out(out_dir, force ? OutDirMode::force : OutDirMode::fresh, "merge");
   out.writing();
   try {
-    Journal::create(out_dir + "/journal.log", "merge", hash, "1/1");
-    copy_file(dirs[0] + "/config.toml", out_dir + "/config.toml");
-    copy_file(dirs[0] + "/terrains.csv", out_dir + "/terrains.csv");
-    write_terrains(plan, out_dir, true);
+    Journal::create(out_dir + "/journal.log", "merge", config_hash(cfg), "1/1");
+    write_file_atomic(out_dir + "/config.toml", read_file_nofollow(dirs[0] + "/config.toml"));
+    copy_terrain_copies(dirs[0], out_dir, plan.terrain_count);
     nlohmann::ordered_json files;
     files["runs.csv"] = merge_csv(dirs, "runs.csv", 2, keys.variant_index, out_dir);
     files["strides.csv"] = merge_csv(dirs, "strides.csv", 1, keys.variant_index, out_dir);
     files["events.csv"] = merge_csv(dirs, "events.csv", 1, keys.variant_index, out_dir);
     write_summaries(out_dir, cfg.eval.alpha);
 
-    nlohmann::ordered_json m = manifest_head(cfg, hash, thash, nullptr, "1/1");
+    nlohmann::ordered_json m = manifest_head(cfg, config_hash(cfg), checks[0].terrain_set_hash, nullptr, "1/1");
     double wall = 0, cpu = 0, simulated = 0;
     long long steps = 0;
     for (const auto& sm : ms) {
@@ -293,6 +301,7 @@ int merge_batches(const std::vector<std::string>& dirs, const std::string& out_d
     m["runs_total"] = plan.run_count();
     m["complete"] = true;
     m["merged_from"] = dirs;
+    m["made_by"] = makers_of(ms);
     m["files"] = files;
     write_file_atomic(out_dir + "/manifest.json", m.dump(2) + "\n");
     write_report(out_dir);

@@ -27,12 +27,12 @@ namespace hop {
 
 // --- the journal -------------------------------------------------------------------------------
 
-/// The journal format this hopbench writes and resumes (its first line: "hopbench-journal 2 ...").
-constexpr int kJournalVersion = 2;
+/// The journal format this hopbench writes and resumes (its first line: "hopbench-journal 3 ...").
+constexpr int kJournalVersion = 3;
 
 /// The first records of a journal: what batch the folder holds.
 struct JournalHead {
-  int version = 0;               ///< 0: no journal (or not one); 1: an older hopbench's; 2: this one
+  int version = 0;               ///< 0: no journal (or not one); 1, 2: an older hopbench's; 3: this one
   std::string kind;              ///< "run" (hopbench run) or "merge" (an unfinished hopbench merge)
   std::string config_hash;       ///< of the resolved config, as manifest.json's config_hash
   std::string shard;             ///< "K/N"

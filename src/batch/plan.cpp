@@ -181,7 +181,7 @@ StartJitter start_jitter(const Config& cfg, int terrain, char foot, const std::s
   // the run's own seed: batch seed, terrain, foot, variant and batch.jitter_seed
   const std::string key = "jitter|" + std::to_string(cfg.batch.seed) + "|" + std::to_string(terrain) + "|" + foot +
                           "|" + variant + "|" + std::to_string(cfg.batch.jitter_seed);
-  TerrainRng rng(fnv1a(key));
+  TerrainRng rng(seed_hash(key));
   j.x_m = sd * rng.normal();
   j.height_m = sd * rng.normal();
   // angles: the same displacement at the end of the leg; speed: that displacement over 0.1 s

@@ -12,10 +12,10 @@
 #include "batch/batch.h"
 #include "batch/batch_files.h"
 #include "batch/output.h"
+#include "batch/verify.h"
 #include "eval/csv.h"
 #include "eval/evaluate.h"
 #include "util/files.h"
-#include "util/hash.h"
 
 namespace hop {
 
@@ -127,6 +127,8 @@ int report_dir(const std::string& dir, const ReportDirOptions& opt) {
     throw UsageError(dir + "/runs.csv: missing (not a finished batch, and no journal.log of an unfinished one)");
   // an --out named by the user is checked before anything is written
   const std::string page = opt.out_file.empty() ? "" : output_file_beside_batches("--out", opt.out_file);
+  // a link, fifo or directory under one of the batch's own names: refused before anything is written
+  (void)inspect_output_dir(dir);
   DirLock lock(dir);  // no other hopbench writes the batch meanwhile (a run resuming it, a merge reading it)
   Config cfg = load_dir_config(dir);
   std::vector<RunRow> runs;
@@ -137,6 +139,9 @@ int report_dir(const std::string& dir, const ReportDirOptions& opt) {
   } catch (const CsvError& e) {
     throw UsageError(e.what());
   }
+  // what it rewrites is what its manifest claims: an edited file is never blessed with a new hash
+  const BatchCheck check = verify_batch(dir);
+  require_verified(check, "report", "nothing was written; 'hopbench verify " + dir + "' names the same problems");
   // re-evaluate the stride metrics with the [eval] of DIR/config.toml
   std::map<std::tuple<int, std::string, std::string>, std::vector<StrideRow>> by_run;
   for (const StrideRow& s : strides) by_run[{s.terrain, s.foot, s.variant}].push_back(s);
@@ -147,14 +152,7 @@ int report_dir(const std::string& dir, const ReportDirOptions& opt) {
   }
   write_file_atomic(dir + "/runs.csv", out);
   // the manifest records the bytes of runs.csv (merge checks a shard against it)
-  const std::string manifest_path = dir + "/manifest.json";
-  if (path_kind(manifest_path) == PathKind::regular) {
-    nlohmann::ordered_json m = nlohmann::ordered_json::parse(read_file(manifest_path), nullptr, false);
-    if (m.is_object() && m.contains("files") && m["files"].is_object()) {
-      m["files"]["runs.csv"] = fnv1a_hex(out);
-      write_file_atomic(manifest_path, m.dump(2) + "\n");
-    }
-  }
+  restamp_manifest(check, cfg);
   write_summaries(dir, cfg.eval.alpha);
   // the page, with --strobes sample runs re-simulated for its strobe pictures
   ReportOptions ro;

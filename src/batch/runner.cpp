@@ -1,6 +1,8 @@
 // runner.cpp: `hopbench run` — resume checks, parallel runs into the journal, final assembly,
 // manifest and report.
+#include <array>
 #include <atomic>
+#include <iterator>
 #include <chrono>
 #include <climits>
 #include <cmath>
@@ -21,6 +23,7 @@
 #include "batch/batch_files.h"
 #include "batch/output.h"
 #include "batch/progress.h"
+#include "batch/verify.h"
 #include "eval/csv.h"
 #include "eval/evaluate.h"
 #include "eval/summary.h"
@@ -35,19 +38,25 @@ namespace {
 volatile std::sig_atomic_t g_stop_signal = 0;
 extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
 
+// the signals that stop a batch cleanly: Ctrl-C, kill / scancel, and a closed terminal or ssh session
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+void set_stop_handler(void (*handler)(int), struct sigaction* old = nullptr) {
+  struct sigaction sa {};
+  sa.sa_handler = handler;
+  sigemptyset(&sa.sa_mask);
+  for (std::size_t i = 0; i < std::size(kStopSignals); ++i)
+    sigaction(kStopSignals[i], &sa, old ? &old[i] : nullptr);
+}
+
 struct SignalScope {
-  struct sigaction old_int {}, old_term {};
+  struct sigaction old[std::size(kStopSignals)] {};
   SignalScope() {
     g_stop_signal = 0;
-    struct sigaction sa {};
-    sa.sa_handler = on_stop_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int);
-    sigaction(SIGTERM, &sa, &old_term);
+    set_stop_handler(on_stop_signal, old);
   }
   ~SignalScope() {
-    sigaction(SIGINT, &old_int, nullptr);
-    sigaction(SIGTERM, &old_term, nullptr);
+    for (std::size_t i = 0; i < std::size(kStopSignals); ++i) sigaction(kStopSignals[i], &old[i], nullptr);
   }
 };
 
@@ -111,31 +120,37 @@ bool counts_as_fall(Outcome o) { return o == Outcome::fell || o == Outcome::stal
 /// --resume: the batch in the folder must be one this command continues — a journal of this format,
 /// of a run (not a merge), of the same config and shard. Returns the terrain-set hash the batch
 /// recorded (empty when its terrain files were not all written yet). Throws UsageError.
-std::string check_resume(const FolderContents& c, const std::string& dir, const std::string& hash,
+std::string check_resume(const FolderContents& c, const std::string& dir, const Config& cfg,
                          const BatchOptions& opt) {
   const JournalHead& j = c.journal;
   const std::string journal = dir + "/journal.log";
-  if (j.version == 1)
-    throw UsageError(journal + ": written by an older hopbench (journal format 1, this one reads " +
-                     std::to_string(kJournalVersion) + "); it cannot be resumed: start over with --force");
+  if (j.version != 0 && j.version < kJournalVersion)
+    throw UsageError(journal + ": written by an older hopbench (journal format " + std::to_string(j.version) +
+                     ", this one reads " + std::to_string(kJournalVersion) +
+                     "); it cannot be resumed: start over with --force");
   if (j.version != 0 && j.version != kJournalVersion)
     throw UsageError(journal + ": journal format " + std::to_string(j.version) + " (this hopbench reads " +
                      std::to_string(kJournalVersion) + "); resume it with the hopbench that started it");
   if (j.version != 0 && j.kind != "run")
     throw UsageError("--resume: " + dir + " holds an unfinished hopbench merge, not a batch run; run the merge again");
   // the config and the shard it started with: the journal carries them, the manifest too
-  std::vector<std::pair<std::string, std::string>> recorded;  // (where, config hash)
-  if (j.version != 0) recorded.push_back({journal, j.config_hash});
-  if (c.has_manifest) recorded.push_back({dir + "/manifest.json", c.manifest["config_hash"].get<std::string>()});
-  for (const auto& [where, h] : recorded)
-    if (h != hash)
+  // (where, config hash it recorded, the hash of this config in its hash scheme)
+  const int scheme = c.has_manifest ? c.manifest.value("hash_scheme", 1) : kHashScheme;
+  std::vector<std::array<std::string, 3>> recorded;
+  if (j.version != 0) recorded.push_back({journal, j.config_hash, config_hash(cfg)});
+  if (c.has_manifest)
+    recorded.push_back({dir + "/manifest.json", c.manifest["config_hash"].get<std::string>(),
+                        config_hash(cfg, hash_basis(scheme))});
+  for (const auto& [where, h, now] : recorded)
+    if (h != now)
       throw UsageError("--resume: the config differs from the one the batch in " + dir + " started with (" + where +
                        "); resume with 'hopbench run " + dir + "/config.toml --out " + dir + " --resume'");
   const std::string shard = j.version != 0 ? j.shard : c.manifest["shard"].get<std::string>();
   if (shard != opt.shard.str() || (c.has_manifest && c.manifest["shard"] != opt.shard.str()))
     throw UsageError("--resume: " + dir + " holds shard " + shard + ", not " + opt.shard.str());
   if (!j.terrain_set_hash.empty()) return j.terrain_set_hash;
-  return c.has_manifest ? c.manifest["terrain_set_hash"].get<std::string>() : std::string();
+  // a manifest of the older hash scheme is a finished batch's: verify_batch checks its terrain copies
+  return c.has_manifest && scheme == kHashScheme ? c.manifest["terrain_set_hash"].get<std::string>() : std::string();
 }
 
 /// --resume: the terrains must be the ones the batch started with (a user's terrain file edited
@@ -166,12 +181,18 @@ void check_terrain_set(const BatchPlan& plan, const std::string& dir, const std:
                    " started with (terrain_set_hash " + recorded + ", now " + now + ", " + dir + "/terrains.csv)" + hint);
 }
 
-/// Whether terrains.csv and every terrain file of the plan are in the folder.
-bool terrain_files_present(const BatchPlan& plan, const std::string& dir) {
-  if (path_kind(dir + "/terrains.csv") != PathKind::regular) return false;
-  for (int i = 0; i < plan.terrain_count; ++i)
-    if (path_kind(dir + "/terrains/" + terrain_file_name(i)) != PathKind::regular) return false;
-  return true;
+/// The terrain copies of the batch, written unless they are there and hash to the terrain set the
+/// journal recorded (a copy edited or removed since is rewritten from its seed or file, which
+/// check_terrain_set found unchanged). Returns the terrain-set hash; TerrainsStopped on a stop signal.
+std::string write_terrain_copies(const BatchPlan& plan, const std::string& dir, Journal& journal) {
+  const std::string recorded = journal.head().terrain_set_hash;
+  if (!recorded.empty() && terrain_copies_hash(dir, plan.terrain_count, kFnvOffset) == recorded) return recorded;
+  if (!recorded.empty())
+    std::fprintf(stderr, "hopbench: the terrain copies in %s/terrains are not the terrain set the batch started "
+                 "with (edited or removed); rewriting them\n", dir.c_str());
+  const std::string hash = write_terrains(plan, dir, true, [] { return g_stop_signal != 0; });
+  if (recorded.empty()) journal.set_terrain_set_hash(hash);
+  return hash;
 }
 
 /// The resolved config and a first manifest ("complete": false).
@@ -311,11 +332,7 @@ int write_report_stoppable(const std::string& dir, const BatchOptions& opt) {
   const std::string tmp = dir + "/report.html.tmp";
   g_report_tmp[0] = '\0';
   if (tmp.size() < sizeof g_report_tmp) std::memcpy(g_report_tmp, tmp.c_str(), tmp.size() + 1);
-  struct sigaction sa {};
-  sa.sa_handler = on_stop_in_report;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  set_stop_handler(on_stop_in_report);
   // a signal taken by the earlier handler (it only sets the flag) is honoured here
   if (const int pending = static_cast<int>(g_stop_signal)) {
     std::fputs(note.c_str(), stderr);
@@ -368,9 +385,13 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   const FolderContents& found = out.found();
   std::string recorded_terrains;
   if (found.state == FolderContents::State::batch) {  // --resume (a fresh run refuses, --force cleared it)
-    recorded_terrains = check_resume(found, dir, hash, opt);
+    recorded_terrains = check_resume(found, dir, plan.config, opt);
     if (!recorded_terrains.empty()) check_terrain_set(plan, dir, recorded_terrains);
     if (found.has_manifest && found.manifest["complete"].get<bool>()) {
+      // nothing left to run only when every file is what the manifest claims
+      require_verified(verify_batch(dir), "--resume",
+                       "start the batch over with: hopbench run " + dir + "/config.toml --out " + dir + " --force" +
+                           (opt.shard.count > 1 ? " --shard " + opt.shard.str() : ""));
       // stopped between the manifest and the end: finish the tidying
       out.writing();
       std::remove((dir + "/journal.log").c_str());
@@ -392,10 +413,14 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   out.writing();
   if (found.journal.version != kJournalVersion) Journal::create(dir + "/journal.log", "run", hash, opt.shard.str());
   Journal journal(dir + "/journal.log");
-  std::string terrain_hash = journal.head().terrain_set_hash;
-  if (terrain_hash.empty() || !terrain_files_present(plan, dir)) {
-    terrain_hash = write_terrains(plan, dir, true);
-    if (journal.head().terrain_set_hash.empty()) journal.set_terrain_set_hash(terrain_hash);
+  std::string terrain_hash;
+  try {
+    terrain_hash = write_terrain_copies(plan, dir, journal);
+  } catch (const TerrainsStopped&) {
+    std::fprintf(stderr, "hopbench: stopped while the terrain files were written, before any run. Resume with:\n"
+                 "  hopbench run %s/config.toml --out %s --resume%s\n", dir.c_str(), dir.c_str(),
+                 opt.shard.count > 1 ? (" --shard " + opt.shard.str()).c_str() : "");
+    return 128 + static_cast<int>(g_stop_signal);
   }
   nlohmann::ordered_json manifest = start_batch_files(plan, dir, hash, terrain_hash, threads, opt, start_time);
 

@@ -5,6 +5,7 @@
 
 #include "batch/batch.h"
 #include "batch/batch_files.h"
+#include "batch/verify.h"
 #include "util/files.h"
 #include "eval/summary.h"
 #include "report/report_html.h"
@@ -45,9 +46,11 @@ std::vector<StrobePicture> strobe_pictures(const std::string& dir, const std::ve
   if (picks.empty()) return out;
   // the batch as it ran: resolved config, plan, variant configs
   BatchPlan plan;
+  Config cfg;
   std::string plan_error;
   try {
-    plan = make_plan(load_config(dir + "/config.toml"));
+    cfg = load_config(dir + "/config.toml");
+    plan = make_plan(with_terrain_copies(cfg, dir));  // the profiles it ran on: its own copies
   } catch (const std::exception& e) {
     plan_error = std::string("cannot re-simulate: ") + e.what();
   }
@@ -58,8 +61,8 @@ std::vector<StrobePicture> strobe_pictures(const std::string& dir, const std::ve
   for (const RunRow& r : picks) {
     StrobePicture p;
     const bool from_file = plan_error.empty() && plan.from_files && r.terrain >= 0 &&
-                           static_cast<std::size_t>(r.terrain) < plan.config.batch.terrain_files.size();
-    p.caption = caption_of(r, from_file ? terrain_source_cell(plan.config.batch.terrain_files[static_cast<std::size_t>(r.terrain)]) : "");
+                           static_cast<std::size_t>(r.terrain) < cfg.batch.terrain_files.size();
+    p.caption = caption_of(r, from_file ? terrain_source_cell(cfg.batch.terrain_files[static_cast<std::size_t>(r.terrain)]) : "");
     p.foot = r.foot;
     if (!plan_error.empty()) {
       p.note = plan_error;

@@ -18,6 +18,7 @@
 #include "control/params.h"
 #include "model/params.h"
 #include "sim/params.h"
+#include "util/hash.h"
 
 namespace hop {
 
@@ -164,8 +165,9 @@ Config resolve_variant(const Config& base, const Variant& v);
 /// The resolved config as TOML, every key written (re-reading it gives the same Config);
 /// with `with_docs`, a comment with unit, range and description above each key.
 std::string to_toml(const Config& c, bool with_docs = false);
-/// A stable hash (hex) of to_toml(c) with batch.threads left out (it does not change results).
-std::string config_hash(const Config& c);
+/// A stable hash (hex) of to_toml(c) with batch.threads left out (it does not change results):
+/// FNV-1a from `basis` (util/hash.h: kFnvOffset; kSeedBasis for batches of hash scheme 1).
+std::string config_hash(const Config& c, std::uint64_t basis = kFnvOffset);
 /// docs/config.md: every key with type, unit, range, default and doc.
 std::string config_markdown();
 

@@ -128,10 +128,10 @@ std::string to_toml(const Config& c, bool with_docs) {
   return out;
 }
 
-std::string config_hash(const Config& c) {
+std::string config_hash(const Config& c, std::uint64_t basis) {
   Config copy = c;
   copy.batch.threads = 0;
-  return fnv1a_hex(to_toml(copy));
+  return fnv1a_hex(to_toml(copy), basis);
 }
 
 std::string config_markdown() {

@@ -19,6 +19,8 @@ std::string hex64(std::uint64_t v) {
   return buf;
 }
 
-std::string fnv1a_hex(const std::string& bytes) { return hex64(fnv1a(bytes)); }
+std::string fnv1a_hex(const std::string& bytes, std::uint64_t basis) { return hex64(fnv1a(bytes, basis)); }
+
+std::uint64_t seed_hash(const std::string& key) { return fnv1a(key, kSeedBasis); }
 
 }  // namespace hop

@@ -11,7 +11,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "tests/test_util.h"
+#include "util/hash.h"
 
 using namespace hoptest;
 
@@ -238,6 +241,14 @@ TEST_CASE("cli: compare finds a constructed regression and refuses other terrain
     edited += line + "\n";
   }
   write_text(d.file("cand") + "/runs.csv", edited);
+  // an edited runs.csv is not what its manifest claims: refused, never compared
+  CHECK(hopbench("compare " + d.file("base") + " " + d.file("cand"), &out) == 2);
+  CHECK_THAT(out, Catch::Contains("cand/runs.csv has changed since the batch finished"));
+  // a batch that really made those falls records their bytes in its manifest
+  const std::string mpath = d.file("cand") + "/manifest.json";
+  nlohmann::ordered_json m = nlohmann::ordered_json::parse(read_text(mpath));
+  m["files"]["runs.csv"] = hop::fnv1a_hex(edited);
+  write_text(mpath, m.dump(2) + "\n");
   int rc = hopbench("compare " + d.file("base") + " " + d.file("cand"), &out);
   CHECK(rc == 1);
   CHECK_THAT(out, Catch::Contains("regression"));

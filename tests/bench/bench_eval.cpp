@@ -99,7 +99,7 @@ std::vector<RunRow> boundary_runs(int n) {
     const double d = (terrain / 6 % 10) / 9.0;
     const double d50 = 0.35 + 0.1 * foot + 0.03 * cls + 0.02 * variant;
     const double p = 1 / (1 + std::exp(-10 * (d - d50)));
-    const double u = static_cast<double>(fnv1a(std::to_string(k)) >> 11) * 0x1.0p-53;
+    const double u = static_cast<double>(seed_hash(std::to_string(k)) >> 11) * 0x1.0p-53;
     RunRow r = synth::run_row(terrain, classes[cls], feet[foot], variants[variant], u < p ? "fell" : "completed");
     r.difficulty = d;
     runs.push_back(std::move(r));

@@ -13,3 +13,6 @@ set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 1800 ENVIRONMENT 
 # issue 18: never destroy a user's files — resume, lock, merge checks, signals in the report (docs/hardening.md)
 hopbench_test(hardening_files_test SOURCES files_test.cpp LIBS hopbatch LABELS hardening)
 add_dependencies(hardening_files_test hopbench)
+# integrity across files: hopbench verify, and what merge, compare, report and --resume check first
+hopbench_test(hardening_integrity_test SOURCES integrity_test.cpp LIBS hopbatch LABELS hardening)
+add_dependencies(hardening_integrity_test hopbench)

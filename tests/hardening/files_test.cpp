@@ -44,30 +44,8 @@ bool exists(const std::string& p) {
   return lstat(p.c_str(), &st) == 0;
 }
 
-int count_records(const std::string& journal) {
-  std::string j = read_text(journal);
-  int n = 0;
-  for (std::size_t p = j.find("\n@run "); p != std::string::npos; p = j.find("\n@run ", p + 1)) ++n;
-  return n;
-}
-
 void copy_dir(const std::string& from, const std::string& to) {
   REQUIRE(run_command("rm -rf '" + to + "' && cp -a '" + from + "' '" + to + "'") == 0);
-}
-
-/// Starts hopbench with `args` (split on spaces) and SIGTERMs it once its journal holds `records`
-/// runs. Returns its exit status.
-int run_and_stop(const std::vector<std::string>& args, const std::string& dir, int records, const std::string& log) {
-  pid_t pid = spawn_logged(hopbench_exe(), args, log);
-  REQUIRE(pid > 0);
-  int code = 0;
-  for (int i = 0; i < 20000; ++i) {
-    if (has_ended(pid, code)) return code;
-    if (count_records(dir + "/journal.log") >= records) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  kill(pid, SIGTERM);
-  return wait_for(pid);
 }
 
 // a batch on three of the reference terrain files, 3 feet, one thread: 9 runs of about 0.2 s

@@ -115,4 +115,34 @@ inline std::string csv_problems(const std::string& body, const std::string& head
   return "";
 }
 
+/// The number of finished-run records in a journal.
+inline int count_records(const std::string& journal) {
+  std::string j = read_text(journal);
+  int n = 0;
+  for (std::size_t p = j.find("\n@run "); p != std::string::npos; p = j.find("\n@run ", p + 1)) ++n;
+  return n;
+}
+
+/// Starts hopbench with `args` and sends it `sig` once `ready()` says so (polled every millisecond,
+/// at most 20 s). Returns its exit status.
+template <class Ready>
+int run_and_signal(const std::vector<std::string>& args, const std::string& log, Ready ready, int sig = SIGTERM) {
+  pid_t pid = spawn_logged(hopbench_exe(), args, log);
+  if (pid <= 0) return -1;
+  int code = 0;
+  for (int i = 0; i < 20000; ++i) {
+    if (has_ended(pid, code)) return code;
+    if (ready()) break;
+    usleep(1000);
+  }
+  kill(pid, sig);
+  return wait_for(pid);
+}
+
+/// Starts hopbench with `args` and SIGTERMs it once its journal in `dir` holds `records` runs.
+inline int run_and_stop(const std::vector<std::string>& args, const std::string& dir, int records,
+                        const std::string& log) {
+  return run_and_signal(args, log, [&] { return count_records(dir + "/journal.log") >= records; });
+}
+
 }  // namespace hoptest
