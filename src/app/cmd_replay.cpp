@@ -19,7 +19,7 @@ Subcommand add_replay_command(CLI::App& app) {
   rep->add_option("DIR_OR_CONFIG", a->positional,
                   "batch directory (with --terrain), or a config file (with --terrain-file)")
       ->type_name("PATH");
-  rep->add_option("--terrain", ro.terrain_index, "terrain index in the batch directory");
+  rep->add_option("--terrain", ro.terrain_index, "terrain index in the batch directory")->check(non_empty());
   rep->add_option("--terrain-file", ro.terrain_file,
                   "replay on this profile (CSV, the format of terrains/T0000.csv): a new run")
       ->check(non_empty())
@@ -33,13 +33,22 @@ Subcommand add_replay_command(CLI::App& app) {
   add_set_option(*rep, a->cfg);
   rep->add_flag("--new-run", ro.new_run,
                 "with a batch directory: simulate a run the batch did not make (a foot it did not run, or --set)");
-  rep->add_option("--svg", ro.svg_file, "write the strobe picture (outline every --strobe-ms) here")->type_name("FILE");
+  rep->add_option("--svg", ro.svg_file, "write the strobe picture (outline every --strobe-ms) here")
+      ->type_name("FILE")
+      ->check(non_empty());
   rep->add_option("--trace", ro.trace_file, "write the trace CSV here (every column: docs/replay.md)")
-      ->type_name("FILE");
-  rep->add_option("--strobe-ms", ro.strobe_ms, "period of the strobe picture's outlines, ms (default 50)");
-  rep->add_option("--trace-ms", ro.trace_ms, "period of the trace rows, ms (default: the --strobe-ms value)");
-  return {rep, [a] {
+      ->type_name("FILE")
+      ->check(non_empty());
+  // a period is positive and at least the physics step (replay_run checks both)
+  rep->add_option("--strobe-ms", ro.strobe_ms, "period of the strobe picture's outlines, ms (default 50)")
+      ->check(non_empty());
+  CLI::Option* trace_ms =
+      rep->add_option("--trace-ms", ro.trace_ms, "period of the trace rows, ms (default: the --strobe-ms value)")
+          ->check(non_empty());
+  return {rep, [a, trace_ms] {
             ReplayOptions o = a->ro;
+            // 0 stands for "not given" (the strobe period): given, it must be positive
+            if (trace_ms->count() > 0 && !(o.trace_ms > 0)) throw UsageError("--trace-ms must be positive");
             o.settings = a->cfg.sets;
             if (o.terrain_file.empty()) {
               if (a->positional.size() != 1 || o.terrain_index < 0)

@@ -1,6 +1,6 @@
 // main.cpp: the hopbench command line (CLI11). Parses, then runs the chosen subcommand (app/cmd_*.cpp).
 //
-// Exit status: 0 success; 1 `compare` found a regression; 2 bad usage or bad input (nothing
+// Exit status: 0 success; 1 `compare` found a regression (or a replay differs from its batch's row); 2 bad usage or bad input (nothing
 // written); 3 runtime failure (I/O, every run failed); 128+signal when stopped by SIGINT/SIGTERM/SIGHUP.
 #include <cstdio>
 #include <string>

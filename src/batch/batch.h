@@ -136,7 +136,7 @@ struct ReplayOptions {
   std::vector<std::string> settings;  ///< --set KEY=VALUE
   std::string svg_file, trace_file;
   double strobe_ms = 50;
-  double trace_ms = 0;   ///< period of the trace CSV, ms; 0 = strobe_ms
+  double trace_ms = 0;   ///< period of the trace CSV, ms, positive; 0 = not given: strobe_ms
   bool new_run = false;  ///< --new-run: simulate a run the batch did not make (another foot, --set)
 };
 /// Returns 0, or 1 when the run is the batch's and differs from its row of runs.csv; UsageError for

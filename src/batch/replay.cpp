@@ -7,6 +7,7 @@
 
 #include "batch/batch.h"
 #include "batch/batch_files.h"
+#include "batch/verify.h"
 #include "batch/output.h"
 #include "eval/csv.h"
 #include "eval/evaluate.h"
@@ -84,13 +85,14 @@ Shard dir_shard(const std::string& dir) {
   return Shard{};
 }
 
-// what stderr says about the run: the batch's (checked against DIR/runs.csv), or a new one
-void say_what_run(const ReplayOptions& opt, const BatchPlan* plan, const std::string& new_because,
+// what stderr says about the run: the batch's (checked against DIR/runs.csv), or a new one; true
+// when it is the batch's run and differs from its row
+bool say_what_run(const ReplayOptions& opt, const BatchPlan* plan, const std::string& new_because,
                   const RunRow& replayed, const std::string& label) {
   if (!new_because.empty()) {
     std::fprintf(stderr, "hopbench: %s: a new run (%s), not a row of any batch's runs.csv\n", label.c_str(),
                  new_because.c_str());
-    return;
+    return false;
   }
   const std::string runs_csv = opt.dir + "/runs.csv";
   const Shard shard = dir_shard(opt.dir);
@@ -105,12 +107,12 @@ void say_what_run(const ReplayOptions& opt, const BatchPlan* plan, const std::st
                          "shard %d/%d's runs.csv)\n",
                  label.c_str(), shard.str().c_str(), opt.dir.c_str(),
                  static_cast<int>(run % shard.count) + 1, shard.count);
-    return;
+    return false;
   }
   if (path_kind(runs_csv) != PathKind::regular) {
     std::fprintf(stderr, "hopbench: %s: the batch's run; %s is not written yet (an unfinished batch)\n",
                  label.c_str(), runs_csv.c_str());
-    return;
+    return false;
   }
   try {
     for (const RunRow& r : read_runs_csv(runs_csv))
@@ -118,15 +120,16 @@ void say_what_run(const ReplayOptions& opt, const BatchPlan* plan, const std::st
         // a row of the previous runs.csv version does not know its backward hops (issue 19)
         RunRow same = replayed;
         if (r.backward_hops < 0) same.backward_hops = -1;
-        if (format_csv(r) == format_csv(same))
+        if (format_csv(r) == format_csv(same)) {
           std::fprintf(stderr, "hopbench: %s: the batch's run, the same as its row of %s\n", label.c_str(),
                        runs_csv.c_str());
-        else
-          std::fprintf(stderr,
-                       "hopbench: warning: %s: the replay differs from its row of %s (was %s/config.toml "
-                       "edited after the batch ran?)\n",
-                       label.c_str(), runs_csv.c_str(), opt.dir.c_str());
-        return;
+          return false;
+        }
+        std::fprintf(stderr,
+                     "hopbench: %s: the replay differs from its row of %s (was %s/config.toml edited after the "
+                     "batch ran? 'hopbench verify %s' checks it); exit 1\n",
+                     label.c_str(), runs_csv.c_str(), opt.dir.c_str(), opt.dir.c_str());
+        return true;
       }
     std::fprintf(stderr, "hopbench: warning: %s: the batch's run, but %s has no row of it\n", label.c_str(),
                  runs_csv.c_str());
@@ -134,6 +137,13 @@ void say_what_run(const ReplayOptions& opt, const BatchPlan* plan, const std::st
     std::fprintf(stderr, "hopbench: warning: %s: cannot compare with %s: %s\n", label.c_str(), runs_csv.c_str(),
                  e.what());
   }
+}
+
+// a period in seconds as milliseconds, "%g"
+std::string ms_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", s * 1000.0);
+  return buf;
 }
 
 // the samples of `trace` at `period_s`: the first at or after each multiple of the period, the
@@ -181,10 +191,18 @@ int replay_run(const ReplayOptions& opt) {
   Config cfg = with_settings(base, opt);
   const int var = replay_variant(cfg, opt.variant, from_dir ? "the batch" : "the config");
   std::unique_ptr<BatchPlan> plan;
-  if (from_dir) plan = std::make_unique<BatchPlan>(make_plan(cfg));
+  // the batch's terrains from its own copies (the files it was run on may have moved or changed)
+  if (from_dir)
+    plan = std::make_unique<BatchPlan>(
+        make_plan(cfg.batch.terrain_files == base.batch.terrain_files ? with_terrain_copies(cfg, opt.dir) : cfg));
   Terrain terrain = replay_terrain(plan.get(), opt);
   Config vc = resolve_variant(cfg, cfg.variants[static_cast<std::size_t>(var)]);
   if (!from_dir) check_terrain_room(terrain, vc.sim, opt.terrain_file);
+  // a period below the physics step has no samples to draw from
+  for (const auto& [option, period_s] : {std::pair<const char*, double>{"--strobe-ms", strobe_s}, {"--trace-ms", trace_s}})
+    if (period_s < vc.sim.dt)
+      throw UsageError(std::string(option) + " " + ms_text(period_s) +
+                       ": below the physics step sim.dt = " + ms_text(vc.sim.dt) + " ms");
 
   ode_init_process();
   ode_init_thread();
@@ -211,9 +229,11 @@ int replay_run(const ReplayOptions& opt) {
   std::fputs(runs_csv_header().c_str(), stdout);
   std::fputs(format_csv(ev.run).c_str(), stdout);
   std::fflush(stdout);
-  say_what_run(opt, plan.get(), new_because, ev.run,
-               "terrain " + std::to_string(terrain.index) + ", foot " + foot + ", variant " + vname);
-  return 0;
+  // a replay that does not reproduce the batch's row is not a success
+  return say_what_run(opt, plan.get(), new_because, ev.run,
+                      "terrain " + std::to_string(terrain.index) + ", foot " + foot + ", variant " + vname)
+             ? 1
+             : 0;
 }
 
 }  // namespace hop

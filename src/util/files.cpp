@@ -106,6 +106,12 @@ std::string folder_of(const std::string& path) {
   return slash == 0 ? "/" : path.substr(0, slash);
 }
 
+// the length of the last component of a path
+std::size_t name_length(const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  return path.size() - (slash == std::string::npos ? 0 : slash + 1);
+}
+
 }  // namespace
 
 std::string read_file(const std::string& path) {
@@ -132,6 +138,10 @@ std::string output_file_target(const std::string& option, const std::string& pat
   const std::string what = option + " '" + path + "'";
   if (path.empty()) throw UsageError(option + ": empty path (give a file name)");
   if (path.back() == '/') throw UsageError(what + ": names a directory, not a file");
+  const std::size_t name_len = name_length(path);
+  if (name_len > NAME_MAX)
+    throw UsageError(what.substr(0, option.size() + 40) + "...': a file name of " + std::to_string(name_len) +
+                     " characters; a file system allows at most " + std::to_string(NAME_MAX));
   PathKind k = path_kind(path);
   if (k == PathKind::missing) {
     const std::string folder = folder_of(path);
@@ -173,7 +183,10 @@ AtomicFileWriter::AtomicFileWriter(std::string path, TempName tmp) : path_(std::
     unique_ = true;
     static std::atomic<unsigned> counter{0};
     for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-      tmp_ = path_ + ".tmp-" + std::to_string(getpid()) + "-" + std::to_string(counter++);
+      // NAME.tmp-PID-N, or .hopbench-PID-N.tmp beside it when NAME leaves no room for the suffix
+      const std::string suffix = std::to_string(getpid()) + "-" + std::to_string(counter++);
+      tmp_ = name_length(path_) + suffix.size() + 5 <= NAME_MAX ? path_ + ".tmp-" + suffix
+                                                      : folder_of(path_) + "/.hopbench-" + suffix + ".tmp";
       fd = ::open(tmp_.c_str(), flags, 0666);
       if (fd < 0 && errno != EEXIST) break;
     }

@@ -2,7 +2,7 @@
 # terrain and replay share, what messages suggest, replay's batch run against a new run, the trace
 # and its documented columns, and partial reports. Label `cli`.
 hopbench_test(cli_test
-  SOURCES shared_flags_test.cpp messages_test.cpp replay_test.cpp report_test.cpp
+  SOURCES shared_flags_test.cpp messages_test.cpp replay_test.cpp report_test.cpp input_values_test.cpp
   LIBS hopbatch
   LABELS cli)
 add_dependencies(cli_test hopbench)
