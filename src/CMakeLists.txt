@@ -21,7 +21,7 @@ endfunction()
 hopbench_layer(hopcontrol SOURCES
   control/controller.cpp control/anti_slip.cpp control/control_loop.cpp control/ground_angle.cpp)
 hopbench_layer(hopconfig SOURCES
-  config/config.cpp config/writer.cpp config/keys_batch.cpp config/keys_terrain.cpp config/keys_hopper.cpp config/keys_eval.cpp
+  config/config.cpp config/set_number.cpp config/writer.cpp config/keys_batch.cpp config/keys_terrain.cpp config/keys_hopper.cpp config/keys_eval.cpp
   PUBLIC hoputil hopterrain
   PRIVATE tomlplusplus::tomlplusplus)
 hopbench_layer(hopmodel SOURCES

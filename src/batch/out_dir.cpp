@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <filesystem>
 
@@ -11,6 +12,9 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include "config/config.h"
+#include "terrain/terrain_io.h"
 
 namespace hop {
 
@@ -41,8 +45,10 @@ bool scratch_name(const std::string& n) { return n == DirLock::kFileName || n ==
 // a name hopbench writes at the top of a batch folder (terrains/ aside)
 bool owned_top_name(const std::string& n) { return owned_file(n) || scratch_name(n); }
 
-// a terrain file hopbench writes in terrains/: T<digits>.csv, .obstacles.csv, .svg, or their .tmp
-bool owned_terrain_name(std::string n) {
+// a terrain file hopbench writes in terrains/: the name of terrain i < `count` (T0000, T0001, ...,
+// T12345: terrain_file_name's spelling, so T00001 is not one) with .csv, .obstacles.csv, .svg, or
+// their .tmp
+bool owned_terrain_name(std::string n, long count = LONG_MAX) {
   if (ends_with(n, ".tmp")) n.resize(n.size() - 4);
   std::string stem;
   for (const char* ext : {".obstacles.csv", ".csv", ".svg"})
@@ -50,7 +56,22 @@ bool owned_terrain_name(std::string n) {
       stem = n.substr(0, n.size() - std::string(ext).size());
       break;
     }
-  return stem.size() >= 5 && stem[0] == 'T' && stem.find_first_not_of("0123456789", 1) == std::string::npos;
+  if (stem.size() < 5 || stem.size() > 10 || stem[0] != 'T' || stem.find_first_not_of("0123456789", 1) != std::string::npos)
+    return false;
+  const long i = std::stol(stem.substr(1));
+  return i < count && terrain_file_name(static_cast<int>(i)) == stem + ".csv";
+}
+
+// how many terrains the batch in `dir` has (its config.toml), LONG_MAX when that is not known yet
+// (a batch stopped while it wrote its terrain files, before config.toml)
+long batch_terrain_count(const std::string& dir) {
+  if (path_kind(dir + "/config.toml") != PathKind::regular) return LONG_MAX;
+  try {
+    const Config c = load_config(dir + "/config.toml");
+    return c.batch.terrain_files.empty() ? c.batch.terrains : static_cast<long>(c.batch.terrain_files.size());
+  } catch (const std::exception&) {
+    return LONG_MAX;
+  }
 }
 
 std::vector<std::string> entries(const std::string& dir) {
@@ -203,6 +224,7 @@ FolderContents inspect_output_dir(const std::string& dir) {
 }
 
 void remove_batch_files(const std::string& dir) {
+  const long count = batch_terrain_count(dir);  // before config.toml goes
   for (const char* n : kOwnedNames) {
     unlink_regular(dir + "/" + n);
     unlink_regular(dir + "/" + n + ".tmp");
@@ -211,7 +233,7 @@ void remove_batch_files(const std::string& dir) {
   const std::string terrains = dir + "/terrains";
   if (path_kind(terrains) != PathKind::directory) return;
   for (const std::string& n : entries(terrains))
-    if (owned_terrain_name(n)) unlink_regular(terrains + "/" + n);
+    if (owned_terrain_name(n, count)) unlink_regular(terrains + "/" + n);
   ::rmdir(terrains.c_str());  // only when empty: a user's file in it keeps it
 }
 

@@ -14,6 +14,7 @@
 #include <toml++/toml.h>
 
 #include "config/format.h"
+#include "config/set_number.h"
 
 namespace hop {
 
@@ -160,19 +161,6 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
-bool parse_real(const std::string& s, double& out) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  out = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size();
-}
-
-bool parse_int(const std::string& s, std::int64_t& out) {
-  if (s.empty()) return false;
-  auto r = std::from_chars(s.data(), s.data() + s.size(), out);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size();
-}
-
 // well-formed UTF-8 (what TOML strings hold): a --set value must be, so config.toml can hold it
 bool valid_utf8(const std::string& s) {
   for (std::size_t i = 0; i < s.size();) {
@@ -217,6 +205,12 @@ Value value_from_string(const KeyDef& k, const std::string& s, const std::string
   auto bad = [&] {
     return ConfigError(where + ": key '" + k.name + "': '" + s + "' is not " + a_type_name(k.type));
   };
+  // numbers by TOML's rules (config/set_number.h); too many digits is out of range, not a wrong type
+  auto number = [&](NumberRead r) {
+    if (r == NumberRead::out_of_range)
+      throw ConfigError(where + ": key '" + k.name + "': '" + s + "' is out of range (at most 9223372036854775807)");
+    if (r != NumberRead::ok) throw bad();
+  };
   switch (k.type) {
     case KeyType::Bool:
       if (s == "true") return true;
@@ -224,19 +218,19 @@ Value value_from_string(const KeyDef& k, const std::string& s, const std::string
       throw bad();
     case KeyType::Int:
     case KeyType::Seed: {
-      std::int64_t v;
-      if (!parse_int(s, v)) throw bad();
+      std::int64_t v = 0;
+      number(toml_integer(s, v));
       return v;
     }
     case KeyType::Real: {
-      double v;
-      if (!parse_real(s, v)) throw bad();
+      double v = 0;
+      number(toml_float(s, v));
       return v;
     }
     case KeyType::RealOrAdaptive: {
       if (s == "adaptive" || s == "\"adaptive\"") return std::string("adaptive");
-      double v;
-      if (!parse_real(s, v)) throw bad();
+      double v = 0;
+      number(toml_float(s, v));
       return v;
     }
     case KeyType::Choice: {
