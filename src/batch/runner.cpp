@@ -3,6 +3,7 @@
 #include <array>
 #include <atomic>
 #include <iterator>
+#include <map>
 #include <chrono>
 #include <climits>
 #include <cmath>
@@ -117,6 +118,49 @@ bool counts_as_fall(Outcome o) { return o == Outcome::fell || o == Outcome::stal
 
 // --- the stages of a batch --------------------------------------------------------------------
 
+/// "KEY: A there, B here" for every key whose resolved value differs between two configs.
+std::string differing_keys(const Config& there, const Config& here) {
+  auto values = [](const Config& c) {
+    std::map<std::string, std::string> out;
+    std::string section;
+    std::istringstream in(to_toml(c));
+    for (std::string line; std::getline(in, line);) {
+      if (!line.empty() && line[0] == '[') section = line.substr(1, line.find(']') - 1) + ".";
+      const std::size_t eq = line.find(" = ");
+      if (eq != std::string::npos && line[0] != '#') out[section + line.substr(0, eq)] = line.substr(eq + 3);
+    }
+    return out;
+  };
+  const auto a = values(there), b = values(here);
+  std::string diff;
+  for (const auto& [key, value] : b) {
+    auto it = a.find(key);
+    if (it != a.end() && it->second != value && key != "batch.threads")
+      diff += (diff.empty() ? "" : "; ") + key + " is " + it->second + " there, " + value + " here";
+  }
+  return diff;
+}
+
+/// The refusal of a resume whose config is not the one recorded in `where` (hash `recorded`): the
+/// keys that differ from DIR/config.toml (hashed from `basis`), and the command that resumes — or, when DIR/config.toml
+/// is not the recorded config either, what to do instead.
+std::string config_differs_message(const std::string& dir, const std::string& where, const std::string& recorded,
+                                   const Config& cfg, std::uint64_t basis) {
+  std::string msg = "--resume: the config differs from the one the batch in " + dir + " started with (" + where + ")";
+  Config there;
+  try {
+    there = load_dir_config(dir);
+  } catch (const UsageError&) {
+    return msg + "; " + dir + "/config.toml cannot be read: start the batch over with --force";
+  }
+  const std::string diff = differing_keys(there, cfg);
+  if (!diff.empty()) msg += ": " + diff + " (there: " + dir + "/config.toml)";
+  if (config_hash(there, basis) != recorded)
+    return msg + ". " + dir + "/config.toml was edited after the batch started too (it is not the recorded config): "
+                 "restore it, or start the batch over with --force";
+  return msg + ". Resume with 'hopbench run " + dir + "/config.toml --out " + dir + " --resume'";
+}
+
 /// --resume: the batch in the folder must be one this command continues — a journal of this format,
 /// of a run (not a merge), of the same config and shard. Returns the terrain-set hash the batch
 /// recorded (empty when its terrain files were not all written yet). Throws UsageError.
@@ -143,8 +187,7 @@ std::string check_resume(const FolderContents& c, const std::string& dir, const 
                         config_hash(cfg, hash_basis(scheme))});
   for (const auto& [where, h, now] : recorded)
     if (h != now)
-      throw UsageError("--resume: the config differs from the one the batch in " + dir + " started with (" + where +
-                       "); resume with 'hopbench run " + dir + "/config.toml --out " + dir + " --resume'");
+      throw UsageError(config_differs_message(dir, where, h, cfg, where == journal ? kFnvOffset : hash_basis(scheme)));
   const std::string shard = j.version != 0 ? j.shard : c.manifest["shard"].get<std::string>();
   if (shard != opt.shard.str() || (c.has_manifest && c.manifest["shard"] != opt.shard.str()))
     throw UsageError("--resume: " + dir + " holds shard " + shard + ", not " + opt.shard.str());

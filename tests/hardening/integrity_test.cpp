@@ -349,3 +349,23 @@ TEST_CASE("integrity: case 9, SIGTERM and SIGHUP while the terrain files are wri
     CHECK(count_records(b + "/journal.log") == 0);
   }
 }
+
+TEST_CASE("integrity: case 22, a resume refused for another config names the key and a command that works",
+          "[hardening][integrity]") {
+  TempDir d;
+  const std::string b = d.file("b");
+  REQUIRE(hopbench("run --terrains 2 " + kSmall + " --out " + b) == 0);
+  std::string out;
+  CHECK(hopbench("run --terrains 2 --feet A --duration 4 --threads 1 --progress never --out " + b + " --resume", &out) == 2);
+  CHECK_THAT(out, Catch::Contains("batch.duration_s is 3.0 there, 4.0 here"));
+  const std::string advised = "run " + b + "/config.toml --out " + b + " --resume";
+  CHECK_THAT(out, Catch::Contains("'hopbench " + advised + "'"));
+  CHECK(hopbench(advised + " --progress never", &out) == 0);  // the advice works
+  // the batch's own config.toml edited: the advice is to restore it or start over, not that command
+  std::string c = read_text(b + "/config.toml");
+  c.replace(c.find("duration_s = "), 13, "duration_s = 5.0 #");
+  write_text(b + "/config.toml", c);
+  CHECK(hopbench(advised + " --progress never", &out) == 2);
+  CHECK_THAT(out, Catch::Contains("config.toml was edited after the batch started") && Catch::Contains("--force") &&
+                      !Catch::Contains("Resume with"));
+}
