@@ -53,14 +53,18 @@ TEST_CASE("cli: case 12, an empty value is exit 2 in compare and replay, never a
 TEST_CASE("cli: case 13, a replay period of 0 or below the physics step is exit 2 before the run", "[cli][input]") {
   const std::string replay = "replay " + one_run().dir + " --terrain 0 --foot A ";
   TempDir d;
-  std::string out;
-  CHECK(hopbench_in(d.path, replay + "--trace-ms 0 --trace t.csv", &out) == 2);
-  CHECK(hopbench_in(d.path, replay + "--trace-ms 1e-4 --trace t.csv", &out) == 2);
-  CHECK_THAT(out, Catch::Contains("--trace-ms 0.0001: below the physics step sim.dt"));
-  CHECK(hopbench_in(d.path, replay + "--strobe-ms 1e-4 --svg s.svg", &out) == 2);
-  CHECK_THAT(out, Catch::Contains("--strobe-ms 0.0001: below the physics step"));
-  CHECK(path_kind_missing(d.file("t.csv")));
-  CHECK(path_kind_missing(d.file("s.svg")));
+  // (options, what the message says); none may write its file
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"--trace-ms 0 --trace t.csv", "--trace-ms must be positive"},
+      {"--trace-ms 1e-4 --trace t.csv", "--trace-ms 0.0001: below the physics step sim.dt"},
+      {"--strobe-ms 1e-4 --svg s.svg", "--strobe-ms 0.0001: below the physics step"}};
+  for (const auto& [options, message] : bad) {
+    std::string out;
+    INFO(options);
+    CHECK(hopbench_in(d.path, replay + options, &out) == 2);
+    CHECK_THAT(out, Catch::Contains(message));
+  }
+  CHECK(files_in(d.path) == 0);
 }
 
 TEST_CASE("cli: case 14, a replay that differs from its batch's row exits 1", "[cli][input][replay]") {
