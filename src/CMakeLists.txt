@@ -37,7 +37,7 @@ hopbench_layer(hopreport SOURCES
 hopbench_layer(hopbatch SOURCES
   batch/plan.cpp batch/runner.cpp batch/progress.cpp batch/batch_files.cpp batch/journal.cpp batch/out_dir.cpp
   batch/strobes.cpp batch/merge.cpp batch/compare.cpp batch/replay.cpp batch/report_command.cpp
-  batch/terrain_command.cpp batch/verify.cpp
+  batch/terrain_command.cpp batch/verify.cpp batch/size_check.cpp
   PUBLIC hopsim hopreport hopconfig hopeval hopterrain hoputil OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 target_include_directories(hopbatch PRIVATE ${CMAKE_BINARY_DIR}/generated)
 

@@ -13,7 +13,7 @@ struct RunArgs {
   double progress_interval = 10;
   int threads = 0;
   ConfigArgs cfg;  // --terrains, --seed, --duration, --feet, --set (app/cli_common.cpp)
-  bool resume = false, force = false;
+  bool resume = false, force = false, allow_large = false;
   std::vector<std::string> terrain_files;
 };
 
@@ -54,6 +54,9 @@ Subcommand add_run_command(CLI::App& app, const std::string& command_line) {
   run->add_option("--progress-interval", a->progress_interval, "seconds between two plain progress lines (default 10)")
       ->type_name("SEC")
       ->check(CLI::Range(0.1, 86400.0));
+  run->add_flag("--allow-large", a->allow_large,
+                "run a batch beyond the size check (more than 10 000 000 runs, or more than the free disk or half "
+                "the memory by estimate)");
   run->get_option("--resume")->excludes("--force");
   return {run, [a, command_line] {
             BatchOptions bo;
@@ -62,6 +65,7 @@ Subcommand add_run_command(CLI::App& app, const std::string& command_line) {
             bo.shard = shard_option(a->shard);
             bo.resume = a->resume;
             bo.force = a->force;
+            bo.allow_large = a->allow_large;
             bo.progress = a->progress == "always"  ? ProgressMode::always
                           : a->progress == "plain" ? ProgressMode::plain
                           : a->progress == "never" ? ProgressMode::never

@@ -44,6 +44,7 @@ struct BatchOptions {
   ProgressMode progress = ProgressMode::automatic;
   double progress_interval_s = 10;  ///< between two plain progress lines
   std::string command_line;  ///< for manifest.json and the resume hint
+  bool allow_large = false;  ///< --allow-large: skip check_batch_size
 };
 
 /// What the runs of a batch are: terrains × feet (by letter) × variants (config order).
@@ -84,9 +85,28 @@ constexpr double kMinRunTravelM = 2.0;
 /// and sim.end_margin_m before its end. The message gives the length a level profile needs.
 void check_terrain_room(const Terrain& t, const SimParams& sim, const std::string& path);
 
+/// Refuses (UsageError naming `path`) a profile whose copy in a batch's terrains/ (segments or
+/// obstacles, as the batch writes them) would be larger than `limit` bytes — the largest terrain file
+/// hopbench reads (kMaxTerrainFileBytes) — so that the batch can always be replayed from its copy.
+void check_terrain_copy_size(const Terrain& t, const std::string& path, std::uint64_t limit);
+
 /// The start perturbation of run (terrain, foot, variant) for batch.jitter (none when it is 0):
 /// x and height with SD = jitter, pitch and leg angle jitter / leg length, speed jitter / 0.1 s.
 StartJitter start_jitter(const Config& cfg, int terrain, char foot, const std::string& variant);
+
+/// What a batch (its shard) will take, estimated from its plan before it runs.
+struct BatchSize {
+  std::int64_t runs = 0;
+  double disk_bytes = 0;    ///< runs.csv, strides.csv, events.csv and the terrain files
+  double memory_bytes = 0;  ///< the journal index of its runs
+};
+BatchSize estimate_batch_size(const BatchPlan& plan, const Shard& shard);
+/// The most runs a batch (shard) may have without --allow-large.
+constexpr std::int64_t kMaxRunsWithoutOverride = 10'000'000;
+/// Refuses (UsageError, before anything is written) a batch of more than kMaxRunsWithoutOverride
+/// runs, more estimated bytes than its output file system has free, or more estimated memory than
+/// half of the machine's, unless opt.allow_large.
+void check_batch_size(const BatchPlan& plan, const BatchOptions& opt);
 
 /// `hopbench run`. Returns the exit status (0 ok, 3 every run failed or I/O, 130 interrupted).
 /// Throws UsageError (exit 2) for bad input found before anything is written.

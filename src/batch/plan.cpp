@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 
 #include "batch/batch.h"
 #include "terrain/difficulty.h"
@@ -153,12 +154,25 @@ BatchPlan make_plan(const Config& cfg) {
       } catch (const TerrainFileError& e) {
         throw UsageError(e.what());
       }
+      check_terrain_copy_size(t, cfg.batch.terrain_files[static_cast<std::size_t>(i)], kMaxTerrainFileBytes);
       // room for a run of every variant (sim.* margins may differ between variants)
       for (const Config& vc : p.variant_configs)
         check_terrain_room(t, vc.sim, cfg.batch.terrain_files[static_cast<std::size_t>(i)]);
     }
   }
   return p;
+}
+
+void check_terrain_copy_size(const Terrain& t, const std::string& path, std::uint64_t limit) {
+  std::ostringstream seg, obs;
+  write_segments_csv(t, seg);
+  write_obstacles_csv(t, obs);
+  const std::uint64_t bytes = std::max(seg.str().size(), obs.str().size());
+  if (bytes > limit)
+    throw UsageError(path + ": " + std::to_string(t.segments.size()) + " segments, whose copy in the batch's terrains/ "
+                     "would be " + std::to_string(bytes) + " bytes, more than the " + std::to_string(limit) +
+                     " a terrain file may have (the batch could not be replayed from it); split or simplify the "
+                     "profile");
 }
 
 SimSetup sim_setup(const Config& cfg, char foot) {

@@ -137,6 +137,7 @@ bool say_what_run(const ReplayOptions& opt, const BatchPlan* plan, const std::st
     std::fprintf(stderr, "hopbench: warning: %s: cannot compare with %s: %s\n", label.c_str(), runs_csv.c_str(),
                  e.what());
   }
+  return false;
 }
 
 // a period in seconds as milliseconds, "%g"

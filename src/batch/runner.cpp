@@ -422,6 +422,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
 
   // everything that can be wrong with the input is found before anything is written
   const BatchPlan plan = make_plan(cfg_in);
+  check_batch_size(plan, opt);
   const std::string& dir = opt.out_dir;
   const std::string hash = config_hash(plan.config);
   OutputDir out(dir, opt.resume ? OutDirMode::resume : opt.force ? OutDirMode::force : OutDirMode::fresh, "run");

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "batch/batch_files.h"
+#include "terrain/terrain_io.h"
 #include "batch/verify.h"
 #include "tests/hardening/signals.h"
 #include "util/hash.h"
@@ -368,4 +369,35 @@ TEST_CASE("integrity: case 22, a resume refused for another config names the key
   CHECK(hopbench(advised + " --progress never", &out) == 2);
   CHECK_THAT(out, Catch::Contains("config.toml was edited after the batch started") && Catch::Contains("--force") &&
                       !Catch::Contains("Resume with"));
+}
+
+TEST_CASE("sizes: case 10, a batch beyond the size check is refused up front unless --allow-large",
+          "[hardening][sizes]") {
+  TempDir d;
+  // 1 000 000 terrains x 3 feet x 4 variants: 12 million runs, well over 100 GB by estimate
+  write_text(d.file("big.toml"), "[batch]\nterrains = 1000000\nfeet = [\"A\", \"B\", \"C\"]\n" +
+                                     std::string("\n[[variants]]\nname = \"v1\"\n\n[[variants]]\nname = \"v2\"\n") +
+                                     "\n[[variants]]\nname = \"v3\"\n\n[[variants]]\nname = \"v4\"\n");
+  std::string out;
+  CHECK(hopbench("run " + d.file("big.toml") + " --out " + d.file("o") + " --progress never", &out) == 2);
+  CHECK_THAT(out, Catch::Contains("12000000 runs (1000000 terrains x 3 feet x 4 variants)") &&
+                      Catch::Contains("more than 10000000 runs") && Catch::Contains("--allow-large"));
+  CHECK(absent(d.file("o")));
+  // a shard of it is small enough
+  const hop::BatchPlan plan = hop::make_plan(hop::load_config(d.file("big.toml")));
+  CHECK(hop::estimate_batch_size(plan, hop::parse_shard("3/4")).runs == 3000000);
+  // --allow-large passes the check: the next one (no batch to resume in a user's folder) speaks
+  REQUIRE(run_command("mkdir '" + d.file("user") + "' && touch '" + d.file("user/x") + "'") == 0);
+  CHECK(hopbench("run " + d.file("big.toml") + " --out " + d.file("user") + " --resume --allow-large", &out) == 2);
+  CHECK_THAT(out, Catch::Contains("no batch here") && !Catch::Contains("--allow-large"));
+}
+
+TEST_CASE("sizes: case 11, a profile whose batch copy would exceed the import limit is refused before the run",
+          "[hardening][sizes]") {
+  const std::string path = std::string(HOPBENCH_SOURCE_DIR) + "/data/terrains/crest-10deg.csv";
+  const hop::Terrain t = hop::read_terrain_file(path, 0);
+  CHECK_NOTHROW(hop::check_terrain_copy_size(t, path, hop::kMaxTerrainFileBytes));
+  // the same rule at a small limit: the copy would not read back, so the profile is refused
+  CHECK_THROWS_WITH(hop::check_terrain_copy_size(t, path, 100),
+                    Catch::Contains(path) && Catch::Contains("more than the 100"));
 }
