@@ -12,7 +12,7 @@ Subcommand add_terrain_command(CLI::App& app) {
     std::string config, out;
     ConfigArgs cfg;     // --terrains, --seed, --set: the same options as run's (app/cli_common.cpp)
     std::string count;  // --count: --terrains by its older name (the spec's), kept as an alias
-    bool svg = false;
+    bool svg = false, force = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* ter = app.add_subcommand("terrain", "generate terrains only (terrains.csv, terrains/T*.csv, --svg pictures)");
@@ -24,6 +24,8 @@ Subcommand add_terrain_command(CLI::App& app) {
   add_set_option(*ter, a->cfg);
   add_out_option(*ter, a->out, "hopbench-terrains");
   ter->add_flag("--svg", a->svg, "also write terrains/T0000.svg: ground coloured by friction, obstacles");
+  ter->add_flag("--force", a->force,
+                "replace the terrain set in --out (finished or interrupted; only the files hopbench terrain writes)");
   ter->add_option("--count", a->count, "the same as --terrains (its older name, kept)")
       ->type_name("INT")
       ->check(non_empty())
@@ -37,7 +39,7 @@ Subcommand add_terrain_command(CLI::App& app) {
               args.terrains_option = "--count";
             }
             Config c = build_config(a->config, args);
-            return terrain_command(c, c.batch.seed, c.batch.terrains, a->out, a->svg);
+            return terrain_command(c, c.batch.seed, c.batch.terrains, a->out, a->svg, a->force);
           }};
 }
 

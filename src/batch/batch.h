@@ -163,8 +163,8 @@ struct ReplayOptions {
 /// bad options (a period below the physics step, ...).
 int replay_run(const ReplayOptions& opt);
 
-/// `hopbench terrain`.
+/// `hopbench terrain`; `force` replaces a terrain set (finished or interrupted) in out_dir.
 int terrain_command(const Config& cfg, std::uint64_t seed, int count, const std::string& out_dir,
-                    bool svg);
+                    bool svg, bool force = false);
 
 }  // namespace hop

@@ -122,10 +122,34 @@ std::string advice(const std::string& command) {
   return "give a new or empty folder";
 }
 
+// a folder of `hopbench terrain`'s (finished or interrupted): only terrains.csv, terrains/ of the
+// terrain files hopbench writes, and scratch files
+bool terrain_set_only(const std::string& dir) {
+  bool any = false;
+  for (const std::string& n : entries(dir)) {
+    if (n == "terrains" && path_kind(dir + "/terrains") == PathKind::directory) {
+      for (const std::string& t : entries(dir + "/terrains"))
+        if (!owned_terrain_name(t) || path_kind(dir + "/terrains/" + t) != PathKind::regular) return false;
+      any = true;
+    } else if ((n == "terrains.csv" || n == "terrains.csv.tmp" || scratch_name(n)) &&
+               path_kind(dir + "/" + n) == PathKind::regular) {
+      any = any || n == "terrains.csv";
+    } else {
+      return false;
+    }
+  }
+  return any;
+}
+
 // the refusals that depend on what the folder holds
 void check_contents(const std::string& dir, const FolderContents& c, OutDirMode mode, const std::string& command) {
   using S = FolderContents::State;
   if (c.state == S::absent || c.state == S::empty) return;
+  if (c.state == S::foreign && command == "terrain" && terrain_set_only(dir)) {
+    if (mode == OutDirMode::force) return;
+    throw UsageError("--out " + dir + ": directory is not empty: it holds a terrain set of hopbench terrain "
+                     "(perhaps interrupted); replace it with --force, or give a new or empty folder");
+  }
   if (c.state == S::foreign) {
     const std::string what = "'" + c.foreign_entry + "'";
     if (mode == OutDirMode::resume)
@@ -138,6 +162,9 @@ void check_contents(const std::string& dir, const FolderContents& c, OutDirMode 
                      "); give a new or empty folder");
   }
   // a batch
+  if (command == "terrain" && mode == OutDirMode::force)
+    throw UsageError("--out " + dir + ": --force: it holds a hopbench batch, not a terrain set; hopbench terrain "
+                     "--force replaces only a terrain set (give a new or empty folder)");
   if (mode == OutDirMode::fresh && !(command == "merge" && c.journal.kind == "merge"))
     throw UsageError("--out " + dir + ": directory is not empty: it holds a hopbench batch (" + advice(command) + ")");
 }
@@ -272,7 +299,8 @@ OutputDir::OutputDir(const std::string& dir, OutDirMode mode, const std::string&
     throw;
   }
   const bool own_merge = command == "merge" && found_.journal.kind == "merge";
-  if (found_.state == FolderContents::State::batch && (mode == OutDirMode::force || own_merge)) {
+  const bool terrain_set = command == "terrain" && found_.state == FolderContents::State::foreign;  // checked above
+  if ((found_.state == FolderContents::State::batch || terrain_set) && (mode == OutDirMode::force || own_merge)) {
     writing();
     remove_batch_files(dir);
     found_ = FolderContents();

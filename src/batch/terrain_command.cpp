@@ -11,14 +11,15 @@
 
 namespace hop {
 
-int terrain_command(const Config& cfg, std::uint64_t seed, int count, const std::string& out_dir, bool svg) {
+int terrain_command(const Config& cfg, std::uint64_t seed, int count, const std::string& out_dir, bool svg,
+                    bool force) {
   try {
     validate_terrain_params(cfg.terrain);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("config: [terrain]: ") + e.what());
   }
   if (count < 1) throw UsageError("--terrains " + std::to_string(count) + ": must be at least 1");
-  OutputDir out(out_dir, OutDirMode::fresh, "terrain");  // held (locked) until the terrains are written
+  OutputDir out(out_dir, force ? OutDirMode::force : OutDirMode::fresh, "terrain");  // held (locked) until the terrains are written
   out.writing();
   const std::vector<double> levels = batch_difficulties(cfg.terrain, seed, count, cfg.batch.levels);
   write_terrains([&](int i) { return generate_terrain(cfg.terrain, seed, i, levels.empty() ? NAN : levels[i]); },

@@ -401,3 +401,30 @@ TEST_CASE("sizes: case 11, a profile whose batch copy would exceed the import li
   CHECK_THROWS_WITH(hop::check_terrain_copy_size(t, path, 100),
                     Catch::Contains(path) && Catch::Contains("more than the 100"));
 }
+
+TEST_CASE("paths: case 19, an interrupted hopbench terrain folder is replaced with terrain --force, nothing else",
+          "[hardening][paths][kill]") {
+  TempDir d;
+  const std::string t = d.file("t");
+  // SIGKILLed among its terrain files
+  const int code = run_and_signal({"terrain", "--count", "4000", "--out", t}, d.file("log"),
+                                  [&] { return files_with_suffix(t + "/terrains", ".csv").size() >= 20; }, SIGKILL);
+  REQUIRE(code == 128 + SIGKILL);
+  std::string out;
+  CHECK(hopbench("terrain --count 2 --out " + t, &out) == 2);
+  CHECK_THAT(out, Catch::Contains("terrain set") && Catch::Contains("--force"));
+  REQUIRE(hopbench("terrain --count 2 --out " + t + " --force", &out) == 0);
+  for (const std::string& f : files_with_suffix(t + "/terrains", ".csv")) {
+    INFO(f);
+    CHECK((f.rfind("T0000.", 0) == 0 || f.rfind("T0001.", 0) == 0));
+  }
+  // a user's file among them: not a terrain set, never replaced; nor is a batch
+  write_text(t + "/terrains/notes.txt", "mine\n");
+  CHECK(hopbench("terrain --count 2 --out " + t + " --force", &out) == 2);
+  CHECK(read_text(t + "/terrains/notes.txt") == "mine\n");
+  const std::string b = d.file("b");
+  REQUIRE(hopbench("run --terrains 1 " + kSmall + " --out " + b) == 0);
+  CHECK(hopbench("terrain --count 2 --out " + b + " --force", &out) == 2);
+  CHECK_THAT(out, Catch::Contains("not a terrain set"));
+  CHECK_FALSE(absent(b + "/runs.csv"));
+}
