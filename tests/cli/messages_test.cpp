@@ -41,7 +41,8 @@ TEST_CASE("cli: the flag parser of these tests finds what a message suggests", "
   CHECK(flags_in("use --resume to finish, or --force; --out DIR") ==
         std::set<std::string>{"--resume", "--force", "--out"});
   CHECK(options_of("merge").count("--force") == 1);
-  CHECK(options_of("terrain").count("--force") == 0);
+  CHECK(options_of("replay").count("--force") == 0);
+  CHECK(options_of("terrain").count("--resume") == 0);
   CHECK(options_of("terrain").count("--terrains") == 1);
 }
 
@@ -57,11 +58,10 @@ TEST_CASE("cli: an output folder that is in use suggests only the command's own 
     CHECK_THAT(out, Catch::Contains("--resume") && Catch::Contains("--force"));
     check_suggestions("run", out);
   }
-  SECTION("terrain, a second time: neither --resume nor --force, which it does not take") {
+  SECTION("terrain, a second time: --force (its own), not --resume, which it does not take") {
     CHECK(hopbench_in(d.path, "terrain --terrains 1 --out t", &out) == 2);
-    CHECK_THAT(out, Catch::Contains("--out t"));
+    CHECK_THAT(out, Catch::Contains("--out t") && Catch::Contains("--force"));
     CHECK(out.find("--resume") == std::string::npos);
-    CHECK(out.find("--force") == std::string::npos);
     check_suggestions("terrain", out);
   }
   SECTION("terrain into a batch") {
