@@ -104,8 +104,8 @@ BatchSize estimate_batch_size(const BatchPlan& plan, const Shard& shard);
 /// The most runs a batch (shard) may have without --allow-large.
 constexpr std::int64_t kMaxRunsWithoutOverride = 10'000'000;
 /// Refuses (UsageError, before anything is written) a batch of more than kMaxRunsWithoutOverride
-/// runs, more estimated bytes than its output file system has free, or more estimated memory than
-/// half of the machine's, unless opt.allow_large.
+/// runs, more estimated bytes (from 1 GB on) than its output file system has free, or more
+/// estimated memory than half of the machine's, unless opt.allow_large.
 void check_batch_size(const BatchPlan& plan, const BatchOptions& opt);
 
 /// `hopbench run`. Returns the exit status (0 ok, 3 every run failed or I/O, 130 interrupted).

@@ -21,6 +21,9 @@ constexpr double kRunRowBytes = 150, kRunBytesPerSecond = 120;
 constexpr double kTerrainBytesPerMetre = 160;
 // memory per run of the shard while it runs: the journal index and the to-do list
 constexpr double kRunMemoryBytes = 100;
+// the free disk is a limit only for batches of at least this estimate: a small batch on a full disk
+// is the I/O error's (exit 3, no half file), not a size check's
+constexpr double kDiskCheckFromBytes = 1e9;
 
 // free bytes of the file system `dir` is (or would be) on: its nearest existing folder's
 double free_bytes(std::string dir) {
@@ -58,7 +61,7 @@ void check_batch_size(const BatchPlan& plan, const BatchOptions& opt) {
   const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
   std::string over;
   if (s.runs > kMaxRunsWithoutOverride) over += ", more than " + std::to_string(kMaxRunsWithoutOverride) + " runs";
-  if (s.disk_bytes > disk) over += ", more than the " + gb(disk) + " free for " + opt.out_dir;
+  if (s.disk_bytes >= kDiskCheckFromBytes && s.disk_bytes > disk) over += ", more than the " + gb(disk) + " free for " + opt.out_dir;
   if (s.memory_bytes > memory / 2) over += ", more than half of the " + gb(memory) + " of memory";
   if (over.empty()) return;
   throw UsageError("run: " + std::to_string(s.runs) + " runs (" + std::to_string(plan.terrain_count) + " terrains x " +
