@@ -411,6 +411,22 @@ int print_summary(const BatchPlan& plan, const std::vector<RunRow>& rows, double
   return errors == static_cast<std::int64_t>(rows.size()) && !rows.empty() ? 3 : 0;
 }
 
+/// --resume of a complete batch: nothing left to run — when every file is what the manifest claims
+/// (else UsageError naming each problem); a batch stopped between its manifest and the end gets its
+/// tidying finished (the journal removed, report.html written). Returns the exit status.
+int finish_complete(OutputDir& out, const BatchOptions& opt) {
+  const std::string& dir = opt.out_dir;
+  require_verified(verify_batch(dir), "--resume",
+                   "start the batch over with: hopbench run " + dir + "/config.toml --out " + dir + " --force" +
+                       (opt.shard.count > 1 ? " --shard " + opt.shard.str() : ""));
+  out.writing();
+  std::remove((dir + "/journal.log").c_str());
+  std::fprintf(stderr, "hopbench: %s is complete; nothing to resume\n", dir.c_str());
+  if (path_kind(dir + "/report.html") == PathKind::regular) return 0;
+  SignalScope signals;
+  return write_report_stoppable(dir, opt);
+}
+
 }  // namespace
 
 // --- run --------------------------------------------------------------------------------------
@@ -431,21 +447,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   if (found.state == FolderContents::State::batch) {  // --resume (a fresh run refuses, --force cleared it)
     recorded_terrains = check_resume(found, dir, plan.config, opt);
     if (!recorded_terrains.empty()) check_terrain_set(plan, dir, recorded_terrains);
-    if (found.has_manifest && found.manifest["complete"].get<bool>()) {
-      // nothing left to run only when every file is what the manifest claims
-      require_verified(verify_batch(dir), "--resume",
-                       "start the batch over with: hopbench run " + dir + "/config.toml --out " + dir + " --force" +
-                           (opt.shard.count > 1 ? " --shard " + opt.shard.str() : ""));
-      // stopped between the manifest and the end: finish the tidying
-      out.writing();
-      std::remove((dir + "/journal.log").c_str());
-      std::fprintf(stderr, "hopbench: %s is complete; nothing to resume\n", dir.c_str());
-      if (path_kind(dir + "/report.html") != PathKind::regular) {
-        SignalScope signals;
-        return write_report_stoppable(dir, opt);
-      }
-      return 0;
-    }
+    if (found.has_manifest && found.manifest["complete"].get<bool>()) return finish_complete(out, opt);
   }
   const int threads = opt.threads > 0           ? opt.threads
                       : plan.config.batch.threads > 0 ? plan.config.batch.threads
