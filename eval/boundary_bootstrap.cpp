@@ -140,7 +140,7 @@ BootstrapResult paired_bootstrap(PairedSample& s, const LogisticFit& fa, const L
 // which other rows exist)
 std::uint64_t row_seed(std::uint64_t base, const std::string& key) {
   SplitMix64 g{base};
-  return fnv1a(key) ^ g.next();
+  return seed_hash(key) ^ g.next();
 }
 
 void add_note(std::string& note, const std::string& n) {

@@ -26,7 +26,7 @@ endfunction()
 hopbench_layer(hopcontrol control SOURCES
   control/controller.cpp control/anti_slip.cpp control/control_loop.cpp control/ground_angle.cpp)
 hopbench_layer(hopconfig config SOURCES
-  config/config.cpp config/key_table.cpp config/writer.cpp config/keys_batch.cpp config/keys_terrain.cpp config/keys_hopper.cpp config/keys_eval.cpp config/renamed_keys.cpp
+  config/config.cpp config/key_table.cpp config/set_number.cpp config/writer.cpp config/keys_batch.cpp config/keys_terrain.cpp config/keys_hopper.cpp config/keys_eval.cpp config/renamed_keys.cpp
   PRIVATE hoputil tomlplusplus::tomlplusplus)
 # ODE stays PUBLIC here: model's headers (contact.h, feet.h, hopper_model.h, terrain_collider.h)
 # declare ODE handles (dBodyID, dGeomID, dJointID, dWorldID), so a user of them compiles and links
@@ -46,7 +46,7 @@ hopbench_layer(hopreport report SOURCES
 hopbench_layer(hopbatch batch SOURCES
   batch/plan.cpp batch/adaptive.cpp batch/runner.cpp batch/progress.cpp batch/batch_files.cpp batch/journal.cpp batch/out_dir.cpp
   batch/strobes.cpp batch/merge.cpp batch/compare.cpp batch/replay.cpp batch/report_command.cpp
-  batch/terrain_command.cpp
+  batch/terrain_command.cpp batch/verify.cpp batch/size_check.cpp
   PUBLIC hopsim hopreport hopconfig hopeval hopterrain hoputil
   PRIVATE OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 
@@ -61,7 +61,7 @@ add_dependencies(hopbatch hopbench_version)
 # the executable: the only target that sees CLI11
 add_executable(hopbench
   app/main.cpp app/cli_common.cpp app/cmd_run.cpp app/cmd_terrain.cpp app/cmd_replay.cpp app/cmd_report.cpp
-  app/cmd_compare.cpp app/cmd_merge.cpp app/cmd_config.cpp app/cmd_chaos.cpp)
+  app/cmd_compare.cpp app/cmd_merge.cpp app/cmd_config.cpp app/cmd_chaos.cpp app/cmd_verify.cpp)
 hopbench_layer_view(hopbench app)
 add_dependencies(hopbench hopbench_version)
 target_link_libraries(hopbench PRIVATE hopbatch CLI11::CLI11 hopbench_warnings)

@@ -43,6 +43,7 @@ struct BatchOptions {
   ProgressMode progress = ProgressMode::automatic;
   double progress_interval_s = 10;  ///< between two plain progress lines
   std::string command_line;  ///< for manifest.json and the resume hint
+  bool allow_large = false;  ///< --allow-large: skip check_batch_size
 };
 
 /// What the runs of a batch are: terrains × feet (by letter) × variants (config order).
@@ -92,18 +93,39 @@ constexpr double kMinRunTravelM = 2.0;
 /// and sim.end_margin_m before its end. The message gives the length a level profile needs.
 void check_terrain_room(const Terrain& t, const SimParams& sim, const std::string& path);
 
+/// Refuses (UsageError naming `path`) a profile whose copy in a batch's terrains/ (segments or
+/// obstacles, as the batch writes them) would be larger than `limit` bytes — the largest terrain file
+/// hopbench reads (kMaxTerrainFileBytes) — so that the batch can always be replayed from its copy.
+void check_terrain_copy_size(const Terrain& t, const std::string& path, std::uint64_t limit);
+
 /// The start perturbation of run (terrain, foot, variant) for batch.jitter (none when it is 0):
 /// x and height with SD = jitter, pitch and leg angle jitter / leg length, speed jitter / 0.1 s.
 StartJitter start_jitter(const Config& cfg, int terrain, Foot foot, const std::string& variant);
+
+/// What a batch (its shard) will take, estimated from its plan before it runs.
+struct BatchSize {
+  std::int64_t runs = 0;
+  double disk_bytes = 0;    ///< runs.csv, strides.csv, events.csv and the terrain files
+  double memory_bytes = 0;  ///< the journal index of its runs
+};
+BatchSize estimate_batch_size(const BatchPlan& plan, const Shard& shard);
+/// The most runs a batch (shard) may have without --allow-large.
+constexpr std::int64_t kMaxRunsWithoutOverride = 10'000'000;
+/// Refuses (UsageError, before anything is written) a batch of more than kMaxRunsWithoutOverride
+/// runs, more estimated bytes (from 1 GB on) than its output file system has free, or more
+/// estimated memory than half of the machine's, unless opt.allow_large.
+void check_batch_size(const BatchPlan& plan, const BatchOptions& opt);
 
 /// `hopbench run`. Returns the exit status (0 ok, 3 every run failed or I/O, 130 interrupted).
 /// Throws UsageError (exit 2) for bad input found before anything is written.
 int run_batch(const Config& cfg, const BatchOptions& opt);
 
 /// `hopbench merge`: shard directories → one directory with the bytes of the unsharded batch. Every
-/// shard is checked first (its rows exactly its runs, in order, its files unchanged since it
-/// finished); `force` replaces a batch in out_dir (a merge's own unfinished output is replaced anyway).
-int merge_batches(const std::vector<std::string>& shard_dirs, const std::string& out_dir, bool force = false);
+/// shard is checked first (its rows exactly its runs, in order, its files what its manifest claims,
+/// one hopbench build for all unless `allow_mixed`); `force` replaces a batch in out_dir (a merge's
+/// own unfinished output is replaced anyway).
+int merge_batches(const std::vector<std::string>& shard_dirs, const std::string& out_dir, bool force = false,
+                  bool allow_mixed = false);
 
 /// `hopbench compare` options (docs/evaluation.md, "Regression verdict").
 struct CompareOptions {
@@ -142,13 +164,15 @@ struct ReplayOptions {
   std::vector<std::string> settings;  ///< --set KEY=VALUE
   std::string svg_file, trace_file;
   double strobe_ms = 50;
-  double trace_ms = 0;   ///< period of the trace CSV, ms; 0 = strobe_ms
+  double trace_ms = 0;   ///< period of the trace CSV, ms, positive; 0 = not given: strobe_ms
   bool new_run = false;  ///< --new-run: simulate a run the batch did not make (another foot, --set)
 };
+/// Returns 0, or 1 when the run is the batch's and differs from its row of runs.csv; UsageError for
+/// bad options (a period below the physics step, ...).
 int replay_run(const ReplayOptions& opt);
 
-/// `hopbench terrain`.
+/// `hopbench terrain`; `force` replaces a terrain set (finished or interrupted) in out_dir.
 int terrain_command(const Config& cfg, std::uint64_t seed, int count, const std::string& out_dir,
-                    bool svg);
+                    bool svg, bool force = false);
 
 }  // namespace hop

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <filesystem>
 
@@ -11,6 +12,9 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include "config/config.h"
+#include "terrain/terrain_io.h"
 
 namespace hop {
 
@@ -41,8 +45,10 @@ bool scratch_name(const std::string& n) { return n == DirLock::kFileName || n ==
 // a name hopbench writes at the top of a batch folder (terrains/ aside)
 bool owned_top_name(const std::string& n) { return owned_file(n) || scratch_name(n); }
 
-// a terrain file hopbench writes in terrains/: T<digits>.csv, .obstacles.csv, .svg, or their .tmp
-bool owned_terrain_name(std::string n) {
+// a terrain file hopbench writes in terrains/: the name of terrain i < `count` (T0000, T0001, ...,
+// T12345: terrain_file_name's spelling, so T00001 is not one) with .csv, .obstacles.csv, .svg, or
+// their .tmp
+bool owned_terrain_name(std::string n, long count = LONG_MAX) {
   if (ends_with(n, ".tmp")) n.resize(n.size() - 4);
   std::string stem;
   for (const char* ext : {".obstacles.csv", ".csv", ".svg"})
@@ -50,7 +56,22 @@ bool owned_terrain_name(std::string n) {
       stem = n.substr(0, n.size() - std::string(ext).size());
       break;
     }
-  return stem.size() >= 5 && stem[0] == 'T' && stem.find_first_not_of("0123456789", 1) == std::string::npos;
+  if (stem.size() < 5 || stem.size() > 10 || stem[0] != 'T' || stem.find_first_not_of("0123456789", 1) != std::string::npos)
+    return false;
+  const long i = std::stol(stem.substr(1));
+  return i < count && terrain_file_name(static_cast<int>(i)) == stem + ".csv";
+}
+
+// how many terrains the batch in `dir` has (its config.toml), LONG_MAX when that is not known yet
+// (a batch stopped while it wrote its terrain files, before config.toml)
+long batch_terrain_count(const std::string& dir) {
+  if (path_kind(dir + "/config.toml") != PathKind::regular) return LONG_MAX;
+  try {
+    const Config c = load_config(dir + "/config.toml");
+    return c.batch.terrain_files.empty() ? c.batch.terrains : static_cast<long>(c.batch.terrain_files.size());
+  } catch (const std::exception&) {
+    return LONG_MAX;
+  }
 }
 
 std::vector<std::string> entries(const std::string& dir) {
@@ -101,10 +122,34 @@ std::string advice(const std::string& command) {
   return "give a new or empty folder";
 }
 
+// a folder of `hopbench terrain`'s (finished or interrupted): only terrains.csv, terrains/ of the
+// terrain files hopbench writes, and scratch files
+bool terrain_set_only(const std::string& dir) {
+  bool any = false;
+  for (const std::string& n : entries(dir)) {
+    if (n == "terrains" && path_kind(dir + "/terrains") == PathKind::directory) {
+      for (const std::string& t : entries(dir + "/terrains"))
+        if (!owned_terrain_name(t) || path_kind(dir + "/terrains/" + t) != PathKind::regular) return false;
+      any = true;
+    } else if ((n == "terrains.csv" || n == "terrains.csv.tmp" || scratch_name(n)) &&
+               path_kind(dir + "/" + n) == PathKind::regular) {
+      any = any || n == "terrains.csv";
+    } else {
+      return false;
+    }
+  }
+  return any;
+}
+
 // the refusals that depend on what the folder holds
 void check_contents(const std::string& dir, const FolderContents& c, OutDirMode mode, const std::string& command) {
   using S = FolderContents::State;
   if (c.state == S::absent || c.state == S::empty) return;
+  if (c.state == S::foreign && command == "terrain" && terrain_set_only(dir)) {
+    if (mode == OutDirMode::force) return;
+    throw UsageError("--out " + dir + ": directory is not empty: it holds a terrain set of hopbench terrain "
+                     "(perhaps interrupted); replace it with --force, or give a new or empty folder");
+  }
   if (c.state == S::foreign) {
     const std::string what = "'" + c.foreign_entry + "'";
     if (mode == OutDirMode::resume)
@@ -117,6 +162,9 @@ void check_contents(const std::string& dir, const FolderContents& c, OutDirMode 
                      "); give a new or empty folder");
   }
   // a batch
+  if (command == "terrain" && mode == OutDirMode::force)
+    throw UsageError("--out " + dir + ": --force: it holds a hopbench batch, not a terrain set; hopbench terrain "
+                     "--force replaces only a terrain set (give a new or empty folder)");
   if (mode == OutDirMode::fresh && !(command == "merge" && c.journal.kind == "merge"))
     throw UsageError("--out " + dir + ": directory is not empty: it holds a hopbench batch (" + advice(command) + ")");
 }
@@ -203,6 +251,7 @@ FolderContents inspect_output_dir(const std::string& dir) {
 }
 
 void remove_batch_files(const std::string& dir) {
+  const long count = batch_terrain_count(dir);  // before config.toml goes
   for (const char* n : kOwnedNames) {
     unlink_regular(dir + "/" + n);
     unlink_regular(dir + "/" + n + ".tmp");
@@ -211,7 +260,7 @@ void remove_batch_files(const std::string& dir) {
   const std::string terrains = dir + "/terrains";
   if (path_kind(terrains) != PathKind::directory) return;
   for (const std::string& n : entries(terrains))
-    if (owned_terrain_name(n)) unlink_regular(terrains + "/" + n);
+    if (owned_terrain_name(n, count)) unlink_regular(terrains + "/" + n);
   ::rmdir(terrains.c_str());  // only when empty: a user's file in it keeps it
 }
 
@@ -250,7 +299,8 @@ OutputDir::OutputDir(const std::string& dir, OutDirMode mode, const std::string&
     throw;
   }
   const bool own_merge = command == "merge" && found_.journal.kind == "merge";
-  if (found_.state == FolderContents::State::batch && (mode == OutDirMode::force || own_merge)) {
+  const bool terrain_set = command == "terrain" && found_.state == FolderContents::State::foreign;  // checked above
+  if ((found_.state == FolderContents::State::batch || terrain_set) && (mode == OutDirMode::force || own_merge)) {
     writing();
     remove_batch_files(dir);
     found_ = FolderContents();

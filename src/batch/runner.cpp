@@ -1,6 +1,9 @@
 // runner.cpp: `hopbench run` — resume checks, parallel runs into the journal, final assembly,
 // manifest and report.
+#include <array>
 #include <atomic>
+#include <iterator>
+#include <map>
 #include <chrono>
 #include <climits>
 #include <cmath>
@@ -22,6 +25,7 @@
 #include "batch/batch_files.h"
 #include "batch/output.h"
 #include "batch/progress.h"
+#include "batch/verify.h"
 #include "eval/csv.h"
 #include "eval/evaluate.h"
 #include "eval/regression.h"
@@ -37,19 +41,25 @@ namespace {
 volatile std::sig_atomic_t g_stop_signal = 0;
 extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
 
+// the signals that stop a batch cleanly: Ctrl-C, kill / scancel, and a closed terminal or ssh session
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+void set_stop_handler(void (*handler)(int), struct sigaction* old = nullptr) {
+  struct sigaction sa {};
+  sa.sa_handler = handler;
+  sigemptyset(&sa.sa_mask);
+  for (std::size_t i = 0; i < std::size(kStopSignals); ++i)
+    sigaction(kStopSignals[i], &sa, old ? &old[i] : nullptr);
+}
+
 struct SignalScope {
-  struct sigaction old_int {}, old_term {};
+  struct sigaction old[std::size(kStopSignals)] {};
   SignalScope() {
     g_stop_signal = 0;
-    struct sigaction sa {};
-    sa.sa_handler = on_stop_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int);
-    sigaction(SIGTERM, &sa, &old_term);
+    set_stop_handler(on_stop_signal, old);
   }
   ~SignalScope() {
-    sigaction(SIGINT, &old_int, nullptr);
-    sigaction(SIGTERM, &old_term, nullptr);
+    for (std::size_t i = 0; i < std::size(kStopSignals); ++i) sigaction(kStopSignals[i], &old[i], nullptr);
   }
 };
 
@@ -108,34 +118,82 @@ RunOutput execute_run(const BatchPlan& plan, const Terrain& terrain, const Batch
 
 // --- the stages of a batch --------------------------------------------------------------------
 
+/// "KEY: A there, B here" for every key whose resolved value differs between two configs.
+std::string differing_keys(const Config& there, const Config& here) {
+  auto values = [](const Config& c) {
+    std::map<std::string, std::string> out;
+    std::string section;
+    std::istringstream in(to_toml(c));
+    for (std::string line; std::getline(in, line);) {
+      if (!line.empty() && line[0] == '[') section = line.substr(1, line.find(']') - 1) + ".";
+      const std::size_t eq = line.find(" = ");
+      if (eq != std::string::npos && line[0] != '#') out[section + line.substr(0, eq)] = line.substr(eq + 3);
+    }
+    return out;
+  };
+  const auto a = values(there), b = values(here);
+  std::string diff;
+  for (const auto& [key, value] : b) {
+    auto it = a.find(key);
+    if (it != a.end() && it->second != value && key != "batch.threads")
+      diff += (diff.empty() ? "" : "; ") + key + " is " + it->second + " there, " + value + " here";
+  }
+  return diff;
+}
+
+/// The refusal of a resume whose config is not the one recorded in `where` (hash `recorded`): the
+/// keys that differ from DIR/config.toml (hashed from `basis`), and the command that resumes — or, when DIR/config.toml
+/// is not the recorded config either, what to do instead.
+std::string config_differs_message(const std::string& dir, const std::string& where, const std::string& recorded,
+                                   const Config& cfg, std::uint64_t basis) {
+  std::string msg = "--resume: the config differs from the one the batch in " + dir + " started with (" + where + ")";
+  Config there;
+  try {
+    there = load_dir_config(dir);
+  } catch (const UsageError&) {
+    return msg + "; " + dir + "/config.toml cannot be read: start the batch over with --force";
+  }
+  const std::string diff = differing_keys(there, cfg);
+  if (!diff.empty()) msg += ": " + diff + " (there: " + dir + "/config.toml)";
+  if (config_hash(there, basis) != recorded)
+    return msg + ". " + dir + "/config.toml was edited after the batch started too (it is not the recorded config): "
+                 "restore it, or start the batch over with --force";
+  return msg + ". Resume with 'hopbench run " + dir + "/config.toml --out " + dir + " --resume'";
+}
+
 /// --resume: the batch in the folder must be one this command continues — a journal of this format,
 /// of a run (not a merge), of the same config and shard. Returns the terrain-set hash the batch
 /// recorded (empty when its terrain files were not all written yet). Throws UsageError.
-std::string check_resume(const FolderContents& c, const std::string& dir, const std::string& hash,
+std::string check_resume(const FolderContents& c, const std::string& dir, const Config& cfg,
                          const BatchOptions& opt) {
   const JournalHead& j = c.journal;
   const std::string journal = dir + "/journal.log";
-  if (j.version == 1)
-    throw UsageError(journal + ": written by an older hopbench (journal format 1, this one reads " +
-                     std::to_string(kJournalVersion) + "); it cannot be resumed: start over with --force");
+  if (j.version != 0 && j.version < kJournalVersion)
+    throw UsageError(journal + ": written by an older hopbench (journal format " + std::to_string(j.version) +
+                     ", this one reads " + std::to_string(kJournalVersion) +
+                     "); it cannot be resumed: start over with --force");
   if (j.version != 0 && j.version != kJournalVersion)
     throw UsageError(journal + ": journal format " + std::to_string(j.version) + " (this hopbench reads " +
                      std::to_string(kJournalVersion) + "); resume it with the hopbench that started it");
   if (j.version != 0 && j.kind != "run")
     throw UsageError("--resume: " + dir + " holds an unfinished hopbench merge, not a batch run; run the merge again");
   // the config and the shard it started with: the journal carries them, the manifest too
-  std::vector<std::pair<std::string, std::string>> recorded;  // (where, config hash)
-  if (j.version != 0) recorded.push_back({journal, j.config_hash});
-  if (c.has_manifest) recorded.push_back({dir + "/manifest.json", c.manifest["config_hash"].get<std::string>()});
-  for (const auto& [where, h] : recorded)
-    if (h != hash)
-      throw UsageError("--resume: the config differs from the one the batch in " + dir + " started with (" + where +
-                       "); resume with 'hopbench run " + dir + "/config.toml --out " + dir + " --resume'");
+  // (where, config hash it recorded, the hash of this config in its hash scheme)
+  const int scheme = c.has_manifest ? c.manifest.value("hash_scheme", 1) : kHashScheme;
+  std::vector<std::array<std::string, 3>> recorded;
+  if (j.version != 0) recorded.push_back({journal, j.config_hash, config_hash(cfg)});
+  if (c.has_manifest)
+    recorded.push_back({dir + "/manifest.json", c.manifest["config_hash"].get<std::string>(),
+                        config_hash(cfg, hash_basis(scheme))});
+  for (const auto& [where, h, now] : recorded)
+    if (h != now)
+      throw UsageError(config_differs_message(dir, where, h, cfg, where == journal ? kFnvOffset : hash_basis(scheme)));
   const std::string shard = j.version != 0 ? j.shard : c.manifest["shard"].get<std::string>();
   if (shard != opt.shard.str() || (c.has_manifest && c.manifest["shard"] != opt.shard.str()))
     throw UsageError("--resume: " + dir + " holds shard " + shard + ", not " + opt.shard.str());
   if (!j.terrain_set_hash.empty()) return j.terrain_set_hash;
-  return c.has_manifest ? c.manifest["terrain_set_hash"].get<std::string>() : std::string();
+  // a manifest of the older hash scheme is a finished batch's: verify_batch checks its terrain copies
+  return c.has_manifest && scheme == kHashScheme ? c.manifest["terrain_set_hash"].get<std::string>() : std::string();
 }
 
 /// --resume: the terrains must be the ones the batch started with (a user's terrain file edited
@@ -166,12 +224,18 @@ void check_terrain_set(const BatchPlan& plan, const std::string& dir, const std:
                    " started with (terrain_set_hash " + recorded + ", now " + now + ", " + dir + "/terrains.csv)" + hint);
 }
 
-/// Whether terrains.csv and every terrain file of the plan are in the folder.
-bool terrain_files_present(const BatchPlan& plan, const std::string& dir) {
-  if (path_kind(dir + "/terrains.csv") != PathKind::regular) return false;
-  for (int i = 0; i < plan.terrain_count; ++i)
-    if (path_kind(dir + "/terrains/" + terrain_file_name(i)) != PathKind::regular) return false;
-  return true;
+/// The terrain copies of the batch, written unless they are there and hash to the terrain set the
+/// journal recorded (a copy edited or removed since is rewritten from its seed or file, which
+/// check_terrain_set found unchanged). Returns the terrain-set hash; TerrainsStopped on a stop signal.
+std::string write_terrain_copies(const BatchPlan& plan, const std::string& dir, Journal& journal) {
+  const std::string recorded = journal.head().terrain_set_hash;
+  if (!recorded.empty() && terrain_copies_hash(dir, plan.terrain_count, kFnvOffset) == recorded) return recorded;
+  if (!recorded.empty())
+    std::fprintf(stderr, "hopbench: the terrain copies in %s/terrains are not the terrain set the batch started "
+                 "with (edited or removed); rewriting them\n", dir.c_str());
+  const std::string hash = write_terrains(plan, dir, true, [] { return g_stop_signal != 0; });
+  if (recorded.empty()) journal.set_terrain_set_hash(hash);
+  return hash;
 }
 
 /// The resolved config and a first manifest ("complete": false).
@@ -311,11 +375,7 @@ int write_report_stoppable(const std::string& dir, const BatchOptions& opt) {
   const std::string tmp = dir + "/report.html.tmp";
   g_report_tmp[0] = '\0';
   if (tmp.size() < sizeof g_report_tmp) std::memcpy(g_report_tmp, tmp.c_str(), tmp.size() + 1);
-  struct sigaction sa {};
-  sa.sa_handler = on_stop_in_report;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  set_stop_handler(on_stop_in_report);
   // a signal taken by the earlier handler (it only sets the flag) is honoured here
   if (const int pending = static_cast<int>(g_stop_signal)) {
     std::fputs(note.c_str(), stderr);
@@ -357,17 +417,20 @@ int print_summary(const BatchPlan& plan, const std::vector<RunRow>& rows, double
   return errors == static_cast<std::int64_t>(rows.size()) && !rows.empty() ? 3 : 0;
 }
 
-/// --resume of a batch whose manifest says complete (it stopped between the manifest and the end):
-/// the tidying that was left — the journal removed, report.html written if it is missing.
-int finish_complete_batch(OutputDir& out, const std::string& dir, const BatchOptions& opt) {
+/// --resume of a complete batch: nothing left to run — when every file is what the manifest claims
+/// (else UsageError naming each problem); a batch stopped between its manifest and the end gets its
+/// tidying finished (the journal removed, report.html written). Returns the exit status.
+int finish_complete(OutputDir& out, const BatchOptions& opt) {
+  const std::string& dir = opt.out_dir;
+  require_verified(verify_batch(dir), "--resume",
+                   "start the batch over with: hopbench run " + dir + "/config.toml --out " + dir + " --force" +
+                       (opt.shard.count > 1 ? " --shard " + opt.shard.str() : ""));
   out.writing();
   std::remove((dir + "/journal.log").c_str());
   std::fprintf(stderr, "hopbench: %s is complete; nothing to resume\n", dir.c_str());
-  if (path_kind(dir + "/report.html") != PathKind::regular) {
-    SignalScope signals;
-    return write_report_stoppable(dir, opt);
-  }
-  return 0;
+  if (path_kind(dir + "/report.html") == PathKind::regular) return 0;
+  SignalScope signals;
+  return write_report_stoppable(dir, opt);
 }
 
 /// The runs of the shard, and those of them that the journal does not hold yet.
@@ -417,15 +480,16 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   // everything that can be wrong with the input is found before anything is written
   BatchPlan plan = make_plan(cfg_in);  // an adaptive batch sets its difficulties round by round
   check_adaptive(plan, opt.shard);
+  check_batch_size(plan, opt);
   const std::string& dir = opt.out_dir;
   const std::string hash = config_hash(plan.config);
   OutputDir out(dir, opt.resume ? OutDirMode::resume : opt.force ? OutDirMode::force : OutDirMode::fresh, "run");
   const FolderContents& found = out.found();
   std::string recorded_terrains;
   if (found.state == FolderContents::State::batch) {  // --resume (a fresh run refuses, --force cleared it)
-    recorded_terrains = check_resume(found, dir, hash, opt);
+    recorded_terrains = check_resume(found, dir, plan.config, opt);
     if (!recorded_terrains.empty()) check_terrain_set(plan, dir, recorded_terrains);
-    if (found.has_manifest && found.manifest["complete"].get<bool>()) return finish_complete_batch(out, dir, opt);
+    if (found.has_manifest && found.manifest["complete"].get<bool>()) return finish_complete(out, opt);
   }
   const int threads = opt.threads > 0           ? opt.threads
                       : plan.config.batch.threads > 0 ? plan.config.batch.threads
@@ -439,9 +503,15 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   Journal journal(dir + "/journal.log");
   std::string terrain_hash = journal.head().terrain_set_hash;
   // an adaptive batch's terrains are known when its last round is chosen: written at the end
-  if (!is_adaptive(plan) && (terrain_hash.empty() || !terrain_files_present(plan, dir))) {
-    terrain_hash = write_terrains(plan, dir, true);
-    if (journal.head().terrain_set_hash.empty()) journal.set_terrain_set_hash(terrain_hash);
+  if (!is_adaptive(plan)) {
+    try {
+      terrain_hash = write_terrain_copies(plan, dir, journal);
+    } catch (const TerrainsStopped&) {
+      std::fprintf(stderr, "hopbench: stopped while the terrain files were written, before any run. Resume with:\n"
+                   "  hopbench run %s/config.toml --out %s --resume%s\n", dir.c_str(), dir.c_str(),
+                   opt.shard.count > 1 ? (" --shard " + opt.shard.str()).c_str() : "");
+      return 128 + static_cast<int>(g_stop_signal);
+    }
   }
   nlohmann::ordered_json manifest = start_batch_files(plan, dir, hash, terrain_hash, threads, opt, start_time);
 

@@ -11,7 +11,8 @@
 
 namespace hop {
 
-int terrain_command(const Config& cfg, std::uint64_t seed, int count, const std::string& out_dir, bool svg) {
+int terrain_command(const Config& cfg, std::uint64_t seed, int count, const std::string& out_dir, bool svg,
+                    bool force) {
   try {
     validate_terrain_params(cfg.terrain);
   } catch (const std::invalid_argument& e) {
@@ -22,7 +23,7 @@ int terrain_command(const Config& cfg, std::uint64_t seed, int count, const std:
     throw UsageError("batch.sampler = \"adaptive\": each terrain's difficulty is chosen by the batch from its "
                      "results, so only the batch has them: DIR/terrains/T*.csv of a finished batch (hopbench replay "
                      "DIR --terrain I re-runs one); --set batch.sampler=grid gives the grid's levels");
-  OutputDir out(out_dir, OutDirMode::fresh, "terrain");  // held (locked) until the terrains are written
+  OutputDir out(out_dir, force ? OutDirMode::force : OutDirMode::fresh, "terrain");  // held (locked) until the terrains are written
   out.writing();
   const std::vector<double> levels = batch_difficulties(cfg.terrain, seed, count, cfg.batch.levels);
   write_terrains([&](int i) { return generate_terrain(cfg.terrain, seed, i, levels.empty() ? NAN : levels[i]); },
