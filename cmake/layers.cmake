@@ -50,17 +50,17 @@ set(_params control/params.h model/params.h sim/params.h eval/params.h terrain/p
 hopbench_layer_rule(util FOLDER src/util SYSTEM unistd.h fcntl.h sys/stat.h sys/file.h)
 hopbench_layer_rule(control FOLDER src/control SEES util/units.h)
 hopbench_layer_rule(terrain FOLDER terrain SEES util SYSTEM CGAL/ unistd.h fcntl.h sys/stat.h)
-hopbench_layer_rule(eval FOLDER eval SEES terrain util SYSTEM Eigen/ sys/stat.h)
+hopbench_layer_rule(eval FOLDER eval SEES terrain util SYSTEM Eigen/ boost/math/ sys/stat.h)
 hopbench_layer_rule(config FOLDER src/config SEES util ${_params} SYSTEM toml++/)
 hopbench_layer_rule(model FOLDER src/model SEES control terrain util SYSTEM ode/)
 hopbench_layer_rule(sim FOLDER src/sim SEES model control eval terrain util SYSTEM ode/)
 hopbench_layer_rule(report FOLDER src/report SEES eval terrain config util ${_params} SYSTEM nlohmann/)
 hopbench_layer_rule(batch FOLDER src/batch
   SEES sim report config eval terrain util ${_params} version.h
-  SYSTEM omp.h nlohmann/ unistd.h fcntl.h dirent.h stdlib.h sys/stat.h sys/resource.h)
+  SYSTEM omp.h nlohmann/ unistd.h fcntl.h dirent.h stdlib.h sys/stat.h sys/resource.h sys/statvfs.h)
 # app: batch.h hands it sim's interface (simulation.h), not the rest of sim
 hopbench_layer_rule(app FOLDER src/app SEES batch config eval terrain util sim/simulation.h ${_params} version.h
-  SYSTEM CLI/)
+  SYSTEM CLI/ sys/stat.h)
 # the folders that hold layers: a source anywhere else under them belongs to no layer
 set(HOPBENCH_LAYER_PARENTS src terrain eval)
 
