@@ -194,8 +194,8 @@ void flatten(const toml::table& t, const std::string& prefix, const std::string&
     std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
     if (auto sub = v.as_table())
       flatten(*sub, key, file, out);
-    else
-      out.emplace_back(current_key_name(key, where_line(file, v)), &v);
+    else if (std::string name = current_key_name(key, where_line(file, v)); !name.empty())
+      out.emplace_back(name, &v);
   }
 }
 
@@ -296,6 +296,7 @@ void apply_setting(Config& c, const std::string& kv, const std::string& where) {
   if (eq == std::string::npos || eq == 0)
     throw ConfigError(where + ": '" + kv + "' is not KEY=VALUE");
   std::string key = current_key_name(kv.substr(0, eq), where), val = kv.substr(eq + 1);
+  if (key.empty()) return;  // a retired key: ignored
   const KeyDef* k = find_key(key);
   if (!k) throw ConfigError(where + ": " + unknown_key_message(key));
   if (!valid_utf8(val)) throw ConfigError(where + ": key '" + key + "': value is not valid UTF-8");
@@ -437,8 +438,8 @@ Config load_config(const std::string& path) {
     }
     if (auto t = v.as_table())
       flatten(*t, std::string(k.str()), path, leaves);
-    else
-      leaves.emplace_back(current_key_name(std::string(k.str()), where_line(path, v)), &v);
+    else if (std::string name = current_key_name(std::string(k.str()), where_line(path, v)); !name.empty())
+      leaves.emplace_back(name, &v);
   }
   // in file order (toml++ keeps a table's keys sorted by name), so the errors come line by line
   std::stable_sort(leaves.begin(), leaves.end(), [](const auto& a, const auto& b) {

@@ -157,7 +157,8 @@ struct KeyRename {
 };
 const std::vector<KeyRename>& renamed_keys();
 /// The current name of `name`: itself, or the new name of a renamed key, after a message on stderr
-/// "WHERE: key 'OLD' is deprecated: it is now 'NEW'".
+/// "WHERE: key 'OLD' is deprecated: it is now 'NEW'"; "" for a retired key (read and ignored, after a
+/// message), which the caller skips.
 std::string current_key_name(const std::string& name, const std::string& where);
 
 /// Built-in defaults (the same values as data/configs/default.toml).

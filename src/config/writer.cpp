@@ -170,7 +170,7 @@ std::string config_markdown() {
          "read, with a deprecation message on stderr; the resolved `config.toml` writes the new ones.\n\n"
          "| old name | new name |\n|---|---|\n";
   for (const KeyRename& r : renamed_keys())
-    out += "| `" + std::string(r.old_name) + "` | `" + r.new_name + "` |\n";
+    out += "| `" + std::string(r.old_name) + "` | " + (*r.new_name ? "`" + std::string(r.new_name) + "`" : "retired: read and ignored") + " |\n";
   return out;
 }
 

@@ -75,7 +75,7 @@ TEST_CASE("config: an old key name in --set and in a variant is read too", "[con
 TEST_CASE("config: every renamed key's new name is in the key table and its old name is not", "[config]") {
   for (const KeyRename& r : renamed_keys()) {
     INFO(r.old_name << " -> " << r.new_name);
-    CHECK(find_key(r.new_name) != nullptr);
+    if (*r.new_name) CHECK(find_key(r.new_name) != nullptr);  // a retired key has no new name
     CHECK(find_key(r.old_name) == nullptr);
   }
   // the current names are read without a message
@@ -96,4 +96,17 @@ TEST_CASE("config: giving a key under its old and its new name is given twice", 
     }
   });
   CHECK(what.find(path + ":5: key 'sim.stall_s' is given twice") != std::string::npos);
+}
+
+TEST_CASE("config: a retired key is read and ignored with a message, so an older config.toml loads", "[config]") {
+  TempDir d;
+  const std::string path = d.file("c.toml");
+  hoptest::write_text(path, "[eval]\nsurrogate_sigma = 2.0\nalpha = 0.01\n");
+  Config c;
+  const std::string err = stderr_of([&] { c = load_config(path); });
+  CHECK_THAT(err, Catch::Contains("key 'eval.surrogate_sigma' is retired and ignored"));
+  CHECK(c.eval.alpha == 0.01);
+  Config s = default_config();
+  CHECK_THAT(stderr_of([&] { apply_setting(s, "eval.surrogate_sigma=3", "--set"); }), Catch::Contains("retired"));
+  CHECK(to_toml(s, true).find("surrogate_sigma") == std::string::npos);  // never written again
 }
