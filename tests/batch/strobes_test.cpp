@@ -89,7 +89,7 @@ TEST_CASE("batch: a simulated run's strobe picture draws the arm once per 50 ms 
   c.sim.flight_dt = 0.005;  // flight steps that end on the 10 ms grid of the trace
   hop::RunOptions o;
   o.trace_period_s = 0.01;
-  const hop::RunResult r = hop::simulate_run(t, hop::sim_setup(c, 'B'), o);
+  const hop::RunResult r = hop::simulate_run(t, hop::sim_setup(c, hop::Foot::B), o);
   REQUIRE(r.trace.size() == 301);
   const std::string svg = hop::strobe_svg(t, r.trace, 0.05, "B on clay");
   CHECK(svg.rfind("<svg", 0) == 0);
