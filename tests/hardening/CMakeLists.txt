@@ -16,5 +16,5 @@ set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 4800 ENVIRONMENT 
 hopbench_test(hardening_files_test SEES app SOURCES files_test.cpp LIBS hopbatch LABELS hardening)
 add_dependencies(hardening_files_test hopbench)
 # integrity across files: hopbench verify, and what merge, compare, report and --resume check first
-hopbench_test(hardening_integrity_test SEES app SOURCES integrity_test.cpp LIBS hopbatch LABELS hardening)
+hopbench_test(hardening_integrity_test SEES batch SOURCES integrity_test.cpp LIBS hopbatch LABELS hardening)
 add_dependencies(hardening_integrity_test hopbench)
