@@ -241,9 +241,10 @@ TEST_CASE("cli: compare finds a constructed regression and refuses other terrain
   REQUIRE(hopbench("run " + cfg + " --seed 99 --progress never --out " + d.file("other")) == 0);
   CHECK(hopbench("compare " + d.file("base") + " " + d.file("other"), &out) == 2);
   CHECK_THAT(out, Catch::Contains("not comparable"));
-  // without a manifest the runs themselves are compared: the refusal says "not comparable" once
-  std::remove((d.file("other") + "/manifest.json").c_str());
-  CHECK(hopbench("compare " + d.file("base") + " " + d.file("other"), &out) == 2);
+  // the same terrains with another foot: the run sets differ, and the refusal says "not comparable" once
+  write_text(d.file("cmp-a.toml"), "[batch]\nseed = 3\nterrains = 24\nduration_s = 2.0\nfeet = [\"A\"]\n");
+  REQUIRE(hopbench("run " + d.file("cmp-a.toml") + " --progress never --out " + d.file("foot-a")) == 0);
+  CHECK(hopbench("compare " + d.file("base") + " " + d.file("foot-a"), &out) == 2);
   CHECK_THAT(out, Catch::Contains("compare: not comparable: ") && !Catch::Contains("not comparable: not comparable"));
   CHECK(hopbench("compare " + d.file("base") + " " + d.file("nowhere"), &out) == 2);
   // --out: the verdict file is written and the command says where

@@ -11,11 +11,14 @@
 
 #include <sys/stat.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 
 #include "eval/boundary.h"
 #include "eval/csv.h"
 #include "tests/test_util.h"
+#include "util/hash.h"
 
 using namespace hoptest;
 
@@ -108,12 +111,20 @@ TEST_CASE("levels: compare flags a failure boundary that moved to easier terrain
     return csv;
   };
   TempDir d;
-  mkdir(d.file("base").c_str(), 0755);
-  mkdir(d.file("same").c_str(), 0755);
-  mkdir(d.file("easier").c_str(), 0755);
-  write_text(d.file("base/runs.csv"), batch(0.6));
-  write_text(d.file("same/runs.csv"), batch(0.6));
-  write_text(d.file("easier/runs.csv"), batch(0.45));
+  // compare reads only batches whose files are what their manifest claims: a real batch of 88
+  // terrains (foot B, short runs) whose runs.csv is then replaced, and its manifest's hash of it too
+  REQUIRE(hopbench("run --terrains 88 --feet B --duration 0.2 --out " + d.file("real")) == 0);
+  auto batch_dir = [&](const std::string& name, const std::string& runs_csv) {
+    REQUIRE(run_command("cp -r " + d.file("real") + " " + d.file(name)) == 0);
+    write_text(d.file(name) + "/runs.csv", runs_csv);
+    const std::string mpath = d.file(name) + "/manifest.json";
+    nlohmann::ordered_json m = nlohmann::ordered_json::parse(read_text(mpath));
+    m["files"]["runs.csv"] = hop::fnv1a_hex(runs_csv);
+    write_text(mpath, m.dump(2) + "\n");
+  };
+  batch_dir("base", batch(0.6));
+  batch_dir("same", batch(0.6));
+  batch_dir("easier", batch(0.45));
   std::string out;
   CHECK(run_command(hopbench_exe() + " compare " + d.file("base") + " " + d.file("same"), &out) == 0);
   CHECK(out.find("no d50 regression") != std::string::npos);
