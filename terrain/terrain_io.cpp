@@ -80,6 +80,22 @@ std::string join(const std::vector<std::string>& cols) {
 // --- reading ------------------------------------------------------------------------------------
 
 /// One data row of a terrain CSV file and the line it was on.
+// the cells of one CSV line, blanks around each trimmed (the terrain files and terrains.csv need no
+// quoting: their writers refuse such names)
+std::vector<std::string> split_fields(const std::string& row) {
+  std::vector<std::string> f;
+  std::size_t start = 0;
+  while (true) {
+    std::size_t c = row.find(',', start);
+    std::string s = row.substr(start, c == std::string::npos ? std::string::npos : c - start);
+    std::size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
+    f.push_back(a == std::string::npos ? std::string() : s.substr(a, b - a + 1));
+    if (c == std::string::npos) break;
+    start = c + 1;
+  }
+  return f;
+}
+
 struct CsvRow {
   int line = 0;
   std::vector<double> v;
@@ -168,20 +184,7 @@ class CsvReader {
     return rows;
   }
 
-  static std::vector<std::string> split_fields(const std::string& row) {
-    std::vector<std::string> f;
-    std::size_t start = 0;
-    while (true) {
-      std::size_t c = row.find(',', start);
-      std::string s = row.substr(start, c == std::string::npos ? std::string::npos : c - start);
-      // trim blanks
-      std::size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
-      f.push_back(a == std::string::npos ? std::string() : s.substr(a, b - a + 1));
-      if (c == std::string::npos) break;
-      start = c + 1;
-    }
-    return f;
-  }
+
 
   void check_header(const std::string& row) const {
     std::vector<std::string> f = split_fields(row);
@@ -312,16 +315,6 @@ std::string obstacles_path_for(const std::string& segments_path) {
 
 namespace {
 
-// the cells of one CSV line (terrains.csv needs no quoting: its writer refuses such names)
-std::vector<std::string> csv_cells(const std::string& line) {
-  std::vector<std::string> cells;
-  std::size_t from = 0;
-  for (std::size_t at; (at = line.find(',', from)) != std::string::npos; from = at + 1)
-    cells.push_back(line.substr(from, at - from));
-  cells.push_back(line.substr(from));
-  return cells;
-}
-
 // A terrain file a batch wrote, DIR/terrains/TNNNN.csv beside DIR/terrains.csv, keeps the class and
 // difficulty of terrain NNNN there, so that a re-imported set can be fitted for boundaries as the
 // batch was. Any other file stays class "file" with no difficulty.
@@ -343,12 +336,12 @@ void adopt_batch_labels(const std::string& path, Terrain& t) {
   std::ifstream in(table, std::ios::binary);
   std::string line;
   if (!in || !std::getline(in, line)) return;
-  const std::vector<std::string> head = csv_cells(line);
+  const std::vector<std::string> head = split_fields(line);
   auto column = [&head](const char* n) { return std::find(head.begin(), head.end(), n) - head.begin(); };
   const std::size_t c_terrain = column("terrain"), c_class = column("terrain_class"), c_d = column("difficulty");
   if (c_terrain >= head.size() || c_class >= head.size()) return;
   for (long n = 2; std::getline(in, line); ++n) {
-    const std::vector<std::string> cells = csv_cells(line);
+    const std::vector<std::string> cells = split_fields(line);
     if (cells.size() != head.size() || cells[c_terrain] != std::to_string(number)) continue;
     const std::string where = table + ":" + std::to_string(n) + ": terrain " + std::to_string(number) + ": ";
     if (cells[c_class].empty() || cells[c_class].find_first_not_of("abcdefghijklmnopqrstuvwxyz_") != std::string::npos)
