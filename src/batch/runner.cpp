@@ -468,6 +468,38 @@ int stopped_early(nlohmann::ordered_json& manifest, const std::string& dir, std:
   return g_stop_signal ? 128 + static_cast<int>(g_stop_signal) : 3;
 }
 
+/// Threads of the batch: --threads, else batch.threads, else every processor.
+int batch_threads(const BatchPlan& plan, const BatchOptions& opt) {
+  if (opt.threads > 0) return opt.threads;
+  return plan.config.batch.threads > 0 ? plan.config.batch.threads : omp_get_num_procs();
+}
+
+/// Every run of the shard is done: the CSVs assembled from the journal, the summaries, the complete
+/// manifest, the journal removed, the report written, the last line printed. Returns the exit status.
+int finish_batch(const BatchPlan& plan, const std::string& dir, Journal& journal,
+                 const std::vector<std::int64_t>& shard_runs, nlohmann::ordered_json& manifest,
+                 const RunTotals& totals, double wall, const BatchOptions& opt) {
+  if (is_adaptive(plan)) manifest["terrain_set_hash"] = write_terrains(plan, dir, true);
+  manifest["files"] = assemble_csvs(plan, dir, journal, shard_runs);
+  const std::vector<RunRow> rows = write_summaries(dir, plan.config);
+  manifest["runs_done"] = shard_runs.size();
+  manifest["runs_failed_this_invocation"] = totals.failed.load();
+  // the report shows this one: the page cannot know the peak of its own writing (peak_rss_mb, below)
+  manifest["runs_peak_rss_mb"] = peak_rss_mb();
+  manifest["complete"] = true;
+  write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n");
+  std::remove(journal.path().c_str());  // the CSVs hold everything now
+  // after the manifest, so the page shows the batch's final facts
+  const auto report_start = std::chrono::steady_clock::now();
+  if (int stopped = write_report_stoppable(dir, opt)) return stopped;
+  // and the manifest again after the report: its end time and peak memory include the report's
+  manifest["end_time"] = iso_time(std::time(nullptr));
+  manifest["report_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - report_start).count();
+  manifest["peak_rss_mb"] = peak_rss_mb();
+  write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n");
+  return print_summary(plan, rows, wall, dir, opt.shard, totals.done_now.load());
+}
+
 }  // namespace
 
 // --- run --------------------------------------------------------------------------------------
@@ -491,9 +523,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
     if (!recorded_terrains.empty()) check_terrain_set(plan, dir, recorded_terrains);
     if (found.has_manifest && found.manifest["complete"].get<bool>()) return finish_complete(out, opt);
   }
-  const int threads = opt.threads > 0           ? opt.threads
-                      : plan.config.batch.threads > 0 ? plan.config.batch.threads
-                                                      : omp_get_num_procs();
+  const int threads = batch_threads(plan, opt);
 
   // from here on Ctrl-C / SIGTERM stop the batch cleanly (finished runs kept, resumable)
   SignalScope signals;
@@ -538,25 +568,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   for (std::int64_t r : shard_runs) done += journal.has(r) ? 1 : 0;
   if (g_stop_signal || done < shard_runs.size()) return stopped_early(manifest, dir, done, shard_runs.size(), opt.shard);
 
-  if (is_adaptive(plan)) manifest["terrain_set_hash"] = write_terrains(plan, dir, true);
-  manifest["files"] = assemble_csvs(plan, dir, journal, shard_runs);
-  const std::vector<RunRow> rows = write_summaries(dir, plan.config);
-  manifest["runs_done"] = shard_runs.size();
-  manifest["runs_failed_this_invocation"] = totals.failed.load();
-  // the report shows this one: the page cannot know the peak of its own writing (peak_rss_mb, below)
-  manifest["runs_peak_rss_mb"] = peak_rss_mb();
-  manifest["complete"] = true;
-  write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n");
-  std::remove(journal.path().c_str());  // the CSVs hold everything now
-  // after the manifest, so the page shows the batch's final facts
-  const auto report_start = std::chrono::steady_clock::now();
-  if (int stopped = write_report_stoppable(dir, opt)) return stopped;
-  // and the manifest again after the report: its end time and peak memory include the report's
-  manifest["end_time"] = iso_time(std::time(nullptr));
-  manifest["report_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - report_start).count();
-  manifest["peak_rss_mb"] = peak_rss_mb();
-  write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n");
-  return print_summary(plan, rows, wall, dir, opt.shard, totals.done_now.load());
+  return finish_batch(plan, dir, journal, shard_runs, manifest, totals, wall, opt);
 }
 
 }  // namespace hop

@@ -412,10 +412,12 @@ void resolve_terrain_paths(Config& c, const std::string& base_dir) {
 
 Config default_config() { return Config{}; }
 
-Config load_config(const std::string& path) {
-  toml::table doc;
+namespace {
+
+// the file as a TOML document; a syntax error names the file, line and column
+toml::table parse_config_file(const std::string& path) {
   try {
-    doc = toml::parse_file(path);
+    return toml::parse_file(path);
   } catch (const toml::parse_error& e) {
     std::string what(e.description());
     if (e.source().begin.line == 0 && e.source().begin.column == 0)
@@ -423,15 +425,17 @@ Config load_config(const std::string& path) {
     throw ConfigError(path + ":" + std::to_string(e.source().begin.line) + ":" +
                       std::to_string(e.source().begin.column) + ": " + what);
   }
-  Config c = default_config();
+}
+
+// every key of the document but [[variants]] set in c, in file order; returns the [[variants]] array
+const toml::array* read_keys(const toml::table& doc, const std::string& path, Config& c, ConfigErrors& errors) {
   std::vector<std::pair<std::string, const toml::node*>> leaves;
   const toml::array* variants = nullptr;
-  ConfigErrors errors_before_keys;
   for (auto&& [k, v] : doc) {
     if (k.str() == "variants") {
       variants = v.as_array();
       if (!variants || !variants->is_array_of_tables()) {
-        errors_before_keys.add(where_line(path, v) + ": 'variants' must be written as [[variants]] tables");
+        errors.add(where_line(path, v) + ": 'variants' must be written as [[variants]] tables");
         variants = nullptr;
       }
       continue;
@@ -445,7 +449,6 @@ Config load_config(const std::string& path) {
   std::stable_sort(leaves.begin(), leaves.end(), [](const auto& a, const auto& b) {
     return a.second->source().begin.line < b.second->source().begin.line;
   });
-  ConfigErrors errors = errors_before_keys;  // every bad key of the file is named, up to kMaxConfigErrors
   reject_duplicates(leaves, path, errors);
   for (const auto& leaf : leaves) {
     // (named members, not a structured binding: a lambda may not capture those before C++20)
@@ -458,59 +461,71 @@ Config load_config(const std::string& path) {
     }
     errors.attempt([&] { set_key(c, key, val, where_line(path, *node)); });
   }
+  return variants;
+}
+
+// one [[variants]] table: its name and overrides, each checked for type and range on probe
+Variant read_variant(const toml::table& vt, const toml::node& vn, const std::string& path, Config& probe,
+                     ConfigErrors& errors) {
+  Variant var;
+  var.name.clear();
+  std::vector<std::pair<std::string, const toml::node*>> ov;
+  flatten(vt, "", path, ov);
+  reject_duplicates(ov, path, errors);
+  bool named = false, bad_name = false;
+  for (const auto& entry : ov) {
+    const std::string& key = entry.first;
+    const toml::node* node = entry.second;
+    std::string w = where_line(path, *node);
+    if (key == "name") {
+      auto s = node->as_string();
+      if (!s) {
+        errors.add(w + ": variant 'name' must be a string");
+        bad_name = true;  // named, badly: not "needs a name" as well
+        continue;
+      }
+      var.name = s->get();
+      named = true;
+      continue;
+    }
+    const KeyDef* kd = find_key(key);
+    if (!kd) {
+      errors.add(w + ": variant: " + unknown_key_message(key));
+      continue;
+    }
+    if (!kd->in_variants) {
+      errors.add(w + ": variant: key '" + key + "' cannot be varied within a batch");
+      continue;
+    }
+    Value val;
+    if (!value_from_node(*node, val)) {
+      errors.add(w + ": key '" + key + "': unsupported value type");
+      continue;
+    }
+    bool ok = false;
+    errors.attempt([&] {
+      set_key(probe, key, val, w);  // validates type and range with the line number
+      ok = true;
+    });
+    if (ok) var.overrides.emplace_back(key, val);
+  }
+  if (!bad_name && (!named || var.name.empty())) errors.add(where_line(path, vn) + ": every [[variants]] table needs a name");
+  return var;
+}
+
+}  // namespace
+
+Config load_config(const std::string& path) {
+  const toml::table doc = parse_config_file(path);
+  Config c = default_config();
+  ConfigErrors errors;  // every bad key of the file is named, up to kMaxConfigErrors
+  const toml::array* variants = read_keys(doc, path, c, errors);
   // a terrain file named in a config file is found next to it, wherever the command runs
   resolve_terrain_paths(c, std::filesystem::path(path).parent_path().string());
   if (variants) {
     c.variants.clear();
     Config probe = c;  // validates each override's type and range (one copy, not one per key)
-    for (const toml::node& vn : *variants) {
-      const toml::table& vt = *vn.as_table();
-      Variant var;
-      var.name.clear();
-      std::vector<std::pair<std::string, const toml::node*>> ov;
-      flatten(vt, "", path, ov);
-      reject_duplicates(ov, path, errors);
-      bool named = false, bad_name = false;
-      for (const auto& entry : ov) {
-        const std::string& key = entry.first;
-        const toml::node* node = entry.second;
-        std::string w = where_line(path, *node);
-        if (key == "name") {
-          auto s = node->as_string();
-          if (!s) {
-            errors.add(w + ": variant 'name' must be a string");
-            bad_name = true;  // named, badly: not "needs a name" as well
-            continue;
-          }
-          var.name = s->get();
-          named = true;
-          continue;
-        }
-        const KeyDef* kd = find_key(key);
-        if (!kd) {
-          errors.add(w + ": variant: " + unknown_key_message(key));
-          continue;
-        }
-        if (!kd->in_variants) {
-          errors.add(w + ": variant: key '" + key + "' cannot be varied within a batch");
-          continue;
-        }
-        Value val;
-        if (!value_from_node(*node, val)) {
-          errors.add(w + ": key '" + key + "': unsupported value type");
-          continue;
-        }
-        bool ok = false;
-        errors.attempt([&] {
-          set_key(probe, key, val, w);  // validates type and range with the line number
-          ok = true;
-        });
-        if (ok) var.overrides.emplace_back(key, val);
-      }
-      if (!bad_name && (!named || var.name.empty()))
-        errors.add(where_line(path, vn) + ": every [[variants]] table needs a name");
-      c.variants.push_back(std::move(var));
-    }
+    for (const toml::node& vn : *variants) c.variants.push_back(read_variant(*vn.as_table(), vn, path, probe, errors));
   }
   errors.throw_if_any();  // the relations between keys are checked once every key is valid
   validate(c, path);

@@ -44,20 +44,28 @@ std::string d50_text(const BoundaryRow& b) {
 /// The chart of one class: every design's observed rates, fitted curve and d50 band.
 std::string class_chart(const ReportData& d, const std::string& cls, const std::vector<const BoundaryRow*>& rows,
                         const std::vector<std::string>& variants) {
-  SvgChart c("boundary-" + cls, 420, 300, 56, 16, 40, 80);
+  // the legend (one entry per design) in rows between the tick labels and the axis title
+  std::vector<LegendItem> legend;
+  for (const BoundaryRow* b : rows) {
+    const int vi = static_cast<int>(std::find(variants.begin(), variants.end(), b->variant) - variants.begin());
+    legend.push_back({run_label(b->foot, b->variant), foot_colour(b->foot), LegendItem::Kind::line, {}, Marker::circle,
+                      vi > 0});
+  }
+  constexpr double kPlotBottom = 220;  // view y of the plot's bottom edge
+  const int legend_rows = SvgChart::legend_rows(420, 56, legend);
+  const double bottom = 62 + 18.0 * legend_rows;  // tick labels, the legend's rows, the axis title
+  SvgChart c("boundary-" + cls, 420, kPlotBottom + bottom, 56, 16, 40, bottom);
   c.set_x(-0.04, 1.04);
   c.set_y(0, 1);
   c.title(cls);
   c.x_axis("terrain difficulty d", {0, 0.2, 0.4, 0.6, 0.8, 1.0}, true);
   c.y_axis("runs that fall", {0, 0.25, 0.5, 0.75, 1.0}, true, 100, " %");
-  std::vector<LegendItem> legend;
   double offset = -0.012 * static_cast<double>(rows.size() - 1) / 2;  // side by side at a level
   for (const BoundaryRow* b : rows) {
     const std::string colour = foot_colour(b->foot);
     const int vi = static_cast<int>(std::find(variants.begin(), variants.end(), b->variant) - variants.begin());
     const bool dashed = vi > 0;
     const std::string label = run_label(b->foot, b->variant);
-    legend.push_back({label, colour, LegendItem::Kind::line, {}, Marker::circle, dashed});
     // d50 band: the profile interval as a shaded strip around 50 %, open ends to the edge
     if (std::isfinite(b->d50)) {
       double lo = std::isfinite(b->d50_low) ? std::max(-0.04, b->d50_low) : -0.04;
@@ -91,7 +99,7 @@ std::string class_chart(const ReportData& d, const std::string& cls, const std::
     }
     offset += 0.012;
   }
-  c.legend(56, 300 - 40, legend);
+  c.legend(56, kPlotBottom + 44, legend);
   return c.str();
 }
 
