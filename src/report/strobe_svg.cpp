@@ -3,6 +3,7 @@
 #include "report/strobe_svg.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -54,20 +55,9 @@ std::string legend(double x, double y, bool fall) {
   return s + "</g>\n";
 }
 
-}  // namespace
-
-StrobeEnd strobe_end_of(const RunRow& r) {
-  StrobeEnd e;
-  e.outcome = to_string(r.outcome);
-  e.cause = to_string(r.fall_cause);
-  e.t_s = r.fall_time_s;
-  e.x_m = r.fall_x_m;
-  return e;
-}
-
-std::string strobe_svg(const Terrain& terrain, const std::vector<TraceSample>& trace, double strobe_period_s,
-                       const std::string& title, const StrobeEnd& end) {
-  // extent: what the hopper visited, plus a margin
+// the picture's world-to-pixel mapping: what the hopper visited plus a margin, at least the legend's
+// width, equal scales
+SvgView strobe_view(const Terrain& terrain, const std::vector<TraceSample>& trace) {
   double x0 = terrain.x_min(), x1 = terrain.x_max(), y0 = 1e300, y1 = -1e300;
   if (!trace.empty()) {
     x0 = 1e300; x1 = -1e300;
@@ -78,13 +68,11 @@ std::string strobe_svg(const Terrain& terrain, const std::vector<TraceSample>& t
     }
     x0 -= 0.5; x1 += 0.5;
   }
-  // at least the legend's width, at the same scale
   if ((x1 - x0) * kScale < kMinWidthPx) x1 = x0 + kMinWidthPx / kScale;
   for (const Segment& g : terrain.segments)
     if (g.x1 >= x0 && g.x0 <= x1) { y0 = std::min({y0, g.y0, g.y1}); y1 = std::max({y1, g.y0, g.y1}); }
   if (y0 > y1) { y0 = 0; y1 = 2; }
   y0 -= 0.3; y1 += 0.3;
-  // one world-to-picture mapping, equal scales; title, time span and legend above, axes below
   SvgView v;
   v.x_min = x0;
   v.x_max = x1;
@@ -94,32 +82,15 @@ std::string strobe_svg(const Terrain& terrain, const std::vector<TraceSample>& t
   v.height_px = (y1 - y0) * kScale;
   v.left_px = kLeftPx;
   v.top_px = kTopPx;
-  const double W = kLeftPx + v.width_px + kRightPx, H = kTopPx + v.height_px + kBottomPx;
+  return v;
+}
+
+// the hopper every strobe period: balance arm, leg, and the foot's outline
+std::string strobe_outlines(const std::vector<TraceSample>& trace, double strobe_period_s, const SvgView& v) {
   auto X = [&](double x) { return v.px(x); };
   auto Y = [&](double y) { return v.py(y); };
   std::ostringstream o;
   char b[256];
-  std::snprintf(b, sizeof b,
-                "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.1f %.1f\" "
-                "font-family=\"sans-serif\" font-size=\"11\">\n",
-                W, H, W, H);
-  o << b << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  o << "<text x=\"10\" y=\"18\" font-size=\"14\">" << xml_text(title) << "</text>\n";
-  // the time span drawn and the strobe period
-  std::string span = "no trace samples";
-  if (!trace.empty())
-    span = "t = " + fixed(trace.front().t, 2) + " s to " + fixed(trace.back().t, 2) + " s, the outline every " +
-           fixed(strobe_period_s * 1000.0, 0) + " ms; equal scales, x and y in m";
-  o << "<text class=\"time-span\" x=\"10\" y=\"36\">" << xml_text(span) << "</text>\n";
-  const bool fall_known = end.outcome != "" && end.outcome != "completed" && std::isfinite(end.x_m);
-  o << legend(10, 54, fall_known);
-  // the drawing area: a nested <svg> with the same coordinates clips what lies beyond it (the
-  // ground before x0 and after x1); the ground and obstacles as in the terrain pictures
-  std::snprintf(b, sizeof b,
-                "<svg x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" viewBox=\"%.1f %.1f %.1f %.1f\">\n", kLeftPx,
-                kTopPx, v.width_px, v.height_px, kLeftPx, kTopPx, v.width_px, v.height_px);
-  o << b << terrain_svg_body(terrain, v);
-  // the hopper every strobe period
   o << "<g fill=\"none\" stroke-linecap=\"round\">\n";
   double next = trace.empty() ? 0 : trace.front().t;
   for (const TraceSample& s : trace) {
@@ -143,32 +114,79 @@ std::string strobe_svg(const Terrain& terrain, const std::vector<TraceSample>& t
     }
     o << "\"/>\n";
   }
-  o << "</g>\n</svg>\n";
-  o << svg_axes_metres(v);
-  // the fall: a cross on the ground under the hip's x at the fall, a dashed line up, cause and time
-  // (a fall outside the drawn x range: the label alone, at that edge)
-  if (fall_known) {
-    const double fx = std::clamp(end.x_m, x0, x1), gy = Y(ground_height_at(terrain, fx));
-    const bool inside = fx == end.x_m;
-    const std::string what = (end.outcome == "sim_error" ? std::string("sim_error")
-                                                         : "fall (" + (end.cause.empty() ? end.outcome : end.cause) + ")") +
-                             (std::isfinite(end.t_s) ? " at t = " + fixed(end.t_s, 2) + " s" : "") +
-                             ", x = " + fixed(end.x_m, 2) + " m" + (inside ? "" : " (outside the picture)");
-    const bool right = X(fx) > kLeftPx + 0.6 * v.width_px;  // the label on the side with room
-    o << "<g class=\"fall\">\n";
-    if (inside) {
-      std::snprintf(b, sizeof b,
-                    "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"black\" stroke-dasharray=\"4,3\"/>\n", X(fx),
-                    gy, X(fx), kTopPx);
-      o << b;
-      std::snprintf(b, sizeof b, "<path d=\"M%.1f,%.1f l12,12 m0,-12 l-12,12\" stroke=\"black\" stroke-width=\"2.5\"/>\n",
-                    X(fx) - 6, gy - 6);
-      o << b;
-    }
-    std::snprintf(b, sizeof b, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"%s\" font-weight=\"bold\">", X(fx) + (right ? -6 : 6),
-                  kTopPx + 12, right ? "end" : "start");
-    o << b << xml_text(what) << "</text>\n</g>\n";
+  o << "</g>\n";
+  return o.str();
+}
+
+// the fall: a cross on the ground under the hip's x at the fall, a dashed line up, cause and time
+// (a fall outside the drawn x range: the label alone, at that edge)
+std::string fall_mark(const Terrain& terrain, const StrobeEnd& end, const SvgView& v) {
+  char b[256];
+  std::ostringstream o;
+  const double fx = std::clamp(end.x_m, v.x_min, v.x_max), gy = v.py(ground_height_at(terrain, fx));
+  const bool inside = fx == end.x_m;
+  const std::string what = (end.outcome == "sim_error" ? std::string("sim_error")
+                                                       : "fall (" + (end.cause.empty() ? end.outcome : end.cause) + ")") +
+                           (std::isfinite(end.t_s) ? " at t = " + fixed(end.t_s, 2) + " s" : "") +
+                           ", x = " + fixed(end.x_m, 2) + " m" + (inside ? "" : " (outside the picture)");
+  const bool right = v.px(fx) > kLeftPx + 0.6 * v.width_px;  // the label on the side with room
+  o << "<g class=\"fall\">\n";
+  if (inside) {
+    std::snprintf(b, sizeof b,
+                  "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"black\" stroke-dasharray=\"4,3\"/>\n",
+                  v.px(fx), gy, v.px(fx), kTopPx);
+    o << b;
+    std::snprintf(b, sizeof b, "<path d=\"M%.1f,%.1f l12,12 m0,-12 l-12,12\" stroke=\"black\" stroke-width=\"2.5\"/>\n",
+                  v.px(fx) - 6, gy - 6);
+    o << b;
   }
+  std::snprintf(b, sizeof b, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"%s\" font-weight=\"bold\">",
+                v.px(fx) + (right ? -6 : 6), kTopPx + 12, right ? "end" : "start");
+  o << b << xml_text(what) << "</text>\n</g>\n";
+  return o.str();
+}
+
+}  // namespace
+
+StrobeEnd strobe_end_of(const RunRow& r) {
+  StrobeEnd e;
+  e.outcome = to_string(r.outcome);
+  e.cause = to_string(r.fall_cause);
+  e.t_s = r.fall_time_s;
+  e.x_m = r.fall_x_m;
+  return e;
+}
+
+std::string strobe_svg(const Terrain& terrain, const std::vector<TraceSample>& trace, double strobe_period_s,
+                       const std::string& title, const StrobeEnd& end) {
+  // one world-to-picture mapping, equal scales; title, time span and legend above, axes below
+  const SvgView v = strobe_view(terrain, trace);
+  const double W = kLeftPx + v.width_px + kRightPx, H = kTopPx + v.height_px + kBottomPx;
+  std::ostringstream o;
+  char b[256];
+  std::snprintf(b, sizeof b,
+                "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.1f %.1f\" "
+                "font-family=\"sans-serif\" font-size=\"11\">\n",
+                W, H, W, H);
+  o << b << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  o << "<text x=\"10\" y=\"18\" font-size=\"14\">" << xml_text(title) << "</text>\n";
+  // the time span drawn and the strobe period
+  std::string span = "no trace samples";
+  if (!trace.empty())
+    span = "t = " + fixed(trace.front().t, 2) + " s to " + fixed(trace.back().t, 2) + " s, the outline every " +
+           fixed(strobe_period_s * 1000.0, 0) + " ms; equal scales, x and y in m";
+  o << "<text class=\"time-span\" x=\"10\" y=\"36\">" << xml_text(span) << "</text>\n";
+  const bool fall_known = end.outcome != "" && end.outcome != "completed" && std::isfinite(end.x_m);
+  o << legend(10, 54, fall_known);
+  // the drawing area: a nested <svg> with the same coordinates clips what lies beyond it (the
+  // ground before x0 and after x1); the ground and obstacles as in the terrain pictures
+  std::snprintf(b, sizeof b,
+                "<svg x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" viewBox=\"%.1f %.1f %.1f %.1f\">\n", kLeftPx,
+                kTopPx, v.width_px, v.height_px, kLeftPx, kTopPx, v.width_px, v.height_px);
+  o << b << terrain_svg_body(terrain, v);
+  o << strobe_outlines(trace, strobe_period_s, v) << "</svg>\n";
+  o << svg_axes_metres(v);
+  if (fall_known) o << fall_mark(terrain, end, v);
   o << "</svg>\n";
   return o.str();
 }
