@@ -207,6 +207,15 @@ std::string output_file_beside_batches(const std::string& option, const std::str
   return target;
 }
 
+void require_writable_dir(const std::string& dir, const std::string& what) {
+  const std::string probe = dir + "/" + kWriteProbe;
+  unlink_regular(probe);
+  int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+  if (fd < 0) throw UsageError(what + " " + dir + ": not writable: " + errno_text());
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
 FolderContents inspect_output_dir(const std::string& dir) {
   FolderContents c;
   struct stat st;
@@ -287,12 +296,7 @@ OutputDir::OutputDir(const std::string& dir, OutDirMode mode, const std::string&
     found_ = inspect_output_dir(dir);
     check_contents(dir, found_, mode, command);
     // writable? (fail now, before any run, rather than after an hour)
-    const std::string probe = dir + "/" + kWriteProbe;
-    unlink_regular(probe);
-    int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-    if (fd < 0) throw UsageError("--out " + dir + ": not writable: " + errno_text());
-    ::close(fd);
-    ::unlink(probe.c_str());
+    require_writable_dir(dir, "--out");
   } catch (...) {
     lock_.reset();
     for (const std::string& d : created_dirs_) ::rmdir(d.c_str());

@@ -152,6 +152,10 @@ class OutputDir {
 /// Inspects `dir` (see FolderContents). Throws UsageError for a symbolic link or a non-regular file
 /// under one of a batch's own names, inside a batch.
 FolderContents inspect_output_dir(const std::string& dir);
+/// Throws UsageError (exit 2) naming `what` and dir unless a file can be created in dir (a probe
+/// file, removed at once): a read-only folder or file system is bad input, found before anything
+/// is written (root ignores permission bits, so access() would not do).
+void require_writable_dir(const std::string& dir, const std::string& what);
 
 /// output_file_target (util/files.h), and refuses (UsageError) a file that a batch in its folder
 /// writes: runs.csv, report.html, terrains/T0000.csv, ... of a folder with manifest.json or

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <tuple>
 
 #include "batch/batch.h"
@@ -129,7 +130,14 @@ int report_dir(const std::string& dir, const ReportDirOptions& opt) {
   const std::string page = opt.out_file.empty() ? "" : output_file_beside_batches("--out", opt.out_file);
   // a link, fifo or directory under one of the batch's own names: refused before anything is written
   (void)inspect_output_dir(dir);
-  DirLock lock(dir);  // no other hopbench writes the batch meanwhile (a run resuming it, a merge reading it)
+  // report rewrites the batch's CSVs and page in the folder: a read-only one is bad input, as for run
+  std::unique_ptr<DirLock> lock;  // no other hopbench writes the batch meanwhile (a run resuming it, a merge reading it)
+  try {
+    lock = std::make_unique<DirLock>(dir);
+  } catch (const RuntimeFailure& e) {
+    throw UsageError("report " + dir + ": not writable (" + e.what() + ")");
+  }
+  require_writable_dir(dir, "report");
   Config cfg = load_dir_config(dir);
   std::vector<RunRow> runs;
   std::vector<StrideRow> strides;

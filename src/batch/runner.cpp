@@ -319,6 +319,26 @@ std::vector<std::string> leading_fields(const std::string& line, std::size_t n) 
   return f;
 }
 
+/// Whether the journal record e of run r holds the row of its own run (terrain, foot, variant).
+bool record_is_own(const BatchPlan& plan, std::int64_t r, const JournalEntry& e) {
+  const BatchPlan::RunId id = plan.decode(r);
+  const std::vector<std::string> f = leading_fields(e.runs_line, 4);  // terrain, class, foot, variant
+  return f.size() >= 4 && f[0] == std::to_string(id.terrain) && f[2] == plan.feet[static_cast<std::size_t>(id.foot)] &&
+         f[3] == plan.variant_configs[static_cast<std::size_t>(id.variant)].variants.front().name;
+}
+
+/// --resume: every record of the journal holds its own run's row — a record moved under another
+/// run's index (its hashes recomputed) is refused before any run, not found at assembly.
+void check_journal_records(const BatchPlan& plan, const std::string& dir) {
+  const Journal journal(dir + "/journal.log", true);
+  for (std::int64_t r : journal.done()) {
+    if (r < 0 || r >= plan.run_count()) continue;  // (not this plan's: the config check refuses the batch)
+    if (!record_is_own(plan, r, journal.read(r)))
+      throw UsageError(journal.path() + ": the record of run " + std::to_string(r) +
+                       " holds another run's row (the journal was edited); start the batch over with --force");
+  }
+}
+
 /// The sorted CSVs from the journal (run index order = (terrain, foot, variant) order). Every record
 /// must hold the row of its own run (terrain, foot, variant), never another's. Returns the FNV-1a
 /// of each file written, for manifest.json.
@@ -330,10 +350,7 @@ nlohmann::ordered_json assemble_csvs(const BatchPlan& plan, const std::string& d
   events.write(events_csv_header());
   for (std::int64_t r : runs_of_shard) {
     JournalEntry e = journal.read(r);
-    const BatchPlan::RunId id = plan.decode(r);
-    const std::vector<std::string> f = leading_fields(e.runs_line, 4);  // terrain, class, foot, variant
-    if (f.size() < 4 || f[0] != std::to_string(id.terrain) || f[2] != plan.feet[static_cast<std::size_t>(id.foot)] ||
-        f[3] != plan.variant_configs[static_cast<std::size_t>(id.variant)].variants.front().name)
+    if (!record_is_own(plan, r, e))  // (a resume refuses such a journal before it runs anything)
       throw RuntimeFailure(journal.path() + ": the record of run " + std::to_string(r) +
                            " holds another run's row; start the batch over with --force");
     runs.write(e.runs_line);
@@ -521,6 +538,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   if (found.state == FolderContents::State::batch) {  // --resume (a fresh run refuses, --force cleared it)
     recorded_terrains = check_resume(found, dir, plan.config, opt);
     if (!recorded_terrains.empty()) check_terrain_set(plan, dir, recorded_terrains);
+    if (found.journal.version == kJournalVersion) check_journal_records(plan, dir);
     if (found.has_manifest && found.manifest["complete"].get<bool>()) return finish_complete(out, opt);
   }
   const int threads = batch_threads(plan, opt);

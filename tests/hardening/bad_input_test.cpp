@@ -293,6 +293,20 @@ TEST_CASE("hardening: bad inputs exit with the documented status and message", "
         } else {
           chmod(out.c_str(), 0555);
         }
+      } else if (c.setup == "read_only_batch") {
+        // a finished batch in a folder nobody may write: a read-only bind mount of it when root
+        REQUIRE(hoptest::run_command("cp -r '" + small_batch() + "' '" + out + "'") == 0);
+        if (geteuid() == 0) {
+          mounted = mount(out.c_str(), out.c_str(), nullptr, MS_BIND, nullptr) == 0 &&
+                    mount(nullptr, out.c_str(), nullptr, MS_REMOUNT | MS_BIND | MS_RDONLY, nullptr) == 0;
+          if (!mounted) {
+            umount(out.c_str());
+            WARN("cannot bind-mount a folder read-only as root here; row skipped");
+            continue;
+          }
+        } else {
+          chmod(out.c_str(), 0555);
+        }
       } else if (c.setup.rfind("tmpfs_out:", 0) == 0) {
         // a full disk: a tmpfs of the given size (tmpfs_out:24k fills while terrains are written,
         // tmpfs_out:112k while the results are)

@@ -3,6 +3,9 @@
 // files"); the hash scheme (FNV-1a's standard basis) and signals in the terrain phase.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <sstream>
+
 #include <nlohmann/json.hpp>
 
 #include "batch/batch_files.h"
@@ -427,4 +430,46 @@ TEST_CASE("paths: case 19, an interrupted hopbench terrain folder is replaced wi
   CHECK(hopbench("terrain --count 2 --out " + b + " --force", &out) == 2);
   CHECK_THAT(out, Catch::Contains("not a terrain set"));
   CHECK_FALSE(absent(b + "/runs.csv"));
+}
+
+TEST_CASE("integrity: a journal record moved under another run's index is refused at --resume, before any run",
+          "[hardening][integrity][kill]") {
+  TempDir d;
+  const std::string b = d.file("b");
+  const std::vector<std::string> args = {"run", "--terrains", "3", "--feet", "A,B", "--duration", "6", "--threads",
+                                         "1", "--progress", "never", "--out", b};
+  REQUIRE(run_and_stop(args, b, 1, d.file("b.log")) == 128 + SIGTERM);
+  // the journal's records: move the first one under the index of a run not done, its hash recomputed
+  const std::string path = b + "/journal.log";
+  std::string text = read_text(path);
+  std::vector<long> done;
+  for (std::size_t p = text.find("\n@run "); p != std::string::npos; p = text.find("\n@run ", p + 1))
+    done.push_back(std::atol(text.c_str() + p + 6));
+  REQUIRE_FALSE(done.empty());
+  long other = 0;
+  while (std::find(done.begin(), done.end(), other) != done.end()) ++other;
+  REQUIRE(other < 6);
+  const std::size_t at = text.find("\n@run ") + 1, eol = text.find('\n', at);
+  std::vector<std::string> w;
+  {
+    std::istringstream in(text.substr(at, eol - at));
+    for (std::string s; in >> s;) w.push_back(s);
+  }
+  REQUIRE(w.size() == 6);  // @run index strides events bytes hash
+  const std::size_t bytes = std::stoul(w[4]);
+  const std::string head = "@run " + std::to_string(other) + " " + w[2] + " " + w[3] + " " + w[4];
+  const std::string lines = text.substr(eol + 1, bytes);
+  text.replace(at, eol - at, head + " " + hop::fnv1a_hex(head + "\n" + lines));
+  write_text(path, text);
+  const std::string before = read_text(path);
+  std::vector<std::string> resume = args;
+  resume.push_back("--resume");
+  std::string out;
+  std::string cmd = "'" + hopbench_exe() + "'";
+  for (const std::string& a : resume) cmd += " '" + a + "'";
+  CHECK(run_command(cmd, &out) == 2);
+  CHECK_THAT(out, Catch::Contains("the record of run " + std::to_string(other) + " holds another run's row") &&
+                      Catch::Contains("--force"));
+  CHECK(read_text(path) == before);  // no run was added
+  CHECK(absent(b + "/runs.csv"));
 }
