@@ -41,6 +41,9 @@ struct NotComparable : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// `hopbench compare`'s default margin: the smallest fall-rate increase that counts as a regression.
+constexpr double kDefaultRegressionMargin = 0.02;
+
 /// Regression verdicts: p_holm < alpha and candidate fall rate - baseline fall rate >= margin
 /// (improvement: the other way round). Throws NotComparable when the run sets differ (or hold a
 /// run twice, or a terrain changes class).

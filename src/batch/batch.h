@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "config/config.h"
+#include "eval/regression.h"
 #include "sim/simulation.h"
 #include "terrain/terrain.h"
 
@@ -130,7 +131,7 @@ int merge_batches(const std::vector<std::string>& shard_dirs, const std::string&
 /// `hopbench compare` options (docs/evaluation.md, "Regression verdict").
 struct CompareOptions {
   double alpha = 0.05;             ///< significance after Holm
-  double margin = 0.02;            ///< smallest fall-rate increase that counts
+  double margin = kDefaultRegressionMargin;  ///< smallest fall-rate increase that counts
   double margin_d = 0.05;          ///< smallest d50 drop that counts (its interval must exclude 0)
   std::string out_csv;             ///< --out: the fall-rate verdicts as CSV
   std::string out_boundaries_csv;  ///< --out-boundaries: the d50 verdicts as CSV

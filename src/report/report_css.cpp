@@ -25,6 +25,8 @@ p.key { font-size: 0.9em; color: #444; }
 .chip { display: inline-block; width: 0.9em; height: 0.9em; border-radius: 2px; margin: 0 4px 0 6px;
         vertical-align: -0.1em; }
 ul.warnings { color: #8a3b00; font-size: 0.9em; }
+p.detectable { font-size: 0.9em; }
+p.detectable.warn { color: #8a3b00; }
 details pre { max-height: 24em; overflow: auto; background: #f4f4f4; padding: 8px; font-size: 0.8em; }
 svg.chart { width: 100%; height: auto; display: block; }
 .row { display: flex; flex-wrap: wrap; gap: 12px; }

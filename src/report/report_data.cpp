@@ -162,7 +162,8 @@ ReportData read_report_data(const std::string& dir) {
   ReportData d;
   read_manifest(dir, d);
   const std::string cfg_path = dir + "/config.toml";
-  double alpha = EvalParams{}.alpha;
+  double& alpha = d.alpha;
+  alpha = EvalParams{}.alpha;
   std::string sampler = BatchParams{}.sampler;
   if (exists(cfg_path)) {
     d.config_toml = slurp(cfg_path);

@@ -2,6 +2,7 @@
 #include "report/report_html.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -14,6 +15,7 @@
 
 #include "config/config.h"
 #include "eval/csv.h"
+#include "eval/regression.h"
 #include "eval/summary.h"
 #include "report/report_parts.h"
 #include "report/svg_chart.h"
@@ -33,6 +35,21 @@ constexpr double kPeakForceBoundBw = 6.0;
 constexpr std::size_t kMaxComparisonRows = 200;      // rows of each comparisons table (smallest p_holm)
 constexpr std::size_t kMaxListedVariants = 20;       // variant names in the page's lead line
 constexpr std::size_t kMaxConfigBytes = 256 * 1024;  // of config.toml shown on the page
+
+// what a comparison of two batches of this size can flag (the line run and compare print), as a
+// warning when it is coarse: a batch that cannot see a change says so on its page
+std::string detectable_rise_html(const ReportData& d, std::size_t terrains, std::size_t labels) {
+  if (terrains == 0 || labels == 0) return "";
+  std::string line = describe_detectable_rise(static_cast<int>(terrains), static_cast<int>(labels), d.alpha,
+                                              kDefaultRegressionMargin);
+  if (!line.empty() && line.back() == '\n') line.pop_back();
+  const bool warning = line.rfind("warning: ", 0) == 0;
+  if (warning) line.erase(0, 9);
+  line[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(line[0])));
+  return std::string("<p class=\"") + (warning ? "detectable warn" : "detectable") + "\">" +
+         (warning ? "<strong>Too small to see a change:</strong> " : "") + html_escape(line) +
+         " (hopbench compare, docs/evaluation.md).</p>\n";
+}
 
 std::string header_html(const ReportData& d) {
   std::string o = "<header>\n<h1>hopbench report</h1>\n";
@@ -57,6 +74,7 @@ std::string header_html(const ReportData& d) {
        " terrains; feet " + html_escape(feet_s.empty() ? "none" : feet_s) + "; variants " +
        html_escape(var_s.empty() ? "none" : var_s) + "; " + std::to_string(falls) + " falls, " +
        std::to_string(errors) + " simulation errors.</p>\n";
+  o += detectable_rise_html(d, terrains.size(), feet.size() * variants.size());
   if (variants.size() > kMaxChartVariants)
     o += "<p class=\"lead\">" +
          html_escape("The per-variant charts and tables show the first " + std::to_string(kMaxChartVariants) +

@@ -48,6 +48,7 @@ struct ReportData {
   std::string config_toml;                   ///< DIR/config.toml as written (empty when absent)
   std::vector<RunRow> runs;
   std::vector<StrideRow> strides;
+  double alpha = 0.05;                       ///< eval.alpha of config.toml (the comparisons' level)
   std::vector<SummaryRow> summary;           ///< summary.csv, or computed from runs
   std::vector<ComparisonRow> comparisons;    ///< comparisons.csv, or computed from runs
   std::vector<BoundaryRow> boundaries;       ///< boundaries.csv, or computed from runs

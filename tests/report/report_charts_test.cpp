@@ -104,3 +104,23 @@ TEST_CASE("report charts: the boundary legend of 36 designs stays above the axis
   REQUIRE(vb != std::string::npos);
   CHECK(std::atof(svg.c_str() + vb + 19) > 300);
 }
+
+TEST_CASE("report charts: the page says what a comparison of batches of its size can flag", "[report]") {
+  auto page_for = [](int terrains) {
+    ReportData d;
+    for (int t = 0; t < terrains; ++t)
+      for (const char* f : {"A", "B", "C"}) d.runs.push_back(run(t, f, "base"));
+    d.summary = summarize(d.runs);
+    return report_html(d);
+  };
+  // 120 terrains, 3 labels: 7 falls, 5.8 points (the line run and compare print)
+  const std::string big = page_for(120);
+  CHECK(big.find("can flag a fall-rate rise of 5.8 points or more") != std::string::npos);
+  CHECK(big.find("Too small to see a change") == std::string::npos);
+  // 12 terrains: 58 points, a warning on the page
+  const std::string small = page_for(12);
+  CHECK(small.find("Too small to see a change:</strong> A comparison of batches like this can flag a fall-rate "
+                   "rise of 58.3 points") != std::string::npos);
+  // 3 terrains: nothing can be flagged
+  CHECK(page_for(3).find("no change of the fall rate can be flagged") != std::string::npos);
+}
