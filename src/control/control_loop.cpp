@@ -51,8 +51,12 @@ ControlTick controller_tick(const ControlLoopParams& p, const ControlState& stat
       next.bounds = anti_slip_bounds(s.leg_length, s.leg_force, s.leg_angle - s.ground_angle, t.out.k_used);
     t.out.tb = anti_slip_clip(next.held.tb, next.bounds, &t.out.clipped);
   }
-  // the leg servo: thrust toward the commanded hop height while the stance law is in force
-  if (next.held.law == ControlLaw::stance) t.out.thrust = hop_thrust(cp, p.machine, s);
+  // the leg servo: thrust toward the commanded hop height while the stance law is in force, gated at
+  // the servo rate on the foot's load (the ankle sensor and the leg's load cell both above the
+  // touchdown load). The stance law is held up to 50 ms past liftoff; without the gate a swinging
+  // foot that re-compresses the leg in flight gets the full thrust. The load cell alone cannot be
+  // the gate: in series with the actuator it reads the actuator's own push on the unsprung mass.
+  if (next.held.law == ControlLaw::stance && pushing) t.out.thrust = hop_thrust(cp, p.machine, s);
   next.step += steps;
   return t;
 }

@@ -1,8 +1,9 @@
 // control_loop.h: everything the hopper's computer does in one servo step, as a pure function.
 //
 // Each servo (physics) step: the locomotion controller runs when its period has come round and its
-// commands (the law, the balance torque) are held in between; while the stance law is in force the
-// leg servo sets the hop thrust from the sensed hop energy (hop_thrust); the adaptive friction
+// commands (the law, the balance torque) are held in between; while the stance law is in force and
+// the foot carries load (ankle sensor and leg load cell above the touchdown load, read every servo
+// step) the leg servo sets the hop thrust from the sensed hop energy (hop_thrust); the adaptive friction
 // estimate (when on) is updated from the sensed foot slip; the anti-slip layer, with the final
 // authority, clips the balance torque to the friction cone while the foot is loaded. The loop's memory is a value (ControlState) that goes in and comes
 // out: nothing is hidden, and the loop runs without a physics engine (tests/control/).

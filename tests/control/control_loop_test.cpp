@@ -121,3 +121,36 @@ TEST_CASE("control loop: the adaptive estimate backs off on a sensed stance slip
   t = controller_tick(p, t.state, s);
   CHECK(t.state.adaptive.k == Approx(0.25));
 }
+
+TEST_CASE("control loop: the hop thrust acts only while the foot carries load, at every servo step", "[control]") {
+  ControllerParams c;
+  c.anti_slip = false;
+  MachineModel m;
+  ControlLoopParams p = make_control_loop(c, m, 0.001);
+  // stance at the tick: the compressed leg extends below the commanded hop energy
+  SensorReadings s = stance_sensors();
+  s.leg_length = 0.8;
+  s.leg_length_rate = 1.0;
+  s.body_pitch = 0;
+  ControlTick t = controller_tick(p, control_start(p), s);
+  REQUIRE(t.state.held.law == ControlLaw::stance);
+  const double thrust = hop_thrust(c, m, s);
+  REQUIRE(thrust > 0);
+  CHECK(t.out.thrust == thrust);
+  // the foot leaves the ground between ticks: the stance law is held, the thrust stops at once,
+  // though the load cell, in series with the actuator, still reads its push on the unsprung mass
+  s.foot_axial = 0;
+  s.leg_force = 450;
+  ControlTick air = controller_tick(p, t.state, s);
+  CHECK(air.state.held.law == ControlLaw::stance);
+  CHECK(air.out.thrust == 0);
+  // the ankle loaded but the leg's load cell below the touchdown load: no thrust either
+  s.foot_axial = 300;
+  s.leg_force = 0.5 * c.touchdown_load;
+  CHECK(controller_tick(p, t.state, s).out.thrust == 0);
+  // both loaded again before the next tick: the thrust is back
+  s.leg_force = 300;
+  ControlTick back = controller_tick(p, air.state, s);
+  CHECK(back.state.step % p.control_every != 0);
+  CHECK(back.out.thrust == thrust);
+}
