@@ -215,6 +215,13 @@ double foot_spring_energy(const HopperModel& m, const FeetParams& f, double join
   return e;
 }
 
+double foot_stop_lever(const HopperModel& m, const FeetParams& f) {
+  // A: the block's far bottom corner from the ankle at its top face; B: the probe tip; C: the toe
+  if (m.foot == Foot::A) return std::hypot(0.5 * f.A.length + std::fabs(f.A.toe_ahead), f.A.height);
+  if (m.foot == Foot::B) return f.B.probe_length + f.B.probe_radius;
+  return std::hypot(f.C.length, f.C.heel_radius - f.C.toe_radius) + f.C.toe_radius;
+}
+
 int foot_outline(const HopperModel& m, const FeetParams& f, double* xs, double* ys) {
   const dReal* p = dBodyGetPosition(m.foot_body);
   double a = body_angle(m.foot_body);

@@ -28,6 +28,9 @@ double foot_ground_angle(const HopperModel& m, const FeetParams& f, double leg_a
 /// J, the energy in the foot's springs as its sensors give it: the foot joint's spring from the
 /// joint encoder, and C's rubbery heel from its slider's deflection.
 double foot_spring_energy(const HopperModel& m, const FeetParams& f, double joint_angle);
+/// m, the lever arm of the foot joint's stops: the distance from the foot joint to the foot's farthest
+/// point, so that a turn past a stop times it is how far that point went past.
+double foot_stop_lever(const HopperModel& m, const FeetParams& f);
 /// Outline points of the foot for drawing (up to 4; returns the count).
 int foot_outline(const HopperModel& m, const FeetParams& f, double* xs, double* ys);
 

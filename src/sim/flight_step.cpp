@@ -9,8 +9,14 @@
 //     of the ground or an obstacle within the step at its present speed (SimWorld::clearance),
 //   - the step passes over no controller tick (it is shortened to end at the tick), and does not pass
 //     the end of the run,
+//   - no joint would pass one of its stops by more than kStopSlackM within the step at its present
+//     rate (stop_overshoot: ODE holds a stop only from the step after the joint passed it, so a
+//     leg snapping to full extension at 2.5 m/s went 20 mm past in an 8 ms step, and its stop then
+//     threw it back with a −1.7 kN spike on the load cell),
 // and it keeps the step only if afterwards every part is still that far from everything; otherwise it
 // puts the hopper back as it was (positions, orientations, velocities) and takes a step of sim.dt.
+// A step that ends with a joint past a stop by more than kStopSlackM is taken back too and tried at
+// half its length, down to sim.dt (whose substeps keep it within kStopSlackM: sim/run.cpp).
 // Contacts, stances, slips and every fall by contact are therefore met at the step sim.dt, exactly as
 // without the flight step. After a flight step the body, the leg and the centre of mass are put where
 // their mean velocity over the step takes them (trapezoid_positions): ODE's integrator advances them
@@ -20,6 +26,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/feet.h"
 #include "sim/run.h"
 
 namespace hop {
@@ -53,6 +60,19 @@ double SimWorld::clearance(double horizon) const {
   return gap;
 }
 
+double stop_overshoot(const RunModel& m, const SimWorld& w, double horizon) {
+  const HopperModel& hm = w.model;
+  // the leg slider: past its top stop (full extension) or its bottom stop
+  const double x = dJointGetPistonPosition(hm.slider) + dJointGetPistonPositionRate(hm.slider) * horizon;
+  double over = std::max(x - dJointGetPistonParam(hm.slider, dParamHiStop), dJointGetPistonParam(hm.slider, dParamLoStop) - x);
+  // the foot joint: its turn past a stop, at the foot's farthest point
+  const double rate = dBodyGetAngularVel(hm.foot_body)[2] - dBodyGetAngularVel(hm.foot_parent)[2];
+  const double d = foot_joint_deflection(hm) + rate * horizon;
+  const double past = std::max(d - dJointGetAMotorParam(hm.ankle_stops, dParamHiStop),
+                               dJointGetAMotorParam(hm.ankle_stops, dParamLoStop) - d);
+  return std::max(over, past * foot_stop_lever(hm, m.setup.feet));
+}
+
 long flight_steps(const RunModel& m, const SimWorld& w, const RunState& s) {
   const SimParams& sp = m.setup.sim;
   if (!(sp.flight_dt > sp.dt) || w.n_contacts > 0) return 1;
@@ -60,9 +80,12 @@ long flight_steps(const RunModel& m, const SimWorld& w, const RunState& s) {
   long n = std::min(std::lround(sp.flight_dt / sp.dt), steps_to_next_tick(m.loop, s.ctl));
   n = std::min(n, static_cast<long>(std::floor((m.setup.duration_s - w.t) / sp.dt + 1e-6)));
   if (n <= 1) return 1;
-  // the longest step that keeps every part clear (near the ground a shorter one may still be)
-  for (; n > 1; n = n > 2 ? n / 2 : 1)
-    if (w.clearance(sp.dt * static_cast<double>(n)) > sp.flight_margin_m) return n;
+  // the longest step that keeps every part clear and every joint off its stops (near the ground or
+  // a stop a shorter one may still be)
+  for (; n > 1; n = n > 2 ? n / 2 : 1) {
+    const double h = sp.dt * static_cast<double>(n);
+    if (w.clearance(h) > sp.flight_margin_m && stop_overshoot(m, w, h) <= kStopSlackM) return n;
+  }
   return 1;
 }
 
@@ -117,12 +140,16 @@ void take_back(SimWorld& w, RunState& st, const BeforeFlight& s) {
 }  // namespace
 
 void flight_step(const RunModel& m, SimWorld& w, RunState& s, long periods) {
-  // kept only if every part is still clear of everything after it
+  // kept only if every part is still clear of everything after it (else one servo period) and no
+  // joint has gone past a stop (else half the step, down to one period)
   const BeforeFlight before = save_before_flight(w, s);
-  advance(m, w, s, periods);
-  if (w.clearance(0.0) <= m.setup.sim.flight_margin_m) {
+  for (long n = periods;;) {
+    advance(m, w, s, n);
+    if (n == 1) return;
+    const bool clear = w.clearance(0.0) > m.setup.sim.flight_margin_m;
+    if (clear && stop_overshoot(m, w, 0.0) <= kStopSlackM) return;
     take_back(w, s, before);
-    advance(m, w, s, 1);
+    n = clear && n > 2 ? n / 2 : 1;
   }
 }
 

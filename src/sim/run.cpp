@@ -136,14 +136,18 @@ void advance(const RunModel& m, SimWorld& w, RunState& s, long periods) {
 // which a part can come to touch (its clearance within the step is gone). With sim.slide_substeps,
 // so is a step after one in which loaded parts slid, or held with friction near their bound: the
 // stick/slip switch (model/contact.h) is decided on the last step's forces, so a 1 ms step starts
-// and ends slips late, and on steep or slippery ground that is what the step changes.
+// and ends slips late, and on steep or slippery ground that is what the step changes. A step in which
+// a joint would pass one of its stops by more than kStopSlackM is an impact too: touchdown substeps.
 int touchdown_substeps(const RunModel& m, const SimWorld& w, const RunState& s) {
   const SimParams& sp = m.setup.sim;
   int k = 1;
   if (sp.touchdown_substeps > 1) {
     const bool landing = w.n_contacts > 0 ? w.t - s.contact_since < sp.touchdown_window_s - 1e-9
                                           : w.clearance(sp.dt) <= 0;
-    if (landing) k = sp.touchdown_substeps;
+    // a joint reaching a stop within the period (the leg's full extension at liftoff): ODE holds a
+    // stop only from the step after the joint passed it, so a step's overshoot is the joint's rate
+    // times the step (2.5 m/s at liftoff: 1.25 mm in the default 2 substeps)
+    if (landing || stop_overshoot(m, w, sp.dt) > kStopSlackM) k = sp.touchdown_substeps;
   }
   if (sp.slide_substeps > k && w.slip_risk_load(sp.slide_near_limit) > sp.slide_load) k = sp.slide_substeps;
   return k;

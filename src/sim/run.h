@@ -109,12 +109,21 @@ bool end_of_run(const RunModel& m, const SimWorld& w, RunState& s);
 void fail(const SimWorld& w, RunState& s, const std::string& msg);
 
 /// Physics steps for the next servo period of sim.dt: sim.touchdown_substeps while a landing is
-/// resolved, sim.slide_substeps while loaded parts slide or are about to (the larger if both), else
-/// 1 (sim/run.cpp).
+/// resolved or a joint would pass a stop by more than kStopSlackM (an impact on a stop),
+/// sim.slide_substeps while loaded parts slide or are about to (the larger if both), else 1
+/// (sim/run.cpp).
 int touchdown_substeps(const RunModel& m, const SimWorld& w, const RunState& s);
 /// Servo periods the next physics step may take: sim.flight_dt / sim.dt in free flight, else 1
 /// (sim/flight_step.cpp).
 long flight_steps(const RunModel& m, const SimWorld& w, const RunState& s);
+/// m, how far a joint would be past one of its stops after `horizon` s at its present rate (0: how
+/// far it is now; <= 0 inside its stops): the leg slider's stops, and the foot joint's as the turn
+/// past them times the foot's lever (foot_stop_lever). ODE engages a stop only in the step after the
+/// joint has passed it, so a step overshoots by the joint's rate times the step (sim/flight_step.cpp).
+double stop_overshoot(const RunModel& m, const SimWorld& w, double horizon);
+/// m, the overshoot past a joint stop a step may leave (stop_overshoot): a longer flight step is taken
+/// back and a servo period that would pass it is taken in substeps.
+constexpr double kStopSlackM = 0.001;
 /// A flight step of `periods` servo periods, taken back (take_back) and replaced by one period when it
 /// ends within sim.flight_margin_m of the ground or an obstacle (sim/flight_step.cpp).
 void flight_step(const RunModel& m, SimWorld& w, RunState& s, long periods);

@@ -1,0 +1,85 @@
+// joint_stops_test.cpp: the model's health on flat clay and a 12 deg clay hill, every foot, 60 s —
+// the hop actuator pushes only while the foot carries load, no step carries a joint more than 2 mm
+// past a stop, the leg's end of travel in at most 5 % of stances, the ground force at most 6 body
+// weights.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "sim/run.h"
+#include "tests/sim/sim_setup.h"
+#include "tests/sim/stance_figures.h"
+#include "util/units.h"
+
+using namespace hop;
+
+namespace {
+
+// clay (mu_s 0.9, mu_k 0.7) through the points (x, y)
+Terrain clay(const std::vector<std::pair<double, double>>& pts, const char* cls) {
+  Terrain t;
+  t.terrain_class = cls;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    Segment s;
+    s.x0 = pts[i].first;
+    s.y0 = pts[i].second;
+    s.x1 = pts[i + 1].first;
+    s.y1 = pts[i + 1].second;
+    s.material.mu_s = 0.9;
+    s.material.mu_k = 0.7;
+    t.segments.push_back(s);
+  }
+  t.start_x = 0;
+  return t;
+}
+
+// flat, then up 20 m at 12 deg, down 20 m, flat (a 60 s run at 0.8 m/s crosses the hill)
+Terrain hill_12deg() {
+  const double rise = 20 * std::tan(rad_from_deg(12.0));
+  return clay({{-5, 0}, {4, 0}, {24, rise}, {44, 0}, {80, 0}}, "hills");
+}
+
+struct Health {
+  int thrust_unloaded = 0;   ///< steps with hop thrust while the ground's normal force is below 20 N
+  double max_overshoot = 0;  ///< m, the farthest any joint went past a stop after any step
+  double weight_n = 0;       ///< N, the hopper's weight
+  StanceFigures stances;
+};
+
+Health run_health(const Terrain& t, Foot foot) {
+  RunOptions o;
+  o.trace_period_s = 0.001;  // every physics step: stance_figures
+  SimRun run(t, sim_setup(default_setup(60), foot), o);
+  Health h;
+  while (run.harness_step()) {
+    const ServoSample& smp = run.state.result.record.samples.back();
+    if (run.state.act.thrust > 0 && smp.fn < 20) ++h.thrust_unloaded;
+    h.max_overshoot = std::max(h.max_overshoot, stop_overshoot(run.model, run.w, 0.0));
+  }
+  REQUIRE(run.state.result.record.end.outcome == Outcome::completed);
+  h.stances = stance_figures(run.state.result, 0.1);
+  h.weight_n = run.state.result.record.weight_n;
+  return h;
+}
+
+}  // namespace
+
+TEST_CASE("sim: on flat clay and a 12 deg hill no thrust unloaded, no joint 2 mm past a stop, every foot", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  const Terrain flat = clay({{-5, 0}, {80, 0}}, "flat"), hill = hill_12deg();
+  for (const Terrain* t : {&flat, &hill}) {
+    for (Foot foot : {Foot::A, Foot::B, Foot::C}) {
+      INFO(t->terrain_class << ", foot " << foot_letter(foot));
+      const Health h = run_health(*t, foot);
+      CHECK(h.thrust_unloaded == 0);
+      CHECK(h.max_overshoot <= 0.002);
+      const StanceFigures& f = h.stances;
+      REQUIRE(f.stances > 50);
+      CHECK(f.at_end_of_travel <= 0.05 * f.stances);
+      CHECK(f.peak_fn <= 6.0 * h.weight_n);
+    }
+  }
+}
