@@ -126,7 +126,7 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
   vary(HOP_REAL_KEY("feet.C.toe_mu", "1", 0, 5, "slippery toe friction (min with the ground's mu)", feet.C.toe_mu));
   vary(HOP_REAL_KEY("feet.C.toe_spring", "N*m/rad", 0, 1e4, "ankle spring pushing the toe down", feet.C.toe_spring));
   vary(HOP_REAL_KEY("feet.C.toe_damping", "N*m*s/rad", 0, 1e3, "ankle damping", feet.C.toe_damping));
-  vary(HOP_REAL_KEY("feet.C.toe_preload", "rad", 0, 1.5, "spring rest angle, toe down", feet.C.toe_preload));
+  vary(HOP_REAL_KEY("feet.C.toe_preload", "rad", 0, 1.5, "spring rest angle, toe down (beyond rope_limit, the spring holds the toe on the taut rope)", feet.C.toe_preload));
   vary(HOP_REAL_KEY("feet.C.rope_limit", "rad", 0.01, 1.5, "rope: furthest toe-down angle", feet.C.rope_limit));
   vary(HOP_REAL_KEY("feet.C.heel_limit", "rad", 0.01, 1.5, "toe-up hard stop", feet.C.heel_limit));
   vary(HOP_REAL_KEY("feet.C.sole_thickness", "m", 0.001, 0.1, "crest-sensing sole thickness", feet.C.sole_thickness));

@@ -40,6 +40,8 @@ struct HopperParams {
 struct FootAParams {
   double length = 0.20;        ///< m, block length along the sole
   double height = 0.04;        ///< m, block height
+  // 0.1 kg: a 20 x 10 cm sole of 4 mm hard rubber (96 g) on a foam core, the block 10 cm deep as
+  // its collision box (a solid block of that size would weigh 0.8 kg in rubber, 2.2 kg in aluminium)
   double mass = 0.1;           ///< kg
   double ankle_spring = 8.0;   ///< N·m/rad, rotational spring at the ankle
   double ankle_damping = 0.05; ///< N·m·s/rad
@@ -52,6 +54,7 @@ struct FootBParams {
   double heel_radius = 0.05;   ///< m, heel sphere radius (fixed to the lower leg)
   double probe_length = 0.25;  ///< m, heel centre to probe tip
   double probe_radius = 0.01;  ///< m, probe tip radius
+  // 0.02 kg: a 25 cm carbon tube of 8 / 6 mm (9 g), a 2 cm plastic tip ball (6 g) and its hinge
   double probe_mass = 0.02;    ///< kg
   double probe_spring = 0.6;   ///< N·m/rad, spring pushing the probe down
   // 0.03: the critical damping 2·sqrt(k·I) of the probe (k = probe_spring 0.6 N·m/rad, I = m·l²/3 =
@@ -96,22 +99,39 @@ struct FootCParams {
   double length = 0.22;          ///< m, heel centre to toe centre
   double heel_radius = 0.04;     ///< m
   double toe_radius = 0.015;     ///< m
-  double mass = 0.1;             ///< kg
+  // 0.04 kg: a 22 x 3 cm carbon plate of 2 mm (21 g), the 3 cm toe ball of plastic, hollow (10 g),
+  // and the hinge fitting (10 g). Until Dec 23 0.1 kg, 5 times B's probe: its swing after liftoff
+  // re-compressed the leg (feet.toml, C only, 24 terrains: 2 falls at 0.1 kg, 1 at 0.04)
+  double mass = 0.04;            ///< kg
   double heel_ahead = 0.0;       ///< m, heel centre (the foot hinge) ahead of the leg axis (negative = behind)
   // the rubbery heel is a compliant element of its own: the heel sphere rides on a sprung slider
   // along the leg, so that the ground contact stays stiff (millimetres of penetration)
   double heel_stiffness = 1.5e5; ///< N/m, rubbery heel: spring of the heel slider (3 mm at 4 body weights)
   double heel_damping = 300.0;   ///< N·s/m, heel damping (heel slider)
+  // 0.05 kg: a hollow rubber ball of 8 cm (a tennis ball, 6.7 cm, weighs 58 g; a solid one 0.3 kg)
   double heel_mass = 0.05;       ///< kg, the heel sphere on its slider
   double toe_mu = 0.2;           ///< 1, toe friction K (min with the ground's mu)
   double toe_spring = 6.0;       ///< N·m/rad, ankle spring pushing the toe down
   double toe_damping = 0.05;     ///< N·m·s/rad
-  double toe_preload = 0.3;      ///< rad, spring rest angle, toe down from the leg normal
-  double rope_limit = 0.45;      ///< rad, the rope stops the toe going further down than this
+  // The rope is shorter than the spring would go: the spring's rest angle lies 0.05 rad beyond it,
+  // so in flight the toe hangs on the taut rope with 0.3 N*m (7 times the foot's own weight torque)
+  // and the rope, not the spring, sets where the toe is when the foot meets the ground. Until Dec 23
+  // the rest angle (0.3) lay inside the rope (0.45): the rope was slack and the toe swung.
+  double toe_preload = 0.45;     ///< rad, spring rest angle, toe down from the leg normal (beyond the rope)
+  // 0.40 rad: at the touchdown leg angle of 0.8 m/s (0.09 rad, foot ahead) the toe points 0.31 rad
+  // (18 deg) below the horizontal, its bottom 6.6 cm below the heel's: it meets descents of up to
+  // 18 deg at first contact and the steeper ones as the leg sweeps forward. A higher toe touches the
+  // ascents less but no longer senses the descents (feet.toml, C, 24 terrains, median |ground-angle
+  // error| on descents / share of ascent flight with the foot touching on feet-steep's 12 terrains;
+  // preload 0.05-0.1 rad beyond the rope): rope 0.05: 22.8 deg / 29 %; 0.15: 18.3 / 38 %; 0.30:
+  // 10.2 / 50 %; 0.40: 4.3 / 51 %; the slack rope of before: 5.4 / 45 %. Falls of C on feet.toml's
+  // first 72 terrains: 8 before, 8 at 0.40, 3 at 0.30.
+  double rope_limit = 0.40;      ///< rad, the rope stops the toe going further down than this
   // toe-up stop 0.8 rad (was 0.6): late in an ascent stance the hip passes over the flat foot and the
   // hinge opens toe-up; on 20-28 deg grades it reached 0.6, the heel levered up onto the slippery toe
   // and the hopper pitched back (replay of feet-bumper terrain 4, seed 7). Falls of C, seed 7, 200
   // terrains: feet scenario 9 (0.6) / 4 (0.8) / 4 (1.0); feet-bumper 103 / 45 / 44.
+  // (reached: the foot's turn on feet-steep's 20-28 deg hills goes to 0.800 rad, 12 terrains)
   double heel_limit = 0.8;       ///< rad, toe-up hard stop
   double sole_thickness = 0.01;  ///< m, crest-sensing sole box between heel and toe
   bool sole = true;              ///< the sole on or off (its ablation: c-ablation.toml)

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "model/feet.h"
 #include "sim/run.h"
 #include "tests/sim/sim_setup.h"
 #include "tests/sim/stance_figures.h"
@@ -82,4 +83,35 @@ TEST_CASE("sim: on flat clay and a 12 deg hill no thrust unloaded, no joint 2 mm
       CHECK(f.peak_fn <= 6.0 * h.weight_n);
     }
   }
+}
+
+namespace {
+
+// the share of C's free flight (no contact) in which its toe hangs on the rope (within 0.01 rad)
+double share_on_rope(const SimSetup& setup) {
+  const Terrain flat = clay({{-5, 0}, {80, 0}}, "flat");
+  SimRun run(flat, sim_setup(setup, Foot::C), RunOptions{});
+  long flight = 0, on_rope = 0;
+  while (run.harness_step()) {
+    if (run.w.n_contacts > 0 || run.w.t < 1.0) continue;
+    const double joint = foot_joint_angle(run.w.model, foot_joint_deflection(run.w.model));
+    ++flight;
+    if (std::fabs(joint + setup.feet.C.rope_limit) < 0.01) ++on_rope;
+  }
+  REQUIRE(flight > 100);
+  return static_cast<double>(on_rope) / static_cast<double>(flight);
+}
+
+}  // namespace
+
+TEST_CASE("sim: foot C's toe hangs on its taut rope in flight (the spring's rest angle beyond the rope)", "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  SimSetup setup = default_setup(20);
+  REQUIRE(setup.feet.C.toe_preload > setup.feet.C.rope_limit);
+  CHECK(share_on_rope(setup) > 0.9);
+  // the spring's rest angle inside the rope (the foot before Dec 23): the rope is slack, the toe swings
+  setup.feet.C.toe_preload = 0.3;
+  setup.feet.C.rope_limit = 0.45;
+  CHECK(share_on_rope(setup) < 0.5);
 }
