@@ -60,17 +60,30 @@ double SimWorld::clearance(double horizon) const {
   return gap;
 }
 
+namespace {
+
+// how far position x (rate v) is past [lo, hi] after `horizon`: a joint already on a stop has it
+// engaged (ODE holds it from this step on), so only one inside its stops can overshoot further
+double past_stops(double x, double v, double lo, double hi, double horizon) {
+  const double now = std::max(x - hi, lo - x);
+  if (now >= 0) return now;
+  const double later = x + v * horizon;
+  return std::max(later - hi, lo - later);
+}
+
+}  // namespace
+
 double stop_overshoot(const RunModel& m, const SimWorld& w, double horizon) {
   const HopperModel& hm = w.model;
   // the leg slider: past its top stop (full extension) or its bottom stop
-  const double x = dJointGetPistonPosition(hm.slider) + dJointGetPistonPositionRate(hm.slider) * horizon;
-  double over = std::max(x - dJointGetPistonParam(hm.slider, dParamHiStop), dJointGetPistonParam(hm.slider, dParamLoStop) - x);
+  const double leg = past_stops(dJointGetPistonPosition(hm.slider), dJointGetPistonPositionRate(hm.slider),
+                                dJointGetPistonParam(hm.slider, dParamLoStop),
+                                dJointGetPistonParam(hm.slider, dParamHiStop), horizon);
   // the foot joint: its turn past a stop, at the foot's farthest point
   const double rate = dBodyGetAngularVel(hm.foot_body)[2] - dBodyGetAngularVel(hm.foot_parent)[2];
-  const double d = foot_joint_deflection(hm) + rate * horizon;
-  const double past = std::max(d - dJointGetAMotorParam(hm.ankle_stops, dParamHiStop),
-                               dJointGetAMotorParam(hm.ankle_stops, dParamLoStop) - d);
-  return std::max(over, past * foot_stop_lever(hm, m.setup.feet));
+  const double foot = past_stops(foot_joint_deflection(hm), rate, dJointGetAMotorParam(hm.ankle_stops, dParamLoStop),
+                                 dJointGetAMotorParam(hm.ankle_stops, dParamHiStop), horizon);
+  return std::max(leg, foot * foot_stop_lever(hm, m.setup.feet));
 }
 
 long flight_steps(const RunModel& m, const SimWorld& w, const RunState& s) {

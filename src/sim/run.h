@@ -119,7 +119,8 @@ long flight_steps(const RunModel& m, const SimWorld& w, const RunState& s);
 /// m, how far a joint would be past one of its stops after `horizon` s at its present rate (0: how
 /// far it is now; <= 0 inside its stops): the leg slider's stops, and the foot joint's as the turn
 /// past them times the foot's lever (foot_stop_lever). ODE engages a stop only in the step after the
-/// joint has passed it, so a step overshoots by the joint's rate times the step (sim/flight_step.cpp).
+/// joint has passed it, so a step overshoots by the joint's rate times the step; a joint already on
+/// a stop (engaged) counts with its present overshoot only (sim/flight_step.cpp).
 double stop_overshoot(const RunModel& m, const SimWorld& w, double horizon);
 /// m, the overshoot past a joint stop a step may leave (stop_overshoot): a longer flight step is taken
 /// back and a servo period that would pass it is taken in substeps.
