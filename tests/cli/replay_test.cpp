@@ -107,8 +107,9 @@ TEST_CASE("cli: replay's trace has its own period, --trace-ms", "[cli][replay][t
   TempDir d;
   std::string out;
   // flight steps of 5 ms end on the trace grids below (at the default 8 ms a row in flight stands for
-  // the grid points its step passed, at the step's end)
-  const std::string base = "replay --terrain-file " + kCrest + " --foot C --set batch.duration_s=3 --set sim.flight_dt=0.005 ";
+  // the grid points its step passed, at the step's end); foot A, because C's toe settling onto its
+  // rope in the first steps has a flight step taken back and halved, off the grid
+  const std::string base = "replay --terrain-file " + kCrest + " --foot A --set batch.duration_s=3 --set sim.flight_dt=0.005 ";
   // default: the trace at the strobe period, as before --trace-ms
   REQUIRE(hopbench_in(d.path, base + "--strobe-ms 20 --trace t20.csv --svg s20.svg", &out) == 0);
   std::vector<double> t = trace_times(read_text(d.file("t20.csv")));
