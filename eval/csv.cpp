@@ -199,8 +199,8 @@ const std::vector<std::string> kVerdicts = {"a_better", "b_better", "no_differen
 const std::vector<std::string> kEventUnits = {"m", "s", "cause_code"};
 
 // the older layouts the readers still accept (docs/schema.md): runs.csv of schema 3 (before
-// backward_hops) and 4 (before chaos_p), events.csv of schema 2 (before unit)
-const std::vector<Layout> kRunLayouts = {{3, 28}, {4, 29}};
+// backward_hops), 4 (before chaos_p) and 5 (before the cone columns), events.csv of schema 2 (before unit)
+const std::vector<Layout> kRunLayouts = {{3, 28}, {4, 29}, {5, 30}};
 const std::vector<Layout> kEventLayouts = {{2, 9}};
 
 // What a batch can write, so what a reader accepts (docs/evaluation.md, "What the readers refuse")
@@ -247,6 +247,10 @@ const std::vector<Column<RunRow>>& run_cols() {
       in_range(opt_int_col<R>("backward_hops", &R::backward_hops), 0, kMaxCount),
       // the chaos test's p-value; empty when periodic or undefined (or a batch written before it)
       in_range(opt_real_col<R>("chaos_p", 4, &R::chaos_p), 0, 1),
+      // the friction cone at the ground over the loaded time; empty without it (or a batch written before)
+      in_range(opt_real_col<R>("cone_excess_share", 5, &R::cone_excess_share), 0, 1),
+      in_range(opt_real_col<R>("cone_infeasible_share", 5, &R::cone_infeasible_share), 0, 1),
+      in_range(opt_real_col<R>("loaded_s", 4, &R::loaded_s), 0, kMaxTimeS),
   };
   return c;
 }
@@ -314,6 +318,9 @@ const std::vector<Column<SummaryRow>>& summary_cols() {
       // backward hops
       in_range(opt_int_col<R>("backward_hops", &R::backward_hops), 0, kMaxCount),
       in_range(opt_real_col<R>("backward_hops_per_100_hops", 3, &R::backward_hops_per_100_hops), 0, 100),
+      // the friction cone at the ground, pooled over the runs' loaded time
+      in_range(opt_real_col<R>("cone_excess_share", 5, &R::cone_excess_share), 0, 1),
+      in_range(opt_real_col<R>("cone_infeasible_share", 5, &R::cone_infeasible_share), 0, 1),
   };
   return c;
 }

@@ -61,7 +61,7 @@ struct StanceInfo {
 
 /// A run of consecutive samples with some property (slipping, torque clipped) within a stance.
 struct Episode {
-  std::size_t start = 0, samples = 0;
+  std::size_t start = 0, samples = 0;  ///< first sample; length in samples (a clip: in record periods)
   double slip_m = 0;  ///< distance slid, for a slip episode
 };
 
@@ -89,6 +89,7 @@ class RunEvaluator {
     ev_.run.hops = static_cast<int>(stances.size() - first_td);
     set_stride_metrics(ev_.run, add_strides(stances, first_td, info), p_);
     set_peak_force();
+    set_cone_shares();
     add_arm_touches();
     add_end_event();
     std::stable_sort(ev_.events.begin(), ev_.events.end(), event_order);
@@ -164,9 +165,10 @@ class RunEvaluator {
         close_slip(slip, in, loaded);
       }
       if (a.flags & kLegEndOfTravel) end_of_travel = true;
-      // clipping of the balance torque
+      // clipping of the balance torque, in record periods
       if (a.flags & kTbClipped) {
-        if (clip.samples++ == 0) clip.start = i;
+        if (clip.samples == 0) clip.start = i;
+        clip.samples += std::max<std::size_t>(1, a.steps);
       }
       // friction use where the foot is loaded
       if (contact && a.fn > p_.friction_fn_floor && std::isfinite(a.ft)) {
@@ -215,14 +217,37 @@ class RunEvaluator {
     ev_.run.peak_force_bw = std::isfinite(bw) && bw < kMaxPeakForceBw ? bw : kNaN;
   }
 
-  // a stance with any clipped sample has one torque-limit event, valued by the clipped time
+  // a stance whose balance torque was clipped for eval.torque_limited_min_s or more in all (the
+  // balance servo was held off for about a control period, not a one-step clip at touchdown) is
+  // torque-limited: one torque-limit event, valued by the clipped time
   void close_clip(const Episode& clip, StanceInfo& in) {
-    if (clip.samples == 0) return;
+    if (clip.samples == 0 || static_cast<double>(clip.samples) * dt_ < p_.torque_limited_min_s - 1e-9) return;
     const ServoSample& a = s_[clip.start];
     event(a.t, a.foot_x, segment_of(a, terrain_, a.foot_x), "torque_limit", static_cast<double>(clip.samples) * dt_,
           surface(a));
     ++ev_.run.torque_limited_stances;
     in.clipped = true;
+  }
+
+  // the friction cone at the ground, over the loaded time (the foot-contact flag: Fn above the
+  // touchdown load): the share in which the foot holds (contact speed at most eval.slip_speed) and
+  // |Ft| > K·Fn, K the anti-slip layer's own in that step — a sliding foot gets μk·Fn whatever the
+  // torque, and its slipping is counted as slips and skids; and the share in which no hip torque
+  // could have held the cone (kConeInfeasible). NaN without loaded time.
+  void set_cone_shares() {
+    double loaded = 0, excess = 0, infeasible = 0;
+    for (const ServoSample& a : s_) {
+      if (!in_contact(a)) continue;
+      const double w = static_cast<double>(std::max<std::uint16_t>(1, a.steps)) * dt_;
+      loaded += w;
+      const bool holds = std::fabs(static_cast<double>(a.slip_speed)) <= p_.slip_speed;
+      if (holds && std::fabs(static_cast<double>(a.ft)) > static_cast<double>(a.k_used) * a.fn) excess += w;
+      if (a.flags & kConeInfeasible) infeasible += w;
+    }
+    RunRow& run = ev_.run;
+    run.loaded_s = loaded;
+    run.cone_excess_share = loaded > 0 ? excess / loaded : kNaN;
+    run.cone_infeasible_share = loaded > 0 ? infeasible / loaded : kNaN;
   }
 
   // strides: touchdown k to touchdown k + 1; a diverged state (non-finite touchdown) ends the

@@ -20,6 +20,7 @@ struct EvalParams {
   double min_flight_s = 0.1;          ///< s, a break in contact shorter than this is a bounce within the stance, not a liftoff
   double friction_fn_floor = 5.0;     ///< N, friction use |Ft|/Fn is taken only where Fn is above this
   double ground_angle_window_s = 0.05;  ///< s, early-stance window over which the foot's ground-angle estimate is averaged
+  double torque_limited_min_s = 0.05;  ///< s, a stance is torque-limited when Tb is clipped this long in all (a control period)
 
   // --- stride chaos ---
   int stride_min_n = 10;        ///< strides needed for CV, return-map slope and period

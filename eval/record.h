@@ -32,6 +32,8 @@ enum SampleFlag : std::uint8_t {
   kStanceLaw = 1u << 3,    ///< the controller's stance PD law is the one in force
   kObstacle = 1u << 4,     ///< the foot's main contact is on an obstacle, not the ground
   kLegEndOfTravel = 1u << 5,  ///< the leg is at the end of its travel (on the bumper, or the stop without one)
+  kConeInfeasible = 1u << 6,  ///< no hip torque within the actuator's limit can hold the ground force in the
+                              ///< friction cone (control/anti_slip.h, cone_infeasible; docs/evaluation.md)
 };
 
 /// One physics step (the servo rate). Positions in metres, angles in radians, forces in newtons.
@@ -55,6 +57,7 @@ struct ServoSample {
   std::uint8_t flags = 0;      ///< SampleFlag bits
   std::uint16_t steps = 1;     ///< record periods (RunRecord::dt) this sample stands for: more than 1
                                ///< after a longer step of free flight (sim.flight_dt; up to 0.01 / 1e-5)
+  float k_used = 0;            ///< the anti-slip layer's friction estimate K in use this step
 };
 
 /// How a run ended.

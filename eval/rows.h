@@ -26,7 +26,7 @@ struct RunRow {
   int hops = 0;                    ///< touchdowns
   int slip_events = 0;             ///< stance slips (episodes that start once the leg is loaded)
   double slip_distance_m = 0;      ///< total slip distance over the stance slips, m
-  int torque_limited_stances = 0;
+  int torque_limited_stances = 0;  ///< stances with Tb clipped for eval.torque_limited_min_s or more in all
   int arm_touches = 0;             ///< episodes of the arm-touch flag
   double max_friction_use = 0;     ///< max over stances of peak |Ft|/Fn; NaN without a loaded stance
   double stride_mean_m = 0;        ///< NaN without strides
@@ -47,6 +47,10 @@ struct RunRow {
   int backward_hops = -1;          ///< strides with a negative length_m (landed behind the last touchdown); -1 unknown
   // --- the chaos test (schema 5) ---
   double chaos_p = NAN;            ///< the chaos test's p-value; NaN when periodic, undefined or unknown
+  // --- the friction cone at the ground (schema 6) ---
+  double cone_excess_share = NAN;      ///< loaded time with |Ft| > K·Fn / loaded time; NaN when none or unknown
+  double cone_infeasible_share = NAN;  ///< loaded time no hip torque could hold the cone / loaded time; NaN likewise
+  double loaded_s = NAN;               ///< s, time with the foot loaded (Fn above the touchdown load); NaN unknown
 };
 
 /// strides.csv: one stride, from one touchdown to the next.
@@ -63,7 +67,7 @@ struct StrideRow {
   double period_s = 0;                 ///< time to the next touchdown, s
   double apex_m = 0;                   ///< max hip height above the ground in the stride's flight, m; NaN if no flight sample
   int slipped = 0;                     ///< 1 when the stride's stance had a stance slip (skids do not count)
-  int torque_limited = 0;              ///< 1 when Tb was clipped in the stride's stance
+  int torque_limited = 0;              ///< 1 when the stride's stance was torque-limited (eval.torque_limited_min_s)
   // --- extra columns ---
   double friction_use = 0;             ///< peak |Ft|/Fn in the stance (Fn above eval.friction_fn_floor); NaN if none
 };
@@ -109,6 +113,9 @@ struct SummaryRow {
   // --- backward hops ---
   int backward_hops = -1;             ///< Σ backward_hops of the non-sim_error runs; -1 when a run's is unknown
   double backward_hops_per_100_hops = 0;  ///< 100 · backward_hops / hops; NaN without hops or when unknown
+  // --- the friction cone at the ground, pooled over the runs' loaded time ---
+  double cone_excess_share = 0;       ///< Σ excess time / Σ loaded time; NaN without loaded time or when unknown
+  double cone_infeasible_share = 0;   ///< Σ infeasible time / Σ loaded time; NaN likewise
 };
 
 /// comparisons.csv: one pair of (foot, variant) labels on one terrain class, paired by terrain.

@@ -38,7 +38,7 @@ std::vector<CsvSchema> make_schemas() {
   s.push_back({"terrains/T*.obstacles.csv", 1,
                first_line([](const Terrain& t, std::ostream& o) { write_obstacles_csv(t, o); }), true, "1",
                {"1: box obstacles, moving ones with vx and travel"}});
-  s.push_back({"runs.csv", 5, cols(runs_csv_header()), true, "3, 4, 5",
+  s.push_back({"runs.csv", 6, cols(runs_csv_header()), true, "3, 4, 5, 6",
                {"1: the spec's 23 key columns", "2: `skid_events`, `stop_stances`, `peak_force_bw` (issue 14)",
                 "3: `difficulty`, `chaos_note` (issue 16)",
                 "4: `backward_hops` (issue 19); read from a version 3 file it is empty (unknown) until "
@@ -46,17 +46,24 @@ std::vector<CsvSchema> make_schemas() {
                 "5: `chaos_p`, the chaos test's p-value; `stride_period` is now the smallest period up to a "
                 "quarter of the strides in the second half of the series (was: up to 8, whole series) and "
                 "`chaotic` the rank test against Gaussian-copula surrogates (issue 37); read from a version 4 "
-                "file `chaos_p` is empty until `hopbench report` recomputes the chaos columns"}});
-  s.push_back({"strides.csv", 1, cols(strides_csv_header()), true, "1",
-               {"1: the spec's columns and `friction_use`"}});
+                "file `chaos_p` is empty until `hopbench report` recomputes the chaos columns",
+                "6: `cone_excess_share`, `cone_infeasible_share`, `loaded_s` (the friction cone at the ground "
+                "over the loaded time; empty when read from a version 5 file); `torque_limited_stances` now counts "
+                "stances with Tb clipped for `eval.torque_limited_min_s` (50 ms) or more in all (was: any clip)"}});
+  s.push_back({"strides.csv", 2, cols(strides_csv_header()), true, "1, 2",
+               {"1: the spec's columns and `friction_use`",
+                "2: `torque_limited` means Tb was clipped for `eval.torque_limited_min_s` (50 ms) or more in all "
+                "in the stance (was: any clip)"}});
   s.push_back({"events.csv", 3, cols(events_csv_header()), true, "2, 3",
                {"1: the spec's 8 key columns", "2: `detail` (the fall cause, the sim_error message)",
                 "3: `unit`, the unit of `value` for the event's type, derived from `type` when a version 2 "
                 "file is read; `detail` of slip, skid and torque_limit: ground or obstacle (issue 19)"}});
-  s.push_back({"summary.csv", 3, cols(summary_csv_header()), true, "3",
+  s.push_back({"summary.csv", 4, cols(summary_csv_header()), true, "4",
                {"1: the spec's columns, `sim_errors`, `hops`",
                 "2: `skids_per_100_hops`, `stop_stance_share`, `peak_force_bw` (issue 14)",
-                "3: `backward_hops`, `backward_hops_per_100_hops` (issue 19)"}});
+                "3: `backward_hops`, `backward_hops_per_100_hops` (issue 19)",
+                "4: `cone_excess_share`, `cone_infeasible_share`, pooled over the runs' loaded time; "
+                "`torque_limited_share` follows the new torque-limited rule"}});
   s.push_back({"comparisons.csv", 2, cols(comparisons_csv_header()), true, "2",
                {"1: the spec's columns (labels `FOOT/VARIANT` in `a`, `b`)",
                 "2: `a_foot`, `a_variant`, `b_foot`, `b_variant`, named as in runs.csv (issue 19)"}});

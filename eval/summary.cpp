@@ -30,6 +30,8 @@ struct Acc {
   long long hops = 0, slips = 0, skids = 0, limited = 0, touches = 0, stops = 0, backward = 0;
   bool backward_known = true;  ///< every counted run knows its backward hops
   double distance = 0;
+  double loaded_s = 0, excess_s = 0, infeasible_s = 0;  ///< s, the cone over the runs' loaded time
+  bool cone_known = true;                               ///< every counted run knows its cone shares
   int distance_n = 0, chaotic = 0, chaotic_n = 0;
   std::vector<double> cvs, peaks;
 
@@ -53,6 +55,20 @@ struct Acc {
     if (std::isfinite(r.stride_cv)) cvs.push_back(r.stride_cv);
     if (std::isfinite(r.peak_force_bw)) peaks.push_back(r.peak_force_bw);
     if (r.chaotic >= 0) chaotic += r.chaotic, ++chaotic_n;
+    add_cone(r);
+  }
+
+  // time-weighted: each run's shares times its loaded time (a run without loaded time adds none)
+  void add_cone(const RunRow& r) {
+    if (!std::isfinite(r.loaded_s)) {
+      cone_known = false;
+      return;
+    }
+    loaded_s += r.loaded_s;
+    if (r.loaded_s > 0) {
+      excess_s += r.cone_excess_share * r.loaded_s;
+      infeasible_s += r.cone_infeasible_share * r.loaded_s;
+    }
   }
 };
 
@@ -109,6 +125,10 @@ std::vector<SummaryRow> summarize(const std::vector<RunRow>& runs) {
       // backward hops: unknown when a run of the group does not know its count
       s.backward_hops = a.backward_known ? static_cast<int>(a.backward) : -1;
       s.backward_hops_per_100_hops = a.backward_known && a.hops > 0 ? 100.0 * a.backward / hops : kNaN;
+      // the cone at the ground: unknown when a run of the group does not know its loaded time
+      const bool cone = a.cone_known && a.loaded_s > 0;
+      s.cone_excess_share = cone ? a.excess_s / a.loaded_s : kNaN;
+      s.cone_infeasible_share = cone ? a.infeasible_s / a.loaded_s : kNaN;
       out.push_back(s);
     }
   }

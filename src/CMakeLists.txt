@@ -40,7 +40,7 @@ hopbench_layer(hopsim sim SOURCES
   PUBLIC hopeval hopterrain
   PRIVATE hopmodel hopcontrol hoputil PkgConfig::ODE)
 hopbench_layer(hopreport report SOURCES
-  report/report_html.cpp report/report_boundary.cpp report/report_css.cpp report/report_data.cpp report/svg_chart.cpp report/strobe_svg.cpp
+  report/report_html.cpp report/report_health.cpp report/report_boundary.cpp report/report_css.cpp report/report_data.cpp report/svg_chart.cpp report/strobe_svg.cpp
   PUBLIC hopeval hopterrain
   PRIVATE hopconfig hoputil nlohmann_json::nlohmann_json)
 hopbench_layer(hopbatch batch SOURCES

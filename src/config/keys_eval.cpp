@@ -74,6 +74,12 @@ void add_eval_keys(std::vector<KeyDef>& k) {
   // statistics
   k.push_back(HOP_REAL_KEY("eval.alpha", "1", 1e-6, 0.5,
                            "significance level of the paired comparisons in comparisons.csv", eval.alpha));
+
+  // torque-limited stances (docs/evaluation.md: why a control period)
+  k.push_back(HOP_REAL_KEY("eval.torque_limited_min_s", "s", 0, 10,
+                           "a stance is torque-limited when the anti-slip layer clipped the balance torque this "
+                           "long in all within it",
+                           eval.torque_limited_min_s));
 }
 
 }  // namespace hop

@@ -33,6 +33,13 @@ double anti_slip_clip(double tb, const TorqueBounds& b, bool* clipped) {
   return out;
 }
 
+bool cone_infeasible(double leg_length, double axial, double tilt, double k, double max_torque) {
+  if (!(axial > 0) || !(leg_length > 0)) return true;
+  const double lean = std::fabs(tilt) - std::atan(std::max(k, 0.0));
+  if (lean <= 0) return false;
+  return lean >= kHalfPi || leg_length * axial * std::tan(lean) > max_torque;
+}
+
 AdaptiveK adaptive_start(const ControllerParams& p) {
   AdaptiveK a;
   a.k = std::clamp(p.adaptive_initial, p.adaptive_floor, p.adaptive_ceiling);

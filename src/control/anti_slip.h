@@ -22,6 +22,14 @@ TorqueBounds anti_slip_bounds(double leg_length, double leg_force, double tilt, 
 /// Clips tb to the bounds; sets *clipped when it changed.
 double anti_slip_clip(double tb, const TorqueBounds& b, bool* clipped);
 
+/// True when no balance torque within ±max_torque can hold the ground force in the friction cone,
+/// for a massless leg: the torque turns the ground force only across the leg (Tb / L), so with
+/// the force along the leg `axial` (compression positive) and the leg's tilt θ from the ground
+/// normal, the cone is out of reach when the leg leans outside it by more than the actuator can
+/// turn the force back, L·axial·tan(|θ| − atan K) > max_torque, or when nothing pushes along the
+/// leg (axial <= 0).
+bool cone_infeasible(double leg_length, double axial, double tilt, double k, double max_torque);
+
 /// The adaptive friction estimate's state (the only memory below the controller).
 struct AdaptiveK {
   double k = 0.3;

@@ -15,6 +15,7 @@
 #include "config/config.h"
 #include "eval/csv.h"
 #include "eval/summary.h"
+#include "report/report_health.h"
 #include "report/svg_chart.h"
 #include "terrain/terrain_io.h"
 
@@ -271,7 +272,7 @@ std::string slips_html(const ReportData& d, const std::vector<Label>& labels) {
                                "body's weight, what the anti-slip constraint is about. Middle: touchdown skids per "
                                "100 hops — slipping that starts before, as the foot lands moving and the leg "
                                "force builds up. Right: share of stances in which the anti-slip constraint "
-                               "clipped the balance torque. All over all terrains, sim errors left out; fewer "
+                               "clipped the balance torque for 50 ms or more in all. All over all terrains, sim errors left out; fewer "
                                "slips with more clipping is the anti-slip layer doing its job.");
   if (labels.empty()) return o + empty_note("No runs.") + "</section>\n";
   o += "<div class=\"row\">\n";
@@ -702,6 +703,7 @@ std::string report_html(const ReportData& d) {
   o += boundaries_html(d);
   o += slips_html(d, labels);
   o += model_health_html(d, labels);
+  o += cone_health_html(d, kMaxChartVariants);  // the friction cone at the ground
   o += comparisons_html(d);
   o += return_maps_html(d);
   o += backward_hops_html(d, labels);  // strides that land behind the last touchdown

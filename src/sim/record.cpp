@@ -43,7 +43,15 @@ void record(const RunModel& rm, SimWorld& w, RunState& st) {
   smp.fh = static_cast<float>(st.sensors.leg_force);
   smp.ground_angle_est = static_cast<float>(st.sensors.ground_angle);
   smp.penetration = static_cast<float>(st.contact.max_depth);
-  if (fn > rm.setup.controller.touchdown_load) flags |= kFootContact;
+  smp.k_used = static_cast<float>(st.act.k_used);
+  if (fn > rm.setup.controller.touchdown_load) {
+    flags |= kFootContact;
+    // the cone at the ground: the leg's tilt from the true normal under the main contact
+    const double tilt = st.sensors.leg_angle - std::atan2(-nx, ny);
+    if (cone_infeasible(st.sensors.leg_length, st.sensors.foot_axial, tilt, st.act.k_used,
+                        rm.loop.machine.max_hip_torque))
+      flags |= kConeInfeasible;
+  }
   if (st.act.clipped) flags |= kTbClipped;
   if (st.contact.arm_fn > 0) flags |= kArmTouch;
   if (st.ctl.held.law == ControlLaw::stance) flags |= kStanceLaw;

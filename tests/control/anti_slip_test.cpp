@@ -122,3 +122,15 @@ TEST_CASE("controller: adaptive K rises slowly and backs off on slip", "[control
   p.friction_estimate = 0.9;
   CHECK(anti_slip_k(p, a) == Approx(0.9 * 0.707));
 }
+
+TEST_CASE("anti-slip: the cone is out of reach when the leg leans outside it beyond the torque", "[controller]") {
+  // L 1 m, 100 N along the leg, K 0.1 (atan 0.0996687): at 0.5 rad the torque needed is
+  // 100·tan(0.5 − 0.0996687) = 42.28 N·m
+  CHECK(cone_infeasible(1.0, 100.0, 0.5, 0.1, 40.0));
+  CHECK(cone_infeasible(1.0, 100.0, -0.5, 0.1, 40.0));
+  CHECK_FALSE(cone_infeasible(1.0, 100.0, 0.5, 0.1, 45.0));
+  CHECK_FALSE(cone_infeasible(1.0, 100.0, 0.09, 0.1, 0.0));  // the leg inside the cone needs no torque
+  CHECK(cone_infeasible(1.0, 100.0, 0.11, 0.1, 0.0));
+  CHECK(cone_infeasible(1.0, 0.0, 0.0, 0.9, 200.0));         // nothing pushes along the leg
+  CHECK(cone_infeasible(1.0, 100.0, 1.8, 0.1, 1e9));         // beyond 90° no torque turns it back
+}

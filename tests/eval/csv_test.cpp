@@ -16,7 +16,8 @@ TEST_CASE("csv: headers are the spec's columns in order", "[eval][csv]") {
         "terrain,terrain_class,foot,variant,outcome,fall_cause,fall_time_s,fall_x_m,sim_time_s,distance_m,hops,"
         "slip_events,slip_distance_m,torque_limited_stances,arm_touches,max_friction_use,stride_mean_m,stride_cv,"
         "stride_return_slope,stride_period,stride_lyapunov,stride_sampen,chaotic,"
-        "skid_events,stop_stances,peak_force_bw,difficulty,chaos_note,backward_hops,chaos_p\n");
+        "skid_events,stop_stances,peak_force_bw,difficulty,chaos_note,backward_hops,chaos_p,"
+        "cone_excess_share,cone_infeasible_share,loaded_s\n");
   CHECK(strides_csv_header().rfind(
             "terrain,foot,variant,stride,t_touchdown_s,x_touchdown_m,slope_deg,ground_angle_error_deg,length_m,"
             "period_s,apex_m,slipped,torque_limited", 0) == 0);
@@ -27,7 +28,7 @@ TEST_CASE("csv: headers are the spec's columns in order", "[eval][csv]") {
   // the model-health columns come after the pinned key columns and the earlier extra ones
   const std::string sh = summary_csv_header(),
                     tail = ",sim_errors,hops,skids_per_100_hops,stop_stance_share,peak_force_bw,backward_hops,"
-                           "backward_hops_per_100_hops\n";
+                           "backward_hops_per_100_hops,cone_excess_share,cone_infeasible_share\n";
   CHECK(sh.substr(sh.size() - tail.size()) == tail);
   CHECK(comparisons_csv_header() ==
         "a,b,terrain_class,pairs,a_only_falls,b_only_falls,both_fall,neither,p_exact,p_holm,verdict,"
@@ -39,16 +40,16 @@ TEST_CASE("csv: a run row with fixed precision and empty cells", "[eval][csv]") 
   r.distance_m = 31.123456;
   r.stride_return_slope = -0.00001;  // rounds to zero: no sign
   CHECK(format_csv(r) ==
-        "7,hills,C,base,completed,,,,40.0000,31.1235,40,2,0.01250,4,1,0.6100,0.5000,0.03000,0.0000,0,,,,30,1,3.625,0.5000,,,\n");
+        "7,hills,C,base,completed,,,,40.0000,31.1235,40,2,0.01250,4,1,0.6100,0.5000,0.03000,0.0000,0,,,,30,1,3.625,0.5000,,,,,,\n");
   r.peak_force_bw = NAN;  // a record without the hopper's weight
-  CHECK(format_csv(r).substr(format_csv(r).size() - 17) == ",30,1,,0.5000,,,\n");
+  CHECK(format_csv(r).substr(format_csv(r).size() - 20) == ",30,1,,0.5000,,,,,,\n");
   r.difficulty = NAN;  // a terrain from a file
   r.chaos_note = "too_few_strides";
-  CHECK(format_csv(r).substr(format_csv(r).size() - 26) == ",30,1,,,too_few_strides,,\n");
+  CHECK(format_csv(r).substr(format_csv(r).size() - 29) == ",30,1,,,too_few_strides,,,,,\n");
   r.backward_hops = 3;  // strides that land behind the last touchdown
-  CHECK(format_csv(r).substr(format_csv(r).size() - 27) == ",30,1,,,too_few_strides,3,\n");
+  CHECK(format_csv(r).substr(format_csv(r).size() - 30) == ",30,1,,,too_few_strides,3,,,,\n");
   r.chaos_p = 0.025;  // the chaos test's p-value: 1 / 40, exact at 4 decimals
-  CHECK(format_csv(r).substr(format_csv(r).size() - 33) == ",30,1,,,too_few_strides,3,0.0250\n");
+  CHECK(format_csv(r).substr(format_csv(r).size() - 36) == ",30,1,,,too_few_strides,3,0.0250,,,\n");
   CHECK(parse_run_row(format_csv(r), "x").chaos_p == 0.025);
   CHECK(parse_run_row(format_csv(r), "x").backward_hops == 3);
   r.backward_hops = 41;  // more than the 40 hops: refused when read back
@@ -66,7 +67,7 @@ TEST_CASE("csv: round trips are identical", "[eval][csv]") {
   r.stop_stances = 3;
   r.peak_force_bw = 4.56789;
   std::string line = format_csv(r);
-  CHECK(line.substr(line.size() - 22) == ",17,3,4.568,0.5000,,,\n");
+  CHECK(line.substr(line.size() - 25) == ",17,3,4.568,0.5000,,,,,,\n");
   RunRow back = parse_run_row(line, "runs.csv:2");
   CHECK(back.skid_events == 17);
   CHECK(back.stop_stances == 3);
@@ -123,7 +124,7 @@ TEST_CASE("csv: strict parsing names where and which column", "[eval][csv]") {
     return std::string("no error");
   };
   CHECK(msg(good) == "no error");
-  CHECK(msg(good + ",1") == "out/runs.csv:5: expected 30 columns, found 31");
+  CHECK(msg(good + ",1") == "out/runs.csv:5: expected 33 columns, found 34");
   std::string bad_hops = good;
   bad_hops.replace(bad_hops.find(",40,2,"), 6, ",4x,2,");
   CHECK(msg(bad_hops) == "out/runs.csv:5: column hops: not an integer: '4x'");
@@ -139,7 +140,7 @@ TEST_CASE("csv: strict parsing names where and which column", "[eval][csv]") {
   std::string spaced = good;
   spaced.replace(spaced.find(",40.0000,"), 9, ", 40.0,");
   CHECK(msg(spaced).find("column sim_time_s") != std::string::npos);
-  CHECK(msg(good + "\r").find("column chaos_p") != std::string::npos);
+  CHECK(msg(good + "\r").find("column loaded_s") != std::string::npos);
   std::string bad_skids = good;
   bad_skids.replace(bad_skids.rfind(",30,1,"), 6, ",-x,1,");
   CHECK(msg(bad_skids) == "out/runs.csv:5: column skid_events: not an integer: '-x'");
@@ -178,7 +179,7 @@ TEST_CASE("csv: whole files check the header and line ends", "[eval][csv]") {
     std::ofstream f(path, std::ios::binary);
     f << runs_csv_header() << format_csv(rows[0]) << "1,hills\n";
   }
-  CHECK_THROWS_WITH(read_runs_csv(path), Catch::Contains("eval_csv_test_runs.csv:3: expected 30 columns"));
+  CHECK_THROWS_WITH(read_runs_csv(path), Catch::Contains("eval_csv_test_runs.csv:3: expected 33 columns"));
   {
     // runs.csv of version 1 (no skid_events, stop_stances, peak_force_bw): refused
     std::ofstream f(path, std::ios::binary);

@@ -177,8 +177,11 @@ TEST_CASE("evaluate: find_stances counts a flight step's sample for the periods 
 TEST_CASE("evaluate: torque-limited stances and arm touches", "[eval][evaluate]") {
   Terrain t = synth::flat_terrain();
   RunRecord rec = synth::hopping_run({0.5, 0.5, 0.5}, t);
-  // Tb clipped for 30 ms in the first stance and 5 ms in the third
-  for (std::size_t i = synth::at(rec, 0.62); i < synth::at(rec, 0.65); ++i) rec.samples[i].flags |= kTbClipped;
+  // Tb clipped for 60 ms in the first stance, 30 + 30 ms in the second, 5 ms in the third: the first
+  // two are torque-limited (50 ms in all, eval.torque_limited_min_s), the third is not
+  for (std::size_t i = synth::at(rec, 0.62); i < synth::at(rec, 0.68); ++i) rec.samples[i].flags |= kTbClipped;
+  for (std::size_t i = synth::at(rec, 1.41); i < synth::at(rec, 1.44); ++i) rec.samples[i].flags |= kTbClipped;
+  for (std::size_t i = synth::at(rec, 1.50); i < synth::at(rec, 1.53); ++i) rec.samples[i].flags |= kTbClipped;
   for (std::size_t i = synth::at(rec, 2.3); i < synth::at(rec, 2.305); ++i) rec.samples[i].flags |= kTbClipped;
   // two arm touches
   for (std::size_t i = synth::at(rec, 1.0); i < synth::at(rec, 1.02); ++i) rec.samples[i].flags |= kArmTouch;
@@ -188,16 +191,22 @@ TEST_CASE("evaluate: torque-limited stances and arm touches", "[eval][evaluate]"
   CHECK(count_type(ev, "torque_limit") == 2);
   const EventRow* tl = first_of(ev, "torque_limit");
   CHECK(tl->t_s == Approx(0.62).margin(1e-9));
-  CHECK(tl->value == Approx(0.03).margin(1e-9));
+  CHECK(tl->value == Approx(0.06).margin(1e-9));
   CHECK(tl->unit == "s");
   CHECK(ev.strides[0].torque_limited == 1);
-  CHECK(ev.strides[1].torque_limited == 0);
-  CHECK(ev.strides[2].torque_limited == 1);
+  CHECK(ev.strides[1].torque_limited == 1);
+  CHECK(ev.strides[2].torque_limited == 0);
   CHECK(ev.run.arm_touches == 2);
   CHECK(count_type(ev, "arm_touch") == 2);
   const EventRow* at = first_of(ev, "arm_touch");
   CHECK(at->value == Approx(0.02).margin(1e-9));
   CHECK(at->unit == "s");
+  // with no least clipped time every clip makes a torque-limited stance
+  EvalParams any_clip;
+  any_clip.torque_limited_min_s = 0;
+  RunEvaluation ev0 = evaluate_run(rec, t, any_clip);
+  CHECK(ev0.run.torque_limited_stances == 3);
+  CHECK(ev0.strides[2].torque_limited == 1);
   CHECK(at->detail.empty());
   // events in time order
   for (std::size_t k = 1; k < ev.events.size(); ++k) CHECK(ev.events[k - 1].t_s <= ev.events[k].t_s);

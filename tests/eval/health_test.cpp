@@ -192,5 +192,5 @@ TEST_CASE("health: summary rates of skids, stop stances and the median peak forc
   CHECK(std::isnan(e.stop_stance_share));
   CHECK(std::isnan(e.peak_force_bw));
   std::string line = format_csv(e);
-  CHECK(line.substr(line.size() - 6) == ",,,0,\n");  // then backward_hops 0 of 0 hops, no rate
+  CHECK(line.substr(line.size() - 8) == ",,,0,,,\n");  // then backward_hops 0 of 0 hops, no rate, no cone
 }

@@ -151,8 +151,9 @@ TEST_CASE("output files: compare reads last night's runs.csv, written before bac
   std::string head, row;
   std::getline(lines, head);
   std::getline(lines, row);
-  CHECK(format_csv(old_rows[0]) == row + ",,\n");  // backward_hops and chaos_p unknown
+  CHECK(format_csv(old_rows[0]) == row + ",,,,,\n");  // backward_hops, chaos_p and the cone columns unknown
   for (const RunRow& r : old_rows) CHECK(std::isnan(r.chaos_p));
+  for (const RunRow& r : old_rows) CHECK(std::isnan(r.loaded_s));
   // and a runs.csv older than that (before version 3's columns) is still refused
   std::string older = text.substr(0, text.find(",difficulty")) + "\n";
   TempFile g("runs_v2.csv", older);
@@ -186,7 +187,7 @@ TEST_CASE("output files: every file family has a version, its columns are the wr
     CHECK(c.history.back().rfind(std::to_string(c.version) + ": ", 0) == 0);
     CHECK(csv_schema_version(c.file) == c.version);
   }
-  CHECK(csv_schema_version("runs.csv") == 5);
+  CHECK(csv_schema_version("runs.csv") == 6);
   CHECK(csv_schema_version("events.csv") == 3);
   CHECK(csv_schema_version("no_such.csv") == 0);
 }

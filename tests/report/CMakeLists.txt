@@ -1,3 +1,3 @@
 # tests of src/report/: report.html
-hopbench_test(report_html_test SEES report SOURCES report_html_test.cpp report_bounds_test.cpp report_boundary_test.cpp strobe_svg_test.cpp
+hopbench_test(report_html_test SEES report SOURCES report_html_test.cpp report_health_test.cpp report_bounds_test.cpp report_boundary_test.cpp strobe_svg_test.cpp
               LIBS hopreport)

@@ -41,7 +41,7 @@ TEST_CASE("report: page is self-contained and has every chart", "[report]") {
   CHECK(html.find("<script") == std::string::npos);
   CHECK(html.find("<link") == std::string::npos);
   CHECK(html.find("url(http") == std::string::npos);
-  for (const char* id : {"fall-rate", "slips", "model-health", "comparisons", "return-maps", "fall-sites", "strobe"})
+  for (const char* id : {"fall-rate", "slips", "model-health", "cone-health", "comparisons", "return-maps", "fall-sites", "strobe"})
     CHECK(html.find(std::string("<section id=\"") + id + "\"") != std::string::npos);
   // the batch facts from manifest.json
   CHECK(html.find("abc123def456") != std::string::npos);
@@ -196,7 +196,7 @@ TEST_CASE("report: survives a batch with no falls, no strides and one foot", "[r
   CHECK(data.strides.empty());
   CHECK(data.comparisons.empty());
   std::string html = hop::report_html(data);
-  for (const char* id : {"fall-rate", "slips", "model-health", "comparisons", "return-maps", "fall-sites", "strobe"})
+  for (const char* id : {"fall-rate", "slips", "model-health", "cone-health", "comparisons", "return-maps", "fall-sites", "strobe"})
     CHECK(html.find(std::string("<section id=\"") + id + "\"") != std::string::npos);
   CHECK(html.find("No falls in this batch.") != std::string::npos);
   CHECK(html.find("nothing to compare") != std::string::npos);

@@ -35,7 +35,7 @@ flags=(--headless --no-sandbox --disable-gpu --disable-quic --no-first-run --dis
 fail=0
 # the rendered DOM: every chart is there
 timeout 120 "$chromium_bin" "${flags[@]}" --dump-dom "file://$html" >"$out/dom.html" 2>"$out/dom.log"
-for id in fall-rate slips model-health comparisons return-maps fall-sites strobe; do
+for id in fall-rate slips model-health cone-health comparisons return-maps fall-sites strobe; do
   if ! grep -q "<section id=\"$id\"" "$out/dom.html"; then
     echo "FAIL: section #$id not in the rendered DOM"
     fail=1
