@@ -63,6 +63,10 @@ struct StanceInfo {
 struct Episode {
   std::size_t start = 0, samples = 0;
   double slip_m = 0;  ///< distance slid, for a slip episode
+  /// for a slip episode: the samples and the distance from the sample at which the leg is loaded on
+  /// (all of it for an episode that starts loaded)
+  std::size_t loaded_samples = 0;
+  double loaded_m = 0;
 };
 
 /// One run under evaluation: the record, its terrain and thresholds, and what has been found so far.
@@ -160,6 +164,10 @@ class RunEvaluator {
       if (contact && v > p_.slip_speed) {
         if (slip.samples++ == 0) slip.start = i;
         slip.slip_m += v * dt_;
+        if (i >= loaded) {
+          ++slip.loaded_samples;
+          slip.loaded_m += v * dt_;
+        }
       } else {
         close_slip(slip, in, loaded);
       }
@@ -187,22 +195,39 @@ class RunEvaluator {
     return in;
   }
 
-  // a slip episode that lasted long enough is an event: a touchdown skid when it started before
-  // the leg was loaded (sample `loaded`), else a stance slip; the episode starts over
+  // A slip episode that lasted long enough is an event: a stance slip when it starts once the leg
+  // is loaded (sample `loaded`), else a touchdown skid. A skid that goes on after the leg is loaded
+  // becomes a stance slip from that sample, when that part alone lasts long enough: the skid up to
+  // the loading, then the slip. The episode starts over.
   void close_slip(Episode& slip, StanceInfo& in, std::size_t loaded) {
     if (slip.samples > 0 && static_cast<double>(slip.samples) >= min_slip_samples_) {
-      const ServoSample& a = s_[slip.start];
-      const bool skid = slip.start < loaded;
-      event(a.t, a.foot_x, segment_of(a, terrain_, a.foot_x), skid ? "skid" : "slip", slip.slip_m, surface(a));
-      if (skid) {
-        ++ev_.run.skid_events;
+      const bool loaded_part = static_cast<double>(slip.loaded_samples) >= min_slip_samples_;
+      if (slip.start >= loaded) {
+        add_slip(slip.start, slip.slip_m, in);
+      } else if (loaded_part) {
+        add_skid(slip.start, slip.slip_m - slip.loaded_m);
+        add_slip(loaded, slip.loaded_m, in);
       } else {
-        ++ev_.run.slip_events;
-        ev_.run.slip_distance_m += slip.slip_m;
-        in.slipped = true;
+        add_skid(slip.start, slip.slip_m);
       }
     }
     slip = Episode{};
+  }
+
+  // a touchdown skid from sample `start`, sliding `m` metres
+  void add_skid(std::size_t start, double m) {
+    const ServoSample& a = s_[start];
+    event(a.t, a.foot_x, segment_of(a, terrain_, a.foot_x), "skid", m, surface(a));
+    ++ev_.run.skid_events;
+  }
+
+  // a stance slip from sample `start`, sliding `m` metres
+  void add_slip(std::size_t start, double m, StanceInfo& in) {
+    const ServoSample& a = s_[start];
+    event(a.t, a.foot_x, segment_of(a, terrain_, a.foot_x), "slip", m, surface(a));
+    ++ev_.run.slip_events;
+    ev_.run.slip_distance_m += m;
+    in.slipped = true;
   }
 
   // peak ground normal force on the foot over the run, in body weights; NaN without the weight

@@ -45,7 +45,7 @@ struct ServoSample {
   float foot_y = 0;         ///< foot reference point when not in contact
   float fn = 0;             ///< total ground reaction on the foot, normal to the ground under it, >= 0
   float ft = 0;             ///< total ground reaction on the foot, tangential (signed, +x along ground)
-  float slip_speed = 0;     ///< tangential speed of the main contact point relative to the ground, signed
+  float slip_speed = 0;     ///< tangential speed of the foot at its loaded contact relative to the ground, signed (0: it holds somewhere)
   float tb_cmd = 0;         ///< balance torque the locomotion controller asked for, N·m
   float tb_applied = 0;     ///< balance torque applied after the anti-slip constraint, N·m
   float fh = 0;             ///< leg axial force as a load cell in the leg reads it (compression positive), N

@@ -27,7 +27,7 @@ void record(const RunModel& rm, SimWorld& w, RunState& st) {
     ny = r.ny;
     smp.segment = r.segment;
     if (r.obstacle >= 0) flags |= kObstacle;
-    smp.slip_speed = static_cast<float>(st.sensors.foot_slip_speed);
+    smp.slip_speed = static_cast<float>(ground_slip_speed(w));
   } else {
     double ax, ay;
     ankle_point(m, &ax, &ay);

@@ -98,6 +98,13 @@ void advance(const RunModel& m, SimWorld& w, RunState& s, long periods);
 /// sense, for a substep that is not the servo period's last (sim/sensors.cpp): adds its ground and
 /// leg forces to s.period, whose mean the sensors read at the period's end.
 void sense_substep(const SimWorld& w, RunState& s);
+/// m/s, tangential speed of the last step's contact i (the robot part's material point at the
+/// contact, relative to the ground or to the obstacle it touches), along the ground (sim/sensors.cpp).
+double contact_tangential_speed(const SimWorld& w, int i);
+/// m/s, the slip speed the evaluation reads: the tangential speed of the foot's slowest contact
+/// point that carries load, 0 when loaded points move in opposite directions (sim/sensors.cpp): a
+/// rocking or rolling foot holds at its pivot. Not a sensor: the controller reads foot_slip_speed.
+double ground_slip_speed(const SimWorld& w);
 /// record (sim/record.cpp): the servo sample of this step, and a trace row when one is due.
 void record(const RunModel& m, SimWorld& w, RunState& s);
 /// A trace row of the present state with the sample smp's forces (sim/record.cpp).

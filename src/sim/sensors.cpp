@@ -53,6 +53,42 @@ double step_leg_force(const SimWorld& w, const RunState& st, double ux, double u
 
 }  // namespace
 
+double contact_tangential_speed(const SimWorld& w, int i) {
+  const ContactRec& r = w.recs[i];
+  dVector3 v;
+  dBodyGetPointVel(w.model.geoms[r.geom].body, r.px, r.py, 0, v);
+  double vt = v[0] * r.ny - v[1] * r.nx;
+  if (r.obstacle >= 0) {
+    const Obstacle& o = w.terrain->obstacles[static_cast<std::size_t>(r.obstacle)];
+    ObstaclePose p0 = obstacle_pose_at(*w.terrain, o, w.t - w.last_dt), p1 = obstacle_pose_at(*w.terrain, o, w.t);
+    double ovx = (p1.x - p0.x) / w.last_dt, ovy = (p1.y_bottom - p0.y_bottom) / w.last_dt;
+    vt -= ovx * r.ny - ovy * r.nx;
+  }
+  return vt;
+}
+
+double ground_slip_speed(const SimWorld& w) {
+  // The foot slips only where no loaded point of it holds: of its contacts that carry at least
+  // kLoadedShare of its load, the slowest one's speed, and 0 when two of them move in opposite
+  // directions (the foot turns about a point between them). A block rocking on a corner or a heel
+  // rolling on the ground has a loaded point that stands still, so it does not slip, whatever its
+  // other corner or a grazing part does; a foot that slides as a whole slides at every point.
+  constexpr double kLoadedShare = 0.1;
+  double load = 0;
+  for (int i = 0; i < w.n_contacts; ++i)
+    if (w.model.geoms[w.recs[i].geom].is_foot) load += std::max(w.normal_force(i), 0.0);
+  double slowest = 0;
+  bool any = false;
+  for (int i = 0; i < w.n_contacts; ++i) {
+    if (!w.model.geoms[w.recs[i].geom].is_foot || w.normal_force(i) < kLoadedShare * load) continue;
+    const double v = contact_tangential_speed(w, i);
+    if (any && v * slowest <= 0) return 0.0;
+    if (!any || std::fabs(v) < std::fabs(slowest)) slowest = v;
+    any = true;
+  }
+  return slowest;
+}
+
 void sense_substep(const SimWorld& w, RunState& st) {
   PeriodSums& sums = st.period;
   const FootContact c = step_contact(w);
@@ -86,18 +122,7 @@ void read_contacts(const SimWorld& w, RunState& st) {
 double foot_slip_speed(const SimWorld& w, const FootContact& contact) {
   // tangential speed of the loaded foot part at its main contact point (leg and foot kinematics),
   // relative to a moving obstacle when it stands on one
-  if (contact.main < 0) return 0;
-  const ContactRec& r = w.recs[contact.main];
-  dVector3 v;
-  dBodyGetPointVel(w.model.geoms[r.geom].body, r.px, r.py, 0, v);
-  double vt = v[0] * r.ny - v[1] * r.nx;
-  if (r.obstacle >= 0) {
-    const Obstacle& o = w.terrain->obstacles[static_cast<std::size_t>(r.obstacle)];
-    ObstaclePose p0 = obstacle_pose_at(*w.terrain, o, w.t - w.last_dt), p1 = obstacle_pose_at(*w.terrain, o, w.t);
-    double ovx = (p1.x - p0.x) / w.last_dt, ovy = (p1.y_bottom - p0.y_bottom) / w.last_dt;
-    vt -= ovx * r.ny - ovy * r.nx;
-  }
-  return vt;
+  return contact.main < 0 ? 0.0 : contact_tangential_speed(w, contact.main);
 }
 
 // controller.ground_angle_oracle: the true slope under the foot

@@ -42,7 +42,7 @@ TEST_CASE("health: a slip from touchdown is a skid, one in mid-stance a stance s
   Terrain t = synth::flat_terrain();
   // touchdowns at 0.6, 1.4, 2.2 and 3.0 s; stances of 0.2 s
   RunRecord rec = synth::hopping_run({0.5, 0.5, 0.5}, t, loaded_gait());
-  slide(rec, 0.6, 40, 0.5f);    // lands sliding: a skid of 20 mm
+  slide(rec, 0.6, 14, 0.5f);    // lands sliding, stops before the leg is loaded: a skid of 7 mm
   slide(rec, 1.5, 20, -0.3f);   // mid-stance: a stance slip of 6 mm
   slide(rec, 2.2, 15, 0.3f);    // both in one stance
   slide(rec, 2.3, 12, 0.3f);
@@ -56,14 +56,14 @@ TEST_CASE("health: a slip from touchdown is a skid, one in mid-stance a stance s
   CHECK(skid.type == "skid");
   CHECK(skid.t_s == Approx(0.6).margin(1e-9));
   CHECK(skid.x_m == Approx(1.0).margin(1e-6));
-  CHECK(skid.value == Approx(0.5 * 0.040).margin(1e-6));
+  CHECK(skid.value == Approx(0.5 * 0.014).margin(1e-6));
   // strides.csv `slipped` is a stance slip: the first stance only skidded
   REQUIRE(ev.strides.size() == 3);
   CHECK(ev.strides[0].slipped == 0);
   CHECK(ev.strides[1].slipped == 1);
   CHECK(ev.strides[2].slipped == 1);
   // and the skid passes through events.csv
-  CHECK(format_csv(skid) == "3,B,base,0.6000,1.0000,0,skid,0.02000,ground,m\n");
+  CHECK(format_csv(skid) == "3,B,base,0.6000,1.0000,0,skid,0.00700,ground,m\n");
   CHECK(format_csv(parse_event_row(format_csv(skid), "events.csv:2")) == format_csv(skid));
 }
 
@@ -96,16 +96,43 @@ TEST_CASE("health: the leg's load decides; without the weight the touchdown wind
   CHECK(ev.run.skid_events == 0);
 }
 
-TEST_CASE("health: a skid that lasts into the loaded stance stays one skid", "[eval][health]") {
+TEST_CASE("health: a skid that goes on after the leg is loaded is a stance slip from the loading",
+          "[eval][health]") {
   Terrain t = synth::flat_terrain();
   RunRecord rec = synth::hopping_run({0.5, 0.5}, t, loaded_gait());
+  const std::size_t td = synth::at(rec, 1.4);
+  std::size_t loaded = td;
+  while (rec.samples[loaded].fh < 100) ++loaded;
+  REQUIRE(loaded - td >= 10);
+  REQUIRE(loaded - td <= 20);
   slide(rec, 1.4, 100, 0.4f);  // from touchdown through loading to mid-stance
   RunEvaluation ev = evaluate_run(rec, t, EvalParams{});
-  CHECK(slip_types(ev) == "skid");
+  // events.csv keeps both: the skid up to the loading, the slip from it
+  CHECK(slip_types(ev) == "skid slip");
   CHECK(ev.run.skid_events == 1);
-  CHECK(ev.run.slip_events == 0);
-  CHECK(ev.run.slip_distance_m == 0.0);
-  CHECK(ev.events.front().value == Approx(0.4 * 0.1).margin(1e-6));
+  CHECK(ev.run.slip_events == 1);
+  const double skid_m = 0.4 * 0.001 * static_cast<double>(loaded - td);
+  REQUIRE(ev.events.size() >= 2);
+  CHECK(ev.events[0].t_s == Approx(1.4).margin(1e-9));
+  CHECK(ev.events[0].value == Approx(skid_m).margin(1e-6));
+  CHECK(ev.events[1].t_s == Approx(rec.samples[loaded].t).margin(1e-9));
+  CHECK(ev.events[1].value == Approx(0.4 * 0.1 - skid_m).margin(1e-6));
+  CHECK(ev.run.slip_distance_m == Approx(0.4 * 0.1 - skid_m).margin(1e-6));
+  // the stance slipped: the stride says so
+  REQUIRE(!ev.strides.empty());
+  CHECK(ev.strides.back().slipped == 1);
+
+  // a skid that ends less than eval.slip_min_s after the loading stays one skid, all of its distance
+  RunRecord brief = synth::hopping_run({0.5, 0.5}, t, loaded_gait());
+  const int ends_after = static_cast<int>(loaded - td) + 9;
+  slide(brief, 1.4, ends_after, 0.4f);
+  RunEvaluation one = evaluate_run(brief, t, EvalParams{});
+  CHECK(slip_types(one) == "skid");
+  CHECK(one.run.slip_events == 0);
+  CHECK(one.events.front().value == Approx(0.4 * 0.001 * ends_after).margin(1e-6));
+  // ten samples after the loading: a stance slip too
+  slide(brief, 1.4, ends_after + 1, 0.4f);
+  CHECK(slip_types(evaluate_run(brief, t, EvalParams{})) == "skid slip");
 }
 
 TEST_CASE("health: a stance that begins with the record has no touchdown skid", "[eval][health]") {
