@@ -91,6 +91,15 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
                     controller.adaptive_slip_min_s));
   vary(HOP_REAL_KEY("controller.adaptive_settle_s", "s", 0, 1,
                     "landing skid: slips this soon after touchdown do not count", controller.adaptive_settle_s));
+  vary(HOP_BOOL_KEY("controller.ground_speed_matching",
+                    "swing the leg back in late flight so that the foot lands at about the ground's speed",
+                    controller.ground_speed_matching));
+  vary(HOP_REAL_KEY("controller.retraction_gain", "1", 0, 2,
+                    "ground-speed matching: share of the hip's forward speed the leg's swing cancels at the foot",
+                    controller.retraction_gain));
+  vary(HOP_REAL_KEY("controller.retraction_time_s", "s", 0, 1,
+                    "ground-speed matching: the swing starts this long before the expected touchdown",
+                    controller.retraction_time_s));
 
   // [feet.A]
   vary(HOP_REAL_KEY("feet.A.length", "m", 0.02, 1, "block length along the sole", feet.A.length));

@@ -17,6 +17,23 @@ double flight_leg_angle(const ControllerParams& p, const SensorReadings& s) {
   return std::clamp(std::asin(r), -p.max_leg_angle, p.max_leg_angle);
 }
 
+double time_to_touchdown(const ControllerParams& p, const MachineModel& m, const SensorReadings& s) {
+  return (std::sqrt(2 * m.gravity * p.hop_height_m) + s.body_vy) / m.gravity;
+}
+
+LegTarget flight_leg_target(const ControllerParams& p, const MachineModel& m, const SensorReadings& s) {
+  LegTarget t;
+  t.angle = flight_leg_angle(p, s);
+  if (!p.ground_speed_matching || p.retraction_time_s <= 0) return t;
+  // the swing rate that stops the foot: foot vx = hip vx + L·cos ψ·ψ̇ (the flight leg at full length)
+  const double omega = p.retraction_gain * s.body_vx / (std::max(s.leg_length, 1e-3) * std::cos(t.angle));
+  const double T = p.retraction_time_s;
+  const double tau = time_to_touchdown(p, m, s) - 0.5 * p.control_period_s;
+  t.angle = std::clamp(t.angle + omega * std::clamp(tau, -T, T), -p.max_leg_angle, p.max_leg_angle);
+  if (std::fabs(tau) < T) t.rate = -omega;
+  return t;
+}
+
 double stance_energy(const MachineModel& m, const SensorReadings& s) {
   double c = std::cos(s.leg_angle), sn = std::sin(s.leg_angle);
   double y = s.leg_length * c;
@@ -65,9 +82,9 @@ Commands control_step(const ControllerParams& p, const MachineModel& h, const Se
     // level the balance arm: the body gets -Tb
     c.tb = p.stance_kp * s.body_pitch + p.stance_kd * s.body_pitch_rate;
   } else {
-    // place the leg for landing
-    double target = flight_leg_angle(p, s);
-    c.tb = -p.flight_kp * (s.leg_angle - target) - p.flight_kd * s.leg_angle_rate;
+    // place the leg for landing (swinging it back before touchdown with ground-speed matching)
+    const LegTarget target = flight_leg_target(p, h, s);
+    c.tb = -p.flight_kp * (s.leg_angle - target.angle) - p.flight_kd * (s.leg_angle_rate - target.rate);
   }
   c.tb = std::clamp(c.tb, -h.max_hip_torque, h.max_hip_torque);
   return c;

@@ -59,6 +59,23 @@ struct Commands {
 ControlLaw choose_law(const ControllerParams& p, const SensorReadings& s);
 /// Raibert foot placement: leg angle from vertical to aim for in flight, clamped to max_leg_angle.
 double flight_leg_angle(const ControllerParams& p, const SensorReadings& s);
+/// s, the time to touchdown expected in flight: the hop lands at the flat hop's vertical speed
+/// √(2·g·hop_height_m) (liftoff_speed aims for it on any slope), so from the body's vertical speed
+/// vy the ground comes in (√(2·g·hop_height_m) + vy)/g. Negative once that speed is passed.
+double time_to_touchdown(const ControllerParams& p, const MachineModel& m, const SensorReadings& s);
+/// The leg angle (rad) and angular rate (rad/s) the flight law tracks.
+struct LegTarget {
+  double angle = 0;
+  double rate = 0;
+};
+/// The flight law's target. Without ground-speed matching: the placement angle ψ* of
+/// flight_leg_angle, at rest. With it (controller.ground_speed_matching): the leg swings back at
+/// ω = retraction_gain·vx/(L·cos ψ*), the rate at which the foot's forward speed relative to the hip
+/// cancels the body's, over the last retraction_time_s before the expected touchdown τ, and arrives
+/// at ψ* then: angle ψ* + ω·clamp(τc, −T, T), rate −ω while |τc| < T, with τc the time to touchdown
+/// at the middle of the control period the command is held for (T = retraction_time_s). Clamped to
+/// ±max_leg_angle.
+LegTarget flight_leg_target(const ControllerParams& p, const MachineModel& m, const SensorReadings& s);
 /// Vertical energy of the hop as the sensors see it in stance, J: ½·ms·vy² + ms·g·y + ½·k·(L0 − L)²,
 /// with y = L·cos(leg angle) the hip above the foot, vy its rate (leg kinematics only) and ms the
 /// sprung mass (mass − unsprung_mass: the foot and lower leg stand still in stance); plus the

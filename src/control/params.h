@@ -31,6 +31,14 @@ struct ControllerParams {
   // a diagnostic, not a machine: the controller reads the terrain's true slope under the foot in
   // place of the foot's estimate, so that an ablation can tell a foot's sensing from its mechanics
   bool ground_angle_oracle = false; ///< ideal ground-angle sensor (the terrain's slope under the foot)
+  // ground-speed matching: in late flight the leg swings back so that the foot meets the ground
+  // at about the ground's speed rather than the body's (docs/controller.md, "Ground-speed matching")
+  // off: on the default batch (24 terrains x 60 s) it raises falls A/B/C from 1/3/3 to 5/7/7
+  bool ground_speed_matching = false; ///< retract the leg before the expected touchdown
+  // 0.7 and 0.2 s: wet-ice skids per 100 hops A/B/C at K 0.10 98/83/98 -> 1.2/2.4/4.9 (gain 0.5:
+  // 2.3/12/6.1; 1.0 swings the foot backwards, -0.1 to -0.3 m/s at touchdown, and the speed alternates)
+  double retraction_gain = 0.7;       ///< 1, share of the hip's forward speed the swing cancels at the foot
+  double retraction_time_s = 0.2;     ///< s, the swing starts this long before the expected touchdown
   // anti-slip
   bool anti_slip = true;           ///< the anti-slip torque constraint on or off
   bool friction_adaptive = false;  ///< friction_estimate = "adaptive"

@@ -185,3 +185,70 @@ TEST_CASE("controller: the hop energy counts the sprung mass, the liftoff jerk a
   m.unsprung_mass = 0;
   CHECK(apex_energy(p, m, s) == Approx(10 * 10 * 1.2));
 }
+
+TEST_CASE("controller: the time to touchdown from the body's fall toward the flat hop's landing speed",
+          "[controller]") {
+  ControllerParams p;
+  p.hop_height_m = 0.3;
+  MachineModel m;
+  SensorReadings s = flight_sensors(0.8);
+  const double land = std::sqrt(2 * m.gravity * 0.3);
+  s.body_vy = 0;  // apex: half the flight to go
+  CHECK(time_to_touchdown(p, m, s) == Approx(std::sqrt(2 * 0.3 / m.gravity)));
+  s.body_vy = -land;  // at the landing speed: now
+  CHECK(time_to_touchdown(p, m, s) == Approx(0).margin(1e-12));
+  s.body_vy = -land - 0.981;  // faster: 0.1 s late
+  CHECK(time_to_touchdown(p, m, s) == Approx(-0.1));
+}
+
+TEST_CASE("controller: ground-speed matching swings the leg back so that the foot lands at the ground's speed",
+          "[controller]") {
+  ControllerParams p;  // defaults: hop 0.3 m, control period 50 ms
+  MachineModel m;
+  SensorReadings s = flight_sensors(0.8);
+  const double place = flight_leg_angle(p, s);
+  const double land = std::sqrt(2 * m.gravity * p.hop_height_m);
+  // off (the default): the placement angle, held still
+  REQUIRE_FALSE(p.ground_speed_matching);
+  s.body_vy = -0.5 * land;
+  CHECK(flight_leg_target(p, m, s).angle == Approx(place));
+  CHECK(flight_leg_target(p, m, s).rate == 0);
+
+  p.ground_speed_matching = true;
+  p.retraction_gain = 1.0;
+  p.retraction_time_s = 0.1;
+  const double omega = 0.8 / std::cos(place);  // rad/s: L·cos ψ·ψ̇ cancels the hip's 0.8 m/s
+  // the command is held for a control period: the target is the one at its middle, 25 ms on
+  auto at = [&](double tau) {
+    s.body_vy = m.gravity * (tau + 0.5 * p.control_period_s) - land;
+    return flight_leg_target(p, m, s);
+  };
+  // early in the fall: the leg waits ahead of the placement angle by the swing to come, still
+  CHECK(at(0.3).angle == Approx(place + omega * 0.1));
+  CHECK(at(0.3).rate == 0);
+  // within the window: swinging back at ω, through the placement angle at the expected touchdown
+  CHECK(at(0.05).angle == Approx(place + omega * 0.05));
+  CHECK(at(0.05).rate == Approx(-omega));
+  CHECK(at(0).angle == Approx(place).margin(1e-12));
+  // the foot's speed over the ground at touchdown: hip speed + L·cos ψ·ψ̇ = 0
+  CHECK(0.8 + s.leg_length * std::cos(place) * at(0).rate == Approx(0).margin(1e-12));
+  // a late touchdown (lower ground): the swing goes on for at most another window, then holds
+  CHECK(at(-0.05).angle == Approx(place - omega * 0.05));
+  CHECK(at(-0.05).rate == Approx(-omega));
+  CHECK(at(-0.3).angle == Approx(place - omega * 0.1));
+  CHECK(at(-0.3).rate == 0);
+  // half the gain: half the swing
+  p.retraction_gain = 0.5;
+  CHECK(at(0.05).rate == Approx(-0.5 * omega));
+  // within the leg's angle limit
+  p.retraction_gain = 2;
+  p.max_leg_angle = place + 0.01;
+  CHECK(at(0.3).angle == Approx(place + 0.01));
+  // the flight law tracks the target's rate too: at the target angle and rate, no torque
+  p.retraction_gain = 1;
+  p.max_leg_angle = 0.5;
+  const LegTarget mid = at(0.05);
+  s.leg_angle = mid.angle;
+  s.leg_angle_rate = mid.rate;
+  CHECK(control_step(p, m, s).tb == Approx(0).margin(1e-9));
+}

@@ -1,0 +1,87 @@
+// touchdown_test.cpp: ground-speed matching in whole runs — the foot's speed over the ground at
+// touchdown and the touchdown skids on wet ice, with the leg swung back and without.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "eval/evaluate.h"
+#include "sim/simulation.h"
+#include "tests/sim/sim_setup.h"
+
+using namespace hop;
+
+namespace {
+
+Terrain flat_ground(double mu_s, double mu_k) {
+  Terrain t;
+  t.terrain_class = "flat";
+  Segment s;
+  s.x0 = -5;
+  s.x1 = 200;
+  s.material.mu_s = mu_s;
+  s.material.mu_k = mu_k;
+  t.segments.push_back(s);
+  t.start_x = 0;
+  return t;
+}
+
+struct Landings {
+  double median_foot_vx = 0;  ///< m/s, the ankle's horizontal speed over the last 3 ms before touchdown
+  int hops = 0, skids = 0;
+  bool fell = false;
+};
+
+Landings landings(const Terrain& t, Foot foot, bool matching) {
+  SimSetup s = sim_setup(default_setup(12), foot);
+  s.controller.friction_estimate = 0.10;
+  s.controller.ground_speed_matching = matching;
+  RunOptions opt;
+  opt.trace_period_s = 0.001;
+  const RunResult r = simulate_run(t, s, opt);
+  Landings l;
+  l.fell = r.record.end.outcome != Outcome::completed;
+  std::vector<double> vx;
+  const std::vector<TraceSample>& tr = r.trace;
+  for (std::size_t i = 3; i < tr.size(); ++i) {
+    const double dt = tr[i - 1].t - tr[i - 3].t;
+    if (tr[i - 1].fn == 0 && tr[i].fn > 0 && tr[i].t > 1 && dt > 0)
+      vx.push_back((tr[i - 1].ankle[0] - tr[i - 3].ankle[0]) / dt);
+  }
+  std::sort(vx.begin(), vx.end());
+  if (!vx.empty()) l.median_foot_vx = vx[vx.size() / 2];
+  const RunEvaluation ev = evaluate_run(r.record, t, EvalParams{});
+  l.hops = ev.run.hops;
+  l.skids = ev.run.skid_events;
+  return l;
+}
+
+}  // namespace
+
+TEST_CASE("sim: with ground-speed matching the foot lands slower and skids on wet ice a third as often",
+          "[sim][touchdown]") {
+  ode_init_process();
+  ode_init_thread();
+  const Terrain ice = flat_ground(0.25, 0.125);
+  // foot C is left out: on this ice it falls after 3 hops with the leg swung back (its dangling toe
+  // overshoots the swing: the ankle moves back at 0.4 m/s at touchdown); on the wet-ice scenario it
+  // falls on 8 of 12 terrains either way (docs/controller.md, "Ground-speed matching")
+  for (Foot foot : {Foot::A, Foot::B}) {
+    const Landings off = landings(ice, foot, false), on = landings(ice, foot, true);
+    INFO("foot " << foot_name(foot) << ": foot speed at touchdown " << off.median_foot_vx << " -> "
+                 << on.median_foot_vx << " m/s, skids " << off.skids << " -> " << on.skids << " in " << off.hops
+                 << " / " << on.hops << " hops");
+    REQUIRE_FALSE(off.fell);
+    REQUIRE_FALSE(on.fell);
+    REQUIRE(on.hops >= 12);
+    // the body's speed without (0.76 / 0.82 m/s); with the leg swung back A and B land at 0.03 and
+    // 0.17 m/s, not swung backwards
+    CHECK(off.median_foot_vx > 0.6);
+    CHECK(on.median_foot_vx < 0.25 * off.median_foot_vx);
+    CHECK(on.median_foot_vx > -0.1);
+    // nearly every landing skids without; at most a third as many with
+    CHECK(off.skids >= off.hops * 3 / 4);
+    CHECK(3 * on.skids <= off.skids);
+  }
+}
