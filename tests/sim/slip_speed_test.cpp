@@ -37,6 +37,17 @@ int contact_of(const SimWorld& w, const TestBody& b) {
   return -1;
 }
 
+// a foot of two parts settled for 0.5 s on the ground: a 5 kg heel (radius 5 cm) at x 0 and a
+// part of `mass` kg and radius r 0.3 m ahead of it; both touch the ground
+struct TwoParts {
+  TestBody heel, part;
+};
+TwoParts settled_parts(SimWorld& w, double mass, double r) {
+  TwoParts f{add_test_sphere(w, 5.0, 0.05, 0, 0.05), add_test_sphere(w, mass, r, 0.3, r)};
+  while (w.t < 0.5) w.physics_step();
+  return f;
+}
+
 void set_motion(const TestBody& b, double vx, double wz) {
   dBodySetLinearVel(b.body, vx, 0, 0);
   dBodySetAngularVel(b.body, 0, 0, wz);
@@ -50,9 +61,8 @@ TEST_CASE("sim: the slip speed is the foot's where no loaded part of it holds", 
   const Terrain t = clay_flat();
   // two parts of one foot at rest on the ground: a 5 kg heel and a 1 kg probe (17 % of the load)
   SimWorld w(t, SimParams{}, SolverParams{});
-  const TestBody heel = add_test_sphere(w, 5.0, 0.05, 0, 0.05);
-  const TestBody probe = add_test_sphere(w, 1.0, 0.02, 0.3, 0.02);
-  while (w.t < 0.5) w.physics_step();
+  const TwoParts f = settled_parts(w, 1.0, 0.02);
+  const TestBody &heel = f.heel, &probe = f.part;
   const int hc = contact_of(w, heel), pc = contact_of(w, probe);
   REQUIRE(hc >= 0);
   REQUIRE(pc >= 0);
@@ -88,9 +98,8 @@ TEST_CASE("sim: a part carrying under a tenth of the foot's load does not hold i
   ode_init_thread();
   const Terrain t = clay_flat();
   SimWorld w(t, SimParams{}, SolverParams{});
-  const TestBody heel = add_test_sphere(w, 5.0, 0.05, 0, 0.05);
-  const TestBody tip = add_test_sphere(w, 0.2, 0.01, 0.3, 0.01);  // 4 % of the load
-  while (w.t < 0.5) w.physics_step();
+  const TwoParts f = settled_parts(w, 0.2, 0.01);  // the tip: 4 % of the load
+  const TestBody &heel = f.heel, &tip = f.part;
   REQUIRE(contact_of(w, tip) >= 0);
   set_motion(heel, 0.2, 0);
   set_motion(tip, 0, 0);
