@@ -78,19 +78,30 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
                     controller.anti_slip_period_s));
   vary(HOP_REAL_KEY("controller.adaptive_initial", "1", 0, 5, "adaptive K at the start of a run",
                     controller.adaptive_initial));
-  vary(HOP_REAL_KEY("controller.adaptive_rate", "1/s", 0, 100, "adaptive K rise per second of stance without slip",
+  vary(HOP_REAL_KEY("controller.adaptive_rate", "1/s", 0, 100, "adaptive K rise per second of loaded stance without a sensed slide",
                     controller.adaptive_rate));
-  vary(HOP_REAL_KEY("controller.adaptive_backoff", "1", 0.01, 1, "factor applied to adaptive K on a sensed slip",
+  vary(HOP_REAL_KEY("controller.adaptive_backoff", "1", 0.01, 1,
+                    "K after a sensed slide: at most this x the mean force ratio the ankle senses in it (the "
+                    "sliding friction)",
                     controller.adaptive_backoff));
   vary(HOP_REAL_KEY("controller.adaptive_floor", "1", 0, 5, "lowest adaptive K", controller.adaptive_floor));
   vary(HOP_REAL_KEY("controller.adaptive_ceiling", "1", 0, 5, "highest adaptive K", controller.adaptive_ceiling));
   vary(HOP_REAL_KEY("controller.adaptive_slip_speed", "m/s", 0.001, 10,
-                    "sensed foot slip speed that triggers a back-off", controller.adaptive_slip_speed));
+                    "foot speed along the ground (leg kinematics) of a sensed slide", controller.adaptive_slip_speed));
   vary(HOP_REAL_KEY("controller.adaptive_slip_min_s", "s", 0, 1,
-                    "a sensed slip must last this long to start an episode, and calm this long to end it",
+                    "a sensed slide must last this long to start, and calm this long to end",
                     controller.adaptive_slip_min_s));
   vary(HOP_REAL_KEY("controller.adaptive_settle_s", "s", 0, 1,
-                    "landing skid: slips this soon after touchdown do not count", controller.adaptive_settle_s));
+                    "a slide this soon after the foot is loaded is not heard (0: the landing skid is heard)",
+                    controller.adaptive_settle_s));
+  vary(HOP_REAL_KEY("controller.adaptive_hear_ratio", "1", 0, 5,
+                    "least mean ankle force ratio (tangential over normal force) of a sensed slide (a foot "
+                    "moving under less rocks or rolls)",
+                    controller.adaptive_hear_ratio));
+  vary(HOP_REAL_KEY("controller.adaptive_hear_spread", "1", 0, 10,
+                    "largest range of the ankle force ratio over a sensed slide, as a share of its mean "
+                    "(friction at its sliding bound is steady; a rocking or rolling foot's ratio wanders)",
+                    controller.adaptive_hear_spread));
 
   // [feet.A]
   vary(HOP_REAL_KEY("feet.A.length", "m", 0.02, 1, "block length along the sole", feet.A.length));

@@ -39,20 +39,28 @@ AdaptiveK adaptive_start(const ControllerParams& p) {
   return a;
 }
 
-void adaptive_update(const ControllerParams& p, AdaptiveK& a, bool stance, double slip_speed, double dt) {
-  a.loaded_s = stance ? a.loaded_s + dt : 0.0;
-  bool settled = stance && a.loaded_s > p.adaptive_settle_s;
-  // the sensed slip, debounced: fast for a while starts an episode, calm for a while ends it
-  double v = std::fabs(slip_speed);
-  a.fast_s = settled && v > p.adaptive_slip_speed ? a.fast_s + dt : 0.0;
-  a.calm_s = !settled || v < 0.5 * p.adaptive_slip_speed ? a.calm_s + dt : 0.0;
-  if (!a.slipping && a.fast_s >= p.adaptive_slip_min_s) {
-    a.slipping = true;
-    a.k *= p.adaptive_backoff;  // back off once per slip episode
-  } else if (a.slipping && a.calm_s >= p.adaptive_slip_min_s) {
-    a.slipping = false;
-  }
-  if (settled && !a.slipping && a.fast_s == 0.0) a.k += p.adaptive_rate * dt;
+void adaptive_update(const ControllerParams& p, AdaptiveK& a, const AdaptiveInput& in, double dt) {
+  a.loaded_s = in.loaded ? a.loaded_s + dt : 0.0;
+  const bool settled = in.loaded && a.loaded_s > p.adaptive_settle_s;
+  // the sensed speed, debounced: fast for a while starts a slide, calm for a while ends it; the
+  // force ratio is averaged over the fast time
+  const bool fast = settled && std::fabs(in.foot_speed) > p.adaptive_slip_speed;
+  const double r = in.force_ratio;
+  a.ratio_lo = !fast ? 0.0 : a.fast_s > 0 ? std::min(a.ratio_lo, r) : r;
+  a.ratio_hi = !fast ? 0.0 : a.fast_s > 0 ? std::max(a.ratio_hi, r) : r;
+  a.fast_s = fast ? a.fast_s + dt : 0.0;
+  a.ratio_s = fast ? a.ratio_s + r * dt : 0.0;
+  a.calm_s = !settled || std::fabs(in.foot_speed) < 0.5 * p.adaptive_slip_speed ? a.calm_s + dt : 0.0;
+  // a sliding foot's friction is steady at its bound; a foot that rocks or rolls moves under a
+  // wandering (or small) force ratio and does not slide
+  const double mean = a.fast_s > 0 ? a.ratio_s / a.fast_s : 0.0;
+  const bool heard = a.fast_s > 0 && a.fast_s >= p.adaptive_slip_min_s && mean >= p.adaptive_hear_ratio &&
+                     a.ratio_hi - a.ratio_lo <= p.adaptive_hear_spread * mean;
+  if (!a.slipping && heard) a.slipping = true;
+  else if (a.slipping && a.calm_s >= p.adaptive_slip_min_s) a.slipping = false;
+  // while it slides the ankle hears the sliding friction: K goes below it
+  if (a.slipping && heard) a.k = std::min(a.k, p.adaptive_backoff * mean);
+  if (settled && !a.slipping && !fast) a.k += p.adaptive_rate * dt;
   a.k = std::clamp(a.k, p.adaptive_floor, p.adaptive_ceiling);
 }
 

@@ -25,19 +25,34 @@ double anti_slip_clip(double tb, const TorqueBounds& b, bool* clipped);
 /// The adaptive friction estimate's state (the only memory below the controller).
 struct AdaptiveK {
   double k = 0.3;
-  double loaded_s = 0;    ///< s, time the foot has been loaded (touchdown skids are not slips)
-  double fast_s = 0;      ///< s, time the sensed slip speed has been above adaptive_slip_speed
+  double loaded_s = 0;    ///< s, time the foot has been loaded
+  double fast_s = 0;      ///< s, time the sensed foot speed has been above adaptive_slip_speed
   double calm_s = 0;      ///< s, time it has been below half of it
-  bool slipping = false;  ///< inside a sensed slip episode (one back-off per episode)
+  double ratio_s = 0;     ///< s, ∫ force ratio dt over the fast time (fast_s): its mean is the friction heard
+  double ratio_lo = 0;    ///< the lowest and highest force ratio over the fast time
+  double ratio_hi = 0;
+  bool slipping = false;  ///< inside a sensed slide
+};
+
+/// What the adaptive estimate hears in one servo step: only what the robot senses.
+struct AdaptiveInput {
+  bool loaded = false;       ///< the foot carries load and the leg pushes
+  double foot_speed = 0;     ///< m/s, the foot's speed along the ground from leg kinematics
+  double force_ratio = 0;    ///< 1, |Ft|/Fn at the ankle force sensor
 };
 
 /// Starts the adaptive estimate at adaptive_initial.
 AdaptiveK adaptive_start(const ControllerParams& p);
-/// One update over dt: rise by adaptive_rate·dt while in stance without slip; on a sensed slip
-/// episode (|slip_speed| above adaptive_slip_speed for adaptive_slip_min_s in stance, after the
-/// first adaptive_settle_s of the stance, which is the landing skid) multiply by adaptive_backoff
-/// once; the episode ends after adaptive_slip_min_s below half the threshold.
-void adaptive_update(const ControllerParams& p, AdaptiveK& a, bool stance, double slip_speed, double dt);
+/// One update over dt, the anti-skid brake of the paper made to hear the ground:
+/// - a slide is sensed when the loaded foot's speed has stayed above adaptive_slip_speed for
+///   adaptive_slip_min_s (after the first adaptive_settle_s of the load) and the ankle force ratio
+///   over that time is steady — its range at most adaptive_hear_spread × its mean, as friction at
+///   its sliding bound is — with a mean of at least adaptive_hear_ratio; it ends after
+///   adaptive_slip_min_s below half the speed;
+/// - through a sensed slide the friction force is the sliding friction, so the mean sensed ratio
+///   is μk: K falls to at most adaptive_backoff × that mean (a foot that skids gets only μk);
+/// - loaded without a slide, K rises by adaptive_rate·dt; within [adaptive_floor, adaptive_ceiling].
+void adaptive_update(const ControllerParams& p, AdaptiveK& a, const AdaptiveInput& in, double dt);
 /// K the anti-slip layer uses: (adaptive or fixed estimate) × friction_share.
 double anti_slip_k(const ControllerParams& p, const AdaptiveK& a);
 

@@ -43,7 +43,8 @@ ControlTick controller_tick(const ControlLoopParams& p, const ControlState& stat
   bool loaded = s.foot_axial > cp.touchdown_load;
   // the adaptive estimate learns only while the leg pushes (a toe dragging at liftoff is no limit)
   bool pushing = loaded && s.leg_force > cp.touchdown_load;
-  if (cp.friction_adaptive) adaptive_update(cp, next.adaptive, pushing, s.foot_slip_speed, p.dt * static_cast<double>(steps));
+  if (cp.friction_adaptive)
+    adaptive_update(cp, next.adaptive, {pushing, s.foot_speed, s.ankle_force_ratio}, p.dt * static_cast<double>(steps));
   t.out.k_used = anti_slip_k(cp, next.adaptive);
   t.out.tb = next.held.tb;
   if (cp.anti_slip && loaded) {

@@ -28,6 +28,12 @@ struct SensorReadings {
   double ground_angle = 0;       ///< rad, the foot's own ground-slope estimate (uphill towards +x > 0)
   double foot_slip_speed = 0;    ///< m/s, sensed tangential speed of the loaded foot part at its contact
   double foot_spring_energy = 0; ///< J, held in the foot's springs (joint encoders × known springs)
+  /// 1, |Ft|/Fn of the ground force on the foot (the ankle's 2-axis force sensor) in the frame of the
+  /// foot's ground-angle estimate; 0 while Fn <= 0
+  double ankle_force_ratio = 0;
+  /// m/s, the ankle's speed along the estimated ground from leg kinematics: the hip's velocity (the
+  /// body's velocity and pitch rate) with the leg's length rate and angle rate (+ towards +x)
+  double foot_speed = 0;
 };
 
 /// What the controller knows of the machine it drives: its actuator limits and, for the hop-height

@@ -38,16 +38,22 @@ struct ControllerParams {
   double friction_share = 1.0;     ///< 1, the paper's "3D penalty": K used = K × share
   double anti_slip_period_s = 0.0; ///< s, anti-slip update period, 0 = every physics step
   double adaptive_initial = 0.6;   ///< 1, adaptive K at the start of a run
-  double adaptive_rate = 0.05;     ///< 1/s, rise of adaptive K per second of stance without slip
-  double adaptive_backoff = 0.6;   ///< 1, factor applied to K on a sensed slip (< mu_k/mu_s)
+  double adaptive_rate = 0.05;     ///< 1/s, rise of adaptive K per second of loaded stance without slide
+  double adaptive_backoff = 0.8;   ///< 1, K after a sensed slide: at most this × the sensed force ratio (μk)
   double adaptive_floor = 0.05;    ///< 1, lowest adaptive K
   double adaptive_ceiling = 1.5;   ///< 1, highest adaptive K
-  // a slip episode must last adaptive_slip_min_s above adaptive_slip_speed and ends after as long
-  // below half of it: a foot rocking on its contact, whose sensed speed flickers around the
-  // threshold, is one episode or none, not one back-off every few milliseconds
+  // a slide must last adaptive_slip_min_s above adaptive_slip_speed and ends after as long below
+  // half of it: a foot rocking on its contact, whose sensed speed flickers around the threshold, is
+  // one slide or none
   double adaptive_slip_min_s = 0.01;  ///< s
-  double adaptive_slip_speed = 0.05;  ///< m/s, sensed foot slip speed that triggers a back-off
-  double adaptive_settle_s = 0.08;    ///< s, landing skid: slips this soon after touchdown do not count
+  // 0.15 m/s: the ankle of a rolling heel (B, C) moves at 0.06-0.08 m/s along the ground while
+  // its contact holds (1 ms traces on flat clay); wet-ice touchdown skids run at 0.3-0.6 m/s
+  double adaptive_slip_speed = 0.15;  ///< m/s, sensed foot speed (leg kinematics) of a slide
+  double adaptive_settle_s = 0.0;     ///< s, a slide this soon after the load comes on is not heard
+  double adaptive_hear_ratio = 0.05;  ///< 1, least mean sensed force ratio of a slide (below: rocking)
+  // 0.25: in 1 ms traces the ratio's range over the first 10 ms of a wet-ice skid is 0-2 % of its
+  // mean, over a block's rock or a heel's roll on rough clay 78-235 %
+  double adaptive_hear_spread = 0.25; ///< 1, largest range of the sensed force ratio in a slide, × its mean
 };
 
 }  // namespace hop

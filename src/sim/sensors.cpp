@@ -1,6 +1,7 @@
 // sensors.cpp: the sense stage — what the hopper's own sensors read after a physics step: the
 // contact forces on the foot (the 2-axis "ankle" sensor), the leg's length and force, joint angles
-// and rates, the foot's ground-angle estimate and the slip speed of its loaded part.
+// and rates, the foot's ground-angle estimate, the slip speed of its loaded part, the ankle force
+// ratio and the foot's speed from leg kinematics.
 #include <algorithm>
 #include <cmath>
 
@@ -100,6 +101,25 @@ double foot_slip_speed(const SimWorld& w, const FootContact& contact) {
   return vt;
 }
 
+// the ankle force sensor's |Ft|/Fn in the ground frame of the slope estimate gamma: tangent
+// (cos gamma, sin gamma), normal (-sin gamma, cos gamma)
+double ankle_force_ratio(double fx, double fy, double gamma) {
+  const double c = std::cos(gamma), s = std::sin(gamma);
+  const double fn = -fx * s + fy * c, ft = fx * c + fy * s;
+  return fn > 0 ? std::fabs(ft) / fn : 0.0;
+}
+
+// the ankle's speed along the estimated ground from leg kinematics: ankle = hip + L·(sin psi, -cos psi),
+// so its velocity is the hip's plus L'·(sin psi, -cos psi) + L·psi'·(cos psi, sin psi)
+double kinematic_foot_speed(const HopperModel& m, const SensorReadings& rd) {
+  dVector3 hip;
+  dBodyGetRelPointVel(m.body, 0, m.hip_in_body_y, 0, hip);
+  const double s = std::sin(rd.leg_angle), c = std::cos(rd.leg_angle);
+  const double vx = hip[0] + rd.leg_length_rate * s + rd.leg_length * rd.leg_angle_rate * c;
+  const double vy = hip[1] - rd.leg_length_rate * c + rd.leg_length * rd.leg_angle_rate * s;
+  return vx * std::cos(rd.ground_angle) + vy * std::sin(rd.ground_angle);
+}
+
 // controller.ground_angle_oracle: the true slope under the foot
 double oracle_ground_angle(const SimWorld& w, const FootContact& contact) {
   // the slope under the main contact point, or under the ankle in flight (the point the trace's
@@ -139,6 +159,8 @@ void read_sensors(const RunModel& rm, SimWorld& w, RunState& st) {
                                                          : foot_ground_angle(m, setup.feet, rd.leg_angle, joint);
   rd.foot_spring_energy = foot_spring_energy(m, setup.feet, joint);
   rd.foot_slip_speed = foot_slip_speed(w, contact);
+  rd.ankle_force_ratio = ankle_force_ratio(contact.fx, contact.fy, rd.ground_angle);
+  rd.foot_speed = kinematic_foot_speed(m, rd);
 }
 
 }  // namespace

@@ -59,63 +59,113 @@ TEST_CASE("controller: clipping reports whether Tb changed", "[controller]") {
   CHECK(clipped);
 }
 
-TEST_CASE("controller: adaptive K ignores a sensed slip speed that flickers around the threshold", "[controller]") {
-  // a foot rocking on its contact: the sensed speed crosses the threshold every millisecond
+namespace {
+
+// the adaptive estimate's defaults with a plain K (no 3D penalty)
+ControllerParams adaptive_params() {
   ControllerParams p;
   p.friction_adaptive = true;
-  p.adaptive_initial = 0.8;
-  p.adaptive_settle_s = 0.0;
-  AdaptiveK a = adaptive_start(p);
-  for (int i = 0; i < 300; ++i) adaptive_update(p, a, true, i % 2 ? 0.08 : 0.02, 0.001);
-  CHECK_FALSE(a.slipping);
-  CHECK(a.k >= 0.8);
-  // a sustained slip of the same speed is one episode and one back-off
-  for (int i = 0; i < 300; ++i) adaptive_update(p, a, true, 0.08, 0.001);
-  CHECK(a.slipping);
-  CHECK(a.k == Approx(0.8 * p.adaptive_backoff).margin(0.01));
+  p.friction_share = 1.0;
+  return p;
 }
 
-TEST_CASE("controller: adaptive K rises slowly and backs off on slip", "[controller]") {
-  ControllerParams p;
-  p.friction_adaptive = true;
-  p.adaptive_initial = 0.3;
-  p.adaptive_rate = 0.1;
-  p.adaptive_backoff = 0.6;  // larger back-off than mu_k/mu_s = 0.78 for clay
-  p.adaptive_floor = 0.05;
-  p.adaptive_ceiling = 1.0;
-  p.adaptive_slip_speed = 0.05;
-  p.adaptive_settle_s = 0.0;
-  p.friction_share = 1.0;
+// n servo steps of 1 ms with the same sensed input
+void hear(const ControllerParams& p, AdaptiveK& a, const AdaptiveInput& in, int n) {
+  for (int i = 0; i < n; ++i) adaptive_update(p, a, in, 0.001);
+}
+
+}  // namespace
+
+TEST_CASE("controller: adaptive K falls below the sliding friction within 11 ms of a loaded slide", "[controller]") {
+  // wet ice: mu_k 0.12; the foot slides at 0.3 m/s and the ankle senses the sliding friction
+  ControllerParams p = adaptive_params();
   AdaptiveK a = adaptive_start(p);
-  CHECK(a.k == Approx(0.3));
-  // one second of stance without slip: + rate × 1 s
-  for (int i = 0; i < 1000; ++i) adaptive_update(p, a, true, 0.0, 0.001);
-  CHECK(a.k == Approx(0.4).epsilon(1e-9));
-  // flight: unchanged
-  for (int i = 0; i < 1000; ++i) adaptive_update(p, a, false, 1.0, 0.001);
-  CHECK(a.k == Approx(0.4).epsilon(1e-9));
-  // a slip episode of 20 steps backs off once
-  for (int i = 0; i < 20; ++i) adaptive_update(p, a, true, 0.2, 0.001);
-  CHECK(a.k == Approx(0.24).epsilon(1e-9));
+  REQUIRE(a.k == Approx(0.6));
+  const AdaptiveInput slide{true, 0.3, 0.12};
+  hear(p, a, slide, 9);  // shorter than adaptive_slip_min_s: not yet a slide
+  CHECK(a.k == Approx(0.6));
+  CHECK_FALSE(a.slipping);
+  hear(p, a, slide, 2);
   CHECK(a.slipping);
-  // with a settling time, a skid right after touchdown is not a slip
-  p.adaptive_settle_s = 0.05;
-  for (int i = 0; i < 10; ++i) adaptive_update(p, a, false, 0.0, 0.001);
-  double before = a.k;
-  for (int i = 0; i < 40; ++i) adaptive_update(p, a, true, 0.5, 0.001);
-  CHECK(a.k == before);
-  for (int i = 0; i < 25; ++i) adaptive_update(p, a, true, 0.5, 0.001);
-  CHECK(a.k == Approx(before * 0.6));
-  p.adaptive_settle_s = 0.0;
-  // the ceiling and the floor hold
-  for (int i = 0; i < 100000; ++i) adaptive_update(p, a, true, 0.0, 0.001);
-  CHECK(a.k == Approx(1.0));
-  for (int i = 0; i < 40; ++i) {
-    for (int j = 0; j < 20; ++j) adaptive_update(p, a, true, 0.5, 0.001);  // an episode
-    for (int j = 0; j < 20; ++j) adaptive_update(p, a, true, 0.0, 0.001);  // calm: it ends
+  CHECK(a.k < 0.12);
+  CHECK(a.k == Approx(p.adaptive_backoff * 0.12));
+  // a landing skid is heard from the first milliseconds of the load (no settling time by default)
+  AdaptiveK b = adaptive_start(p);
+  hear(p, b, {false, 0.0, 0.0}, 50);
+  hear(p, b, slide, 11);
+  CHECK(b.k < 0.12);
+  // a slide in flight (unloaded) is not heard
+  AdaptiveK c = adaptive_start(p);
+  hear(p, c, {false, 0.8, 0.12}, 100);
+  CHECK(c.k == Approx(0.6));
+}
+
+TEST_CASE("controller: adaptive K hears a slide only while the force ratio is steady", "[controller]") {
+  // clay, mu_k 0.7: a slide at a steady ratio is heard, at its mean (within the spread)
+  ControllerParams p = adaptive_params();
+  p.adaptive_initial = 1.0;
+  AdaptiveK a = adaptive_start(p);
+  for (int i = 0; i < 20; ++i) adaptive_update(p, a, {true, 0.4, i % 2 ? 0.72 : 0.68}, 0.001);
+  CHECK(a.slipping);
+  CHECK(a.k == Approx(p.adaptive_backoff * 0.7).epsilon(0.01));
+  // a block turning on its edge on rough ground: the ankle moves fast, the ratio wanders from 0.0
+  // to 0.12 around a mean of 0.06 (a 1 ms trace of foot A on the default batch, terrain 2)
+  AdaptiveK b = adaptive_start(p);
+  for (int i = 0; i < 40; ++i) adaptive_update(p, b, {true, 0.3, 0.12 * (i % 5) / 4.0}, 0.001);
+  CHECK_FALSE(b.slipping);
+  CHECK(b.k >= 1.0);
+}
+
+TEST_CASE("controller: adaptive K rises slowly while the foot sticks, not in flight", "[controller]") {
+  ControllerParams p = adaptive_params();
+  p.adaptive_initial = 0.3;
+  AdaptiveK a = adaptive_start(p);
+  // one second of loaded stance without a slide: + rate × 1 s
+  hear(p, a, {true, 0.01, 0.2}, 1000);
+  CHECK(a.k == Approx(0.3 + p.adaptive_rate).epsilon(1e-9));
+  // flight: unchanged
+  hear(p, a, {false, 1.0, 0.0}, 1000);
+  CHECK(a.k == Approx(0.3 + p.adaptive_rate).epsilon(1e-9));
+  // after a slide the estimate stays below the heard friction until the foot has stuck a while
+  hear(p, a, {true, 0.3, 0.15}, 20);
+  const double after = a.k;
+  CHECK(after == Approx(p.adaptive_backoff * 0.15));
+  hear(p, a, {true, 0.0, 0.1}, 9);  // calm, but not yet for adaptive_slip_min_s: the slide goes on
+  CHECK(a.k == after);
+  hear(p, a, {true, 0.0, 0.1}, 200);
+  CHECK(a.k > after);
+  CHECK(a.k < after + 0.2 * p.adaptive_rate + 1e-12);
+}
+
+TEST_CASE("controller: adaptive K does not back off for a rocking foot", "[controller]") {
+  const ControllerParams p = adaptive_params();
+  struct Case {
+    const char* what;
+    AdaptiveInput (*input)(int);  // the sensed input at servo step i of a loaded foot
+  };
+  const Case cases[] = {
+      // a block rocking on its edge: the ankle moves fast for 30 ms each way under a small ratio
+      {"rocking", [](int i) { return AdaptiveInput{true, (i / 30) % 2 ? -0.2 : 0.2, 0.03}; }},
+      // the sensed speed flickers around the threshold under a large ratio
+      {"flicker", [](int i) { return AdaptiveInput{true, i % 2 ? 0.2 : 0.05, 0.4}; }},
+  };
+  for (const Case& c : cases) {
+    INFO(c.what);
+    AdaptiveK a = adaptive_start(p);
+    for (int i = 0; i < 600; ++i) adaptive_update(p, a, c.input(i), 0.001);
+    CHECK_FALSE(a.slipping);
+    CHECK(a.k >= 0.6);
   }
-  CHECK(a.k == Approx(0.05).margin(0.002));
-  // the K used includes the 3D penalty
+}
+
+TEST_CASE("controller: adaptive K keeps its floor and ceiling, and the K used has the 3D penalty", "[controller]") {
+  ControllerParams p = adaptive_params();
+  p.adaptive_ceiling = 1.0;
+  AdaptiveK a = adaptive_start(p);
+  hear(p, a, {true, 0.0, 0.5}, 100000);
+  CHECK(a.k == Approx(1.0));
+  hear(p, a, {true, 0.5, 0.06}, 20);  // a slide on the slipperiest ground: 0.8 × 0.06 < floor
+  CHECK(a.k == Approx(p.adaptive_floor));
   p.friction_share = 0.707;
   CHECK(anti_slip_k(p, a) == Approx(a.k * 0.707));
   p.friction_adaptive = false;

@@ -102,22 +102,27 @@ TEST_CASE("control loop: the anti-slip layer clips Tb only while the foot is loa
   CHECK(f.out.tb == f.state.held.tb);
 }
 
-TEST_CASE("control loop: the adaptive estimate backs off on a sensed stance slip", "[control]") {
+TEST_CASE("control loop: the adaptive estimate hears the ankle force ratio and the foot's speed", "[control]") {
   ControllerParams c;
   c.friction_adaptive = true;
   c.adaptive_initial = 0.5;
   c.adaptive_backoff = 0.5;
-  c.adaptive_settle_s = 0.0;
   ControlLoopParams p = make_control_loop(c, {}, 0.001);
   SensorReadings s = stance_sensors();
-  s.foot_slip_speed = 0.3;
-  // the sensed slip must last adaptive_slip_min_s (10 servo steps) to count
+  s.foot_speed = 0.3;
+  s.ankle_force_ratio = 0.2;
+  s.foot_slip_speed = 0.0;  // the engine's contact-point speed is not what the estimate hears
+  // the sensed slide must last adaptive_slip_min_s (10 servo steps) to count
   ControlTick t{control_start(p), {}};
-  for (int i = 0; i < 10; ++i) t = controller_tick(p, t.state, s);
-  CHECK(t.state.adaptive.k == Approx(0.25));
-  CHECK(t.state.adaptive.slipping);
-  CHECK(t.out.k_used == Approx(0.25));
-  // still slipping: one back-off per episode
+  for (int i = 0; i < 9; ++i) t = controller_tick(p, t.state, s);
+  CHECK(t.state.adaptive.k == Approx(0.5));
   t = controller_tick(p, t.state, s);
-  CHECK(t.state.adaptive.k == Approx(0.25));
+  CHECK(t.state.adaptive.slipping);
+  CHECK(t.state.adaptive.k == Approx(0.1));
+  CHECK(t.out.k_used == Approx(0.1));
+  // the leg does not push: nothing is heard
+  s.leg_force = 0;
+  ControlTick u{control_start(p), {}};
+  for (int i = 0; i < 20; ++i) u = controller_tick(p, u.state, s);
+  CHECK(u.state.adaptive.k == Approx(0.5));
 }
