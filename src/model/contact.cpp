@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace hop {
 
@@ -37,23 +38,102 @@ double series(double ground, double part) {
   return 1.0 / (1.0 / ground + 1.0 / part);
 }
 
+double soft_contact_restitution(double kp, double kd, double m, double h) {
+  // one unit of approach speed, met half a step deep; the force is linear in (d, u), so the ratio
+  // is the same at any impact speed
+  double u = -1.0, d = 0.5 * h;
+  const double a = h * kp / m, b = 1.0 + h * (h * kp + kd) / m;
+  for (int n = 0; n < 100000 && d > 0; ++n) {
+    const double pushed = (u + a * d) / b;  // the implicit spring-damper's speed after the step
+    if (kp * d - (h * kp + kd) * pushed > 0) u = pushed;  // else the contact would pull: no force
+    d -= h * u;
+  }
+  return std::max(0.0, u);
+}
+
+double damping_for_restitution(double kp, double m, double h, double e) {
+  if (soft_contact_restitution(kp, 0.0, m, h) < e) return -1.0;
+  // the rebound falls as kd grows: bisect in [lo, hi] after doubling hi past e
+  double lo = 0.0, hi = 2.0 * std::sqrt(kp * m);
+  while (soft_contact_restitution(kp, hi, m, h) > e && hi < 1e12) hi *= 2;
+  for (int i = 0; i < 60 && hi - lo > 1e-6 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (soft_contact_restitution(kp, mid, m, h) > e ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+double contact_mass(dBodyID b) {
+  // b and what its pins carry with it (ball joints in the plane, hinges; breadth first over at
+  // most kMaxBodies bodies)
+  constexpr int kMaxBodies = 16;
+  dBodyID seen[kMaxBodies] = {b};
+  int n = 1;
+  double mass = 0;
+  for (int i = 0; i < n; ++i) {
+    dMass dm;
+    dBodyGetMass(seen[i], &dm);
+    mass += dm.mass;
+    for (int j = 0; j < dBodyGetNumJoints(seen[i]); ++j) {
+      dJointID joint = dBodyGetJoint(seen[i], j);
+      const int type = dJointGetType(joint);
+      if (type != dJointTypeBall && type != dJointTypeHinge) continue;
+      for (int k = 0; k < 2; ++k) {
+        dBodyID o = dJointGetBody(joint, k);
+        if (!o || std::find(seen, seen + n, o) != seen + n || n == kMaxBodies) continue;
+        seen[n++] = o;
+      }
+    }
+  }
+  return mass;
+}
+
+namespace {
+
+// damping_for_restitution is a pure function of its four numbers; the few combinations a run
+// meets (its materials × parts × step sizes) are remembered per thread, the last one found first
+double memo_damping(double kp, double m, double h, double e) {
+  struct Entry {
+    double kp, m, h, e, kd;
+  };
+  constexpr std::size_t kEntries = 64;
+  thread_local std::vector<Entry> memo;
+  thread_local std::size_t last = 0;
+  const auto same = [&](const Entry& x) { return x.kp == kp && x.m == m && x.h == h && x.e == e; };
+  if (last < memo.size() && same(memo[last])) return memo[last].kd;
+  for (std::size_t i = 0; i < memo.size(); ++i)
+    if (same(memo[i])) return memo[last = i].kd;
+  if (memo.size() >= kEntries) memo.clear();
+  memo.push_back({kp, m, h, e, damping_for_restitution(kp, m, h, e)});
+  last = memo.size() - 1;
+  return memo[last].kd;
+}
+
+}  // namespace
+
+ContactDamping contact_damping(const Material& m, const PartMaterial& part, double mass, double h) {
+  // a soft part's own spring and damper, in series with the ground's, set its rebound
+  if (part.stiffness > 0) return {part.damping > 0 && m.damping > 0 ? series(m.damping, part.damping) : 0.0, false};
+  if (m.restitution <= 0 || mass <= 0) return {m.damping, false};
+  const double kd = memo_damping(m.stiffness, mass, h, m.restitution);
+  return kd < 0 ? ContactDamping{m.damping, true} : ContactDamping{kd, false};
+}
+
 void make_contact(dContact& c, const dContactGeom& g, const Material& m, const PartMaterial& part,
-                  const FrictionState& f, double h, double bounce_min_speed) {
+                  const FrictionState& f, double h, double bounce_min_speed, double mass) {
   c = dContact{};
   c.geom = g;
   c.surface.mode = dContactApprox1 | dContactMu2 | dContactFDir1 | dContactSoftERP | dContactSoftCFM;
   c.surface.mu = contact_mu(m, part, f);
   c.surface.mu2 = 0;  // no out-of-plane friction row
-  if (m.restitution > 0) {
+  const ContactDamping d = contact_damping(m, part, mass, h);
+  if (d.bounce) {
     c.surface.mode |= dContactBounce;
     c.surface.bounce = m.restitution;
     c.surface.bounce_vel = bounce_min_speed;
   }
-  double kp = series(m.stiffness, part.stiffness);
-  double kd = part.stiffness > 0 ? (part.damping > 0 && m.damping > 0 ? series(m.damping, part.damping) : 0.0)
-                                 : m.damping;
   double erp, cfm;
-  soft_contact(h, kp, kd, &erp, &cfm);
+  soft_contact(h, series(m.stiffness, part.stiffness), d.kd, &erp, &cfm);
   c.surface.soft_erp = erp;
   c.surface.soft_cfm = cfm;
   // in-plane tangent, +x along the ground

@@ -1,4 +1,5 @@
-// contact.h: contact material per contact — friction with stick/slip hysteresis, bounce, softness.
+// contact.h: contact material per contact — friction with stick/slip hysteresis, softness, and the
+// damping that gives the ground's restitution.
 #pragma once
 
 #include <ode/ode.h>
@@ -63,10 +64,41 @@ void soft_contact(double h, double kp, double kd, double* erp, double* cfm);
 /// Effective stiffness/damping of a ground material in series with a part (0 on the part = rigid).
 double series(double ground, double part);
 
+/// Restitution of ODE's soft contact (spring kp, damper kd, both per contact point) stopping a mass
+/// m with steps of h: the contact force is kp·d − (h·kp + kd)·u (d the depth before the step, u the
+/// separating speed after it), never pulling; the mass meets the ground half a step deep, without
+/// gravity (the ratio does not depend on the impact speed). The step's own loss is part of it: a
+/// 0.25 kg part on 2e5 N/m rebounds at most at 0.39 with steps of 1 ms (kd = 0), 0.55 with 0.5 ms.
+double soft_contact_restitution(double kp, double kd, double m, double h);
+
+/// The damping kd at which soft_contact_restitution(kp, kd, m, h) is e (within 1e-3 of it), or -1
+/// when even kd = 0 rebounds less than e (the step's own loss is more than e leaves).
+double damping_for_restitution(double kp, double m, double h, double e);
+
+/// kg, the mass a contact of body b stops along the ground normal: b and the bodies pinned to it
+/// (ball joints, which are the model's planar pins, and hinges: a foot part and its lower leg; not
+/// across a piston, whose spring is soft beside the ground's).
+double contact_mass(dBodyID b);
+
+/// A contact's damping, and whether it needs ODE's bounce velocity as well.
+struct ContactDamping {
+  double kd = 0;        ///< N·s/m
+  bool bounce = false;  ///< kd = 0 still rebounds less than the restitution: add ODE's bounce
+};
+
+/// The damping of a contact of a part on material m at step h. A rigid part on ground of
+/// restitution e > 0: the damping that makes the part's mass `mass` rebound at e on the ground's
+/// stiffness (the damping column is then not used); where even no damping rebounds less (stiff
+/// ground, a light part, a long step), the damping column and ODE's bounce velocity e (exact on a
+/// hard contact, short of e on a soft one). Restitution 0: the damping column. A soft part (its
+/// own stiffness): its damping in series with the column's, as its own spring sets its rebound.
+ContactDamping contact_damping(const Material& m, const PartMaterial& part, double mass, double h);
+
 /// Fills an ODE contact: dContactApprox1 Coulomb friction with mu_s or mu_k, fdir1 the in-plane
-/// tangent, the out-of-plane row off, bounce from restitution (contacts slower than
-/// bounce_min_speed do not bounce), softness from stiffness/damping.
+/// tangent, the out-of-plane row off, softness from stiffness and contact_damping, ODE's bounce
+/// where contact_damping asks for it (contacts slower than bounce_min_speed do not bounce). `mass`
+/// is contact_mass of the part's body.
 void make_contact(dContact& c, const dContactGeom& g, const Material& m, const PartMaterial& part,
-                  const FrictionState& f, double h, double bounce_min_speed);
+                  const FrictionState& f, double h, double bounce_min_speed, double mass);
 
 }  // namespace hop
