@@ -44,6 +44,8 @@ find_package(CLI11 QUIET)
 hopbench_require(CLI11_FOUND libcli11-dev "CLI11")
 find_package(nlohmann_json QUIET)
 hopbench_require(nlohmann_json_FOUND nlohmann-json3-dev "nlohmann-json")
+pkg_check_modules(NLOPT IMPORTED_TARGET nlopt)
+hopbench_require(NLOPT_FOUND libnlopt-cxx-dev "NLopt (the tuner's optimisers)")
 
 # --- warnings and flags, in one INTERFACE target -------------------------------
 add_library(hopbench_warnings INTERFACE)
