@@ -58,8 +58,11 @@ hopbench_layer_rule(report FOLDER src/report SEES eval terrain config util ${_pa
 hopbench_layer_rule(batch FOLDER src/batch
   SEES sim report config eval terrain util ${_params} version.h
   SYSTEM omp.h nlohmann/ unistd.h fcntl.h dirent.h stdlib.h sys/stat.h sys/resource.h sys/statvfs.h)
+# tune: each candidate an ordinary batch (batch.h), searched by NLopt
+hopbench_layer_rule(tune FOLDER src/tune SEES batch report config eval terrain util sim/simulation.h ${_params}
+  SYSTEM nlopt.hpp omp.h nlohmann/)
 # app: batch.h hands it sim's interface (simulation.h), not the rest of sim
-hopbench_layer_rule(app FOLDER src/app SEES batch config eval terrain util sim/simulation.h ${_params} version.h
+hopbench_layer_rule(app FOLDER src/app SEES batch config eval terrain util sim/simulation.h ${_params} version.h tune
   SYSTEM CLI/ sys/stat.h)
 # the folders that hold layers: a source anywhere else under them belongs to no layer
 set(HOPBENCH_LAYER_PARENTS src terrain eval)

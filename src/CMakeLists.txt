@@ -7,6 +7,7 @@
 #   sim      world, run loop, sensors, fall rules, recording    (model, control, eval records)
 #   report   report.html and SVG charts from a batch's files   (eval, terrain, config; no ODE, no sim)
 #   batch    plan, parallel runs, journal, assembly, manifest, shards, merge, compare, replay
+#   tune     hopbench tune: NLopt over candidates, each an ordinary batch (batch, report, NLopt)
 #   app      the hopbench executable: one file per subcommand (the only target that sees CLI11)
 #
 # cmake/layers.cmake holds the table of which layer may see which. It checks every include at
@@ -26,7 +27,7 @@ endfunction()
 hopbench_layer(hopcontrol control SOURCES
   control/controller.cpp control/anti_slip.cpp control/control_loop.cpp control/ground_angle.cpp)
 hopbench_layer(hopconfig config SOURCES
-  config/config.cpp config/key_table.cpp config/set_number.cpp config/writer.cpp config/keys_batch.cpp config/keys_terrain.cpp config/keys_hopper.cpp config/keys_eval.cpp config/renamed_keys.cpp
+  config/config.cpp config/key_table.cpp config/set_number.cpp config/writer.cpp config/keys_batch.cpp config/keys_terrain.cpp config/keys_hopper.cpp config/keys_eval.cpp config/renamed_keys.cpp config/keys_tune.cpp
   PRIVATE hoputil tomlplusplus::tomlplusplus)
 # ODE stays PUBLIC here: model's headers (contact.h, feet.h, hopper_model.h, terrain_collider.h)
 # declare ODE handles (dBodyID, dGeomID, dJointID, dWorldID), so a user of them compiles and links
@@ -40,7 +41,7 @@ hopbench_layer(hopsim sim SOURCES
   PUBLIC hopeval hopterrain
   PRIVATE hopmodel hopcontrol hoputil PkgConfig::ODE)
 hopbench_layer(hopreport report SOURCES
-  report/report_html.cpp report/report_boundary.cpp report/report_css.cpp report/report_data.cpp report/svg_chart.cpp report/strobe_svg.cpp
+  report/report_html.cpp report/report_boundary.cpp report/report_css.cpp report/report_data.cpp report/svg_chart.cpp report/strobe_svg.cpp report/report_tune.cpp
   PUBLIC hopeval hopterrain
   PRIVATE hopconfig hoputil nlohmann_json::nlohmann_json)
 hopbench_layer(hopbatch batch SOURCES
@@ -49,6 +50,12 @@ hopbench_layer(hopbatch batch SOURCES
   batch/terrain_command.cpp batch/verify.cpp batch/size_check.cpp
   PUBLIC hopsim hopreport hopconfig hopeval hopterrain hoputil
   PRIVATE OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+
+# tune: `hopbench tune`, every candidate an ordinary batch; NLopt's C++ header is its own
+hopbench_layer(hoptune tune SOURCES
+  tune/optimizer.cpp tune/evaluation.cpp tune/tune.cpp
+  PUBLIC hopbatch
+  PRIVATE PkgConfig::NLOPT OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 
 # generated/version.h: version and git commit, refreshed at every build (cmake/version.cmake)
 add_custom_target(hopbench_version
@@ -61,8 +68,8 @@ add_dependencies(hopbatch hopbench_version)
 # the executable: the only target that sees CLI11
 add_executable(hopbench
   app/main.cpp app/cli_common.cpp app/cmd_run.cpp app/cmd_terrain.cpp app/cmd_replay.cpp app/cmd_report.cpp
-  app/cmd_compare.cpp app/cmd_merge.cpp app/cmd_config.cpp app/cmd_chaos.cpp app/cmd_verify.cpp)
+  app/cmd_compare.cpp app/cmd_merge.cpp app/cmd_config.cpp app/cmd_chaos.cpp app/cmd_verify.cpp app/cmd_tune.cpp)
 hopbench_layer_view(hopbench app)
 add_dependencies(hopbench hopbench_version)
-target_link_libraries(hopbench PRIVATE hopbatch CLI11::CLI11 hopbench_warnings)
+target_link_libraries(hopbench PRIVATE hopbatch hoptune CLI11::CLI11 hopbench_warnings)
 set_target_properties(hopbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -44,6 +44,8 @@ struct BatchOptions {
   double progress_interval_s = 10;  ///< between two plain progress lines
   std::string command_line;  ///< for manifest.json and the resume hint
   bool allow_large = false;  ///< --allow-large: skip check_batch_size
+  bool write_report = true;  ///< false: no report.html (a batch that is part of a tune)
+  bool print_summary = true; ///< false: no closing lines on stderr (the caller reports)
 };
 
 /// What the runs of a batch are: terrains × feet (by letter) × variants (config order).

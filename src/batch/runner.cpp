@@ -1,5 +1,6 @@
 // runner.cpp: `hopbench run` — resume checks, parallel runs into the journal, final assembly,
 // manifest and report.
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <iterator>
@@ -417,6 +418,16 @@ int print_summary(const BatchPlan& plan, const std::vector<RunRow>& rows, double
   return errors == static_cast<std::int64_t>(rows.size()) && !rows.empty() ? 3 : 0;
 }
 
+/// print_summary's exit status, the lines on stderr only with opt.print_summary.
+int print_summary_or_status(const BatchPlan& plan, const std::vector<RunRow>& rows, double wall,
+                            const std::string& dir, const BatchOptions& opt, std::int64_t run_now) {
+  if (opt.print_summary) return print_summary(plan, rows, wall, dir, opt.shard, run_now);
+  const bool all_failed = !rows.empty() && std::all_of(rows.begin(), rows.end(), [](const RunRow& r) {
+    return is_sim_error(r);
+  });
+  return all_failed ? 3 : 0;
+}
+
 /// --resume of a complete batch: nothing left to run — when every file is what the manifest claims
 /// (else UsageError naming each problem); a batch stopped between its manifest and the end gets its
 /// tidying finished (the journal removed, report.html written). Returns the exit status.
@@ -550,13 +561,14 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   std::remove(journal.path().c_str());  // the CSVs hold everything now
   // after the manifest, so the page shows the batch's final facts
   const auto report_start = std::chrono::steady_clock::now();
+  if (!opt.write_report) return print_summary_or_status(plan, rows, wall, dir, opt, totals.done_now.load());
   if (int stopped = write_report_stoppable(dir, opt)) return stopped;
   // and the manifest again after the report: its end time and peak memory include the report's
   manifest["end_time"] = iso_time(std::time(nullptr));
   manifest["report_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - report_start).count();
   manifest["peak_rss_mb"] = peak_rss_mb();
   write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n");
-  return print_summary(plan, rows, wall, dir, opt.shard, totals.done_now.load());
+  return print_summary_or_status(plan, rows, wall, dir, opt, totals.done_now.load());
 }
 
 }  // namespace hop

@@ -285,6 +285,8 @@ void set_key(Config& c, const std::string& key, const Value& v, const std::strin
         for (std::size_t j = 0; j < i; ++j)
           if (list[j] == list[i]) throw fail("'" + list[i] + "' is listed twice");
       }
+      if (k->list_check)
+        if (const std::string why = k->list_check(list); !why.empty()) throw fail(why);
       k->list_field(c) = list;
       return;
     }

@@ -38,6 +38,28 @@ struct BatchParams {
   int round_size = 12;            ///< adaptive: terrains per round (docs/evaluation.md, "Adaptive sampling")
 };
 
+/// The default tune.parameters: the controller's tuning parameters but desired_speed (the task),
+/// each with its bounds (src/config/keys_tune.cpp).
+std::vector<std::string> default_tune_parameters();
+
+/// [tune]: `hopbench tune` — what to tune, for which feet, on which terrains, with which optimiser
+/// (docs/tuning.md). `hopbench run` reads and writes these keys but does not use them.
+struct TuneParams {
+  /// "KEY LO HI" or "KEY LO HI log": a number key of [controller], [hopper], [feet.*] or [sim] and
+  /// its bounds (within the key's range); a feet.X key is tuned for foot X only
+  std::vector<std::string> parameters = default_tune_parameters();
+  std::vector<std::string> feet = foot_names();  ///< feet to tune, each on its own
+  double distance_weight = 0.25;  ///< 1, lambda of the objective: falls share + lambda * (1 - distance share)
+  int terrains = 24;              ///< training terrains
+  std::uint64_t terrain_seed = 1001;  ///< batch seed of the training terrains
+  std::string terrain_class = "mix";  ///< training terrain class: mix (terrain.classes) or one class
+  int budget = 40;                ///< evaluations per foot
+  std::string optimizer = "LN_BOBYQA";  ///< NLopt algorithm
+  std::uint64_t optimizer_seed = 1;     ///< NLopt's random seed (GN_CRS2_LM draws its population)
+  int validation_terrains = 48;         ///< held-out terrains: default against tuned, per foot
+  std::uint64_t validation_seed = 2002; ///< batch seed of the held-out terrains (not tune.terrain_seed)
+};
+
 /// A config value as written in TOML or on the command line.
 using Value = std::variant<bool, std::int64_t, double, std::string, std::vector<std::string>>;
 
@@ -57,6 +79,7 @@ struct ConfigSections {
   SimParams sim;
   SolverParams solver;  ///< keyed sim.* with [sim]
   EvalParams eval;
+  TuneParams tune;
 };
 
 /// The whole configuration. Model (what does not change during a run) only; no run state.
@@ -121,6 +144,8 @@ struct KeyDef {
   std::vector<std::string>& (*list_field)(Config&) = nullptr;
   std::uint64_t& (*seed_field)(Config&) = nullptr;
   bool& (*adaptive_flag)(Config&) = nullptr;  ///< RealOrAdaptive: set when the value is "adaptive"
+  /// StringList: what is wrong with the whole list ("" when nothing is), beyond its choices
+  std::string (*list_check)(const std::vector<std::string>&) = nullptr;
 };
 
 // builders behind the macros of config/key_decl.h (the keys_*.cpp files use those)
@@ -149,6 +174,7 @@ void add_batch_keys(std::vector<KeyDef>& keys);
 void add_terrain_keys(std::vector<KeyDef>& keys);
 void add_hopper_keys(std::vector<KeyDef>& keys);  ///< [hopper], [controller], [feet.*], [sim]
 void add_eval_keys(std::vector<KeyDef>& keys);
+void add_tune_keys(std::vector<KeyDef>& keys);  ///< [tune] (src/config/keys_tune.cpp)
 
 /// A key that was renamed: the old name is still read (with a deprecation message).
 struct KeyRename {

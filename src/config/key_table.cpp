@@ -93,6 +93,7 @@ const std::vector<KeyDef>& key_table() {
     add_terrain_keys(keys);
     add_hopper_keys(keys);
     add_eval_keys(keys);
+    add_tune_keys(keys);
     return keys;
   }();
   return table;

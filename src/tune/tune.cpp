@@ -1,0 +1,266 @@
+// tune.cpp: `hopbench tune` — per foot an NLopt search whose every evaluation is a batch of the
+// training terrains, then the held-out comparison of the default against the tuned config.
+#include "tune/tune.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include <omp.h>
+
+#include "batch/progress.h"
+#include "eval/summary.h"
+#include "report/report_tune.h"
+#include "util/errors.h"
+#include "util/files.h"
+
+namespace hop {
+
+namespace {
+
+constexpr double kBoundMargin = 0.02;  // a best value this close to a bound (unit coordinate) is warned of
+constexpr const char* kMarker = "tune-config.toml";
+
+std::string g9(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g", v);
+  return b;
+}
+
+std::vector<Bound> bounds_of(const std::vector<TuneParameter>& params) {
+  std::vector<Bound> b;
+  for (const TuneParameter& p : params) b.push_back({p.lo, p.hi, p.log});
+  return b;
+}
+
+std::vector<double> start_values(const Config& cfg, const std::vector<TuneParameter>& params) {
+  Config c = cfg;
+  std::vector<double> x;
+  for (const TuneParameter& p : params) x.push_back(find_key(p.key)->real_field(c));
+  return x;
+}
+
+std::string eval_dir(const std::string& out, const std::string& foot, int round) {
+  char b[16];
+  std::snprintf(b, sizeof b, "%04d", round);
+  return out + "/" + foot + "/evals/" + b;
+}
+
+// the progress line of each evaluation, with the time of those run by this invocation for the ETA
+class TuneProgress {
+ public:
+  explicit TuneProgress(int total) : total_(total) {}
+  void done(const std::string& foot, int round, int budget, const Score& s, double best, bool ran) {
+    ++done_;
+    if (ran) ++ran_, seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count();
+    last_ = std::chrono::steady_clock::now();
+    const double each = ran_ ? seconds_ / ran_ : 0;
+    std::fprintf(stderr, "hopbench tune: foot %s %d/%d (%d/%d): objective %.4f (falls %d/%d), best %.4f%s; ETA %s\n",
+                 foot.c_str(), round, budget, done_, total_, s.objective, s.falls + s.sim_errors, s.runs, best,
+                 ran ? (", " + g9(std::round(each * 10) / 10) + " s each").c_str() : " (done before)",
+                 ran_ ? format_duration(each * (total_ - done_)).c_str() : "?");
+  }
+  void restart_clock() { last_ = std::chrono::steady_clock::now(); }
+
+ private:
+  int total_, done_ = 0, ran_ = 0;
+  double seconds_ = 0;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+// the folder: new or empty; --resume: a tune of this config; --force: a tune's, replaced
+void prepare_out_dir(const Config& cfg, const TuneOptions& opt) {
+  namespace fs = std::filesystem;
+  const std::string& dir = opt.out_dir;
+  const std::string marker = dir + "/" + kMarker;
+  const bool is_tune = path_kind(marker) == PathKind::regular;
+  std::error_code ec;
+  const bool empty = path_kind(dir) == PathKind::missing || (fs::is_directory(dir, ec) && fs::is_empty(dir, ec));
+  if (!empty && !is_tune)
+    throw UsageError("--out " + dir + ": directory is not empty and holds no hopbench tune (no " + kMarker +
+                     "); give a new or empty folder");
+  if (is_tune && opt.resume && config_hash(load_config(marker)) != config_hash(cfg))
+    throw UsageError("--out " + dir + ": --resume: the tune there was started with another config (" + marker +
+                     "); resume with 'hopbench tune " + marker + " --out " + dir + " --resume', or use --force");
+  if (is_tune && !opt.resume && !opt.force)
+    throw UsageError("--out " + dir + ": holds a hopbench tune; use --resume to finish it, or --force to replace it");
+  if (is_tune && opt.force) {
+    for (const std::string& f : cfg.tune.feet) fs::remove_all(dir + "/" + f);
+    for (const char* f : {"tune.csv", "report.html", kMarker}) fs::remove(dir + "/" + f, ec);
+  }
+  make_dirs(dir);
+  if (path_kind(marker) != PathKind::regular)
+    write_file_atomic(marker, "# hopbench tune: the resolved config; 'hopbench tune " + marker + " --out " + dir +
+                                  " --resume' finishes it\n" + to_toml(cfg, true));
+}
+
+}  // namespace
+
+std::string tune_csv(const Config& cfg, const std::vector<FootTune>& feet) {
+  const std::vector<TuneParameter> all = tune_parameters(cfg);
+  std::string out = "foot,round,candidate";
+  for (const TuneParameter& p : all) out += "," + p.key;
+  out += ",objective,falls,sim_errors,runs,distance_m,distance_share\n";
+  char b[160];
+  for (const FootTune& f : feet)
+    for (const TuneRow& r : f.rows) {
+      out += r.foot + "," + std::to_string(r.round) + "," + std::to_string(r.candidate);
+      for (const TuneParameter& p : all) {
+        out += ",";
+        for (std::size_t i = 0; i < f.params.size(); ++i)
+          if (f.params[i].key == p.key) out += g9(r.values[i]);
+      }
+      std::snprintf(b, sizeof b, ",%.6f,%d,%d,%d,%.3f,%.6f\n", r.score.objective, r.score.falls, r.score.sim_errors,
+                    r.score.runs, r.score.distance_m, r.score.distance_share);
+      out += b;
+    }
+  return out;
+}
+
+std::vector<std::string> bound_warnings(const std::string& foot, const std::vector<TuneParameter>& params,
+                                        const std::vector<double>& values) {
+  std::vector<std::string> w;
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    const TuneParameter& p = params[i];
+    const double u = unit_of({p.lo, p.hi, p.log}, values[i]);
+    if (u > kBoundMargin && u < 1 - kBoundMargin) continue;
+    const bool low = u <= kBoundMargin;
+    w.push_back("foot " + foot + ": " + p.key + " = " + g9(values[i]) + " is within 2 % of its " +
+                (low ? "lower" : "upper") + " bound " + g9(low ? p.lo : p.hi) +
+                " (the optimum may lie beyond it: widen the bound in tune.parameters)");
+  }
+  return w;
+}
+
+void check_tune_config(const Config& cfg) {
+  if (cfg.variants.size() != 1 || !cfg.variants.front().overrides.empty())
+    throw UsageError("tune: the config has [[variants]]; a tune starts from one controller config (remove them, or "
+                     "set their values in the sections)");
+  if (cfg.tune.validation_seed == cfg.tune.terrain_seed)
+    throw UsageError("tune: key 'tune.validation_seed' is tune.terrain_seed (" + std::to_string(cfg.tune.terrain_seed) +
+                     "): the held-out terrains must not be the training terrains");
+  for (const std::string& foot : cfg.tune.feet) {
+    const std::vector<TuneParameter> params = tune_parameters_for(cfg, foot);
+    if (params.empty())
+      throw UsageError("tune: key 'tune.parameters': nothing to tune for foot " + foot + " (only other feet's keys)");
+    const std::vector<double> x = start_values(cfg, params);
+    make_plan(candidate_config(cfg, foot, params, x));
+    make_plan(validation_config(cfg, foot, params, x));
+  }
+}
+
+FootTune tune_foot(const Config& cfg, const std::string& foot,
+                   const std::function<Score(const std::vector<double>&, int round)>& evaluate) {
+  FootTune t;
+  t.foot = foot;
+  t.params = tune_parameters_for(cfg, foot);
+  const OptimizerSettings settings{cfg.tune.optimizer, cfg.tune.optimizer_seed, cfg.tune.budget};
+  const Minimum m = minimize(bounds_of(t.params), start_values(cfg, t.params), settings, [&](const std::vector<double>& x) {
+    TuneRow r{foot, static_cast<int>(t.rows.size()) + 1, 0, x, {}};
+    r.score = evaluate(x, r.round);
+    t.rows.push_back(r);
+    return r.score.objective;
+  });
+  t.stop = m.stop;
+  for (std::size_t i = 0; i < t.rows.size(); ++i)
+    if (t.rows[i].score.objective < t.rows[t.best].score.objective) t.best = i;
+  t.warnings = bound_warnings(foot, t.params, t.rows[t.best].values);
+  return t;
+}
+
+namespace {
+
+// the held-out batch of a foot's best, its paired comparison and report; best.toml
+void validate_foot(const Config& cfg, FootTune& t, const std::string& dir, int threads) {
+  const std::vector<double>& best = t.rows[t.best].values;
+  write_file_atomic(dir + "/" + t.foot + "/best.toml",
+                    "# hopbench tune: foot " + t.foot + " at its best of " + std::to_string(t.rows.size()) +
+                        " evaluations (objective " + g9(t.rows[t.best].score.objective) +
+                        "); 'hopbench run' takes it as it is\n" +
+                        to_toml(tuned_config(cfg, t.foot, t.params, best), true));
+  const Config v = validation_config(cfg, t.foot, t.params, best);
+  const std::vector<RunRow> rows = run_part(v, dir + "/" + t.foot + "/validation", threads, true);
+  std::vector<RunRow> plain, tuned;
+  for (const RunRow& r : rows) (r.variant == "default" ? plain : tuned).push_back(r);
+  t.held_out_default = score_runs(plain, v);
+  t.held_out_tuned = score_runs(tuned, v);
+  for (const ComparisonRow& c : compare_pairs(rows, cfg.eval.alpha))
+    if (c.terrain_class == "all") t.held_out = c;
+}
+
+void print_foot(const FootTune& t) {
+  const ComparisonRow& c = t.held_out;
+  std::fprintf(stderr,
+               "hopbench tune: foot %s: best objective %.4f at evaluation %d of %zu (%s); held out: falls default "
+               "%d/%d, tuned %d/%d (McNemar p %.3g, %s)\n",
+               t.foot.c_str(), t.rows[t.best].score.objective, t.rows[t.best].round, t.rows.size(), t.stop.c_str(),
+               t.held_out_default.falls + t.held_out_default.sim_errors, t.held_out_default.runs,
+               t.held_out_tuned.falls + t.held_out_tuned.sim_errors, t.held_out_tuned.runs, c.p_exact,
+               c.verdict == "b_better" ? "tuned better" : c.verdict == "a_better" ? "default better" : "no difference");
+  for (const std::string& w : t.warnings) std::fprintf(stderr, "hopbench tune: warning: %s\n", w.c_str());
+}
+
+TuneReportFoot report_foot(const FootTune& t) {
+  TuneReportFoot r;
+  r.foot = t.foot;
+  for (const TuneParameter& p : t.params) r.keys.push_back(p.key);
+  for (const TuneRow& row : t.rows) {
+    r.objective.push_back(row.score.objective);
+    std::vector<double> u;
+    for (std::size_t i = 0; i < t.params.size(); ++i)
+      u.push_back(unit_of({t.params[i].lo, t.params[i].hi, t.params[i].log}, row.values[i]));
+    r.units.push_back(u);
+  }
+  r.best = t.best;
+  r.best_values = t.rows[t.best].values;
+  r.held_out = t.held_out;
+  r.default_failures = t.held_out_default.falls + t.held_out_default.sim_errors;
+  r.tuned_failures = t.held_out_tuned.falls + t.held_out_tuned.sim_errors;
+  r.held_out_runs = t.held_out_tuned.runs;
+  r.warnings = t.warnings;
+  return r;
+}
+
+}  // namespace
+
+int run_tune(const Config& cfg, const TuneOptions& opt) {
+  check_tune_config(cfg);
+  prepare_out_dir(cfg, opt);
+  const std::string& dir = opt.out_dir;
+  const int threads = opt.threads > 0 ? opt.threads : cfg.batch.threads > 0 ? cfg.batch.threads : omp_get_num_procs();
+  TuneProgress progress(cfg.tune.budget * static_cast<int>(cfg.tune.feet.size()));
+  std::vector<FootTune> feet;
+  try {
+    for (const std::string& foot : cfg.tune.feet) {
+      double best = 0;
+      FootTune t = tune_foot(cfg, foot, [&](const std::vector<double>& x, int round) {
+        const std::string d = eval_dir(dir, foot, round);
+        const bool before = path_kind(d + "/manifest.json") == PathKind::regular &&
+                            path_kind(d + "/journal.log") == PathKind::missing;
+        const Config c = candidate_config(cfg, foot, tune_parameters_for(cfg, foot), x);
+        progress.restart_clock();
+        const Score s = score_runs(run_part(c, d, threads), c);
+        best = round == 1 ? s.objective : std::min(best, s.objective);
+        progress.done(foot, round, cfg.tune.budget, s, best, !before);
+        return s;
+      });
+      feet.push_back(t);
+      write_file_atomic(dir + "/tune.csv", tune_csv(cfg, feet));
+      validate_foot(cfg, feet.back(), dir, threads);
+      print_foot(feet.back());
+    }
+  } catch (const StopRequested& s) {
+    if (!feet.empty()) write_file_atomic(dir + "/tune.csv", tune_csv(cfg, feet));
+    std::fprintf(stderr, "hopbench tune: stopped; finished evaluations are kept. Resume with:\n"
+                 "  hopbench tune %s/%s --out %s --resume\n", dir.c_str(), kMarker, dir.c_str());
+    return s.status;
+  }
+  std::vector<TuneReportFoot> report;
+  for (const FootTune& t : feet) report.push_back(report_foot(t));
+  write_file_atomic(dir + "/report.html", tune_report_html(report, cfg.tune.optimizer, cfg.tune.budget));
+  std::fprintf(stderr, "hopbench tune: done -> %s (tune.csv, FOOT/best.toml, FOOT/validation, report.html)\n",
+               dir.c_str());
+  return 0;
+}
+
+}  // namespace hop

@@ -1,0 +1,65 @@
+// tune.h: `hopbench tune` — each foot at its own tuning (docs/tuning.md). Every evaluation is an
+// ordinary batch of the training terrains (batch layer: plan, runner, journal); the search is
+// NLopt's (tune/optimizer.h).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "batch/batch.h"
+#include "eval/rows.h"
+#include "tune/evaluation.h"
+#include "tune/optimizer.h"
+
+namespace hop {
+
+struct TuneOptions {
+  std::string out_dir = "hopbench-tune";
+  int threads = 0;  ///< 0 = batch.threads, and 0 there = all cores
+  bool resume = false;
+  bool force = false;
+  std::string command_line;
+};
+
+/// One evaluation of tune.csv.
+struct TuneRow {
+  std::string foot;
+  int round = 0;      ///< the evaluation's number for its foot, from 1 (NLopt asks one candidate at a time)
+  int candidate = 0;  ///< its place in the round
+  std::vector<double> values;  ///< one per parameter of the foot
+  Score score;
+};
+
+/// What one foot's tune found.
+struct FootTune {
+  std::string foot;
+  std::vector<TuneParameter> params;
+  std::vector<TuneRow> rows;
+  std::size_t best = 0;         ///< index into rows
+  std::string stop;             ///< why the search ended
+  std::vector<std::string> warnings;  ///< best values within 2 % of a bound
+  ComparisonRow held_out;       ///< default (a) against tuned (b) on the held-out terrains
+  Score held_out_default, held_out_tuned;
+};
+
+/// tune.csv: foot, round, candidate, each key of tune.parameters (empty where not tuned for the
+/// foot), objective, falls, sim_errors, runs, distance_m, distance_share.
+std::string tune_csv(const Config& cfg, const std::vector<FootTune>& feet);
+
+/// A best value within 2 % of its box (in the search's unit coordinate) from a bound: a warning.
+std::vector<std::string> bound_warnings(const std::string& foot, const std::vector<TuneParameter>& params,
+                                        const std::vector<double>& values);
+
+/// Refuses (UsageError, before anything is written) a config the tuner cannot tune: more than the
+/// one plain variant, held-out terrains seeded like the training ones, a foot without parameters,
+/// or terrains a batch would refuse.
+void check_tune_config(const Config& cfg);
+
+/// Tunes one foot; `evaluate` scores a candidate's values (run_tune gives a batch per candidate).
+FootTune tune_foot(const Config& cfg, const std::string& foot,
+                   const std::function<Score(const std::vector<double>&, int round)>& evaluate);
+
+/// `hopbench tune`. Returns the exit status (0, 128 + signal when stopped: resume with --resume).
+int run_tune(const Config& cfg, const TuneOptions& opt);
+
+}  // namespace hop

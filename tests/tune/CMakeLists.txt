@@ -1,0 +1,8 @@
+# tests of src/tune/: the search on synthetic objectives (optimizer_test.cpp), and `hopbench tune`
+# end to end on a tiny tune: bad input, threads, a kill and its resume (tune_cli_test.sh)
+hopbench_test(tune_test SEES tune SOURCES optimizer_test.cpp LIBS hoptune)
+add_test(NAME "tune: bad input exits 2, threads give the same tune.csv, a killed tune resumes to the same result"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_cli_test.sh ${CMAKE_BINARY_DIR}/hopbench
+                 ${CMAKE_BINARY_DIR}/tune-cli-test)
+set_tests_properties("tune: bad input exits 2, threads give the same tune.csv, a killed tune resumes to the same result"
+                     PROPERTIES LABELS "cli;kill" TIMEOUT 300)

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# tune_cli_test.sh HOPBENCH SCRATCH: `hopbench tune` end to end on a tiny tune — bad [tune] input
+# exits 2 and writes nothing; the same seed gives the same tune.csv at 1 and 2 threads; a tune killed
+# with SIGKILL mid-way and resumed gives the same files as one never stopped.
+set -u
+hop="$1"; scratch="$2"
+rm -rf "$scratch"; mkdir -p "$scratch"; cd "$scratch" || exit 1
+fail=0
+say() { echo "FAIL: $*"; fail=1; }
+
+cat > tiny.toml <<'TOML'
+[batch]
+duration_s = 3.0
+[tune]
+parameters = ["controller.stance_kp 30 750 log", "controller.speed_gain 0.05 0.6"]
+feet = ["B"]
+terrains = 2
+budget = 6
+validation_terrains = 2
+TOML
+
+# bad input: exit 2, a message naming the key, no output folder
+bad() {  # bad NAME WORD ARGS...: the message must hold WORD
+  local name="$1" word="$2"; shift 2
+  local out; out=$("$hop" tune "$@" --out "bad-$name" 2>&1); local rc=$?
+  [ "$rc" = 2 ] || say "$name: exit $rc, not 2 ($out)"
+  grep -qF -- "$word" <<<"$out" || say "$name: the message does not name '$word': $out"
+  [ ! -e "bad-$name" ] || say "$name: bad-$name was written"
+}
+bad unknown-key "controller.nope" tiny.toml --set 'tune.parameters=controller.nope 1 2'
+bad unknown-tune-key "tune.budgett" tiny.toml --set tune.budgett=3
+bad outside-range "outside the key's range" tiny.toml --set 'tune.parameters=controller.max_leg_angle 0.1 2'
+printf '[tune]\nparameters = []\n' > empty.toml
+bad empty-list "tune.parameters" empty.toml
+bad zero-budget "tune.budget" tiny.toml --set tune.budget=0
+bad same-seeds "tune.validation_seed" tiny.toml --set tune.validation_seed=1001
+printf '[[variants]]\nname = "x"\ncontroller.stance_kp = 100.0\n' > variants.toml
+bad variants "[[variants]]" variants.toml
+
+# the same tune at 1 and 2 threads
+"$hop" tune tiny.toml --out t1 --threads 1 > t1.log 2>&1 || say "tune at 1 thread: exit $? ($(tail -3 t1.log))"
+"$hop" tune tiny.toml --out t2 --threads 2 > t2.log 2>&1 || say "tune at 2 threads: exit $? ($(tail -3 t2.log))"
+[ "$(wc -l < t1/tune.csv)" -ge 3 ] || say "t1/tune.csv has fewer than two evaluations"
+for f in tune.csv B/best.toml B/validation/runs.csv B/validation/comparisons.csv; do
+  cmp -s "t1/$f" "t2/$f" || say "$f differs between 1 and 2 threads"
+done
+grep -q "held out: falls default" t1.log || say "no held-out comparison line: $(tail -3 t1.log)"
+"$hop" run t1/B/best.toml --out best-run --terrains 1 --progress never > /dev/null 2>&1 || say "run of best.toml failed"
+
+# killed with SIGKILL once its third evaluation has started, then resumed
+"$hop" tune tiny.toml --out k --threads 2 > k.log 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do [ -e k/B/evals/0003 ] && break; sleep 0.05; done
+kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+[ -e k/tune.csv ] && say "the killed tune had finished already (no kill mid-way)"
+"$hop" tune tiny.toml --out k --resume > k2.log 2>&1 || say "resume: exit $? ($(tail -3 k2.log))"
+for f in tune.csv B/best.toml B/validation/runs.csv; do
+  cmp -s "t1/$f" "k/$f" || say "$f of the killed and resumed tune differs from the uninterrupted one"
+done
+grep -q "(done before)" k2.log || say "the resume re-ran every evaluation: $(head -3 k2.log)"
+# a finished tune is refused without --resume or --force, and replaced with --force
+"$hop" tune tiny.toml --out k > /dev/null 2>&1; [ $? = 2 ] || say "a second tune into k was not refused"
+exit $fail
