@@ -10,12 +10,22 @@ namespace hop {
 
 namespace {
 
+// a legend line (or, with its kind changed, a marker)
+LegendItem line_item(const std::string& label, const std::string& colour, bool dashed = false) {
+  LegendItem it;
+  it.label = label;
+  it.colour = colour;
+  it.kind = LegendItem::Kind::line;
+  it.dashed = dashed;
+  return it;
+}
+
 // Okabe–Ito and greys, for up to ten parameter paths (then repeating)
 const char* const kPathColours[] = {"#E69F00", "#56B4E9", "#009E73", "#F0E442", "#0072B2",
                                     "#D55E00", "#CC79A7", "#000000", "#999999", "#666666"};
 
 std::string objective_chart(const TuneReportFoot& f) {
-  SvgChart c("tune-objective-" + f.foot, 640, 300);
+  SvgChart c("tune-objective-" + f.foot, 640, 320, 64, 16, 40, 76);
   const double n = static_cast<double>(f.objective.size());
   double hi = 0;
   for (double y : f.objective) hi = std::max(hi, y);
@@ -23,7 +33,7 @@ std::string objective_chart(const TuneReportFoot& f) {
   c.set_y(0, hi > 0 ? hi : 1);
   c.title("Foot " + f.foot + ": objective against evaluations");
   c.x_axis("evaluation", nice_ticks(1, n, 8));
-  c.y_axis("objective (failure share + lambda x distance shortfall)", nice_ticks(0, hi > 0 ? hi : 1));
+  c.y_axis("objective", nice_ticks(0, hi > 0 ? hi : 1));
   std::vector<std::pair<double, double>> best;
   double so_far = 0;
   for (std::size_t i = 0; i < f.objective.size(); ++i) {
@@ -34,15 +44,16 @@ std::string objective_chart(const TuneReportFoot& f) {
             "evaluation " + std::to_string(i + 1) + ": " + fmt_sig(f.objective[i], 4));
   }
   c.polyline(best, foot_colour(f.foot), 1.5, true);
-  c.legend(c.plot_left(), 284, {{"evaluation", foot_colour(f.foot), LegendItem::Kind::marker},
-                                {"best so far", foot_colour(f.foot), LegendItem::Kind::line, {}, Marker::circle, true}});
+  LegendItem marks = line_item("evaluation", foot_colour(f.foot));
+  marks.kind = LegendItem::Kind::marker;
+  c.legend(c.plot_left(), 304, {marks, line_item("best so far", foot_colour(f.foot), true)});
   return c.str();
 }
 
 std::string paths_chart(const TuneReportFoot& f) {
   std::vector<LegendItem> legend;
   for (std::size_t k = 0; k < f.keys.size(); ++k)
-    legend.push_back({f.keys[k], kPathColours[k % std::size(kPathColours)], LegendItem::Kind::line});
+    legend.push_back(line_item(f.keys[k], kPathColours[k % std::size(kPathColours)]));
   const int rows = SvgChart::legend_rows(640, 64, legend);
   SvgChart c("tune-paths-" + f.foot, 640, 300 + 18.0 * rows, 64, 16, 40, 56 + 18.0 * rows);
   const double n = static_cast<double>(f.objective.size());

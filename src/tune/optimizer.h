@@ -21,7 +21,7 @@ double unit_of(const Bound& b, double value);
 double value_of(const Bound& b, double unit);
 
 struct OptimizerSettings {
-  std::string algorithm = "LN_BOBYQA";  ///< an NLopt name (tune.optimizer)
+  std::string algorithm = "LN_NELDERMEAD";  ///< an NLopt name (tune.optimizer)
   std::uint64_t seed = 1;               ///< NLopt's random seed
   int budget = 40;                      ///< evaluations at most
 };

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "config/tune_keys.h"
+#include "report/report_tune.h"
 #include "tune/tune.h"
 #include "util/hash.h"
 
@@ -177,4 +178,29 @@ TEST_CASE("tune keys: tune.parameters refuses what it cannot tune, naming the en
   std::vector<std::string> keys;
   for (const TuneParameter& p : tune_parameters_for(c, "C")) keys.push_back(p.key);
   CHECK(keys == std::vector<std::string>{"controller.stance_kp", "feet.C.toe_preload"});
+}
+
+TEST_CASE("tune report: each foot has its two charts, its best values, the held-out table and its warnings",
+          "[tune]") {
+  TuneReportFoot f;
+  f.foot = "C";
+  f.keys = {"controller.stance_kp", "feet.C.toe_preload"};
+  f.objective = {0.5, 0.25, 0.75};
+  f.units = {{0.5, 0.1}, {0.7, 0.0}, {0.2, 0.9}};
+  f.best = 1;
+  f.best_values = {335.4, 0};
+  f.held_out.verdict = "b_better";
+  f.held_out.p_exact = 0.0156;
+  f.default_failures = 7, f.tuned_failures = 0, f.held_out_runs = 48;
+  f.warnings = {"foot C: feet.C.toe_preload = 0 is within 2 % of its lower bound 0 <widen>"};
+  TuneReportFoot empty;
+  empty.foot = "A";  // no evaluation: no section
+  const std::string html = tune_report_html({f, empty}, "LN_BOBYQA", 3);
+  CHECK(html.find("tune-objective-C") != std::string::npos);
+  CHECK(html.find("tune-paths-C") != std::string::npos);
+  CHECK(html.find("Foot A") == std::string::npos);
+  CHECK(html.find("335.4") != std::string::npos);
+  CHECK(html.find("tuned better") != std::string::npos);
+  CHECK(html.find("&lt;widen&gt;") != std::string::npos);
+  CHECK(html.find("<widen>") == std::string::npos);
 }
