@@ -2,7 +2,7 @@
 """The fair foot comparison after `hopbench tune`: each foot at its own tuning, ranked on held-out
 terrains at a quarter, half and the full tuning budget.
 
-Usage: scripts/feet-tuned TUNE_DIR [--threads N] [--hopbench PATH]
+Usage: scripts/feet_tuned.py TUNE_DIR [--threads N] [--hopbench PATH]
 
 TUNE_DIR is a finished `hopbench tune` (e.g. of data/scenarios/feet-tuned.toml). For each budget
 fraction f in 1/4, 1/2, 1, each foot's best candidate among its first ceil(f * tune.budget)
@@ -26,7 +26,7 @@ FRACTIONS = (0.25, 0.5, 1.0)
 
 
 def fail(msg):
-    print(f"feet-tuned: {msg}", file=sys.stderr)
+    print(f"feet_tuned.py: {msg}", file=sys.stderr)
     sys.exit(2)
 
 
