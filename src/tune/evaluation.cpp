@@ -36,10 +36,24 @@ Score score_runs(const std::vector<RunRow>& rows, const Config& cfg) {
 
 namespace {
 
+// the dotted key's parts: the order in which the TOML reader walks a variant's nested tables
+std::vector<std::string> key_parts(const std::string& key) {
+  std::vector<std::string> parts;
+  for (std::size_t b = 0, e; b <= key.size(); b = e + 1) {
+    e = std::min(key.find('.', b), key.size());
+    parts.push_back(key.substr(b, e - b));
+  }
+  return parts;
+}
+
+// the overrides in the order config.toml reads them back, so that the batch's config.toml is its
+// config (verify, --resume)
 Variant overrides(const std::string& name, const std::vector<TuneParameter>& params, const std::vector<double>& values) {
   Variant v;
   v.name = name;
   for (std::size_t i = 0; i < params.size(); ++i) v.overrides.emplace_back(params[i].key, Value(values[i]));
+  std::sort(v.overrides.begin(), v.overrides.end(),
+            [](const auto& a, const auto& b) { return key_parts(a.first) < key_parts(b.first); });
   return v;
 }
 

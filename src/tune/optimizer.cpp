@@ -43,6 +43,7 @@ const char* result_name(nlopt::result r) {
 
 struct Search {
   const std::vector<Bound>* bounds;
+  std::vector<double> start, start_units;  // a coordinate at its start is the start value exactly
   const Objective* f;
   int budget = 0;
   Minimum best;
@@ -53,7 +54,8 @@ double call(unsigned n, const double* u, double*, void* data) {
   Search& s = *static_cast<Search*>(data);
   if (s.best.evaluations >= s.budget) throw nlopt::forced_stop();  // a method that overshoots its maxeval
   std::vector<double> values(n);
-  for (unsigned i = 0; i < n; ++i) values[i] = value_of((*s.bounds)[i], std::clamp(u[i], 0.0, 1.0));
+  for (unsigned i = 0; i < n; ++i)
+    values[i] = u[i] == s.start_units[i] ? s.start[i] : value_of((*s.bounds)[i], std::clamp(u[i], 0.0, 1.0));
   double y = 0;
   try {
     y = (*s.f)(values);
@@ -103,10 +105,14 @@ Minimum minimize(const std::vector<Bound>& bounds, const std::vector<double>& st
   opt.set_maxeval(settings.budget);
   opt.set_xtol_abs(1e-4);  // a ten-thousandth of each box: finer than any batch can tell apart
   opt.set_initial_step(std::vector<double>(n, 0.25));
-  Search s{&bounds, &f, settings.budget, {}, nullptr};
+  Search s{&bounds, {}, {}, &f, settings.budget, {}, nullptr};
   opt.set_min_objective(call, &s);
   std::vector<double> u(n);
-  for (unsigned i = 0; i < n; ++i) u[i] = unit_of(bounds[i], start[i]);
+  for (unsigned i = 0; i < n; ++i) {
+    u[i] = unit_of(bounds[i], start[i]);
+    s.start.push_back(u[i] > 0 && u[i] < 1 ? start[i] : value_of(bounds[i], u[i]));  // a start outside: its bound
+  }
+  s.start_units = u;
   double y = 0;
   try {
     s.best.stop = result_name(opt.optimize(u, y));

@@ -45,6 +45,11 @@ for f in tune.csv B/best.toml B/validation/runs.csv B/validation/comparisons.csv
   cmp -s "t1/$f" "t2/$f" || say "$f differs between 1 and 2 threads"
 done
 grep -q "held out: falls default" t1.log || say "no held-out comparison line: $(tail -3 t1.log)"
+# each evaluation and the held-out batch are ordinary batches: what their manifests claim
+for d in t1/B/evals/0001 t1/B/evals/0002 t1/B/validation; do
+  "$hop" verify "$d" > /dev/null 2>&1 || say "hopbench verify $d: $("$hop" verify "$d" 2>&1 | tail -2)"
+done
+grep -q "^B,1,0,150,0.2," t1/tune.csv || say "the first evaluation is not the config's own values: $(sed -n 2p t1/tune.csv)"
 "$hop" run t1/B/best.toml --out best-run --terrains 1 --progress never > /dev/null 2>&1 || say "run of best.toml failed"
 
 # killed with SIGKILL once its third evaluation has started, then resumed
