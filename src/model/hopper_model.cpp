@@ -91,6 +91,8 @@ void build_hopper(dWorldID w, const HopperParams& h, const FeetParams& f, const 
   arm.kind = PartKind::arm;
 
   build_foot(w, f, sp, dt, ax, ay, p.leg_angle, m);
+  // each part's contact mass, once: the joints it walks are fixed for the run
+  for (int i = 0; i < m->n_geoms; ++i) m->geoms[i].contact_mass = contact_mass(m->geoms[i].body);
 
   // every body starts with the same velocity
   dBodyID bodies[kMaxHopperBodies];

@@ -24,6 +24,7 @@ struct HopperGeom {
   PartKind kind = PartKind::arm;
   PartMaterial material;
   bool is_foot = false;
+  double contact_mass = 0;  ///< kg, what a contact of this part stops (model/contact.h contact_mass), set at build
 };
 
 /// Where and how the hopper starts.

@@ -179,7 +179,7 @@ void SimWorld::add_contact(int gi, int target, const dContactGeom& g, bool first
     update_friction_state(f, sim.stick_speed, sim.slide_speed);
   }
   dContact c;
-  make_contact(c, g, mat, hg.material, friction[gi], last_dt, solver.bounce_min_speed, contact_mass(hg.body));
+  make_contact(c, g, mat, hg.material, friction[gi], last_dt, solver.bounce_min_speed, hg.contact_mass);
   dJointID j = dJointCreateContact(world, group_, &c);
   dJointAttach(j, hg.body, other);
   dJointFeedback* fb = &feedback[n_contacts];
