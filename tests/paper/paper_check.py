@@ -22,17 +22,22 @@ EXPECTED = {
     # rounding alone; then the flight step's mean-velocity positions, which made both dry-clay
     # slips-and-falls rows hold, and the constraint's share of the ascent shortening, which made
     # 26-32°'s 1 mm "consequence" a no); docs/reproduction.md says what was measured for every False. Issue 15
-    # reads these findings strictly on this model.
+    # reads these findings strictly on this model. Dec 23, the model at the ground (foot C's rope taut
+    # and its toe preloaded, thrust only under load, joint stops, slips at the contact point,
+    # restitution from the contact's mass): the hill climbs' "slips and falls" rows no longer hold
+    # (the falls do, the slip distance difference does not), nor the hill-climb's shorter ascent
+    # strides, nor the slippery k008's "no fall" (3 of 48 fall) and "torque-limited on almost every
+    # hop" (80 % of the hops clipped for 50 ms or more; docs/reproduction-notes.md).
     "hill-climb": {
         "hill.no_anti_slip_falls_on_climb": True,
-        "hill.no_anti_slip_slips_and_falls": True,
-        "hill.shorter_strides_on_slope": True,
+        "hill.no_anti_slip_slips_and_falls": False,
+        "hill.shorter_strides_on_slope": False,
         "hill.constraint_shortens_slope_strides": False,
         "hill.penalty_3d_costs_slope": False,
     },
     "hill-climb-default-gains": {
         "hill.no_anti_slip_falls_on_climb": True,
-        "hill.no_anti_slip_slips_and_falls": True,
+        "hill.no_anti_slip_slips_and_falls": False,
         "hill.shorter_strides_on_slope": False,
         "hill.constraint_shortens_slope_strides": False,
         "hill.penalty_3d_costs_slope": False,
@@ -46,14 +51,14 @@ EXPECTED = {
     },
     "hill-climb-steep": {
         "hill.no_anti_slip_falls_on_climb": True,
-        "hill.no_anti_slip_slips_and_falls": True,
+        "hill.no_anti_slip_slips_and_falls": False,
         "hill.shorter_strides_on_slope": True,
         "hill.constraint_shortens_slope_strides": False,
         "hill.penalty_3d_costs_slope": True,
     },
     "slippery": {
-        "slippery.k008_no_fall": True,
-        "slippery.k008_torque_limited": True,
+        "slippery.k008_no_fall": False,
+        "slippery.k008_torque_limited": False,
         # 23 of the 48 k008 series are periodic in their second half (periods 14-181) once periods up to
         # N/4 are sought; 14 are chaotic by the rank test against Gaussian-copula surrogates
         "slippery.k008_irregular_strides": False,
