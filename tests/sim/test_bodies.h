@@ -37,6 +37,7 @@ inline TestBody add_test_geom(hop::SimWorld& w, double mass, dGeomID g, double x
   hg.body = tb.body;
   hg.kind = hop::PartKind::block;
   hg.is_foot = true;
+  hg.contact_mass = hop::contact_mass(tb.body);  // as build_hopper sets it for the hopper's parts
   return tb;
 }
 
