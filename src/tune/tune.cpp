@@ -72,6 +72,10 @@ class TuneProgress {
 void prepare_out_dir(const Config& cfg, const TuneOptions& opt) {
   namespace fs = std::filesystem;
   const std::string& dir = opt.out_dir;
+  // a folder, or nothing yet: never "" (it would be the file system's root), a file, a fifo or a link
+  if (dir.empty()) throw UsageError("--out: an empty path; give a new or empty folder");
+  if (const PathKind k = path_kind(dir); k != PathKind::missing && k != PathKind::directory)
+    throw UsageError("--out " + dir + ": " + path_kind_name(k) + ", not a folder; give a new or empty folder");
   const std::string marker = dir + "/" + kMarker;
   const bool is_tune = path_kind(marker) == PathKind::regular;
   std::error_code ec;

@@ -36,6 +36,20 @@ bad zero-budget "tune.budget" tiny.toml --set tune.budget=0
 bad same-seeds "tune.validation_seed" tiny.toml --set tune.validation_seed=1001
 printf '[[variants]]\nname = "x"\ncontroller.stance_kp = 100.0\n' > variants.toml
 bad variants "[[variants]]" variants.toml
+# --out that is no folder: "" (never the file system's root), a file, a fifo, a link; nothing changes
+badout() {  # badout NAME WORD OUT
+  local out; out=$("$hop" tune tiny.toml --out "$3" 2>&1); local rc=$?
+  [ "$rc" = 2 ] || say "out $1: exit $rc, not 2 ($out)"
+  grep -qF -- "$2" <<<"$out" || say "out $1: the message does not name '$2': $out"
+}
+badout empty "an empty path" ""
+[ ! -e /tune-config.toml ] || say "out empty: /tune-config.toml was written"
+echo "a user's file" > user.txt
+badout file "not a folder" user.txt
+[ "$(cat user.txt)" = "a user's file" ] || say "out file: user.txt changed"
+mkfifo out.fifo && badout fifo "a fifo, not a folder" out.fifo
+mkdir user-dir && ln -s user-dir out.link && badout link "a symbolic link" out.link
+[ -z "$(ls user-dir)" ] || say "out link: something was written through the link"
 
 # the same tune at 1 and 2 threads
 "$hop" tune tiny.toml --out t1 --threads 1 > t1.log 2>&1 || say "tune at 1 thread: exit $? ($(tail -3 t1.log))"
