@@ -13,6 +13,9 @@ add_library(hopeval
   psi.cpp
   boundary_bootstrap.cpp
   schema.cpp
+  profile_features.cpp
+  subsets.cpp
+  csv_subsets.cpp
 )
 add_library(hopbench::eval ALIAS hopeval)
 hopbench_layer_view(hopeval eval)

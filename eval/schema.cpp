@@ -6,6 +6,7 @@
 #include "boundary.h"
 #include "csv.h"
 #include "regression.h"
+#include "subsets.h"
 #include "terrain/terrain_io.h"
 
 namespace hop {
@@ -74,6 +75,9 @@ std::vector<CsvSchema> make_schemas() {
                {"1: discordant counts named `b`, `c`",
                 "2: `b`, `c` renamed `base_only_falls`, `cand_only_falls` (issue 19)"}});
   s.push_back({"boundary_regression.csv", 1, cols(boundary_regression_csv_header()), false, "", {"1: issue 16"}});
+  s.push_back({"subsets.csv", 1, cols(subsets_csv_header()), true, "",
+               {"1: statistics over subsets (`hopbench subsets`): falls on climbs and descents, strides by slope, "
+                "ground-angle errors and slips near crests, paired differences"}});
   return s;
 }
 

@@ -1,10 +1,11 @@
-// stats.cpp: Wilson interval, McNemar exact test, Holm adjustment.
+// stats.cpp: Wilson interval, McNemar exact test, Holm adjustment, normal intervals of means.
 #include "stats.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <utility>
 
 namespace hop {
 
@@ -49,6 +50,38 @@ std::vector<double> holm_adjust(const std::vector<double>& p) {
     out[idx[j]] = running;
   }
   return out;
+}
+
+namespace {
+
+// mean and sample variance (n − 1) of xs; the variance is NaN with fewer than two values
+std::pair<double, double> mean_variance(const std::vector<double>& xs) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  if (xs.empty()) return {nan, nan};
+  const double n = static_cast<double>(xs.size());
+  const double m = std::accumulate(xs.begin(), xs.end(), 0.0) / n;
+  if (xs.size() < 2) return {m, nan};
+  double ss = 0;
+  for (double x : xs) ss += (x - m) * (x - m);
+  return {m, ss / (n - 1)};
+}
+
+}  // namespace
+
+MeanInterval mean_interval(const std::vector<double>& xs, double z) {
+  const auto [m, v] = mean_variance(xs);
+  const double h = z * std::sqrt(v) / std::sqrt(static_cast<double>(xs.size()));
+  return {static_cast<int>(xs.size()), m, m - h, m + h};
+}
+
+MeanInterval welch_difference(const std::vector<double>& xs, const std::vector<double>& ys, double z) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  const int n = static_cast<int>(xs.size() + ys.size());
+  if (xs.size() < 2 || ys.size() < 2) return {n, nan, nan, nan};
+  const auto [mx, vx] = mean_variance(xs);
+  const auto [my, vy] = mean_variance(ys);
+  const double h = z * std::sqrt(vx / static_cast<double>(xs.size()) + vy / static_cast<double>(ys.size()));
+  return {n, mx - my, mx - my - h, mx - my + h};
 }
 
 }  // namespace hop

@@ -1,4 +1,5 @@
-// stats.h: fall-rate intervals (Wilson) and paired tests (McNemar exact, Holm).
+// stats.h: fall-rate intervals (Wilson), paired tests (McNemar exact, Holm) and normal intervals of
+// means and of differences of means.
 #pragma once
 
 #include <vector>
@@ -22,5 +23,20 @@ double mcnemar_exact_p(int b, int c);
 /// sorted ascending, p'(i) = max over j <= i of min(1, (m - j) p(j)) (j from 0). NaN entries stay NaN
 /// and do not count in m.
 std::vector<double> holm_adjust(const std::vector<double>& p);
+
+/// A mean over n values with its interval [low, high].
+struct MeanInterval {
+  int n = 0;
+  double mean, low, high;
+};
+
+/// Mean of xs with the normal interval mean ± z·s/√n (s the sample standard deviation, n − 1 in its
+/// denominator). The mean is NaN without values; the bounds are NaN with fewer than two.
+MeanInterval mean_interval(const std::vector<double>& xs, double z = 1.959963984540054);
+
+/// Difference of the means of two independent samples, mean(xs) − mean(ys), with the normal (Welch)
+/// interval ± z·√(sx²/nx + sy²/ny); n is nx + ny. All NaN when either sample has fewer than two values.
+MeanInterval welch_difference(const std::vector<double>& xs, const std::vector<double>& ys,
+                              double z = 1.959963984540054);
 
 }  // namespace hop

@@ -48,6 +48,7 @@ hopbench_layer(hopbatch batch SOURCES
   batch/plan.cpp batch/adaptive.cpp batch/runner.cpp batch/run_summary.cpp batch/progress.cpp batch/batch_files.cpp batch/journal.cpp batch/out_dir.cpp
   batch/strobes.cpp batch/merge.cpp batch/compare.cpp batch/replay.cpp batch/report_command.cpp
   batch/terrain_command.cpp batch/verify.cpp batch/size_check.cpp
+  batch/subsets_command.cpp
   PUBLIC hopsim hopreport hopconfig hopeval hopterrain hoputil
   PRIVATE OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 
@@ -68,7 +69,8 @@ add_dependencies(hopbatch hopbench_version)
 # the executable: the only target that sees CLI11
 add_executable(hopbench
   app/main.cpp app/cli_common.cpp app/cmd_run.cpp app/cmd_terrain.cpp app/cmd_replay.cpp app/cmd_report.cpp
-  app/cmd_compare.cpp app/cmd_merge.cpp app/cmd_config.cpp app/cmd_chaos.cpp app/cmd_verify.cpp app/cmd_tune.cpp)
+  app/cmd_compare.cpp app/cmd_merge.cpp app/cmd_config.cpp app/cmd_chaos.cpp app/cmd_verify.cpp app/cmd_tune.cpp
+  app/cmd_subsets.cpp)
 hopbench_layer_view(hopbench app)
 add_dependencies(hopbench hopbench_version)
 target_link_libraries(hopbench PRIVATE hopbatch hoptune CLI11::CLI11 hopbench_warnings)

@@ -31,6 +31,7 @@ Subcommand add_config_command(CLI::App& app);
 Subcommand add_chaos_command(CLI::App& app);
 Subcommand add_verify_command(CLI::App& app);
 Subcommand add_tune_command(CLI::App& app, const std::string& command_line);
+Subcommand add_subsets_command(CLI::App& app);
 
 /// A shorthand option for a config key: `--terrains 100` sets batch.terrains (messages name the option).
 struct Shorthand {

@@ -41,7 +41,7 @@ int parse_failure(const CLI::App& app, const CLI::ParseError& e, int argc, char*
     std::fprintf(stderr, "hopbench: unknown subcommand '%s'\n", first.c_str());
   else
     std::fprintf(stderr, "hopbench: %s\n", e.what());
-  std::fprintf(stderr, "usage: hopbench {run|terrain|replay|report|compare|merge|config|chaos|verify|tune} [ARGS] "
+  std::fprintf(stderr, "usage: hopbench {run|terrain|replay|report|compare|merge|config|chaos|verify|tune|subsets} [ARGS] "
                        "(see 'hopbench --help')\n");
   return 2;
 }
@@ -90,7 +90,8 @@ int main(int argc, char** argv) {
   const std::vector<Subcommand> subcommands = {
       add_run_command(app, joined_args(argc, argv)), add_terrain_command(app), add_replay_command(app),
       add_report_command(app), add_compare_command(app), add_merge_command(app), add_config_command(app),
-      add_chaos_command(app), add_verify_command(app), add_tune_command(app, joined_args(argc, argv))};
+      add_chaos_command(app), add_verify_command(app), add_tune_command(app, joined_args(argc, argv)),
+      add_subsets_command(app)};
   // after the subcommands: CLI11 copies a parent's footer into each subcommand made after it
   app.footer("Run 'hopbench SUBCOMMAND --help' for the flags of each subcommand.");
   try {

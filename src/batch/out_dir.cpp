@@ -24,7 +24,7 @@ namespace {
 const char* const kOwnedNames[] = {"config.toml", "manifest.json", "terrains.csv", "runs.csv",
                                    "strides.csv", "events.csv", "summary.csv", "comparisons.csv",
                                    "boundaries.csv", "boundary_comparisons.csv",
-                                   "report.html", "journal.log"};
+                                   "report.html", "journal.log", "subsets.csv"};
 constexpr const char* kWriteProbe = ".hopbench-write-test";
 
 bool ends_with(const std::string& s, const std::string& suffix) {

@@ -12,6 +12,7 @@
 #include "eval/evaluate.h"
 #include "eval/regression.h"
 #include "eval/schema.h"
+#include "eval/subsets.h"
 #include "eval/summary.h"
 #include "tests/eval/synthetic.h"
 
@@ -179,6 +180,7 @@ TEST_CASE("output files: every file family has a version, its columns are the wr
   CHECK(find("summary.csv").columns == cols(summary_csv_header()));
   CHECK(find("comparisons.csv").columns == cols(comparisons_csv_header()));
   CHECK(find("regression.csv").columns == cols(regression_csv_header()));
+  CHECK(find("subsets.csv").columns == cols(subsets_csv_header()));
   CHECK(find("terrains/T*.csv").columns == "x0,y0,x1,y1,mu_s,mu_k,restitution,stiffness,damping");
   for (const CsvSchema& c : all) {
     INFO(c.file);

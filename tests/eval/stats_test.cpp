@@ -58,3 +58,26 @@ TEST_CASE("stats: Holm adjustment by hand", "[eval][stats]") {
   CHECK(holm_adjust({0.6, 0.7})[0] == 1.0);
   CHECK(holm_adjust({}).empty());
 }
+
+TEST_CASE("stats: mean interval is mean ± z·s/√n, undefined bounds under two values", "[eval][stats]") {
+  const MeanInterval m = mean_interval({1.0, 2.0, 3.0, 4.0});
+  const double h = 1.959963984540054 * std::sqrt(5.0 / 3.0) / 2.0;
+  CHECK(m.n == 4);
+  CHECK(m.mean == Approx(2.5));
+  CHECK(m.low == Approx(2.5 - h));
+  CHECK(m.high == Approx(2.5 + h));
+  const MeanInterval one = mean_interval({7.0});
+  CHECK(one.mean == 7.0);
+  CHECK(std::isnan(one.low));
+  CHECK(std::isnan(mean_interval({}).mean));
+}
+
+TEST_CASE("stats: Welch difference of two samples with its normal interval", "[eval][stats]") {
+  // variances 2 and 0: the half-width is z·√(2/2 + 0/3) = z
+  const MeanInterval d = welch_difference({3.0, 5.0}, {1.0, 1.0, 1.0});
+  CHECK(d.n == 5);
+  CHECK(d.mean == Approx(3.0));
+  CHECK(d.low == Approx(3.0 - 1.959963984540054));
+  CHECK(d.high == Approx(3.0 + 1.959963984540054));
+  CHECK(std::isnan(welch_difference({1.0}, {1.0, 2.0}).mean));
+}
