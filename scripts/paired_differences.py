@@ -23,8 +23,18 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from reproduce_table import mcnemar_exact  # noqa: E402  (the table's exact McNemar, as comparisons.csv's)
+
+
+def mcnemar_exact(b, c):
+    """Two-sided exact McNemar p = min(1, 2·P(X ≤ min(b, c))), X ~ Bin(b + c, 1/2), as comparisons.csv's
+    p_exact (eval/stats.cpp), for discordant counts pooled over several batch pairs, which no hopbench
+    command pools. Exact integers: no count overflows (a p below the smallest double is 0.0)."""
+    n, k = b + c, min(b, c)
+    term = tail = 1  # C(n, 0)
+    for i in range(k):
+        term = term * (n - i) // (i + 1)  # C(n, i + 1), exact
+        tail += term
+    return min(1.0, 2 * tail / 2 ** n)
 
 MEASURES = ("stride_mean_m", "stride_cv", "slips/100 hops", "skids/100 hops")
 

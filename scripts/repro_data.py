@@ -1,28 +1,14 @@
 """The reading half of scripts/reproduce_table.py: a scenario's output directory as the tool wrote
-it (runs, strides, summary, comparisons, terrains, the resolved config), the statistics over subsets
-that no CSV has, and how figures are written in the table."""
+it (runs, summary, comparisons, subsets, the resolved config) and how figures are written in the
+table. Nothing here decides a statistic: rates, intervals, tests and the subsets they are over
+(slope bins, crests, falls on a climb) are the tool's (summary.csv, comparisons.csv, and
+subsets.csv of `hopbench subsets`, docs/evaluation.md)."""
 import csv
-import json
-import math
 import os
-import sys
 import tomllib
 from dataclasses import dataclass, field
 
-
-# crest detection: a vertex where the profile's slope drops by at least this much (deg)
-CREST_DROP_DEG = 5.0
-# touchdowns this far (m, horizontally) before or after a crest count as "at the crest"
-CREST_WINDOW_M = 0.3
-# slope bins for stride length (deg): |slope| below FLAT is flat, above SLOPE is on the hill
-FLAT_DEG = 2.0
-SLOPE_DEG = 8.0
-# the two-sided 95 % normal quantile (the tool's Wilson intervals use the same)
-Z95 = 1.959964
 NAN = float("nan")
-# runs.csv outcomes that count as a fall: a fall ends the run (fell), and so does a stall (no liftoff
-# for eval.stall_s); completed and sim_error runs did not fall
-FALL_OUTCOMES = ("fell", "stalled")
 
 
 @dataclass
@@ -39,11 +25,9 @@ class Run:
     """A scenario output directory, read once."""
     path: str
     runs: list = field(default_factory=list)
-    strides: list = field(default_factory=list)
     summary: list = field(default_factory=list)
     comparisons: list = field(default_factory=list)
-    terrains: dict = field(default_factory=dict)
-    crests: dict = field(default_factory=dict)  # terrain -> x of its crests (see crests())
+    subsets: list = field(default_factory=list)
 
 
 # reading a run directory ----------------------------------------------------------------------
@@ -55,19 +39,24 @@ def _read(path):
 
 
 def load(path):
-    """Read the CSV files of one run directory; terrains as lists of (x0, y0, x1, y1)."""
+    """Read the CSV files of one run directory (subsets.csv: `hopbench subsets DIR` writes it)."""
     r = Run(path)
     r.runs = _read(os.path.join(path, "runs.csv"))
-    r.strides = _read(os.path.join(path, "strides.csv"))
     r.summary = _read(os.path.join(path, "summary.csv"))
     r.comparisons = _read(os.path.join(path, "comparisons.csv"))
-    r.events = _read(os.path.join(path, "events.csv")) if os.path.exists(os.path.join(path, "events.csv")) else []
-    for t in _read(os.path.join(path, "terrains.csv")):
-        i = int(t["terrain"])
-        segs = _read(os.path.join(path, "terrains", "T%04d.csv" % i))
-        r.terrains[i] = [(float(s["x0"]), float(s["y0"]), float(s["x1"]), float(s["y1"])) for s in segs]
-        r.crests[i] = crests(r.terrains[i])
+    sub = os.path.join(path, "subsets.csv")
+    if not os.path.exists(sub):
+        raise FileNotFoundError("%s: missing (run `hopbench subsets %s` first)" % (sub, path))
+    r.subsets = _read(sub)
     return r
+
+
+def rule(run, name):
+    """A rule of the tool's subsets (subsets.csv, subset "rules"), e.g. slope_deg."""
+    for row in run.subsets:
+        if row["statistic"] == "rule" and row["measure"] == name:
+            return float(row["value"])
+    raise KeyError("%s: subsets.csv has no rule %s" % (run.path, name))
 
 
 def config_value(run, section, key):
@@ -137,64 +126,63 @@ def paired_falls(run, x, y, cls="all"):
     raise KeyError("no comparison %s vs %s in %s" % (x, y, run.path))
 
 
-# statistics over subsets that no CSV has ------------------------------------------------------
+# the subset statistics the tool wrote: subsets.csv (hopbench subsets) ---------------------------
 
-def wilson(k, n, z=Z95):
-    """Wilson 95 % score interval of k successes in n (as summary.csv's fall_ci_*); nan for n = 0."""
-    if n == 0:
-        return (NAN, NAN)
-    p = k / n
-    d = 1 + z * z / n
-    c = (p + z * z / (2 * n)) / d
-    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
-    return (0.0 if k == 0 else c - h, 1.0 if k == n else c + h)
+@dataclass
+class Stat:
+    """A subsets.csv row, its numbers read (empty cells nan, or None for counts), seen from label x."""
+    n: int
+    k: object         # share: successes; mcnemar: x's; paired_mean over ascents: the ascents; None
+    b_k: object       # mcnemar: y's successes; None
+    value: float      # the statistic: a share, a mean, x − y (mcnemar: x's share)
+    low: float        # its 95 % interval
+    high: float
+    b_value: float    # mcnemar: y's share, with its interval
+    b_low: float
+    b_high: float
+    x_only: object    # mcnemar: pairs where only x counts
+    y_only: object
+    p_exact: float    # mcnemar: exact two-sided p (one test on the subset)
+    p_holm: float     # the same, Holm-adjusted over the pairs of its measure and subset
 
-
-def _mean_var(xs):
-    """Mean and sample variance (n − 1 in the denominator) of two or more values."""
-    m = sum(xs) / len(xs)
-    return m, sum((x - m) ** 2 for x in xs) / (len(xs) - 1)
-
-
-def mean_ci(xs, z=Z95):
-    """Mean and normal 95 % interval (z · SE) of independent values; (nan, nan, nan) when < 2."""
-    if len(xs) < 2:
-        return (NAN,) * 3
-    m, v = _mean_var(xs)
-    h = z * math.sqrt(v) / math.sqrt(len(xs))
-    return (m, m - h, m + h)
+    def triple(self):
+        """(value, low, high)."""
+        return (self.value, self.low, self.high)
 
 
-def diff_ci(xs, ys, z=Z95):
-    """Difference of means of two independent samples with a normal (Welch) 95 % interval."""
-    if len(xs) < 2 or len(ys) < 2:
-        return (NAN,) * 3
-    (mx, vx), (my, vy) = _mean_var(xs), _mean_var(ys)
-    h = z * math.sqrt(vx / len(xs) + vy / len(ys))
-    return (mx - my, mx - my - h, mx - my + h)
+def _count(cell):
+    """A count cell; None when empty."""
+    return int(cell) if cell != "" else None
 
 
-def mcnemar_exact(b, c):
-    """Two-sided exact McNemar p = min(1, 2·P(X ≤ min(b, c))), X ~ Bin(b + c, 1/2), as comparisons.csv's
-    p_exact. The tail sum and 2^n are exact integers and int / int is correctly rounded in Python, so
-    no count overflows (a p below the smallest double is 0.0)."""
-    n, k = b + c, min(b, c)
-    term = tail = 1  # C(n, 0)
-    for i in range(k):
-        term = term * (n - i) // (i + 1)  # C(n, i + 1), exact
-        tail += term
-    return min(1.0, 2 * tail / 2 ** n)
+def _stat(row, flip):
+    """A Stat of a subsets.csv row; flip: seen from its label b (a difference a − b negated, a McNemar
+    row's sides swapped; a figure of the pair's terrains, such as the steep half's threshold, kept)."""
+    v, lo, hi = number(row["value"]), number(row["ci_low"]), number(row["ci_high"])
+    bv, blo, bhi = number(row["b_value"]), number(row["b_ci_low"]), number(row["b_ci_high"])
+    k, b_k, a_only, b_only = (_count(row[c]) for c in ("k", "b_k", "a_only", "b_only"))
+    if flip and row["statistic"] == "mcnemar":
+        v, lo, hi, bv, blo, bhi, k, b_k, a_only, b_only = bv, blo, bhi, v, lo, hi, b_k, k, b_only, a_only
+    elif flip and row["statistic"] in ("welch", "paired_mean"):
+        v, lo, hi = -v, -hi, -lo
+    return Stat(int(row["n"]), k, b_k, v, lo, hi, bv, blo, bhi, a_only, b_only,
+                number(row["p_exact"]), number(row["p_holm"]))
 
 
-def discordant(pairs):
-    """(b, c) of paired booleans (x, y): b = pairs where only x is true, c = pairs where only y is."""
-    pairs = list(pairs)
-    return sum(x and not y for x, y in pairs), sum(y and not x for x, y in pairs)
-
-
-def upper_median(xs):
-    """The middle value of xs (the upper of the two middle ones when len(xs) is even)."""
-    return sorted(xs)[len(xs) // 2]
+def stat(run, x, measure, subset, statistic, y=None):
+    """The subsets.csv figure of label x (e.g. "C/anti_slip"), or of the pair x, y seen from x."""
+    fx, vx = x.split("/", 1)
+    fy, vy = y.split("/", 1) if y else ("", "")
+    for row in run.subsets:
+        if (row["measure"], row["subset"], row["statistic"]) != (measure, subset, statistic):
+            continue
+        a, b = (row["foot"], row["variant"]), (row["b_foot"], row["b_variant"])
+        if (a, b) == ((fx, vx), (fy, vy)):
+            return _stat(row, False)
+        if y and (a, b) == ((fy, vy), (fx, vx)):
+            return _stat(row, True)
+    raise KeyError("no subsets.csv row %s%s %s/%s/%s in %s (run `hopbench subsets %s`)" % (
+        x, " vs " + y if y else "", measure, subset, statistic, run.path, run.path))
 
 
 # formatting -----------------------------------------------------------------------------------
@@ -204,9 +192,14 @@ def _fmt_rate(k, n, rate, lo, hi):
     return "%d/%d = %.2f [%.2f, %.2f]" % (k, n, rate, lo, hi)
 
 
-def fmt_share(k, n):
-    """k of n with its Wilson interval, for a share over a subset that no CSV has."""
-    return _fmt_rate(k, n, k / n if n else NAN, *wilson(k, n))
+def fmt_share(st):
+    """A share of subsets.csv (a Stat) as "k/n = rate [lo, hi]" (Wilson, as the tool wrote it)."""
+    return _fmt_rate(st.k, st.n, st.value, st.low, st.high)
+
+
+def fmt_b_share(st):
+    """The other side's share of a paired Stat (mcnemar), likewise."""
+    return _fmt_rate(st.b_k, st.n, st.b_value, st.b_low, st.b_high)
 
 
 def fmt_falls(row):
@@ -216,158 +209,13 @@ def fmt_falls(row):
 
 
 def fmt_mean(m):
-    """A (mean, low, high) triple as "mean [low, high]"."""
-    return "%.3f [%.3f, %.3f]" % m
+    """A Stat (or a (mean, low, high) triple) as "mean [low, high]"."""
+    return "%.3f [%.3f, %.3f]" % (m.triple() if isinstance(m, Stat) else m)
 
 
-# terrain geometry -----------------------------------------------------------------------------
-
-def segment_slope_deg(seg):
-    """True slope (deg) of one segment (x0, y0, x1, y1); > 0 ascending."""
-    x0, y0, x1, y1 = seg
-    return math.degrees(math.atan2(y1 - y0, x1 - x0))
-
-
-def slope_deg_at(segs, x):
-    """True slope (deg) of the segment under x."""
-    for s in segs:
-        if s[0] <= x < s[2]:
-            return segment_slope_deg(s)
-    return 0.0
-
-
-def max_ascent_deg(segs):
-    """The steepest ascending slope (deg) of a profile (terrains.csv's max_slope_deg counts descents too)."""
-    return max(segment_slope_deg(s) for s in segs)
-
-
-def crests(segs):
-    """x of every vertex where the slope drops by CREST_DROP_DEG or more (ascent → less ascent/descent)."""
-    out = []
-    for a, b in zip(segs, segs[1:]):
-        ga, gb = segment_slope_deg(a), segment_slope_deg(b)
-        if ga > 1.0 and ga - gb >= CREST_DROP_DEG:
-            out.append(a[2])
-    return out
-
-
-def crest_offset(run, stride):
-    """Signed horizontal distance (m) of a stride's touchdown from the nearest crest of its terrain
-    (< 0 before the crest, on the ascent); inf when the terrain has no crest."""
-    x = float(stride["x_touchdown_m"])
-    return min((x - c for c in run.crests[int(stride["terrain"])]), key=abs, default=float("inf"))
-
-
-# runs and strides -----------------------------------------------------------------------------
-
-def fell(r):
-    """Whether a runs.csv row ended in a fall."""
-    return r["outcome"] in FALL_OUTCOMES
-
-
-def runs_of(run, foot, variant):
-    """The runs of (foot, variant) without sim_error, by terrain."""
-    return {int(r["terrain"]): r for r in run.runs
-            if r["foot"] == foot and r["variant"] == variant and r["outcome"] != "sim_error"}
-
-
-def fall_on_climb(run, r):
-    """A fall whose site (fall_x_m) or the 1 m before it lies on an ascending segment (> SLOPE_DEG)."""
-    if not fell(r) or r["fall_x_m"] == "":
-        return False
-    segs = run.terrains[int(r["terrain"])]
-    x = float(r["fall_x_m"])
-    return any(slope_deg_at(segs, x - dx) > SLOPE_DEG for dx in (0.0, 0.5, 1.0))
-
-
-def fall_on_descent(run, r):
-    """A fall whose site lies on a descending segment (< −SLOPE_DEG)."""
-    return (fell(r) and r["fall_x_m"] != ""
-            and slope_deg_at(run.terrains[int(r["terrain"])], float(r["fall_x_m"])) < -SLOPE_DEG)
-
-
-def slip_per_metre(r):
-    """A run's slip distance per metre travelled (runs end at different places); nan under 1 m."""
-    d = float(r["distance_m"] or 0)
-    return float(r["slip_distance_m"] or 0) / d if d > 1.0 else NAN
-
-
-def column_values(rows, column):
-    """The non-empty cells of a numeric column."""
-    return [float(r[column]) for r in rows if r[column] != ""]
-
-
-def flag_counts(rows, column, value):
-    """(rows whose integer cell equals value, rows where the cell is not empty)."""
-    cells = [int(r[column]) for r in rows if r[column] != ""]
-    return sum(c == value for c in cells), len(cells)
-
-
-def strides_of(run, foot, variant):
-    """The strides of (foot, variant) that have a length."""
-    return [s for s in run.strides if s["foot"] == foot and s["variant"] == variant and s["length_m"] != ""]
-
-
-def by_terrain(strides):
-    """Strides grouped by terrain, each group in file order."""
-    out = {}
-    for s in strides:
-        out.setdefault(int(s["terrain"]), []).append(s)
-    return out
-
-
-def on_ascent(s):
-    """A stride whose touchdown is on an ascent steeper than SLOPE_DEG."""
-    return float(s["slope_deg"]) > SLOPE_DEG
-
-
-def on_flat(s):
-    """A stride whose touchdown is on the flat (|slope| < FLAT_DEG)."""
-    return abs(float(s["slope_deg"])) < FLAT_DEG
-
-
-def lengths(strides, where):
-    """Stride lengths (m) of the strides for which where(stride) holds."""
-    return [float(s["length_m"]) for s in strides if where(s)]
-
-
-def ascent_mean(strides):
-    """Mean length (m) of the ascent strides among these; nan when fewer than 3."""
-    xs = lengths(strides, on_ascent)
-    return sum(xs) / len(xs) if len(xs) >= 3 else NAN
-
-
-def abs_angle_errors(strides):
-    """|ground-angle error| (deg) of the strides that have one."""
-    return [abs(float(s["ground_angle_error_deg"])) for s in strides if s["ground_angle_error_deg"] != ""]
-
-
-def crest_errors(run, strides):
-    """Ground-angle errors of one foot's strides (deg): |error| within CREST_WINDOW_M of a crest,
-    |error| elsewhere, and the signed error of those within the window before (uphill of) a crest."""
-    near, away, near_up = [], [], []
-    for s in strides:
-        if s["ground_angle_error_deg"] == "":
-            continue
-        e = float(s["ground_angle_error_deg"])
-        d = crest_offset(run, s)
-        if abs(d) <= CREST_WINDOW_M:
-            near.append(abs(e))
-            if d < 0:
-                near_up.append(e)
-        else:
-            away.append(abs(e))
-    return near, away, near_up
-
-
-def crest_slips(run, strides):
-    """[[touchdowns, slipped] within CREST_WINDOW_M of a crest, [touchdowns, slipped] elsewhere]."""
-    n = [[0, 0], [0, 0]]
-    for s in strides:
-        k = 0 if abs(crest_offset(run, s)) <= CREST_WINDOW_M else 1
-        n[k][0] += 1
-        n[k][1] += s["slipped"] == "1"
-    return n
+def value_or(st, default):
+    """A Stat's value, or default when it is over no values."""
+    return st.value if st.n else default
 
 
 def comparison_claim(run, key, paper, better, worse, cls="all"):

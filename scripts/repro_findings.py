@@ -1,9 +1,10 @@
 """The paper's three findings as claims over a scenario's outputs (scripts/reproduce_table.py): one
-function per claim, each returning a Claim with the figures it was decided on."""
+function per claim, each returning a Claim with the figures it was decided on. Every figure is read
+from the tool's files (summary.csv, comparisons.csv, subsets.csv); a claim only compares them."""
 import math
 from dataclasses import dataclass
 
-from repro_data import *  # noqa: F401,F403 (the readers and statistics the claims use)
+from repro_data import *  # noqa: F401,F403 (the readers and formatters the claims use)
 
 
 # finding 1: hill climb ------------------------------------------------------------------------
@@ -13,33 +14,30 @@ ON, OFF, P3 = "anti_slip", "no_anti_slip", "anti_slip_3d"
 
 @dataclass
 class Hill:
-    """One foot's runs of the hill-climb scenario, per variant, by terrain."""
+    """One foot of the hill-climb scenario."""
     run: Run
     foot: str
-    on: dict
-    off: dict
-    p3: dict
-    common: list  # terrains where anti_slip and no_anti_slip both ran without sim_error
 
     def summary(self, variant):
         """The summary.csv row (all terrains) of this foot and variant."""
         return summary_row(self.run, self.foot, variant)
 
+    def stat(self, variant, measure, subset, statistic, other=None):
+        """The subsets.csv figure of this foot's variant (or of the pair variant, other, seen from variant)."""
+        return stat(self.run, label(self.foot, variant), measure, subset, statistic,
+                    label(self.foot, other) if other else None)
+
 
 def hill_climb(run, foot="C"):
     """Claims of finding 1 from the hill-climb scenario (variants anti_slip, no_anti_slip, anti_slip_3d)."""
-    on, off = runs_of(run, foot, ON), runs_of(run, foot, OFF)
-    h = Hill(run, foot, on, off, runs_of(run, foot, P3), sorted(set(on) & set(off)))
+    h = Hill(run, foot)
     return [_falls_on_climb(h), _slips_and_falls(h), _shorter_strides_on_slope(h),
             _constraint_shortens_slope_strides(h), _penalty_3d_costs_slope(h)]
 
 
 def _falls_on_climb(h):
-    """Falls on a climb, paired by terrain (the site of a fall is in no summary)."""
-    climb = [(fall_on_climb(h.run, h.off[t]), fall_on_climb(h.run, h.on[t])) for t in h.common]
-    c_off, c_on = sum(x for x, _ in climb), sum(y for _, y in climb)
-    b, c = discordant(climb)
-    p = mcnemar_exact(b, c)
+    """Falls on a climb, paired by terrain (subsets.csv fall/climb/mcnemar: the site of a fall is in no summary)."""
+    climb = h.stat(OFF, "fall", "climb", "mcnemar", ON)
     s_on, s_off = h.summary(ON), h.summary(OFF)
     return Claim(
         "hill.no_anti_slip_falls_on_climb",
@@ -47,19 +45,17 @@ def _falls_on_climb(h):
         "falls on a climb (> %g deg): %s %s, %s %s; discordant %d vs %d, McNemar exact p = %.4f "
         "(one test on this subset, at eval.alpha, not adjusted). "
         "All falls: %s %s, %s %s. Slips per 100 hops: %s %s, %s %s" % (
-            SLOPE_DEG, OFF, fmt_share(c_off, len(h.common)), ON, fmt_share(c_on, len(h.common)), b, c, p,
-            OFF, fmt_falls(s_off), ON, fmt_falls(s_on), OFF, s_off["slips_per_100_hops"],
+            rule(h.run, "slope_deg"), OFF, fmt_share(climb), ON, fmt_b_share(climb), climb.x_only, climb.y_only,
+            climb.p_exact, OFF, fmt_falls(s_off), ON, fmt_falls(s_on), OFF, s_off["slips_per_100_hops"],
             ON, s_on["slips_per_100_hops"]),
-        c_off > c_on and p < alpha(h.run))
+        climb.k > climb.b_k and climb.p_exact < alpha(h.run))
 
 
 def _slips_and_falls(h):
     """All falls paired by terrain (comparisons.csv) and the slip distance per metre, wherever on the hills."""
     pf = paired_falls(h.run, label(h.foot, OFF), label(h.foot, ON))
-    sd = [slip_per_metre(h.off[t]) - slip_per_metre(h.on[t]) for t in h.common]
-    sd = [x for x in sd if not math.isnan(x)]
-    ms = mean_ci(sd)
-    descent = sum(fall_on_descent(h.run, h.off[t]) for t in h.common)
+    ms = h.stat(OFF, "slip_per_m", "all", "paired_mean", ON)
+    descent = h.stat(OFF, "fall", "descent", "share").k
     return Claim(
         "hill.no_anti_slip_slips_and_falls",
         "Without the anti-slip constraint the hopper slips and falls (anywhere on the hills).",
@@ -67,70 +63,22 @@ def _slips_and_falls(h):
         "%s falls on a descent "
         "(< −%g deg): %d; slip distance per metre travelled, %s − %s: %s m/m over %d runs" % (
             OFF, fmt_falls(h.summary(OFF)), ON, fmt_falls(h.summary(ON)), pf.x_only, pf.y_only, pf.p_exact,
-            pf.p_holm, OFF, SLOPE_DEG, descent, OFF, ON, "%.4f [%.4f, %.4f]" % ms, len(sd)),
-        pf.x_only > pf.y_only and pf.p_holm < alpha(h.run) and not math.isnan(ms[1]) and ms[1] > 0.0)
-
-
-def ascent_minus_flat(h, strides):
-    """Per run with the constraint: mean ascent stride − mean flat stride (runs with 3 of each), m."""
-    per_terrain = by_terrain(strides)
-    diffs = []
-    for t in sorted(h.on):
-        ss = per_terrain.get(t, [])
-        flat, hill = lengths(ss, on_flat), lengths(ss, on_ascent)
-        if len(flat) >= 3 and len(hill) >= 3:
-            diffs.append(sum(hill) / len(hill) - sum(flat) / len(flat))
-    return diffs
+            pf.p_holm, OFF, rule(h.run, "slope_deg"), descent, OFF, ON, "%.4f [%.4f, %.4f]" % ms.triple(), ms.n),
+        pf.x_only > pf.y_only and pf.p_holm < alpha(h.run) and not math.isnan(ms.low) and ms.low > 0.0)
 
 
 def _shorter_strides_on_slope(h):
     """Stride length on the ascents against the flat, per run, with the anti-slip constraint."""
-    strides = strides_of(h.run, h.foot, ON)
-    diffs = ascent_minus_flat(h, strides)
-    up, fl = lengths(strides, on_ascent), lengths(strides, on_flat)
-    m = mean_ci(diffs)
+    up, fl = h.stat(ON, "stride_length_m", "ascent", "mean"), h.stat(ON, "stride_length_m", "flat", "mean")
+    m = h.stat(ON, "ascent_minus_flat_m", "per_run", "mean")
     return Claim(
         "hill.shorter_strides_on_slope",
         "The shortened stride length on the hill is a consequence of the anti-slip constraint.",
         "%s: mean stride on ascents (> %g deg) %.3f m (%d strides), on the flat (< %g deg) %.3f m (%d strides); "
         "per-run difference ascent − flat %s m over %d runs" % (
-            ON, SLOPE_DEG, sum(up) / max(1, len(up)), len(up), FLAT_DEG, sum(fl) / max(1, len(fl)), len(fl),
-            fmt_mean(m), len(diffs)),
-        not math.isnan(m[2]) and m[2] < 0.0)
-
-
-def ascents(segs):
-    """The ascents of a profile: (x start, x end) of each maximal run of segments steeper than SLOPE_DEG."""
-    out = []
-    for x0, y0, x1, y1 in segs:
-        if segment_slope_deg((x0, y0, x1, y1)) > SLOPE_DEG:
-            if out and abs(out[-1][1] - x0) < 1e-9:
-                out[-1] = (out[-1][0], x1)
-            else:
-                out.append((x0, x1))
-    return out
-
-
-def paired_ascent_strides(h, on_strides, off_strides):
-    """Per terrain, the mean over its ascents that both runs crossed (each has a touchdown beyond the
-    ascent's end: neither fell on it) of (mean ascent stride with the constraint − without it), m."""
-    s_on, s_off = by_terrain(on_strides), by_terrain(off_strides)
-    per_terrain, n_ascents = [], 0
-    for t in h.common:
-        a, b = s_on.get(t, []), s_off.get(t, [])
-        reach = min(max((float(s["x_touchdown_m"]) for s in ss), default=-math.inf) for ss in (a, b))
-        diffs = []
-        for xa, xb in ascents(h.run.terrains[t]):
-            if reach < xb:
-                break
-            up = [[float(s["length_m"]) for s in ss if xa <= float(s["x_touchdown_m"]) < xb and on_ascent(s)]
-                  for ss in (a, b)]
-            if up[0] and up[1]:
-                diffs.append(sum(up[0]) / len(up[0]) - sum(up[1]) / len(up[1]))
-        if diffs:
-            per_terrain.append(sum(diffs) / len(diffs))
-            n_ascents += len(diffs)
-    return per_terrain, n_ascents
+            ON, rule(h.run, "slope_deg"), value_or(up, 0.0), up.n, rule(h.run, "flat_deg"), value_or(fl, 0.0), fl.n,
+            fmt_mean(m), m.n),
+        not math.isnan(m.high) and m.high < 0.0)
 
 
 # The constraint "causes" the shortening only if it accounts for a material part of it: at least this
@@ -141,24 +89,19 @@ CONSEQUENCE_SHARE = 0.1
 
 def _constraint_shortens_slope_strides(h):
     """The constraint's own effect on ascent strides, targeted: the same ascents with and without it,
-    only those that neither run falls on (both cross them), paired per ascent and averaged per terrain.
-    Holds if the strides are significantly shorter with it, by at least CONSEQUENCE_SHARE of the
-    ascent's shortening against the flat."""
-    on_strides = strides_of(h.run, h.foot, ON)
-    pd, n_ascents = paired_ascent_strides(h, on_strides, strides_of(h.run, h.foot, OFF))
-    mp = mean_ci(pd)
-    diffs = ascent_minus_flat(h, on_strides)
-    shortening = sum(diffs) / len(diffs) if diffs else float("nan")
-    share = mp[0] / shortening if shortening < 0 and not math.isnan(mp[0]) else float("nan")
+    only those that neither run falls on (both cross them), paired per ascent and averaged per terrain
+    (subsets.csv stride_length_m/crossed_ascents). Holds if the strides are significantly shorter with
+    it, by at least CONSEQUENCE_SHARE of the ascent's shortening against the flat."""
+    mp = h.stat(ON, "stride_length_m", "crossed_ascents", "paired_mean", OFF)
+    shortening = h.stat(ON, "ascent_minus_flat_m", "per_run", "mean").value
+    share = mp.value / shortening if shortening < 0 and not math.isnan(mp.value) else float("nan")
     share_txt = ("%.0f %% of the ascent's shortening against the flat (%.3f m)" % (100 * share, shortening)
                  if not math.isnan(share) else "the ascent strides are not shorter than the flat's")
-    tl_up = [int(s["torque_limited"]) for s in on_strides if on_ascent(s)]
-    # how long each clip lasts (events.csv torque_limit, value = its duration in s), on the ascents
-    clips = sorted(1000 * float(e["value"]) for e in h.run.events
-                   if e["type"] == "torque_limit" and e["foot"] == h.foot and e["variant"] == ON
-                   and slope_deg_at(h.run.terrains[int(e["terrain"])], float(e["x_m"])) > SLOPE_DEG)
-    clip_txt = ("median %.0f ms, 90th percentile %.0f ms (%d clips)" % (
-        clips[len(clips) // 2], clips[int(0.9 * (len(clips) - 1))], len(clips))) if clips else "none"
+    tl_up = h.stat(ON, "torque_limited", "ascent", "share")
+    # how long each clip lasts (events.csv torque_limit), on the ascents
+    med, p90 = h.stat(ON, "torque_clip_ms", "ascent", "median"), h.stat(ON, "torque_clip_ms", "ascent", "p90")
+    clip_txt = ("median %.0f ms, 90th percentile %.0f ms (%d clips)" % (med.value, p90.value, med.n)
+                if med.n else "none")
     return Claim(
         "hill.constraint_shortens_slope_strides",
         "The shortened stride length on the hill is a consequence of the anti-slip constraint "
@@ -168,31 +111,25 @@ def _constraint_shortens_slope_strides(h):
         "mean ascent stride, %s − %s, paired per ascent that neither run falls on (%d ascents), averaged "
         "per terrain: %s m over %d terrains, %s; the constraint clipped Tb in %s of the ascent stances, "
         "each clip lasting %s" % (
-            ON, OFF, n_ascents, fmt_mean(mp), len(pd), share_txt, fmt_share(sum(tl_up), len(tl_up)),
-            clip_txt),
-        not math.isnan(mp[2]) and mp[2] < 0.0 and not math.isnan(share) and share >= CONSEQUENCE_SHARE)
+            ON, OFF, mp.k, fmt_mean(mp), mp.n, share_txt, fmt_share(tl_up), clip_txt),
+        not math.isnan(mp.high) and mp.high < 0.0 and not math.isnan(share) and share >= CONSEQUENCE_SHARE)
 
 
 def _penalty_3d_costs_slope(h):
-    """The 3D penalty (friction_share 0.707) on the half of the terrains with the steepest ascents."""
-    steep = {t: max_ascent_deg(h.run.terrains[t]) for t in sorted(set(h.on) & set(h.p3))}
-    lim = sorted(steep.values())[len(steep) // 2] if steep else 0.0
-    hard = [t for t in steep if steep[t] >= lim]
-    h_on = sum(fell(h.on[t]) for t in hard)
-    h_3d = sum(fell(h.p3[t]) for t in hard)
-    # b3 = only the 3D variant fell, c3 = only anti_slip fell
-    b3, c3 = discordant((fell(h.p3[t]), fell(h.on[t])) for t in hard)
-    p = mcnemar_exact(b3, c3)
-    dd = mean_ci([float(h.p3[t]["distance_m"]) - float(h.on[t]["distance_m"]) for t in hard])
+    """The 3D penalty (friction_share 0.707) on the half of the terrains with the steepest ascents
+    (subsets.csv steep_half of the pair)."""
+    lim = h.stat(P3, "max_ascent_deg", "steep_half", "median", ON)
+    falls = h.stat(P3, "fall", "steep_half", "mcnemar", ON)
+    dd = h.stat(P3, "distance_m", "steep_half", "paired_mean", ON)
     return Claim(
         "hill.penalty_3d_costs_slope",
         "The 3D penalty (K × 0.707): some hills that should be climbable will not be.",
         "terrains with the steepest ascents (max grade ≥ %.1f deg, %d terrains): falls %s %s, %s %s; "
         "discordant %d vs %d, McNemar exact p = %.4f (one test on this subset, at eval.alpha, not adjusted); "
         "distance %s − %s %s m. All terrains: %s %s, %s %s" % (
-            lim, len(hard), P3, fmt_share(h_3d, len(hard)), ON, fmt_share(h_on, len(hard)), b3, c3,
-            p, P3, ON, fmt_mean(dd), P3, fmt_falls(h.summary(P3)), ON, fmt_falls(h.summary(ON))),
-        p < alpha(h.run) and b3 > c3 or (not math.isnan(dd[2]) and dd[2] < 0.0))
+            value_or(lim, 0.0), lim.n, P3, fmt_share(falls), ON, fmt_b_share(falls), falls.x_only, falls.y_only,
+            falls.p_exact, P3, ON, fmt_mean(dd), P3, fmt_falls(h.summary(P3)), ON, fmt_falls(h.summary(ON))),
+        falls.p_exact < alpha(h.run) and falls.x_only > falls.y_only or (not math.isnan(dd.high) and dd.high < 0.0))
 
 
 # finding 2: slippery --------------------------------------------------------------------------
@@ -200,9 +137,19 @@ def _penalty_3d_costs_slope(h):
 def slippery(run, foot):
     """Claims of finding 2 from the slippery scenario (variants k008, k010)."""
     s8, s10 = summary_row(run, foot, "k008"), summary_row(run, foot, "k010")
-    rows8 = list(runs_of(run, foot, "k008").values())
-    return [_k008_no_fall(foot, s8), _k008_torque_limited(s8), _k008_irregular_strides(s8, rows8),
-            _k008_chaotic(s8, rows8), _k010_falls_after_strides(run, foot, s10)]
+    k8 = Sub(run, label(foot, "k008"))
+    return [_k008_no_fall(foot, s8), _k008_torque_limited(s8), _k008_irregular_strides(s8, k8),
+            _k008_chaotic(s8, k8), _k010_falls_after_strides(Sub(run, label(foot, "k010")), foot, s10)]
+
+
+@dataclass
+class Sub:
+    """The subsets.csv figures of one label."""
+    run: Run
+    label: str
+
+    def __call__(self, measure, subset, statistic):
+        return stat(self.run, self.label, measure, subset, statistic)
 
 
 # stance slips per 100 hops read as "near zero" (slip avoided); the touchdown skids are counted apart
@@ -232,33 +179,33 @@ def _k008_torque_limited(s8):
         tl >= 0.9)
 
 
-def _chaotic_flags(rows):
+def _chaotic_flags(sub):
     """The runs flagged chaotic among those where the flag is defined, or "undefined"."""
-    n_ch, n = flag_counts(rows, "chaotic", 1)
-    return fmt_share(n_ch, n) if n else "undefined"
+    ch = sub("chaotic", "defined", "share")
+    return fmt_share(ch) if ch.n else "undefined"
 
 
-def _periods(rows):
+def _periods(sub):
     """"P/N periodic (periods a–b)" of the runs.csv stride_period cells: the runs whose stride series
     repeats in its second half."""
-    per = sorted(int(r["stride_period"]) for r in rows if r["stride_period"] not in ("", "0"))
-    n = sum(1 for r in rows if r["stride_period"] != "")
-    return "%s%s" % (fmt_share(len(per), n), " (periods %d–%d)" % (per[0], per[-1]) if per else "")
+    per = sub("periodic", "defined", "share")
+    lo, hi = sub("stride_period", "periodic", "min"), sub("stride_period", "periodic", "max")
+    return "%s%s" % (fmt_share(per), " (periods %d–%d)" % (lo.value, hi.value) if lo.n else "")
 
 
-def _k008_irregular_strides(s8, rows):
+def _k008_irregular_strides(s8, sub):
     """Every k008 run aperiodic (runs.csv stride_period 0: no period up to a quarter of the strides in the
     second half) and the median stride CV (summary.csv) above 0.1."""
-    n_aper, n = flag_counts(rows, "stride_period", 0)
-    nstr = sorted(int(r["hops"]) for r in rows)
+    aper = sub("aperiodic", "defined", "share")
+    lo, hi = sub("hops", "all", "min"), sub("hops", "all", "max")
     return Claim(
         "slippery.k008_irregular_strides",
         "The stride length appears to have become chaotic (read as: irregular — aperiodic, high CV).",
         "k008: median stride CV %s (runs' CV mean %s); aperiodic (period 0) %s; periodic in the second half %s; "
         "chaotic flag %s; strides per run %d–%d" % (
-            s8["median_stride_cv"], fmt_mean(mean_ci(column_values(rows, "stride_cv"))), fmt_share(n_aper, n),
-            _periods(rows), _chaotic_flags(rows), nstr[0] if nstr else 0, nstr[-1] if nstr else 0),
-        n > 0 and n_aper == n and float(s8["median_stride_cv"] or 0) > 0.1)
+            s8["median_stride_cv"], fmt_mean(sub("stride_cv", "all", "mean")), fmt_share(aper),
+            _periods(sub), _chaotic_flags(sub), value_or(lo, 0), value_or(hi, 0)),
+        aper.n > 0 and aper.k == aper.n and float(s8["median_stride_cv"] or 0) > 0.1)
 
 
 # measured: `hopbench_chaos_null 0 OUT/slippery k008` (4 Gaussian-copula surrogates of each k008 series,
@@ -269,7 +216,7 @@ CHAOS_FALSE_ALARMS = ("0 % (0 of 192) on Gaussian-copula surrogates of these k00
                       "strides (hopbench_chaos_null)")
 
 
-def _k008_chaotic(s8, rows):
+def _k008_chaotic(s8, sub):
     """Most k008 runs flagged chaotic (summary.csv's chaotic_share) by the chaos test."""
     return Claim(
         "slippery.k008_chaotic",
@@ -278,25 +225,34 @@ def _k008_chaotic(s8, rows):
         "Gaussian-copula surrogates).",
         "k008: chaotic flag %s; periodic in the second half %s; Lyapunov exponent %s per stride; sample "
         "entropy %s. The test's false-alarm rate: %s" % (
-            _chaotic_flags(rows), _periods(rows), fmt_mean(mean_ci(column_values(rows, "stride_lyapunov"))),
-            fmt_mean(mean_ci(column_values(rows, "stride_sampen"))), CHAOS_FALSE_ALARMS),
+            _chaotic_flags(sub), _periods(sub), fmt_mean(sub("stride_lyapunov", "all", "mean")),
+            fmt_mean(sub("stride_sampen", "all", "mean")), CHAOS_FALSE_ALARMS),
         number(s8["chaotic_share"]) >= 0.5)
 
 
-def _k010_falls_after_strides(run, foot, s10):
+def _hops_before_fall(sub, with_range=True):
+    """"median M, range a–b" of the hops of the runs that fell (subsets.csv hops/fell), or "none"."""
+    med = sub("hops", "fell", "median")
+    if not med.n:
+        return "none"
+    if not with_range:
+        return "median %d" % med.value
+    return "median %d, range %d–%d" % (med.value, sub("hops", "fell", "min").value, sub("hops", "fell", "max").value)
+
+
+def _k010_falls_after_strides(sub, foot, s10):
     """k010's stances slip (stance slips not near zero), and it falls (summary.csv), after a median of 3
-    or more hops (runs.csv, the runs that fell)."""
-    nb = [int(r["hops"]) for _, r in sorted(runs_of(run, foot, "k010").items()) if fell(r)]
+    or more hops (subsets.csv, the runs that fell)."""
+    med = sub("hops", "fell", "median")
     return Claim(
         "slippery.k010_falls_after_strides",
         "If the friction estimate is set to 0.10, the hopper does slip and fall. It takes a few strides.",
         "foot %s, k010: falls %s; hops before the fall %s; stance slips per 100 hops %s (touchdown skids "
         "apart: %s)" % (
-            foot, fmt_falls(s10),
-            ("median %d, range %d–%d" % (upper_median(nb), min(nb), max(nb))) if nb else "none",
+            foot, fmt_falls(s10), _hops_before_fall(sub),
             s10["slips_per_100_hops"], s10.get("skids_per_100_hops", "?")),
         number(s10["slips_per_100_hops"]) >= STANCE_SLIPS_NEAR_ZERO and number(s10["fall_ci_low"]) > 0.5
-        and bool(nb) and upper_median(nb) >= 3)
+        and med.n > 0 and med.value >= 3)
 
 
 # finding 2, the K sweep: slippery-k-sweep -----------------------------------------------------
@@ -308,13 +264,13 @@ def slippery_sweep(run, foot):
     for v in ks:
         row = summary_row(run, foot, v)
         rows[v] = row
-        nb = [int(r["hops"]) for r in runs_of(run, foot, v).values() if fell(r)]
-        use = sorted(float(r["max_friction_use"]) for r in runs_of(run, foot, v).values())
+        sub = Sub(run, label(foot, v))
+        use = sub("max_friction_use", "all", "median")
         cells.append("K %.3g: falls %s, hops before the fall %s, stance slips %s and touchdown skids %s per "
                      "100 hops, median peak |Ft|/Fn %.3f" % (
-                         _sweep_k(v), fmt_falls(row), ("median %d" % upper_median(nb)) if nb else "none",
+                         _sweep_k(v), fmt_falls(row), _hops_before_fall(sub, False),
                          row["slips_per_100_hops"], row.get("skids_per_100_hops", "?"),
-                         upper_median(use) if use else float("nan")))
+                         use.value if use.n else float("nan")))
     at, above = [v for v in ks if _sweep_k(v) <= 0.10], [v for v in ks if _sweep_k(v) >= 0.11]
     holds = (bool(at) and bool(above) and all(number(rows[v]["fall_ci_high"]) < 0.5 for v in at)
              and all(number(rows[v]["fall_ci_low"]) > 0.5 for v in above))
@@ -336,10 +292,9 @@ def _sweep_k(variant):
 
 def feet(run, variant="base"):
     """Claims of finding 3 from the feet scenario (feet A, B, C)."""
-    st = {f: strides_of(run, f, variant) for f in "ABC"}  # each foot's strides, read once
-    ce = {f: crest_errors(run, st[f]) for f in "BC"}
+    sub = {f: Sub(run, label(f, variant)) for f in "ABC"}
     return [
-        _order_c_b_a(run, variant, st),
+        _order_c_b_a(run, variant, sub),
         comparison_claim(
             run, "feet.c_below_a",
             "C significantly below A (paired McNemar exact, Holm).", label("C", variant), label("A", variant)),
@@ -347,20 +302,20 @@ def feet(run, variant="base"):
             run, "feet.b_better_than_a",
             "B, with a round, load-bearing heel and a passive, sprung ground angle probe, was an improvement [over A].",
             label("B", variant), label("A", variant)),
-        _b_progress_like_a(run, variant),
-        _a_wrong_angle_early(run, st),
-        _a_slips_most(run, variant, st),
-        _b_error_at_crests(ce),
-        _c_fixes_crest_error(ce),
+        _b_progress_like_a(run, sub),
+        _a_wrong_angle_early(run, sub),
+        _a_slips_most(run, variant, sub),
+        _b_error_at_crests(run, sub["B"]),
+        _c_fixes_crest_error(run, variant, sub),
     ]
 
 
-def _order_c_b_a(run, variant, st):
+def _order_c_b_a(run, variant, sub):
     """Fall rates (summary.csv) in the order C < B < A."""
     rows = {f: summary_row(run, f, variant) for f in "ABC"}
     ra, rb, rc = (number(rows[f]["fall_rate"]) for f in "ABC")
-    # share of touchdowns that slipped, within CREST_WINDOW_M of a crest and elsewhere
-    cs = {f: crest_slips(run, st[f]) for f in "ABC"}
+    # touchdowns that slipped, within crest_window_m of a crest and elsewhere (subsets.csv)
+    cs = {f: (sub[f]("slipped", "near_crest", "share"), sub[f]("slipped", "away_crest", "share")) for f in "ABC"}
     return Claim(
         "feet.order_c_b_a",
         "Foot A slips (premature stance activation); B does better; C does best: fall rates C < B < A.",
@@ -368,31 +323,28 @@ def _order_c_b_a(run, variant, st):
         "%.1f m of a crest / elsewhere: %s" % (
             tuple(fmt_falls(rows[f]) for f in "ABC")
             + tuple(rows[f]["mean_distance_m"] for f in "ABC")
-            + (CREST_WINDOW_M, ", ".join("%s %d/%d / %d/%d" % (f, cs[f][0][1], cs[f][0][0], cs[f][1][1], cs[f][1][0])
-                                         for f in "ABC"))),
+            + (rule(run, "crest_window_m"),
+               ", ".join("%s %d/%d / %d/%d" % (f, cs[f][0].k, cs[f][0].n, cs[f][1].k, cs[f][1].n) for f in "ABC"))),
         rc < rb < ra)
 
 
-def _b_progress_like_a(run, variant):
+def _b_progress_like_a(run, sub):
     """Progress: a foot that does not fall may still fail to climb. Mean speed over the run against the
     commanded speed (not against A's distance: foot A overshoots the commanded speed on ascents)."""
     want = desired_speed(run)
-    speed = {f: [float(r["distance_m"]) / float(r["sim_time_s"]) for r in runs_of(run, f, variant).values()
-                 if r["distance_m"] != "" and float(r["sim_time_s"]) > 0] for f in "ABC"}
-    ms = {f: mean_ci(speed[f]) for f in "ABC"}
+    ms = {f: sub[f]("speed_m_s", "all", "mean") for f in "ABC"}
     return Claim(
         "feet.b_progress_like_a",
         "(implied) B's improvement is in locomotion: B does not buy its low fall rate by stalling, it "
         "crosses the hills (read as: B's mean speed at least 90 % of the commanded speed).",
         "mean speed per run (m/s; commanded %.2f): A %s, B %s, C %s" % (
             (want,) + tuple(fmt_mean(ms[f]) for f in "ABC")),
-        not math.isnan(ms["B"][1]) and ms["B"][1] >= 0.9 * want)
+        not math.isnan(ms["B"].low) and ms["B"].low >= 0.9 * want)
 
 
-def _a_wrong_angle_early(run, st):
+def _a_wrong_angle_early(run, sub):
     """A's mechanism: a wrong ground angle early in stance."""
-    err = {f: abs_angle_errors(st[f]) for f in "ABC"}
-    me = {f: mean_ci(err[f]) for f in "ABC"}
+    me = {f: sub[f]("ground_angle_error_abs_deg", "all", "mean") for f in "ABC"}
     return Claim(
         "feet.a_wrong_angle_early",
         "Foot A produced reaction forces before the foot had fully aligned with the ground, causing the "
@@ -402,16 +354,18 @@ def _a_wrong_angle_early(run, st):
         "window much longer than the block's alignment averages it away).",
         "mean |ground-angle error| over the first %.0f ms of stance (deg): A %s (%d), B %s (%d), C %s (%d)" % (
             (1000 * float(config_value(run, "eval", "ground_angle_window_s")),)
-            + tuple(v for f in "ABC" for v in (fmt_mean(me[f]), len(err[f])))),
-        not math.isnan(me["A"][1]) and me["A"][1] > me["B"][2] and me["A"][1] > me["C"][2])
+            + tuple(v for f in "ABC" for v in (fmt_mean(me[f]), me[f].n))),
+        not math.isnan(me["A"].low) and me["A"].low > me["B"].high and me["A"].low > me["C"].high)
 
 
-def _a_slips_most(run, variant, st):
+def _a_slips_most(run, variant, sub):
     """Slips per 100 hops (A's failure mode), and the link to the wrong angle: A's touchdowns that
     slipped against those that did not, by early-stance |ground-angle error|."""
     sl = {f: summary_row(run, f, variant)["slips_per_100_hops"] for f in "ABC"}
-    by_slip = {k: abs_angle_errors([s for s in st["A"] if s["slipped"] == k]) for k in "01"}
-    d_slip = diff_ci(by_slip["1"], by_slip["0"])
+    a = sub["A"]
+    err = "ground_angle_error_abs_deg"
+    slipped, not_slipped = a(err, "slipped", "mean"), a(err, "not_slipped", "mean")
+    d_slip = a(err, "slipped-not_slipped", "welch")
     return Claim(
         "feet.a_slips_most",
         "Foot A ... causing the stance servo to be activated prematurely with an incorrect ground angle, "
@@ -419,32 +373,35 @@ def _a_slips_most(run, variant, st):
         "larger early-stance |ground-angle error|).",
         "slips per 100 hops: A %s, B %s, C %s; A's early |ground-angle error| (deg) on touchdowns that "
         "slipped %s (%d), that did not %s (%d), difference %s (Welch)" % (
-            sl["A"], sl["B"], sl["C"], fmt_mean(mean_ci(by_slip["1"])), len(by_slip["1"]),
-            fmt_mean(mean_ci(by_slip["0"])), len(by_slip["0"]), fmt_mean(d_slip)),
+            sl["A"], sl["B"], sl["C"], fmt_mean(slipped), slipped.n, fmt_mean(not_slipped), not_slipped.n,
+            fmt_mean(d_slip)),
         float(sl["A"]) > float(sl["B"]) and float(sl["A"]) > float(sl["C"])
-        and not math.isnan(d_slip[1]) and d_slip[1] > 0.0)
+        and not math.isnan(d_slip.low) and d_slip.low > 0.0)
 
 
-def _b_error_at_crests(ce):
+def _b_error_at_crests(run, b):
     """Foot B's ground-angle error at crests against elsewhere."""
-    near, away, near_up = ce["B"]
-    dm = diff_ci(near, away)
+    err = "ground_angle_error_abs_deg"
+    near, away, dm = b(err, "near_crest", "mean"), b(err, "away_crest", "mean"), b(err, "near_crest-away_crest", "welch")
+    near_up = b("ground_angle_error_deg", "before_crest", "mean")
     return Claim(
         "feet.b_error_at_crests",
         "B was subject to error at the top of hills, when the angle sensor reached over the crest and "
         "underestimated the ascending slope.",
         "foot B |ground-angle error| within %.1f m of a crest %s deg (%d touchdowns), elsewhere %s deg (%d); "
         "difference %s deg (Welch); signed error on the ascent just before a crest %s deg (%d)" % (
-            CREST_WINDOW_M, fmt_mean(mean_ci(near)), len(near), fmt_mean(mean_ci(away)), len(away), fmt_mean(dm),
-            fmt_mean(mean_ci(near_up)), len(near_up)),
-        not math.isnan(dm[1]) and dm[1] > 0.0)
+            rule(run, "crest_window_m"), fmt_mean(near), near.n, fmt_mean(away), away.n, fmt_mean(dm),
+            fmt_mean(near_up), near_up.n),
+        not math.isnan(dm.low) and dm.low > 0.0)
 
 
-def _c_fixes_crest_error(ce):
+def _c_fixes_crest_error(run, variant, sub):
     """Foot C's sole, the fix for B's crest error: on the ascent just before a crest B underestimates
     the slope (signed error < 0); C's underestimate must be significantly smaller."""
-    up_b, up_c = mean_ci(ce["B"][2]), mean_ci(ce["C"][2])
-    d_cb = diff_ci(ce["C"][2], ce["B"][2])
+    up_b, up_c = (sub[f]("ground_angle_error_deg", "before_crest", "mean") for f in "BC")
+    d_cb = stat(run, label("C", variant), "ground_angle_error_deg", "before_crest", "welch", label("B", variant))
+    err = "ground_angle_error_abs_deg"
+    w = rule(run, "crest_window_m")
     return Claim(
         "feet.c_fixes_crest_error",
         "Addressing that problem [B underestimating the ascending slope at crests] yielded foot C ... "
@@ -452,7 +409,7 @@ def _c_fixes_crest_error(ce):
         "ground-angle error is significantly closer to zero than B's).",
         "signed ground-angle error within %.1f m before a crest (deg): B %s (%d), C %s (%d), "
         "C − B %s (Welch); |error| within %.1f m of a crest: B %s, C %s, elsewhere: B %s, C %s" % (
-            CREST_WINDOW_M, fmt_mean(up_b), len(ce["B"][2]), fmt_mean(up_c), len(ce["C"][2]),
-            fmt_mean(d_cb), CREST_WINDOW_M, fmt_mean(mean_ci(ce["B"][0])), fmt_mean(mean_ci(ce["C"][0])),
-            fmt_mean(mean_ci(ce["B"][1])), fmt_mean(mean_ci(ce["C"][1]))),
-        not math.isnan(d_cb[1]) and up_b[0] < 0.0 and d_cb[1] > 0.0)
+            w, fmt_mean(up_b), up_b.n, fmt_mean(up_c), up_c.n,
+            fmt_mean(d_cb), w, fmt_mean(sub["B"](err, "near_crest", "mean")), fmt_mean(sub["C"](err, "near_crest", "mean")),
+            fmt_mean(sub["B"](err, "away_crest", "mean")), fmt_mean(sub["C"](err, "away_crest", "mean"))),
+        not math.isnan(d_cb.low) and up_b.value < 0.0 and d_cb.low > 0.0)

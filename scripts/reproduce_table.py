@@ -9,22 +9,23 @@ file whose first line is the table's title): never an empty path, a directory, a
 device, or another file. It is written whole, through a temporary file in the same directory renamed
 over it, so a second writer or a crash never leaves half a table.
 OUTROOT holds one run directory per scenario: hill-climb/, slippery/, feet/ (each written by
-`hopbench run data/scenarios/NAME.toml --out OUTROOT/NAME`). Every figure in the table comes from
-runs.csv, strides.csv, summary.csv, comparisons.csv, terrains/T*.csv and config.toml; nothing is
-typed in.
+`hopbench run data/scenarios/NAME.toml --out OUTROOT/NAME`, then `hopbench subsets OUTROOT/NAME`).
+Every figure in the table comes from runs.csv, summary.csv, comparisons.csv, subsets.csv and
+config.toml; nothing is typed in, and nothing is computed here.
 
-A statistic the tool writes is read, not recomputed: fall rates with their Wilson intervals, slips,
-torque-limited share, mean distance, median stride CV and chaotic share from summary.csv, and the paired
-fall comparisons (McNemar exact, Holm) from comparisons.csv. Only statistics over subsets that no CSV
-has (falls on a climb, strides on ascents, touchdowns near a crest, ...) are computed, each by one
-helper of repro_data.py. Every test is decided at the batch's eval.alpha (config.toml); a comparison
-the tool made is decided on its Holm-adjusted p, as its verdict is; a test over a subset is one test,
-not adjusted, and says so in its row.
+The script reads, the tool decides: fall rates with their Wilson intervals, slips, torque-limited
+share, mean distance, median stride CV and chaotic share come from summary.csv; the paired fall
+comparisons (McNemar exact, Holm) from comparisons.csv; every statistic over a subset (falls on a
+climb, strides on ascents and the flat, errors and slips near a crest, paired differences, with
+their intervals and exact McNemar p) from subsets.csv, with the rules that draw the subsets
+(docs/evaluation.md, "Subset statistics"). Every test is decided at the batch's eval.alpha
+(config.toml); a comparison of comparisons.csv is decided on its Holm-adjusted p, as its verdict is;
+a test over a subset is one test, on its p_exact, not adjusted, and says so in its row.
 
 What a row cannot say by itself (why a claim does not hold, what limits one that does) is written in
 docs/reproduction-notes.md beside the command that measures it; the table points to the entry.
 
-The modules: repro_data.py reads a scenario's files and holds the statistics over subsets,
+The modules: repro_data.py reads a scenario's files and formats their figures,
 repro_findings.py the claims (hill_climb(), slippery(), slippery_sweep() and feet() return lists of
 Claim records), this file the table. tests/paper/paper_check.py uses the same functions to assert the
 findings (or the measured deviation from them).

@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """CTest check of one paper finding: run the scenario, measure the claims, compare with EXPECTED.
 
-Usage: paper_check.py SCENARIO HOPBENCH SOURCE_DIR OUT_DIR
+Usage: paper_check.py SCENARIO HOPBENCH SOURCE_DIR OUT_DIR [--reuse]
 SCENARIO is one of scripts/reproduce_table.py's SCENARIOS (hill-climb, slippery, feet, ...). Runs `HOPBENCH run SOURCE_DIR/data/scenarios/SCENARIO.toml
 --out OUT_DIR/SCENARIO --force`, then computes the claims with scripts/reproduce_table.py. Each claim
 has an expected result: True = the paper's statement holds and is asserted; False = a known deviation
 (docs/reproduction.md says what was measured instead), asserted as not holding so that a change in
 behaviour either way fails the test. Exit 0 when every claim matches, 1 otherwise.
+--reuse: check the outputs already in OUT_DIR/SCENARIO (a finished batch) instead of running it again;
+its subsets.csv is written again with HOPBENCH.
 """
 import os
 import subprocess
@@ -91,7 +93,7 @@ EXPECTED = {
 }
 
 
-def scenario_claims(hopbench, src, name, run_dir, extra_args=()):
+def scenario_claims(hopbench, src, name, run_dir, extra_args=(), reuse=False):
     """Runs SOURCE/data/scenarios/NAME.toml into run_dir (with extra_args) and returns its claims of
     scripts/reproduce_table.py by key, or None when hopbench fails."""
     sys.path.insert(0, os.path.join(src, "scripts"))
@@ -99,8 +101,14 @@ def scenario_claims(hopbench, src, name, run_dir, extra_args=()):
 
     cmd = [hopbench, "run", os.path.join(src, "data", "scenarios", name + ".toml"),
            "--out", run_dir, "--force", "--progress", "never"]
-    print(" ".join(cmd) + (" ... (%d more arguments)" % len(extra_args) if extra_args else ""), flush=True)
-    rc = subprocess.call(cmd + list(extra_args))
+    if reuse and os.path.exists(os.path.join(run_dir, "summary.csv")):
+        rc = 0
+        print("reusing " + run_dir, flush=True)
+    else:
+        print(" ".join(cmd) + (" ... (%d more arguments)" % len(extra_args) if extra_args else ""), flush=True)
+        rc = subprocess.call(cmd + list(extra_args))
+    if rc == 0:  # the subset statistics the claims read (subsets.csv)
+        rc = subprocess.call([hopbench, "subsets", run_dir])
     if rc != 0:
         print("hopbench exited with %d" % rc)
         return None
@@ -109,11 +117,12 @@ def scenario_claims(hopbench, src, name, run_dir, extra_args=()):
 
 
 def main(argv):
-    if len(argv) != 5 or argv[1] not in EXPECTED:
+    reuse = argv[5:] == ["--reuse"]
+    if len(argv) - reuse != 5 or argv[1] not in EXPECTED:
         print(__doc__, file=sys.stderr)
         return 2
-    name, hopbench, src, out = argv[1:]
-    claims = scenario_claims(hopbench, src, name, os.path.join(out, name))
+    name, hopbench, src, out = argv[1:5]
+    claims = scenario_claims(hopbench, src, name, os.path.join(out, name), reuse=reuse)
     if claims is None:
         return 1
     bad = 0

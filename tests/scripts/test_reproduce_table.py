@@ -1,5 +1,7 @@
-"""Unit tests of scripts/reproduce_table.py: its statistics helpers, crest detection, and its claims on
-small synthetic run directories (no hopbench binary needed). Run with `python3 -m pytest -q` on this file."""
+"""Unit tests of scripts/reproduce_table.py: how it reads the tool's figures (summary.csv,
+comparisons.csv, subsets.csv) and decides its claims on small synthetic run directories (no hopbench
+binary needed; the statistics themselves are the tool's, tested in tests/eval/subsets_test.cpp). Run
+with `python3 -m pytest -q` on this file."""
 import csv
 import math
 import os
@@ -11,66 +13,14 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import reproduce_table as R  # noqa: E402
 
 
-# statistics helpers ---------------------------------------------------------------------------
-
-@pytest.mark.parametrize("k, n, lo, hi", [
-    (0, 10, 0.0, 0.2775),
-    (5, 10, 0.2366, 0.7634),
-    (81, 263, 0.2553, 0.3662),
-    (10, 10, 0.7225, 1.0),
-])
-def test_wilson_matches_published_intervals(k, n, lo, hi):
-    got = R.wilson(k, n)
-    assert got == pytest.approx((lo, hi), abs=5e-5)
-
-
-def test_wilson_of_nothing_is_undefined():
-    assert all(math.isnan(x) for x in R.wilson(0, 0))
-
-
-def _mcnemar_log_space(b, c):
-    """An independent reference: the binomial tail summed in log space (as eval/stats.cpp does)."""
-    n, k = b + c, min(b, c)
-    terms = [math.lgamma(n + 1) - math.lgamma(i + 1) - math.lgamma(n - i + 1) - n * math.log(2)
-             for i in range(k + 1)]
-    top = max(terms)
-    return min(1.0, 2 * math.exp(top) * sum(math.exp(t - top) for t in terms))
-
-
-@pytest.mark.parametrize("b, c, p", [(10, 2, 0.038574), (2, 10, 0.038574), (6, 0, 0.03125), (0, 0, 1.0),
-                                     (7, 7, 1.0), (1, 0, 1.0)])
-def test_mcnemar_exact_small(b, c, p):
-    assert R.mcnemar_exact(b, c) == pytest.approx(p, abs=5e-7)
-
-
-@pytest.mark.parametrize("b, c", [(600, 520), (560, 560), (1000, 300), (700, 1400)])
-def test_mcnemar_exact_past_1023_discordant_pairs(b, c):
-    # 2.0 ** n overflows a double past n = 1023; the p must still be right
-    assert b + c > 1100
-    p = R.mcnemar_exact(b, c)
-    assert 0.0 <= p <= 1.0
-    assert p == pytest.approx(_mcnemar_log_space(b, c), rel=1e-9, abs=1e-300)
-
-
-def test_mcnemar_exact_far_tail_underflows_to_zero_without_error():
-    assert R.mcnemar_exact(2000, 0) == 0.0
-    # normal approximation with continuity correction: z = (80 - 1) / sqrt(1120) = 2.36, p ~ 0.018
-    assert R.mcnemar_exact(600, 520) == pytest.approx(0.018, abs=0.002)
-
-
-def test_mean_ci_and_diff_ci():
-    m, lo, hi = R.mean_ci([1.0, 2.0, 3.0, 4.0])
-    h = 1.959964 * math.sqrt(5.0 / 3.0) / 2.0
-    assert (m, lo, hi) == pytest.approx((2.5, 2.5 - h, 2.5 + h))
-    d, dlo, dhi = R.diff_ci([3.0, 5.0], [1.0, 1.0, 1.0])
-    assert (d, dlo, dhi) == pytest.approx((3.0, 3.0 - 1.959964, 3.0 + 1.959964))
-    assert all(math.isnan(x) for x in R.mean_ci([1.0]) + R.diff_ci([1.0], [1.0, 2.0]))
-
-
-def test_discordant_and_upper_median():
-    assert R.discordant([(True, False), (True, True), (False, True), (True, False), (False, False)]) == (2, 1)
-    assert R.upper_median([5, 1, 3, 2]) == 3
-    assert R.upper_median([4]) == 4
+def test_the_scripts_compute_no_statistic():
+    # Wilson, McNemar, mean and Welch intervals, the fall rule and the terrain geometry are the tool's
+    for name in ("repro_data.py", "repro_findings.py", "reproduce_table.py"):
+        with open(os.path.join(os.path.dirname(R.__file__), name)) as f:
+            text = f.read()
+        for banned in ("def wilson", "def mcnemar", "def mean_ci", "def diff_ci", "def fell", "def crests",
+                       "def slope_deg_at", "math.sqrt", "atan2", "FALL_OUTCOMES", "Z95"):
+            assert banned not in text, (name, banned)
 
 
 # reading the tool's figures -------------------------------------------------------------------
@@ -96,54 +46,25 @@ def test_paired_falls_reads_a_comparisons_row_from_either_side():
         R.paired_falls(run, "A/base", "B/base")
 
 
-# crest detection ------------------------------------------------------------------------------
-
-def _profile(*points):
-    """Segments (x0, y0, x1, y1) through the given (x, y) points."""
-    return [(x0, y0, x1, y1) for (x0, y0), (x1, y1) in zip(points, points[1:])]
-
-
-def _rise(run_m, deg):
-    return run_m * math.tan(math.radians(deg))
-
-
-def test_crest_at_the_top_of_a_ramp():
-    segs = _profile((0, 0), (8, 0), (14, _rise(6, 15)), (20, 0), (30, 0))
-    assert R.crests(segs) == [14]
-
-
-def test_no_crest_where_the_slope_drops_less_than_the_threshold_or_on_a_descent():
-    gentle = _profile((0, 0), (5, _rise(5, 10)), (10, _rise(5, 10) + _rise(5, 6)))  # 10 -> 6 deg
-    assert R.crests(gentle) == []
-    steepening_descent = _profile((0, 0), (5, -_rise(5, 2)), (10, -_rise(5, 2) - _rise(5, 20)))
-    assert R.crests(steepening_descent) == []
-    # a drop from 12 to 6 deg is a crest (ascent -> less ascent)
-    assert R.crests(_profile((0, 0), (5, _rise(5, 12)), (10, _rise(5, 12) + _rise(5, 6)))) == [5]
-
-
-def test_crest_offset_is_signed_and_infinite_without_crests():
-    run = R.Run("x", crests={0: [14.0, 40.0], 1: []})
-    assert R.crest_offset(run, {"terrain": "0", "x_touchdown_m": "13.8"}) == pytest.approx(-0.2)
-    assert R.crest_offset(run, {"terrain": "0", "x_touchdown_m": "38.0"}) == pytest.approx(-2.0)
-    assert R.crest_offset(run, {"terrain": "0", "x_touchdown_m": "14.1"}) == pytest.approx(0.1)
-    assert R.crest_offset(run, {"terrain": "1", "x_touchdown_m": "3.0"}) == float("inf")
-
-
 # synthetic run directories --------------------------------------------------------------------
 
 RUN_COLS = ["terrain", "terrain_class", "foot", "variant", "outcome", "fall_cause", "fall_time_s", "fall_x_m",
-            "sim_time_s", "distance_m", "hops", "slip_events", "slip_distance_m", "torque_limited_stances",
-            "arm_touches", "max_friction_use", "stride_mean_m", "stride_cv", "stride_return_slope",
-            "stride_period", "stride_lyapunov", "stride_sampen", "chaotic"]
-STRIDE_COLS = ["terrain", "foot", "variant", "stride", "t_touchdown_s", "x_touchdown_m", "slope_deg",
-               "ground_angle_error_deg", "length_m", "period_s", "apex_m", "slipped", "torque_limited"]
+            "sim_time_s", "distance_m", "hops", "slip_events", "slip_distance_m"]
 SUMMARY_COLS = ["foot", "variant", "terrain_class", "runs", "falls", "fall_rate", "fall_ci_low", "fall_ci_high",
                 "slips_per_100_hops", "torque_limited_share", "arm_touches_per_100_hops", "mean_distance_m",
                 "median_stride_cv", "chaotic_share", "sim_errors", "hops"]
 COMPARISON_COLS = ["a", "b", "terrain_class", "pairs", "a_only_falls", "b_only_falls", "both_fall", "neither",
                    "p_exact", "p_holm", "verdict"]
-# flat run-up, a 15 deg ramp to a crest at x = 14, a 15 deg descent, flat again
-HILL = _profile((0, 0), (8, 0), (14, _rise(6, 15)), (20, 0), (30, 0))
+SUBSET_COLS = ["foot", "variant", "b_foot", "b_variant", "measure", "subset", "statistic", "n", "k", "b_k", "value",
+               "ci_low", "ci_high", "b_value", "b_ci_low", "b_ci_high", "a_only", "b_only", "p_exact", "p_holm"]
+# the tool's rules, as `hopbench subsets` writes them first
+RULES = [dict(foot="*", variant="*", measure=m, subset="rules", statistic="rule", n=0, value=v)
+         for m, v in (("flat_deg", 2), ("slope_deg", 8), ("crest_drop_deg", 5), ("crest_window_m", 0.3),
+                      ("climb_lookback_m", 1), ("min_strides", 3))]
+# Wilson 95 % intervals of k of 20 and of 8 (eval/stats.cpp), as the tool writes them
+WILSON20 = {0: (0.0, 0.1611), 2: (0.0279, 0.3010), 3: (0.0524, 0.3604), 5: (0.1119, 0.4687),
+            15: (0.5313, 0.8881), 16: (0.5840, 0.9193), 18: (0.6990, 0.9721), 20: (0.8389, 1.0)}
+WILSON8 = {0: (0.0, 0.3244), 6: (0.4093, 0.9285), 7: (0.5291, 0.9776)}
 
 
 def _write_csv(path, cols, rows):
@@ -159,13 +80,6 @@ def run_row(terrain, foot, variant, outcome="completed", **cells):
                sim_time_s="40.0000", distance_m="30.0000", hops="40", slip_distance_m="0.10000")
     row.update(cells)
     return row
-
-
-def stride_row(terrain, foot, variant, x, slope, length, error="0.500", slipped=0, torque_limited=0):
-    """A strides.csv row."""
-    return dict(terrain=terrain, foot=foot, variant=variant, x_touchdown_m="%.4f" % x, slope_deg="%.3f" % slope,
-                ground_angle_error_deg=error, length_m="%.4f" % length, slipped=slipped,
-                torque_limited=torque_limited)
 
 
 def summary_row(foot, variant, runs, falls, lo, hi, **cells):
@@ -184,19 +98,36 @@ def comparison_row(a, b, a_only, b_only, p_exact, p_holm, verdict, pairs=8):
                 both_fall=0, neither=pairs - a_only - b_only, p_exact=p_exact, p_holm=p_holm, verdict=verdict)
 
 
-def write_run_dir(path, runs, strides, summary, comparisons, terrains=None, config=None):
-    """A run directory as `hopbench run` writes it, with only the columns the script reads filled in."""
-    terrains = terrains or {int(r["terrain"]): HILL for r in runs}
-    os.makedirs(os.path.join(path, "terrains"), exist_ok=True)
+def sub(label, measure, subset, statistic, n, value="", lo=None, hi=None, pair=None, **cells):
+    """A subsets.csv row of label (or of the pair label, pair); the interval defaults to [value, value]."""
+    foot, variant = label.split("/")
+    row = dict(foot=foot, variant=variant, measure=measure, subset=subset, statistic=statistic, n=n, value=value,
+               ci_low=value if lo is None else lo, ci_high=value if hi is None else hi)
+    if pair:
+        row["b_foot"], row["b_variant"] = pair.split("/")
+    row.update(cells)
+    return row
+
+
+def share(label, measure, subset, k, n, ci, pair=None):
+    """A share row: k of n with the interval ci."""
+    return sub(label, measure, subset, "share", n, k / n if n else "", ci[0], ci[1], pair, k=k)
+
+
+def mcnemar(a, b, measure, subset, n, ka, kb, p, ci_a, ci_b):
+    """A McNemar row of the pair a < b: ka and kb of n count, none of the pairs both."""
+    return sub(a, measure, subset, "mcnemar", n, ka / n, ci_a[0], ci_a[1], b, k=ka, b_k=kb, b_value=kb / n,
+               b_ci_low=ci_b[0], b_ci_high=ci_b[1], a_only=ka, b_only=kb, p_exact=p, p_holm=p)
+
+
+def write_run_dir(path, runs, summary, comparisons, subsets, config=None):
+    """A run directory as `hopbench run` and `hopbench subsets` write it, with only the columns the
+    script reads filled in."""
+    os.makedirs(path, exist_ok=True)
     _write_csv(os.path.join(path, "runs.csv"), RUN_COLS, runs)
-    _write_csv(os.path.join(path, "strides.csv"), STRIDE_COLS, strides)
     _write_csv(os.path.join(path, "summary.csv"), SUMMARY_COLS, summary)
     _write_csv(os.path.join(path, "comparisons.csv"), COMPARISON_COLS, comparisons)
-    _write_csv(os.path.join(path, "terrains.csv"), ["terrain", "terrain_class"],
-               [dict(terrain=t, terrain_class="hills") for t in sorted(terrains)])
-    for t, segs in terrains.items():
-        _write_csv(os.path.join(path, "terrains", "T%04d.csv" % t), ["x0", "y0", "x1", "y1"],
-                   [dict(x0=s[0], y0=s[1], x1=s[2], y1=s[3]) for s in segs])
+    _write_csv(os.path.join(path, "subsets.csv"), SUBSET_COLS, RULES + subsets)
     with open(os.path.join(path, "config.toml"), "w") as f:
         f.write(config or "[controller]\ndesired_speed = 1.0\n[eval]\nalpha = 0.05\nground_angle_window_s = 0.01\n")
     return R.load(path)
@@ -206,32 +137,68 @@ def claims_by_key(claims):
     return {c.key: c for c in claims}
 
 
+def test_stat_reads_a_pair_from_either_side(tmp_path):
+    rows = [mcnemar("C/a", "C/b", "fall", "climb", 8, 1, 6, 0.125, (0.02, 0.47), (0.41, 0.93)),
+            sub("C/a", "slip_per_m", "all", "paired_mean", 8, -0.5, -0.75, -0.25, "C/b")]
+    run = write_run_dir(str(tmp_path), [], [], [], rows)
+    ab, ba = R.stat(run, "C/a", "fall", "climb", "mcnemar", "C/b"), R.stat(run, "C/b", "fall", "climb", "mcnemar", "C/a")
+    assert (ab.k, ab.b_k, ab.x_only, ab.y_only, ab.low) == (1, 6, 1, 6, 0.02)
+    assert (ba.k, ba.b_k, ba.x_only, ba.y_only, ba.low, ba.b_low) == (6, 1, 6, 1, 0.41, 0.02)
+    assert R.fmt_share(ba) == "6/8 = 0.75 [0.41, 0.93]" and R.fmt_b_share(ba) == "1/8 = 0.12 [0.02, 0.47]"
+    # a difference a − b seen from b is b − a
+    assert R.stat(run, "C/b", "slip_per_m", "all", "paired_mean", "C/a").triple() == (0.5, 0.25, 0.75)
+    assert R.rule(run, "slope_deg") == 8.0
+    with pytest.raises(KeyError, match="hopbench subsets"):
+        R.stat(run, "C/a", "fall", "descent", "share")
+
+
+def test_a_run_directory_without_subsets_csv_says_which_command_writes_it(tmp_path):
+    write_run_dir(str(tmp_path), [], [], [], [])
+    os.remove(os.path.join(str(tmp_path), "subsets.csv"))
+    with pytest.raises(FileNotFoundError, match="hopbench subsets"):
+        R.load(str(tmp_path))
+
+
 # hill climb -----------------------------------------------------------------------------------
 
 TERRAINS = range(8)
+ON, OFF, P3 = "C/anti_slip", "C/no_anti_slip", "C/anti_slip_3d"
 
 
 def hill_dir(path, off_fall_x="12.0", ascent_on=0.80):
-    """Foot C on 8 hills: no_anti_slip falls at off_fall_x in 7 of them, anti_slip and anti_slip_3d never.
-    Each run has 4 flat strides of 0.9 m and 4 ascent strides (anti_slip: ascent_on m, no_anti_slip 0.85 m)."""
-    runs, strides = [], []
+    """Foot C on 8 hills (a ramp from x = 8 to a crest at 14): no_anti_slip falls at off_fall_x in 7
+    of them, anti_slip and anti_slip_3d never. Strides on the flat 0.9 m, on the ascents ascent_on
+    (anti_slip) and 0.85 m (no_anti_slip); a run that falls on the ramp crosses no ascent."""
+    on_ramp = 8.0 <= float(off_fall_x) < 15.0
+    runs = []
     for t in TERRAINS:
         fell = t < 7
-        runs.append(run_row(t, "C", "anti_slip", slip_distance_m="%.5f" % (0.10 + 0.01 * t)))
+        runs.append(run_row(t, "C", "anti_slip"))
         runs.append(run_row(t, "C", "anti_slip_3d"))
-        runs.append(run_row(t, "C", "no_anti_slip", "fell" if fell else "completed",
-                            fall_x_m=off_fall_x if fell else "", slip_distance_m="%.5f" % (0.9 + 0.02 * t)))
-        for variant, ascent in (("anti_slip", ascent_on), ("no_anti_slip", 0.85)):
-            strides += [stride_row(t, "C", variant, 1.0 + i, 0.0, 0.90) for i in range(4)]
-            strides += [stride_row(t, "C", variant, 9.0 + i, 15.0, ascent) for i in range(4)]
-            # past the crest (x = 14): a run that fell on the ramp never got there
-            if variant == "anti_slip" or not fell or float(off_fall_x) > 21.0:
-                strides.append(stride_row(t, "C", variant, 21.0, 0.0, 0.90))
+        runs.append(run_row(t, "C", "no_anti_slip", "fell" if fell else "completed", fall_x_m=off_fall_x if fell else ""))
+    climb = 7 if on_ramp else 0
+    crossed = 1 if on_ramp else 8
+    d = ascent_on - 0.85
+    subsets = [
+        mcnemar(ON, OFF, "fall", "climb", 8, 0, climb, 0.015625 if on_ramp else 1.0, WILSON8[0], WILSON8[climb]),
+        share(OFF, "fall", "descent", 0, 8, WILSON8[0]),
+        sub(ON, "slip_per_m", "all", "paired_mean", 8, -0.027, -0.030, -0.024, OFF),
+        sub(ON, "stride_length_m", "ascent", "mean", 32, ascent_on),
+        sub(ON, "stride_length_m", "flat", "mean", 40, 0.9),
+        sub(ON, "ascent_minus_flat_m", "per_run", "mean", 8, ascent_on - 0.9),
+        sub(ON, "stride_length_m", "crossed_ascents", "paired_mean", crossed, d, "" if on_ramp else d,
+            "" if on_ramp else d, OFF, k=crossed),
+        share(ON, "torque_limited", "ascent", 0, 32, (0.0, 0.1072)),
+        sub(ON, "torque_clip_ms", "ascent", "median", 0), sub(ON, "torque_clip_ms", "ascent", "p90", 0),
+        sub(ON, "max_ascent_deg", "steep_half", "median", 8, 15.0, "", "", P3),
+        mcnemar(ON, P3, "fall", "steep_half", 8, 0, 0, 1.0, WILSON8[0], WILSON8[0]),
+        sub(ON, "distance_m", "steep_half", "paired_mean", 8, 0.0, 0.0, 0.0, P3),
+    ]
     summary = [summary_row("C", "anti_slip", 8, 0, 0.0, 0.3244),
                summary_row("C", "anti_slip_3d", 8, 0, 0.0, 0.3244),
                summary_row("C", "no_anti_slip", 8, 7, 0.5293, 0.9776)]
     comparisons = [comparison_row("C/anti_slip", "C/no_anti_slip", 0, 7, "0.015625", "0.031250", "a_better")]
-    return write_run_dir(path, runs, strides, summary, comparisons)
+    return write_run_dir(path, runs, summary, comparisons, subsets)
 
 
 def test_hill_falls_on_climb_holds_when_no_anti_slip_falls_on_the_ramp(tmp_path):
@@ -355,21 +322,28 @@ def test_hill_penalty_3d_does_not_hold_when_the_3d_variant_never_falls(tmp_path)
 # slippery -------------------------------------------------------------------------------------
 
 def slippery_dir(path, k008_falls=0, k010_hops="6", chaotic_share="0.8000", k008_slips="0.100", k010_slips="5.000"):
-    """Foot A on 20 flat terrains: k008 falls in k008_falls runs, 16 of its runs are flagged chaotic;
-    k010 falls in every run after k010_hops hops. Stance slips per 100 hops: k008_slips, k010_slips."""
+    """Foot A on 20 flat terrains: k008 falls in k008_falls runs, 16 of its runs are flagged chaotic, all
+    aperiodic; k010 falls in every run after k010_hops hops. Stance slips per 100 hops: k008_slips, k010_slips."""
     runs = []
     for t in range(20):
-        runs.append(run_row(t, "A", "k008", "fell" if t < k008_falls else "completed", stride_cv="0.30000",
-                            stride_period="0", stride_lyapunov="%.4f" % (0.3 + 0.01 * t), stride_sampen="1.0000",
-                            chaotic="1" if t < 16 else "0"))
+        runs.append(run_row(t, "A", "k008", "fell" if t < k008_falls else "completed"))
         runs.append(run_row(t, "A", "k010", "fell", hops=k010_hops, fall_x_m="5.0"))
-    lo, hi = R.wilson(k008_falls, 20)
+    lo, hi = WILSON20[k008_falls]
     summary = [summary_row("A", "k008", 20, k008_falls, lo, hi, torque_limited_share="0.9800",
                            median_stride_cv="0.30000", chaotic_share=chaotic_share, slips_per_100_hops=k008_slips),
                summary_row("A", "k010", 20, 20, 0.8389, 1.0, slips_per_100_hops=k010_slips)]
     comparisons = [comparison_row("A/k008", "A/k010", 0, 20, "0.000002", "0.000002", "a_better", pairs=20)]
-    flat = {t: _profile((0, 0), (30, 0)) for t in range(20)}
-    return write_run_dir(path, runs, [], summary, comparisons, terrains=flat)
+    k8, k10 = "A/k008", "A/k010"
+    subsets = [share(k8, "chaotic", "defined", 16, 20, WILSON20[16]),
+               share(k8, "aperiodic", "defined", 20, 20, WILSON20[20]),
+               share(k8, "periodic", "defined", 0, 20, WILSON20[0]),
+               sub(k8, "stride_period", "periodic", "min", 0), sub(k8, "stride_period", "periodic", "max", 0),
+               sub(k8, "hops", "all", "min", 20, 40), sub(k8, "hops", "all", "max", 20, 40),
+               sub(k8, "stride_cv", "all", "mean", 20, 0.3),
+               sub(k8, "stride_lyapunov", "all", "mean", 20, 0.395, 0.37, 0.42),
+               sub(k8, "stride_sampen", "all", "mean", 20, 1.0)]
+    subsets += [sub(k10, "hops", "fell", st, 20, int(k010_hops)) for st in ("median", "min", "max")]
+    return write_run_dir(path, runs, summary, comparisons, subsets)
 
 
 def test_slippery_claims_hold_on_a_chaotic_k008_that_does_not_fall(tmp_path):
@@ -401,15 +375,16 @@ def test_slippery_slip_avoided_is_read_from_stance_slips(tmp_path):
 
 
 def sweep_dir(path, falls_by_k):
-    """Foot A on 20 flat terrains, one variant per K (name kNNN), each falling in falls_by_k[name] runs."""
-    runs, summary = [], []
+    """Foot A on 20 flat terrains, one variant per K (name kNNN), each falling in falls_by_k[name] runs
+    after 6 hops."""
+    runs, summary, subsets = [], [], []
     for v, falls in falls_by_k.items():
-        for t in range(20):
-            runs.append(run_row(t, "A", v, "fell" if t < falls else "completed", hops="6", max_friction_use="0.1500"))
-        lo, hi = R.wilson(falls, 20)
+        runs += [run_row(t, "A", v, "fell" if t < falls else "completed", hops="6") for t in range(20)]
+        lo, hi = WILSON20[falls]
         summary.append(summary_row("A", v, 20, falls, lo, hi, slips_per_100_hops="0.200"))
-    flat = {t: _profile((0, 0), (30, 0)) for t in range(20)}
-    return write_run_dir(path, runs, [], summary, [], terrains=flat)
+        subsets.append(sub("A/" + v, "max_friction_use", "all", "median", 20, 0.15))
+        subsets.append(sub("A/" + v, "hops", "fell", "median", falls, 6 if falls else ""))
+    return write_run_dir(path, runs, summary, [], subsets)
 
 
 def test_slippery_sweep_holds_on_a_boundary_just_above_the_sliding_friction(tmp_path):
@@ -432,26 +407,35 @@ def test_slippery_k010_does_not_hold_when_it_falls_at_once(tmp_path):
 # feet -----------------------------------------------------------------------------------------
 
 def feet_dir(path, b_crest_error=-10.0, c_verdict="b_better"):
-    """Feet A, B, C on 8 hills with a crest at x = 14. B's touchdowns just before the crest have a ground-angle
-    error of about b_crest_error deg, C's of about -1; elsewhere every foot's error is about +-1 deg."""
-    runs, strides = [], []
-    for t in TERRAINS:
-        for foot in "ABC":
-            runs.append(run_row(t, foot, "base", "fell" if foot == "A" and t < 6 else "completed",
-                                distance_m="%.4f" % (36 + t)))
-            crest_error = b_crest_error if foot == "B" else -1.0
-            for i in range(4):
-                wobble = 0.2 * (i - 1.5)
-                strides.append(stride_row(t, foot, "base", 10.0 + i, 15.0, 0.8, error="%.3f" % (1.0 + wobble),
-                                          slipped=int(foot == "A" and i == 0)))
-                strides.append(stride_row(t, foot, "base", 13.75 + 0.05 * i, 15.0, 0.8,
-                                          error="%.3f" % (crest_error + wobble)))
+    """Feet A, B, C on 8 hills. B's touchdowns just before a crest have a ground-angle error of about
+    b_crest_error deg, C's of about -1; elsewhere every foot's error is about 1 deg. A falls on 6
+    terrains, slips on a quarter of its touchdowns, those with the smaller error."""
+    runs = [run_row(t, f, "base", "fell" if f == "A" and t < 6 else "completed") for t in TERRAINS for f in "ABC"]
     summary = [summary_row("A", "base", 8, 6, 0.4093, 0.9285, slips_per_100_hops="12.000"),
                summary_row("B", "base", 8, 0, 0.0, 0.3244, slips_per_100_hops="3.000"),
                summary_row("C", "base", 8, 0, 0.0, 0.3244, slips_per_100_hops="2.000")]
     comparisons = [comparison_row("A/base", "B/base", 6, 0, "0.031250", "0.062500", "no_difference"),
                    comparison_row("A/base", "C/base", 6, 0, "0.031250", "0.031250", c_verdict)]
-    return write_run_dir(path, runs, strides, summary, comparisons)
+    err = "ground_angle_error_abs_deg"
+    subsets = []
+    for f in "ABC":
+        crest = b_crest_error if f == "B" else -1.0
+        x = "%s/base" % f
+        subsets += [share(x, "slipped", "near_crest", 0, 32, (0.0, 0.1072)),
+                    share(x, "slipped", "away_crest", 8 if f == "A" else 0, 32, (0.13, 0.42) if f == "A" else (0.0, 0.1072)),
+                    sub(x, "speed_m_s", "all", "mean", 8, 0.98, 0.97, 0.99),
+                    sub(x, err, "all", "mean", 64, (1.0 + abs(crest)) / 2, 0.9, 1.1 + abs(crest) / 2),
+                    sub(x, err, "near_crest", "mean", 32, abs(crest), abs(crest) - 0.1, abs(crest) + 0.1),
+                    sub(x, err, "away_crest", "mean", 32, 1.0, 0.9, 1.1),
+                    sub(x, err, "near_crest-away_crest", "welch", 64, abs(crest) - 1.0, abs(crest) - 1.15,
+                        abs(crest) - 0.85),
+                    sub(x, "ground_angle_error_deg", "before_crest", "mean", 32, crest, crest - 0.1, crest + 0.1)]
+    a = "A/base"
+    subsets += [sub(a, err, "slipped", "mean", 8, 0.7, 0.6, 0.8), sub(a, err, "not_slipped", "mean", 56, 1.1, 1.0, 1.2),
+                sub(a, err, "slipped-not_slipped", "welch", 64, -0.4, -0.55, -0.25)]
+    d = b_crest_error + 1.0  # B − C before a crest
+    subsets.append(sub("B/base", "ground_angle_error_deg", "before_crest", "welch", 64, d, d - 0.2, d + 0.2, "C/base"))
+    return write_run_dir(path, runs, summary, comparisons, subsets)
 
 
 def test_feet_b_error_at_crests_flips_with_b_s_error_before_the_crest(tmp_path):
