@@ -8,6 +8,7 @@
 #include "eval/profile_features.h"
 #include "eval/stats.h"
 #include "eval/subsets.h"
+#include "tests/eval/synthetic.h"
 
 using namespace hop;
 
@@ -27,17 +28,10 @@ Terrain hill() {
   return t;
 }
 
-RunRow run(int terrain, const std::string& variant, Outcome o = Outcome::completed, double fall_x = NAN) {
-  RunRow r;
-  r.terrain = terrain;
-  r.terrain_class = "hills";
-  r.foot = "C";
-  r.variant = variant;
-  r.outcome = o;
+// a run of foot C on the hill; a fall at fall_x
+RunRow run(int terrain, const std::string& variant, const std::string& outcome = "completed", double fall_x = NAN) {
+  RunRow r = synth::run_row(terrain, "hills", "C", variant, outcome);
   r.fall_x_m = fall_x;
-  r.sim_time_s = 20;
-  r.distance_m = 30;
-  r.hops = 40;
   return r;
 }
 
@@ -62,7 +56,7 @@ SubsetInput batch() {
   for (int t = 0; t < 4; ++t) {
     in.terrains[t] = hill();
     in.runs.push_back(run(t, "anti_slip"));
-    in.runs.push_back(t < 3 ? run(t, "no_anti_slip", Outcome::fell, 12.0) : run(t, "no_anti_slip", Outcome::fell, 30.0));
+    in.runs.push_back(run(t, "no_anti_slip", "fell", t < 3 ? 12.0 : 30.0));
   }
   // anti_slip on terrain 0: three flat strides, three ascent strides, two at the crest
   for (double x : {2.0, 4.0, 6.0}) in.strides.push_back(stride(0, "anti_slip", x, 0.0, 0.6, 0.5));
