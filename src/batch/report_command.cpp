@@ -13,6 +13,7 @@
 #include "batch/batch.h"
 #include "batch/batch_files.h"
 #include "batch/output.h"
+#include "batch/subsets_command.h"
 #include "batch/verify.h"
 #include "eval/csv.h"
 #include "eval/evaluate.h"
@@ -162,6 +163,9 @@ int report_dir(const std::string& dir, const ReportDirOptions& opt) {
   // the manifest records the bytes of runs.csv (merge checks a shard against it)
   restamp_manifest(check, cfg);
   write_summaries(dir, cfg);
+  // a subsets.csv written before is rewritten from the re-evaluated runs, never left stale
+  const bool subsets = path_kind(dir + "/subsets.csv") == PathKind::regular;
+  if (subsets) write_file_atomic(dir + "/subsets.csv", subsets_csv(dir));
   // the page, with --strobes sample runs re-simulated for its strobe pictures
   ReportOptions ro;
   ro.strobe_runs = opt.strobes;
@@ -173,8 +177,9 @@ int report_dir(const std::string& dir, const ReportDirOptions& opt) {
   else
     write_output_file(page, html);
   std::printf("hopbench: report of %s (%zu runs): rewrote runs.csv, summary.csv, comparisons.csv, boundaries.csv, "
-              "boundary_comparisons.csv; page -> %s\n",
-              dir.c_str(), runs.size(), page.empty() ? (dir + "/report.html").c_str() : page.c_str());
+              "boundary_comparisons.csv%s; page -> %s\n",
+              dir.c_str(), runs.size(), subsets ? ", subsets.csv" : "",
+              page.empty() ? (dir + "/report.html").c_str() : page.c_str());
   return 0;
 }
 

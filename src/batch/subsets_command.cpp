@@ -43,6 +43,12 @@ SubsetInput read_subset_input(const std::string& dir) {
   return in;
 }
 
+std::string subsets_csv(const std::string& dir) {
+  std::string csv = subsets_csv_header();
+  for (const SubsetRow& r : subset_statistics(read_subset_input(dir))) csv += format_csv(r);
+  return csv;
+}
+
 int subsets_command(const std::string& dir, const std::string& out_file) {
   if (path_kind(dir) != PathKind::directory) throw UsageError(dir + ": not a batch directory (no such folder)");
   // an --out named by the user is checked before anything is read or written
@@ -51,17 +57,13 @@ int subsets_command(const std::string& dir, const std::string& out_file) {
     (void)inspect_output_dir(dir);  // a link or fifo named subsets.csv is refused, not written through
     require_writable_dir(dir, "subsets");
   }
-  const SubsetInput in = read_subset_input(dir);
-  std::string csv = subsets_csv_header();
-  const std::vector<SubsetRow> rows = subset_statistics(in);
-  for (const SubsetRow& r : rows) csv += format_csv(r);
+  const std::string csv = subsets_csv(dir);
   const std::string where = target.empty() ? dir + "/subsets.csv" : target;
   if (target.empty())
     write_file_atomic(where, csv);
   else
     write_output_file(target, csv);
-  std::printf("hopbench: subsets of %s (%zu runs, %zu rows) -> %s\n", dir.c_str(), in.runs.size(), rows.size(),
-              where.c_str());
+  std::printf("hopbench: subsets of %s -> %s\n", dir.c_str(), where.c_str());
   return 0;
 }
 

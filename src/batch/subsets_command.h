@@ -12,6 +12,9 @@ namespace hop {
 /// malformed file, or a run whose terrain has no profile in terrains/.
 SubsetInput read_subset_input(const std::string& dir);
 
+/// subsets.csv of the batch in `dir` (header and rows). Throws UsageError as read_subset_input.
+std::string subsets_csv(const std::string& dir);
+
 /// `hopbench subsets DIR [--out FILE]`: writes subsets.csv (DIR/subsets.csv unless `out_file`) whole,
 /// and prints where. Exit 0; bad input is a UsageError (exit 2) and nothing is written.
 int subsets_command(const std::string& dir, const std::string& out_file);

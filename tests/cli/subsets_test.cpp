@@ -1,5 +1,5 @@
 // subsets_test.cpp: `hopbench subsets DIR` on a small batch — the table it writes, the same bytes at
-// any thread count, --out, and bad input (exit 2, named, nothing written).
+// any thread count, --out, report rewriting it, and bad input (exit 2, named, nothing written).
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -23,6 +23,13 @@ TEST_CASE("cli subsets: a finished batch gets subsets.csv, the same at any threa
   CHECK(table.find("\n*,*,,,slope_deg,rules,rule,0,,,8.000000,") != std::string::npos);
   CHECK(table.find("\nA,base,,,fall,climb,share,3,") != std::string::npos);
   CHECK(table.find("\nA,base,C,base,fall,climb,mcnemar,3,") != std::string::npos);
+  // report re-evaluates the runs and rewrites a subsets.csv that is there, not one that is not
+  REQUIRE(hopbench_in(d.path, "report b1", &out) == 0);
+  CHECK(out.find("subsets.csv") != std::string::npos);
+  CHECK(read_text(d.file("b1/subsets.csv")) == table);
+  REQUIRE(hopbench_in(d.path, "report b2", &out) == 0);
+  CHECK(out.find("subsets.csv") == std::string::npos);
+  CHECK(path_kind_missing(d.file("b2/subsets.csv")));
 }
 
 TEST_CASE("cli subsets: bad input is exit 2 naming what, nothing written", "[cli][subsets]") {
