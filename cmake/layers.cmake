@@ -58,9 +58,9 @@ hopbench_layer_rule(report FOLDER src/report SEES eval terrain config util ${_pa
 hopbench_layer_rule(batch FOLDER src/batch
   SEES sim report config eval terrain util ${_params} version.h
   SYSTEM omp.h nlohmann/ unistd.h fcntl.h dirent.h stdlib.h sys/stat.h sys/resource.h sys/statvfs.h)
-# tune: each candidate an ordinary batch (batch.h), searched by NLopt
+# tune: each candidate an ordinary batch (batch.h), searched by NLopt or CMA-ES (on Eigen)
 hopbench_layer_rule(tune FOLDER src/tune SEES batch report config eval terrain util sim/simulation.h ${_params}
-  SYSTEM nlopt.hpp omp.h nlohmann/)
+  SYSTEM nlopt.hpp omp.h nlohmann/ Eigen/)
 # app: batch.h hands it sim's interface (simulation.h), not the rest of sim
 hopbench_layer_rule(app FOLDER src/app SEES batch config eval terrain util sim/simulation.h ${_params} version.h tune
   SYSTEM CLI/ sys/stat.h)

@@ -7,7 +7,7 @@
 #   sim      world, run loop, sensors, fall rules, recording    (model, control, eval records)
 #   report   report.html and SVG charts from a batch's files   (eval, terrain, config; no ODE, no sim)
 #   batch    plan, parallel runs, journal, assembly, manifest, shards, merge, compare, replay
-#   tune     hopbench tune: NLopt over candidates, each an ordinary batch (batch, report, NLopt)
+#   tune     hopbench tune: NLopt or CMA-ES over candidates, each an ordinary batch (batch, report, NLopt, Eigen)
 #   app      the hopbench executable: one file per subcommand (the only target that sees CLI11)
 #
 # cmake/layers.cmake holds the table of which layer may see which. It checks every include at
@@ -51,10 +51,10 @@ hopbench_layer(hopbatch batch SOURCES
   PUBLIC hopsim hopreport hopconfig hopeval hopterrain hoputil
   PRIVATE OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 
-# tune: `hopbench tune`, every candidate an ordinary batch; NLopt's C++ header is its own
+# tune: `hopbench tune`, every candidate an ordinary batch; NLopt's C++ header is its own; CMA-ES on Eigen
 hopbench_layer(hoptune tune SOURCES
-  tune/optimizer.cpp tune/evaluation.cpp tune/tune.cpp
-  PUBLIC hopbatch
+  tune/optimizer.cpp tune/cmaes.cpp tune/evaluation.cpp tune/tune.cpp
+  PUBLIC hopbatch Eigen3::Eigen
   PRIVATE PkgConfig::NLOPT OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 
 # generated/version.h: version and git commit, refreshed at every build (cmake/version.cmake)

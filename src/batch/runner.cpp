@@ -54,13 +54,21 @@ void set_stop_handler(void (*handler)(int), struct sigaction* old = nullptr) {
     sigaction(kStopSignals[i], &sa, old ? &old[i] : nullptr);
 }
 
+// batches may run at once in one process (a tune's round): the first scope installs the handler, the
+// last one restores the old ones, and a signal stops every batch running
 struct SignalScope {
-  struct sigaction old[std::size(kStopSignals)] {};
+  static inline std::mutex mutex;
+  static inline int depth = 0;
+  static inline struct sigaction old[std::size(kStopSignals)] {};
   SignalScope() {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (depth++ > 0) return;
     g_stop_signal = 0;
     set_stop_handler(on_stop_signal, old);
   }
   ~SignalScope() {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (--depth > 0) return;
     for (std::size_t i = 0; i < std::size(kStopSignals); ++i) sigaction(kStopSignals[i], &old[i], nullptr);
   }
 };

@@ -54,10 +54,11 @@ struct TuneParams {
   std::uint64_t terrain_seed = 1001;  ///< batch seed of the training terrains
   std::string terrain_class = "mix";  ///< training terrain class: mix (terrain.classes) or one class
   int budget = 40;                ///< evaluations per foot
-  std::string optimizer = "LN_NELDERMEAD";  ///< NLopt algorithm (docs/tuning.md, "Which optimiser")
+  std::string optimizer = "LN_NELDERMEAD";  ///< NLopt algorithm or cmaes (docs/tuning.md, "Which optimiser")
   std::uint64_t optimizer_seed = 1;     ///< NLopt's random seed (GN_CRS2_LM draws its population)
   int validation_terrains = 48;         ///< held-out terrains: default against tuned, per foot
   std::uint64_t validation_seed = 2002; ///< batch seed of the held-out terrains (not tune.terrain_seed)
+  int population = 0;  ///< cmaes: candidates per round (0: 4 + floor(3 ln n) for n tuned keys)
 };
 
 /// A config value as written in TOML or on the command line.

@@ -117,16 +117,22 @@ void add_tune_keys(std::vector<KeyDef>& k) {
                                 [](Config& c) -> std::string& { return c.tune.terrain_class; }));
   k.push_back(HOP_INT_KEY("tune.budget", "", 1, 100000, "evaluations per foot (each one batch of the training terrains)",
                           tune.budget));
-  k.push_back(::hop::choice_key("tune.optimizer", {"LN_BOBYQA", "LN_SBPLX", "LN_NELDERMEAD", "LN_COBYLA", "GN_CRS2_LM"},
-                                "NLopt's derivative-free algorithm (docs/tuning.md, \"Which optimiser\")",
+  k.push_back(::hop::choice_key("tune.optimizer", {"LN_BOBYQA", "LN_SBPLX", "LN_NELDERMEAD", "LN_COBYLA", "GN_CRS2_LM", "cmaes"},
+                                "NLopt's derivative-free algorithm, or cmaes (CMA-ES, rounds of tune.population "
+                                "candidates; docs/tuning.md, \"Which optimiser\")",
                                 [](Config& c) -> std::string& { return c.tune.optimizer; }));
-  k.push_back(HOP_SEED_KEY("tune.optimizer_seed", "NLopt's random seed", tune.optimizer_seed));
+  k.push_back(HOP_SEED_KEY("tune.optimizer_seed", "the optimiser's random seed (NLopt's, or CMA-ES's draws)",
+                           tune.optimizer_seed));
   k.push_back(HOP_INT_KEY("tune.validation_terrains", "", 1, 100000,
                           "held-out terrains on which the default and the tuned config are compared per foot",
                           tune.validation_terrains));
   k.push_back(HOP_SEED_KEY("tune.validation_seed",
                            "batch seed of the held-out terrains (must differ from tune.terrain_seed)",
                            tune.validation_seed));
+  k.push_back(HOP_INT_KEY("tune.population", "", 0, 10000,
+                          "candidates per round of cmaes, run in parallel together (0: 4 + floor(3 ln n), n the "
+                          "keys tuned for the foot); the NLopt methods ask one candidate per round",
+                          tune.population));
 }
 
 }  // namespace hop

@@ -5,12 +5,16 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+
+#include <exception>
 
 #include <omp.h>
 
 #include "batch/progress.h"
 #include "eval/summary.h"
 #include "report/report_tune.h"
+#include "sim/simulation.h"
 #include "util/errors.h"
 #include "util/files.h"
 
@@ -68,18 +72,16 @@ class TuneProgress {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
-// the folder: new or empty; --resume: a tune of this config; --force: a tune's, replaced
-void prepare_out_dir(const Config& cfg, const TuneOptions& opt) {
+// the folder's contents: new or empty; --resume: a tune of this config; --force: a tune's, replaced
+void check_out_dir(const Config& cfg, const TuneOptions& opt) {
   namespace fs = std::filesystem;
   const std::string& dir = opt.out_dir;
-  // a folder, or nothing yet: never "" (it would be the file system's root), a file, a fifo or a link
-  if (dir.empty()) throw UsageError("--out: an empty path; give a new or empty folder");
-  if (const PathKind k = path_kind(dir); k != PathKind::missing && k != PathKind::directory)
-    throw UsageError("--out " + dir + ": " + path_kind_name(k) + ", not a folder; give a new or empty folder");
   const std::string marker = dir + "/" + kMarker;
   const bool is_tune = path_kind(marker) == PathKind::regular;
-  std::error_code ec;
-  const bool empty = path_kind(dir) == PathKind::missing || (fs::is_directory(dir, ec) && fs::is_empty(dir, ec));
+  bool empty = true;
+  if (path_kind(dir) == PathKind::directory)
+    for (const fs::directory_entry& e : fs::directory_iterator(dir))
+      empty = empty && e.path().filename() == DirLock::kFileName;  // the lock file (ours, or a killed tune's)
   if (!empty && !is_tune)
     throw UsageError("--out " + dir + ": directory is not empty and holds no hopbench tune (no " + kMarker +
                      "); give a new or empty folder");
@@ -88,14 +90,44 @@ void prepare_out_dir(const Config& cfg, const TuneOptions& opt) {
                      "); resume with 'hopbench tune " + marker + " --out " + dir + " --resume', or use --force");
   if (is_tune && !opt.resume && !opt.force)
     throw UsageError("--out " + dir + ": holds a hopbench tune; use --resume to finish it, or --force to replace it");
-  if (is_tune && opt.force) {
+}
+
+// the folder, locked for this tune (another tune, or a --resume, there meanwhile is refused) and
+// checked under the lock; --force clears a tune's files; the resolved config written first
+std::unique_ptr<DirLock> prepare_out_dir(const Config& cfg, const TuneOptions& opt) {
+  namespace fs = std::filesystem;
+  const std::string& dir = opt.out_dir;
+  // a folder, or nothing yet: never "" (it would be the file system's root), a file, a fifo or a link
+  if (dir.empty()) throw UsageError("--out: an empty path; give a new or empty folder");
+  if (const PathKind k = path_kind(dir); k != PathKind::missing && k != PathKind::directory)
+    throw UsageError("--out " + dir + ": " + path_kind_name(k) + ", not a folder; give a new or empty folder");
+  const bool existed = path_kind(dir) == PathKind::directory;
+  make_dirs(dir);
+  std::unique_ptr<DirLock> lock;
+  try {
+    try {
+      lock = std::make_unique<DirLock>(dir);
+    } catch (const UsageError& e) {
+      throw UsageError("--out " + dir + ": a hopbench tune is running there (" + e.what() + ")");
+    }
+    check_out_dir(cfg, opt);
+  } catch (...) {
+    lock.reset();
+    std::error_code ec;
+    if (!existed) fs::remove(dir, ec);  // only the folder this call made, and only while empty
+    throw;
+  }
+  lock->remove_on_release(true);  // this tune writes here: also a lock file a killed tune left
+  const std::string marker = dir + "/" + kMarker;
+  if (path_kind(marker) == PathKind::regular && opt.force) {
+    std::error_code ec;
     for (const std::string& f : cfg.tune.feet) fs::remove_all(dir + "/" + f);
     for (const char* f : {"tune.csv", "report.html", kMarker}) fs::remove(dir + "/" + f, ec);
   }
-  make_dirs(dir);
   if (path_kind(marker) != PathKind::regular)
     write_file_atomic(marker, "# hopbench tune: the resolved config; 'hopbench tune " + marker + " --out " + dir +
                                   " --resume' finishes it\n" + to_toml(cfg, true));
+  return lock;
 }
 
 }  // namespace
@@ -137,6 +169,8 @@ std::vector<std::string> bound_warnings(const std::string& foot, const std::vect
 }
 
 void check_tune_config(const Config& cfg) {
+  if (cfg.tune.population == 1)
+    throw UsageError("tune: key 'tune.population' is 1: CMA-ES needs at least 2 candidates a round (0 for its default)");
   if (cfg.variants.size() != 1 || !cfg.variants.front().overrides.empty())
     throw UsageError("tune: the config has [[variants]]; a tune starts from one controller config (remove them, or "
                      "set their values in the sections)");
@@ -153,18 +187,23 @@ void check_tune_config(const Config& cfg) {
   }
 }
 
-FootTune tune_foot(const Config& cfg, const std::string& foot,
-                   const std::function<Score(const std::vector<double>&, int round)>& evaluate) {
+FootTune tune_foot(const Config& cfg, const std::string& foot, const RoundEvaluator& evaluate) {
   FootTune t;
   t.foot = foot;
   t.params = tune_parameters_for(cfg, foot);
-  const OptimizerSettings settings{cfg.tune.optimizer, cfg.tune.optimizer_seed, cfg.tune.budget};
-  const Minimum m = minimize(bounds_of(t.params), start_values(cfg, t.params), settings, [&](const std::vector<double>& x) {
-    TuneRow r{foot, static_cast<int>(t.rows.size()) + 1, 0, x, {}};
-    r.score = evaluate(x, r.round);
-    t.rows.push_back(r);
-    return r.score.objective;
-  });
+  const OptimizerSettings settings{cfg.tune.optimizer, cfg.tune.optimizer_seed, cfg.tune.budget, cfg.tune.population};
+  int round = 0;
+  const RoundObjective f = [&](const std::vector<std::vector<double>>& xs) {
+    const std::vector<Score> scores = evaluate(xs, static_cast<int>(t.rows.size()) + 1);
+    ++round;
+    std::vector<double> y;
+    for (std::size_t j = 0; j < xs.size(); ++j) {
+      t.rows.push_back({foot, round, static_cast<int>(j), xs[j], scores.at(j)});
+      y.push_back(scores[j].objective);
+    }
+    return y;
+  };
+  const Minimum m = minimize_rounds(bounds_of(t.params), start_values(cfg, t.params), settings, f);
   t.stop = m.stop;
   for (std::size_t i = 0; i < t.rows.size(); ++i)
     if (t.rows[i].score.objective < t.rows[t.best].score.objective) t.best = i;
@@ -197,7 +236,7 @@ void print_foot(const FootTune& t) {
   std::fprintf(stderr,
                "hopbench tune: foot %s: best objective %.4f at evaluation %d of %zu (%s); held out: falls default "
                "%d/%d, tuned %d/%d (McNemar p %.3g, %s)\n",
-               t.foot.c_str(), t.rows[t.best].score.objective, t.rows[t.best].round, t.rows.size(), t.stop.c_str(),
+               t.foot.c_str(), t.rows[t.best].score.objective, static_cast<int>(t.best) + 1, t.rows.size(), t.stop.c_str(),
                t.held_out_default.falls + t.held_out_default.sim_errors, t.held_out_default.runs,
                t.held_out_tuned.falls + t.held_out_tuned.sim_errors, t.held_out_tuned.runs, c.p_exact,
                c.verdict == "b_better" ? "tuned better" : c.verdict == "a_better" ? "default better" : "no difference");
@@ -225,11 +264,48 @@ TuneReportFoot report_foot(const FootTune& t) {
   return r;
 }
 
+bool complete_batch(const std::string& d) {
+  return path_kind(d + "/manifest.json") == PathKind::regular && path_kind(d + "/journal.log") == PathKind::missing;
+}
+
+// a round's candidates, each an ordinary batch in its own folder, run together: OpenMP over the
+// candidates, and each batch's own loop over its terrains in the threads left to it (nested); every
+// batch is deterministic at any thread count, so the scores are too
+std::vector<Score> run_round(const Config& cfg, const std::string& foot, const std::vector<std::vector<double>>& xs,
+                             int first, const std::string& dir, int threads, std::vector<char>& before) {
+  const int n = static_cast<int>(xs.size());
+  const std::vector<TuneParameter> params = tune_parameters_for(cfg, foot);
+  std::vector<Score> scores(xs.size());
+  std::vector<std::exception_ptr> errors(xs.size());
+  before.assign(xs.size(), 0);
+  auto one = [&](int j, int inner) {
+    try {
+      const std::string d = eval_dir(dir, foot, first + j);
+      before[j] = complete_batch(d);
+      const Config c = candidate_config(cfg, foot, params, xs[j]);
+      scores[j] = score_runs(run_part(c, d, inner), c);
+    } catch (...) {
+      errors[j] = std::current_exception();
+    }
+  };
+  if (n == 1) {
+    one(0, threads);
+  } else {
+    ode_init_process();  // once, before the batches start together
+    omp_set_max_active_levels(2);
+#pragma omp parallel for num_threads(std::min(n, threads)) schedule(static, 1)
+    for (int j = 0; j < n; ++j) one(j, n >= threads ? 1 : threads / n + (j < threads % n ? 1 : 0));
+  }
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  return scores;
+}
+
 }  // namespace
 
 int run_tune(const Config& cfg, const TuneOptions& opt) {
   check_tune_config(cfg);
-  prepare_out_dir(cfg, opt);
+  const std::unique_ptr<DirLock> lock = prepare_out_dir(cfg, opt);
   const std::string& dir = opt.out_dir;
   const int threads = opt.threads > 0 ? opt.threads : cfg.batch.threads > 0 ? cfg.batch.threads : omp_get_num_procs();
   TuneProgress progress(cfg.tune.budget * static_cast<int>(cfg.tune.feet.size()));
@@ -237,16 +313,16 @@ int run_tune(const Config& cfg, const TuneOptions& opt) {
   try {
     for (const std::string& foot : cfg.tune.feet) {
       double best = 0;
-      FootTune t = tune_foot(cfg, foot, [&](const std::vector<double>& x, int round) {
-        const std::string d = eval_dir(dir, foot, round);
-        const bool before = path_kind(d + "/manifest.json") == PathKind::regular &&
-                            path_kind(d + "/journal.log") == PathKind::missing;
-        const Config c = candidate_config(cfg, foot, tune_parameters_for(cfg, foot), x);
+      FootTune t = tune_foot(cfg, foot, [&](const std::vector<std::vector<double>>& xs, int first) {
+        std::vector<char> before;
         progress.restart_clock();
-        const Score s = score_runs(run_part(c, d, threads), c);
-        best = round == 1 ? s.objective : std::min(best, s.objective);
-        progress.done(foot, round, cfg.tune.budget, s, best, !before);
-        return s;
+        const std::vector<Score> scores = run_round(cfg, foot, xs, first, dir, threads, before);
+        for (std::size_t j = 0; j < scores.size(); ++j) {
+          const int e = first + static_cast<int>(j);
+          best = e == 1 ? scores[j].objective : std::min(best, scores[j].objective);
+          progress.done(foot, e, cfg.tune.budget, scores[j], best, !before[j]);
+        }
+        return scores;
       });
       feet.push_back(t);
       write_file_atomic(dir + "/tune.csv", tune_csv(cfg, feet));

@@ -1,6 +1,6 @@
 // tune.h: `hopbench tune` — each foot at its own tuning (docs/tuning.md). Every evaluation is an
 // ordinary batch of the training terrains (batch layer: plan, runner, journal); the search is
-// NLopt's (tune/optimizer.h).
+// NLopt's or CMA-ES's (tune/optimizer.h), a round of candidates run together.
 #pragma once
 
 #include <string>
@@ -24,8 +24,8 @@ struct TuneOptions {
 /// One evaluation of tune.csv.
 struct TuneRow {
   std::string foot;
-  int round = 0;      ///< the evaluation's number for its foot, from 1 (NLopt asks one candidate at a time)
-  int candidate = 0;  ///< its place in the round
+  int round = 0;      ///< the round's number for its foot, from 1 (NLopt: one candidate a round)
+  int candidate = 0;  ///< its place in the round, from 0
   std::vector<double> values;  ///< one per parameter of the foot
   Score score;
 };
@@ -55,9 +55,12 @@ std::vector<std::string> bound_warnings(const std::string& foot, const std::vect
 /// or terrains a batch would refuse.
 void check_tune_config(const Config& cfg);
 
-/// Tunes one foot; `evaluate` scores a candidate's values (run_tune gives a batch per candidate).
-FootTune tune_foot(const Config& cfg, const std::string& foot,
-                   const std::function<Score(const std::vector<double>&, int round)>& evaluate);
+/// Scores a round of candidates' values, in their order; `first` is the evaluation number (from 1)
+/// of the round's first candidate.
+using RoundEvaluator = std::function<std::vector<Score>(const std::vector<std::vector<double>>& candidates, int first)>;
+
+/// Tunes one foot; `evaluate` scores a round (run_tune: a batch per candidate, run together).
+FootTune tune_foot(const Config& cfg, const std::string& foot, const RoundEvaluator& evaluate);
 
 /// `hopbench tune`. Returns the exit status (0, 128 + signal when stopped: resume with --resume).
 int run_tune(const Config& cfg, const TuneOptions& opt);

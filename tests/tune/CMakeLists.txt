@@ -1,8 +1,13 @@
-# tests of src/tune/: the search on synthetic objectives (optimizer_test.cpp), and `hopbench tune`
+# tests of src/tune/: the search on synthetic objectives (optimizer_test.cpp, cmaes_test.cpp), and `hopbench tune`
 # end to end on a tiny tune: bad input, threads, a kill and its resume (tune_cli_test.sh)
-hopbench_test(tune_test SEES tune SOURCES optimizer_test.cpp LIBS hoptune)
+hopbench_test(tune_test SEES tune SOURCES optimizer_test.cpp cmaes_test.cpp LIBS hoptune)
 add_test(NAME "tune: bad input exits 2, threads give the same tune.csv, a killed tune resumes to the same result"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_cli_test.sh ${CMAKE_BINARY_DIR}/hopbench
                  ${CMAKE_BINARY_DIR}/tune-cli-test)
 set_tests_properties("tune: bad input exits 2, threads give the same tune.csv, a killed tune resumes to the same result"
+                     PROPERTIES LABELS "cli;kill" TIMEOUT 300)
+add_test(NAME "tune: cmaes rounds give the same tune.csv at any thread count and resume after a kill; the folder is locked"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_rounds_test.sh ${CMAKE_BINARY_DIR}/hopbench
+                 ${CMAKE_BINARY_DIR}/tune-rounds-test)
+set_tests_properties("tune: cmaes rounds give the same tune.csv at any thread count and resume after a kill; the folder is locked"
                      PROPERTIES LABELS "cli;kill" TIMEOUT 300)

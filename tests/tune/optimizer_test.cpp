@@ -38,6 +38,15 @@ const std::vector<double> kStart = {5, 10, 0, 0.5};
 
 double unit_distance(const std::vector<double>& x) { return std::sqrt(sphere(kBox, x, kOpt)); }
 
+// a round evaluator from a function of one candidate's values
+RoundEvaluator each_candidate(const std::function<double(const std::vector<double>&)>& f) {
+  return [f](const std::vector<std::vector<double>>& xs, int) {
+    std::vector<Score> s(xs.size());
+    for (std::size_t j = 0; j < xs.size(); ++j) s[j].objective = f(xs[j]);
+    return s;
+  };
+}
+
 }  // namespace
 
 TEST_CASE("tune optimizer: unit coordinates map onto the bounds, linear and log", "[tune]") {
@@ -127,11 +136,9 @@ TEST_CASE("tune: tune_foot finds a plugged-in objective's optimum and warns of a
   c.tune.parameters = {"controller.stance_kp 30 750 log", "controller.speed_gain 0.05 0.6"};
   c.tune.budget = 120;
   // the optimum: stance_kp 200 (inside), speed_gain beyond the upper bound (so at it)
-  const FootTune t = tune_foot(c, "B", [](const std::vector<double>& x, int) {
-    Score s;
-    s.objective = std::pow(std::log(x[0] / 200), 2) + std::pow(x[1] - 0.9, 2);
-    return s;
-  });
+  const FootTune t = tune_foot(c, "B", each_candidate([](const std::vector<double>& x) {
+    return std::pow(std::log(x[0] / 200), 2) + std::pow(x[1] - 0.9, 2);
+  }));
   REQUIRE(!t.rows.empty());
   CHECK(t.rows.size() <= 120u);
   CHECK(t.rows[0].values[0] == Approx(150));  // the config's own value first

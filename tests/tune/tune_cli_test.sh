@@ -2,22 +2,7 @@
 # tune_cli_test.sh HOPBENCH SCRATCH: `hopbench tune` end to end on a tiny tune — bad [tune] input
 # exits 2 and writes nothing; the same seed gives the same tune.csv at 1 and 2 threads; a tune killed
 # with SIGKILL mid-way and resumed gives the same files as one never stopped.
-set -u
-hop="$1"; scratch="$2"
-rm -rf "$scratch"; mkdir -p "$scratch"; cd "$scratch" || exit 1
-fail=0
-say() { echo "FAIL: $*"; fail=1; }
-
-cat > tiny.toml <<'TOML'
-[batch]
-duration_s = 3.0
-[tune]
-parameters = ["controller.stance_kp 30 750 log", "controller.speed_gain 0.05 0.6"]
-feet = ["B"]
-terrains = 2
-budget = 6
-validation_terrains = 2
-TOML
+. "$(dirname "$0")/tiny_tune.sh" "$@"
 
 # bad input: exit 2, a message naming the key, no output folder
 bad() {  # bad NAME WORD ARGS...: the message must hold WORD
@@ -67,16 +52,8 @@ grep -q "^B,1,0,150,0.2," t1/tune.csv || say "the first evaluation is not the co
 "$hop" run t1/B/best.toml --out best-run --terrains 1 --progress never > /dev/null 2>&1 || say "run of best.toml failed"
 
 # killed with SIGKILL once its third evaluation has started, then resumed
-"$hop" tune tiny.toml --out k --threads 2 > k.log 2>&1 &
-pid=$!
-for _ in $(seq 1 600); do [ -e k/B/evals/0003 ] && break; sleep 0.05; done
-kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
-[ -e k/tune.csv ] && say "the killed tune had finished already (no kill mid-way)"
-"$hop" tune tiny.toml --out k --resume > k2.log 2>&1 || say "resume: exit $? ($(tail -3 k2.log))"
-for f in tune.csv B/best.toml B/validation/runs.csv; do
-  cmp -s "t1/$f" "k/$f" || say "$f of the killed and resumed tune differs from the uninterrupted one"
-done
-grep -q "(done before)" k2.log || say "the resume re-ran every evaluation: $(head -3 k2.log)"
+start_tune k
+kill_and_resume k t1
 # a finished tune is refused without --resume or --force, and replaced with --force
 "$hop" tune tiny.toml --out k > /dev/null 2>&1; [ $? = 2 ] || say "a second tune into k was not refused"
 exit $fail
