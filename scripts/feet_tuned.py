@@ -6,7 +6,7 @@ Usage: scripts/feet_tuned.py TUNE_DIR [--threads N] [--hopbench PATH]
 
 TUNE_DIR is a finished `hopbench tune` (e.g. of data/scenarios/feet-tuned.toml). For each budget
 fraction f in 1/4, 1/2, 1, each foot's best candidate among its first ceil(f * tune.budget)
-evaluations of tune.csv is taken, and one ordinary batch runs on the held-out terrains
+evaluations of tune.csv (in its order) is taken, and one ordinary batch runs on the held-out terrains
 (tune.validation_seed, tune.validation_terrains) with every foot and one variant per foot holding
 that foot's tuned values ("tunedA", ...): TUNE_DIR/ranking/fNNN. Each foot is read at its own
 variant (A/tunedA against B/tunedB: the same terrains and starts, paired by terrain); the pairs'
@@ -43,8 +43,10 @@ def read_tune(d):
 
 
 def best_within(rows, foot, n):
-    mine = [r for r in rows if r["foot"] == foot and int(r["round"]) <= n]
-    return min(mine, key=lambda r: (float(r["objective"]), int(r["round"]))) if mine else None
+    """The foot's best among its first n evaluations (tune.csv's order; a round of CMA-ES holds several),
+    the first of equal objectives."""
+    mine = [r for r in rows if r["foot"] == foot][:n]
+    return min(enumerate(mine), key=lambda e: (float(e[1]["objective"]), e[0]))[1] if mine else None
 
 
 def ranking_config(cfg_path, picks, keys):
@@ -101,27 +103,36 @@ def main():
         report(out, feet, f, n)
 
 
-def report(out, feet, f, n):
+def ranking(out, feet):
+    """The ranking batch `out` read: per foot at its own tuning its summary.csv row ("all" terrains) and
+    rank (equal falls, equal rank), and the pairs of feet (comparisons.csv rows) with "p_holm3", the
+    exact p Holm-adjusted over the pairs of feet."""
     with open(os.path.join(out, "summary.csv"), newline="") as fh:
         summ = {(r["foot"], r["variant"]): r for r in csv.DictReader(fh) if r["terrain_class"] == "all"}
     with open(os.path.join(out, "comparisons.csv"), newline="") as fh:
         comps = {(r["a"], r["b"]): r for r in csv.DictReader(fh) if r["terrain_class"] == "all"}
     own = {foot: summ[(foot, f"tuned{foot}")] for foot in feet}
-    order = sorted(feet, key=lambda x: (int(own[x]["falls"]), x))
-    print(f"budget {f:g} ({n} evaluations per foot), held-out terrains: {out}")
-    for foot in order:
-        s = own[foot]
-        rank = 1 + sum(int(own[o]["falls"]) < int(s["falls"]) for o in feet)  # equal falls, equal rank
-        print(f"  {rank}. foot {foot}: falls {s['falls']}/{s['runs']} = {float(s['fall_rate']):.3f} "
-              f"[{float(s['fall_ci_low']):.3f}, {float(s['fall_ci_high']):.3f}], mean distance {s['mean_distance_m']} m")
+    rank = {x: 1 + sum(int(own[o]["falls"]) < int(own[x]["falls"]) for o in feet) for x in feet}
     pairs = []
     for i, x in enumerate(feet):
         for y in feet[i + 1:]:
             la, lb = sorted((f"{x}/tuned{x}", f"{y}/tuned{y}"))
-            pairs.append(comps[(la, lb)])
+            pairs.append(dict(comps[(la, lb)]))
     for c, p in zip(pairs, holm([float(c["p_exact"]) for c in pairs])):
+        c["p_holm3"] = p
+    return own, rank, pairs
+
+
+def report(out, feet, f, n):
+    own, rank, pairs = ranking(out, feet)
+    print(f"budget {f:g} ({n} evaluations per foot), held-out terrains: {out}")
+    for foot in sorted(feet, key=lambda x: (int(own[x]["falls"]), x)):
+        s = own[foot]
+        print(f"  {rank[foot]}. foot {foot}: falls {s['falls']}/{s['runs']} = {float(s['fall_rate']):.3f} "
+              f"[{float(s['fall_ci_low']):.3f}, {float(s['fall_ci_high']):.3f}], mean distance {s['mean_distance_m']} m")
+    for c in pairs:
         print(f"  {c['a']} only falls {c['a_only_falls']}, {c['b']} only falls {c['b_only_falls']}: "
-              f"p_exact {float(c['p_exact']):.4g}, p_holm (3 pairs) {p:.4g}")
+              f"p_exact {float(c['p_exact']):.4g}, p_holm (3 pairs) {c['p_holm3']:.4g}")
 
 
 if __name__ == "__main__":

@@ -9,7 +9,8 @@ file whose first line is the table's title): never an empty path, a directory, a
 device, or another file. It is written whole, through a temporary file in the same directory renamed
 over it, so a second writer or a crash never leaves half a table.
 OUTROOT holds one run directory per scenario: hill-climb/, slippery/, feet/ (each written by
-`hopbench run data/scenarios/NAME.toml --out OUTROOT/NAME`). Every figure in the table comes from
+`hopbench run data/scenarios/NAME.toml --out OUTROOT/NAME`), and feet-tuned/, a tune folder
+(repro_tuned.py; its rows say how to make it when it is missing). Every figure in the table comes from
 runs.csv, strides.csv, summary.csv, comparisons.csv, terrains/T*.csv and config.toml; nothing is
 typed in.
 
@@ -37,6 +38,8 @@ import sys
 # the readers, statistics and claims, importable from here too (tests/paper/paper_check.py)
 from repro_data import *  # noqa: F401,F403
 from repro_findings import *  # noqa: F401,F403
+# the rows of the feet at their own tuning, from a tune folder (OUTROOT/feet-tuned), not a run
+import repro_tuned
 
 # the table's first line; a file that begins with it is a table this script wrote (write_table)
 TABLE_TITLE = "# Reproduction of Nagle (1995), anti-slip control"
@@ -113,6 +116,7 @@ def markdown(root, notes=None, caveats=None):
             meas = c.measured + ((" — " + note) if note else "")
             lines.append("| %s `%s` | %s | %s | %s | `hopbench run data/scenarios/%s.toml --out OUT/%s` |" % (
                 title, c.key, _cell(c.paper), _cell(meas), verdict, name, name))
+    lines.extend(repro_tuned.table_rows(root, _cell, notes, caveats))
     lines.append("")
     return "\n".join(lines)
 

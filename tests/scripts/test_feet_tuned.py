@@ -32,3 +32,10 @@ def test_ranking_config_replaces_the_variants_with_one_per_foot(tmp_path):
 def test_holm_adjusts_in_order_and_keeps_monotone():
     assert F.holm([0.01, 0.04, 0.03]) == [0.03, 0.06, 0.06]
     assert F.holm([0.5]) == [0.5]
+
+
+def test_best_within_counts_evaluations_not_rounds_of_several_candidates():
+    # cmaes: round 1 the start alone, round 2 six candidates
+    rows = [row("C", 1, 0.5)] + [row("C", 2, 0.4 - 0.01 * j, str(200 + j)) for j in range(6)]
+    assert F.best_within(rows, "C", 3)["controller.stance_kp"] == "201"
+    assert F.best_within(rows, "C", 7)["controller.stance_kp"] == "205"
