@@ -11,3 +11,8 @@ add_test(NAME "tune: cmaes rounds give the same tune.csv at any thread count and
                  ${CMAKE_BINARY_DIR}/tune-rounds-test)
 set_tests_properties("tune: cmaes rounds give the same tune.csv at any thread count and resume after a kill; the folder is locked"
                      PROPERTIES LABELS "cli;kill" TIMEOUT 300)
+# a Slurm array of one tune per foot on the one-node cluster of data/slurm/local-cluster (label slurm)
+add_test(NAME "tune: a Slurm array of one tune per foot gives each foot's rows of the one-process tune"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_slurm_test.sh $<TARGET_FILE:hopbench> ${CMAKE_SOURCE_DIR})
+set_tests_properties("tune: a Slurm array of one tune per foot gives each foot's rows of the one-process tune"
+                     PROPERTIES LABELS slurm TIMEOUT 300 SKIP_RETURN_CODE 77)
