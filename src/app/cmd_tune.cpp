@@ -20,7 +20,7 @@ struct TuneArgs {
 Subcommand add_tune_command(CLI::App& app, const std::string& command_line) {
   auto a = std::make_shared<TuneArgs>();
   CLI::App* tune = app.add_subcommand(
-      "tune", "tune the [tune] parameters for each foot of tune.feet (NLopt; every evaluation a batch of the training "
+      "tune", "tune the [tune] parameters for each foot of tune.feet (NLopt or CMA-ES; every evaluation a batch of the training "
               "terrains), then compare the default with the tuned config on held-out terrains");
   tune->add_option("CONFIG", a->config, "config file (TOML) with its [tune] section; default: the built-in defaults")
       ->type_name("FILE")
