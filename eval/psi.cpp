@@ -164,16 +164,34 @@ std::vector<double> psi_posterior(const PsiGrid& g, const std::vector<DoseLevel>
   return lp;
 }
 
+std::vector<double> psi_d50_marginal(const PsiGrid& g, const std::vector<double>& post) {
+  const std::size_t per = g.slope_values().size() * g.lapses();  // the lapse varies fastest, then the slope
+  std::vector<double> md(g.d50_values().size(), 0.0);
+  for (std::size_t t = 0; t < post.size(); ++t) md[t / per] += post[t];
+  return md;
+}
+
+double psi_prob_greater(const PsiGrid& g, const std::vector<double>& a, const std::vector<double>& b) {
+  const std::vector<double> ma = psi_d50_marginal(g, a), mb = psi_d50_marginal(g, b);
+  double p = 0, below = 0;  // below: P(d50_a < the d50 value of cell i)
+  for (std::size_t i = 0; i < ma.size(); ++i) {
+    p += mb[i] * (below + 0.5 * ma[i]);
+    below += ma[i];
+  }
+  return p;
+}
+
 PsiSummary summarize_posterior(const PsiGrid& g, const std::vector<double>& post) {
   const std::size_t nd = g.d50_values().size(), ns = g.slope_values().size(), nl = g.lapses();
-  std::vector<double> md(nd, 0.0), ms(ns, 0.0), log_slope(ns);
+  const std::vector<double> md = psi_d50_marginal(g, post);
+  std::vector<double> ms(ns, 0.0), log_slope(ns);
   PsiSummary s;
   s.lapse = 0;
   for (std::size_t i = 0; i < nd; ++i)
     for (std::size_t j = 0; j < ns; ++j)
       for (std::size_t l = 0; l < nl; ++l) {
         const double v = post[g.index(i, j, l)];
-        md[i] += v, ms[j] += v, s.lapse += v * g.lapse_values()[l];
+        ms[j] += v, s.lapse += v * g.lapse_values()[l];
       }
   for (std::size_t j = 0; j < ns; ++j) log_slope[j] = std::log(g.slope_values()[j]);
   const double tail = 0.5 * (1 - g.params().ci_level);

@@ -83,6 +83,14 @@ struct PsiSummary {
 };
 PsiSummary summarize_posterior(const PsiGrid& g, const std::vector<double>& posterior);
 
+/// The marginal of d50 on g.d50_values(): slope and lapse summed out.
+std::vector<double> psi_d50_marginal(const PsiGrid& g, const std::vector<double>& posterior);
+
+/// P(d50 of b > d50 of a) for two independent posteriors on the same grid, a tie (the same grid
+/// value) counted half. The central L credible interval of d50_b - d50_a excludes 0 when this is
+/// above (1 + L) / 2 or below (1 - L) / 2.
+double psi_prob_greater(const PsiGrid& g, const std::vector<double>& a, const std::vector<double>& b);
+
 /// The boundaries.csv row of one group of trials by the posterior (method "psi", labels empty):
 /// every group with two or more difficulties gets a d50 (one: no_spread); notes outside_range (median outside [0, 1]) and
 /// open_interval as fit_boundary gives them, unknown_difficulty when no trial has a difficulty.

@@ -23,8 +23,12 @@ struct Curve {
   double p(double d) const { return 0.5 * lapse + (1 - lapse) / (1 + std::exp(-slope * (d - d50))); }
 };
 
-// three designs of one class, as a foot comparison would have them
-const std::vector<Curve> kDesigns = {{0.35, 25, 0.04}, {0.5, 25, 0.04}, {0.62, 25, 0.04}};
+using Designs = std::vector<Curve>;
+
+// three designs of one class, as a foot comparison would have them: steep boundaries, and shallow
+// ones like the default batch's posterior slopes (2.4 .. 18)
+const Designs kSteep = {{0.35, 25, 0.04}, {0.5, 25, 0.04}, {0.62, 25, 0.04}};
+const Designs kShallow = {{0.45, 3, 0.04}, {0.6, 6, 0.04}, {0.75, 12, 0.04}};
 
 // the grid sampler: terrain t at level t's van der Corput order over 11 levels, as batch_difficulties does
 std::vector<double> grid_levels(int terrains) {
@@ -45,34 +49,59 @@ struct SamplerResult {
 };
 
 // every design's trials on the same difficulties (one per terrain), falls drawn independently
-std::vector<std::vector<Trial>> draw(const std::vector<double>& d, std::mt19937_64& g) {
-  std::vector<std::vector<Trial>> out(kDesigns.size());
+std::vector<std::vector<Trial>> draw(const Designs& designs, const std::vector<double>& d, std::mt19937_64& g) {
+  std::vector<std::vector<Trial>> out(designs.size());
   for (double x : d)
-    for (std::size_t k = 0; k < kDesigns.size(); ++k) out[k].push_back({x, uniform01(g) < kDesigns[k].p(x)});
+    for (std::size_t k = 0; k < designs.size(); ++k) out[k].push_back({x, uniform01(g) < designs[k].p(x)});
   return out;
 }
 
+// an open end of an interval bounds nothing on its side (it covers a true d50 beyond the grid)
 void score(SamplerResult& res, const BoundaryRow& row, const Curve& truth) {
   ++res.rows;
   const bool closed = std::isfinite(row.d50_low) && std::isfinite(row.d50_high);
   res.with_d50 += std::isfinite(row.d50);
   res.closed += closed;
-  res.covered += closed && row.d50_low <= truth.d50 && truth.d50 <= row.d50_high;
+  res.covered += std::isfinite(row.d50) && !(row.d50_low > truth.d50) && !(truth.d50 > row.d50_high);
   res.widths.push_back(closed ? row.d50_high - row.d50_low : 1.5);
 }
 
 // the adaptive sampler: rounds of `round` terrains, each round's difficulties by psi_choose from
 // the posteriors of all designs so far
-std::vector<std::vector<Trial>> adaptive_trials(const PsiGrid& grid, int terrains, int round, std::mt19937_64& g) {
-  std::vector<std::vector<Trial>> trials(kDesigns.size());
+std::vector<std::vector<Trial>> adaptive_trials(const PsiGrid& grid, const Designs& designs, int terrains, int round,
+                                                std::mt19937_64& g) {
+  std::vector<std::vector<Trial>> trials(designs.size());
   for (int done = 0; done < terrains; done += round) {
     std::vector<std::vector<double>> post;
     for (const std::vector<Trial>& t : trials) post.push_back(psi_posterior(grid, aggregate_levels(t)));
     const std::vector<double> d = psi_choose(grid, post, std::min(round, terrains - done));
-    const std::vector<std::vector<Trial>> now = draw(d, g);
+    const std::vector<std::vector<Trial>> now = draw(designs, d, g);
     for (std::size_t k = 0; k < trials.size(); ++k) trials[k].insert(trials[k].end(), now[k].begin(), now[k].end());
   }
   return trials;
+}
+
+// both samplers on `designs` over `seeds` seeds, 40 terrains of one class each (about the default
+// batch's 120 terrains over 3 classes), the adaptive one in rounds of 4: the grid data scored by the
+// logistic fit and by the posterior, the adaptive data by the posterior
+struct Study {
+  SamplerResult fixed, fixed_psi, adaptive;
+};
+Study study(const Designs& designs, int seeds) {
+  const PsiGrid grid;
+  const int terrains = 40;
+  Study st;
+  for (int seed = 0; seed < seeds; ++seed) {
+    std::mt19937_64 g(5000 + seed);
+    const std::vector<std::vector<Trial>> a = draw(designs, grid_levels(terrains), g);
+    const std::vector<std::vector<Trial>> b = adaptive_trials(grid, designs, terrains, 4, g);
+    for (std::size_t k = 0; k < designs.size(); ++k) {
+      score(st.fixed, fit_boundary(a[k]), designs[k]);
+      score(st.fixed_psi, psi_boundary(grid, a[k]), designs[k]);
+      score(st.adaptive, psi_boundary(grid, b[k]), designs[k]);
+    }
+  }
+  return st;
 }
 
 }  // namespace
@@ -137,35 +166,98 @@ TEST_CASE("psi: the choice picks where the outcome is uncertain, and is a functi
   CHECK(psi_expected_entropy(g, post, first) == best);
 }
 
-TEST_CASE("psi: both samplers' 95 % intervals cover the true d50 in at least 90 % of 200 seeds", "[eval][psi]") {
-  const PsiGrid grid;
-  const int terrains = 40;  // per class and design: about the default batch's 120 terrains over 3 classes
-  SamplerResult fixed, fixed_psi, adaptive;
-  for (int seed = 0; seed < 200; ++seed) {
-    std::mt19937_64 g(5000 + seed);
-    const std::vector<std::vector<Trial>> a = draw(grid_levels(terrains), g);
-    const std::vector<std::vector<Trial>> b = adaptive_trials(grid, terrains, 4, g);
-    for (std::size_t k = 0; k < kDesigns.size(); ++k) {
-      score(fixed, fit_boundary(a[k]), kDesigns[k]);
-      score(fixed_psi, psi_boundary(grid, a[k]), kDesigns[k]);
-      score(adaptive, psi_boundary(grid, b[k]), kDesigns[k]);
-    }
-  }
+namespace {
+
+// the adaptive median width as a share of the grid logistic's (a missing interval counted as wider
+// than any) and of the grid posterior's: the bounds a study must meet
+struct WidthShares {
+  double logistic_low, logistic_high, posterior_high;
+};
+
+// both samplers cover the true d50 in 90 % of the cells, the adaptive one not always (an interval
+// that always covers is too wide), every adaptive cell has a d50, and the widths are within `w`
+void check_study(const Study& st, const WidthShares& w) {
+  const SamplerResult &fixed = st.fixed, &fixed_psi = st.fixed_psi, &adaptive = st.adaptive;
   const double wf = median(fixed.widths), wfp = median(fixed_psi.widths), wa = median(adaptive.widths);
-  INFO("grid, logistic: " << fixed.covered << "/" << fixed.rows << " covered, " << fixed.closed
-                          << " closed intervals, median width " << wf);
+  INFO("grid, logistic: " << fixed.covered << "/" << fixed.rows << " covered, " << fixed.with_d50 << " with a d50, "
+                          << fixed.closed << " closed intervals, median width " << wf);
   INFO("grid, posterior: " << fixed_psi.covered << "/" << fixed_psi.rows << " covered, median width " << wfp);
-  INFO("adaptive: " << adaptive.covered << "/" << adaptive.rows << " covered, median width " << wa);
-  // the grid's logistic fit has no interval where its data are degenerate (separation, too few
-  // falls); where it has one, it covers
-  CHECK(fixed.covered >= 0.9 * fixed.closed);
+  INFO("adaptive: " << adaptive.covered << "/" << adaptive.rows << " covered, " << adaptive.closed
+                    << " closed, median width " << wa);
+  // the grid's logistic fit has no d50 where its data are degenerate (separation, too few falls);
+  // where it has one, its interval covers
+  CHECK(fixed.covered >= 0.9 * fixed.with_d50);
   CHECK(fixed_psi.covered >= 0.9 * fixed_psi.rows);
   CHECK(adaptive.covered >= 0.9 * adaptive.rows);
-  CHECK(adaptive.covered <= 0.99 * adaptive.rows);  // an interval that always covers is too wide
+  CHECK(adaptive.covered <= 0.99 * adaptive.rows);
   CHECK(adaptive.with_d50 == adaptive.rows);
-  CHECK(adaptive.closed == adaptive.rows);
-  // at equal runs the adaptive interval is narrower: measured 0.54 x the grid's logistic interval
-  // (a missing one counted as wider than any) and 0.72 x the grid posterior's (docs/evaluation.md)
-  CHECK(wa <= 0.6 * wf);
-  CHECK(wa <= 0.8 * wfp);
+  CHECK(wa >= w.logistic_low * wf);
+  CHECK(wa <= w.logistic_high * wf);
+  CHECK(wa <= w.posterior_high * wfp);
+}
+
+}  // namespace
+
+TEST_CASE("psi: both samplers' 95 % intervals cover the true d50 in at least 90 % of 200 seeds", "[eval][psi]") {
+  const Study st = study(kSteep, 200);
+  CHECK(st.adaptive.closed == st.adaptive.rows);
+  // on steep boundaries the adaptive interval is narrower at equal runs: measured 0.54 x the grid's
+  // logistic interval and 0.72 x the grid posterior's (docs/evaluation.md)
+  check_study(st, {0.0, 0.6, 0.8});
+}
+
+TEST_CASE("psi: on shallow boundaries both samplers cover in at least 90 % of 200 seeds, at about the same width",
+          "[eval][psi]") {
+  // a shallow curve spreads its information over the whole range, where the grid's levels already
+  // are: the adaptive interval is no wider than the grid posterior's, and far from half the grid's
+  check_study(study(kShallow, 200), {0.75, 10.0, 1.0});
+}
+
+TEST_CASE("psi: P(d50_b > d50_a) of two posteriors", "[eval][psi]") {
+  const PsiGrid g;
+  std::vector<double> a(g.size(), 0.0), b(g.size(), 0.0);
+  a[g.index(40, 3, 1)] = 1, b[g.index(60, 8, 0)] = 1;
+  CHECK(psi_prob_greater(g, a, b) == Approx(1.0));
+  CHECK(psi_prob_greater(g, b, a) == Approx(0.0));
+  CHECK(psi_prob_greater(g, a, a) == Approx(0.5));
+  // a spread over two d50 values, b at one of them: half of a below, half tied
+  a[g.index(40, 3, 1)] = 0.5, a[g.index(60, 2, 4)] = 0.5;
+  CHECK(psi_prob_greater(g, a, b) == Approx(0.75));
+  const std::vector<double> m = psi_d50_marginal(g, a);
+  CHECK(m[40] == Approx(0.5));
+  CHECK(m[60] == Approx(0.5));
+}
+
+namespace {
+
+// the share of `seeds` seeds in which the 95 % credible interval of d50_1 - d50_0 excludes 0, for
+// designs 0 and 1 on the same 40 terrains of the grid or the adaptive sampler (equal runs, so equal
+// simulation CPU; the choice adds under 1 %)
+std::pair<double, double> shift_power(const Designs& designs, int seeds) {
+  const PsiGrid grid;
+  int grid_hits = 0, adaptive_hits = 0;
+  auto differs = [&](const std::vector<std::vector<Trial>>& t) {
+    const double p = psi_prob_greater(grid, psi_posterior(grid, aggregate_levels(t[0])),
+                                      psi_posterior(grid, aggregate_levels(t[1])));
+    return p >= 0.975 || p <= 0.025;
+  };
+  for (int seed = 0; seed < seeds; ++seed) {
+    std::mt19937_64 g(9000 + seed);
+    grid_hits += differs(draw(designs, grid_levels(40), g));
+    adaptive_hits += differs(adaptive_trials(grid, designs, 40, 4, g));
+  }
+  return {static_cast<double>(grid_hits) / seeds, static_cast<double>(adaptive_hits) / seeds};
+}
+
+}  // namespace
+
+TEST_CASE("psi: power per CPU second at a known d50 shift: adaptive on steep boundaries, even on shallow ones",
+          "[eval][psi]") {
+  const auto [steep_grid, steep_adaptive] = shift_power({{0.5, 25, 0.04}, {0.6, 25, 0.04}}, 100);
+  INFO("shift 0.1, slope 25: grid " << steep_grid << ", adaptive " << steep_adaptive);
+  CHECK(steep_grid < 0.7);
+  CHECK(steep_adaptive >= 0.85);
+  const auto [shallow_grid, shallow_adaptive] = shift_power({{0.5, 6, 0.04}, {0.65, 6, 0.04}}, 100);
+  INFO("shift 0.15, slope 6: grid " << shallow_grid << ", adaptive " << shallow_adaptive);
+  CHECK(std::abs(shallow_adaptive - shallow_grid) < 0.15);
 }
