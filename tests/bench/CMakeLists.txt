@@ -19,6 +19,15 @@ target_link_libraries(hopbench_bench PRIVATE hopbatch hopsim hopmodel OpenMP::Op
 add_executable(hopbench_power power_study.cpp)
 hopbench_test_view(hopbench_power eval)
 target_link_libraries(hopbench_power PRIVATE hopeval hopbench_warnings)
+# hopbench_psi_power DIR: power per CPU second of the grid and adaptive samplers on the model of a grid
+# batch (docs/evaluation.md, "Adaptive sampling")
+add_executable(hopbench_psi_power psi_power.cpp)
+hopbench_test_view(hopbench_psi_power eval)
+target_link_libraries(hopbench_psi_power PRIVATE hopeval hopbench_warnings)
+add_test(NAME "psi power: both samplers' power, false alarms and power per CPU second on a batch's model, a missing batch refused"
+         COMMAND bash -c "d=$(mktemp -d) && trap 'rm -rf $d' EXIT && cp ${CMAKE_SOURCE_DIR}/tests/data/nightly/runs.csv $d/ && echo '{\"cpu_seconds\": 54.0}' > $d/manifest.json && out=$(\"$<TARGET_FILE:hopbench_psi_power>\" $d 2 0.3) && echo \"$out\" && echo \"$out\" | awk -F, 'NR==1 && $12==\"power_per_cpu_s\" {h=1} $1==\"grid\" && $5>0 && $12>0 {g=1} $1==\"adaptive\" && $5>0 && $11>0 {a=1} END {exit !(h && g && a)}' && { \"$<TARGET_FILE:hopbench_psi_power>\" $d/nosuch 2>/dev/null; test $? -eq 2; }")
+set_tests_properties("psi power: both samplers' power, false alarms and power per CPU second on a batch's model, a missing batch refused"
+                     PROPERTIES LABELS eval)
 # hopbench_chaos_null [M] [--strides N,...] [DIR VARIANT]: the chaos test's self-consistency, false
 # alarms on linear nulls and power on chaotic maps (docs/evaluation.md, "The chaos test")
 add_executable(hopbench_chaos_null chaos_null.cpp)
