@@ -45,7 +45,7 @@ hopbench_layer(hopreport report SOURCES
   PUBLIC hopeval hopterrain
   PRIVATE hopconfig hoputil nlohmann_json::nlohmann_json)
 hopbench_layer(hopbatch batch SOURCES
-  batch/plan.cpp batch/adaptive.cpp batch/runner.cpp batch/run_summary.cpp batch/progress.cpp batch/batch_files.cpp batch/journal.cpp batch/out_dir.cpp
+  batch/plan.cpp batch/adaptive.cpp batch/adaptive_shards.cpp batch/runner.cpp batch/run_summary.cpp batch/progress.cpp batch/batch_files.cpp batch/journal.cpp batch/out_dir.cpp
   batch/strobes.cpp batch/merge.cpp batch/compare.cpp batch/replay.cpp batch/report_command.cpp
   batch/terrain_command.cpp batch/verify.cpp batch/size_check.cpp
   PUBLIC hopsim hopreport hopconfig hopeval hopterrain hoputil

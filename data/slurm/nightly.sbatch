@@ -19,6 +19,8 @@
 #                   when it shows no regression      (default: $NIGHTLY_ROOT/latest)
 #   LOGS            the folder of the jobs' logs     (default: the current folder)
 #   PROGRESS_INTERVAL  seconds between two progress lines in a task's log (default: 60)
+#   SHARD_WAIT      seconds a shard of an adaptive batch waits for the others before a round
+#                   (default: 3600; its tasks must run at the same time)
 #
 # Task K runs shard K/N (`hopbench run --shard auto`: K and N from Slurm's array variables). A task
 # that is killed and requeued resumes its shard, keeping its finished runs: `scontrol requeue
@@ -44,7 +46,8 @@ TONIGHT=${TONIGHT:-$NIGHTLY_ROOT/$(date +%F)}
 BASELINE=${BASELINE:-$NIGHTLY_ROOT/latest}
 LOGS=${LOGS:-$PWD}
 PROGRESS_INTERVAL=${PROGRESS_INTERVAL:-60}
-export HOPBENCH CONFIG SHARDS NIGHTLY_ROOT TONIGHT BASELINE LOGS PROGRESS_INTERVAL
+SHARD_WAIT=${SHARD_WAIT:-3600}
+export HOPBENCH CONFIG SHARDS NIGHTLY_ROOT TONIGHT BASELINE LOGS PROGRESS_INTERVAL SHARD_WAIT
 
 if [ -z "${SLURM_JOB_ID:-}" ]; then
   # not inside Slurm: submit the shards, then the merge that waits for all of them to succeed
@@ -100,7 +103,8 @@ fi
 
 # one shard: task K of the array runs shard K/N (--shard auto). A requeued or restarted task
 # finishes its missing runs: --resume starts the shard when its folder is new or empty, and is
-# refused (exit 2) while an earlier task still holds the folder.
+# refused (exit 2) while an earlier task still holds the folder. --shard-dirs: the shards of an
+# adaptive batch read each other's earlier rounds there (a grid batch ignores it).
 if [ "${SLURM_ARRAY_TASK_COUNT:-}" != "$SHARDS" ]; then
   echo "nightly.sbatch: this array has ${SLURM_ARRAY_TASK_COUNT:-no} tasks, SHARDS=$SHARDS: requeue a task" \
        "(scontrol requeue JOBID_TASK) rather than submitting part of the array" >&2
@@ -111,4 +115,5 @@ out="$TONIGHT/shard-$k"
 echo "nightly.sbatch: task $SLURM_ARRAY_TASK_ID of job $SLURM_ARRAY_JOB_ID (restart ${SLURM_RESTART_COUNT:-0})" \
      "on $(hostname -s): shard $k/$SHARDS into $out"
 exec "$HOPBENCH" run "$CONFIG" --shard auto --threads "${SLURM_CPUS_PER_TASK:-1}" \
-  --progress plain --progress-interval "$PROGRESS_INTERVAL" --out "$out" --resume
+  --progress plain --progress-interval "$PROGRESS_INTERVAL" --out "$out" --resume \
+  --shard-dirs "$TONIGHT/shard-%K" --shard-wait "$SHARD_WAIT"

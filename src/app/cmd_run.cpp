@@ -9,8 +9,8 @@ namespace hop {
 namespace {
 
 struct RunArgs {
-  std::string config, out_dir, shard = "1/1", progress = "auto";
-  double progress_interval = 10;
+  std::string config, out_dir, shard = "1/1", progress = "auto", shard_dirs;
+  double progress_interval = 10, shard_wait = 3600;
   int threads = 0;
   ConfigArgs cfg;  // --terrains, --seed, --duration, --feet, --set (app/cli_common.cpp)
   bool resume = false, force = false, allow_large = false;
@@ -37,6 +37,15 @@ Subcommand add_run_command(CLI::App& app, const std::string& command_line) {
                   "run the K-th of N disjoint parts of the batch, e.g. 2/8; auto: K and N of a Slurm array task")
       ->type_name("K/N|auto")
       ->check(non_empty());
+  run->add_option("--shard-dirs", a->shard_dirs,
+                  "the folders of all shards, %K for the shard number (one of them --out); an adaptive batch "
+                  "in shards reads the others' earlier rounds there")
+      ->type_name("PATTERN")
+      ->check(non_empty());
+  run->add_option("--shard-wait", a->shard_wait,
+                  "seconds a shard of an adaptive batch waits for the others before a round (default 3600)")
+      ->type_name("SEC")
+      ->check(CLI::Range(0.0, 604800.0));
   run->add_flag("--resume", a->resume, "finish the missing runs of an existing output directory");
   run->add_flag("--force", a->force,
                 "replace the batch in --out (removes only the files hopbench writes; refuses a folder that is not a batch)");
@@ -63,6 +72,8 @@ Subcommand add_run_command(CLI::App& app, const std::string& command_line) {
             bo.out_dir = a->out_dir;
             bo.threads = a->threads;
             bo.shard = shard_option(a->shard);
+            bo.shard_dirs.pattern = a->shard_dirs;
+            bo.shard_dirs.wait_s = a->shard_wait;
             bo.resume = a->resume;
             bo.force = a->force;
             bo.allow_large = a->allow_large;

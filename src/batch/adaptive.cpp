@@ -39,17 +39,13 @@ std::string design_label(const BatchPlan& plan, std::size_t foot, std::size_t va
 
 }  // namespace
 
-void check_adaptive(const BatchPlan& plan, const Shard& shard) {
+void check_adaptive(const BatchPlan& plan) {
   if (!is_adaptive(plan)) return;
   if (plan.from_files)
     throw UsageError("batch.sampler = \"adaptive\" chooses the difficulty of generated terrains; it cannot run on "
                      "--terrain-file / batch.terrain_files (use batch.sampler = \"grid\")");
   if (plan.config.batch.levels == 0)
     throw UsageError("batch.sampler = \"adaptive\" needs terrains with a difficulty: batch.levels = 0 turns them off");
-  if (shard.count > 1)
-    throw UsageError("--shard " + shard.str() + ": an adaptive batch (batch.sampler = \"adaptive\") cannot be "
-                     "sharded: each round's difficulties depend on every earlier run; run it whole, or use "
-                     "batch.sampler = \"grid\" for a sharded batch");
 }
 
 std::vector<double> choose_round(const BatchPlan& plan, const std::vector<RunRow>& earlier, int first, int last) {
@@ -112,27 +108,34 @@ void load_chosen_difficulties(BatchPlan& plan, const std::string& dir) {
     if (!seen[i]) throw UsageError(path + ": terrain " + std::to_string(i) + " missing");
 }
 
-bool run_rounds(BatchPlan& plan, const Journal& journal,
+bool run_rounds(BatchPlan& plan, const Journal& journal, const Shard& shard, const OtherShardRows& other_rows,
                 const std::function<void(const BatchPlan&, const std::vector<std::int64_t>&)>& run,
                 double& choice_cpu_s) {
   const int size = plan.config.batch.round_size;
   std::vector<RunRow> earlier;
   choice_cpu_s = 0;
-  for (int first = 0; first < plan.terrain_count; first += size) {
+  for (int first = 0, round = 1; first < plan.terrain_count; first += size, ++round) {
     const int last = std::min(plan.terrain_count, first + size);
     const double t0 = thread_cpu_seconds();
     const std::vector<double> d = choose_round(plan, earlier, first, last);
     choice_cpu_s += thread_cpu_seconds() - t0;
     std::copy(d.begin(), d.end(), plan.difficulties.begin() + first);
     const std::vector<std::int64_t> runs = runs_of_terrains(plan, first, last);
-    std::vector<std::int64_t> todo;
+    std::vector<std::int64_t> todo, others;
     for (std::int64_t r : runs)
-      if (!journal.has(r)) todo.push_back(r);
+      if (!plan.in_shard(r, shard)) others.push_back(r);
+      else if (!journal.has(r)) todo.push_back(r);
     if (!todo.empty()) run(plan, todo);
     const double t1 = thread_cpu_seconds();
+    std::map<std::int64_t, RunRow> rows;
     for (std::int64_t r : runs) {
+      if (!plan.in_shard(r, shard)) continue;
       if (!journal.has(r)) return false;
-      RunRow row = parse_run_row(journal.read(r).runs_line, journal.path() + ": run " + std::to_string(r));
+      rows[r] = parse_run_row(journal.read(r).runs_line, journal.path() + ": run " + std::to_string(r));
+    }
+    // the other shards' runs are needed for the next round's choice (none after the last round)
+    if (last < plan.terrain_count && !others.empty() && !other_rows(others, round, rows)) return false;
+    for (auto& [r, row] : rows) {
       const double want = plan.difficulties[static_cast<std::size_t>(row.terrain)];
       if (!(std::abs(row.difficulty - want) < 5e-5))  // runs.csv writes the difficulty to 4 decimals
         throw RuntimeFailure(journal.path() + ": run " + std::to_string(r) + " ran terrain " +
@@ -146,11 +149,12 @@ bool run_rounds(BatchPlan& plan, const Journal& journal,
   return true;
 }
 
-double run_plan(BatchPlan& plan, const std::vector<std::int64_t>& todo, const Journal& journal,
+double run_plan(BatchPlan& plan, const std::vector<std::int64_t>& todo, const Journal& journal, const Shard& shard,
+                const OtherShardRows& other_rows,
                 const std::function<void(const BatchPlan&, const std::vector<std::int64_t>&)>& run) {
   double choice_cpu_s = 0;
   if (is_adaptive(plan))
-    run_rounds(plan, journal, run, choice_cpu_s);
+    run_rounds(plan, journal, shard, other_rows, run, choice_cpu_s);
   else
     run(plan, todo);
   return choice_cpu_s;

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -17,8 +18,13 @@ namespace hop {
 /// Whether a plan samples its difficulties adaptively.
 inline bool is_adaptive(const BatchPlan& plan) { return plan.config.batch.sampler == "adaptive"; }
 
-/// Refuses (UsageError) what an adaptive batch cannot do: terrain files, batch.levels = 0, a shard.
-void check_adaptive(const BatchPlan& plan, const Shard& shard);
+/// Refuses (UsageError) what an adaptive batch cannot do: terrain files, batch.levels = 0.
+void check_adaptive(const BatchPlan& plan);
+
+/// The rows of runs of round `round` (1-based) that other shards hold (`runs`, none of this shard's),
+/// added to `rows`; false when they did not come (adaptive_shards.h, read_other_shards).
+using OtherShardRows =
+    std::function<bool(const std::vector<std::int64_t>& runs, int round, std::map<std::int64_t, RunRow>& rows)>;
 
 /// The difficulties of terrains [first, last) of an adaptive plan (flat: 0), chosen from `earlier`,
 /// the runs of the terrains before `first` (sim_error runs left out). Deterministic: a function of
@@ -31,18 +37,21 @@ std::vector<double> choose_round(const BatchPlan& plan, const std::vector<RunRow
 void load_chosen_difficulties(BatchPlan& plan, const std::string& dir);
 
 /// Runs an adaptive batch round by round. Before each round: the rows of the earlier rounds are read
-/// from the journal, the round's difficulties chosen and set in `plan`, then `run` runs the round's
-/// runs that the journal does not hold (a resumed batch makes the same choices, so it continues the
-/// same sequence). A record whose difficulty is not the chosen one is a RuntimeFailure. Stops after a
-/// round with a run missing (a stop signal): returns false; true when every round is done.
-/// `choice_cpu_s` receives the CPU seconds spent reading the journal and choosing (this thread's).
-bool run_rounds(BatchPlan& plan, const Journal& journal,
+/// from the journal (this shard's runs) and through `other_rows` (the other shards' runs), the
+/// round's difficulties chosen and set in `plan`, then `run` runs the round's runs of `shard` that the
+/// journal does not hold (a resumed batch makes the same choices, so it continues the same
+/// sequence; every shard makes the same choices as the unsharded batch). A record whose difficulty
+/// is not the chosen one is a RuntimeFailure. Stops after a round with a run missing (a stop
+/// signal) or when `other_rows` fails: returns false; true when every round is done.
+/// `choice_cpu_s` receives the CPU seconds spent reading the rows and choosing (this thread's).
+bool run_rounds(BatchPlan& plan, const Journal& journal, const Shard& shard, const OtherShardRows& other_rows,
                 const std::function<void(const BatchPlan&, const std::vector<std::int64_t>&)>& run,
                 double& choice_cpu_s);
 
 /// The runs of a batch: run(plan, todo) for a grid plan, run_rounds for an adaptive one (which
 /// chooses its own runs round by round). Returns the adaptive choice's CPU seconds (grid: 0).
-double run_plan(BatchPlan& plan, const std::vector<std::int64_t>& todo, const Journal& journal,
+double run_plan(BatchPlan& plan, const std::vector<std::int64_t>& todo, const Journal& journal, const Shard& shard,
+                const OtherShardRows& other_rows,
                 const std::function<void(const BatchPlan&, const std::vector<std::int64_t>&)>& run);
 
 }  // namespace hop

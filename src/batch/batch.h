@@ -31,6 +31,15 @@ Shard slurm_array_shard(const std::function<const char*(const char*)>& env);
 /// `--shard`: "K/N", or "auto" for slurm_array_shard() of the process environment.
 Shard shard_option(const std::string& s);
 
+/// Where the shards of a batch write (`--shard-dirs`, "%K" standing for the shard number) and how
+/// long a shard waits for the others before each round.
+struct ShardDirs {
+  std::string pattern;
+  double wait_s = 3600;
+  /// The folder of shard k (1-based).
+  std::string dir(int k) const;
+};
+
 /// `--progress`: automatic = live on a terminal, plain lines elsewhere; always = live; plain = plain
 /// lines (one every progress_interval_s, for log files such as a Slurm job's); never.
 enum class ProgressMode { automatic, always, plain, never };
@@ -39,6 +48,7 @@ struct BatchOptions {
   std::string out_dir = "hopbench-out";
   int threads = 0;  ///< 0 = batch.threads, and 0 there = all cores
   Shard shard;
+  ShardDirs shard_dirs;  ///< --shard-dirs, --shard-wait (an adaptive batch in shards)
   bool resume = false;
   bool force = false;
   ProgressMode progress = ProgressMode::automatic;

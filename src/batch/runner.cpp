@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "batch/adaptive.h"
+#include "batch/adaptive_shards.h"
 #include "batch/batch.h"
 #include "batch/batch_files.h"
 #include "batch/output.h"
@@ -119,6 +120,13 @@ RunOutput execute_run(const BatchPlan& plan, const Terrain& terrain, const Batch
 }
 
 // --- the stages of a batch --------------------------------------------------------------------
+
+/// The shard flags of the command that resumes this batch ("" unsharded).
+std::string shard_flags(const BatchOptions& opt) {
+  if (opt.shard.count <= 1) return "";
+  return " --shard " + opt.shard.str() +
+         (opt.shard_dirs.pattern.empty() ? "" : " --shard-dirs '" + opt.shard_dirs.pattern + "'");
+}
 
 /// "KEY: A there, B here" for every key whose resolved value differs between two configs.
 std::string differing_keys(const Config& there, const Config& here) {
@@ -387,8 +395,7 @@ extern "C" void on_stop_in_report(int sig) {
 int write_report_stoppable(const std::string& dir, const BatchOptions& opt) {
   const std::string note = "hopbench: stopped at the end; the results are complete. If report.html is missing, "
                            "write it with:\n"
-                           "  hopbench run " + dir + "/config.toml --out " + dir + " --resume" +
-                           (opt.shard.count > 1 ? " --shard " + opt.shard.str() : "") + "\n";
+                           "  hopbench run " + dir + "/config.toml --out " + dir + " --resume" + shard_flags(opt) + "\n";
   std::snprintf(g_report_note, sizeof g_report_note, "%s", note.c_str());
   g_report_note_len = std::strlen(g_report_note);
   const std::string tmp = dir + "/report.html.tmp";
@@ -411,7 +418,7 @@ int finish_complete(OutputDir& out, const BatchOptions& opt) {
   const std::string& dir = opt.out_dir;
   require_verified(verify_batch(dir), "--resume",
                    "start the batch over with: hopbench run " + dir + "/config.toml --out " + dir + " --force" +
-                       (opt.shard.count > 1 ? " --shard " + opt.shard.str() : ""));
+                       shard_flags(opt));
   out.writing();
   std::remove((dir + "/journal.log").c_str());
   std::fprintf(stderr, "hopbench: %s is complete; nothing to resume\n", dir.c_str());
@@ -445,13 +452,13 @@ void add_run_totals(nlohmann::ordered_json& manifest, double wall, double cpu, c
 /// A batch stopped (a signal) or left runs undone: the manifest says how far it got, stderr how to
 /// resume. Returns the exit status: 128 + signal, or 3.
 int stopped_early(nlohmann::ordered_json& manifest, const std::string& dir, std::size_t done, std::size_t runs,
-                  const Shard& shard) {
+                  const BatchOptions& opt) {
   manifest["runs_done"] = done;
   write_file_atomic(dir + "/manifest.json", manifest.dump(2) + "\n");
   std::fprintf(stderr,
                "hopbench: stopped with %zu of %zu runs done; finished runs are kept. Resume with:\n"
                "  hopbench run %s/config.toml --out %s --resume%s\n",
-               done, runs, dir.c_str(), dir.c_str(), shard.count > 1 ? (" --shard " + shard.str()).c_str() : "");
+               done, runs, dir.c_str(), dir.c_str(), shard_flags(opt).c_str());
   return g_stop_signal ? 128 + static_cast<int>(g_stop_signal) : 3;
 }
 
@@ -499,7 +506,8 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
 
   // everything that can be wrong with the input is found before anything is written
   BatchPlan plan = make_plan(cfg_in);  // an adaptive batch sets its difficulties round by round
-  check_adaptive(plan, opt.shard);
+  check_adaptive(plan);
+  check_shard_dirs(plan, opt);
   check_batch_size(plan, opt);
   const std::string& dir = opt.out_dir;
   const std::string hash = config_hash(plan.config);
@@ -528,7 +536,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
     } catch (const TerrainsStopped&) {
       std::fprintf(stderr, "hopbench: stopped while the terrain files were written, before any run. Resume with:\n"
                    "  hopbench run %s/config.toml --out %s --resume%s\n", dir.c_str(), dir.c_str(),
-                   opt.shard.count > 1 ? (" --shard " + opt.shard.str()).c_str() : "");
+                   shard_flags(opt).c_str());
       return 128 + static_cast<int>(g_stop_signal);
     }
   }
@@ -545,7 +553,11 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   auto run = [&](const BatchPlan& p, const std::vector<std::int64_t>& runs) {
     run_parallel(p, runs, threads, journal, progress, totals);
   };
-  const double choice_cpu_s = run_plan(plan, todo, journal, run);
+  auto other_rows = [&](const std::vector<std::int64_t>& runs, int round, std::map<std::int64_t, RunRow>& rows) {
+    return read_other_shards(plan, opt.shard, opt.shard_dirs, hash, runs, "round " + std::to_string(round),
+                             [] { return g_stop_signal != 0; }, rows);
+  };
+  const double choice_cpu_s = run_plan(plan, todo, journal, opt.shard, other_rows, run);
   progress.finish();
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -555,7 +567,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   // done: every run of the shard has its record (only the shard's runs count)
   std::size_t done = 0;
   for (std::int64_t r : shard_runs) done += journal.has(r) ? 1 : 0;
-  if (g_stop_signal || done < shard_runs.size()) return stopped_early(manifest, dir, done, shard_runs.size(), opt.shard);
+  if (g_stop_signal || done < shard_runs.size()) return stopped_early(manifest, dir, done, shard_runs.size(), opt);
 
   return finish_batch(plan, dir, journal, shard_runs, manifest, totals, wall, opt);
 }

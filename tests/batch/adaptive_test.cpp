@@ -1,5 +1,6 @@
 // adaptive_test.cpp: batch.sampler = "adaptive" end to end — rounds, the same bytes at any thread
-// count, replay of a chosen terrain, a killed batch resumed into the same sequence, and refusals.
+// count, replay of a chosen terrain, a killed batch resumed into the same sequence, refusals, and
+// shards that run their part of every round (merged: the unsharded bytes).
 #include <catch2/catch.hpp>
 
 #include <chrono>
@@ -107,13 +108,21 @@ TEST_CASE("adaptive: a batch killed after its first round resumes into the same 
   require_same_files(d.file("ref"), dir);
 }
 
-TEST_CASE("adaptive: refused with --shard, terrain files, batch.levels = 0, and by the terrain command", "[cli][adaptive]") {
+TEST_CASE("adaptive: refused with terrain files, batch.levels = 0, a bad --shard-dirs, and by the terrain command",
+          "[cli][adaptive]") {
   TempDir d;
   const std::string cfg = adaptive_config(d);
   std::string out;
   CHECK(run_hopbench("run " + cfg + " --shard 1/2 --progress never --out " + d.file("s"), &out) == 2);
-  CHECK_THAT(out, Catch::Contains("--shard 1/2") && Catch::Contains("cannot be sharded"));
+  CHECK_THAT(out, Catch::Contains("--shard 1/2") && Catch::Contains("needs --shard-dirs"));
   CHECK(read_text(d.file("s") + "/journal.log").empty());
+  CHECK(run_hopbench("run " + cfg + " --shard 1/2 --shard-dirs " + d.file("s") + " --progress never --out " +
+                     d.file("s"), &out) == 2);
+  CHECK_THAT(out, Catch::Contains("no %K"));
+  CHECK(run_hopbench("run " + cfg + " --shard 2/2 --shard-dirs " + d.file("s-%K") + " --progress never --out " +
+                     d.file("s-1"), &out) == 2);
+  CHECK_THAT(out, Catch::Contains("shard 2/2's folder would be " + d.file("s-2")) && Catch::Contains("but --out is"));
+  CHECK(read_text(d.file("s-1") + "/journal.log").empty());
   CHECK(run_hopbench("run " + cfg + " --set batch.levels=0 --progress never --out " + d.file("l"), &out) == 2);
   CHECK_THAT(out, Catch::Contains("batch.levels = 0"));
   const std::string terrain = std::string(HOPBENCH_SOURCE_DIR) + "/tests/data/terrain/good.csv";
@@ -122,4 +131,84 @@ TEST_CASE("adaptive: refused with --shard, terrain files, batch.levels = 0, and 
   CHECK(read_text(d.file("f") + "/journal.log").empty());
   CHECK(run_hopbench("terrain " + cfg + " --out " + d.file("t"), &out) == 2);
   CHECK_THAT(out, Catch::Contains("chosen by the batch"));
+}
+
+namespace {
+
+// shards 1..n of the adaptive batch `cfg` started at once into D/PREFIX-K; `extra` per shard.
+// Returns their pids.
+std::vector<pid_t> start_shards(const std::string& cfg, const std::string& prefix, int n,
+                                const std::vector<std::string>& extra = {}) {
+  std::vector<pid_t> pids;
+  for (int k = 1; k <= n; ++k) {
+    std::vector<std::string> args = {hopbench_exe(), "run", cfg, "--progress", "never", "--threads", "1",
+                                     "--shard", std::to_string(k) + "/" + std::to_string(n), "--shard-dirs",
+                                     prefix + "-%K", "--out", prefix + "-" + std::to_string(k)};
+    args.insert(args.end(), extra.begin(), extra.end());
+    pids.push_back(spawn_quiet(args));
+    REQUIRE(pids.back() >= 0);
+  }
+  return pids;
+}
+
+int exit_status(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::string merge_args(const std::string& prefix, int n) {
+  std::string a = "merge";
+  for (int k = 1; k <= n; ++k) a += " " + prefix + "-" + std::to_string(k);
+  return a + " --out " + prefix + "-merged";
+}
+
+}  // namespace
+
+TEST_CASE("adaptive: 2 and 3 shards, each running its part of every round, merge to the unsharded bytes",
+          "[cli][adaptive]") {
+  TempDir d;
+  const std::string cfg = adaptive_config(d);
+  REQUIRE(run_hopbench("run " + cfg + " --progress never --out " + d.file("ref")) == 0);
+  for (int n : {2, 3}) {
+    INFO(n << " shards");
+    const std::string prefix = d.file("n" + std::to_string(n));
+    for (pid_t pid : start_shards(cfg, prefix, n)) CHECK(exit_status(pid) == 0);
+    REQUIRE(run_hopbench(merge_args(prefix, n)) == 0);
+    require_same_files(d.file("ref"), prefix + "-merged");
+  }
+}
+
+TEST_CASE("adaptive: a shard killed in a round resumes; the shard waiting for it goes on; the merge is the same",
+          "[cli][adaptive]") {
+  TempDir d;
+  const std::string cfg = adaptive_config(d);
+  REQUIRE(run_hopbench("run " + cfg + " --progress never --out " + d.file("ref")) == 0);
+  const std::string prefix = d.file("k");
+  std::vector<pid_t> pids = start_shards(cfg, prefix, 2, {"--shard-wait", "120"});
+  // a round is 6 runs, 3 in each shard: kill shard 2 once its second round has begun
+  int status = 0;
+  while (journal_records(prefix + "-2") < 4 && waitpid(pids[1], &status, WNOHANG) == 0)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  const bool killed = waitpid(pids[1], &status, WNOHANG) == 0;
+  if (killed) kill(pids[1], SIGKILL), waitpid(pids[1], &status, 0);
+  CHECK(killed);
+  REQUIRE(run_hopbench("run " + prefix + "-2/config.toml --progress never --resume --shard 2/2 --shard-dirs " +
+                       prefix + "-%K --out " + prefix + "-2") == 0);
+  CHECK(exit_status(pids[0]) == 0);
+  REQUIRE(run_hopbench(merge_args(prefix, 2)) == 0);
+  require_same_files(d.file("ref"), prefix + "-merged");
+}
+
+TEST_CASE("adaptive: a shard whose other shards do not come stops after --shard-wait, resumable", "[cli][adaptive]") {
+  TempDir d;
+  const std::string cfg = adaptive_config(d);
+  const std::string prefix = d.file("w");
+  std::string out;
+  CHECK(run_hopbench("run " + cfg + " --progress never --shard 1/2 --shard-dirs " + prefix + "-%K --shard-wait 0.5 "
+                     "--out " + prefix + "-1", &out) == 3);
+  CHECK_THAT(out, Catch::Contains("s (--shard-wait) for shard 2/2 (" + prefix + "-2): 3 of its runs of round 1 "
+                                  "not there yet; " + prefix + "-2 holds no batch yet"));
+  CHECK_THAT(out, Catch::Contains("--resume --shard 1/2 --shard-dirs '" + prefix + "-%K'"));
+  CHECK(journal_records(prefix + "-1") == 3);
 }
