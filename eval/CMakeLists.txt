@@ -9,6 +9,7 @@ add_library(hopeval
   evaluate.cpp
   summary.cpp
   regression.cpp
+  regression_adaptive.cpp
   boundary.cpp
   psi.cpp
   boundary_bootstrap.cpp

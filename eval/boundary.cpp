@@ -458,7 +458,7 @@ std::string format_boundary_regression_table(const BoundaryRegressionReport& rep
                   num(r.cand_d50).c_str(), num(r.diff).c_str(), num(r.diff_low).c_str(), num(r.diff_high).c_str(),
                   r.verdict.empty() ? "-" : r.verdict.c_str());
     out += buf;
-    out += r.note + "\n";
+    out += r.note + (std::isfinite(r.p_holm) ? " (p_holm " + num(r.p_holm) + ")" : "") + "\n";
   }
   out += rep.regression ? "d50 REGRESSION\n" : "no d50 regression\n";
   return out;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "boundary.h"
+#include "regression_adaptive.h"
 #include "csv_columns.h"
 
 namespace hop {
@@ -106,7 +107,7 @@ void check_row(const D50ComparisonRow& r, const std::string& where) {
   check_order(r.diff_low, kNaN, r.diff_high, "diff_low, diff_high", where);
 }
 void check_row(const BoundaryRegressionRow& r, const std::string& where) {
-  check_note(r.note, {"base", "cand"}, {kBootstrapNote}, where);
+  check_note(r.note, {"base", "cand"}, {kBootstrapNote, kUnpairedNote}, where);
   check_order(r.diff_low, kNaN, r.diff_high, "diff_low, diff_high", where);
 }
 

@@ -1,6 +1,7 @@
 // compare.cpp: `hopbench compare` — the regression verdict of a candidate batch against a baseline.
 #include <algorithm>
 #include <cstdio>
+#include <set>
 
 #include "batch/batch.h"
 #include "batch/batch_files.h"
@@ -9,6 +10,8 @@
 #include "eval/boundary.h"
 #include "eval/csv.h"
 #include "eval/regression.h"
+#include "eval/regression_adaptive.h"
+#include "terrain/terrain_io.h"
 #include "util/files.h"
 
 namespace hop {
@@ -25,6 +28,24 @@ BatchCheck verify_comparable(const std::string& dir) {
     c.problems.push_back(dir + "/manifest.json: the batch is unfinished (\"complete\": false); finish it with --resume");
   require_verified(c, "compare");
   return c;
+}
+
+// a batch of batch.sampler = "adaptive" (its config.toml)
+bool is_adaptive_dir(const std::string& dir) { return load_dir_config(dir).batch.sampler == "adaptive"; }
+
+// the terrains two batches pair are the same terrains: their copies hold the same bytes
+void check_same_terrain_copies(const std::string& base, const std::string& cand, const std::set<int>& terrains) {
+  for (int t : terrains) {
+    const std::string name = terrain_file_name(t), stem = name.substr(0, name.size() - 4);
+    for (const std::string& f : {name, stem + ".obstacles.csv"}) {
+      const std::string x = base + "/terrains/" + f, y = cand + "/terrains/" + f;
+      const bool hx = path_kind(x) == PathKind::regular, hy = path_kind(y) == PathKind::regular;
+      if (hx != hy || (hx && read_file_nofollow(x) != read_file_nofollow(y)))
+        throw UsageError("compare: not comparable: terrain " + std::to_string(t) + " has the same class and difficulty "
+                         "in both batches but another profile (" + x + ", " + y + "): the terrain generator or its "
+                         "settings differ");
+    }
+  }
 }
 
 }  // namespace
@@ -48,16 +69,27 @@ int compare_dirs(const std::string& baseline, const std::string& candidate, cons
   } catch (const CsvError& e) {
     throw UsageError(e.what());
   }
-  // each batch is what its manifest claims, and the two ran on one terrain set
+  // each batch is what its manifest claims, and the two ran on one terrain set (adaptive: on the
+  // terrains they pair)
   const BatchCheck a = verify_comparable(baseline), b = verify_comparable(candidate);
-  if (a.terrain_set_hash != b.terrain_set_hash)
+  const bool adaptive = is_adaptive_dir(baseline) || is_adaptive_dir(candidate);
+  if (!adaptive && a.terrain_set_hash != b.terrain_set_hash)
     throw UsageError("compare: not comparable: the terrain sets differ (the terrain copies of " + baseline + " hash to " +
                      a.terrain_set_hash + ", of " + candidate + " to " + b.terrain_set_hash + ")");
   RegressionReport rep;
   BoundaryRegressionReport brep;
   try {
-    rep = compare_batches(base, cand, alpha, margin);
-    brep = compare_boundaries(base, cand, opt.margin_d);  // failure boundaries: d50 against difficulty
+    if (adaptive) {
+      const std::set<int> agree = agreeing_terrains(base, cand);
+      check_same_terrain_copies(baseline, candidate, agree);
+      std::printf("adaptive: %zu terrains ran alike in both batches (fall rates paired on them); d50 of every run "
+                  "from the two posteriors (unpaired)\n\n", agree.size());
+      rep = compare_batches(runs_on_terrains(base, agree), runs_on_terrains(cand, agree), alpha, margin);
+      brep = compare_boundaries_unpaired(base, cand, agree, opt.margin_d, alpha);
+    } else {
+      rep = compare_batches(base, cand, alpha, margin);
+      brep = compare_boundaries(base, cand, opt.margin_d);  // failure boundaries: d50 against difficulty
+    }
   } catch (const NotComparable& e) {
     throw UsageError(std::string("compare: not comparable: ") + e.what());
   }

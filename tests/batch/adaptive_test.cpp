@@ -212,3 +212,28 @@ TEST_CASE("adaptive: a shard whose other shards do not come stops after --shard-
   CHECK_THAT(out, Catch::Contains("--resume --shard 1/2 --shard-dirs '" + prefix + "-%K'"));
   CHECK(journal_records(prefix + "-1") == 3);
 }
+
+TEST_CASE("adaptive: compare flags friction estimate 0.5 and stance gains -30 %, not a jittered re-run",
+          "[cli][adaptive][compare]") {
+  // the nightly sensitivity on adaptive batches: the default batch's terrain classes and feet, 36
+  // terrains (3 rounds of 12) of 60 s; the candidates choose other difficulties from round 2 on
+  TempDir d;
+  const std::string common = " --set batch.sampler=adaptive --terrains 36 --duration 60 --progress never --out ";
+  REQUIRE(run_hopbench("run" + common + d.file("base")) == 0);
+  REQUIRE(run_hopbench("run --set controller.friction_estimate=0.5" + common + d.file("k05")) == 0);
+  REQUIRE(run_hopbench("run --set controller.stance_kp=105 --set controller.stance_kd=52.5" + common + d.file("soft")) == 0);
+  REQUIRE(run_hopbench("run --set batch.jitter=0.001" + common + d.file("jitter")) == 0);
+  std::string out;
+  for (const char* flagged : {"k05", "soft"}) {
+    INFO(flagged);
+    CHECK(run_hopbench("compare " + d.file("base") + " " + d.file(flagged), &out) == 1);
+    CHECK_THAT(out, Catch::Contains("terrains ran alike in both batches") && Catch::Contains("unpaired"));
+    CHECK_THAT(out, Catch::Contains("\nREGRESSION\n") || Catch::Contains("\nd50 REGRESSION\n"));
+  }
+  CHECK(run_hopbench("compare " + d.file("base") + " " + d.file("jitter") + " --out-boundaries " + d.file("j.csv"),
+                     &out) == 0);
+  CHECK_THAT(out, Catch::Contains("no regression") && Catch::Contains("no d50 regression"));
+  // the unpaired rows are the d50 rows of every non-flat cell, and they read back
+  const std::string j = read_text(d.file("j.csv"));
+  CHECK_THAT(j, Catch::Contains("B,base,hills,") && Catch::Contains(",no_difference,unpaired\n"));
+}

@@ -1,0 +1,181 @@
+// regression_adaptive.cpp: compare of batches whose terrains differ — the terrains both ran alike,
+// and the d50 difference from two independent posteriors with Holm across designs.
+#include "regression_adaptive.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "psi.h"
+#include "stats.h"
+#include "summary.h"
+
+namespace hop {
+
+const std::string kUnpairedNote = "unpaired";
+
+namespace {
+
+using Group = std::tuple<std::string, std::string, std::string>;  // foot, variant, class
+
+// the (foot, variant) designs of a batch, and its runs by (terrain, foot, variant)
+struct BatchRuns {
+  std::set<std::pair<std::string, std::string>> designs;
+  std::map<std::tuple<int, std::string, std::string>, const RunRow*> runs;
+};
+
+BatchRuns index_batch(const std::vector<RunRow>& rows, const char* which) {
+  BatchRuns b;
+  for (const RunRow& r : rows) {
+    b.designs.insert({r.foot, r.variant});
+    if (!b.runs.emplace(std::make_tuple(r.terrain, r.foot, r.variant), &r).second)
+      throw NotComparable(std::string(which) + " holds terrain " + std::to_string(r.terrain) + " " +
+                          run_label(r.foot, r.variant) + " twice");
+  }
+  return b;
+}
+
+// the d50 marginal of a posterior on the grid
+std::vector<double> d50_marginal(const PsiGrid& g, const std::vector<double>& post) {
+  std::vector<double> m(g.d50_values().size(), 0.0);
+  const std::size_t per = g.slope_values().size() * g.lapses();
+  for (std::size_t k = 0; k < post.size(); ++k) m[k / per] += post[k];
+  return m;
+}
+
+// the posterior of cand - base on the grid of differences (step of the d50 grid), from the two
+// independent marginals: index j - i + (n - 1)
+std::vector<double> difference_mass(const std::vector<double>& base, const std::vector<double>& cand) {
+  const std::size_t n = base.size();
+  std::vector<double> w(2 * n - 1, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) w[j + n - 1 - i] += base[i] * cand[j];
+  return w;
+}
+
+// the q-quantile of the difference, each value's mass spread evenly over its cell
+double difference_quantile(const std::vector<double>& w, double step, double q) {
+  const double n1 = static_cast<double>((w.size() - 1) / 2);
+  double cum = 0;
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    if (w[k] > 0 && cum + w[k] >= q)
+      return (static_cast<double>(k) - n1 - 0.5) * step + step * (q - cum) / w[k];
+    cum += w[k];
+  }
+  return (static_cast<double>(w.size() - 1) - n1 + 0.5) * step;
+}
+
+// 2 min(P(< 0), P(> 0)), the mass at 0 split evenly
+double two_sided_tail(const std::vector<double>& w) {
+  const std::size_t zero = (w.size() - 1) / 2;
+  double below = 0.5 * w[zero], above = 0.5 * w[zero];
+  for (std::size_t k = 0; k < zero; ++k) below += w[k];
+  for (std::size_t k = zero + 1; k < w.size(); ++k) above += w[k];
+  return std::min(1.0, 2 * std::min(below, above));
+}
+
+// the trials of each (foot, variant, class) of a batch: not sim_error, known difficulty (terrains
+// read from files have none)
+std::map<Group, std::vector<Trial>> trials_of(const std::vector<RunRow>& rows) {
+  std::map<Group, std::vector<Trial>> t;
+  for (const RunRow& r : rows)
+    if (std::isfinite(r.difficulty) && !is_sim_error(r))
+      t[{r.foot, r.variant, r.terrain_class}].push_back({r.difficulty, is_fall(r)});
+  return t;
+}
+
+}  // namespace
+
+std::set<int> agreeing_terrains(const std::vector<RunRow>& baseline, const std::vector<RunRow>& candidate) {
+  const BatchRuns base = index_batch(baseline, "baseline"), cand = index_batch(candidate, "candidate");
+  if (base.designs != cand.designs)
+    throw NotComparable("the batches ran other (foot, variant) designs");
+  std::set<int> terrains, differ;
+  for (const auto& [k, b] : base.runs) {
+    auto it = cand.runs.find(k);
+    const bool alike = it != cand.runs.end() && it->second->terrain_class == b->terrain_class &&
+                       (it->second->difficulty == b->difficulty ||
+                        (std::isnan(it->second->difficulty) && std::isnan(b->difficulty)));
+    (alike ? terrains : differ).insert(std::get<0>(k));
+  }
+  for (const auto& [k, c] : cand.runs)
+    if (!base.runs.count(k)) differ.insert(std::get<0>(k));
+  for (int t : differ) terrains.erase(t);
+  return terrains;
+}
+
+std::vector<RunRow> runs_on_terrains(const std::vector<RunRow>& runs, const std::set<int>& terrains) {
+  std::vector<RunRow> out;
+  for (const RunRow& r : runs)
+    if (terrains.count(r.terrain)) out.push_back(r);
+  return out;
+}
+
+BoundaryRegressionReport compare_boundaries_unpaired(const std::vector<RunRow>& baseline,
+                                                     const std::vector<RunRow>& candidate, const std::set<int>& agree,
+                                                     double margin_d, double alpha) {
+  static const PsiGrid grid;  // the default grid, as boundaries.csv of an adaptive batch
+  const double step = grid.d50_values()[1] - grid.d50_values()[0];
+  const double tail = (1 - grid.params().ci_level) / 2;
+  const auto base = trials_of(baseline), cand = trials_of(candidate);
+  std::map<Group, int> pairs;
+  const BatchRuns cruns = index_batch(candidate, "candidate");
+  for (const RunRow& b : baseline) {
+    auto it = cruns.runs.find({b.terrain, b.foot, b.variant});
+    if (agree.count(b.terrain) && it != cruns.runs.end() && !is_sim_error(b) && !is_sim_error(*it->second))
+      ++pairs[{b.foot, b.variant, b.terrain_class}];
+  }
+  std::set<Group> groups;
+  for (const auto* side : {&base, &cand})
+    for (const auto& [g, t] : *side) groups.insert(g);
+  BoundaryRegressionReport rep;
+  std::map<std::string, std::vector<std::size_t>> by_class;  // rows with a tail, for Holm
+  std::vector<double> p;
+  for (const Group& g : groups) {
+    BoundaryRegressionRow row;
+    std::tie(row.foot, row.variant, row.terrain_class) = g;
+    row.pairs = pairs.count(g) ? pairs.at(g) : 0;
+    const std::vector<Trial> none;
+    const std::vector<Trial>& tb = base.count(g) ? base.at(g) : none;
+    const std::vector<Trial>& tc = cand.count(g) ? cand.at(g) : none;
+    const BoundaryRow fb = psi_boundary(grid, tb), fc = psi_boundary(grid, tc);
+    row.base_d50 = fb.d50, row.cand_d50 = fc.d50;
+    if (std::isnan(fb.d50) && !fb.note.empty()) row.note += "base_" + fb.note + ";";
+    if (std::isnan(fc.d50) && !fc.note.empty()) row.note += "cand_" + fc.note + ";";
+    row.note += kUnpairedNote;
+    if (std::isfinite(fb.d50) && std::isfinite(fc.d50)) {
+      const std::vector<double> w = difference_mass(d50_marginal(grid, psi_posterior(grid, aggregate_levels(tb))),
+                                                    d50_marginal(grid, psi_posterior(grid, aggregate_levels(tc))));
+      row.diff = fc.d50 - fb.d50;
+      row.diff_low = difference_quantile(w, step, tail);
+      row.diff_high = difference_quantile(w, step, 1 - tail);
+      by_class[row.terrain_class].push_back(rep.rows.size());
+      p.push_back(two_sided_tail(w));
+    } else {
+      p.push_back(NAN);
+    }
+    rep.rows.push_back(std::move(row));
+  }
+  for (const auto& [cls, idx] : by_class) {
+    std::vector<double> q;
+    for (std::size_t i : idx) q.push_back(p[i]);
+    const std::vector<double> adj = holm_adjust(q);
+    for (std::size_t k = 0; k < idx.size(); ++k) {
+      BoundaryRegressionRow& r = rep.rows[idx[k]];
+      r.p_holm = adj[k];
+      r.verdict = r.p_holm < alpha && r.diff < -margin_d  ? "regression"
+                  : r.p_holm < alpha && r.diff > margin_d ? "improvement"
+                                                          : "no_difference";
+      rep.regression = rep.regression || r.verdict == "regression";
+    }
+  }
+  std::stable_sort(rep.rows.begin(), rep.rows.end(), [](const BoundaryRegressionRow& x, const BoundaryRegressionRow& y) {
+    if (x.foot != y.foot) return x.foot < y.foot;
+    if (x.variant != y.variant) return x.variant < y.variant;
+    return class_order(x.terrain_class, y.terrain_class);
+  });
+  return rep;
+}
+
+}  // namespace hop

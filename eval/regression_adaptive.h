@@ -1,0 +1,40 @@
+// regression_adaptive.h: `hopbench compare` of batches whose terrains differ — adaptive batches
+// whose results differ choose other difficulties: the fall rates are compared on the terrains both
+// ran alike (paired), the d50 from the two posteriors (unpaired).
+#pragma once
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "boundary.h"
+#include "regression.h"
+
+namespace hop {
+
+/// The note of every unpaired d50 row (boundary_regression.csv).
+extern const std::string kUnpairedNote;
+
+/// The terrains (index) that both batches ran alike: in both, and every run of the terrain of the
+/// same class and difficulty in both. Throws NotComparable when the batches' (foot, variant) designs
+/// differ, or a batch holds a run twice.
+std::set<int> agreeing_terrains(const std::vector<RunRow>& baseline, const std::vector<RunRow>& candidate);
+
+/// The runs of `runs` on the terrains in `terrains`, in their order.
+std::vector<RunRow> runs_on_terrains(const std::vector<RunRow>& runs, const std::set<int>& terrains);
+
+/// The d50 verdicts of two batches without pairing by terrain. Per (foot, variant, class): each
+/// batch's posterior over (d50, slope, lapse) from all its runs (psi_posterior on the default grid,
+/// sim_error runs left out); base_d50, cand_d50 their posterior medians (as in boundaries.csv), diff
+/// their difference, and [diff_low, diff_high] the central `ci_level` interval of the posterior of
+/// cand − base (the two d50 marginals independent, each value's mass spread over its cell). Its
+/// posterior tail p = 2 min(P(cand − base < 0), P(> 0)) is Holm-adjusted within the class across
+/// the (foot, variant) rows (`p_holm`); verdict regression when diff < −margin_d and p_holm < alpha,
+/// improvement when diff > margin_d and p_holm < alpha, else no_difference; empty when a side has
+/// no d50 (note base_… / cand_…, as compare_boundaries). `pairs`: the class's terrains in `agree`
+/// where neither run is a sim_error. Every row's note holds kUnpairedNote.
+BoundaryRegressionReport compare_boundaries_unpaired(const std::vector<RunRow>& baseline,
+                                                     const std::vector<RunRow>& candidate, const std::set<int>& agree,
+                                                     double margin_d, double alpha);
+
+}  // namespace hop
