@@ -177,6 +177,13 @@ TEST_CASE("adaptive: 2 and 3 shards, each running its part of every round, merge
     REQUIRE(run_hopbench(merge_args(prefix, n)) == 0);
     require_same_files(d.file("ref"), prefix + "-merged");
   }
+  // a shard run again alone, after the others finished, reads their rounds from their runs.csv
+  const std::string prefix = d.file("n2"), again = prefix + "-2";
+  const std::string runs = read_text(again + "/runs.csv");
+  REQUIRE(run_command("rm -rf " + again) == 0);
+  REQUIRE(run_hopbench("run " + cfg + " --progress never --shard 2/2 --shard-dirs " + prefix + "-%K --shard-wait 5 "
+                       "--out " + again) == 0);
+  CHECK(read_text(again + "/runs.csv") == runs);
 }
 
 TEST_CASE("adaptive: a shard killed in a round resumes; the shard waiting for it goes on; the merge is the same",
