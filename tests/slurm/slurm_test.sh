@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # tests/slurm/slurm_test.sh HOPBENCH SOURCE_DIR: data/slurm/nightly.sbatch, as users submit it, on a
 # real one-node Slurm cluster (data/slurm/local-cluster/cluster) of the test's own in a temporary
-# folder. Two nights of a small batch split into 3 shards:
+# folder. Two nights of a small batch split into 3 shards, and an adaptive one in 2:
 #   night 1  the array and its dependent merge + compare run by themselves: the merged batch has the
 #            bytes of the same batch run in one process; the compare ran against `latest` and the
 #            merge job's exit code is the verdict's (a regression here: exit 1, `latest` not moved);
 #   night 2  a shard killed with scancel part-way and requeued resumes (its finished runs kept) to
 #            the same bytes; its merge job, whose dependency can no longer hold, was cancelled and
 #            the merge submitted alone (STEP=merge) merges and compares (no regression: `latest` moves).
+#   night 3  an adaptive batch in 2 shards: the array's tasks run their parts of every round,
+#            reading each other's rounds (--shard-dirs), and merge to the one-process bytes.
 # The daemons are stopped by their PIDs on every exit, and by a watchdog if this script is killed.
 # Exit 77 (skipped) when not root or when the Slurm packages are missing.
 set -euo pipefail
@@ -148,6 +150,11 @@ quiet=(--progress never --threads 2)
 "$hopbench" run "$work/base.toml" "${quiet[@]}" --out "$work/base" 2>/dev/null
 "$hopbench" run "$work/night1.toml" "${quiet[@]}" --out "$work/ref1" 2>/dev/null
 "$hopbench" run "$work/night2.toml" "${quiet[@]}" --out "$work/ref2" 2>/dev/null
+# night 3: adaptive (batch.sampler = "adaptive"), hills and rough, 8 terrains in 4 rounds of 2
+printf '%s\n' '[batch]' 'seed = 4' 'terrains = 8' 'duration_s = 8.0' 'feet = ["A"]' 'sampler = "adaptive"' \
+  'round_size = 2' '' '[terrain.classes]' 'flat = 0.0' 'hills = 0.5' 'rough = 0.5' 'steps = 0.0' \
+  'slippery = 0.0' 'obstacles = 0.0' >"$work/night3.toml"
+"$hopbench" run "$work/night3.toml" "${quiet[@]}" --out "$work/ref3" 2>/dev/null
 # what each night's compare must say, from the one-process batches
 expect1=0
 "$hopbench" compare "$work/base" "$work/ref1" --out "$work/verdict1.csv" >/dev/null || expect1=$?
@@ -250,4 +257,20 @@ want=$night2/merged
 [ "$expect2" -eq 0 ] || want=$(readlink "$work/nightly/latest")
 [ "$(readlink "$work/nightly/latest")" = "$want" ] || fail "after night 2 latest is $(readlink "$work/nightly/latest"), not $want"
 echo "night 2: shard 1 killed after $kept runs, requeued, resumed ($resumed kept); merged to the one-process bytes; compare exit $expect2"
+# --- night 3: an adaptive batch, 2 shards side by side meeting before each round ---------------
+# (2 shards: this node runs two 1-CPU tasks at once; a shard waits for the others before a round)
+night3=$work/nightly/night-3
+out=$(submit "$night3" "$work/night3.toml" SHARDS=2 SHARD_WAIT=60 BASELINE="$work/nightly/none")
+echo "$out"
+array=$(array_of "$out")
+merge=$(merge_of "$out")
+[ -n "$array" ] && [ -n "$merge" ] || fail "nightly.sbatch did not say which jobs it submitted: $out"
+wait_until 90 "night 3's merge job $merge" finished "$merge"
+for k in 1 2; do
+  [ "$(field "${array}_$k" JobState) $(field "${array}_$k" ExitCode)" = "COMPLETED 0:0" ] ||
+    fail "night 3's task $k: $(field "${array}_$k" JobState) $(field "${array}_$k" ExitCode)"
+done
+[ "$(field "$merge" ExitCode)" = "0:0" ] || fail "night 3's merge job exited $(field "$merge" ExitCode)"
+same_batch "$work/ref3" "$night3/merged"
+echo "night 3: an adaptive batch in 2 shards, round by round, merged to the one-process bytes"
 echo "PASS in $SECONDS s"
