@@ -244,3 +244,17 @@ TEST_CASE("adaptive: compare flags friction estimate 0.5 and stance gains -30 %,
   const std::string j = read_text(d.file("j.csv"));
   CHECK_THAT(j, Catch::Contains("B,base,hills,") && Catch::Contains(",no_difference,unpaired\n"));
 }
+
+TEST_CASE("adaptive: compare refuses terrains of one difficulty whose profiles differ", "[cli][adaptive][compare]") {
+  // other hill lengths: the first round's difficulties agree (chosen before any run), the hills not
+  TempDir d;
+  const std::string cfg = adaptive_config(d);
+  REQUIRE(run_hopbench("run " + cfg + " --progress never --out " + d.file("a")) == 0);
+  REQUIRE(run_hopbench("run " + cfg + " --set terrain.hills.length_min_m=5 --progress never --out " + d.file("b")) == 0);
+  std::string out;
+  CHECK(run_hopbench("compare " + d.file("a") + " " + d.file("b"), &out) == 2);
+  CHECK_THAT(out, Catch::Contains("has the same class and difficulty in both batches but another profile") &&
+                      Catch::Contains("/terrains/T000"));
+  CHECK(run_hopbench("compare " + d.file("a") + " " + d.file("a"), &out) == 0);
+  CHECK_THAT(out, Catch::Contains("adaptive: 9 terrains ran alike in both batches"));
+}
