@@ -39,8 +39,9 @@ BatchRuns index_batch(const std::vector<RunRow>& rows, const char* which) {
 // the d50 marginal of a posterior on the grid
 std::vector<double> d50_marginal(const PsiGrid& g, const std::vector<double>& post) {
   std::vector<double> m(g.d50_values().size(), 0.0);
-  const std::size_t per = g.slope_values().size() * g.lapses();
-  for (std::size_t k = 0; k < post.size(); ++k) m[k / per] += post[k];
+  for (std::size_t i = 0; i < m.size(); ++i)
+    for (std::size_t j = 0; j < g.slope_values().size(); ++j)
+      for (std::size_t l = 0; l < g.lapses(); ++l) m[i] += post[g.index(i, j, l)];
   return m;
 }
 
