@@ -207,6 +207,32 @@ void reject_duplicates(const std::vector<std::pair<std::string, const toml::node
     if (!seen.insert(key).second) errors.add(where_line(file, *node) + ": key '" + key + "' is given twice");
 }
 
+// A string-list value (a TOML array, or "a,b" from --set) checked against the key's choices (spelled
+// as the table spells them), for repeats, and by the key's own list check.
+template <class Fail, class WrongType>
+std::vector<std::string> checked_list(const KeyDef& k, const Value& v, const Fail& fail, const WrongType& wrong_type) {
+  std::vector<std::string> list;
+  if (std::holds_alternative<std::vector<std::string>>(v))
+    list = std::get<std::vector<std::string>>(v);
+  else if (std::holds_alternative<std::string>(v))
+    list = split_list(std::get<std::string>(v));
+  else
+    throw wrong_type();
+  if (list.empty() && !k.choices.empty()) throw fail("list is empty (allowed: " + choice_list(k) + ")");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (!k.choices.empty()) {
+      const std::string* ch = find_choice(k, list[i]);
+      if (!ch) throw fail("'" + list[i] + "' is not allowed (allowed: " + choice_list(k) + ")");
+      list[i] = *ch;  // the table's spelling: "a" is "A"
+    }
+    for (std::size_t j = 0; j < i; ++j)
+      if (list[j] == list[i]) throw fail("'" + list[i] + "' is listed twice");
+  }
+  if (k.list_check)
+    if (const std::string why = k.list_check(list); !why.empty()) throw fail(why);
+  return list;
+}
+
 }  // namespace
 
 // --- setting keys -----------------------------------------------------------------------------
@@ -267,29 +293,9 @@ void set_key(Config& c, const std::string& key, const Value& v, const std::strin
       k->string_field(c) = *ch;
       return;
     }
-    case KeyType::StringList: {
-      std::vector<std::string> list;
-      if (std::holds_alternative<std::vector<std::string>>(v))
-        list = std::get<std::vector<std::string>>(v);
-      else if (std::holds_alternative<std::string>(v))
-        list = split_list(std::get<std::string>(v));
-      else
-        throw wrong_type();
-      if (list.empty() && !k->choices.empty()) throw fail("list is empty (allowed: " + choice_list(*k) + ")");
-      for (std::size_t i = 0; i < list.size(); ++i) {
-        if (!k->choices.empty()) {
-          const std::string* ch = find_choice(*k, list[i]);
-          if (!ch) throw fail("'" + list[i] + "' is not allowed (allowed: " + choice_list(*k) + ")");
-          list[i] = *ch;  // the table's spelling: "a" is "A"
-        }
-        for (std::size_t j = 0; j < i; ++j)
-          if (list[j] == list[i]) throw fail("'" + list[i] + "' is listed twice");
-      }
-      if (k->list_check)
-        if (const std::string why = k->list_check(list); !why.empty()) throw fail(why);
-      k->list_field(c) = list;
+    case KeyType::StringList:
+      k->list_field(c) = checked_list(*k, v, fail, wrong_type);
       return;
-    }
   }
 }
 
