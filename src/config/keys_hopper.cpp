@@ -111,6 +111,10 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
   vary(HOP_REAL_KEY("controller.retraction_time_s", "s", 0, 1,
                     "ground-speed matching: the swing starts this long before the expected touchdown",
                     controller.retraction_time_s));
+  vary(HOP_REAL_KEY("controller.anti_slip_margin", "rad", 0, 0.5,
+                    "anti-slip: the bound holds the cone narrowed by this half-angle, tan(atan K - margin), for the "
+                    "error of the foot's ground-angle estimate under load",
+                    controller.anti_slip_margin));
 
   // [feet.A]
   vary(HOP_REAL_KEY("feet.A.length", "m", 0.02, 1, "block length along the sole", feet.A.length));

@@ -27,6 +27,11 @@ TorqueBounds anti_slip_bounds(double leg_length, double leg_force, double tilt, 
   return b;
 }
 
+double anti_slip_cone_k(double k, double margin) {
+  if (margin <= 0) return k;
+  return std::tan(std::max(0.0, std::atan(std::max(k, 0.0)) - margin));
+}
+
 double anti_slip_clip(double tb, const TorqueBounds& b, bool* clipped) {
   double out = std::min(std::max(tb, b.lo), b.hi);
   if (clipped) *clipped = out != tb;

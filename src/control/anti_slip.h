@@ -19,6 +19,10 @@ struct TorqueBounds {
 
 /// The anti-slip bounds. Fh <= 0 (unloaded leg) gives [0, 0]; a side beyond 90° is unbounded.
 TorqueBounds anti_slip_bounds(double leg_length, double leg_force, double tilt, double k);
+/// The friction coefficient of the cone narrowed by `margin` in its half-angle, tan(atan k − margin),
+/// at least 0: what the layer holds so that an error of up to `margin` in the tilt keeps the force
+/// inside the cone of k.
+double anti_slip_cone_k(double k, double margin);
 /// Clips tb to the bounds; sets *clipped when it changed.
 double anti_slip_clip(double tb, const TorqueBounds& b, bool* clipped);
 

@@ -49,7 +49,8 @@ ControlTick controller_tick(const ControlLoopParams& p, const ControlState& stat
   t.out.tb = next.held.tb;
   if (cp.anti_slip && loaded) {
     if (state.step % p.bound_every == 0)
-      next.bounds = anti_slip_bounds(s.leg_length, s.leg_force, s.leg_angle - s.ground_angle, t.out.k_used);
+      next.bounds = anti_slip_bounds(s.leg_length, s.leg_force, s.leg_angle - s.ground_angle,
+                                     anti_slip_cone_k(t.out.k_used, cp.anti_slip_margin));
     t.out.tb = anti_slip_clip(next.held.tb, next.bounds, &t.out.clipped);
   }
   // the leg servo: thrust toward the commanded hop height while the stance law is in force, gated at

@@ -63,6 +63,13 @@ struct ControllerParams {
   // 0.25: in 1 ms traces the ratio's range over the first 10 ms of a wet-ice skid is 0-2 % of its
   // mean, over a block's rock or a heel's roll on rough clay 78-235 %
   double adaptive_hear_spread = 0.25; ///< 1, largest range of the sensed force ratio in a slide, × its mean
+  // the cone the layer holds is narrower than K's by this half-angle, the error of the feet's
+  // ground-angle estimate under load: the loaded heel (B, C) or the block's loaded end (A) sinks into
+  // the ground and the light probe or toe does not, depth / lever = Fn / (k·l): 550 N (5 body
+  // weights) on 2.2e5 N/m over B's 0.25 m is 0.010 rad; measured on wet ice, 95th percentile of
+  // |error| over the loaded time A 0.0044, B 0.0088, C 0.0094 (docs/controller.md, "The friction
+  // cone at the ground")
+  double anti_slip_margin = 0.01;      ///< rad, margin in the cone's half-angle: the bound holds tan(atan K − margin)
 };
 
 }  // namespace hop

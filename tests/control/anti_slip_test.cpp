@@ -48,6 +48,27 @@ TEST_CASE("controller: at the bound the ground force is exactly on the friction 
   }
 }
 
+TEST_CASE("controller: with a margin the bound keeps the force in K's cone for a tilt error up to the margin",
+          "[controller]") {
+  CHECK(anti_slip_cone_k(0.1, 0.0) == 0.1);
+  CHECK(anti_slip_cone_k(0.1, 0.01) == Approx(0.0899097539));  // tan(atan 0.1 - 0.01)
+  CHECK(anti_slip_cone_k(0.005, 0.01) == 0.0);                  // a margin wider than the cone: no friction
+  const double L = 0.9, Fh = 300, K = 0.1, margin = 0.01;
+  for (double error : {-0.01, -0.005, 0.0, 0.005, 0.01, 0.012}) {
+    // the estimate's tilt is 0.1; the true tilt from the ground normal is 0.1 + error
+    const TorqueBounds b = anti_slip_bounds(L, Fh, 0.1, anti_slip_cone_k(K, margin));
+    const double theta = 0.1 + error;
+    int outside = 0;
+    for (double tb : {b.lo, b.hi}) {
+      const double fn = Fh * std::cos(theta) - tb / L * std::sin(theta);
+      const double ft = -Fh * std::sin(theta) - tb / L * std::cos(theta);
+      if (std::fabs(ft) > K * fn * (1 + 1e-9)) ++outside;
+    }
+    INFO("error " << error);
+    CHECK(outside == (std::fabs(error) <= margin ? 0 : 1));  // beyond the margin one side leaves the cone
+  }
+}
+
 TEST_CASE("controller: clipping reports whether Tb changed", "[controller]") {
   TorqueBounds b{-10, 20};
   bool clipped = true;

@@ -87,9 +87,12 @@ TEST_CASE("control loop: the anti-slip layer clips Tb only while the foot is loa
   ControlLoopParams p = make_control_loop(c, {}, 0.001);
   SensorReadings s = stance_sensors();
   ControlTick t = controller_tick(p, control_start(p), s);
-  TorqueBounds b = anti_slip_bounds(s.leg_length, s.leg_force, s.leg_angle - s.ground_angle, 0.1);
+  // the bounds of the cone narrowed by the margin; K in use stays the estimate's
+  TorqueBounds b = anti_slip_bounds(s.leg_length, s.leg_force, s.leg_angle - s.ground_angle,
+                                    anti_slip_cone_k(0.1, c.anti_slip_margin));
   CHECK(t.out.clipped);
   CHECK(t.out.tb == Approx(b.hi));
+  CHECK(b.hi < anti_slip_bounds(s.leg_length, s.leg_force, s.leg_angle - s.ground_angle, 0.1).hi);
   CHECK(t.out.tb < t.state.held.tb);
   CHECK(t.out.k_used == Approx(0.1));
   // the state is a value: the same input state gives the same output, whatever ran in between

@@ -323,6 +323,7 @@ TEST_CASE("sim: with sim.slide_substeps a step after a loaded slip or near-slip 
   auto steps = [](const Terrain& t, Foot foot, int substeps, double load, double near_limit, double k = 0.08) {
     SimSetup c = default_setup(6);
     c.controller.friction_estimate = k;
+    c.controller.anti_slip_margin = 0;  // the layer holds K's own cone: a holding stance uses up to K / mu of its bound
     c.sim.slide_substeps = substeps;
     c.sim.slide_load = load;
     c.sim.slide_near_limit = near_limit;

@@ -35,7 +35,8 @@ struct Landings {
 
 Landings landings(const Terrain& t, Foot foot, bool matching) {
   SimSetup s = sim_setup(default_setup(12), foot);
-  s.controller.friction_estimate = 0.10;
+  // the cone of K 0.10 held with the layer's margin in the half-angle: tan(atan K - 0.01) = 0.10
+  s.controller.friction_estimate = 0.1101;
   s.controller.ground_speed_matching = matching;
   RunOptions opt;
   opt.trace_period_s = 0.001;

@@ -1,0 +1,101 @@
+// cone_ground_test.cpp: the friction cone held at the ground contact, where friction acts (runs.csv
+// cone_excess_share): at K 0.10 on wet ice and at K 0.5 on flat clay and a 12 deg clay hill, every
+// foot, 60 s.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "eval/evaluate.h"
+#include "sim/simulation.h"
+#include "tests/sim/sim_setup.h"
+#include "util/units.h"
+
+using namespace hop;
+
+namespace {
+
+// the first terrain of data/scenarios/wet-ice.toml (seed 2026): flat patches of static friction
+// 0.2-0.3, sliding friction half of it, as terrains/T0000.csv lists them (end x, mu_s)
+Terrain wet_ice() {
+  const std::vector<std::pair<double, double>> patches = {
+      {8.000000, 0.290605},  {14.889532, 0.251140}, {17.732159, 0.202155}, {26.643169, 0.260717},
+      {30.838531, 0.286011}, {39.200617, 0.274476}, {43.489542, 0.228558}, {46.077636, 0.259612},
+      {52.380894, 0.282321}, {61.080588, 0.248228}, {63.720671, 0.230676}, {66.502718, 0.244473},
+      {68.854230, 0.268370}, {72.119555, 0.220559}, {77.998161, 0.215015}, {83.822450, 0.278651},
+      {87.335257, 0.266435}, {96.459751, 0.267215}, {98.630406, 0.236601}, {100.000000, 0.289605}};
+  Terrain t;
+  t.terrain_class = "slippery";
+  double x0 = 0;
+  for (const auto& [x1, mu_s] : patches) {
+    Segment s;
+    s.x0 = x0;
+    s.x1 = x1;
+    s.material.mu_s = mu_s;
+    s.material.mu_k = 0.5 * mu_s;
+    s.material.restitution = 0.065231;
+    s.material.stiffness = 227755.8;
+    s.material.damping = 2000.0;
+    t.segments.push_back(s);
+    x0 = x1;
+  }
+  t.start_x = 3;
+  return t;
+}
+
+// clay (mu_s 0.9, mu_k 0.7) through the points (x, y)
+Terrain clay(const std::vector<std::pair<double, double>>& pts, const char* cls) {
+  Terrain t;
+  t.terrain_class = cls;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    Segment s;
+    s.x0 = pts[i].first;
+    s.y0 = pts[i].second;
+    s.x1 = pts[i + 1].first;
+    s.y1 = pts[i + 1].second;
+    t.segments.push_back(s);
+  }
+  t.start_x = 0;
+  return t;
+}
+
+// the share of the loaded time outside the layer's own cone at the ground, as runs.csv has it
+double cone_excess(const Terrain& t, Foot foot, double k) {
+  SimSetup s = sim_setup(default_setup(60), foot);
+  s.controller.friction_estimate = k;
+  const RunResult r = simulate_run(t, s, RunOptions{});
+  const RunEvaluation ev = evaluate_run(r.record, t, EvalParams{});
+  REQUIRE(ev.run.loaded_s > 0.5);
+  return ev.run.cone_excess_share;
+}
+
+}  // namespace
+
+TEST_CASE("sim: at K 0.10 on wet ice the cone holds at the ground within 1 % of the loaded time, every foot",
+          "[sim][cone]") {
+  ode_init_process();
+  ode_init_thread();
+  const Terrain ice = wet_ice();
+  // without the margin in the cone's half-angle (the feet's ground-angle error under load) the
+  // ratio rides the bound 2-4 % above K in mid-stance: A 3.4 %, B 3.7 %, C 2.8 %
+  for (Foot foot : {Foot::A, Foot::B, Foot::C}) {
+    INFO("foot " << foot_letter(foot));
+    CHECK(cone_excess(ice, foot, 0.10) <= 0.01);
+  }
+}
+
+TEST_CASE("sim: at K 0.5 on flat clay and a 12 deg clay hill the cone holds at the ground within 1 %, every foot",
+          "[sim][cone]") {
+  ode_init_process();
+  ode_init_thread();
+  const double rise = 20 * std::tan(rad_from_deg(12.0));
+  const Terrain flat = clay({{-5, 0}, {100, 0}}, "flat");
+  const Terrain hill = clay({{-5, 0}, {8, 0}, {28, rise}, {48, 0}, {100, 0}}, "hills");
+  for (const Terrain* t : {&flat, &hill}) {
+    for (Foot foot : {Foot::A, Foot::B, Foot::C}) {
+      INFO(t->terrain_class << ", foot " << foot_letter(foot));
+      CHECK(cone_excess(*t, foot, 0.5) <= 0.01);
+    }
+  }
+}
