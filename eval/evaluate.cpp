@@ -255,17 +255,22 @@ class RunEvaluator {
   }
 
   // the friction cone at the ground, over the loaded time (the foot-contact flag: Fn above the
-  // touchdown load): the share in which the foot holds (contact speed at most eval.slip_speed) and
+  // touchdown load): the share in which the foot holds (contact speed at most eval.slip_speed at the
+  // start and at the end of the step: the step that ends a slide is at μk through it) and
   // |Ft| > K·Fn, K the anti-slip layer's own in that step — a sliding foot gets μk·Fn whatever the
   // torque, and its slipping is counted as slips and skids; and the share in which no hip torque
   // could have held the cone (kConeInfeasible). NaN without loaded time.
   void set_cone_shares() {
     double loaded = 0, excess = 0, infeasible = 0;
+    float before = 0;  // the contact speed at the start of the step: the last sample's
     for (const ServoSample& a : s_) {
+      const float start = before;
+      before = a.slip_speed;
       if (!in_contact(a)) continue;
       const double w = static_cast<double>(std::max<std::uint16_t>(1, a.steps)) * dt_;
       loaded += w;
-      const bool holds = std::fabs(static_cast<double>(a.slip_speed)) <= p_.slip_speed;
+      const bool holds = std::fabs(static_cast<double>(a.slip_speed)) <= p_.slip_speed &&
+                         std::fabs(static_cast<double>(start)) <= p_.slip_speed;
       if (holds && std::fabs(static_cast<double>(a.ft)) > static_cast<double>(a.k_used) * a.fn) excess += w;
       if (a.flags & kConeInfeasible) infeasible += w;
     }

@@ -32,6 +32,8 @@ TEST_CASE("cone: excess while the foot holds and infeasible shares of the loaded
   push_sideways(rec, 0.30, 40, 50.0f);    // in flight: not loaded, not counted
   push_sideways(rec, 2.21, 10, 40.0f);    // sliding (faster than eval.slip_speed): the ground's μk, not counted
   for (std::size_t i = synth::at(rec, 2.21); i < synth::at(rec, 2.22); ++i) rec.samples[i].slip_speed = -0.2f;
+  push_sideways(rec, 2.22, 1, 40.0f);     // the step that ends the slide (slow at its end): μk through it, not counted
+  rec.samples[synth::at(rec, 2.22)].slip_speed = -0.01f;
   for (std::size_t i = synth::at(rec, 2.25); i < synth::at(rec, 2.254); ++i) rec.samples[i].flags |= kConeInfeasible;
   RunEvaluation ev = evaluate_run(rec, t, EvalParams{});
   CHECK(ev.run.loaded_s == Approx(0.8).margin(1e-9));
