@@ -10,7 +10,6 @@
 #include "eval/evaluate.h"
 #include "sim/simulation.h"
 #include "tests/sim/sim_setup.h"
-#include "util/units.h"
 
 using namespace hop;
 
@@ -44,22 +43,6 @@ Terrain wet_ice() {
   return t;
 }
 
-// clay (mu_s 0.9, mu_k 0.7) through the points (x, y)
-Terrain clay(const std::vector<std::pair<double, double>>& pts, const char* cls) {
-  Terrain t;
-  t.terrain_class = cls;
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-    Segment s;
-    s.x0 = pts[i].first;
-    s.y0 = pts[i].second;
-    s.x1 = pts[i + 1].first;
-    s.y1 = pts[i + 1].second;
-    t.segments.push_back(s);
-  }
-  t.start_x = 0;
-  return t;
-}
-
 // the share of the loaded time outside the layer's own cone at the ground, as runs.csv has it
 double cone_excess(const Terrain& t, Foot foot, double k) {
   SimSetup s = sim_setup(default_setup(60), foot);
@@ -89,9 +72,7 @@ TEST_CASE("sim: at K 0.5 on flat clay and a 12 deg clay hill the cone holds at t
           "[sim][cone]") {
   ode_init_process();
   ode_init_thread();
-  const double rise = 20 * std::tan(rad_from_deg(12.0));
-  const Terrain flat = clay({{-5, 0}, {100, 0}}, "flat");
-  const Terrain hill = clay({{-5, 0}, {8, 0}, {28, rise}, {48, 0}, {100, 0}}, "hills");
+  const Terrain flat = clay({{-5, 0}, {100, 0}}, "flat"), hill = hill_12deg();
   for (const Terrain* t : {&flat, &hill}) {
     for (Foot foot : {Foot::A, Foot::B, Foot::C}) {
       INFO(t->terrain_class << ", foot " << foot_letter(foot));

@@ -18,30 +18,6 @@ using namespace hop;
 
 namespace {
 
-// clay (mu_s 0.9, mu_k 0.7) through the points (x, y)
-Terrain clay(const std::vector<std::pair<double, double>>& pts, const char* cls) {
-  Terrain t;
-  t.terrain_class = cls;
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-    Segment s;
-    s.x0 = pts[i].first;
-    s.y0 = pts[i].second;
-    s.x1 = pts[i + 1].first;
-    s.y1 = pts[i + 1].second;
-    s.material.mu_s = 0.9;
-    s.material.mu_k = 0.7;
-    t.segments.push_back(s);
-  }
-  t.start_x = 0;
-  return t;
-}
-
-// flat, then up 20 m at 12 deg, down 20 m, flat (a 60 s run at 0.8 m/s crosses the hill)
-Terrain hill_12deg() {
-  const double rise = 20 * std::tan(rad_from_deg(12.0));
-  return clay({{-5, 0}, {4, 0}, {24, rise}, {44, 0}, {80, 0}}, "hills");
-}
-
 struct Health {
   int thrust_unloaded = 0;   ///< steps with hop thrust while the ground's normal force is below 20 N
   double max_overshoot = 0;  ///< m, the farthest any joint went past a stop after any step
