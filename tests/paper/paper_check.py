@@ -27,16 +27,21 @@ EXPECTED = {
     # restitution from the contact's mass): the hill climbs' "slips and falls" rows no longer hold
     # (the falls do, the slip distance difference does not), nor the hill-climb's shorter ascent
     # strides, nor the slippery k008's "no fall" (3 of 48 fall) and "torque-limited on almost every
-    # hop" (80 % of the hops clipped for 50 ms or more; docs/reproduction-notes.md).
+    # hop" (80 % of the hops clipped for 50 ms or more; docs/reproduction-notes.md). Dec 23, the cone
+    # held at the ground (the anti-slip bound narrowed by 0.01 rad in its half-angle: K 0.08 holds a
+    # cone of 0.07, K 0.11 one of 0.0999): slippery k008 falls 48 of 48 by tilt after 15-25 strides,
+    # torque-limited on 94 % of its hops, irregular; the sweep's falls start at 0.12, not 0.11; the
+    # hill climb's slips-and-falls holds, the default-gains climb's falls are not significant
+    # (p 0.099) (docs/reproduction-notes.md, "The cone held at the ground").
     "hill-climb": {
         "hill.no_anti_slip_falls_on_climb": True,
-        "hill.no_anti_slip_slips_and_falls": False,
+        "hill.no_anti_slip_slips_and_falls": True,
         "hill.shorter_strides_on_slope": False,
         "hill.constraint_shortens_slope_strides": False,
         "hill.penalty_3d_costs_slope": False,
     },
     "hill-climb-default-gains": {
-        "hill.no_anti_slip_falls_on_climb": True,
+        "hill.no_anti_slip_falls_on_climb": False,
         "hill.no_anti_slip_slips_and_falls": False,
         "hill.shorter_strides_on_slope": False,
         "hill.constraint_shortens_slope_strides": False,
@@ -58,15 +63,15 @@ EXPECTED = {
     },
     "slippery": {
         "slippery.k008_no_fall": False,
-        "slippery.k008_torque_limited": False,
+        "slippery.k008_torque_limited": True,
         # 23 of the 48 k008 series are periodic in their second half (periods 14-181) once periods up to
         # N/4 are sought; 14 are chaotic by the rank test against Gaussian-copula surrogates
-        "slippery.k008_irregular_strides": False,
+        "slippery.k008_irregular_strides": True,
         "slippery.k008_chaotic": False,
         "slippery.k010_falls_after_strides": False,
     },
     "slippery-k-sweep": {
-        "slippery.falls_above_sliding_friction": True,
+        "slippery.falls_above_sliding_friction": False,
     },
     "feet": {
         "feet.order_c_b_a": False,
