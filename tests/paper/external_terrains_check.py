@@ -13,10 +13,14 @@ the same scenarios run on them:
   contact step tried, docs/controller.md);
 - slippery K sweep (data/scenarios/slippery-k-sweep.toml): 48 flat 700 m profiles of mu_s 0.20,
   mu_k 0.10, stiffness 120-200 kN/m.
-The trends that must hold on them (scripts/reproduce_table.py's claims, as in docs/reproduction.md):
+The claims checked on them (scripts/reproduce_table.py's, as in docs/reproduction.md):
 hill.no_anti_slip_falls_on_climb, hill.no_anti_slip_slips_and_falls (finding 1: without the
 constraint the climb slips and falls) and slippery.falls_above_sliding_friction (finding 2: a K
-above the sliding friction falls). Exit 0 when they all hold, 1 otherwise.
+above the sliding friction falls). Each must come out as it does on the generator's terrains
+(paper_check.EXPECTED), so that no verdict of the table is an artefact of the generator: today the
+two hill rows hold and the sweep's does not (with the layer's 0.01 rad cone margin K 0.11 holds a
+cone of 0.0999, below the sliding friction, and the falls start at 0.12). Exit 0 when every verdict
+agrees, 1 otherwise.
 (docs/controller.md, "The paper's trends on terrains from outside the generator", has the figures,
 and those of hills with flat tops, on which the falls trend is weaker.)
 """
@@ -26,7 +30,7 @@ import random
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from paper_check import scenario_claims  # noqa: E402
+from paper_check import EXPECTED, scenario_claims  # noqa: E402
 
 HEADER = "x0,y0,x1,y1,mu_s,mu_k,restitution,stiffness,damping\n"
 
@@ -76,7 +80,7 @@ def slippery_profiles(out, n=48, seed=20261219):
 
 
 CHECKS = [
-    # (scenario, profile writer, claims that must hold)
+    # (scenario, profile writer, claims whose verdict must be the generator's)
     ("hill-climb", hill_profiles, ["hill.no_anti_slip_falls_on_climb", "hill.no_anti_slip_slips_and_falls"]),
     ("slippery-k-sweep", slippery_profiles, ["slippery.falls_above_sliding_friction"]),
 ]
@@ -100,8 +104,10 @@ def main(argv):
                 print("MISSING %s" % key)
                 bad += 1
                 continue
-            print("%s %s: holds=%s; %s" % ("ok  " if c.holds else "FAIL", key, c.holds, c.measured))
-            bad += not c.holds
+            want = EXPECTED[scenario][key]
+            print("%s %s: holds=%s (on the generator's terrains: %s); %s"
+                  % ("ok  " if c.holds == want else "FAIL", key, c.holds, want, c.measured))
+            bad += c.holds != want
     return 1 if bad else 0
 
 

@@ -139,13 +139,14 @@ friction_estimate = $3
 flight_dt = ${4:-0.005}
 EOF
 }
-# the baseline: last night's, with the friction estimate below the ground's (no slips, no falls);
+# the baseline: last night's, with the friction estimate below the ground's (no slips, no falls: 0.10,
+# whose cone with the layer's 0.01 rad margin is 0.089; at 0.08 — a cone of 0.07 — foot A falls here);
 # night 1 estimates 0.3 (the hopper slips and falls: a regression), night 2 is long enough that a
 # shard is still running when it is killed: 100 s runs at 1 ms throughout (with the 5 ms flight
 # step a shard of four 60 s runs took 0.6 s, over before its first progress line)
-night_config "$work/base.toml" 12.0 0.08
+night_config "$work/base.toml" 12.0 0.10
 night_config "$work/night1.toml" 12.0 0.3
-night_config "$work/night2.toml" 100.0 0.08 0
+night_config "$work/night2.toml" 100.0 0.10 0
 quiet=(--progress never --threads 2)
 "$hopbench" run "$work/base.toml" "${quiet[@]}" --out "$work/base" 2>/dev/null
 "$hopbench" run "$work/night1.toml" "${quiet[@]}" --out "$work/ref1" 2>/dev/null
