@@ -60,6 +60,36 @@ double SimWorld::clearance(double horizon) const {
   return gap;
 }
 
+WorldSnapshot SimWorld::snapshot() const {
+  WorldSnapshot s;
+  s.n = hopper_bodies(model, s.body);
+  for (int i = 0; i < s.n; ++i) {
+    std::copy_n(dBodyGetPosition(s.body[i]), 3, s.pos[i]);
+    std::copy_n(dBodyGetRotation(s.body[i]), 12, s.rot[i]);
+    std::copy_n(dBodyGetLinearVel(s.body[i]), 3, s.vel[i]);
+    std::copy_n(dBodyGetAngularVel(s.body[i]), 3, s.avel[i]);
+  }
+  s.t = t;
+  s.steps = steps;
+  s.last_dt = last_dt;
+  s.leg_feedback = leg_feedback;
+  return s;
+}
+
+void SimWorld::restore(const WorldSnapshot& s) {
+  for (int i = 0; i < s.n; ++i) {
+    dBodySetPosition(s.body[i], s.pos[i][0], s.pos[i][1], s.pos[i][2]);
+    dBodySetRotation(s.body[i], s.rot[i]);
+    dBodySetLinearVel(s.body[i], s.vel[i][0], s.vel[i][1], s.vel[i][2]);
+    dBodySetAngularVel(s.body[i], s.avel[i][0], s.avel[i][1], s.avel[i][2]);
+  }
+  t = s.t;
+  steps = s.steps;
+  last_dt = s.last_dt;
+  leg_feedback = s.leg_feedback;
+  state_set();
+}
+
 namespace {
 
 // how far position x (rate v) is past [lo, hi] after `horizon`: a joint already on a stop has it
@@ -104,49 +134,17 @@ long flight_steps(const RunModel& m, const SimWorld& w, const RunState& s) {
 
 namespace {
 
-/// What a flight step changes and its take-back puts back: the hopper's bodies, the world's clock and
-/// the leg's stop force, and the control loop's state.
+/// What a flight step changes and its take-back puts back: the world (bodies, clock, the leg's stop
+/// force) and the control loop's state.
 struct BeforeFlight {
-  int n = 0;
-  dBodyID body[kMaxHopperBodies] = {};
-  dReal pos[kMaxHopperBodies][3], rot[kMaxHopperBodies][12], vel[kMaxHopperBodies][3], avel[kMaxHopperBodies][3];
-  double t = 0, last_dt = 0;
-  long steps = 0;
-  dJointFeedback leg_feedback;
+  WorldSnapshot world;
   ControlState ctl;
 };
-
-BeforeFlight save_before_flight(const SimWorld& w, const RunState& st) {
-  BeforeFlight s;
-  s.n = hopper_bodies(w.model, s.body);
-  for (int i = 0; i < s.n; ++i) {
-    std::copy_n(dBodyGetPosition(s.body[i]), 3, s.pos[i]);
-    std::copy_n(dBodyGetRotation(s.body[i]), 12, s.rot[i]);
-    std::copy_n(dBodyGetLinearVel(s.body[i]), 3, s.vel[i]);
-    std::copy_n(dBodyGetAngularVel(s.body[i]), 3, s.avel[i]);
-  }
-  s.t = w.t;
-  s.steps = w.steps;
-  s.last_dt = w.last_dt;
-  s.leg_feedback = w.leg_feedback;
-  s.ctl = st.ctl;
-  return s;
-}
 
 /// The take-back stage: the world and the control loop as they were before the flight step. The
 /// commands, the leg force applied and the step counts are left: the step that follows sets them.
 void take_back(SimWorld& w, RunState& st, const BeforeFlight& s) {
-  for (int i = 0; i < s.n; ++i) {
-    dBodySetPosition(s.body[i], s.pos[i][0], s.pos[i][1], s.pos[i][2]);
-    dBodySetRotation(s.body[i], s.rot[i]);
-    dBodySetLinearVel(s.body[i], s.vel[i][0], s.vel[i][1], s.vel[i][2]);
-    dBodySetAngularVel(s.body[i], s.avel[i][0], s.avel[i][1], s.avel[i][2]);
-  }
-  w.t = s.t;
-  w.steps = s.steps;
-  w.last_dt = s.last_dt;
-  w.leg_feedback = s.leg_feedback;
-  w.state_set();
+  w.restore(s.world);
   st.ctl = s.ctl;
 }
 
@@ -155,13 +153,14 @@ void take_back(SimWorld& w, RunState& st, const BeforeFlight& s) {
 void flight_step(const RunModel& m, SimWorld& w, RunState& s, long periods) {
   // kept only if every part is still clear of everything after it (else one servo period) and no
   // joint has gone past a stop (else half the step, down to one period)
-  const BeforeFlight before = save_before_flight(w, s);
+  const BeforeFlight before{w.snapshot(), s.ctl};
   for (long n = periods;;) {
     advance(m, w, s, n);
     if (n == 1) return;
     const bool clear = w.clearance(0.0) > m.setup.sim.flight_margin_m;
     if (clear && stop_overshoot(m, w, 0.0) <= kStopSlackM) return;
     take_back(w, s, before);
+    if (s.n_taken_back < RunState::kMaxTakenBack) s.taken_back[s.n_taken_back++] = n;
     n = clear && n > 2 ? n / 2 : 1;
   }
 }

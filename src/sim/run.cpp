@@ -155,6 +155,7 @@ int touchdown_substeps(const RunModel& m, const SimWorld& w, const RunState& s) 
 
 bool harness_step(const RunModel& m, SimWorld& w, RunState& s) {
   if (s.ended) return false;
+  s.n_taken_back = 0;
   const long n = flight_steps(m, w, s);
   if (n > 1) flight_step(m, w, s, n);
   else advance(m, w, s, 1);

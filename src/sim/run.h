@@ -65,6 +65,11 @@ struct RunState {
   double contact_since = -1;      ///< s, when the present contact began (-1: none)
   int substeps = 1;               ///< physics steps of the last harness step
   long step_periods = 1;          ///< servo periods of the last physics step (> 1: a flight step)
+  /// the flight steps of the last harness step that were taken back, their servo periods in the
+  /// order tried (at most 8, 4, 2: each try halves); BM_OdeStepOnly replays them
+  static constexpr int kMaxTakenBack = 4;
+  long taken_back[kMaxTakenBack] = {};
+  int n_taken_back = 0;
   double hip_x = 0, hip_y = 0;    ///< m, the hip after the last step (read once for the record and the rules)
   double next_trace = 0;          ///< s, when the next trace row is due
   double last_unloaded_t = 0;     ///< s, the last time the foot was not loaded (the stall rule)

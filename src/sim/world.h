@@ -30,6 +30,18 @@ struct ContactRec {
   double depth = 0;    ///< m, penetration of the part into the ground (or obstacle)
 };
 
+/// The hopper's bodies and the world's clock at one moment: what a physics step changes and a flight
+/// step taken back puts back (sim/flight_step.cpp). ODE normalises the rotation it is given, so a
+/// restored body can differ from the saved one in the last bit of its rotation.
+struct WorldSnapshot {
+  int n = 0;
+  dBodyID body[kMaxHopperBodies] = {};
+  dReal pos[kMaxHopperBodies][3], rot[kMaxHopperBodies][12], vel[kMaxHopperBodies][3], avel[kMaxHopperBodies][3];
+  double t = 0, last_dt = 0;
+  long steps = 0;
+  dJointFeedback leg_feedback;
+};
+
 /// The world of one run: ODE objects and the per-step contact buffers (allocated once).
 class SimWorld {
  public:
@@ -74,6 +86,9 @@ class SimWorld {
   }
   /// The bodies were moved or turned outside a physics step (a flight step taken back).
   void state_set() { joints_read_ = false; }
+  /// The hopper's bodies and the clock now, and back to them (sim/flight_step.cpp).
+  WorldSnapshot snapshot() const;
+  void restore(const WorldSnapshot& s);
   /// N, the normal force on the robot of the last step's contact i (its feedback along its normal).
   double normal_force(int i) const {
     const dReal* f = feedback[i].f1;
