@@ -24,6 +24,17 @@ int segment_index_after(const Terrain& t, int from, double x) {
   return i;
 }
 
+int segment_index_near(const Terrain& t, double x, int* hint) {
+  if (t.segments.empty()) return -1;
+  // back while the segment before also ends beyond x, then on while this one does not: the first
+  // segment whose x1 is beyond x, or the last, as the search's (a NaN walks to the last, as there)
+  const int last = static_cast<int>(t.segments.size()) - 1;
+  int i = std::clamp(*hint, 0, last);
+  while (i > 0 && x < t.segments[static_cast<std::size_t>(i - 1)].x1) --i;
+  *hint = segment_index_after(t, i, x);
+  return *hint;
+}
+
 namespace {
 
 // height of segment s's line at x, clamped to its ends
@@ -41,6 +52,11 @@ double ground_height_at(const Terrain& t, double x) {
   return height_on(t.segments[static_cast<std::size_t>(i)], x);
 }
 
+double ground_height_near(const Terrain& t, double x, int* hint) {
+  const int i = segment_index_near(t, x, hint);
+  return i < 0 ? 0.0 : height_on(t.segments[static_cast<std::size_t>(i)], x);
+}
+
 double ground_slope_at(const Terrain& t, double x) {
   int i = segment_index_at(t, x);
   if (i < 0) return 0.0;
@@ -48,11 +64,11 @@ double ground_slope_at(const Terrain& t, double x) {
   return std::atan2(s.y1 - s.y0, s.x1 - s.x0);
 }
 
-double ground_max_height(const Terrain& t, double xa, double xb) {
-  // one search for xa, then a walk to the segment under xb over the vertices strictly inside
-  // (xa, xb): the broad phase and the flight step call this for every part at every step
-  int i = segment_index_at(t, xa);
-  if (i < 0) return 0.0;
+namespace {
+
+// the highest point over [xa, xb], from xa's segment i: a walk to the segment under xb over the
+// vertices strictly inside (xa, xb)
+double max_height_from(const Terrain& t, int i, double xa, double xb) {
   double top = height_on(t.segments[static_cast<std::size_t>(i)], xa);
   const int last = static_cast<int>(t.segments.size()) - 1;
   while (i < last && t.segments[static_cast<std::size_t>(i)].x1 <= xb) {
@@ -60,6 +76,18 @@ double ground_max_height(const Terrain& t, double xa, double xb) {
     if (s.x0 < xb) top = std::max(top, s.y0);
   }
   return std::max(top, height_on(t.segments[static_cast<std::size_t>(i)], xb));
+}
+
+}  // namespace
+
+double ground_max_height(const Terrain& t, double xa, double xb) {
+  const int i = segment_index_at(t, xa);
+  return i < 0 ? 0.0 : max_height_from(t, i, xa, xb);
+}
+
+double ground_max_height(const Terrain& t, double xa, double xb, int* hint) {
+  const int i = segment_index_near(t, xa, hint);
+  return i < 0 ? 0.0 : max_height_from(t, i, xa, xb);
 }
 
 ObstaclePose obstacle_pose_at(const Terrain& terrain, const Obstacle& o, double t) {

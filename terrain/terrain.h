@@ -67,10 +67,18 @@ int segment_index_at(const Terrain& t, double x);
 int segment_index_after(const Terrain& t, int from, double x);
 /// Ground height of the bare profile at x, m.
 double ground_height_at(const Terrain& t, double x);
+/// The same, with x's segment found from *hint (segment_index_near).
+double ground_height_near(const Terrain& t, double x, int* hint);
 /// Slope angle of the bare profile at x, radians (positive = uphill towards +x).
 double ground_slope_at(const Terrain& t, double x);
+/// The same index, found by a walk from `hint` (an earlier answer for a point near x; any index, or
+/// -1): a part moves a few millimetres a step, so the walk is a step or two where the search is
+/// log2 of the segments. *hint becomes the answer.
+int segment_index_near(const Terrain& t, double x, int* hint);
 /// Highest point of the bare profile over [xa, xb] (xa <= xb), m: the ends and the vertices between.
 double ground_max_height(const Terrain& t, double xa, double xb);
+/// The same, with xa's segment found from *hint (segment_index_near): for a part queried every step.
+double ground_max_height(const Terrain& t, double xa, double xb, int* hint);
 /// Pose of obstacle o at time t (moving obstacles move along the ground).
 ObstaclePose obstacle_pose_at(const Terrain& terrain, const Obstacle& o, double t);
 

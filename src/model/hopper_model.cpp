@@ -147,8 +147,15 @@ void remove_drift(const HopperModel& m) {
     if (!plus_zero(v[2])) dBodySetLinearVel(b, v[0], v[1], 0);
     if (!plus_zero(wv[0]) || !plus_zero(wv[1])) dBodySetAngularVel(b, 0, 0, wv[2]);
     // the rotation about z nearest the body's: its quaternion (w, x, y, z) without the x and y parts
-    // (ODE normalises it), which is cheaper than the angle's atan2 and a rotation matrix
+    // (ODE normalises it), which is cheaper than the angle's atan2 and a rotation matrix. With x and
+    // y already +0 the set only normalises again what the step normalised; where that would leave
+    // w and z as they are (two steps in three), the body already has that rotation and the set,
+    // with its rotation matrix, is skipped (ODE's normalisation: each part times 1 / sqrt(q·q))
     const dReal* q = dBodyGetQuaternion(b);
+    if (plus_zero(q[1]) && plus_zero(q[2])) {
+      const double r = 1.0 / std::sqrt(q[0] * q[0] + q[3] * q[3]);
+      if (q[0] * r == q[0] && q[3] * r == q[3]) continue;
+    }
     const dQuaternion planar = {q[0], 0, 0, q[3]};
     dBodySetQuaternion(b, planar);
   }

@@ -12,7 +12,13 @@ int g_class = -1;  // written once in register_terrain_geom_class, read-only aft
 
 struct TerrainGeomData {
   const Terrain* terrain;
+  int hint;  ///< the segment under the last part collided (a world collides in one thread)
 };
+
+// the first segment under [xa, ...]: from the hint when there is one, else by the search
+int first_segment(const Terrain& t, double xa, int* hint) {
+  return hint ? segment_index_near(t, xa, hint) : segment_index_at(t, xa);
+}
 
 dContactGeom* at(dContactGeom* c, int i, int skip) {
   return reinterpret_cast<dContactGeom*>(reinterpret_cast<char*>(c) + static_cast<std::ptrdiff_t>(i) * skip);
@@ -34,19 +40,20 @@ void seg_normal(const Segment& s, double* nx, double* ny) {
 
 // ODE callbacks: the terrain geom is o1, the other geom o2; normals point from o2 into o1
 int collide_with(dGeomID o1, dGeomID o2, int flags, dContactGeom* contact, int skip) {
-  const Terrain& t = *static_cast<TerrainGeomData*>(dGeomGetClassData(o1))->terrain;
+  TerrainGeomData& data = *static_cast<TerrainGeomData*>(dGeomGetClassData(o1));
+  const Terrain& t = *data.terrain;
   int max = flags & 0xffff;
   int cls = dGeomGetClass(o2);
   const dReal* p = dGeomGetPosition(o2);
   int n = 0;
   if (cls == dSphereClass) {
-    n = collide_sphere_polyline(t, p[0], p[1], dGeomSphereGetRadius(o2), max, contact, skip);
+    n = collide_sphere_polyline(t, p[0], p[1], dGeomSphereGetRadius(o2), max, contact, skip, &data.hint);
   } else if (cls == dBoxClass) {
     const dReal* R = dGeomGetRotation(o2);
     dVector3 len;
     dGeomBoxGetLengths(o2, len);
     double angle = std::atan2(R[4], R[0]);  // rotation of the box x axis in the plane
-    n = collide_box_polyline(t, p[0], p[1], angle, 0.5 * len[0], 0.5 * len[1], max, contact, skip);
+    n = collide_box_polyline(t, p[0], p[1], angle, 0.5 * len[0], 0.5 * len[1], max, contact, skip, &data.hint);
   }
   for (int i = 0; i < n; ++i) {
     dContactGeom* c = at(contact, i, skip);
@@ -93,18 +100,20 @@ int terrain_geom_class() { return g_class; }
 
 dGeomID create_terrain_geom(const Terrain* terrain) {
   dGeomID g = dCreateGeom(g_class);
-  static_cast<TerrainGeomData*>(dGeomGetClassData(g))->terrain = terrain;
+  *static_cast<TerrainGeomData*>(dGeomGetClassData(g)) = {terrain, 0};
   return g;
 }
 
 int collide_sphere_polyline(const Terrain& t, double cx, double cy, double r, int max, dContactGeom* out,
-                            int skip) {
+                            int skip, int* hint) {
   if (t.segments.empty() || max <= 0) return 0;
-  const int i0 = segment_index_at(t, cx - r), i1 = segment_index_after(t, i0, cx + r);
+  const int i0 = first_segment(t, cx - r, hint), i1 = segment_index_after(t, i0, cx + r);
   // the centre inside the ground (below the profile under it): a deep penetration, the distances
   // count negative. (Until Dec 2026 the side was taken from each segment's own line, which a centre
-  // beside a step's top edge and above its tread is below: a phantom contact 15 cm deep.)
-  const bool inside = cx >= t.x_min() && cx <= t.x_max() && cy < ground_height_at(t, cx);
+  // beside a step's top edge and above its tread is below: a phantom contact 15 cm deep.) The
+  // centre's segment is found from i0's, which lies left of it
+  int centre = i0;
+  const bool inside = cx >= t.x_min() && cx <= t.x_max() && cy < ground_height_near(t, cx, &centre);
   int n = 0;
   // best clamped (vertex or end) contact, used only when no segment interior touches
   double best_d = r, bx = 0, by = 0, bnx = 0, bny = 1;
@@ -138,7 +147,7 @@ int collide_sphere_polyline(const Terrain& t, double cx, double cy, double r, in
 }
 
 int collide_box_polyline(const Terrain& t, double cx, double cy, double angle, double hx, double hy, int max,
-                         dContactGeom* out, int skip) {
+                         dContactGeom* out, int skip, int* hint) {
   if (t.segments.empty() || max <= 0) return 0;
   double c = std::cos(angle), s = std::sin(angle);
   double px[4], py[4];
@@ -152,7 +161,7 @@ int collide_box_polyline(const Terrain& t, double cx, double cy, double angle, d
   }
   int n = 0;
   // the segments under the box: one search, then walks (every corner lies right of xmin)
-  const int i0 = segment_index_at(t, xmin), i1 = segment_index_after(t, i0, xmax);
+  const int i0 = first_segment(t, xmin, hint), i1 = segment_index_after(t, i0, xmax);
   // box corners below the segment under them
   for (int k = 0; k < 4 && n < max; ++k) {
     int i = segment_index_after(t, i0, px[k]);

@@ -20,10 +20,12 @@ dGeomID create_terrain_geom(const Terrain* terrain);
 
 /// Sphere (centre cx, cy, radius r) against the polyline. Writes up to `max` contacts into out
 /// (stride `skip` bytes), normals pointing from the ground into the sphere; returns the count.
+/// `hint`, when given, is where the search for the segments under the part starts
+/// (segment_index_near; the terrain geom keeps one): the same contacts, fewer comparisons.
 int collide_sphere_polyline(const Terrain& t, double cx, double cy, double r, int max, dContactGeom* out,
-                            int skip);
+                            int skip, int* hint = nullptr);
 /// In-plane box (centre, rotation angle, half extents hx, hy) against the polyline, same output.
 int collide_box_polyline(const Terrain& t, double cx, double cy, double angle, double hx, double hy, int max,
-                         dContactGeom* out, int skip);
+                         dContactGeom* out, int skip, int* hint = nullptr);
 
 }  // namespace hop

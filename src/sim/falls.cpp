@@ -117,7 +117,7 @@ bool fell(const RunModel& rm, const SimWorld& w, RunState& st, double ground) {
 bool end_of_run(const RunModel& rm, const SimWorld& w, RunState& st) {
   // the ground under the hip, read once for the energy bound and the collapse rule (a non-finite
   // hip gives a NaN here, and diverged ends the run on the non-finite state before using it)
-  const double ground = ground_height_at(*w.terrain, st.hip_x);
+  const double ground = ground_height_near(*w.terrain, st.hip_x, &st.hip_segment);
   if (diverged(rm, w, st, ground) || fell(rm, w, st, ground)) return true;
   // end of terrain or of time
   const double hx = st.hip_x;

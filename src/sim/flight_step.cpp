@@ -46,7 +46,7 @@ double SimWorld::clearance(double horizon) const {
     const double ry = std::max(std::fabs(box[2] - p[1]), std::fabs(box[3] - p[1]));
     const double speed = std::hypot(v[0], v[1]) + std::fabs(w[2]) * std::hypot(rx, ry);
     const double reach = speed * horizon + 0.5 * sim.gravity * horizon * horizon;
-    const double ground = ground_max_height(*terrain, box[0] - reach, box[1] + reach);
+    const double ground = ground_max_height(*terrain, box[0] - reach, box[1] + reach, &segment_hint_[gi]);
     gap = std::min(gap, box[2] - reach - ground);
     for (std::size_t k = 0; k < obstacle_geoms_.size(); ++k) {
       dReal ob[6];
@@ -105,13 +105,13 @@ double past_stops(double x, double v, double lo, double hi, double horizon) {
 
 double stop_overshoot(const RunModel& m, const SimWorld& w, double horizon) {
   const HopperModel& hm = w.model;
+  const SimWorld::JointReadings& j = w.joints();
   // the leg slider: past its top stop (full extension) or its bottom stop
-  const double leg = past_stops(dJointGetPistonPosition(hm.slider), dJointGetPistonPositionRate(hm.slider),
-                                dJointGetPistonParam(hm.slider, dParamLoStop),
+  const double leg = past_stops(j.leg_x, j.leg_rate, dJointGetPistonParam(hm.slider, dParamLoStop),
                                 dJointGetPistonParam(hm.slider, dParamHiStop), horizon);
   // the foot joint: its turn past a stop, at the foot's farthest point
   const double rate = dBodyGetAngularVel(hm.foot_body)[2] - dBodyGetAngularVel(hm.foot_parent)[2];
-  const double foot = past_stops(foot_joint_deflection(hm), rate, dJointGetAMotorParam(hm.ankle_stops, dParamLoStop),
+  const double foot = past_stops(j.foot_deflection, rate, dJointGetAMotorParam(hm.ankle_stops, dParamLoStop),
                                  dJointGetAMotorParam(hm.ankle_stops, dParamHiStop), horizon);
   return std::max(leg, foot * foot_stop_lever(hm, m.setup.feet));
 }
@@ -123,13 +123,21 @@ long flight_steps(const RunModel& m, const SimWorld& w, const RunState& s) {
   long n = std::min(std::lround(sp.flight_dt / sp.dt), steps_to_next_tick(m.loop, s.ctl));
   n = std::min(n, static_cast<long>(std::floor((m.setup.duration_s - w.t) / sp.dt + 1e-6)));
   if (n <= 1) return 1;
-  // the longest step that keeps every part clear and every joint off its stops (near the ground or
-  // a stop a shorter one may still be)
-  for (; n > 1; n = n > 2 ? n / 2 : 1) {
-    const double h = sp.dt * static_cast<double>(n);
-    if (w.clearance(h) > sp.flight_margin_m && stop_overshoot(m, w, h) <= kStopSlackM) return n;
-  }
-  return 1;
+  // the longest of n, n/2, n/4, ... (while above 1) that keeps every part clear and every joint off
+  // its stops. Both tests only get harder with a longer step (the reach grows with it, and the
+  // highest ground under a wider span is no lower), so when the longest fails the shortest is tried
+  // next: near the ground, where it fails too, that saves the tries in between
+  const auto fits = [&](long k) {
+    const double h = sp.dt * static_cast<double>(k);
+    return w.clearance(h) > sp.flight_margin_m && stop_overshoot(m, w, h) <= kStopSlackM;
+  };
+  if (fits(n)) return n;
+  long shortest = n;
+  while (shortest / 2 > 1) shortest /= 2;
+  if (shortest == n || !fits(shortest)) return 1;
+  for (long k = n / 2; k > shortest; k /= 2)
+    if (fits(k)) return k;
+  return shortest;
 }
 
 namespace {

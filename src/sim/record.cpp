@@ -33,7 +33,7 @@ void record(const RunModel& rm, SimWorld& w, RunState& st) {
     ankle_point(m, &ax, &ay);
     smp.foot_x = static_cast<float>(ax);
     smp.foot_y = static_cast<float>(ay);
-    smp.segment = segment_index_at(*w.terrain, hx);
+    smp.segment = segment_index_near(*w.terrain, hx, &st.hip_segment);
   }
   double fn = st.contact.fx * nx + st.contact.fy * ny;
   smp.fn = static_cast<float>(std::max(fn, 0.0));

@@ -71,6 +71,7 @@ struct RunState {
   long taken_back[kMaxTakenBack] = {};
   int n_taken_back = 0;
   double hip_x = 0, hip_y = 0;    ///< m, the hip after the last step (read once for the record and the rules)
+  int hip_segment = 0;            ///< the terrain segment under the hip at its last query (a search hint)
   double next_trace = 0;          ///< s, when the next trace row is due
   double last_unloaded_t = 0;     ///< s, the last time the foot was not loaded (the stall rule)
   double arm_touch_since = -1;    ///< s, when the present arm touch began (-1: none)

@@ -151,7 +151,7 @@ int SimWorld::collide_part(int gi, int target) {
     // vertex inside the box); saves the narrow phase for the arm and for parts in flight
     dReal a[6];
     dGeomGetAABB(part, a);
-    if (a[0] >= terrain->x_min() && a[1] <= terrain->x_max() && a[2] > ground_max_height(*terrain, a[0], a[1]))
+    if (a[0] >= terrain->x_min() && a[1] <= terrain->x_max() && a[2] > ground_max_height(*terrain, a[0], a[1], &segment_hint_[gi]))
       return 0;
     return dCollide(part, terrain_geom_, kPerPair, cg_, stride);
   }

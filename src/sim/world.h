@@ -75,7 +75,7 @@ class SimWorld {
     double leg_x = 0;            ///< m, the leg slider's position (<= 0 compressed)
     double leg_rate = 0;         ///< m/s, its rate
   };
-  const JointReadings& joints() {
+  const JointReadings& joints() const {
     if (!joints_read_) {
       joints_.foot_deflection = foot_joint_deflection(model);
       joints_.leg_x = dJointGetPistonPosition(model.slider);
@@ -122,8 +122,10 @@ class SimWorld {
     PartFriction() { std::fill(std::begin(loaded), std::end(loaded), -1); }
   };
   PartFriction parts_;  ///< the last step's
-  JointReadings joints_;
-  bool joints_read_ = false;  ///< joints_ are the present state's
+  mutable JointReadings joints_;     ///< a cache of the present state's (joints)
+  /// per part, the terrain segment under its box's left end at its last query (segment_index_near)
+  mutable int segment_hint_[kMaxHopperGeoms] = {};
+  mutable bool joints_read_ = false;  ///< joints_ are the present state's
   void sum_part_friction();
   void collide();
   int collide_part(int gi, int target);
