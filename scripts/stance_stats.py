@@ -9,7 +9,7 @@ TRACE.csv comes from `hopbench replay DIR --terrain I --foot F --trace TRACE.csv
 (sample every physics step: the stop impact lasts a few ms). A stance starts when the ground force
 `fn` exceeds --load (default 20 N, controller.touchdown_load) and ends when it has stayed below it
 for 50 ms (so a bounce at touchdown is one stance). A stance reaches the stop when `leg_length`
-comes within 5 mm of --stop-length (default 0.70 m = hopper.leg_rest_length - hopper.leg_travel).
+comes within 5 mm of --stop-length (default 0.60 m = hopper.leg_rest_length - hopper.leg_travel).
 
 --slope-bin DEG: the ratio ∫|Ft| dt / ∫Fn dt over each stance's loaded rows (the friction the stance
 needed on average), by the median true slope under the foot (`ground_angle_true`) in bins of DEG.
@@ -94,7 +94,7 @@ def percentile(sorted_values, q):
 
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--stop-length", type=float, default=0.70, help="leg length at the lower stop, m")
+    ap.add_argument("--stop-length", type=float, default=0.60, help="leg length at the lower stop, m")
     ap.add_argument("--load", type=float, default=20.0, help="ground force that starts a stance, N")
     ap.add_argument("--slope-bin", type=float, default=0.0,
                     help="print the stances' ∫|Ft|/∫Fn by true slope in bins of this many degrees")

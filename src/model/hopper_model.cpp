@@ -153,7 +153,9 @@ void remove_drift(const HopperModel& m) {
     // with its rotation matrix, is skipped (ODE's normalisation: each part times 1 / sqrt(q·q))
     const dReal* q = dBodyGetQuaternion(b);
     if (plus_zero(q[1]) && plus_zero(q[2])) {
-      const double r = 1.0 / std::sqrt(q[0] * q[0] + q[3] * q[3]);
+      const double l = q[0] * q[0] + q[3] * q[3];
+      if (l == 1.0) continue;  // 1 / sqrt(1) = 1
+      const double r = 1.0 / std::sqrt(l);
       if (q[0] * r == q[0] && q[3] * r == q[3]) continue;
     }
     const dQuaternion planar = {q[0], 0, 0, q[3]};

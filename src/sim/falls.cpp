@@ -50,13 +50,13 @@ bool diverged(const RunModel& rm, const SimWorld& w, RunState& st, double ground
   // one pass over the bodies: a non-finite state, the fastest turn, and the energy above the ground
   // under the hip (kinetic plus potential: a climb does not count); reported in that order
   bool finite = true;
-  double spin = 0, energy = 0;
+  double spin2 = 0, energy = 0;  // the fastest turn squared: one square root for all bodies
   for (int i = 0; i < rm.n_bodies; ++i) {
     const dReal* p = dBodyGetPosition(rm.bodies[i]);
     const dReal* v = dBodyGetLinearVel(rm.bodies[i]);
     const dReal* a = dBodyGetAngularVel(rm.bodies[i]);
     finite = finite && finite3(p) && finite3(v) && finite3(a);
-    spin = std::max(spin, std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]));
+    spin2 = std::max(spin2, a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
     const double m = rm.body_mass[i];
     energy += 0.5 * m * (v[0] * v[0] + v[1] * v[1]) + 0.5 * rm.body_izz[i] * a[2] * a[2] +
               m * rm.setup.sim.gravity * (p[1] - ground);
@@ -68,7 +68,7 @@ bool diverged(const RunModel& rm, const SimWorld& w, RunState& st, double ground
   // a body turning more than max_turn_per_step: the integration is meaningless, and the next step
   // may reach NaN inside dWorldStep, where ODE's error (dNormalize4) aborts the process instead of
   // ending the run (the exception cannot unwind through ODE's stepper jobs)
-  if (spin * w.last_dt > rm.setup.sim.max_turn_per_step) {
+  if (std::sqrt(spin2) * w.last_dt > rm.setup.sim.max_turn_per_step) {
     char buf[120];
     std::snprintf(buf, sizeof buf, "runaway rotation: a body turns more than %.3g rad per step",
                   rm.setup.sim.max_turn_per_step);

@@ -18,12 +18,12 @@ def main(argv):
     os.makedirs(work, exist_ok=True)
     script = os.path.join(src, "scripts", "stance_stats.py")
     bad = 0
-    # synthetic: stance 1 reaches the stop (0.70) with a bounce inside it, stance 2 does not
+    # synthetic: stance 1 reaches the stop (0.60) with a bounce inside it, stance 2 does not
     rows = ["t,fn,leg_length"]
     for i in range(600):
         t = i * 0.001
         if 0.100 <= t < 0.300:
-            fn, length = (5000.0 if 0.200 <= t < 0.202 else 300.0), (0.70 if 0.200 <= t < 0.210 else 0.9)
+            fn, length = (5000.0 if 0.200 <= t < 0.202 else 300.0), (0.60 if 0.200 <= t < 0.210 else 0.9)
             if 0.120 <= t < 0.130:
                 fn = 0.0  # a 10 ms bounce: still the same stance
         elif 0.450 <= t < 0.550:

@@ -61,7 +61,7 @@ TEST_CASE("sim: at K 0.10 on wet ice the cone holds at the ground within 1 % of 
   ode_init_thread();
   const Terrain ice = wet_ice();
   // without the margin in the cone's half-angle (the feet's ground-angle error under load) the
-  // ratio rides the bound 2-4 % above K in mid-stance: A 3.4 %, B 3.7 %, C 2.8 %
+  // ratio rides the bound 2-4 % above K in mid-stance: A 3.4 %, B 4.3 %, C 3.6 % (Dec 24)
   for (Foot foot : {Foot::A, Foot::B, Foot::C}) {
     INFO("foot " << foot_letter(foot));
     CHECK(cone_excess(ice, foot, 0.10) <= 0.01);

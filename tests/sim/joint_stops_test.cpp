@@ -1,15 +1,17 @@
 // joint_stops_test.cpp: the model's health on flat clay and a 12 deg clay hill, every foot, 60 s —
 // the hop actuator pushes only while the foot carries load, no step carries a joint more than 2 mm
 // past a stop, the leg's end of travel in at most 5 % of stances, the ground force at most 6 body
-// weights.
+// weights; foot C torque-limited (Tb clipped a control period) in at most 10 % of its stances.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "eval/evaluate.h"
 #include "model/feet.h"
 #include "sim/run.h"
+#include "sim/simulation.h"
 #include "tests/sim/sim_setup.h"
 #include "tests/sim/stance_figures.h"
 #include "util/units.h"
@@ -90,4 +92,23 @@ TEST_CASE("sim: foot C's toe hangs on its taut rope in flight (the spring's rest
   setup.feet.C.toe_preload = 0.3;
   setup.feet.C.rope_limit = 0.45;
   CHECK(share_on_rope(setup) < 0.5);
+}
+
+TEST_CASE("sim: foot C is torque-limited in at most 10 % of its stances on flat clay (clipped a control period)",
+          "[sim]") {
+  ode_init_process();
+  ode_init_thread();
+  const Terrain flat = clay({{-5, 0}, {80, 0}}, "flat");
+  const RunResult r = simulate_run(flat, sim_setup(default_setup(60), Foot::C), RunOptions{});
+  REQUIRE(r.record.end.outcome == Outcome::completed);
+  const auto share = [&](double min_clip_s) {
+    EvalParams p;
+    p.torque_limited_min_s = min_clip_s;
+    const RunRow row = evaluate_run(r.record, flat, p).run;
+    REQUIRE(row.hops > 50);
+    return static_cast<double>(row.torque_limited_stances) / row.hops;
+  };
+  CHECK(share(EvalParams{}.torque_limited_min_s) <= 0.10);
+  // any clip at all (the rule before Dec 23): a single 1 ms clip at touchdown counts, 17 of 79
+  CHECK(share(0.0) > 0.15);
 }

@@ -67,7 +67,7 @@ TEST_CASE("sim: with ground-speed matching the foot lands slower and skids on we
   const Terrain ice = flat_ground(0.25, 0.125);
   // foot C is left out: on this ice it falls after 3 hops with the leg swung back (its dangling toe
   // overshoots the swing: the ankle moves back at 0.4 m/s at touchdown); on the wet-ice scenario it
-  // falls on 8 of 12 terrains either way (docs/controller.md, "Ground-speed matching")
+  // falls on 10 of 12 terrains either way (docs/controller.md, "Ground-speed matching")
   for (Foot foot : {Foot::A, Foot::B}) {
     const Landings off = landings(ice, foot, false), on = landings(ice, foot, true);
     INFO("foot " << foot_name(foot) << ": foot speed at touchdown " << off.median_foot_vx << " -> "
