@@ -85,6 +85,59 @@ bool stationary(const std::vector<double>& a) {
 // burn-in of a surrogate's AR run, from zero
 constexpr std::size_t kBurnIn = 200;
 
+// The points lo..hi of a delay embedding whose first coordinate is x[i], in ascending order of that
+// coordinate, for exact nearest-neighbour searches: scanning outwards from a point, the first
+// coordinate's squared difference never falls, and a point's squared distance, summed from that
+// square up, is at least it (adding a square never lowers a rounded sum); so once it exceeds the
+// distance a neighbour must beat, no point further out can. A difference equal to that distance is
+// still visited (a tie may win by its index). When a value of x is not finite (distances may be NaN,
+// which has no order) every point is visited, in index order.
+class FirstCoordinateOrder {
+ public:
+  FirstCoordinateOrder(const std::vector<double>& x, long lo, long hi) : x_(x), lo_(lo), hi_(hi) {
+    for (double v : x)
+      if (!std::isfinite(v)) return;
+    std::vector<std::pair<double, long>> p;
+    for (long i = lo; i <= hi; ++i) p.emplace_back(x[static_cast<std::size_t>(i)], i);
+    std::sort(p.begin(), p.end());
+    key_.resize(p.size()), index_.resize(p.size()), pos_.resize(p.size());
+    for (std::size_t r = 0; r < p.size(); ++r) {
+      key_[r] = p[r].first, index_[r] = p[r].second;
+      pos_[static_cast<std::size_t>(p[r].second - lo)] = static_cast<long>(r);
+    }
+  }
+
+  /// visit(j) for every point j != i outside the Theiler window (|i - j| > theiler) whose first
+  /// coordinate lies within bound() of point i's (squared), the nearest first; bound() must never grow
+  template <class Bound, class Visit>
+  void scan(long i, int theiler, const Bound& bound, const Visit& visit) const {
+    auto outside = [&](long j) { return j != i && std::labs(i - j) > theiler; };
+    if (key_.empty()) {
+      for (long j = lo_; j <= hi_; ++j)
+        if (outside(j)) visit(j);
+      return;
+    }
+    const double xi = x_[static_cast<std::size_t>(i)];
+    auto gap = [&](long r) {
+      const double e = xi - key_[static_cast<std::size_t>(r)];
+      return e * e;
+    };
+    // upwards, then downwards: each side ends where its gap is beyond the bound
+    const long at = pos_[static_cast<std::size_t>(i - lo_)], end = static_cast<long>(key_.size());
+    for (long r = at + 1; r < end && !(gap(r) > bound()); ++r)
+      if (outside(index_[static_cast<std::size_t>(r)])) visit(index_[static_cast<std::size_t>(r)]);
+    for (long r = at - 1; r >= 0 && !(gap(r) > bound()); --r)
+      if (outside(index_[static_cast<std::size_t>(r)])) visit(index_[static_cast<std::size_t>(r)]);
+  }
+
+ private:
+  const std::vector<double>& x_;
+  long lo_, hi_;
+  std::vector<double> key_;  ///< first coordinates, ascending
+  std::vector<long> index_;  ///< the point of each key
+  std::vector<long> pos_;    ///< each point's place in key_ (point i at i - lo)
+};
+
 }  // namespace
 
 CopulaNull::CopulaNull(const std::vector<double>& x, int order) {
@@ -194,14 +247,15 @@ double lyapunov_rosenstein(const std::vector<double>& x, const LyapunovOptions& 
   const int steps = o.fit_end + 1;
   std::vector<double> sum_log(static_cast<std::size_t>(steps), 0.0);
   std::vector<long> count(static_cast<std::size_t>(steps), 0);
+  const FirstCoordinateOrder order(x, 0, usable - 1);
   for (long i = 0; i < usable; ++i) {
+    // the nearest point at a nonzero distance, the first in index order among equals
     long best = -1;
     double best_d = std::numeric_limits<double>::infinity();
-    for (long j = 0; j < usable; ++j) {
-      if (std::labs(i - j) <= o.theiler) continue;
-      double d = dist2(i, j);
-      if (d > 0 && d < best_d) best_d = d, best = j;
-    }
+    order.scan(i, o.theiler, [&] { return best_d; }, [&](long j) {
+      const double d = dist2(i, j);
+      if (d > 0 && (d < best_d || (d == best_d && j < best))) best_d = d, best = j;
+    });
     if (best < 0) continue;
     for (int k = 0; k < steps; ++k) {
       double d = dist2(i + k, best + k);
@@ -244,15 +298,17 @@ double prediction_error(const std::vector<double>& x, const LyapunovOptions& o, 
   std::vector<std::pair<double, long>> best;  // the k nearest so far, ascending by (distance, index)
   double sum2 = 0;
   long count = 0;
+  const FirstCoordinateOrder order(x, first, last);
+  const double inf = std::numeric_limits<double>::infinity();
   for (long i = first; i <= last; ++i) {
     best.clear();
-    for (long j = first; j <= last; ++j) {
-      if (std::labs(i - j) <= o.theiler || j == i) continue;
+    order.scan(i, o.theiler, [&] { return best.size() == k ? best.back().first : inf; }, [&](long j) {
       const std::pair<double, long> c{dist2(i, j), j};
-      if (best.size() == k && !(c < best.back())) continue;
-      best.insert(std::upper_bound(best.begin(), best.end(), c), c);
-      if (best.size() > k) best.pop_back();
-    }
+      if (best.size() == k && !(c < best.back())) return;
+      // in place of the last (or after it while fewer than k), then down to its place
+      if (best.size() == k) best.back() = c; else best.push_back(c);
+      for (std::size_t m = best.size() - 1; m > 0 && c < best[m - 1]; --m) std::swap(best[m], best[m - 1]);
+    });
     double pred = 0;
     for (const auto& b : best) pred += x[static_cast<std::size_t>(b.second + 1)];
     const double e = x[static_cast<std::size_t>(i + 1)] - pred / static_cast<double>(best.size());

@@ -1,8 +1,12 @@
 // chaos_test.cpp: stride chaos metrics against known maps and series.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <random>
+#include <string>
 
 #include "eval/chaos.h"
 #include "tests/eval/chaos_series.h"
@@ -406,4 +410,150 @@ TEST_CASE("chaos: the AR fit is empty when it is impossible", "[eval][chaos]") {
   CHECK(ar_coefficients(std::vector<double>(50, 0.0), 2).empty());  // singular normal equations
   CHECK(ar_coefficients({1, 2}, 2).empty());                         // N <= order
   CHECK(ar_coefficients({1, 2, 3, 4}, 0).empty());                   // no order
+}
+
+namespace scan_reference {
+
+// the neighbour searches as first written, scanning every pair: the fast ones must give their figures
+double lyapunov_rosenstein(const std::vector<double>& x, const LyapunovOptions& o) {
+  if (o.dim < 1 || o.delay < 1 || o.fit_end <= o.fit_start || o.fit_start < 0) return std::nan("");
+  const long span = static_cast<long>(o.dim - 1) * o.delay;
+  const long usable = static_cast<long>(x.size()) - span - o.fit_end;
+  if (usable < 10) return std::nan("");
+  auto dist2 = [&](long i, long j) {
+    double s = 0;
+    for (int d = 0; d < o.dim; ++d) {
+      double e = x[static_cast<std::size_t>(i + d * o.delay)] - x[static_cast<std::size_t>(j + d * o.delay)];
+      s += e * e;
+    }
+    return s;
+  };
+  const int steps = o.fit_end + 1;
+  std::vector<double> sum_log(static_cast<std::size_t>(steps), 0.0);
+  std::vector<long> count(static_cast<std::size_t>(steps), 0);
+  for (long i = 0; i < usable; ++i) {
+    long best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (long j = 0; j < usable; ++j) {
+      if (std::labs(i - j) <= o.theiler) continue;
+      double d = dist2(i, j);
+      if (d > 0 && d < best_d) best_d = d, best = j;
+    }
+    if (best < 0) continue;
+    for (int k = 0; k < steps; ++k) {
+      double d = dist2(i + k, best + k);
+      if (d > 0) sum_log[static_cast<std::size_t>(k)] += 0.5 * std::log(d), ++count[static_cast<std::size_t>(k)];
+    }
+  }
+  double sk = 0, sy = 0, skk = 0, sky = 0;
+  int n = 0;
+  for (int k = o.fit_start; k <= o.fit_end; ++k) {
+    long c = count[static_cast<std::size_t>(k)];
+    if (c < 10) return std::nan("");
+    double y = sum_log[static_cast<std::size_t>(k)] / static_cast<double>(c);
+    sk += k, sy += y, skk += double(k) * k, sky += k * y, ++n;
+  }
+  double den = n * skk - sk * sk;
+  return den > 0 ? (n * sky - sk * sy) / den : std::nan("");
+}
+
+double prediction_error(const std::vector<double>& x, const LyapunovOptions& o, int neighbours) {
+  if (o.dim < 1 || o.delay < 1 || neighbours < 1 || o.theiler < 0) return std::nan("");
+  const long n = static_cast<long>(x.size()), span = static_cast<long>(o.dim - 1) * o.delay;
+  const long first = span, last = n - 2;
+  if (last - first + 1 < neighbours + 2 * o.theiler + 2) return std::nan("");
+  double m = 0, v = 0;
+  for (double a : x) m += a;
+  m /= static_cast<double>(x.size());
+  for (double a : x) v += (a - m) * (a - m);
+  const double sd = std::sqrt(v / static_cast<double>(x.size()));
+  if (!(sd > 0)) return std::nan("");
+  auto dist2 = [&](long i, long j) {
+    double s = 0;
+    for (int d = 0; d < o.dim; ++d) {
+      const double e = x[static_cast<std::size_t>(i - d * o.delay)] - x[static_cast<std::size_t>(j - d * o.delay)];
+      s += e * e;
+    }
+    return s;
+  };
+  const std::size_t k = static_cast<std::size_t>(neighbours);
+  std::vector<std::pair<double, long>> best;
+  double sum2 = 0;
+  long count = 0;
+  for (long i = first; i <= last; ++i) {
+    best.clear();
+    for (long j = first; j <= last; ++j) {
+      if (std::labs(i - j) <= o.theiler || j == i) continue;
+      const std::pair<double, long> c{dist2(i, j), j};
+      if (best.size() == k && !(c < best.back())) continue;
+      best.insert(std::upper_bound(best.begin(), best.end(), c), c);
+      if (best.size() > k) best.pop_back();
+    }
+    double pred = 0;
+    for (const auto& b : best) pred += x[static_cast<std::size_t>(b.second + 1)];
+    const double e = x[static_cast<std::size_t>(i + 1)] - pred / static_cast<double>(best.size());
+    sum2 += e * e;
+    ++count;
+  }
+  return std::sqrt(sum2 / static_cast<double>(count)) / sd;
+}
+
+// the same bits (NaN included)
+bool same_bits(double a, double b) {
+  std::uint64_t ua, ub;
+  std::memcpy(&ua, &a, sizeof a), std::memcpy(&ub, &b, sizeof b);
+  return ua == ub;
+}
+
+// named test series of n values, many with exact ties
+std::vector<std::pair<std::string, std::vector<double>>> series(int n) {
+  std::vector<std::pair<std::string, std::vector<double>>> out;
+  out.emplace_back("white noise", white_noise(n, 11));
+  out.emplace_back("AR(1) 0.7", chaos_series::ar2(0.7, 0, static_cast<std::size_t>(n), 12));
+  out.emplace_back("logistic r = 4", logistic(4.0, n));
+  std::vector<double> periodic, rounded = logistic(4.0, n), stretch = white_noise(n, 13), levels;
+  for (int i = 0; i < n; ++i) periodic.push_back(0.5 + 0.1 * ((i % 3) - 1) + 0.01 * (i % 7 == 0));
+  out.emplace_back("periodic", periodic);
+  for (double& v : rounded) v = std::round(v * 100) / 100;
+  out.emplace_back("logistic rounded to 2 decimals", rounded);
+  for (int i = n / 4; i < n / 2; ++i) stretch[static_cast<std::size_t>(i)] = 0.5;
+  out.emplace_back("noise with a constant stretch", stretch);
+  SplitMix64 g(14);
+  for (int i = 0; i < n; ++i) levels.push_back(static_cast<double>(g.next() % 4));
+  out.emplace_back("four levels", levels);
+  std::vector<double> broken = white_noise(n, 15);
+  broken[static_cast<std::size_t>(n / 3)] = std::nan(""), broken[static_cast<std::size_t>(n / 2)] = INFINITY;
+  out.emplace_back("noise with a NaN and an infinity", broken);
+  return out;
+}
+
+}  // namespace scan_reference
+
+TEST_CASE("chaos: the fast neighbour search gives the scan's figures bit for bit", "[eval][chaos]") {
+  using namespace scan_reference;
+  long compared = 0, finite = 0;
+  for (int dim : {1, 2, 3})
+    for (int delay : {1, 2})
+      for (int theiler : {0, 1, 5}) {
+        const LyapunovOptions o{dim, delay, theiler, 1, 4};
+        const int span = (dim - 1) * delay, smallest = 10 + o.fit_end + span;  // 10 usable vectors
+        for (int n : {smallest - 1, smallest, smallest + 1, 37, 120, 800}) {
+          if (n == 800 && !(dim == 2 && delay == 1) && theiler != 1) continue;  // the long scans, fewer
+          for (const auto& [name, x] : series(n)) {
+            INFO(name << ", N " << n << ", dim " << dim << ", delay " << delay << ", theiler " << theiler);
+            const double l = hop::lyapunov_rosenstein(x, o), l_ref = scan_reference::lyapunov_rosenstein(x, o);
+            CHECK(same_bits(l, l_ref));
+            finite += std::isfinite(l_ref);
+            for (int k : {1, 4, 10}) {
+              INFO("neighbours " << k);
+              const double p = hop::prediction_error(x, o, k), p_ref = scan_reference::prediction_error(x, o, k);
+              CHECK(same_bits(p, p_ref));
+              finite += std::isfinite(p_ref);
+            }
+            compared += 4;
+          }
+        }
+      }
+  INFO(finite << " of " << compared << " figures finite");
+  CHECK(finite > compared / 2);  // the comparison is not all NaN
 }
