@@ -108,7 +108,8 @@ class FirstCoordinateOrder {
   }
 
   /// visit(j) for every point j != i outside the Theiler window (|i - j| > theiler) whose first
-  /// coordinate lies within bound() of point i's (squared), the nearest first; bound() must never grow
+  /// coordinate lies within bound() of point i's (squared): upwards from i in that coordinate's
+  /// order, then downwards; bound() must never grow
   template <class Bound, class Visit>
   void scan(long i, int theiler, const Bound& bound, const Visit& visit) const {
     auto outside = [&](long j) { return j != i && std::labs(i - j) > theiler; };
