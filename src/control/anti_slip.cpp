@@ -3,17 +3,41 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "util/units.h"
 
 namespace hop {
 
+namespace {
+
+// f(k) of the last k this thread asked for at this call site (Site), remembered bit for bit: the
+// cone's angles are taken every physics step, and a run's K changes only with the adaptive estimate
+template <double (*F)(double), int Site>
+double remembered(double k) {
+  thread_local std::uint64_t last_bits = ~std::uint64_t{0};  // a NaN's pattern no k has here
+  thread_local double last = 0;
+  std::uint64_t bits;
+  std::memcpy(&bits, &k, sizeof bits);
+  if (bits != last_bits) {
+    last = F(k);
+    last_bits = bits;
+  }
+  return last;
+}
+
+double cone_half_angle(double k) { return std::atan(std::max(k, 0.0)); }
+double tan_of(double a) { return std::tan(a); }
+
+}  // namespace
+
 TorqueBounds anti_slip_bounds(double leg_length, double leg_force, double tilt, double k) {
   TorqueBounds b;
   if (leg_force <= 0 || leg_length <= 0) return b;
   const double inf = std::numeric_limits<double>::infinity();
-  double alpha = std::atan(std::max(k, 0.0));
+  double alpha = remembered<cone_half_angle, 0>(k);
   double lf = leg_length * leg_force;
   // each side is finite only while its angle stays below 90 degrees
   double a_hi = alpha - tilt, a_lo = alpha + tilt;
@@ -29,7 +53,7 @@ TorqueBounds anti_slip_bounds(double leg_length, double leg_force, double tilt, 
 
 double anti_slip_cone_k(double k, double margin) {
   if (margin <= 0) return k;
-  return std::tan(std::max(0.0, std::atan(std::max(k, 0.0)) - margin));
+  return remembered<tan_of, 3>(std::max(0.0, remembered<cone_half_angle, 2>(k) - margin));
 }
 
 double anti_slip_clip(double tb, const TorqueBounds& b, bool* clipped) {
@@ -40,7 +64,7 @@ double anti_slip_clip(double tb, const TorqueBounds& b, bool* clipped) {
 
 bool cone_infeasible(double leg_length, double axial, double tilt, double k, double max_torque) {
   if (!(axial > 0) || !(leg_length > 0)) return true;
-  const double lean = std::fabs(tilt) - std::atan(std::max(k, 0.0));
+  const double lean = std::fabs(tilt) - remembered<cone_half_angle, 1>(k);
   if (lean <= 0) return false;
   return lean >= kHalfPi || leg_length * axial * std::tan(lean) > max_torque;
 }

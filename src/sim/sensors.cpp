@@ -126,23 +126,27 @@ double foot_slip_speed(const SimWorld& w, const FootContact& contact) {
   return contact.main < 0 ? 0.0 : contact_tangential_speed(w, contact.main);
 }
 
-// the ankle force sensor's |Ft|/Fn in the ground frame of the slope estimate gamma: tangent
-// (cos gamma, sin gamma), normal (-sin gamma, cos gamma)
-double ankle_force_ratio(double fx, double fy, double gamma) {
-  const double c = std::cos(gamma), s = std::sin(gamma);
-  const double fn = -fx * s + fy * c, ft = fx * c + fy * s;
+/// cos and sin of an angle, taken once for every reading that needs them
+struct Turn {
+  double c, s;
+  explicit Turn(double a) : c(std::cos(a)), s(std::sin(a)) {}
+};
+
+// the ankle force sensor's |Ft|/Fn in the ground frame of the slope estimate g: tangent
+// (cos g, sin g), normal (-sin g, cos g)
+double ankle_force_ratio(double fx, double fy, const Turn& g) {
+  const double fn = -fx * g.s + fy * g.c, ft = fx * g.c + fy * g.s;
   return fn > 0 ? std::fabs(ft) / fn : 0.0;
 }
 
-// the ankle's speed along the estimated ground from leg kinematics: ankle = hip + L·(sin psi, -cos psi),
-// so its velocity is the hip's plus L'·(sin psi, -cos psi) + L·psi'·(cos psi, sin psi)
-double kinematic_foot_speed(const HopperModel& m, const SensorReadings& rd) {
+// the ankle's speed along the estimated ground g from leg kinematics (leg angle psi): ankle = hip +
+// L·(sin psi, -cos psi), so its velocity is the hip's plus L'·(sin psi, -cos psi) + L·psi'·(cos psi, sin psi)
+double kinematic_foot_speed(const HopperModel& m, const SensorReadings& rd, const Turn& psi, const Turn& g) {
   dVector3 hip;
   dBodyGetRelPointVel(m.body, 0, m.hip_in_body_y, 0, hip);
-  const double s = std::sin(rd.leg_angle), c = std::cos(rd.leg_angle);
-  const double vx = hip[0] + rd.leg_length_rate * s + rd.leg_length * rd.leg_angle_rate * c;
-  const double vy = hip[1] - rd.leg_length_rate * c + rd.leg_length * rd.leg_angle_rate * s;
-  return vx * std::cos(rd.ground_angle) + vy * std::sin(rd.ground_angle);
+  const double vx = hip[0] + rd.leg_length_rate * psi.s + rd.leg_length * rd.leg_angle_rate * psi.c;
+  const double vy = hip[1] - rd.leg_length_rate * psi.c + rd.leg_length * rd.leg_angle_rate * psi.s;
+  return vx * g.c + vy * g.s;
 }
 
 // controller.ground_angle_oracle: the true slope under the foot
@@ -172,7 +176,8 @@ void read_sensors(const RunModel& rm, SimWorld& w, RunState& st) {
   rd.body_vx = v[0];
   rd.body_vy = v[1];
   // the 2-axis "ankle" sensor: ground force on the foot in the leg frame
-  double ux = -std::sin(rd.leg_angle), uy = std::cos(rd.leg_angle);
+  const Turn psi(rd.leg_angle);
+  const double ux = -psi.s, uy = psi.c;
   rd.foot_axial = contact.fx * ux + contact.fy * uy;
   rd.foot_lateral = contact.fx * uy - contact.fy * ux;
   // the leg's load cell, over the servo period as the ground forces above
@@ -184,8 +189,9 @@ void read_sensors(const RunModel& rm, SimWorld& w, RunState& st) {
                                                          : foot_ground_angle(m, setup.feet, rd.leg_angle, joint);
   rd.foot_spring_energy = foot_spring_energy(m, setup.feet, joint);
   rd.foot_slip_speed = foot_slip_speed(w, contact);
-  rd.ankle_force_ratio = ankle_force_ratio(contact.fx, contact.fy, rd.ground_angle);
-  rd.foot_speed = kinematic_foot_speed(m, rd);
+  const Turn ground(rd.ground_angle);
+  rd.ankle_force_ratio = ankle_force_ratio(contact.fx, contact.fy, ground);
+  rd.foot_speed = kinematic_foot_speed(m, rd, psi, ground);
 }
 
 }  // namespace
