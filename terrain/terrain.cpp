@@ -25,6 +25,7 @@ int segment_index_after(const Terrain& t, int from, double x) {
 }
 
 int segment_index_near(const Terrain& t, double x, int* hint) {
+  if (!hint) return segment_index_at(t, x);
   if (t.segments.empty()) return -1;
   // back while the segment before also ends beyond x, then on while this one does not: the first
   // segment whose x1 is beyond x, or the last, as the search's (a NaN walks to the last, as there)
@@ -46,11 +47,7 @@ double height_on(const Segment& s, double x) {
 
 }  // namespace
 
-double ground_height_at(const Terrain& t, double x) {
-  int i = segment_index_at(t, x);
-  if (i < 0) return 0.0;
-  return height_on(t.segments[static_cast<std::size_t>(i)], x);
-}
+double ground_height_at(const Terrain& t, double x) { return ground_height_near(t, x, nullptr); }
 
 double ground_height_near(const Terrain& t, double x, int* hint) {
   const int i = segment_index_near(t, x, hint);
@@ -64,11 +61,13 @@ double ground_slope_at(const Terrain& t, double x) {
   return std::atan2(s.y1 - s.y0, s.x1 - s.x0);
 }
 
-namespace {
+double ground_max_height(const Terrain& t, double xa, double xb) { return ground_max_height(t, xa, xb, nullptr); }
 
-// the highest point over [xa, xb], from xa's segment i: a walk to the segment under xb over the
-// vertices strictly inside (xa, xb)
-double max_height_from(const Terrain& t, int i, double xa, double xb) {
+double ground_max_height(const Terrain& t, double xa, double xb, int* hint) {
+  // xa's segment, then a walk to the segment under xb over the vertices strictly inside (xa, xb):
+  // the broad phase and the flight step call this for every part at every step
+  int i = segment_index_near(t, xa, hint);
+  if (i < 0) return 0.0;
   double top = height_on(t.segments[static_cast<std::size_t>(i)], xa);
   const int last = static_cast<int>(t.segments.size()) - 1;
   while (i < last && t.segments[static_cast<std::size_t>(i)].x1 <= xb) {
@@ -76,18 +75,6 @@ double max_height_from(const Terrain& t, int i, double xa, double xb) {
     if (s.x0 < xb) top = std::max(top, s.y0);
   }
   return std::max(top, height_on(t.segments[static_cast<std::size_t>(i)], xb));
-}
-
-}  // namespace
-
-double ground_max_height(const Terrain& t, double xa, double xb) {
-  const int i = segment_index_at(t, xa);
-  return i < 0 ? 0.0 : max_height_from(t, i, xa, xb);
-}
-
-double ground_max_height(const Terrain& t, double xa, double xb, int* hint) {
-  const int i = segment_index_near(t, xa, hint);
-  return i < 0 ? 0.0 : max_height_from(t, i, xa, xb);
 }
 
 ObstaclePose obstacle_pose_at(const Terrain& terrain, const Obstacle& o, double t) {

@@ -73,7 +73,7 @@ double ground_height_near(const Terrain& t, double x, int* hint);
 double ground_slope_at(const Terrain& t, double x);
 /// The same index, found by a walk from `hint` (an earlier answer for a point near x; any index, or
 /// -1): a part moves a few millimetres a step, so the walk is a step or two where the search is
-/// log2 of the segments. *hint becomes the answer.
+/// log2 of the segments. *hint becomes the answer; without a hint (nullptr) it is the search.
 int segment_index_near(const Terrain& t, double x, int* hint);
 /// Highest point of the bare profile over [xa, xb] (xa <= xb), m: the ends and the vertices between.
 double ground_max_height(const Terrain& t, double xa, double xb);

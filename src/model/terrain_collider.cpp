@@ -15,11 +15,6 @@ struct TerrainGeomData {
   int hint;  ///< the segment under the last part collided (a world collides in one thread)
 };
 
-// the first segment under [xa, ...]: from the hint when there is one, else by the search
-int first_segment(const Terrain& t, double xa, int* hint) {
-  return hint ? segment_index_near(t, xa, hint) : segment_index_at(t, xa);
-}
-
 dContactGeom* at(dContactGeom* c, int i, int skip) {
   return reinterpret_cast<dContactGeom*>(reinterpret_cast<char*>(c) + static_cast<std::ptrdiff_t>(i) * skip);
 }
@@ -107,7 +102,7 @@ dGeomID create_terrain_geom(const Terrain* terrain) {
 int collide_sphere_polyline(const Terrain& t, double cx, double cy, double r, int max, dContactGeom* out,
                             int skip, int* hint) {
   if (t.segments.empty() || max <= 0) return 0;
-  const int i0 = first_segment(t, cx - r, hint), i1 = segment_index_after(t, i0, cx + r);
+  const int i0 = segment_index_near(t, cx - r, hint), i1 = segment_index_after(t, i0, cx + r);
   // the centre inside the ground (below the profile under it): a deep penetration, the distances
   // count negative. (Until Dec 2026 the side was taken from each segment's own line, which a centre
   // beside a step's top edge and above its tread is below: a phantom contact 15 cm deep.) The
@@ -161,7 +156,7 @@ int collide_box_polyline(const Terrain& t, double cx, double cy, double angle, d
   }
   int n = 0;
   // the segments under the box: one search, then walks (every corner lies right of xmin)
-  const int i0 = first_segment(t, xmin, hint), i1 = segment_index_after(t, i0, xmax);
+  const int i0 = segment_index_near(t, xmin, hint), i1 = segment_index_after(t, i0, xmax);
   // box corners below the segment under them
   for (int k = 0; k < 4 && n < max; ++k) {
     int i = segment_index_after(t, i0, px[k]);
