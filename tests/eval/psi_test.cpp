@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "eval/boundary.h"
 #include "eval/psi.h"
@@ -83,11 +84,13 @@ std::vector<std::vector<Trial>> adaptive_trials(const PsiGrid& grid, const Desig
 
 // both samplers on `designs` over `seeds` seeds, 40 terrains of one class each (about the default
 // batch's 120 terrains over 3 classes), the adaptive one in rounds of 4: the grid data scored by the
-// logistic fit and by the posterior, the adaptive data by the posterior
+// logistic fit and by the posterior, the adaptive data by the posterior. With `unpaired`, also the
+// adaptive sampler with each design alone on 40 terrains of its own (its own difficulties: what the
+// one difficulty for all designs costs)
 struct Study {
-  SamplerResult fixed, fixed_psi, adaptive;
+  SamplerResult fixed, fixed_psi, adaptive, unpaired;
 };
-Study study(const Designs& designs, int seeds) {
+Study study(const Designs& designs, int seeds, bool unpaired = false) {
   const PsiGrid grid;
   const int terrains = 40;
   Study st;
@@ -100,8 +103,37 @@ Study study(const Designs& designs, int seeds) {
       score(st.fixed_psi, psi_boundary(grid, a[k]), designs[k]);
       score(st.adaptive, psi_boundary(grid, b[k]), designs[k]);
     }
+    for (std::size_t k = 0; unpaired && k < designs.size(); ++k)
+      score(st.unpaired, psi_boundary(grid, adaptive_trials(grid, {designs[k]}, terrains, 4, g)[0]), designs[k]);
   }
   return st;
+}
+
+// the median width of each design's cells (the designs take turns in res.widths), as "w0 w1 w2"
+std::string design_medians(const SamplerResult& res, std::size_t designs) {
+  std::string out;
+  for (std::size_t k = 0; k < designs; ++k) {
+    std::vector<double> w;
+    for (std::size_t r = k; r < res.widths.size(); r += designs) w.push_back(res.widths[r]);
+    out += (k ? " " : "") + std::to_string(median(w));
+  }
+  return out;
+}
+
+// The best an allocation of runs can do for d50, as a share of the grid's interval width: with the
+// curve known, a run at d carries Fisher information I(d) = p'(d)^2 / (p (1 - p)) about d50, and an
+// interval's width goes as 1 / sqrt(the runs' total information), so no choice of difficulties in
+// [0, 1] narrows the grid's 11 levels below sqrt(mean of I over the levels / max of I) (an unknown
+// slope only widens both)
+double best_width_share(const Curve& c) {
+  auto info = [&c](double d) {
+    const double f = 1 / (1 + std::exp(-c.slope * (d - c.d50))), dp = (1 - c.lapse) * c.slope * f * (1 - f);
+    return dp * dp / (c.p(d) * (1 - c.p(d)));
+  };
+  double grid = 0, best = 0;
+  for (int level = 0; level <= 10; ++level) grid += info(level / 10.0) / 11;
+  for (int k = 0; k <= 1000; ++k) best = std::max(best, info(k / 1000.0));
+  return std::sqrt(grid / best);
 }
 
 }  // namespace
@@ -199,18 +231,41 @@ void check_study(const Study& st, const WidthShares& w) {
 }  // namespace
 
 TEST_CASE("psi: both samplers' 95 % intervals cover the true d50 in at least 90 % of 200 seeds", "[eval][psi]") {
-  const Study st = study(kSteep, 200);
+  const Study st = study(kSteep, 200, true);
   CHECK(st.adaptive.closed == st.adaptive.rows);
   // on steep boundaries the adaptive interval is narrower at equal runs: measured 0.54 x the grid's
   // logistic interval and 0.72 x the grid posterior's (docs/evaluation.md)
   check_study(st, {0.0, 0.6, 0.8});
+  // the information allows halving (the best allocation: 0.36-0.37 x the grid's), and each design
+  // alone on its own terrains gets it (measured 0.49 x): the rest is the price of pairing, one
+  // difficulty for three designs whose boundaries lie 0.12-0.15 apart
+  for (const Curve& c : kSteep) CHECK(best_width_share(c) < 0.4);
+  const double wf = median(st.fixed.widths), wu = median(st.unpaired.widths);
+  INFO("unpaired adaptive: " << st.unpaired.covered << "/" << st.unpaired.rows << " covered, median width " << wu
+                             << " (" << wu / wf << " x the grid's logistic), per design "
+                             << design_medians(st.unpaired, 3) << "; paired " << design_medians(st.adaptive, 3));
+  CHECK(st.unpaired.covered >= 0.9 * st.unpaired.rows);
+  CHECK(wu <= 0.5 * wf);
 }
 
 TEST_CASE("psi: on shallow boundaries both samplers cover in at least 90 % of 200 seeds, at about the same width",
           "[eval][psi]") {
   // a shallow curve spreads its information over the whole range, where the grid's levels already
   // are: the adaptive interval is no wider than the grid posterior's, and far from half the grid's
-  check_study(study(kShallow, 200), {0.75, 10.0, 1.0});
+  const Study st = study(kShallow, 200, true);
+  check_study(st, {0.75, 10.0, 1.0});
+  // each design alone on its own terrains is no narrower than 3/4 of the grid's (measured 0.98 x)
+  const double wf = median(st.fixed.widths), wu = median(st.unpaired.widths);
+  INFO("unpaired adaptive: median width " << wu << " (" << wu / wf << " x the grid's logistic), per design "
+                                          << design_medians(st.unpaired, 3));
+  CHECK(wu >= 0.75 * wf);
+  // no sampler could halve it: the best allocation of the runs, curve known, narrows the grid's
+  // interval to 0.90, 0.73 and 0.52 x for slopes 3, 6 and 12 (median 0.73)
+  std::vector<double> share;
+  for (const Curve& c : kShallow) share.push_back(best_width_share(c));
+  INFO("best width shares " << share[0] << ", " << share[1] << ", " << share[2]);
+  CHECK(median(share) > 0.7);
+  CHECK(share[0] > 0.85);
 }
 
 TEST_CASE("psi: P(d50_b > d50_a) of two posteriors", "[eval][psi]") {
