@@ -230,8 +230,8 @@ std::vector<BoundaryRow> compute_psi_boundaries(const std::vector<RunRow>& runs,
   return compute_boundaries_by(runs, [&g](const std::vector<Trial>& t) { return psi_boundary(g, t); });
 }
 
-std::vector<BoundaryRow> sampler_boundaries(const std::vector<RunRow>& runs, const std::string& sampler) {
-  if (sampler == "adaptive") return compute_psi_boundaries(runs, PsiGrid{});
+std::vector<BoundaryRow> fitted_boundaries(const std::vector<RunRow>& runs, bool posterior) {
+  if (posterior) return compute_psi_boundaries(runs, PsiGrid{});
   return compute_boundaries(runs);
 }
 

@@ -99,9 +99,9 @@ BoundaryRow psi_boundary(const PsiGrid& g, const std::vector<Trial>& trials);
 /// compute_boundaries by the posterior: one row per (foot, variant, terrain class), method "psi".
 std::vector<BoundaryRow> compute_psi_boundaries(const std::vector<RunRow>& runs, const PsiGrid& g);
 
-/// The boundaries.csv rows of a batch of `sampler` (batch.sampler): grid -> compute_boundaries,
-/// adaptive -> compute_psi_boundaries on the default grid.
-std::vector<BoundaryRow> sampler_boundaries(const std::vector<RunRow>& runs, const std::string& sampler);
+/// The boundaries.csv rows of a batch: compute_psi_boundaries on the default grid when `posterior`
+/// (batch.boundary_fit, posterior_boundaries of config.h), else compute_boundaries (the logistic fit).
+std::vector<BoundaryRow> fitted_boundaries(const std::vector<RunRow>& runs, bool posterior);
 
 /// The Psi choice for one terrain class: the difficulties (from g.candidates()) of its next `count`
 /// terrains, one for all designs. Each pick minimises the expected entropy of the (d50, slope)

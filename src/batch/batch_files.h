@@ -48,7 +48,7 @@ nlohmann::ordered_json manifest_head(const Config& cfg, const std::string& confi
                                      const std::string& terrain_set_hash, const nlohmann::json& threads,
                                      const std::string& shard);
 /// summary.csv, comparisons.csv, boundaries.csv and boundary_comparisons.csv from DIR/runs.csv;
-/// eval.alpha for the comparisons' verdicts, batch.sampler for the boundaries' method.
+/// eval.alpha for the comparisons' verdicts, batch.boundary_fit (and batch.sampler) for the boundaries' method.
 /// Returns the rows of runs.csv it read.
 std::vector<RunRow> write_summaries(const std::string& dir, const Config& cfg);
 /// DIR/manifest.json, checked for the keys every batch has. Throws UsageError.

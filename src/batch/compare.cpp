@@ -30,8 +30,15 @@ BatchCheck verify_comparable(const std::string& dir) {
   return c;
 }
 
-// a batch of batch.sampler = "adaptive" (its config.toml)
-bool is_adaptive_dir(const std::string& dir) { return load_dir_config(dir).batch.sampler == "adaptive"; }
+// how a batch was sampled and its boundaries fitted (its config.toml)
+struct DirMethod {
+  bool adaptive;   // batch.sampler = "adaptive"
+  bool posterior;  // d50 from the posterior (posterior_boundaries)
+};
+DirMethod dir_method(const std::string& dir) {
+  const Config c = load_dir_config(dir);
+  return {c.batch.sampler == "adaptive", posterior_boundaries(c.batch)};
+}
 
 // the terrains two batches pair are the same terrains: their copies hold the same bytes
 void check_same_terrain_copies(const std::string& base, const std::string& cand, const std::set<int>& terrains) {
@@ -72,7 +79,8 @@ int compare_dirs(const std::string& baseline, const std::string& candidate, cons
   // each batch is what its manifest claims, and the two ran on one terrain set (adaptive: on the
   // terrains they pair)
   const BatchCheck a = verify_comparable(baseline), b = verify_comparable(candidate);
-  const bool adaptive = is_adaptive_dir(baseline) || is_adaptive_dir(candidate);
+  const DirMethod ma = dir_method(baseline), mb = dir_method(candidate);
+  const bool adaptive = ma.adaptive || mb.adaptive, posterior = ma.posterior || mb.posterior;
   if (!adaptive && a.terrain_set_hash != b.terrain_set_hash)
     throw UsageError("compare: not comparable: the terrain sets differ (the terrain copies of " + baseline + " hash to " +
                      a.terrain_set_hash + ", of " + candidate + " to " + b.terrain_set_hash + ")");
@@ -86,6 +94,11 @@ int compare_dirs(const std::string& baseline, const std::string& candidate, cons
                   "from the two posteriors (unpaired)\n\n", agree.size());
       rep = compare_batches(runs_on_terrains(base, agree), runs_on_terrains(cand, agree), alpha, margin);
       brep = compare_boundaries_unpaired(base, cand, agree, opt.margin_d, alpha);
+    } else if (posterior) {
+      std::printf("posterior boundaries (batch.boundary_fit): fall rates paired on the terrain set; d50 from the two "
+                  "posteriors (unpaired)\n\n");
+      rep = compare_batches(base, cand, alpha, margin);
+      brep = compare_boundaries_unpaired(base, cand, agreeing_terrains(base, cand), opt.margin_d, alpha);
     } else {
       rep = compare_batches(base, cand, alpha, margin);
       brep = compare_boundaries(base, cand, opt.margin_d);  // failure boundaries: d50 against difficulty

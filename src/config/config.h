@@ -36,7 +36,13 @@ struct BatchParams {
   std::uint64_t jitter_seed = 0;  ///< mixed into each run's jitter draw (a new sample of the same batch)
   std::string sampler = "grid";   ///< grid: the fixed levels; adaptive: Psi-chosen difficulties in rounds
   int round_size = 12;            ///< adaptive: terrains per round (docs/evaluation.md, "Adaptive sampling")
+  std::string boundary_fit = "auto";  ///< d50 by the logistic fit or the posterior; auto: the sampler's own
 };
+
+/// Whether a batch's failure boundaries come from the posterior over (d50, slope, lapse) (eval/psi.h)
+/// rather than the logistic fit (eval/boundary.h): batch.boundary_fit, "auto" meaning the posterior
+/// for the adaptive sampler and the logistic fit for the grid.
+bool posterior_boundaries(const BatchParams& b);
 
 /// The default tune.parameters: the controller's tuning parameters but desired_speed (the task),
 /// each with its bounds (src/config/keys_tune.cpp).
@@ -136,6 +142,9 @@ struct KeyDef {
   std::string doc;     ///< one line
   std::vector<std::string> choices;  ///< Choice / StringList: allowed values
   bool in_variants = false;          ///< may be overridden in [[variants]]
+  /// false for a key added after batches were made: at its default value it is left out of
+  /// config_hash, so that those batches (whose config.toml lacks it) still verify and compare
+  bool hashed_at_default = true;
 
   // accessors; exactly one is set, matching `type`
   bool& (*bool_field)(Config&) = nullptr;
@@ -210,8 +219,9 @@ Config resolve_variant(const Config& base, const Variant& v);
 /// The resolved config as TOML, every key written (re-reading it gives the same Config);
 /// with `with_docs`, a comment with unit, range and description above each key.
 std::string to_toml(const Config& c, bool with_docs = false);
-/// A stable hash (hex) of to_toml(c) with batch.threads left out (it does not change results):
-/// FNV-1a from `basis` (util/hash.h: kFnvOffset; kSeedBasis for batches of hash scheme 1).
+/// A stable hash (hex) of to_toml(c) with batch.threads left out (it does not change results), and
+/// every key of hashed_at_default = false that is at its default: FNV-1a from `basis` (util/hash.h:
+/// kFnvOffset; kSeedBasis for batches of hash scheme 1).
 std::string config_hash(const Config& c, std::uint64_t basis = kFnvOffset);
 /// docs/config.md: every key with type, unit, range, default and doc.
 std::string config_markdown();

@@ -96,7 +96,15 @@ Value get_value(const KeyDef& k, const Config& cc) {
 
 }  // namespace
 
-std::string to_toml(const Config& c, bool with_docs) {
+namespace {
+
+const Config& defaults() {
+  static const Config d = default_config();
+  return d;
+}
+
+// to_toml; `for_hash` leaves out each key of hashed_at_default = false that is at its default
+std::string toml_text(const Config& c, bool with_docs, bool for_hash) {
   // group keys by section (all but the last dotted component), in order of first appearance
   std::vector<std::string> sections;
   std::map<std::string, std::vector<const KeyDef*>> by_section;
@@ -109,6 +117,7 @@ std::string to_toml(const Config& c, bool with_docs) {
   for (const std::string& sec : sections) {
     out += "[" + sec + "]\n";
     for (const KeyDef* k : by_section[sec]) {
+      if (for_hash && !k->hashed_at_default && get_value(*k, c) == get_value(*k, defaults())) continue;
       if (with_docs) {
         out += "# " + k->doc;
         if (!k->unit.empty() && k->unit != "1") out += " [" + k->unit + "]";
@@ -128,10 +137,14 @@ std::string to_toml(const Config& c, bool with_docs) {
   return out;
 }
 
+}  // namespace
+
+std::string to_toml(const Config& c, bool with_docs) { return toml_text(c, with_docs, false); }
+
 std::string config_hash(const Config& c, std::uint64_t basis) {
   Config copy = c;
   copy.batch.threads = 0;
-  return fnv1a_hex(to_toml(copy), basis);
+  return fnv1a_hex(toml_text(copy, false, true), basis);
 }
 
 std::string config_markdown() {

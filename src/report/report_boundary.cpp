@@ -128,9 +128,10 @@ std::string boundaries_html(const ReportData& d) {
                   "</p>\n";
   if (std::any_of(d.boundaries.begin(), d.boundaries.end(), [](const BoundaryRow& b) { return b.method == "psi"; }))
     o += "<p class=\"how\">" +
-         html_escape("An adaptive batch (batch.sampler = \"adaptive\", method psi): its difficulties were chosen "
-                     "round by round where they tell most about each boundary; d50 is the posterior median with "
-                     "its 95 % credible interval, the curve includes the posterior lapse rate.") +
+         html_escape("Method psi (an adaptive batch, or batch.boundary_fit = \"posterior\"): d50 is the posterior "
+                     "median over (d50, slope, lapse) with its 95 % credible interval, and the curve includes the "
+                     "posterior lapse rate. An adaptive batch's difficulties were chosen round by round where they "
+                     "tell most about each boundary.") +
          "</p>\n";
   if (d.boundaries.empty())
     return o + "<p class=\"empty\">" +

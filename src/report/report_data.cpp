@@ -164,12 +164,12 @@ ReportData read_report_data(const std::string& dir) {
   const std::string cfg_path = dir + "/config.toml";
   double& alpha = d.alpha;
   alpha = EvalParams{}.alpha;
-  std::string sampler = BatchParams{}.sampler;
+  bool posterior = posterior_boundaries(BatchParams{});
   if (exists(cfg_path)) {
     d.config_toml = slurp(cfg_path);
     try {
       const Config cfg = load_config(cfg_path);
-      alpha = cfg.eval.alpha, sampler = cfg.batch.sampler;
+      alpha = cfg.eval.alpha, posterior = posterior_boundaries(cfg.batch);
     } catch (const std::exception& e) {
       d.warnings.push_back(std::string("config.toml: ") + e.what());
     }
@@ -203,7 +203,7 @@ ReportData read_report_data(const std::string& dir) {
       !read_rows<BoundaryRow>(dir + "/boundaries.csv", boundaries_csv_header(), parse_boundary_row, d.boundaries,
                               err)) {
     if (!err.empty()) d.warnings.push_back(err + " (recomputed from runs.csv)");
-    d.boundaries = sampler_boundaries(d.runs, sampler);
+    d.boundaries = fitted_boundaries(d.runs, posterior);
   }
   // fall sites on the terrain profiles of the falls
   std::map<int, Terrain> terrains;

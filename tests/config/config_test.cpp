@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "config/config.h"
+#include "util/hash.h"
 #include "tests/test_util.h"
 
 using namespace hop;
@@ -51,6 +52,24 @@ TEST_CASE("config: every scenario of data/scenarios loads", "[config]") {
     ++n;
   }
   CHECK(n >= 8);
+}
+
+TEST_CASE("config: a key added after batches were made leaves their hash alone at its default", "[config]") {
+  // batch.boundary_fit came after batches existed: their config.toml lacks it, and the hash they
+  // were written with is that of the table without it
+  const Config d = default_config();
+  std::string before = to_toml(d);
+  const std::string line = "boundary_fit = \"auto\"\n";
+  REQUIRE(before.find(line) != std::string::npos);
+  before.erase(before.find(line), line.size());
+  CHECK(config_hash(d) == fnv1a_hex(before));
+  // set away from its default it is hashed like any key
+  Config p = d;
+  apply_setting(p, "batch.boundary_fit=posterior", "--set");
+  CHECK(config_hash(p) == fnv1a_hex(to_toml(p)));
+  CHECK(config_hash(p) != config_hash(d));
+  // every other key is hashed at its default too
+  for (const KeyDef& k : key_table()) CHECK((k.hashed_at_default || k.name == "batch.boundary_fit"));
 }
 
 TEST_CASE("config: a changed value round-trips and changes the hash", "[config]") {
