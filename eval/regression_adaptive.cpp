@@ -131,7 +131,7 @@ BoundaryRegressionReport compare_boundaries_unpaired(const std::vector<RunRow>& 
   for (const auto* side : {&base, &cand})
     for (const auto& [g, t] : *side) groups.insert(g);
   BoundaryRegressionReport rep;
-  std::map<std::string, std::vector<std::size_t>> by_class;  // rows with a tail, for Holm
+  std::vector<std::size_t> tested;  // rows with a tail: one Holm family, the whole batch
   std::vector<double> p;
   for (const Group& g : groups) {
     BoundaryRegressionRow row;
@@ -151,25 +151,23 @@ BoundaryRegressionReport compare_boundaries_unpaired(const std::vector<RunRow>& 
       row.diff = fc.d50 - fb.d50;
       row.diff_low = difference_quantile(w, step, tail);
       row.diff_high = difference_quantile(w, step, 1 - tail);
-      by_class[row.terrain_class].push_back(rep.rows.size());
+      tested.push_back(rep.rows.size());
       p.push_back(two_sided_tail(w));
     } else {
       p.push_back(NAN);
     }
     rep.rows.push_back(std::move(row));
   }
-  for (const auto& [cls, idx] : by_class) {
-    std::vector<double> q;
-    for (std::size_t i : idx) q.push_back(p[i]);
-    const std::vector<double> adj = holm_adjust(q);
-    for (std::size_t k = 0; k < idx.size(); ++k) {
-      BoundaryRegressionRow& r = rep.rows[idx[k]];
-      r.p_holm = adj[k];
-      r.verdict = r.p_holm < alpha && r.diff < -margin_d  ? "regression"
-                  : r.p_holm < alpha && r.diff > margin_d ? "improvement"
-                                                          : "no_difference";
-      rep.regression = rep.regression || r.verdict == "regression";
-    }
+  std::vector<double> q;
+  for (std::size_t i : tested) q.push_back(p[i]);
+  const std::vector<double> adj = holm_adjust(q);
+  for (std::size_t k = 0; k < tested.size(); ++k) {
+    BoundaryRegressionRow& r = rep.rows[tested[k]];
+    r.p_holm = adj[k];
+    r.verdict = r.p_holm < alpha && r.diff < -margin_d  ? "regression"
+                : r.p_holm < alpha && r.diff > margin_d ? "improvement"
+                                                        : "no_difference";
+    rep.regression = rep.regression || r.verdict == "regression";
   }
   std::stable_sort(rep.rows.begin(), rep.rows.end(), [](const BoundaryRegressionRow& x, const BoundaryRegressionRow& y) {
     if (x.foot != y.foot) return x.foot < y.foot;

@@ -28,8 +28,9 @@ std::vector<RunRow> runs_on_terrains(const std::vector<RunRow>& runs, const std:
 /// sim_error runs left out); base_d50, cand_d50 their posterior medians (as in boundaries.csv), diff
 /// their difference, and [diff_low, diff_high] the central `ci_level` interval of the posterior of
 /// cand − base (the two d50 marginals independent, each value's mass spread over its cell). Its
-/// posterior tail p = 2 min(P(cand − base < 0), P(> 0)) is Holm-adjusted within the class across
-/// the (foot, variant) rows (`p_holm`); verdict regression when diff < −margin_d and p_holm < alpha,
+/// posterior tail p = 2 min(P(cand − base < 0), P(> 0)) is Holm-adjusted across every row of the
+/// batch with a tail, all classes one family (`p_holm`: a batch is a regression when any row is, so
+/// its false alarms stay at alpha); verdict regression when diff < −margin_d and p_holm < alpha,
 /// improvement when diff > margin_d and p_holm < alpha, else no_difference; empty when a side has
 /// no d50 (note base_… / cand_…, as compare_boundaries). `pairs`: the class's terrains in `agree`
 /// where neither run is a sim_error. Every row's note holds kUnpairedNote.

@@ -222,10 +222,11 @@ TEST_CASE("adaptive: a shard whose other shards do not come stops after --shard-
 
 TEST_CASE("adaptive: compare flags friction estimate 0.5 and stance gains -30 %, not a jittered re-run",
           "[cli][adaptive][compare]") {
-  // the nightly sensitivity on adaptive batches: the default batch's terrain classes and feet, 36
-  // terrains (3 rounds of 12) of 60 s; the candidates choose other difficulties from round 2 on
+  // the nightly sensitivity on adaptive batches: the default batch (120 terrains in 10 rounds of 12,
+  // 100 s); the candidates choose other difficulties from round 2 on. Smaller batches do not see
+  // friction estimate 0.5 with the d50 rows one Holm family (docs/evaluation.md)
   TempDir d;
-  const std::string common = " --set batch.sampler=adaptive --terrains 36 --duration 60 --progress never --out ";
+  const std::string common = " --set batch.sampler=adaptive --progress never --out ";
   REQUIRE(run_hopbench("run" + common + d.file("base")) == 0);
   REQUIRE(run_hopbench("run --set controller.friction_estimate=0.5" + common + d.file("k05")) == 0);
   REQUIRE(run_hopbench("run --set controller.stance_kp=105 --set controller.stance_kd=52.5" + common + d.file("soft")) == 0);

@@ -43,3 +43,10 @@ add_test(NAME "power: the default batch's false-alarm rate is at most alpha and 
          COMMAND bash -c "out=$(\"$<TARGET_FILE:hopbench_power>\" ${CMAKE_SOURCE_DIR}/tests/data/nightly 100) && echo \"$out\" && echo \"$out\" | awk '$1==\"null\" {n=$5} $1==\"d50\" && $2==\"-0.20\" {p=$6} END {exit !(n != \"\" && n <= 0.05 && p >= 0.8)}'")
 set_tests_properties("power: the default batch's false-alarm rate is at most alpha and it sees a 0.2 boundary shift"
                      PROPERTIES LABELS eval)
+# the same with the d50 rule read by the posterior (batch.boundary_fit = posterior, the d50 rows one
+# Holm family): its false alarms stay at alpha, and it sees a 0.1 shift more often than the
+# logistic fit's rule (0.27 of the trials on this model)
+add_test(NAME "power: with posterior d50 the false-alarm rate is at most alpha and a 0.1 shift is seen in 40 %"
+         COMMAND bash -c "out=$(\"$<TARGET_FILE:hopbench_power>\" ${CMAKE_SOURCE_DIR}/tests/data/nightly 100 posterior) && echo \"$out\" && echo \"$out\" | grep -q 'd50 by the posterior fit' && echo \"$out\" | awk '$1==\"null\" {n=$5} $1==\"d50\" && $2==\"-0.10\" {p=$6} END {exit !(n != \"\" && n <= 0.05 && p >= 0.4)}'")
+set_tests_properties("power: with posterior d50 the false-alarm rate is at most alpha and a 0.1 shift is seen in 40 %"
+                     PROPERTIES LABELS eval)

@@ -1,4 +1,4 @@
-// power_study.cpp: hopbench_power DIR [TRIALS] — what a nightly batch can detect.
+// power_study.cpp: hopbench_power DIR [TRIALS] [FIT] — what a nightly batch can detect.
 //
 // From a finished batch (DIR/runs.csv) it builds a model of each run's fall probability: the
 // logistic fit of its (foot, variant, class) against difficulty where the fit exists, else the fall
@@ -10,7 +10,9 @@
 //   - odds: every run's fall odds multiplied by OR (a uniformly worse controller);
 //   - shift: every fitted curve moved to easier terrain by Δ (the boundary d50 drops by Δ).
 // For each it prints the mean fall-rate change and the share of trials flagged by the fall-rate
-// rule, by the d50 rule, and by either (the exit status of compare). docs/evaluation.md quotes it.
+// rule, by the d50 rule, and by either (the exit status of compare). FIT is the d50 rule's reading,
+// as batch.boundary_fit: logistic (default: the paired bootstrap of the logistic fits) or posterior
+// (the two posteriors, eval/regression_adaptive.h). docs/evaluation.md quotes it.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -23,6 +25,7 @@
 #include "eval/boundary.h"
 #include "eval/csv.h"
 #include "eval/regression.h"
+#include "eval/regression_adaptive.h"
 #include "eval/summary.h"
 #include "util/rng.h"
 
@@ -94,13 +97,15 @@ double fall_rate(const std::vector<RunRow>& runs) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: hopbench_power DIR [TRIALS]\n");
+    std::fprintf(stderr, "usage: hopbench_power DIR [TRIALS] [logistic|posterior]\n");
     return 2;
   }
   const std::string dir = argv[1];
   const int trials = argc > 2 ? std::atoi(argv[2]) : 200;
-  if (dir.empty() || trials < 1) {
-    std::fprintf(stderr, "hopbench_power: %s\n", dir.empty() ? "DIR is empty" : "TRIALS must be at least 1");
+  const std::string fit = argc > 3 ? argv[3] : "logistic";
+  if (dir.empty() || trials < 1 || (fit != "logistic" && fit != "posterior")) {
+    std::fprintf(stderr, "hopbench_power: %s\n",
+                 dir.empty() ? "DIR is empty" : trials < 1 ? "TRIALS must be at least 1" : "FIT must be logistic or posterior");
     return 2;
   }
   std::vector<RunRow> runs;
@@ -120,8 +125,8 @@ int main(int argc, char** argv) {
   const std::vector<Change> changes = {{"null", 1, 0},      {"odds x1.5", 1.5, 0}, {"odds x2", 2, 0},
                                        {"odds x3", 3, 0},   {"d50 -0.05", 1, 0.05}, {"d50 -0.10", 1, 0.10},
                                        {"d50 -0.15", 1, 0.15}, {"d50 -0.20", 1, 0.20}};
-  std::printf("%zu runs, %d trials per change; compare's defaults: alpha 0.05, margin 0.02, margin-d 0.05\n",
-              runs.size(), trials);
+  std::printf("%zu runs, %d trials per change, d50 by the %s fit; compare's defaults: alpha 0.05, margin 0.02, "
+              "margin-d 0.05\n", runs.size(), trials, fit.c_str());
   std::printf("%-12s %12s %12s %12s %12s\n", "change", "rate change", "fall rule", "d50 rule", "either");
   for (const Change& c : changes) {
     Rng rng{0x5EED0000ull + static_cast<std::uint64_t>(c.odds * 1000 + c.shift * 1e6)};
@@ -131,7 +136,9 @@ int main(int argc, char** argv) {
       std::vector<RunRow> base = draw(runs, model, 1, 0, rng), cand = draw(runs, model, c.odds, c.shift, rng);
       bp.seed = 20260101 + static_cast<std::uint64_t>(t);
       bool a = hop::compare_batches(base, cand, 0.05, 0.02).regression;
-      bool b = hop::compare_boundaries(base, cand, 0.05, bp).regression;
+      bool b = fit == "posterior"
+                   ? hop::compare_boundaries_unpaired(base, cand, hop::agreeing_terrains(base, cand), 0.05, 0.05).regression
+                   : hop::compare_boundaries(base, cand, 0.05, bp).regression;
       by_rate += a, by_d50 += b, either += a || b;
       delta += fall_rate(cand) - fall_rate(base);
     }

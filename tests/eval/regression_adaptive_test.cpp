@@ -1,5 +1,5 @@
 // regression_adaptive_test.cpp: compare of batches whose terrains differ — the terrains both ran
-// alike, and the unpaired d50 verdict from the two posteriors with Holm across designs.
+// alike, and the unpaired d50 verdict from the two posteriors with Holm across the batch's rows.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -88,6 +88,32 @@ TEST_CASE("regression_adaptive: an unpaired d50 drop is flagged, the same curve 
   // the rows write and read back (the note token "unpaired" is known to the parser)
   for (const BoundaryRegressionRow& r : rep.rows)
     CHECK(parse_boundary_regression_row(format_csv(r).substr(0, format_csv(r).size() - 1), "t").note == r.note);
+}
+
+TEST_CASE("regression_adaptive: Holm spans every row of the batch, across classes", "[eval][regression]") {
+  // a batch's verdict is "regression" when any row is, so its rows are one family: the false alarms
+  // of a batch stay at alpha however many classes it has. Rough here is a copy of hills (the same
+  // outcomes), so each raw tail appears twice: Holm over the four rows gives A 4 p, over the two of
+  // hills alone 2 p
+  auto with_rough_copy = [](std::vector<RunRow> runs) {
+    const std::size_t n = runs.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      RunRow r = runs[i];
+      r.terrain += 1000, r.terrain_class = "rough";
+      runs.push_back(r);
+    }
+    return runs;
+  };
+  const std::vector<RunRow> base = batch(0.6, 0.0, 41, 44), cand = batch(0.5, 0.0, 42, 44);
+  const BoundaryRegressionRow hills = row_of(compare_boundaries_unpaired(base, cand, {}, 0.05, 0.05), "A");
+  const BoundaryRegressionReport both =
+      compare_boundaries_unpaired(with_rough_copy(base), with_rough_copy(cand), {}, 0.05, 0.05);
+  REQUIRE(both.rows.size() == 4);
+  INFO("A, hills alone: p_holm " << hills.p_holm);
+  REQUIRE(hills.p_holm > 0);
+  REQUIRE(hills.p_holm < 0.5);
+  for (const BoundaryRegressionRow& r : both.rows)
+    if (r.foot == "A") CHECK(r.p_holm == Approx(2 * hills.p_holm));
 }
 
 TEST_CASE("regression_adaptive: a side with one difficulty has no d50 and no verdict", "[eval][regression]") {
