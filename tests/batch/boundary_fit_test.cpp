@@ -47,8 +47,9 @@ TEST_CASE("boundary fit: posterior on a grid batch writes psi boundaries of the 
   std::string out;
   CHECK(run_hopbench("verify " + d.file("post"), &out) == 0);
   REQUIRE(run_hopbench("report " + d.file("post"), &out) == 0);
-  CHECK_THAT(read_text(d.file("post") + "/report.html"), Catch::Contains("batch.boundary_fit = &quot;posterior&quot;") ||
-                                                              Catch::Contains("batch.boundary_fit = \"posterior\""));
+  const std::string html = read_text(d.file("post") + "/report.html");
+  CHECK_THAT(html, Catch::Contains("batch.boundary_fit = &quot;posterior&quot;") ||
+                       Catch::Contains("batch.boundary_fit = \"posterior\""));
   CHECK(read_text(d.file("post") + "/boundaries.csv") == psi);
   // an unknown method is refused, naming the key, before anything is written
   CHECK(run_hopbench("run " + cfg + " --set batch.boundary_fit=bayes --progress never --out " + d.file("bad"), &out) ==

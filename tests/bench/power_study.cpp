@@ -104,8 +104,10 @@ int main(int argc, char** argv) {
   const int trials = argc > 2 ? std::atoi(argv[2]) : 200;
   const std::string fit = argc > 3 ? argv[3] : "logistic";
   if (dir.empty() || trials < 1 || (fit != "logistic" && fit != "posterior")) {
-    std::fprintf(stderr, "hopbench_power: %s\n",
-                 dir.empty() ? "DIR is empty" : trials < 1 ? "TRIALS must be at least 1" : "FIT must be logistic or posterior");
+    const char* what = dir.empty()   ? "DIR is empty"
+                       : trials < 1  ? "TRIALS must be at least 1"
+                                     : "FIT must be logistic or posterior";
+    std::fprintf(stderr, "hopbench_power: %s\n", what);
     return 2;
   }
   std::vector<RunRow> runs;
@@ -136,8 +138,10 @@ int main(int argc, char** argv) {
       std::vector<RunRow> base = draw(runs, model, 1, 0, rng), cand = draw(runs, model, c.odds, c.shift, rng);
       bp.seed = 20260101 + static_cast<std::uint64_t>(t);
       bool a = hop::compare_batches(base, cand, 0.05, 0.02).regression;
+      // compare's d50 rule of each reading (src/batch/compare.cpp)
       bool b = fit == "posterior"
-                   ? hop::compare_boundaries_unpaired(base, cand, hop::agreeing_terrains(base, cand), 0.05, 0.05).regression
+                   ? hop::compare_boundaries_unpaired(base, cand, hop::agreeing_terrains(base, cand), 0.05, 0.05)
+                         .regression
                    : hop::compare_boundaries(base, cand, 0.05, bp).regression;
       by_rate += a, by_d50 += b, either += a || b;
       delta += fall_rate(cand) - fall_rate(base);
