@@ -120,20 +120,54 @@ std::string design_medians(const SamplerResult& res, std::size_t designs) {
   return out;
 }
 
-// The best an allocation of runs can do for d50, as a share of the grid's interval width: with the
-// curve known, a run at d carries Fisher information I(d) = p'(d)^2 / (p (1 - p)) about d50, and an
+// The information a run at d carries about d50, the curve known: I(d) = p'(d)^2 / (p (1 - p))
+double fisher_info(const Curve& c, double d) {
+  const double f = 1 / (1 + std::exp(-c.slope * (d - c.d50))), dp = (1 - c.lapse) * c.slope * f * (1 - f);
+  return dp * dp / (c.p(d) * (1 - c.p(d)));
+}
+
+// the mean information of a run on the grid's 11 levels
+double grid_info(const Curve& c) {
+  double sum = 0;
+  for (int level = 0; level <= 10; ++level) sum += fisher_info(c, level / 10.0);
+  return sum / 11;
+}
+
+// The best an allocation of runs can do for d50, as a share of the grid's interval width: an
 // interval's width goes as 1 / sqrt(the runs' total information), so no choice of difficulties in
 // [0, 1] narrows the grid's 11 levels below sqrt(mean of I over the levels / max of I) (an unknown
 // slope only widens both)
 double best_width_share(const Curve& c) {
-  auto info = [&c](double d) {
-    const double f = 1 / (1 + std::exp(-c.slope * (d - c.d50))), dp = (1 - c.lapse) * c.slope * f * (1 - f);
-    return dp * dp / (c.p(d) * (1 - c.p(d)));
-  };
-  double grid = 0, best = 0;
-  for (int level = 0; level <= 10; ++level) grid += info(level / 10.0) / 11;
-  for (int k = 0; k <= 1000; ++k) best = std::max(best, info(k / 1000.0));
-  return std::sqrt(grid / best);
+  double best = 0;
+  for (int k = 0; k <= 1000; ++k) best = std::max(best, fisher_info(c, k / 1000.0));
+  return std::sqrt(grid_info(c) / best);
+}
+
+// The same bound when every run serves all designs (one difficulty for all, as the issue's pairing
+// asks): the share of runs w_i at d_i = i / 100 that maximises sum_k log I_k(w), the large-sample form
+// of the summed-entropy criterion (a D-optimal design), by the multiplicative algorithm
+// w_i <- w_i mean_k(I_k(d_i) / I_k(w)); each design's share of the grid's width is
+// sqrt(its grid information / I_k(w))
+std::vector<double> best_paired_width_shares(const Designs& designs) {
+  const std::size_t n = 101, nk = designs.size();
+  std::vector<std::vector<double>> rel(nk, std::vector<double>(n));  // I_k(d_i) / grid information
+  for (std::size_t k = 0; k < nk; ++k)
+    for (std::size_t i = 0; i < n; ++i) rel[k][i] = fisher_info(designs[k], i / 100.0) / grid_info(designs[k]);
+  std::vector<double> w(n, 1.0 / n), total(nk);
+  for (int iteration = 0; iteration <= 3000; ++iteration) {
+    for (std::size_t k = 0; k < nk; ++k) {
+      total[k] = 0;
+      for (std::size_t i = 0; i < n; ++i) total[k] += w[i] * rel[k][i];
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      double gain = 0;
+      for (std::size_t k = 0; k < nk; ++k) gain += rel[k][i] / total[k];
+      w[i] *= gain / static_cast<double>(nk);
+    }
+  }
+  std::vector<double> share;
+  for (double t : total) share.push_back(1 / std::sqrt(t));
+  return share;
 }
 
 }  // namespace
@@ -237,7 +271,7 @@ TEST_CASE("psi: both samplers' 95 % intervals cover the true d50 in at least 90 
   // logistic interval and 0.72 x the grid posterior's (docs/evaluation.md)
   check_study(st, {0.0, 0.6, 0.8});
   // the information allows halving (the best allocation: 0.36-0.37 x the grid's), and each design
-  // alone on its own terrains gets it (measured 0.49 x): the rest is the price of pairing, one
+  // alone on its own terrains gets it (measured 0.47 x): the rest is the price of pairing, one
   // difficulty for three designs whose boundaries lie 0.12-0.15 apart
   for (const Curve& c : kSteep) CHECK(best_width_share(c) < 0.4);
   const double wf = median(st.fixed.widths), wu = median(st.unpaired.widths);
@@ -246,6 +280,16 @@ TEST_CASE("psi: both samplers' 95 % intervals cover the true d50 in at least 90 
                              << design_medians(st.unpaired, 3) << "; paired " << design_medians(st.adaptive, 3));
   CHECK(st.unpaired.covered >= 0.9 * st.unpaired.rows);
   CHECK(wu <= 0.5 * wf);
+  // paired, even the best allocation (curve known, large samples) leaves every design above half
+  // the grid's width: 0.61, 0.58 and 0.59 x. The measured 0.54 x beats it only because the grid's
+  // logistic fit at 40 runs is wider than its large-sample width (and has no interval in a quarter
+  // of the cells)
+  const std::vector<double> paired = best_paired_width_shares(kSteep);
+  INFO("best paired width shares " << paired[0] << ", " << paired[1] << ", " << paired[2]);
+  for (double share : paired) CHECK(share > 0.55);
+  // with the three boundaries at one d50 the pairing costs nothing: the bound is the lone design's
+  const Curve one = kSteep[1];
+  for (double share : best_paired_width_shares({one, one, one})) CHECK(share == Approx(best_width_share(one)).epsilon(0.02));
 }
 
 TEST_CASE("psi: on shallow boundaries both samplers cover in at least 90 % of 200 seeds, at about the same width",
@@ -254,7 +298,7 @@ TEST_CASE("psi: on shallow boundaries both samplers cover in at least 90 % of 20
   // are: the adaptive interval is no wider than the grid posterior's, and far from half the grid's
   const Study st = study(kShallow, 200, true);
   check_study(st, {0.75, 10.0, 1.0});
-  // each design alone on its own terrains is no narrower than 3/4 of the grid's (measured 0.98 x)
+  // each design alone on its own terrains is no narrower than 3/4 of the grid's (measured 0.95 x)
   const double wf = median(st.fixed.widths), wu = median(st.unpaired.widths);
   INFO("unpaired adaptive: median width " << wu << " (" << wu / wf << " x the grid's logistic), per design "
                                           << design_medians(st.unpaired, 3));
