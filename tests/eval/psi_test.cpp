@@ -151,8 +151,10 @@ double best_width_share(const Curve& c) {
 std::vector<double> best_paired_width_shares(const Designs& designs) {
   const std::size_t n = 101, nk = designs.size();
   std::vector<std::vector<double>> rel(nk, std::vector<double>(n));  // I_k(d_i) / grid information
-  for (std::size_t k = 0; k < nk; ++k)
-    for (std::size_t i = 0; i < n; ++i) rel[k][i] = fisher_info(designs[k], i / 100.0) / grid_info(designs[k]);
+  for (std::size_t k = 0; k < nk; ++k) {
+    const double grid = grid_info(designs[k]);
+    for (std::size_t i = 0; i < n; ++i) rel[k][i] = fisher_info(designs[k], i / 100.0) / grid;
+  }
   std::vector<double> w(n, 1.0 / n), total(nk);
   for (int iteration = 0; iteration <= 3000; ++iteration) {
     for (std::size_t k = 0; k < nk; ++k) {
