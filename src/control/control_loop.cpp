@@ -38,7 +38,11 @@ ControlTick controller_tick(const ControlLoopParams& p, const ControlState& stat
   ControlTick t{state, {}};
   ControlState& next = t.state;
   // locomotion controller at its own period; commands held between ticks
-  if (state.step % p.control_every == 0) next.held = control_step(cp, p.machine, s);
+  if (state.step % p.control_every == 0) {
+    SensorReadings in = s;
+    if (cp.anti_slip) in.cone_k = anti_slip_cone_k(anti_slip_k(cp, state.adaptive), cp.anti_slip_margin);
+    next.held = control_step(cp, p.machine, in);
+  }
   // the foot is loaded: the anti-slip layer has authority over Tb
   bool loaded = s.foot_axial > cp.touchdown_load;
   // the adaptive estimate learns only while the leg pushes (a toe dragging at liftoff is no limit)

@@ -34,6 +34,9 @@ struct SensorReadings {
   /// m/s, the ankle's speed along the estimated ground from leg kinematics: the hip's velocity (the
   /// body's velocity and pitch rate) with the leg's length rate and angle rate (+ towards +x)
   double foot_speed = 0;
+  /// 1, tan of the half-angle of the friction cone the anti-slip layer holds (anti_slip_cone_k of
+  /// its K in use); 0 with the layer off. Reported up by the layer, read by ground-speed matching.
+  double cone_k = 0;
 };
 
 /// What the controller knows of the machine it drives: its actuator limits and, for the hop-height
@@ -69,6 +72,15 @@ double flight_leg_angle(const ControllerParams& p, const SensorReadings& s);
 /// √(2·g·hop_height_m) (liftoff_speed aims for it on any slope), so from the body's vertical speed
 /// vy the ground comes in (√(2·g·hop_height_m) + vy)/g. Negative once that speed is passed.
 double time_to_touchdown(const ControllerParams& p, const MachineModel& m, const SensorReadings& s);
+/// The placement angle ψ (from vertical) moved, if need be, to where the whole stance keeps the
+/// leg's tilt inside the cone of half-angle a = atan(cone_k): the hip passes over the foot by
+/// sweep = vx·stance_time/L rad, so ψ at touchdown must satisfy |ψ| <= a and |ψ − sweep| <= a. The
+/// cone is taken about the vertical (exact on level ground): in flight the foot has no reading of
+/// the ground to come. When no ψ fits (|sweep| > 2a) ψ is left as it is: centring such a stance on
+/// the neutral point instead drops the speed correction, and on the wet-ice scenario every foot
+/// then falls. Outside the cone the layer must turn the balance torque against the balance law for
+/// the rest of the stance (docs/controller.md, "Ground-speed matching").
+double cone_placement(const ControllerParams& p, const SensorReadings& s, double angle, double cone_k);
 /// The leg angle (rad) and angular rate (rad/s) the flight law tracks.
 struct LegTarget {
   double angle = 0;
@@ -80,7 +92,9 @@ struct LegTarget {
 /// cancels the body's, over the last retraction_time_s before the expected touchdown τ, and arrives
 /// at ψ* then: angle ψ* + ω·clamp(τc, −T, T), rate −ω while |τc| < T, with τc the time to touchdown
 /// at the middle of the control period the command is held for (T = retraction_time_s). Clamped to
-/// ±max_leg_angle.
+/// ±max_leg_angle. A foot that lands at the ground's speed holds from touchdown, so with the layer on
+/// (s.cone_k > 0) ψ* is first placed where the stance's sweep stays inside the layer's cone
+/// (cone_placement).
 LegTarget flight_leg_target(const ControllerParams& p, const MachineModel& m, const SensorReadings& s);
 /// Vertical energy of the hop as the sensors see it in stance, J: ½·ms·vy² + ms·g·y + ½·k·(L0 − L)²,
 /// with y = L·cos(leg angle) the hip above the foot, vy its rate (leg kinematics only) and ms the

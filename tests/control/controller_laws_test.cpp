@@ -252,3 +252,40 @@ TEST_CASE("controller: ground-speed matching swings the leg back so that the foo
   s.leg_angle_rate = mid.rate;
   CHECK(control_step(p, m, s).tb == Approx(0).margin(1e-9));
 }
+
+TEST_CASE("controller: with ground-speed matching the foot is placed where the stance sweeps inside the cone",
+          "[controller]") {
+  ControllerParams p;  // stance 0.23 s, desired speed 0.8 m/s, speed gain 0.2
+  MachineModel m;
+  p.ground_speed_matching = true;
+  // B's landing on wet ice (docs/controller.md): 0.45 m/s, well below the desired speed, so the
+  // speed correction places the foot behind the hip (-0.019 rad)
+  SensorReadings s = flight_sensors(0.449);
+  const double place = flight_leg_angle(p, s);
+  REQUIRE(place < 0);
+  const double sweep = 0.449 * p.stance_time;  // rad the hip passes over the foot
+  const double k = std::tan(std::atan(0.10) - 0.01);  // the layer's cone at K 0.10 with its margin
+  const double a = std::atan(k);
+  // the placement that keeps the tilt within +-a from touchdown (tilt psi) to liftoff (psi - sweep)
+  CHECK(cone_placement(p, s, place, k) == Approx(sweep - a));
+  // one already inside stays, one too far ahead comes back to the cone's edge
+  CHECK(cone_placement(p, s, 0.05, k) == Approx(0.05));
+  CHECK(cone_placement(p, s, 0.2, k) == Approx(a));
+  // moving backwards, the sweep runs the other way
+  s.body_vx = -0.449;
+  CHECK(cone_placement(p, s, 0.05, k) == Approx(a - sweep));
+  // a sweep wider than the cone: no placement holds it, the angle is left as it is
+  s.body_vx = 1.2;
+  CHECK(cone_placement(p, s, 0.1, k) == Approx(0.1));
+  // the target: without the layer's cone (cone_k 0, the layer off) the placement of before; with it,
+  // the placed angle, where the swing ends at the expected touchdown
+  s = flight_sensors(0.449);
+  const double land = std::sqrt(2 * m.gravity * p.hop_height_m);
+  s.body_vy = m.gravity * 0.5 * p.control_period_s - land;  // touchdown at the middle of the period
+  CHECK(flight_leg_target(p, m, s).angle == Approx(place).margin(1e-12));
+  s.cone_k = k;
+  CHECK(flight_leg_target(p, m, s).angle == Approx(sweep - a).margin(1e-12));
+  // without matching the cone changes nothing
+  p.ground_speed_matching = false;
+  CHECK(flight_leg_target(p, m, s).angle == Approx(place));
+}

@@ -1,5 +1,5 @@
 // touchdown_test.cpp: ground-speed matching in whole runs — the foot's speed over the ground at
-// touchdown and the touchdown skids on wet ice, with the leg swung back and without.
+// touchdown and the touchdown skids on wet ice, with the leg swung back and without, every foot.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -65,10 +65,7 @@ TEST_CASE("sim: with ground-speed matching the foot lands slower and skids on we
   ode_init_process();
   ode_init_thread();
   const Terrain ice = flat_ground(0.25, 0.125);
-  // foot C is left out: on this ice it falls after 3 hops with the leg swung back (its dangling toe
-  // overshoots the swing: the ankle moves back at 0.4 m/s at touchdown); on the wet-ice scenario it
-  // falls on 10 of 12 terrains either way (docs/controller.md, "Ground-speed matching")
-  for (Foot foot : {Foot::A, Foot::B}) {
+  for (Foot foot : {Foot::A, Foot::B, Foot::C}) {
     const Landings off = landings(ice, foot, false), on = landings(ice, foot, true);
     INFO("foot " << foot_name(foot) << ": foot speed at touchdown " << off.median_foot_vx << " -> "
                  << on.median_foot_vx << " m/s, skids " << off.skids << " -> " << on.skids << " in " << off.hops
@@ -76,8 +73,8 @@ TEST_CASE("sim: with ground-speed matching the foot lands slower and skids on we
     REQUIRE_FALSE(off.fell);
     REQUIRE_FALSE(on.fell);
     REQUIRE(on.hops >= 12);
-    // the body's speed without (0.76 / 0.82 m/s); with the leg swung back A and B land at 0.03 and
-    // 0.17 m/s, not swung backwards
+    // the body's speed without (0.76 / 0.82 / 0.62 m/s); with the leg swung back A, B and C land at
+    // 0.03, 0.17 and -0.07 m/s, not swung backwards
     CHECK(off.median_foot_vx > 0.6);
     CHECK(on.median_foot_vx < 0.25 * off.median_foot_vx);
     CHECK(on.median_foot_vx > -0.1);
