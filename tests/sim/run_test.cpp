@@ -92,9 +92,12 @@ TEST_CASE("sim: the mean speed follows the desired speed", "[sim]") {
   }
 }
 
-TEST_CASE("sim: with anti-slip on, no stance on flat clay exceeds |Ft|/Fn = K", "[sim]") {
+TEST_CASE("sim: at the default K 0.9 no stance on flat clay reaches |Ft|/Fn = K", "[sim]") {
   ode_init_process();
   ode_init_thread();
+  // the controller's own forces stay well inside the default cone: this holds with the layer's
+  // clipping removed too (Dec 24), so it checks the hop, not the layer; the cases that need the
+  // layer are in cone_ground_test.cpp and below
   Terrain t = flat_clay();
   for (Foot foot : {Foot::B, Foot::C}) {
     SimSetup c = config(30);
