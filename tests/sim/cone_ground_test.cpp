@@ -4,7 +4,6 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <utility>
 #include <vector>
 
 #include "eval/evaluate.h"
@@ -14,34 +13,6 @@
 using namespace hop;
 
 namespace {
-
-// the first terrain of data/scenarios/wet-ice.toml (seed 2026): flat patches of static friction
-// 0.2-0.3, sliding friction half of it, as terrains/T0000.csv lists them (end x, mu_s)
-Terrain wet_ice() {
-  const std::vector<std::pair<double, double>> patches = {
-      {8.000000, 0.290605},  {14.889532, 0.251140}, {17.732159, 0.202155}, {26.643169, 0.260717},
-      {30.838531, 0.286011}, {39.200617, 0.274476}, {43.489542, 0.228558}, {46.077636, 0.259612},
-      {52.380894, 0.282321}, {61.080588, 0.248228}, {63.720671, 0.230676}, {66.502718, 0.244473},
-      {68.854230, 0.268370}, {72.119555, 0.220559}, {77.998161, 0.215015}, {83.822450, 0.278651},
-      {87.335257, 0.266435}, {96.459751, 0.267215}, {98.630406, 0.236601}, {100.000000, 0.289605}};
-  Terrain t;
-  t.terrain_class = "slippery";
-  double x0 = 0;
-  for (const auto& [x1, mu_s] : patches) {
-    Segment s;
-    s.x0 = x0;
-    s.x1 = x1;
-    s.material.mu_s = mu_s;
-    s.material.mu_k = 0.5 * mu_s;
-    s.material.restitution = 0.065231;
-    s.material.stiffness = 227755.8;
-    s.material.damping = 2000.0;
-    t.segments.push_back(s);
-    x0 = x1;
-  }
-  t.start_x = 3;
-  return t;
-}
 
 // the share of the loaded time outside the layer's own cone at the ground, as runs.csv has it (with
 // the layer off: outside the cone it would have held)

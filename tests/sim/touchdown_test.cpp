@@ -83,3 +83,21 @@ TEST_CASE("sim: with ground-speed matching the foot lands slower and skids on we
     CHECK(3 * on.skids <= off.skids);
   }
 }
+
+TEST_CASE("sim: with ground-speed matching every foot keeps hopping 60 s on the wet-ice scenario's first terrain",
+          "[sim][touchdown]") {
+  ode_init_process();
+  ode_init_thread();
+  // before the placement inside the cone B fell there after 12 hops and C after 4: a touchdown under
+  // the hip swept the stance out of the layer's cone (docs/controller.md, "Ground-speed matching")
+  const Terrain ice = wet_ice();
+  for (Foot foot : {Foot::A, Foot::B, Foot::C}) {
+    SimSetup s = sim_setup(default_setup(60), foot);
+    s.controller.friction_estimate = 0.10;
+    s.controller.ground_speed_matching = true;
+    const RunResult r = simulate_run(ice, s, RunOptions{});
+    INFO("foot " << foot_letter(foot) << ": " << to_string(r.record.end.outcome) << " at " << r.record.end.sim_time_s
+                 << " s");
+    CHECK(r.record.end.outcome == Outcome::completed);
+  }
+}
