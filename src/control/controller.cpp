@@ -21,8 +21,8 @@ double time_to_touchdown(const ControllerParams& p, const MachineModel& m, const
   return (std::sqrt(2 * m.gravity * p.hop_height_m) + s.body_vy) / m.gravity;
 }
 
-double cone_placement(const ControllerParams& p, const SensorReadings& s, double angle, double cone_k) {
-  const double a = std::atan(cone_k);
+double cone_placement(const ControllerParams& p, const SensorReadings& s, double angle) {
+  const double a = std::atan(s.cone_k);
   const double sweep = s.body_vx * p.stance_time / std::max(s.leg_length, 1e-3);
   if (std::fabs(sweep) > 2 * a) return angle;  // no placement keeps the whole sweep inside
   return std::clamp(angle, std::max(-a, sweep - a), std::min(a, sweep + a));
@@ -32,7 +32,7 @@ LegTarget flight_leg_target(const ControllerParams& p, const MachineModel& m, co
   LegTarget t;
   t.angle = flight_leg_angle(p, s);
   if (!p.ground_speed_matching || p.retraction_time_s <= 0) return t;
-  if (s.cone_k > 0) t.angle = std::clamp(cone_placement(p, s, t.angle, s.cone_k), -p.max_leg_angle, p.max_leg_angle);
+  if (s.cone_k > 0) t.angle = std::clamp(cone_placement(p, s, t.angle), -p.max_leg_angle, p.max_leg_angle);
   // the swing rate that stops the foot: foot vx = hip vx + L·cos ψ·ψ̇ (the flight leg at full length)
   const double omega = p.retraction_gain * s.body_vx / (std::max(s.leg_length, 1e-3) * std::cos(t.angle));
   const double T = p.retraction_time_s;

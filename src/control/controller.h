@@ -73,14 +73,14 @@ double flight_leg_angle(const ControllerParams& p, const SensorReadings& s);
 /// vy the ground comes in (√(2·g·hop_height_m) + vy)/g. Negative once that speed is passed.
 double time_to_touchdown(const ControllerParams& p, const MachineModel& m, const SensorReadings& s);
 /// The placement angle ψ (from vertical) moved, if need be, to where the whole stance keeps the
-/// leg's tilt inside the cone of half-angle a = atan(cone_k): the hip passes over the foot by
+/// leg's tilt inside the cone of half-angle a = atan(s.cone_k): the hip passes over the foot by
 /// sweep = vx·stance_time/L rad, so ψ at touchdown must satisfy |ψ| <= a and |ψ − sweep| <= a. The
 /// cone is taken about the vertical (exact on level ground): in flight the foot has no reading of
 /// the ground to come. When no ψ fits (|sweep| > 2a) ψ is left as it is: centring such a stance on
 /// the neutral point instead drops the speed correction, and on the wet-ice scenario every foot
 /// then falls. Outside the cone the layer must turn the balance torque against the balance law for
 /// the rest of the stance (docs/controller.md, "Ground-speed matching").
-double cone_placement(const ControllerParams& p, const SensorReadings& s, double angle, double cone_k);
+double cone_placement(const ControllerParams& p, const SensorReadings& s, double angle);
 /// The leg angle (rad) and angular rate (rad/s) the flight law tracks.
 struct LegTarget {
   double angle = 0;

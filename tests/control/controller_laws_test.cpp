@@ -266,17 +266,18 @@ TEST_CASE("controller: with ground-speed matching the foot is placed where the s
   const double sweep = 0.449 * p.stance_time;  // rad the hip passes over the foot
   const double k = std::tan(std::atan(0.10) - 0.01);  // the layer's cone at K 0.10 with its margin
   const double a = std::atan(k);
+  s.cone_k = k;
   // the placement that keeps the tilt within +-a from touchdown (tilt psi) to liftoff (psi - sweep)
-  CHECK(cone_placement(p, s, place, k) == Approx(sweep - a));
+  CHECK(cone_placement(p, s, place) == Approx(sweep - a));
   // one already inside stays, one too far ahead comes back to the cone's edge
-  CHECK(cone_placement(p, s, 0.05, k) == Approx(0.05));
-  CHECK(cone_placement(p, s, 0.2, k) == Approx(a));
+  CHECK(cone_placement(p, s, 0.05) == Approx(0.05));
+  CHECK(cone_placement(p, s, 0.2) == Approx(a));
   // moving backwards, the sweep runs the other way
   s.body_vx = -0.449;
-  CHECK(cone_placement(p, s, 0.05, k) == Approx(a - sweep));
+  CHECK(cone_placement(p, s, 0.05) == Approx(a - sweep));
   // a sweep wider than the cone: no placement holds it, the angle is left as it is
   s.body_vx = 1.2;
-  CHECK(cone_placement(p, s, 0.1, k) == Approx(0.1));
+  CHECK(cone_placement(p, s, 0.1) == Approx(0.1));
   // the target: without the layer's cone (cone_k 0, the layer off) the placement of before; with it,
   // the placed angle, where the swing ends at the expected touchdown
   s = flight_sensors(0.449);
