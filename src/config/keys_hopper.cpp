@@ -105,6 +105,14 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
   vary(HOP_BOOL_KEY("controller.ground_speed_matching",
                     "swing the leg back in late flight so that the foot lands at about the ground's speed",
                     controller.ground_speed_matching));
+  {
+    KeyDef place = HOP_BOOL_KEY("controller.cone_placement",
+                                "place the foot where the stance's sweep stays inside the anti-slip layer's cone "
+                                "also without ground-speed matching (with it, always; docs/controller.md)",
+                                controller.cone_placement);
+    place.hashed_at_default = false;  // added after batches were made: they verify as they are
+    vary(place);
+  }
   vary(HOP_REAL_KEY("controller.retraction_gain", "1", 0, 2,
                     "ground-speed matching: share of the hip's forward speed the leg's swing cancels at the foot",
                     controller.retraction_gain));

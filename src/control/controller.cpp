@@ -31,8 +31,10 @@ double cone_placement(const ControllerParams& p, const SensorReadings& s, double
 LegTarget flight_leg_target(const ControllerParams& p, const MachineModel& m, const SensorReadings& s) {
   LegTarget t;
   t.angle = flight_leg_angle(p, s);
-  if (!p.ground_speed_matching || p.retraction_time_s <= 0) return t;
-  if (s.cone_k > 0) t.angle = std::clamp(cone_placement(p, s, t.angle), -p.max_leg_angle, p.max_leg_angle);
+  const bool matching = p.ground_speed_matching && p.retraction_time_s > 0;
+  if (s.cone_k > 0 && (matching || p.cone_placement))
+    t.angle = std::clamp(cone_placement(p, s, t.angle), -p.max_leg_angle, p.max_leg_angle);
+  if (!matching) return t;
   // the swing rate that stops the foot: foot vx = hip vx + L·cos ψ·ψ̇ (the flight leg at full length)
   const double omega = p.retraction_gain * s.body_vx / (std::max(s.leg_length, 1e-3) * std::cos(t.angle));
   const double T = p.retraction_time_s;

@@ -94,7 +94,7 @@ struct LegTarget {
 /// at the middle of the control period the command is held for (T = retraction_time_s). Clamped to
 /// ±max_leg_angle. A foot that lands at the ground's speed holds from touchdown, so with the layer on
 /// (s.cone_k > 0) ψ* is first placed where the stance's sweep stays inside the layer's cone
-/// (cone_placement).
+/// (cone_placement); without matching, so is ψ* with controller.cone_placement.
 LegTarget flight_leg_target(const ControllerParams& p, const MachineModel& m, const SensorReadings& s);
 /// Vertical energy of the hop as the sensors see it in stance, J: ½·ms·vy² + ms·g·y + ½·k·(L0 − L)²,
 /// with y = L·cos(leg angle) the hip above the foot, vy its rate (leg kinematics only) and ms the

@@ -36,6 +36,7 @@ struct ControllerParams {
   // off: on the default batch (60 s) it raises falls A/B/C from 1/3/3 to 5/7/7 on 24 terrains and
   // from 8/12/12 to 18/19/20 on 48
   bool ground_speed_matching = false; ///< retract the leg before the expected touchdown
+  bool cone_placement = false;        ///< place the foot inside the layer's cone without matching too (with it, always)
   // 0.7 and 0.2 s: wet-ice skids per 100 hops A/B/C at K 0.10 98/83/98 -> 1.2/2.4/4.9 (gain 0.5:
   // 2.3/12/6.1; 1.0 swings the foot backwards, -0.1 to -0.3 m/s at touchdown, and the speed alternates)
   double retraction_gain = 0.7;       ///< 1, share of the hip's forward speed the swing cancels at the foot

@@ -286,7 +286,12 @@ TEST_CASE("controller: with ground-speed matching the foot is placed where the s
   CHECK(flight_leg_target(p, m, s).angle == Approx(place).margin(1e-12));
   s.cone_k = k;
   CHECK(flight_leg_target(p, m, s).angle == Approx(sweep - a).margin(1e-12));
-  // without matching the cone changes nothing
+  // without matching the cone changes nothing, unless cone_placement asks for the placement alone
   p.ground_speed_matching = false;
+  CHECK(flight_leg_target(p, m, s).angle == Approx(place));
+  p.cone_placement = true;
+  CHECK(flight_leg_target(p, m, s).angle == Approx(sweep - a));
+  CHECK(flight_leg_target(p, m, s).rate == 0);
+  s.cone_k = 0;  // the layer off: no cone to place in
   CHECK(flight_leg_target(p, m, s).angle == Approx(place));
 }

@@ -101,3 +101,30 @@ TEST_CASE("sim: with ground-speed matching every foot keeps hopping 60 s on the 
     CHECK(r.record.end.outcome == Outcome::completed);
   }
 }
+
+TEST_CASE("sim: cone_placement without matching keeps B and C unclipped and on their feet on wet ice",
+          "[sim][touchdown]") {
+  ode_init_process();
+  ode_init_thread();
+  // the wet-ice scenario's first terrain at K 0.10, 60 s, the foot landing at the body's speed:
+  // torque-limited stances A / B / C 23 / 48 / 20 and C falls after 29 hops without the placement;
+  // 23 / 0 / 0 and no fall with it (Dec 24)
+  const Terrain ice = wet_ice();
+  auto run = [&ice](Foot foot, bool placement) {
+    SimSetup s = sim_setup(default_setup(60), foot);
+    s.controller.friction_estimate = 0.10;
+    s.controller.cone_placement = placement;
+    const RunResult r = simulate_run(ice, s, RunOptions{});
+    return evaluate_run(r.record, ice, EvalParams{}).run;
+  };
+  for (Foot foot : {Foot::A, Foot::B, Foot::C}) {
+    const RunRow off = run(foot, false), on = run(foot, true);
+    INFO("foot " << foot_letter(foot) << ": torque-limited stances " << off.torque_limited_stances << " -> "
+                 << on.torque_limited_stances << " in " << off.hops << " / " << on.hops << " hops, "
+                 << to_string(off.outcome) << " -> " << to_string(on.outcome));
+    CHECK(on.outcome == Outcome::completed);
+    if (foot == Foot::A) continue;  // A's clipped stances are not the sweep's: all 23 stay
+    CHECK(on.torque_limited_stances <= 2);
+    CHECK(off.torque_limited_stances >= 10);
+  }
+}
