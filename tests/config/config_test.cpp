@@ -54,22 +54,49 @@ TEST_CASE("config: every scenario of data/scenarios loads", "[config]") {
   CHECK(n >= 8);
 }
 
+namespace {
+
+// the keys that came after batches existed: their line in config.toml at the default, and a value
+// away from it. Those batches' config.toml lack the keys, and their hash is that of the table
+// without them
+struct LateKey {
+  const char* name;
+  const char* default_line;
+  const char* other;
+};
+const LateKey kLateKeys[] = {{"batch.boundary_fit", "boundary_fit = \"auto\"\n", "posterior"},
+                             {"controller.cone_placement", "cone_placement = false\n", "true"}};
+
+// `toml` without the default lines of the late keys still at their default in it
+std::string without_default_late_keys(std::string toml) {
+  for (const LateKey& k : kLateKeys) {
+    const std::size_t at = toml.find(k.default_line);
+    if (at != std::string::npos) toml.erase(at, std::string(k.default_line).size());
+  }
+  return toml;
+}
+
+}  // namespace
+
 TEST_CASE("config: a key added after batches were made leaves their hash alone at its default", "[config]") {
-  // batch.boundary_fit came after batches existed: their config.toml lacks it, and the hash they
-  // were written with is that of the table without it
   const Config d = default_config();
-  std::string before = to_toml(d);
-  const std::string line = "boundary_fit = \"auto\"\n";
-  REQUIRE(before.find(line) != std::string::npos);
-  before.erase(before.find(line), line.size());
-  CHECK(config_hash(d) == fnv1a_hex(before));
-  // set away from its default it is hashed like any key
-  Config p = d;
-  apply_setting(p, "batch.boundary_fit=posterior", "--set");
-  CHECK(config_hash(p) == fnv1a_hex(to_toml(p)));
-  CHECK(config_hash(p) != config_hash(d));
+  for (const LateKey& k : kLateKeys) REQUIRE(to_toml(d).find(k.default_line) != std::string::npos);
+  CHECK(config_hash(d) == fnv1a_hex(without_default_late_keys(to_toml(d))));
+  // set away from its default each is hashed like any key
+  for (const LateKey& k : kLateKeys) {
+    INFO(k.name);
+    Config p = d;
+    apply_setting(p, std::string(k.name) + "=" + k.other, "--set");
+    REQUIRE(to_toml(p).find(k.default_line) == std::string::npos);
+    CHECK(config_hash(p) == fnv1a_hex(without_default_late_keys(to_toml(p))));
+    CHECK(config_hash(p) != config_hash(d));
+  }
   // every other key is hashed at its default too
-  for (const KeyDef& k : key_table()) CHECK((k.hashed_at_default || k.name == "batch.boundary_fit"));
+  for (const KeyDef& k : key_table()) {
+    bool late = false;
+    for (const LateKey& l : kLateKeys) late = late || k.name == l.name;
+    CHECK(k.hashed_at_default != late);
+  }
 }
 
 TEST_CASE("config: a changed value round-trips and changes the hash", "[config]") {
