@@ -123,6 +123,20 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
                     "anti-slip: the bound holds the cone narrowed by this half-angle, tan(atan K - margin), for the "
                     "error of the foot's ground-angle estimate under load",
                     controller.anti_slip_margin));
+  {
+    KeyDef foot = HOP_BOOL_KEY("controller.anti_slip_foot_moment",
+                               "anti-slip: the bound counts the foot joint's torque on the leg (its spring and damper "
+                               "at the joint encoder), which turns the ground force as the hip torque does",
+                               controller.anti_slip_foot_moment);
+    foot.hashed_at_default = false;  // added after batches were made: they verify as they are
+    vary(foot);
+    KeyDef moment = HOP_REAL_KEY("controller.anti_slip_moment_margin", "N*m", 0, 50,
+                                 "anti-slip: the bound's torque range narrowed by this on each side, for the moments "
+                                 "the massless leg leaves out (the leg's weight about the hip, its swing)",
+                                 controller.anti_slip_moment_margin);
+    moment.hashed_at_default = false;  // added after batches were made: they verify as they are
+    vary(moment);
+  }
 
   // [feet.A]
   vary(HOP_REAL_KEY("feet.A.length", "m", 0.02, 1, "block length along the sole", feet.A.length));

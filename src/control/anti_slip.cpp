@@ -33,7 +33,8 @@ double tan_of(double a) { return std::tan(a); }
 
 }  // namespace
 
-TorqueBounds anti_slip_bounds(double leg_length, double leg_force, double tilt, double k) {
+TorqueBounds anti_slip_bounds(double leg_length, double leg_force, double tilt, double k, double foot_moment,
+                              double moment_margin) {
   TorqueBounds b;
   if (leg_force <= 0 || leg_length <= 0) return b;
   const double inf = std::numeric_limits<double>::infinity();
@@ -48,7 +49,22 @@ TorqueBounds anti_slip_bounds(double leg_length, double leg_force, double tilt, 
     double mid = 0.5 * (b.lo + b.hi);
     b.lo = b.hi = std::isfinite(mid) ? mid : 0.0;
   }
+  // the bounds hold Tb + M: the hip gives what the foot's joint does not
+  b.lo -= foot_moment;
+  b.hi -= foot_moment;
+  // the margin for the moments the model leaves out; a range narrower than twice it keeps its middle
+  if (b.hi - b.lo <= 2 * moment_margin) {
+    b.lo = b.hi = 0.5 * (b.lo + b.hi);
+  } else {
+    b.lo += moment_margin;
+    b.hi -= moment_margin;
+  }
   return b;
+}
+
+double foot_moment_held(double foot_moment, double load, double front, double back) {
+  const double f = std::max(load, 0.0);
+  return std::clamp(foot_moment, -f * back, f * front);
 }
 
 double anti_slip_cone_k(double k, double margin) {
@@ -62,11 +78,13 @@ double anti_slip_clip(double tb, const TorqueBounds& b, bool* clipped) {
   return out;
 }
 
-bool cone_infeasible(double leg_length, double axial, double tilt, double k, double max_torque) {
+bool cone_infeasible(double leg_length, double axial, double tilt, double k, double max_torque,
+                     double foot_moment) {
   if (!(axial > 0) || !(leg_length > 0)) return true;
   const double lean = std::fabs(tilt) - remembered<cone_half_angle, 1>(k);
   if (lean <= 0) return false;
-  return lean >= kHalfPi || leg_length * axial * std::tan(lean) > max_torque;
+  const double reach = max_torque - (tilt > 0 ? foot_moment : -foot_moment);
+  return lean >= kHalfPi || leg_length * axial * std::tan(lean) > reach;
 }
 
 AdaptiveK adaptive_start(const ControllerParams& p) {

@@ -1,10 +1,17 @@
 // anti_slip.h: the anti-slip torque constraint (Nagle 1995) and the adaptive friction estimate.
 //
 // Derivation (massless leg, axes and signs as in controller.h): the ground force on the foot is
-// F = Fh·u + (Tb/L)·p, with u the unit leg axis (ankle -> hip) and p = z × u. With θ the leg tilt
-// from the ground normal n (counter-clockwise positive; θ = leg_angle - ground_angle, θ > 0 when
-// the foot is ahead of the hip), Fn = Fh·cosθ - (Tb/L)·sinθ and Ft = -Fh·sinθ - (Tb/L)·cosθ.
-// |Ft| <= K·Fn with K = tan α gives  -L·Fh·tan(α + θ) <= Tb <= L·Fh·tan(α - θ).
+// F = Fh·u + ((Tb + M)/L)·p, with u the unit leg axis (ankle -> hip) and p = z × u. M is the foot
+// joint's torque on the leg (SensorReadings::foot_moment): the ground forces on the part hinged
+// there (A's block, B's probe, C's toe plate) have the joint spring's moment about the hinge, so
+// their sum crosses the leg as if the hip turned the leg by Tb + M. (C's sprung toe carries about
+// 2.7 N·m of preload, which alone turns the force by 0.015 at 200 N.) With θ the leg tilt from the
+// ground normal n (counter-clockwise positive; θ = leg_angle - ground_angle, θ > 0 when the foot is
+// ahead of the hip), Fn = Fh·cosθ - ((Tb + M)/L)·sinθ and Ft = -Fh·sinθ - ((Tb + M)/L)·cosθ.
+// |Ft| <= K·Fn with K = tan α gives  -L·Fh·tan(α + θ) - M <= Tb <= L·Fh·tan(α - θ) - M.
+// Left out, because each only narrows the true cone's torque range: B's and C's hinge at the heel
+// centre lies a heel radius beyond the ankle (a longer lever than L), and their round heels meet the
+// ground a radius below it (the force turns towards the normal).
 #pragma once
 
 #include "control/params.h"
@@ -17,8 +24,17 @@ struct TorqueBounds {
   double hi = 0;
 };
 
-/// The anti-slip bounds. Fh <= 0 (unloaded leg) gives [0, 0]; a side beyond 90° is unbounded.
-TorqueBounds anti_slip_bounds(double leg_length, double leg_force, double tilt, double k);
+/// The anti-slip bounds, with the foot joint's torque M on the leg, each side moved in by
+/// `moment_margin` (N·m; a range narrower than twice the margin becomes its middle). Fh <= 0
+/// (unloaded leg) gives [0, 0]; a side beyond 90° is unbounded.
+TorqueBounds anti_slip_bounds(double leg_length, double leg_force, double tilt, double k, double foot_moment,
+                              double moment_margin);
+/// The foot joint's torque M as far as the foot's load passes it to the ground: a foot part loaded
+/// with `load` holds its contact within `front` ahead of and `back` behind its joint, so the ground's
+/// moment about the joint is at most load × front (M > 0, the toe pushed down) or load × back; a
+/// larger spring torque tips the part instead (foot A's block on an ascent near liftoff: 2.3 N·m
+/// on 25 N, 0.06 m to its front edge).
+double foot_moment_held(double foot_moment, double load, double front, double back);
 /// The friction coefficient of the cone narrowed by `margin` in its half-angle, tan(atan k − margin),
 /// at least 0: what the layer holds so that an error of up to `margin` in the tilt keeps the force
 /// inside the cone of k.
@@ -27,12 +43,14 @@ double anti_slip_cone_k(double k, double margin);
 double anti_slip_clip(double tb, const TorqueBounds& b, bool* clipped);
 
 /// True when no balance torque within ±max_torque can hold the ground force in the friction cone,
-/// for a massless leg: the torque turns the ground force only across the leg (Tb / L), so with
-/// the force along the leg `axial` (compression positive) and the leg's tilt θ from the ground
+/// for a massless leg: the torque turns the ground force only across the leg ((Tb + M) / L), so
+/// with the force along the leg `axial` (compression positive) and the leg's tilt θ from the ground
 /// normal, the cone is out of reach when the leg leans outside it by more than the actuator can
-/// turn the force back, L·axial·tan(|θ| − atan K) > max_torque, or when nothing pushes along the
-/// leg (axial <= 0).
-bool cone_infeasible(double leg_length, double axial, double tilt, double k, double max_torque);
+/// turn the force back, L·axial·tan(|θ| − atan K) > max_torque − sign(θ)·M (the foot's torque M
+/// helps a leg leaning back and hinders one leaning forward when M > 0), or when nothing pushes
+/// along the leg (axial <= 0).
+bool cone_infeasible(double leg_length, double axial, double tilt, double k, double max_torque,
+                     double foot_moment);
 
 /// The adaptive friction estimate's state (the only memory below the controller).
 struct AdaptiveK {

@@ -52,9 +52,14 @@ ControlTick controller_tick(const ControlLoopParams& p, const ControlState& stat
   t.out.k_used = anti_slip_k(cp, next.adaptive);
   t.out.tb = next.held.tb;
   if (cp.anti_slip && loaded) {
+    const MachineModel& m = p.machine;
+    const double foot = cp.anti_slip_foot_moment
+                            ? foot_moment_held(s.foot_moment, s.leg_force, m.foot_lever_front, m.foot_lever_back)
+                            : 0.0;
     if (state.step % p.bound_every == 0)
       next.bounds = anti_slip_bounds(s.leg_length, s.leg_force, s.leg_angle - s.ground_angle,
-                                     anti_slip_cone_k(t.out.k_used, cp.anti_slip_margin));
+                                     anti_slip_cone_k(t.out.k_used, cp.anti_slip_margin), foot,
+                                     cp.anti_slip_moment_margin);
     t.out.tb = anti_slip_clip(next.held.tb, next.bounds, &t.out.clipped);
   }
   // the leg servo: thrust toward the commanded hop height while the stance law is in force, gated at

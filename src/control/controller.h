@@ -28,6 +28,9 @@ struct SensorReadings {
   double ground_angle = 0;       ///< rad, the foot's own ground-slope estimate (uphill towards +x > 0)
   double foot_slip_speed = 0;    ///< m/s, sensed tangential speed of the loaded foot part at its contact
   double foot_spring_energy = 0; ///< J, held in the foot's springs (joint encoders × known springs)
+  /// N·m, the foot joint's spring and damper torque on the leg (joint encoder × known spring and
+  /// damper; the sign of Tb): it turns the ground force at the foot as Tb does (anti_slip.h)
+  double foot_moment = 0;
   /// 1, |Ft|/Fn of the ground force on the foot (the ankle's 2-axis force sensor) in the frame of the
   /// foot's ground-angle estimate; 0 while Fn <= 0
   double ankle_force_ratio = 0;
@@ -51,6 +54,11 @@ struct MachineModel {
   double leg_spring = 2200.0;     ///< N/m
   double leg_rest_length = 1.0;   ///< m
   double gravity = 9.81;          ///< m/s²
+  /// m, how far ahead of and behind the foot joint the foot's ground contact can lie (A: the block's
+  /// ends; B: the probe's tip and the heel; C: the toe and the heel): a foot loaded with F passes at
+  /// most F times these to the ground as its joint's moment, beyond that it tips (anti_slip.h)
+  double foot_lever_front = 0;
+  double foot_lever_back = 0;
 };
 
 /// Which PD law the controller chose.

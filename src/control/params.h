@@ -71,6 +71,14 @@ struct ControllerParams {
   // |error| over the loaded time A 0.0044, B 0.0088, C 0.0094 (docs/controller.md, "The friction
   // cone at the ground")
   double anti_slip_margin = 0.01;      ///< rad, margin in the cone's half-angle: the bound holds tan(atan K − margin)
+  // the layer counts the foot joint's torque on the leg (SensorReadings::foot_moment): foot C's toe
+  // spring alone turns the ground force by 0.015 at 200 N (docs/controller.md, "The foot joint's moment")
+  bool anti_slip_foot_moment = true;   ///< the bound holds Tb + M, M the foot joint's torque on the leg
+  // what the massless leg leaves out, as a torque: the leg's own weight about the hip (g·Σ m·l =
+  // 4.7 N·m per radian of tilt, 0.47 N·m at 0.1 rad) and its swing; in 1 ms traces the moment at the
+  // ground beyond Tb + M is within ±0.3-0.6 N·m of it (wet ice, feet A and C). It matters where the
+  // leg force is small: at 25 N, 0.6 N·m turns the force by 0.024 (touchdown, liftoff)
+  double anti_slip_moment_margin = 0.6;  ///< N·m, the bound's torque range narrowed by this on each side
 };
 
 }  // namespace hop

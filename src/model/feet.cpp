@@ -190,13 +190,16 @@ void set_foot_stop_angle(const HopperModel& m, double deflection) {
   dJointSetAMotorAngle(m.ankle_stops, 0, deflection);
 }
 
-void apply_foot_springs(const HopperModel& m, double deflection) {
+double foot_joint_torque(const HopperModel& m, double deflection) {
   const double d = foot_joint_angle(m, deflection);
   double rate = dBodyGetAngularVel(m.foot_body)[2] - dBodyGetAngularVel(m.foot_parent)[2];
-  double tau = -m.joint_spring * (d - m.joint_rest) - m.joint_damping * rate;
+  return -m.joint_spring * (d - m.joint_rest) - m.joint_damping * rate;
+}
+
+void apply_foot_springs(const HopperModel& m, double deflection) {
+  const double tau = foot_joint_torque(m, deflection);
   dBodyAddTorque(m.foot_body, 0, 0, tau);
   dBodyAddTorque(m.foot_parent, 0, 0, -tau);
-
 }
 
 double foot_ground_angle(const HopperModel& m, const FeetParams& f, double leg_angle, double d) {
@@ -220,6 +223,19 @@ double foot_stop_lever(const HopperModel& m, const FeetParams& f) {
   if (m.foot == Foot::A) return std::hypot(0.5 * f.A.length + std::fabs(f.A.toe_ahead), f.A.height);
   if (m.foot == Foot::B) return f.B.probe_length + f.B.probe_radius;
   return std::hypot(f.C.length, f.C.heel_radius - f.C.toe_radius) + f.C.toe_radius;
+}
+
+void foot_levers(const HopperModel& m, const FeetParams& f, double* front, double* back) {
+  if (m.foot == Foot::A) {
+    *front = 0.5 * f.A.length - f.A.toe_ahead;
+    *back = 0.5 * f.A.length + f.A.toe_ahead;
+  } else if (m.foot == Foot::B) {
+    *front = f.B.probe_length + f.B.probe_radius;
+    *back = f.B.heel_radius;
+  } else {
+    *front = f.C.length + f.C.toe_radius;
+    *back = f.C.heel_radius;
+  }
 }
 
 int foot_outline(const HopperModel& m, const FeetParams& f, double* xs, double* ys) {

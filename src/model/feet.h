@@ -19,6 +19,9 @@ double foot_joint_deflection(const HopperModel& m);
 /// Gives the foot joint's stop motor the deflection it holds the stops on (call before every step);
 /// deflection: foot_joint_deflection(m) now.
 void set_foot_stop_angle(const HopperModel& m, double deflection);
+/// N·m, the foot joint's spring and damper torque on the foot body about z (its parent, the leg,
+/// gets the opposite): the joint's known spring and damper at the encoder's angle and rate.
+double foot_joint_torque(const HopperModel& m, double deflection);
 /// Applies the foot joint's spring and damper torques (call every physics step); deflection as above.
 void apply_foot_springs(const HopperModel& m, double deflection);
 /// The foot's own estimate of the ground slope (rad, uphill towards +x > 0), from its joint sensor
@@ -31,6 +34,10 @@ double foot_spring_energy(const HopperModel& m, const FeetParams& f, double join
 /// m, the lever arm of the foot joint's stops: the distance from the foot joint to the foot's farthest
 /// point, so that a turn past a stop times it is how far that point went past.
 double foot_stop_lever(const HopperModel& m, const FeetParams& f);
+/// m, how far ahead of (front) and behind (back) the foot joint, along the ground with the foot flat,
+/// its ground contact can lie: A the block's ends, B the probe tip and the heel's radius, C the toe
+/// and the heel's radius (both hinged at the heel centre).
+void foot_levers(const HopperModel& m, const FeetParams& f, double* front, double* back);
 /// Outline points of the foot for drawing (up to 4; returns the count).
 int foot_outline(const HopperModel& m, const FeetParams& f, double* xs, double* ys);
 

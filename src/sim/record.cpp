@@ -48,8 +48,10 @@ void record(const RunModel& rm, SimWorld& w, RunState& st) {
     flags |= kFootContact;
     // the cone at the ground: the leg's tilt from the true normal under the main contact
     const double tilt = st.sensors.leg_angle - std::atan2(-nx, ny);
-    if (cone_infeasible(st.sensors.leg_length, st.sensors.foot_axial, tilt, st.act.k_used,
-                        rm.loop.machine.max_hip_torque))
+    const MachineModel& mm = rm.loop.machine;
+    const double foot = foot_moment_held(st.sensors.foot_moment, st.sensors.foot_axial, mm.foot_lever_front,
+                                         mm.foot_lever_back);
+    if (cone_infeasible(st.sensors.leg_length, st.sensors.foot_axial, tilt, st.act.k_used, mm.max_hip_torque, foot))
       flags |= kConeInfeasible;
   }
   if (st.act.clipped) flags |= kTbClipped;

@@ -188,6 +188,7 @@ void read_sensors(const RunModel& rm, SimWorld& w, RunState& st) {
   rd.ground_angle = setup.controller.ground_angle_oracle ? oracle_ground_angle(w, contact)
                                                          : foot_ground_angle(m, setup.feet, rd.leg_angle, joint);
   rd.foot_spring_energy = foot_spring_energy(m, setup.feet, joint);
+  rd.foot_moment = -foot_joint_torque(m, j.foot_deflection);
   rd.foot_slip_speed = foot_slip_speed(w, contact);
   const Turn ground(rd.ground_angle);
   rd.ankle_force_ratio = ankle_force_ratio(contact.fx, contact.fy, ground);

@@ -65,7 +65,9 @@ struct LateKey {
   const char* other;
 };
 const LateKey kLateKeys[] = {{"batch.boundary_fit", "boundary_fit = \"auto\"\n", "posterior"},
-                             {"controller.cone_placement", "cone_placement = false\n", "true"}};
+                             {"controller.cone_placement", "cone_placement = false\n", "true"},
+                             {"controller.anti_slip_foot_moment", "anti_slip_foot_moment = true\n", "false"},
+                             {"controller.anti_slip_moment_margin", "anti_slip_moment_margin = 0.6\n", "0"}};
 
 // `toml` without the default lines of the late keys still at their default in it
 std::string without_default_late_keys(std::string toml) {

@@ -10,21 +10,21 @@ using namespace hop;
 
 TEST_CASE("controller: anti-slip bounds match hand-computed values", "[controller]") {
   // L = 1 m, Fh = 200 N, K = 0.9: atan 0.9 = 0.7328151 rad
-  TorqueBounds b = anti_slip_bounds(1.0, 200.0, 0.0, 0.9);
+  TorqueBounds b = anti_slip_bounds(1.0, 200.0, 0.0, 0.9, 0.0, 0.0);
   CHECK(b.lo == Approx(-180.0));
   CHECK(b.hi == Approx(180.0));
-  b = anti_slip_bounds(1.0, 200.0, 0.1, 0.9);  // foot ahead of the hip
+  b = anti_slip_bounds(1.0, 200.0, 0.1, 0.9, 0.0, 0.0);  // foot ahead of the hip
   CHECK(b.lo == Approx(-219.926568541));
   CHECK(b.hi == Approx(146.687048375));
-  b = anti_slip_bounds(1.0, 200.0, -0.2, 0.9);
+  b = anti_slip_bounds(1.0, 200.0, -0.2, 0.9, 0.0, 0.0);
   CHECK(b.lo == Approx(-117.940958586));
   CHECK(b.hi == Approx(269.756037436));
   // the 3D penalty: K 0.9 × 0.707, L 0.85, Fh 250, θ 0.15
-  b = anti_slip_bounds(0.85, 250.0, 0.15, 0.9 * 0.707);
+  b = anti_slip_bounds(0.85, 250.0, 0.15, 0.9 * 0.707, 0.0, 0.0);
   CHECK(b.hi == Approx(94.052716653));
   CHECK(b.lo == Approx(-185.133809724));
   // unloaded leg: no torque at all
-  b = anti_slip_bounds(1.0, 0.0, 0.1, 0.9);
+  b = anti_slip_bounds(1.0, 0.0, 0.1, 0.9, 0.0, 0.0);
   CHECK(b.lo == 0);
   CHECK(b.hi == 0);
 }
@@ -33,7 +33,7 @@ TEST_CASE("controller: at the bound the ground force is exactly on the friction 
   // F = Fh·u + (Tb/L)·p with u the leg axis, p = z × u; n the ground normal (flat ground here)
   const double L = 0.9, Fh = 300, K = 0.6;
   for (double theta : {-0.3, -0.1, 0.0, 0.2, 0.4}) {
-    TorqueBounds b = anti_slip_bounds(L, Fh, theta, K);
+    TorqueBounds b = anti_slip_bounds(L, Fh, theta, K, 0.0, 0.0);
     for (double tb : {b.lo, b.hi}) {
       double ux = -std::sin(theta), uy = std::cos(theta);
       double px = -uy, py = ux;
@@ -48,6 +48,52 @@ TEST_CASE("controller: at the bound the ground force is exactly on the friction 
   }
 }
 
+TEST_CASE("controller: with the foot joint's torque M the bounds hold Tb + M on the friction cone", "[controller]") {
+  // the ground forces under a hinged foot part have the joint spring's moment M about the hinge:
+  // at the ankle the force crosses the leg with (Tb + M) / L (anti_slip.h)
+  const double L = 0.9, Fh = 200, K = 0.1;
+  for (double m : {-0.8, 0.0, 2.7}) {
+    for (double theta : {-0.08, 0.0, 0.09, 0.15}) {
+      const TorqueBounds b = anti_slip_bounds(L, Fh, theta, K, m, 0.0);
+      const TorqueBounds none = anti_slip_bounds(L, Fh, theta, K, 0.0, 0.0);
+      CHECK(b.lo == Approx(none.lo - m));
+      CHECK(b.hi == Approx(none.hi - m));
+      for (double tb : {b.lo, b.hi}) {
+        const double perp = (tb + m) / L;
+        const double fn = Fh * std::cos(theta) - perp * std::sin(theta);
+        const double ft = -Fh * std::sin(theta) - perp * std::cos(theta);
+        CHECK(std::fabs(ft) == Approx(K * fn).epsilon(1e-9));
+      }
+    }
+  }
+  // a leg leaning 0.4 rad forward outside the cone of 0.1 needs L·Fh·tan(0.4003) = 42.3 N·m back; a
+  // foot torque of +3 N·m (the toe pushed down) asks 3 more of the hip, -3 N·m 3 less
+  CHECK_FALSE(cone_infeasible(1.0, 100.0, 0.5, 0.1, 44.0, 0.0));
+  CHECK(cone_infeasible(1.0, 100.0, 0.5, 0.1, 44.0, 3.0));
+  CHECK_FALSE(cone_infeasible(1.0, 100.0, 0.5, 0.1, 40.0, -3.0));
+  // leaning back, the same torque helps
+  CHECK_FALSE(cone_infeasible(1.0, 100.0, -0.5, 0.1, 40.0, 3.0));
+  CHECK(cone_infeasible(1.0, 100.0, -0.5, 0.1, 44.0, -3.0));
+}
+
+TEST_CASE("controller: the moment margin narrows the torque range on each side, down to its middle", "[controller]") {
+  // L·Fh·tan(α ∓ θ) at K 0.1, L 0.9, Fh 200, θ 0.05: a range of 36.1 N·m, M = 2.7 shifts it
+  const TorqueBounds wide = anti_slip_bounds(0.9, 200.0, 0.05, 0.1, 2.7, 0.0);
+  const TorqueBounds b = anti_slip_bounds(0.9, 200.0, 0.05, 0.1, 2.7, 0.6);
+  CHECK(b.lo == Approx(wide.lo + 0.6));
+  CHECK(b.hi == Approx(wide.hi - 0.6));
+  // at 5 N the range (0.90 N·m) is narrower than twice the margin: its middle
+  const TorqueBounds light = anti_slip_bounds(0.9, 5.0, 0.05, 0.1, 2.7, 0.0);
+  const TorqueBounds held = anti_slip_bounds(0.9, 5.0, 0.05, 0.1, 2.7, 0.6);
+  CHECK(light.hi - light.lo < 1.2);
+  CHECK(held.lo == held.hi);
+  CHECK(held.lo == Approx(0.5 * (light.lo + light.hi)));
+  // an unloaded leg gets no torque whatever the margin
+  const TorqueBounds none = anti_slip_bounds(0.9, 0.0, 0.05, 0.1, 2.7, 0.6);
+  CHECK(none.lo == 0);
+  CHECK(none.hi == 0);
+}
+
 TEST_CASE("controller: with a margin the bound keeps the force in K's cone for a tilt error up to the margin",
           "[controller]") {
   CHECK(anti_slip_cone_k(0.1, 0.0) == 0.1);
@@ -56,7 +102,7 @@ TEST_CASE("controller: with a margin the bound keeps the force in K's cone for a
   const double L = 0.9, Fh = 300, K = 0.1, margin = 0.01;
   for (double error : {-0.01, -0.005, 0.0, 0.005, 0.01, 0.012}) {
     // the estimate's tilt is 0.1; the true tilt from the ground normal is 0.1 + error
-    const TorqueBounds b = anti_slip_bounds(L, Fh, 0.1, anti_slip_cone_k(K, margin));
+    const TorqueBounds b = anti_slip_bounds(L, Fh, 0.1, anti_slip_cone_k(K, margin), 0.0, 0.0);
     const double theta = 0.1 + error;
     int outside = 0;
     for (double tb : {b.lo, b.hi}) {
@@ -197,11 +243,11 @@ TEST_CASE("controller: adaptive K keeps its floor and ceiling, and the K used ha
 TEST_CASE("anti-slip: the cone is out of reach when the leg leans outside it beyond the torque", "[controller]") {
   // L 1 m, 100 N along the leg, K 0.1 (atan 0.0996687): at 0.5 rad the torque needed is
   // 100·tan(0.5 − 0.0996687) = 42.28 N·m
-  CHECK(cone_infeasible(1.0, 100.0, 0.5, 0.1, 40.0));
-  CHECK(cone_infeasible(1.0, 100.0, -0.5, 0.1, 40.0));
-  CHECK_FALSE(cone_infeasible(1.0, 100.0, 0.5, 0.1, 45.0));
-  CHECK_FALSE(cone_infeasible(1.0, 100.0, 0.09, 0.1, 0.0));  // the leg inside the cone needs no torque
-  CHECK(cone_infeasible(1.0, 100.0, 0.11, 0.1, 0.0));
-  CHECK(cone_infeasible(1.0, 0.0, 0.0, 0.9, 200.0));         // nothing pushes along the leg
-  CHECK(cone_infeasible(1.0, 100.0, 1.8, 0.1, 1e9));         // beyond 90° no torque turns it back
+  CHECK(cone_infeasible(1.0, 100.0, 0.5, 0.1, 40.0, 0.0));
+  CHECK(cone_infeasible(1.0, 100.0, -0.5, 0.1, 40.0, 0.0));
+  CHECK_FALSE(cone_infeasible(1.0, 100.0, 0.5, 0.1, 45.0, 0.0));
+  CHECK_FALSE(cone_infeasible(1.0, 100.0, 0.09, 0.1, 0.0, 0.0));  // the leg inside the cone needs no torque
+  CHECK(cone_infeasible(1.0, 100.0, 0.11, 0.1, 0.0, 0.0));
+  CHECK(cone_infeasible(1.0, 0.0, 0.0, 0.9, 200.0, 0.0));         // nothing pushes along the leg
+  CHECK(cone_infeasible(1.0, 100.0, 1.8, 0.1, 1e9, 0.0));         // beyond 90° no torque turns it back
 }

@@ -16,10 +16,11 @@ namespace {
 
 // the share of the loaded time outside the layer's own cone at the ground, as runs.csv has it (with
 // the layer off: outside the cone it would have held)
-double cone_excess(const Terrain& t, Foot foot, double k, bool layer = true) {
+double cone_excess(const Terrain& t, Foot foot, double k, bool layer = true, void (*more)(ControllerParams&) = nullptr) {
   SimSetup s = sim_setup(default_setup(60), foot);
   s.controller.friction_estimate = k;
   s.controller.anti_slip = layer;
+  if (more) more(s.controller);
   const RunResult r = simulate_run(t, s, RunOptions{});
   const RunEvaluation ev = evaluate_run(r.record, t, EvalParams{});
   REQUIRE(ev.run.loaded_s > 0.5);
@@ -61,14 +62,40 @@ TEST_CASE("sim: at K 0.30 on a 12 deg clay hill only the layer holds the cone at
   ode_init_process();
   ode_init_thread();
   // tan 12 deg = 0.21 leaves the layer a narrow cone: it clips the balance torque in about a fifth
-  // of the loaded time and the hopper falls within 5 s (too little torque to balance), having held
-  // the cone within 2 % of its loaded time (A 1.25 %, B 0.10 %, C 0.00 %); without the layer it
-  // climbs and its ground force leaves that cone in 3.7-7.9 % (Dec 24). The rest of the excess with
-  // the layer on is at touchdown, where the foot's ground-angle estimate still lags the slope.
+  // of the loaded time and the hopper falls on the ascent after 12-17 s (too little torque to
+  // balance); without the layer it climbs and its ground force leaves that cone in 3.2-8.5 % of the
+  // loaded time. With the layer: B 0.05 %, C 0.02 %, A 3.4 % — A's at its liftoffs on the ascent
+  // (the leg's load cell falls faster than the ground's force as the leg reaches full extension)
+  // and in the clipped 60-100 N·m of its last second before the fall, whose leg inertia the
+  // massless model leaves out (Dec 24; until then, with the layer blind to the foot's torque, the
+  // hopper fell within 5 s, before the hill: A 1.25 %, B 0.10 %, C 0 %). The layer at least halves it
   const Terrain hill = hill_12deg();
   for (Foot foot : {Foot::A, Foot::B, Foot::C}) {
     INFO("foot " << foot_letter(foot));
-    CHECK(cone_excess(hill, foot, 0.30) <= 0.02);
-    CHECK(cone_excess(hill, foot, 0.30, false) >= 0.03);
+    const double on = cone_excess(hill, foot, 0.30), off = cone_excess(hill, foot, 0.30, false);
+    CHECK(off >= 0.03);
+    CHECK(on <= 0.5 * off);
+    CHECK(on <= 0.05);
   }
+}
+
+TEST_CASE("sim: counting the foot's torque keeps foot C's held stances inside the cone on wet ice", "[sim][cone]") {
+  ode_init_process();
+  ode_init_thread();
+  // With ground-speed matching C lands holding, so its whole stance must fit the cone. Its sprung
+  // toe pushes down with 2.2-3.1 N·m (6 N·m/rad, 0.45 rad of preload), which turns the ground force
+  // backwards by 0.01-0.02 at 200 N: a layer blind to it held the ratio on its own bound and the
+  // ground saw 0.10-0.15 (1 ms trace, wet-ice terrain 0, Dec 24). Measured on this terrain: 8.1 % of
+  // the loaded time outside the cone without the foot's torque (before Dec 24), 1.2 % with it
+  const Terrain ice = wet_ice();
+  auto matching = [](ControllerParams& c) { c.ground_speed_matching = true; };
+  auto blind = [](ControllerParams& c) {
+    c.ground_speed_matching = true;
+    c.anti_slip_foot_moment = false;
+  };
+  const double with = cone_excess(ice, Foot::C, 0.10, true, matching);
+  const double without = cone_excess(ice, Foot::C, 0.10, true, blind);
+  INFO("foot C, matching, K 0.10: " << 100 * with << " % with the foot's torque, " << 100 * without << " % without");
+  CHECK(with <= 0.02);
+  CHECK(without >= 0.05);
 }

@@ -45,9 +45,13 @@ Landings landings(const Terrain& t, Foot foot, bool matching) {
   l.fell = r.record.end.outcome != Outcome::completed;
   std::vector<double> vx;
   const std::vector<TraceSample>& tr = r.trace;
-  for (std::size_t i = 3; i < tr.size(); ++i) {
+  // a landing: the first contact after flight that carries the touchdown load within 10 ms (C's toe
+  // also brushes the ground just after liftoff, under 10 N, at the swinging leg's speed)
+  for (std::size_t i = 3; i + 10 < tr.size(); ++i) {
     const double dt = tr[i - 1].t - tr[i - 3].t;
-    if (tr[i - 1].fn == 0 && tr[i].fn > 0 && tr[i].t > 1 && dt > 0)
+    bool loads = false;
+    for (std::size_t j = i; j <= i + 10; ++j) loads = loads || tr[j].fn > s.controller.touchdown_load;
+    if (tr[i - 1].fn == 0 && tr[i].fn > 0 && loads && tr[i].t > 1 && dt > 0)
       vx.push_back((tr[i - 1].ankle[0] - tr[i - 3].ankle[0]) / dt);
   }
   std::sort(vx.begin(), vx.end());
@@ -73,8 +77,8 @@ TEST_CASE("sim: with ground-speed matching the foot lands slower and skids on we
     REQUIRE_FALSE(off.fell);
     REQUIRE_FALSE(on.fell);
     REQUIRE(on.hops >= 12);
-    // the body's speed without (0.76 / 0.82 / 0.62 m/s); with the leg swung back A, B and C land at
-    // 0.03, 0.17 and -0.07 m/s, not swung backwards
+    // the body's speed without (0.77 / 1.01 / 0.81 m/s); with the leg swung back A, B and C land at
+    // 0.002, 0.17 and 0.013 m/s, not swung backwards
     CHECK(off.median_foot_vx > 0.6);
     CHECK(on.median_foot_vx < 0.25 * off.median_foot_vx);
     CHECK(on.median_foot_vx > -0.1);
