@@ -174,6 +174,9 @@ KeyDef real_or_adaptive_key(const char* name, const char* unit, double lo, doubl
 
 /// Marks a key as allowed in [[variants]] (any key of [controller], [hopper], [feet.*], [sim]).
 KeyDef variant_ok(KeyDef k);
+/// Marks a key added after batches were made: left out of config_hash while at its default, so
+/// those batches verify and compare as they are (hashed_at_default = false).
+KeyDef late_key(KeyDef k);
 
 /// The key table: every key of every section, in documentation order.
 const std::vector<KeyDef>& key_table();

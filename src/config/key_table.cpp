@@ -86,6 +86,11 @@ KeyDef variant_ok(KeyDef k) {
   return k;
 }
 
+KeyDef late_key(KeyDef k) {
+  k.hashed_at_default = false;
+  return k;
+}
+
 const std::vector<KeyDef>& key_table() {
   static const std::vector<KeyDef> table = [] {
     std::vector<KeyDef> keys;

@@ -105,14 +105,10 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
   vary(HOP_BOOL_KEY("controller.ground_speed_matching",
                     "swing the leg back in late flight so that the foot lands at about the ground's speed",
                     controller.ground_speed_matching));
-  {
-    KeyDef place = HOP_BOOL_KEY("controller.cone_placement",
-                                "place the foot where the stance's sweep stays inside the anti-slip layer's cone "
-                                "also without ground-speed matching (with it, always; docs/controller.md)",
-                                controller.cone_placement);
-    place.hashed_at_default = false;  // added after batches were made: they verify as they are
-    vary(place);
-  }
+  vary(late_key(HOP_BOOL_KEY("controller.cone_placement",
+                             "place the foot where the stance's sweep stays inside the anti-slip layer's cone "
+                             "also without ground-speed matching (with it, always; docs/controller.md)",
+                             controller.cone_placement)));
   vary(HOP_REAL_KEY("controller.retraction_gain", "1", 0, 2,
                     "ground-speed matching: share of the hip's forward speed the leg's swing cancels at the foot",
                     controller.retraction_gain));
@@ -123,20 +119,14 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
                     "anti-slip: the bound holds the cone narrowed by this half-angle, tan(atan K - margin), for the "
                     "error of the foot's ground-angle estimate under load",
                     controller.anti_slip_margin));
-  {
-    KeyDef foot = HOP_BOOL_KEY("controller.anti_slip_foot_moment",
-                               "anti-slip: the bound counts the foot joint's torque on the leg (its spring and damper "
-                               "at the joint encoder), which turns the ground force as the hip torque does",
-                               controller.anti_slip_foot_moment);
-    foot.hashed_at_default = false;  // added after batches were made: they verify as they are
-    vary(foot);
-    KeyDef moment = HOP_REAL_KEY("controller.anti_slip_moment_margin", "N*m", 0, 50,
-                                 "anti-slip: the bound's torque range narrowed by this on each side, for the moments "
-                                 "the massless leg leaves out (the leg's weight about the hip, its swing)",
-                                 controller.anti_slip_moment_margin);
-    moment.hashed_at_default = false;  // added after batches were made: they verify as they are
-    vary(moment);
-  }
+  vary(late_key(HOP_BOOL_KEY("controller.anti_slip_foot_moment",
+                             "anti-slip: the bound counts the foot joint's torque on the leg (its spring and damper "
+                             "at the joint encoder), which turns the ground force as the hip torque does",
+                             controller.anti_slip_foot_moment)));
+  vary(late_key(HOP_REAL_KEY("controller.anti_slip_moment_margin", "N*m", 0, 50,
+                             "anti-slip: the bound's torque range narrowed by this on each side, for the moments "
+                             "the massless leg leaves out (the leg's weight about the hip, its swing)",
+                             controller.anti_slip_moment_margin)));
 
   // [feet.A]
   vary(HOP_REAL_KEY("feet.A.length", "m", 0.02, 1, "block length along the sole", feet.A.length));

@@ -33,25 +33,27 @@ double tan_of(double a) { return std::tan(a); }
 
 }  // namespace
 
-TorqueBounds anti_slip_bounds(double leg_length, double leg_force, double tilt, double k, double foot_moment,
+TorqueBounds anti_slip_bounds(double leg_length, double leg_force, double tilt, double k, const FootLoad& foot,
                               double moment_margin) {
   TorqueBounds b;
   if (leg_force <= 0 || leg_length <= 0) return b;
   const double inf = std::numeric_limits<double>::infinity();
   double alpha = remembered<cone_half_angle, 0>(k);
   double lf = leg_length * leg_force;
+  // the friction the foot's slippery part cannot give, as a torque on each side: L·D·cos α / cos(a)
+  const double ld = foot.friction_deficit > 0 ? leg_length * foot.friction_deficit * std::cos(alpha) : 0.0;
   // each side is finite only while its angle stays below 90 degrees
   double a_hi = alpha - tilt, a_lo = alpha + tilt;
-  b.hi = a_hi >= kHalfPi ? inf : a_hi <= -kHalfPi ? -inf : lf * std::tan(a_hi);
-  b.lo = a_lo >= kHalfPi ? -inf : a_lo <= -kHalfPi ? inf : -lf * std::tan(a_lo);
+  b.hi = a_hi >= kHalfPi ? inf : a_hi <= -kHalfPi ? -inf : lf * std::tan(a_hi) - (ld > 0 ? ld / std::cos(a_hi) : 0.0);
+  b.lo = a_lo >= kHalfPi ? -inf : a_lo <= -kHalfPi ? inf : -lf * std::tan(a_lo) + (ld > 0 ? ld / std::cos(a_lo) : 0.0);
   if (b.lo > b.hi) {
     // the cone does not contain the leg axis at all: no torque helps, apply the least harmful
     double mid = 0.5 * (b.lo + b.hi);
     b.lo = b.hi = std::isfinite(mid) ? mid : 0.0;
   }
   // the bounds hold Tb + M: the hip gives what the foot's joint does not
-  b.lo -= foot_moment;
-  b.hi -= foot_moment;
+  b.lo -= foot.moment;
+  b.hi -= foot.moment;
   // the margin for the moments the model leaves out; a range narrower than twice it keeps its middle
   if (b.hi - b.lo <= 2 * moment_margin) {
     b.lo = b.hi = 0.5 * (b.lo + b.hi);
@@ -65,6 +67,11 @@ TorqueBounds anti_slip_bounds(double leg_length, double leg_force, double tilt, 
 double foot_moment_held(double foot_moment, double load, double front, double back) {
   const double f = std::max(load, 0.0);
   return std::clamp(foot_moment, -f * back, f * front);
+}
+
+double foot_friction_deficit(double held_moment, double k, double front, double front_mu) {
+  if (!(held_moment > 0) || !(front > 0) || !(k > front_mu)) return 0.0;
+  return (k - front_mu) * held_moment / front;
 }
 
 double anti_slip_cone_k(double k, double margin) {

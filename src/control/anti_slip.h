@@ -9,6 +9,10 @@
 // ground normal n (counter-clockwise positive; θ = leg_angle - ground_angle, θ > 0 when the foot is
 // ahead of the hip), Fn = Fh·cosθ - ((Tb + M)/L)·sinθ and Ft = -Fh·sinθ - ((Tb + M)/L)·cosθ.
 // |Ft| <= K·Fn with K = tan α gives  -L·Fh·tan(α + θ) - M <= Tb <= L·Fh·tan(α - θ) - M.
+// A foot part pressed on the ground with N at a friction μ below K (C's slippery toe, B's probe tip,
+// both 0.2) carries at most μ·N of Ft, so the foot as a whole carries K·Fn − D, D = (K − μ)·N:
+// |Ft| <= K·Fn − D takes L·D·cos α / cos(α ∓ θ) off each bound. The part carries the joint spring's
+// torque only, N = M / its lever (foot_friction_deficit).
 // Left out, because each only narrows the true cone's torque range: B's and C's hinge at the heel
 // centre lies a heel radius beyond the ankle (a longer lever than L), and their round heels meet the
 // ground a radius below it (the force turns towards the normal).
@@ -24,10 +28,16 @@ struct TorqueBounds {
   double hi = 0;
 };
 
-/// The anti-slip bounds, with the foot joint's torque M on the leg, each side moved in by
+/// What the foot adds to the massless leg's model (the derivation above).
+struct FootLoad {
+  double moment = 0;            ///< N·m, M: the foot joint's torque on the leg as the ground takes it (foot_moment_held)
+  double friction_deficit = 0;  ///< N, D: the tangential force a part on less friction than K cannot carry
+};
+
+/// The anti-slip bounds, with the foot's torque M and friction deficit D, each side moved in by
 /// `moment_margin` (N·m; a range narrower than twice the margin becomes its middle). Fh <= 0
 /// (unloaded leg) gives [0, 0]; a side beyond 90° is unbounded.
-TorqueBounds anti_slip_bounds(double leg_length, double leg_force, double tilt, double k, double foot_moment,
+TorqueBounds anti_slip_bounds(double leg_length, double leg_force, double tilt, double k, const FootLoad& foot,
                               double moment_margin);
 /// The foot joint's torque M as far as the foot's load passes it to the ground: a foot part loaded
 /// with `load` holds its contact within `front` ahead of and `back` behind its joint, so the ground's
@@ -35,6 +45,10 @@ TorqueBounds anti_slip_bounds(double leg_length, double leg_force, double tilt, 
 /// larger spring torque tips the part instead (foot A's block on an ascent near liftoff: 2.3 N·m
 /// on 25 N, 0.06 m to its front edge).
 double foot_moment_held(double foot_moment, double load, double front, double back);
+/// N, D for a foot whose front part (at `front` m ahead of the joint) has its own friction
+/// `front_mu`: pressed down by the held torque M > 0 it carries M / front, of which it holds only
+/// front_mu against the cone's k (C: 2.7 N·m of preload over 0.235 m, 11.5 N, at K 0.9 D = 8 N).
+double foot_friction_deficit(double held_moment, double k, double front, double front_mu);
 /// The friction coefficient of the cone narrowed by `margin` in its half-angle, tan(atan k − margin),
 /// at least 0: what the layer holds so that an error of up to `margin` in the tilt keeps the force
 /// inside the cone of k.

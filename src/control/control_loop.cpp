@@ -53,12 +53,14 @@ ControlTick controller_tick(const ControlLoopParams& p, const ControlState& stat
   t.out.tb = next.held.tb;
   if (cp.anti_slip && loaded) {
     const MachineModel& m = p.machine;
-    const double foot = cp.anti_slip_foot_moment
-                            ? foot_moment_held(s.foot_moment, s.leg_force, m.foot_lever_front, m.foot_lever_back)
-                            : 0.0;
+    const double k = anti_slip_cone_k(t.out.k_used, cp.anti_slip_margin);
+    FootLoad foot;
+    if (cp.anti_slip_foot_moment) {
+      foot.moment = foot_moment_held(s.foot_moment, s.leg_force, m.foot_lever_front, m.foot_lever_back);
+      foot.friction_deficit = foot_friction_deficit(foot.moment, k, m.foot_lever_front, m.foot_front_mu);
+    }
     if (state.step % p.bound_every == 0)
-      next.bounds = anti_slip_bounds(s.leg_length, s.leg_force, s.leg_angle - s.ground_angle,
-                                     anti_slip_cone_k(t.out.k_used, cp.anti_slip_margin), foot,
+      next.bounds = anti_slip_bounds(s.leg_length, s.leg_force, s.leg_angle - s.ground_angle, k, foot,
                                      cp.anti_slip_moment_margin);
     t.out.tb = anti_slip_clip(next.held.tb, next.bounds, &t.out.clipped);
   }

@@ -59,6 +59,9 @@ struct MachineModel {
   /// most F times these to the ground as its joint's moment, beyond that it tips (anti_slip.h)
   double foot_lever_front = 0;
   double foot_lever_back = 0;
+  /// 1, the friction of the foot's front part where it has its own (C's slippery toe, B's probe tip:
+  /// their mu_cap); 1e9 where it is the ground's (A's block)
+  double foot_front_mu = 1e9;
 };
 
 /// Which PD law the controller chose.

@@ -225,17 +225,10 @@ double foot_stop_lever(const HopperModel& m, const FeetParams& f) {
   return std::hypot(f.C.length, f.C.heel_radius - f.C.toe_radius) + f.C.toe_radius;
 }
 
-void foot_levers(const HopperModel& m, const FeetParams& f, double* front, double* back) {
-  if (m.foot == Foot::A) {
-    *front = 0.5 * f.A.length - f.A.toe_ahead;
-    *back = 0.5 * f.A.length + f.A.toe_ahead;
-  } else if (m.foot == Foot::B) {
-    *front = f.B.probe_length + f.B.probe_radius;
-    *back = f.B.heel_radius;
-  } else {
-    *front = f.C.length + f.C.toe_radius;
-    *back = f.C.heel_radius;
-  }
+FootLevers foot_levers(const HopperModel& m, const FeetParams& f) {
+  if (m.foot == Foot::A) return {0.5 * f.A.length - f.A.toe_ahead, 0.5 * f.A.length + f.A.toe_ahead, 1e9};
+  if (m.foot == Foot::B) return {f.B.probe_length + f.B.probe_radius, f.B.heel_radius, f.B.probe_mu};
+  return {f.C.length + f.C.toe_radius, f.C.heel_radius, f.C.toe_mu};
 }
 
 int foot_outline(const HopperModel& m, const FeetParams& f, double* xs, double* ys) {

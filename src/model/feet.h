@@ -34,10 +34,14 @@ double foot_spring_energy(const HopperModel& m, const FeetParams& f, double join
 /// m, the lever arm of the foot joint's stops: the distance from the foot joint to the foot's farthest
 /// point, so that a turn past a stop times it is how far that point went past.
 double foot_stop_lever(const HopperModel& m, const FeetParams& f);
-/// m, how far ahead of (front) and behind (back) the foot joint, along the ground with the foot flat,
-/// its ground contact can lie: A the block's ends, B the probe tip and the heel's radius, C the toe
-/// and the heel's radius (both hinged at the heel centre).
-void foot_levers(const HopperModel& m, const FeetParams& f, double* front, double* back);
+/// The foot's contact as the anti-slip layer knows it: how far ahead of (front) and behind (back) the
+/// foot joint, along the ground with the foot flat, its ground contact can lie (m; A the block's
+/// ends, B the probe tip and the heel's radius, C the toe and the heel's radius, both hinged at the
+/// heel centre), and the front part's own friction (B's probe tip, C's toe; 1e9 for A's block).
+struct FootLevers {
+  double front = 0, back = 0, front_mu = 1e9;
+};
+FootLevers foot_levers(const HopperModel& m, const FeetParams& f);
 /// Outline points of the foot for drawing (up to 4; returns the count).
 int foot_outline(const HopperModel& m, const FeetParams& f, double* xs, double* ys);
 

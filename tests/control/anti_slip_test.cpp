@@ -10,21 +10,21 @@ using namespace hop;
 
 TEST_CASE("controller: anti-slip bounds match hand-computed values", "[controller]") {
   // L = 1 m, Fh = 200 N, K = 0.9: atan 0.9 = 0.7328151 rad
-  TorqueBounds b = anti_slip_bounds(1.0, 200.0, 0.0, 0.9, 0.0, 0.0);
+  TorqueBounds b = anti_slip_bounds(1.0, 200.0, 0.0, 0.9, FootLoad{}, 0.0);
   CHECK(b.lo == Approx(-180.0));
   CHECK(b.hi == Approx(180.0));
-  b = anti_slip_bounds(1.0, 200.0, 0.1, 0.9, 0.0, 0.0);  // foot ahead of the hip
+  b = anti_slip_bounds(1.0, 200.0, 0.1, 0.9, FootLoad{}, 0.0);  // foot ahead of the hip
   CHECK(b.lo == Approx(-219.926568541));
   CHECK(b.hi == Approx(146.687048375));
-  b = anti_slip_bounds(1.0, 200.0, -0.2, 0.9, 0.0, 0.0);
+  b = anti_slip_bounds(1.0, 200.0, -0.2, 0.9, FootLoad{}, 0.0);
   CHECK(b.lo == Approx(-117.940958586));
   CHECK(b.hi == Approx(269.756037436));
   // the 3D penalty: K 0.9 × 0.707, L 0.85, Fh 250, θ 0.15
-  b = anti_slip_bounds(0.85, 250.0, 0.15, 0.9 * 0.707, 0.0, 0.0);
+  b = anti_slip_bounds(0.85, 250.0, 0.15, 0.9 * 0.707, FootLoad{}, 0.0);
   CHECK(b.hi == Approx(94.052716653));
   CHECK(b.lo == Approx(-185.133809724));
   // unloaded leg: no torque at all
-  b = anti_slip_bounds(1.0, 0.0, 0.1, 0.9, 0.0, 0.0);
+  b = anti_slip_bounds(1.0, 0.0, 0.1, 0.9, FootLoad{}, 0.0);
   CHECK(b.lo == 0);
   CHECK(b.hi == 0);
 }
@@ -33,7 +33,7 @@ TEST_CASE("controller: at the bound the ground force is exactly on the friction 
   // F = Fh·u + (Tb/L)·p with u the leg axis, p = z × u; n the ground normal (flat ground here)
   const double L = 0.9, Fh = 300, K = 0.6;
   for (double theta : {-0.3, -0.1, 0.0, 0.2, 0.4}) {
-    TorqueBounds b = anti_slip_bounds(L, Fh, theta, K, 0.0, 0.0);
+    TorqueBounds b = anti_slip_bounds(L, Fh, theta, K, FootLoad{}, 0.0);
     for (double tb : {b.lo, b.hi}) {
       double ux = -std::sin(theta), uy = std::cos(theta);
       double px = -uy, py = ux;
@@ -54,8 +54,8 @@ TEST_CASE("controller: with the foot joint's torque M the bounds hold Tb + M on 
   const double L = 0.9, Fh = 200, K = 0.1;
   for (double m : {-0.8, 0.0, 2.7}) {
     for (double theta : {-0.08, 0.0, 0.09, 0.15}) {
-      const TorqueBounds b = anti_slip_bounds(L, Fh, theta, K, m, 0.0);
-      const TorqueBounds none = anti_slip_bounds(L, Fh, theta, K, 0.0, 0.0);
+      const TorqueBounds b = anti_slip_bounds(L, Fh, theta, K, FootLoad{m, 0.0}, 0.0);
+      const TorqueBounds none = anti_slip_bounds(L, Fh, theta, K, FootLoad{}, 0.0);
       CHECK(b.lo == Approx(none.lo - m));
       CHECK(b.hi == Approx(none.hi - m));
       for (double tb : {b.lo, b.hi}) {
@@ -76,20 +76,44 @@ TEST_CASE("controller: with the foot joint's torque M the bounds hold Tb + M on 
   CHECK(cone_infeasible(1.0, 100.0, -0.5, 0.1, 44.0, -3.0));
 }
 
+TEST_CASE("controller: with a slippery front part the bounds hold |Ft| = K·Fn − D", "[controller]") {
+  // foot C's toe: 2.7 N·m over 0.235 m presses it with 11.5 N at mu 0.2; at K 0.9 the foot as a whole
+  // carries (0.9 - 0.2)·11.5 = 8.0 N less than K·Fn
+  const double d = foot_friction_deficit(2.7, 0.9, 0.235, 0.2);
+  CHECK(d == Approx(0.7 * 2.7 / 0.235));
+  CHECK(foot_friction_deficit(2.7, 0.1, 0.235, 0.2) == 0.0);  // K below the toe's own friction
+  CHECK(foot_friction_deficit(-1.0, 0.9, 0.235, 0.2) == 0.0); // the toe lifted: nothing on it
+  CHECK(foot_friction_deficit(2.7, 0.9, 0.06, 1e9) == 0.0);   // A's block: one part, the ground's friction
+  const double L = 0.9, Fh = 300, K = 0.9;
+  for (double theta : {-0.3, 0.0, 0.2}) {
+    const TorqueBounds b = anti_slip_bounds(L, Fh, theta, K, FootLoad{2.7, d}, 0.0);
+    for (double tb : {b.lo, b.hi}) {
+      const double perp = (tb + 2.7) / L;
+      const double fn = Fh * std::cos(theta) - perp * std::sin(theta);
+      const double ft = -Fh * std::sin(theta) - perp * std::cos(theta);
+      CHECK(std::fabs(ft) == Approx(K * fn - d).epsilon(1e-9));
+    }
+    // narrower than without the deficit, on both sides
+    const TorqueBounds wide = anti_slip_bounds(L, Fh, theta, K, FootLoad{2.7, 0.0}, 0.0);
+    CHECK(b.lo > wide.lo);
+    CHECK(b.hi < wide.hi);
+  }
+}
+
 TEST_CASE("controller: the moment margin narrows the torque range on each side, down to its middle", "[controller]") {
   // L·Fh·tan(α ∓ θ) at K 0.1, L 0.9, Fh 200, θ 0.05: a range of 36.1 N·m, M = 2.7 shifts it
-  const TorqueBounds wide = anti_slip_bounds(0.9, 200.0, 0.05, 0.1, 2.7, 0.0);
-  const TorqueBounds b = anti_slip_bounds(0.9, 200.0, 0.05, 0.1, 2.7, 0.6);
+  const TorqueBounds wide = anti_slip_bounds(0.9, 200.0, 0.05, 0.1, FootLoad{2.7, 0.0}, 0.0);
+  const TorqueBounds b = anti_slip_bounds(0.9, 200.0, 0.05, 0.1, FootLoad{2.7, 0.0}, 0.6);
   CHECK(b.lo == Approx(wide.lo + 0.6));
   CHECK(b.hi == Approx(wide.hi - 0.6));
   // at 5 N the range (0.90 N·m) is narrower than twice the margin: its middle
-  const TorqueBounds light = anti_slip_bounds(0.9, 5.0, 0.05, 0.1, 2.7, 0.0);
-  const TorqueBounds held = anti_slip_bounds(0.9, 5.0, 0.05, 0.1, 2.7, 0.6);
+  const TorqueBounds light = anti_slip_bounds(0.9, 5.0, 0.05, 0.1, FootLoad{2.7, 0.0}, 0.0);
+  const TorqueBounds held = anti_slip_bounds(0.9, 5.0, 0.05, 0.1, FootLoad{2.7, 0.0}, 0.6);
   CHECK(light.hi - light.lo < 1.2);
   CHECK(held.lo == held.hi);
   CHECK(held.lo == Approx(0.5 * (light.lo + light.hi)));
   // an unloaded leg gets no torque whatever the margin
-  const TorqueBounds none = anti_slip_bounds(0.9, 0.0, 0.05, 0.1, 2.7, 0.6);
+  const TorqueBounds none = anti_slip_bounds(0.9, 0.0, 0.05, 0.1, FootLoad{2.7, 0.0}, 0.6);
   CHECK(none.lo == 0);
   CHECK(none.hi == 0);
 }
@@ -102,7 +126,7 @@ TEST_CASE("controller: with a margin the bound keeps the force in K's cone for a
   const double L = 0.9, Fh = 300, K = 0.1, margin = 0.01;
   for (double error : {-0.01, -0.005, 0.0, 0.005, 0.01, 0.012}) {
     // the estimate's tilt is 0.1; the true tilt from the ground normal is 0.1 + error
-    const TorqueBounds b = anti_slip_bounds(L, Fh, 0.1, anti_slip_cone_k(K, margin), 0.0, 0.0);
+    const TorqueBounds b = anti_slip_bounds(L, Fh, 0.1, anti_slip_cone_k(K, margin), FootLoad{}, 0.0);
     const double theta = 0.1 + error;
     int outside = 0;
     for (double tb : {b.lo, b.hi}) {

@@ -88,29 +88,32 @@ TEST_CASE("control loop: the anti-slip layer clips Tb only while the foot is loa
   MachineModel m;  // foot C's levers: the toe 0.235 m ahead of its hinge, the heel 0.04 behind
   m.foot_lever_front = 0.235;
   m.foot_lever_back = 0.04;
+  m.foot_front_mu = 0.2;
   ControlLoopParams p = make_control_loop(c, m, 0.001);
   SensorReadings s = stance_sensors();
   s.foot_moment = 2.5;  // a toe spring's preload, as C's
   ControlTick t = controller_tick(p, control_start(p), s);
   // the bounds of the cone narrowed by the margin, less the foot's torque; K in use stays the estimate's
   const double theta = s.leg_angle - s.ground_angle, k = anti_slip_cone_k(0.1, c.anti_slip_margin);
-  TorqueBounds b = anti_slip_bounds(s.leg_length, s.leg_force, theta, k, s.foot_moment, c.anti_slip_moment_margin);
+  const FootLoad foot{s.foot_moment, 0.0};  // K 0.10 is below the toe's 0.2: no friction deficit
+  TorqueBounds b = anti_slip_bounds(s.leg_length, s.leg_force, theta, k, foot, c.anti_slip_moment_margin);
   CHECK(t.out.clipped);
   CHECK(t.out.tb == Approx(b.hi));
-  CHECK(b.hi < anti_slip_bounds(s.leg_length, s.leg_force, theta, 0.1, s.foot_moment, 0.0).hi);
-  CHECK(b.hi == Approx(anti_slip_bounds(s.leg_length, s.leg_force, theta, k, 0.0, 0.0).hi - 2.5 -
+  CHECK(b.hi < anti_slip_bounds(s.leg_length, s.leg_force, theta, 0.1, foot, 0.0).hi);
+  CHECK(b.hi == Approx(anti_slip_bounds(s.leg_length, s.leg_force, theta, k, FootLoad{}, 0.0).hi - 2.5 -
                        c.anti_slip_moment_margin));
   // a foot that cannot pass its torque to the ground (its load times its lever) passes what it can
   SensorReadings light = s;
   light.leg_force = light.foot_axial = 25.0;  // above the touchdown load, 25 N × 0.04 m behind
   light.foot_moment = -2.5;
-  const TorqueBounds lb = anti_slip_bounds(light.leg_length, 25.0, theta, k, -1.0, c.anti_slip_moment_margin);
+  const TorqueBounds lb =
+      anti_slip_bounds(light.leg_length, 25.0, theta, k, FootLoad{-1.0, 0.0}, c.anti_slip_moment_margin);
   CHECK(controller_tick(p, control_start(p), light).out.tb == Approx(std::clamp(t.state.held.tb, lb.lo, lb.hi)));
   // without the foot's torque in the bound, only the margin moves it
   ControlLoopParams q = p;
   q.controller.anti_slip_foot_moment = false;
   CHECK(controller_tick(q, control_start(q), s).out.tb ==
-        Approx(anti_slip_bounds(s.leg_length, s.leg_force, theta, k, 0.0, c.anti_slip_moment_margin).hi));
+        Approx(anti_slip_bounds(s.leg_length, s.leg_force, theta, k, FootLoad{}, c.anti_slip_moment_margin).hi));
   CHECK(t.out.tb < t.state.held.tb);
   CHECK(t.out.k_used == Approx(0.1));
   // the state is a value: the same input state gives the same output, whatever ran in between

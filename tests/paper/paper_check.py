@@ -34,7 +34,10 @@ EXPECTED = {
     # cone of 0.07, K 0.11 one of 0.0999): slippery k008 falls 48 of 48 by tilt after 15-25 strides,
     # torque-limited on 94 % of its hops, irregular; the sweep's falls start at 0.12, not 0.11; the
     # hill climb's slips-and-falls holds, the default-gains climb's falls are not significant
-    # (p 0.099) (docs/reproduction-notes.md, "The cone held at the ground").
+    # (p 0.099) (docs/reproduction-notes.md, "The cone held at the ground"). Dec 24, the layer counts
+    # the foot joint's torque (foot C's toe spring, its slippery toe's share): the hill climb with the
+    # constraint falls 15 of 144 instead of 34, and the default-gains climb's falls on a climb are
+    # significant again (14 against 27, p 0.041) (docs/reproduction-notes.md, "The foot joint's moment").
     "hill-climb": {
         "hill.no_anti_slip_falls_on_climb": True,
         "hill.no_anti_slip_slips_and_falls": True,
@@ -43,7 +46,7 @@ EXPECTED = {
         "hill.penalty_3d_costs_slope": False,
     },
     "hill-climb-default-gains": {
-        "hill.no_anti_slip_falls_on_climb": False,
+        "hill.no_anti_slip_falls_on_climb": True,
         "hill.no_anti_slip_slips_and_falls": False,
         "hill.shorter_strides_on_slope": False,
         "hill.constraint_shortens_slope_strides": False,

@@ -63,8 +63,8 @@ TEST_CASE("sim: at K 0.30 on a 12 deg clay hill only the layer holds the cone at
   ode_init_thread();
   // tan 12 deg = 0.21 leaves the layer a narrow cone: it clips the balance torque in about a fifth
   // of the loaded time and the hopper falls on the ascent after 12-17 s (too little torque to
-  // balance); without the layer it climbs and its ground force leaves that cone in 3.2-8.5 % of the
-  // loaded time. With the layer: B 0.05 %, C 0.02 %, A 3.4 % — A's at its liftoffs on the ascent
+  // balance); without the layer it climbs and its ground force leaves that cone in 3.7-7.9 % of the
+  // loaded time. With the layer: B 0.03 %, C 0 %, A 3.4 % — A's at its liftoffs on the ascent
   // (the leg's load cell falls faster than the ground's force as the leg reaches full extension)
   // and in the clipped 60-100 N·m of its last second before the fall, whose leg inertia the
   // massless model leaves out (Dec 24; until then, with the layer blind to the foot's torque, the
