@@ -42,10 +42,11 @@ TorqueBounds anti_slip_bounds(double leg_length, double leg_force, double tilt, 
   double lf = leg_length * leg_force;
   // the friction the foot's slippery part cannot give, as a torque on each side: L·D·cos α / cos(a)
   const double ld = foot.friction_deficit > 0 ? leg_length * foot.friction_deficit * std::cos(alpha) : 0.0;
+  auto side = [&](double a) { return lf * std::tan(a) - (ld > 0 ? ld / std::cos(a) : 0.0); };
   // each side is finite only while its angle stays below 90 degrees
   double a_hi = alpha - tilt, a_lo = alpha + tilt;
-  b.hi = a_hi >= kHalfPi ? inf : a_hi <= -kHalfPi ? -inf : lf * std::tan(a_hi) - (ld > 0 ? ld / std::cos(a_hi) : 0.0);
-  b.lo = a_lo >= kHalfPi ? -inf : a_lo <= -kHalfPi ? inf : -lf * std::tan(a_lo) + (ld > 0 ? ld / std::cos(a_lo) : 0.0);
+  b.hi = a_hi >= kHalfPi ? inf : a_hi <= -kHalfPi ? -inf : side(a_hi);
+  b.lo = a_lo >= kHalfPi ? -inf : a_lo <= -kHalfPi ? inf : -side(a_lo);
   if (b.lo > b.hi) {
     // the cone does not contain the leg axis at all: no torque helps, apply the least harmful
     double mid = 0.5 * (b.lo + b.hi);

@@ -52,16 +52,17 @@ ControlTick controller_tick(const ControlLoopParams& p, const ControlState& stat
   t.out.k_used = anti_slip_k(cp, next.adaptive);
   t.out.tb = next.held.tb;
   if (cp.anti_slip && loaded) {
-    const MachineModel& m = p.machine;
-    const double k = anti_slip_cone_k(t.out.k_used, cp.anti_slip_margin);
-    FootLoad foot;
-    if (cp.anti_slip_foot_moment) {
-      foot.moment = foot_moment_held(s.foot_moment, s.leg_force, m.foot_lever_front, m.foot_lever_back);
-      foot.friction_deficit = foot_friction_deficit(foot.moment, k, m.foot_lever_front, m.foot_front_mu);
-    }
-    if (state.step % p.bound_every == 0)
+    if (state.step % p.bound_every == 0) {
+      const FootLevers& levers = p.machine.foot;
+      const double k = anti_slip_cone_k(t.out.k_used, cp.anti_slip_margin);
+      FootLoad foot;
+      if (cp.anti_slip_foot_moment) {
+        foot.moment = foot_moment_held(s.foot_moment, s.leg_force, levers.front, levers.back);
+        foot.friction_deficit = foot_friction_deficit(foot.moment, k, levers.front, levers.front_mu);
+      }
       next.bounds = anti_slip_bounds(s.leg_length, s.leg_force, s.leg_angle - s.ground_angle, k, foot,
                                      cp.anti_slip_moment_margin);
+    }
     t.out.tb = anti_slip_clip(next.held.tb, next.bounds, &t.out.clipped);
   }
   // the leg servo: thrust toward the commanded hop height while the stance law is in force, gated at

@@ -42,6 +42,17 @@ struct SensorReadings {
   double cone_k = 0;
 };
 
+/// The foot's contact as the anti-slip layer knows it (model/feet.cpp, foot_levers): how far ahead of
+/// (front) and behind (back) the foot joint, along the ground with the foot flat, its ground contact
+/// can lie (A: the block's ends; B: the probe's tip and the heel; C: the toe and the heel) — a foot
+/// loaded with F passes at most F times these to the ground as its joint's moment, beyond that it
+/// tips — and the front part's own friction where it has one (C's slippery toe, B's probe tip)
+struct FootLevers {
+  double front = 0;       ///< m
+  double back = 0;        ///< m
+  double front_mu = 1e9;  ///< 1; 1e9: the ground's (A's block is one part)
+};
+
 /// What the controller knows of the machine it drives: its actuator limits and, for the hop-height
 /// law, its mass, leg spring and leg length (from [hopper]).
 struct MachineModel {
@@ -54,14 +65,7 @@ struct MachineModel {
   double leg_spring = 2200.0;     ///< N/m
   double leg_rest_length = 1.0;   ///< m
   double gravity = 9.81;          ///< m/s²
-  /// m, how far ahead of and behind the foot joint the foot's ground contact can lie (A: the block's
-  /// ends; B: the probe's tip and the heel; C: the toe and the heel): a foot loaded with F passes at
-  /// most F times these to the ground as its joint's moment, beyond that it tips (anti_slip.h)
-  double foot_lever_front = 0;
-  double foot_lever_back = 0;
-  /// 1, the friction of the foot's front part where it has its own (C's slippery toe, B's probe tip:
-  /// their mu_cap); 1e9 where it is the ground's (A's block)
-  double foot_front_mu = 1e9;
+  FootLevers foot;                ///< the foot's contact (anti_slip.h)
 };
 
 /// Which PD law the controller chose.

@@ -226,7 +226,7 @@ double foot_stop_lever(const HopperModel& m, const FeetParams& f) {
 }
 
 FootLevers foot_levers(const HopperModel& m, const FeetParams& f) {
-  if (m.foot == Foot::A) return {0.5 * f.A.length - f.A.toe_ahead, 0.5 * f.A.length + f.A.toe_ahead, 1e9};
+  if (m.foot == Foot::A) return {0.5 * f.A.length - f.A.toe_ahead, 0.5 * f.A.length + f.A.toe_ahead};
   if (m.foot == Foot::B) return {f.B.probe_length + f.B.probe_radius, f.B.heel_radius, f.B.probe_mu};
   return {f.C.length + f.C.toe_radius, f.C.heel_radius, f.C.toe_mu};
 }

@@ -3,6 +3,7 @@
 
 #include <ode/ode.h>
 
+#include "control/controller.h"
 #include "model/hopper_model.h"
 
 namespace hop {
@@ -34,13 +35,9 @@ double foot_spring_energy(const HopperModel& m, const FeetParams& f, double join
 /// m, the lever arm of the foot joint's stops: the distance from the foot joint to the foot's farthest
 /// point, so that a turn past a stop times it is how far that point went past.
 double foot_stop_lever(const HopperModel& m, const FeetParams& f);
-/// The foot's contact as the anti-slip layer knows it: how far ahead of (front) and behind (back) the
-/// foot joint, along the ground with the foot flat, its ground contact can lie (m; A the block's
-/// ends, B the probe tip and the heel's radius, C the toe and the heel's radius, both hinged at the
-/// heel centre), and the front part's own friction (B's probe tip, C's toe; 1e9 for A's block).
-struct FootLevers {
-  double front = 0, back = 0, front_mu = 1e9;
-};
+/// The foot's contact as the anti-slip layer knows it (control/controller.h, FootLevers): A the
+/// block's ends from the ankle, B the probe tip and the heel's radius, C the toe and the heel's
+/// radius (both hinged at the heel centre), with B's tip and C's toe at their own friction.
 FootLevers foot_levers(const HopperModel& m, const FeetParams& f);
 /// Outline points of the foot for drawing (up to 4; returns the count).
 int foot_outline(const HopperModel& m, const FeetParams& f, double* xs, double* ys);

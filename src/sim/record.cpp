@@ -49,8 +49,8 @@ void record(const RunModel& rm, SimWorld& w, RunState& st) {
     // the cone at the ground: the leg's tilt from the true normal under the main contact
     const double tilt = st.sensors.leg_angle - std::atan2(-nx, ny);
     const MachineModel& mm = rm.loop.machine;
-    const double foot = foot_moment_held(st.sensors.foot_moment, st.sensors.foot_axial, mm.foot_lever_front,
-                                         mm.foot_lever_back);
+    const double foot =
+        foot_moment_held(st.sensors.foot_moment, st.sensors.foot_axial, mm.foot.front, mm.foot.back);
     if (cone_infeasible(st.sensors.leg_length, st.sensors.foot_axial, tilt, st.act.k_used, mm.max_hip_torque, foot))
       flags |= kConeInfeasible;
   }

@@ -49,10 +49,7 @@ RunModel build_run_model(const Terrain& terrain, const SimSetup& su, const RunOp
   mm.leg_spring = hp.leg_spring;
   mm.leg_rest_length = hp.leg_rest_length;
   mm.gravity = su.sim.gravity;
-  const FootLevers levers = foot_levers(w.model, su.feet);
-  mm.foot_lever_front = levers.front;
-  mm.foot_lever_back = levers.back;
-  mm.foot_front_mu = levers.front_mu;
+  mm.foot = foot_levers(w.model, su.feet);
   m.loop = make_control_loop(su.controller, mm, su.sim.dt);
   m.weight_n = mm.mass * mm.gravity;
   m.energy_limit = su.sim.max_energy_ratio * m.weight_n * hp.leg_rest_length;

@@ -86,9 +86,7 @@ TEST_CASE("control loop: the anti-slip layer clips Tb only while the foot is loa
   ControllerParams c;
   c.friction_estimate = 0.1;
   MachineModel m;  // foot C's levers: the toe 0.235 m ahead of its hinge, the heel 0.04 behind
-  m.foot_lever_front = 0.235;
-  m.foot_lever_back = 0.04;
-  m.foot_front_mu = 0.2;
+  m.foot = {0.235, 0.04, 0.2};
   ControlLoopParams p = make_control_loop(c, m, 0.001);
   SensorReadings s = stance_sensors();
   s.foot_moment = 2.5;  // a toe spring's preload, as C's
