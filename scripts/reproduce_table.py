@@ -140,8 +140,9 @@ def read_notes(path=NOTES_DOC):
     return found["Notes"], found["Caveats"]
 
 
-def md_target_problem(path):
-    """Why the table may not be written to path (a message naming it), or None if it may."""
+def md_target_problem(path, title=TABLE_TITLE):
+    """Why a page may not be written to path (a message naming it), or None if it may: a new file, or
+    one whose first line is title (a page this script, or scripts/nightly_figures.py, wrote)."""
     if path == "":
         return "--md: an empty path"
     if os.path.islink(path):
@@ -159,7 +160,7 @@ def md_target_problem(path):
                 first = f.readline().rstrip("\n")
         except OSError as e:
             return "--md %s: cannot be read (%s)" % (path, e.strerror)
-        if first != TABLE_TITLE:
+        if first != title:
             return "--md %s: a file that is not a table this script wrote; it is not replaced" % path
     return None
 

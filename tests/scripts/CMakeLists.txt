@@ -4,5 +4,12 @@ add_test(NAME "scripts: stance_stats counts stances and those reaching the lower
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/stance_stats_test.py
           $<TARGET_FILE:hopbench> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/stance-stats-test)
 set_tests_properties("scripts: stance_stats counts stances and those reaching the lower stop" PROPERTIES TIMEOUT 120)
+# scripts/nightly_figures.py (docs/nightly.md): on a small batch, the page's figures are the batches'
+set(_nf "scripts: nightly_figures writes the batches' own figures, reuses finished batches, refuses a page it did not write")
+add_test(NAME "${_nf}"
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/nightly_figures_test.py
+          $<TARGET_FILE:hopbench> $<TARGET_FILE_DIR:hopbench_power> ${CMAKE_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/nightly-figures-test)
+set_tests_properties("${_nf}" PROPERTIES TIMEOUT 300)
 # the pytest tests of scripts/: registered whether or not pytest imports (then they fail)
 include(${CMAKE_CURRENT_SOURCE_DIR}/pytest_tests.cmake)
