@@ -4,6 +4,7 @@ table. Nothing here decides a statistic: rates, intervals, tests and the subsets
 (slope bins, crests, falls on a climb) are the tool's (summary.csv, comparisons.csv, and
 subsets.csv of `hopbench subsets`, docs/evaluation.md)."""
 import csv
+import math
 import os
 import tomllib
 from dataclasses import dataclass, field
@@ -209,8 +210,14 @@ def fmt_falls(row):
 
 
 def fmt_mean(m):
-    """A Stat (or a (mean, low, high) triple) as "mean [low, high]"."""
-    return "%.3f [%.3f, %.3f]" % (m.triple() if isinstance(m, Stat) else m)
+    """A Stat (or a (mean, low, high) triple) as "mean [low, high]"; "undefined" over no values, and
+    "mean (no interval)" for one value (a cell the tool left empty is nan, not a figure to print)."""
+    value, low, high = m.triple() if isinstance(m, Stat) else m
+    if math.isnan(value):
+        return "undefined"
+    if math.isnan(low) or math.isnan(high):
+        return "%.3f (no interval)" % value
+    return "%.3f [%.3f, %.3f]" % (value, low, high)
 
 
 def value_or(st, default):

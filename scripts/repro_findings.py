@@ -208,12 +208,11 @@ def _k008_irregular_strides(s8, sub):
         aper.n > 0 and aper.k == aper.n and float(s8["median_stride_cv"] or 0) > 0.1)
 
 
-# measured: `hopbench_chaos_null 0 OUT/slippery k008` (4 Gaussian-copula surrogates of each k008 series,
-# tested again) and `hopbench_chaos_null 100 --strides 100,130`, `hopbench_chaos_null 40 --strides 400,800`
-# (linear Gaussian nulls; docs/evaluation.md, "The chaos test"), Dec 23
-CHAOS_FALSE_ALARMS = ("0 % (0 of 192) on Gaussian-copula surrogates of these k008 series themselves (their values and "
-                      "linear correlation, no nonlinear structure); 0–2.5 % on linear Gaussian nulls of 100–800 "
-                      "strides (hopbench_chaos_null)")
+# measured on linear Gaussian nulls: `hopbench_chaos_null 100 --strides 100,130` and `hopbench_chaos_null 40
+# --strides 400,800` (docs/evaluation.md, "The chaos test"), Dec 23. A property of the test, not of these
+# runs: the test's rate on surrogates of the k008 series themselves (`hopbench_chaos_null 0 OUT/slippery k008`)
+# needs series of 50 strides or more, which the k008 runs no longer have since the layer's cone margin
+CHAOS_FALSE_ALARMS = "0–2.5 % on linear Gaussian nulls of 100–800 strides (hopbench_chaos_null)"
 
 
 def _k008_chaotic(s8, sub):

@@ -34,6 +34,13 @@ def test_fall_rates_are_the_summary_csv_figures_not_recomputed():
     assert R.fmt_falls(empty) == "0/0 = nan [nan, nan]"
 
 
+def test_a_mean_over_no_values_is_undefined_and_one_value_has_no_interval():
+    nan = float("nan")
+    assert R.fmt_mean((0.25, 0.125, 0.5)) == "0.250 [0.125, 0.500]"
+    assert R.fmt_mean((8.388, nan, nan)) == "8.388 (no interval)"
+    assert R.fmt_mean((nan, nan, nan)) == "undefined"
+
+
 def test_paired_falls_reads_a_comparisons_row_from_either_side():
     row = dict(a="A/base", b="C/base", terrain_class="all", a_only_falls="6", b_only_falls="1",
                p_exact="0.125000", p_holm="0.250000", verdict="b_better")
