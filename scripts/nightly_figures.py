@@ -13,9 +13,11 @@ This script makes them one measurement at one commit, which a reader can repeat:
     the adaptive sampler (A, `batch.sampler=adaptive`);
   * seed 1's candidates of the nightly sensitivity (a jittered re-run, friction estimate 0.5, stance
     gains 30 % lower), each way, and `hopbench compare` of each against its baseline;
+  * each seed's two jittered re-runs (`batch.jitter_seed` 0 and 1), compared with the unjittered
+    batch and with each other: compare's false alarms on a change that changes nothing;
   * the power models of seed 1's grid batch (tests/bench: hopbench_power, hopbench_psi_power).
 
-About 20 minutes on 2 cores at the default size (31 batches of about 30 s, and the power models). --reuse keeps every
+About 25 minutes on 2 cores at the default size (39 batches of about 30 s, and the power models). --reuse keeps every
 batch already complete in --out (its manifest says so) and only measures what is missing.
 --terrains / --duration make a small version (the test runs one); the page says so.
 """
@@ -44,7 +46,7 @@ CANDIDATES = {  # name: (what the page calls it, keys, readings that run it)
               ["controller.stance_kp=105", "controller.stance_kd=52.5"], "GPA"),
 }
 TITLE = "# The nightly batch, measured"
-NULL_JITTER = "batch.jitter=0.001"  # the null re-runs: jitter_seed 1 .. --null-reruns (0 is "jitter" above)
+NULL_JITTER = "batch.jitter=0.001"  # the null re-runs of each seed: jitter_seed 0 and 1 (seed 1's 0 is "jitter")
 OPEN_WIDTH = 1.5  # a missing or open interval counts as wider than any (docs/evaluation.md)
 
 
@@ -156,32 +158,40 @@ def changed_outcomes(a, b):
     return sum(fell.get(key(r)) != r["outcome"] for r in b["runs"])
 
 
-def page_null(args, base, reruns):
-    """compare's verdicts on re-runs that change nothing: each jittered re-run against the unjittered
-    batch, and the re-runs against each other. Their false alarms are compare's on a null change."""
-    dirs = [(f"jitter_seed {k}", path) for k, path in enumerate(reruns)]
-    rows = ["| baseline | candidate | " + " | ".join(f"{ft}: base only / cand only" for ft in FEET) + " | exit |",
-            "|---|---|" + "---|" * len(FEET) + "---|"]
-    pairs = [("jitter 0", base, n, d) for n, d in dirs]
-    pairs += [(dirs[i][0], dirs[i][1], dirs[j][0], dirs[j][1]) for i in range(len(dirs)) for j in range(i + 1, len(dirs))]
-    flagged = {"base": [0, 0], "reruns": [0, 0]}
-    for bname, bdir, cname, cdir in pairs:
-        cmp = compare(args, bdir, cdir)
-        whole = {r["foot"]: r for r in cmp["rates"] if r["terrain_class"] == "all"}
-        differs = any(r["verdict"] != "no_difference" for r in whole.values())
-        kind = "base" if bname == "jitter 0" else "reruns"
-        flagged[kind][0] += differs
-        flagged[kind][1] += 1
-        cells = [f"{whole[ft]['base_only_falls']} / {whole[ft]['cand_only_falls']}"
-                 + (f" ({whole[ft]['verdict']}, p_holm {float(whole[ft]['p_holm']):.3f})"
-                    if whole[ft]["verdict"] != "no_difference" else "") for ft in FEET]
-        rows.append(f"| {bname} | {cname} | " + " | ".join(cells) + f" | {cmp['exit']} |")
-    b, r = flagged["base"], flagged["reruns"]
-    return ([f"Seed 1, `--set {NULL_JITTER}` with `batch.jitter_seed` 0 … {len(reruns) - 1}: runs that change "
+def page_null(args, null):
+    """compare's verdicts on re-runs that change nothing: per seed, its two jittered re-runs against the
+    unjittered batch and against each other. Their false alarms are compare's on a null change; and
+    the unjittered batch is a sample like its re-runs when its fall counts are as far from theirs as
+    theirs from each other (the squares' ratio 0.75 for exchangeable samples)."""
+    rows = ["| seed | baseline | candidate | " + " | ".join(f"{ft}: base only / cand only" for ft in FEET) + " | exit |",
+            "|---|---|---|" + "---|" * len(FEET) + "---|"]
+    found = {"base": [0, 0], "reruns": [0, 0]}
+    apart = [0.0, 0.0]  # sum over (seed, foot) of (base - mean of re-runs)^2 and of (re-run 0 - re-run 1)^2
+    for seed, (base, r0, r1) in sorted(null.items()):
+        for kind, bname, bdir, cname, cdir in (("base", "jitter 0", base, "jitter_seed 0", r0),
+                                               ("base", "jitter 0", base, "jitter_seed 1", r1),
+                                               ("reruns", "jitter_seed 0", r0, "jitter_seed 1", r1)):
+            cmp = compare(args, bdir, cdir)
+            whole = {r["foot"]: r for r in cmp["rates"] if r["terrain_class"] == "all"}
+            found[kind][0] += any(r["verdict"] != "no_difference" for r in whole.values())
+            found[kind][1] += 1
+            cells = [f"{whole[ft]['base_only_falls']} / {whole[ft]['cand_only_falls']}"
+                     + (f" ({whole[ft]['verdict']}, p_holm {float(whole[ft]['p_holm']):.3f})"
+                        if whole[ft]["verdict"] != "no_difference" else "") for ft in FEET]
+            rows.append(f"| {seed} | {bname} | {cname} | " + " | ".join(cells) + f" | {cmp['exit']} |")
+        falls = [batch_facts(x)["falls"] for x in (base, r0, r1)]
+        for ft in FEET:
+            apart[0] += (falls[0][ft] - (falls[1][ft] + falls[2][ft]) / 2) ** 2
+            apart[1] += (falls[1][ft] - falls[2][ft]) ** 2
+    b, r = found["base"], found["reruns"]
+    ratio = apart[0] / apart[1] if apart[1] else float("nan")
+    return ([f"Each seed's batch with `--set {NULL_JITTER}` and `batch.jitter_seed` 0 and 1: runs that change "
              "nothing but the start, by at most a millimetre. `hopbench compare` (fall rates, McNemar exact, "
              f"Holm over the feet) finds a difference in either direction in {b[0]} of {b[1]} comparisons of a "
-             f"re-run with the unjittered batch and in {r[0]} of {r[1]} of the re-runs with each other.", ""]
-            + rows)
+             f"re-run with the unjittered batch and in {r[0]} of {r[1]} of the two re-runs with each other. "
+             f"Over the (seed, foot) cells, Σ (unjittered − mean of the re-runs)² = {apart[0]:.1f} and "
+             f"Σ (re-run 0 − re-run 1)² = {apart[1]:.1f}: a ratio of {ratio:.2f}, where samples alike give 0.75.",
+             ""] + rows)
 
 
 def tool_output(cmd):
@@ -270,7 +280,6 @@ def main():
     ap.add_argument("--duration", type=float)
     ap.add_argument("--power-trials", type=int, default=400)
     ap.add_argument("--psi-seeds", type=int, default=60)
-    ap.add_argument("--null-reruns", type=int, default=4)
     args = ap.parse_args()
     if not os.access(args.hopbench, os.X_OK):
         fail(f"no executable {args.hopbench} (build it, or pass --hopbench)")
@@ -279,8 +288,6 @@ def main():
         fail(problem)
     if args.seeds < 1:
         fail(f"--seeds {args.seeds}: at least 1")
-    if args.null_reruns < 2:
-        fail(f"--null-reruns {args.null_reruns}: at least 2 (re-runs to compare with each other)")
     args.size = (["--terrains", str(args.terrains)] if args.terrains else []) + \
                 (["--duration", str(args.duration)] if args.duration else [])
     os.makedirs(args.out, exist_ok=True)
@@ -292,9 +299,13 @@ def main():
     for cname, (_, ckeys, readings) in CANDIDATES.items():
         for r in readings:
             run_batch(args, d(1, r, cname), 1, READINGS[r][1] + ckeys)
-    reruns = [d(1, "G", "jitter")] + [d(1, "G", f"null{k}") for k in range(1, args.null_reruns)]
-    for k in range(1, args.null_reruns):
-        run_batch(args, reruns[k], 1, [NULL_JITTER, f"batch.jitter_seed={k}"])
+    null = {}  # seed: (the unjittered batch, its re-runs of jitter_seed 0 and 1)
+    for seed in range(1, args.seeds + 1):
+        reruns = [d(1, "G", "jitter") if seed == 1 and k == 0 else d(seed, "G", f"null{k}") for k in (0, 1)]
+        for k, path in enumerate(reruns):
+            if path != d(1, "G", "jitter"):
+                run_batch(args, path, seed, [NULL_JITTER, f"batch.jitter_seed={k}"])
+        null[seed] = (d(seed, "G"), reruns[0], reruns[1])
 
     per_seed = {s: {r: batch_facts(d(s, r)) for r in READINGS} for s in range(1, args.seeds + 1)}
     for s in per_seed:  # the posterior reading changes boundaries.csv only (docs/evaluation.md)
@@ -310,11 +321,11 @@ def main():
              "<!-- generated by scripts/nightly_figures.py: edits are overwritten -->", "",
              f"Generated by `scripts/nightly_figures.py` at commit {man['git_commit']} (hopbench "
              f"{man['version']}, {size}, {args.seeds} seeds): every figure below is from the batches it "
-             "ran. Do not edit by hand; run the script again (about 20 minutes on 2 cores). "
+             "ran. Do not edit by hand; run the script again (about 25 minutes on 2 cores). "
              "docs/evaluation.md says what the figures mean.", "",
              "## The default batch", ""] + page_default(per_seed[1]) + \
             ["", "## What compare flags", ""] + page_sensitivity(per_seed[1], sens) + \
-            ["", "## Re-runs that change nothing", ""] + page_null(args, d(1, "G"), reruns) + \
+            ["", "## Re-runs that change nothing", ""] + page_null(args, null) + \
             ["", "## d50 intervals over seeds", ""] + page_seeds(per_seed) + \
             ["", "## Power (models of seed 1's grid batch)", ""] + page_power(args, d(1, "G"))
     tmp = args.md + ".tmp"

@@ -11,7 +11,7 @@ import shutil
 import subprocess
 import sys
 
-SMALL = ["--seeds", "1", "--null-reruns", "2", "--terrains", "36", "--duration", "12", "--power-trials", "3", "--psi-seeds", "2"]
+SMALL = ["--seeds", "1", "--terrains", "36", "--duration", "12", "--power-trials", "3", "--psi-seeds", "2"]
 
 
 def run(script, hopbench, bench, out, md, extra=()):
