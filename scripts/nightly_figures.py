@@ -17,7 +17,7 @@ This script makes them one measurement at one commit, which a reader can repeat:
     batch and with each other: compare's false alarms on a change that changes nothing;
   * the power models of seed 1's grid batch (tests/bench: hopbench_power, hopbench_psi_power).
 
-About 25 minutes on 2 cores at the default size (39 batches of about 30 s, and the power models). --reuse keeps every
+About 25 minutes on 2 cores at the default size (38 batches of about 30 s, and the power models). --reuse keeps every
 batch already complete in --out (its manifest says so) and only measures what is missing.
 --terrains / --duration make a small version (the test runs one); the page says so.
 """
