@@ -23,15 +23,18 @@ batch already complete in --out (its manifest says so) and only measures what is
 """
 import argparse
 import csv
+import filecmp
+import functools
 import json
 import os
 import re
 import statistics
 import subprocess
 import sys
+import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from reproduce_table import md_target_problem  # noqa: E402  (one rule for never overwriting a user's page)
+from reproduce_table import md_target_problem, write_table  # noqa: E402  (one rule for a user's page)
 
 FEET = ("A", "B", "C")
 READINGS = {  # name: (what the page calls it, the keys that make it)
@@ -83,6 +86,7 @@ def read_csv(path):
         return list(csv.DictReader(f))
 
 
+@functools.lru_cache(maxsize=None)  # a batch is read once, whichever table needs it
 def batch_facts(path):
     """Falls per foot, cost and the d50 intervals of one batch."""
     runs = read_csv(os.path.join(path, "runs.csv"))
@@ -106,24 +110,23 @@ def batch_facts(path):
     }
 
 
-def same_file(a, b):
-    with open(a, "rb") as fa, open(b, "rb") as fb:
-        return fa.read() == fb.read()
-
-
 def compare(args, base, cand):
-    """compare's exit status, its verdict tables and its first output line."""
-    rates, bounds = cand + ".compare.csv", cand + ".compare-d50.csv"
-    for p in (rates, bounds):
-        if os.path.exists(p):
-            os.remove(p)
-    r = subprocess.run([args.hopbench, "compare", base, cand, "--out", rates, "--out-boundaries", bounds],
-                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    if r.returncode not in (0, 1):
-        fail(f"compare {base} {cand} exited {r.returncode}: {r.stderr.strip()[-400:]}")
-    d50 = read_csv(bounds) if os.path.exists(bounds) else []
-    return {"exit": r.returncode, "rates": read_csv(rates), "d50": d50,
-            "first": r.stdout.splitlines()[0] if r.stdout else ""}
+    """compare's exit status, its verdict tables (written to a folder of its own, nothing beside the
+    batches) and its first output line."""
+    with tempfile.TemporaryDirectory(prefix="nightly-figures-") as tmp:
+        rates, bounds = os.path.join(tmp, "rates.csv"), os.path.join(tmp, "d50.csv")
+        r = subprocess.run([args.hopbench, "compare", base, cand, "--out", rates, "--out-boundaries", bounds],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        if r.returncode not in (0, 1):
+            fail(f"compare {base} {cand} exited {r.returncode}: {r.stderr.strip()[-400:]}")
+        d50 = read_csv(bounds) if os.path.exists(bounds) else []
+        return {"exit": r.returncode, "rates": read_csv(rates), "d50": d50,
+                "first": r.stdout.splitlines()[0] if r.stdout else ""}
+
+
+def whole_batch(cmp):
+    """compare's fall-rate rows over all terrain classes, by foot."""
+    return {r["foot"]: r for r in cmp["rates"] if r["terrain_class"] == "all"}
 
 
 def falls_text(f, n):
@@ -132,7 +135,7 @@ def falls_text(f, n):
 
 def verdict_text(base, cand, cmp):
     """One cell of the sensitivity table: falls, the fall-rate rows flagged, the d50 regressions."""
-    whole = [r for r in cmp["rates"] if r["terrain_class"] == "all"]
+    whole = list(whole_batch(cmp).values())
     flagged = [r["foot"] for r in whole if r["verdict"] == "regression"]
     least = min((float(r["p_holm"]) for r in whole), default=float("nan"))
     d50 = [r for r in cmp["d50"] if r["verdict"] == "regression"]
@@ -163,7 +166,8 @@ def page_null(args, null):
     unjittered batch and against each other. Their false alarms are compare's on a null change; and
     the unjittered batch is a sample like its re-runs when its fall counts are as far from theirs as
     theirs from each other (the squares' ratio 0.75 for exchangeable samples)."""
-    rows = ["| seed | baseline | candidate | " + " | ".join(f"{ft}: base only / cand only" for ft in FEET) + " | exit |",
+    rows = ["| seed | baseline | candidate | "
+            + " | ".join(f"{ft}: base only / cand only" for ft in FEET) + " | exit |",
             "|---|---|---|" + "---|" * len(FEET) + "---|"]
     found = {"base": [0, 0], "reruns": [0, 0]}
     apart = [0.0, 0.0]  # sum over (seed, foot) of (base - mean of re-runs)^2 and of (re-run 0 - re-run 1)^2
@@ -172,7 +176,7 @@ def page_null(args, null):
                                                ("base", "jitter 0", base, "jitter_seed 1", r1),
                                                ("reruns", "jitter_seed 0", r0, "jitter_seed 1", r1)):
             cmp = compare(args, bdir, cdir)
-            whole = {r["foot"]: r for r in cmp["rates"] if r["terrain_class"] == "all"}
+            whole = whole_batch(cmp)
             found[kind][0] += any(r["verdict"] != "no_difference" for r in whole.values())
             found[kind][1] += 1
             cells = [f"{whole[ft]['base_only_falls']} / {whole[ft]['cand_only_falls']}"
@@ -204,14 +208,16 @@ def tool_output(cmd):
 def page_default(seed1):
     g = seed1["G"]
     m = g["man"]
-    rows = ["| reading | falls | d50 (of non-flat cells) | closed | median width | notes | CPU s | wall s | simulated s per CPU s | peak RSS MB |",
+    rows = ["| reading | falls | d50 (of non-flat cells) | closed | median width | notes | CPU s | wall s | "
+            "simulated s per CPU s | peak RSS MB |",
             "|---|---|---|---|---|---|---|---|---|---|"]
     for name, (label, _) in READINGS.items():
         f = seed1[name]
         notes = ", ".join(f"{k} {v}" for k, v in sorted(f["notes"].items())) or "none"
         mm = f["man"]
         rows.append(f"| {label} | {falls_text(f['falls'], f['per_foot']['A'])} | {f['with_d50']} of {f['cells']} | "
-                    f"{f['closed']} | {f['width']:.3f} | {notes} | {mm['cpu_seconds']:.1f} | {mm['wall_seconds']:.1f} | "
+                    f"{f['closed']} | {f['width']:.3f} | {notes} | {mm['cpu_seconds']:.1f} | "
+                    f"{mm['wall_seconds']:.1f} | "
                     f"{mm['simulated_seconds'] / mm['cpu_seconds']:.0f} | {mm.get('peak_rss_mb', 0):.0f} |")
     total = sum(g["falls"].values())
     runs = len(g["runs"])
@@ -290,6 +296,8 @@ def main():
         fail(f"--seeds {args.seeds}: at least 1")
     args.size = (["--terrains", str(args.terrains)] if args.terrains else []) + \
                 (["--duration", str(args.duration)] if args.duration else [])
+    if args.out == "" or (os.path.exists(args.out) and not os.path.isdir(args.out)):
+        fail(f"--out {args.out!r}: not a folder")
     os.makedirs(args.out, exist_ok=True)
     d = lambda seed, reading, cand="base": os.path.join(args.out, f"s{seed}", f"{reading}-{cand}")
 
@@ -309,7 +317,8 @@ def main():
 
     per_seed = {s: {r: batch_facts(d(s, r)) for r in READINGS} for s in range(1, args.seeds + 1)}
     for s in per_seed:  # the posterior reading changes boundaries.csv only (docs/evaluation.md)
-        if not same_file(os.path.join(d(s, "G"), "runs.csv"), os.path.join(d(s, "P"), "runs.csv")):
+        grid_runs, post_runs = (os.path.join(d(s, r), "runs.csv") for r in ("G", "P"))
+        if not filecmp.cmp(grid_runs, post_runs, shallow=False):
             fail(f"{d(s, 'P')}/runs.csv differs from {d(s, 'G')}/runs.csv: the reading changed the runs")
     sens = {}
     for cname, (_, _, readings) in CANDIDATES.items():
@@ -328,10 +337,7 @@ def main():
             ["", "## Re-runs that change nothing", ""] + page_null(args, null) + \
             ["", "## d50 intervals over seeds", ""] + page_seeds(per_seed) + \
             ["", "## Power (models of seed 1's grid batch)", ""] + page_power(args, d(1, "G"))
-    tmp = args.md + ".tmp"
-    with open(tmp, "w") as f:
-        f.write("\n".join(lines).rstrip() + "\n")
-    os.replace(tmp, args.md)
+    write_table(args.md, "\n".join(lines).rstrip() + "\n")
     print(f"nightly_figures: wrote {args.md}", file=sys.stderr)
 
 

@@ -82,6 +82,11 @@ def main(argv):
     bad = check(bad, open(user).read() == "# my notes\n", "user page changed")
     bad = check(bad, not os.path.exists(os.path.join(fresh, "s1")), "a batch ran before the refusal")
 
+    # an --out that is a file: refused, the file as it was
+    rc, log = run(script, hopbench, bench, user, md)
+    bad = check(bad, rc == 2 and "not a folder" in log, "file as --out refused", f"rc {rc}: {log[-500:]}")
+    bad = check(bad, open(user).read() == "# my notes\n", "file given as --out changed")
+
     if bad == 0:
         shutil.rmtree(work, ignore_errors=True)
         print("ok")
