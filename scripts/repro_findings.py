@@ -138,8 +138,9 @@ def slippery(run, foot):
     """Claims of finding 2 from the slippery scenario (variants k008, k010)."""
     s8, s10 = summary_row(run, foot, "k008"), summary_row(run, foot, "k010")
     k8 = Sub(run, label(foot, "k008"))
-    return [_k008_no_fall(foot, s8), _k008_torque_limited(s8), _k008_irregular_strides(s8, k8),
-            _k008_chaotic(s8, k8), _k010_falls_after_strides(Sub(run, label(foot, "k010")), foot, s10)]
+    return [_k008_no_fall(foot, s8), _k008_stays_up(foot, s8, k8), _k008_torque_limited(s8),
+            _k008_irregular_strides(s8, k8), _k008_chaotic(s8, k8),
+            _k010_falls_after_strides(Sub(run, label(foot, "k010")), foot, s10)]
 
 
 @dataclass
@@ -156,15 +157,29 @@ class Sub:
 STANCE_SLIPS_NEAR_ZERO = 1.0
 
 
+def _stays_up(row):
+    """A summary.csv row's runs do not fall: the upper end of the fall rate's interval below 0.25."""
+    return number(row["fall_ci_high"]) < 0.25
+
+
 def _k008_no_fall(foot, s8):
-    """k008 does not fall (the upper end of its fall rate's interval below 0.25) and its stance slips
-    are near zero (summary.csv)."""
+    """k008 does not fall (_stays_up) and its stance slips are near zero (summary.csv)."""
     return Claim(
         "slippery.k008_no_fall",
         "With K = 0.08 slip was avoided ... but the hopper didn't fall down.",
         "foot %s, k008: falls %s; stance slips per 100 hops %s (touchdown skids apart: %s)" % (
             foot, fmt_falls(s8), s8["slips_per_100_hops"], s8.get("skids_per_100_hops", "?")),
-        number(s8["fall_ci_high"]) < 0.25 and number(s8["slips_per_100_hops"]) < STANCE_SLIPS_NEAR_ZERO)
+        _stays_up(s8) and number(s8["slips_per_100_hops"]) < STANCE_SLIPS_NEAR_ZERO)
+
+
+def _k008_stays_up(foot, s8, sub):
+    """The falls half of k008_no_fall alone (_stays_up), whatever the stance slips (summary.csv)."""
+    return Claim(
+        "slippery.k008_stays_up",
+        "With K = 0.08 ... the hopper didn't fall down (read as: the falls alone, whatever the slips).",
+        "foot %s, k008: falls %s; hops before the fall %s; hops in all %s" % (
+            foot, fmt_falls(s8), _hops_before_fall(sub), s8["hops"]),
+        _stays_up(s8))
 
 
 def _k008_torque_limited(s8):

@@ -14,7 +14,9 @@ struct HopperParams {
   // a 10 kg arm 1.6 m long has 2.13 kg·m² as a uniform bar and at most 6.4 with all its mass at the
   // tips; 5.0 is a balance arm whose end weights carry about three quarters of its mass, a reaction
   // mass (Raibert's simulation used 10, which no 1.6 m arm of 10 kg can have). With 3.0 the slippery
-  // scenario's hopper fell within 5 s at K = 0.08 (6 of 6 terrains); with 5.0 none did.
+  // scenario's hopper fell within 5 s at K = 0.08 (6 of 6 terrains); with 5.0 none did until the cone
+  // margin of Dec 23, after which K = 0.08 stays up only on about Raibert's 10 (a 2.2 m arm) with the
+  // stance gains scaled (docs/reproduction-notes.md, "The balance arm"; slippery-heavy-arm.toml).
   double body_inertia = 5.0;     ///< kg·m², body about z (at most body_mass·(arm_length/2)²)
   double arm_length = 1.6;       ///< m, collision length of the balance arm (thin box)
   double arm_thickness = 0.06;   ///< m, collision thickness of the arm

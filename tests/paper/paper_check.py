@@ -68,6 +68,7 @@ EXPECTED = {
     },
     "slippery": {
         "slippery.k008_no_fall": False,
+        "slippery.k008_stays_up": False,
         "slippery.k008_torque_limited": True,
         # 23 of the 48 k008 series are periodic in their second half (periods 14-181) once periods up to
         # N/4 are sought; 14 are chaotic by the rank test against Gaussian-copula surrogates
@@ -77,6 +78,17 @@ EXPECTED = {
     },
     "slippery-k-sweep": {
         "slippery.falls_above_sliding_friction": False,
+    },
+    # Dec 24, Raibert's 10 kg*m^2 arm with the stance gains scaled: k008 no longer falls (0 of 48 over
+    # 600 s), but every touchdown skids and the skids' tails count as stance slips (86 per 100 hops),
+    # the clip lasts 50 ms in 42 % of the hops, and half the series are periodic; k010 does not fall
+    "slippery-heavy-arm": {
+        "slippery.k008_no_fall": False,
+        "slippery.k008_stays_up": True,
+        "slippery.k008_torque_limited": False,
+        "slippery.k008_irregular_strides": False,
+        "slippery.k008_chaotic": False,
+        "slippery.k010_falls_after_strides": False,
     },
     "feet": {
         "feet.order_c_b_a": False,

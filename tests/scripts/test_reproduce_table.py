@@ -329,8 +329,8 @@ def test_hill_penalty_3d_does_not_hold_when_the_3d_variant_never_falls(tmp_path)
 # slippery -------------------------------------------------------------------------------------
 
 def slippery_dir(path, k008_falls=0, k010_hops="6", chaotic_share="0.8000", k008_slips="0.100", k010_slips="5.000"):
-    """Foot A on 20 flat terrains: k008 falls in k008_falls runs, 16 of its runs are flagged chaotic, all
-    aperiodic; k010 falls in every run after k010_hops hops. Stance slips per 100 hops: k008_slips, k010_slips."""
+    """Foot A on 20 flat terrains: k008 falls in k008_falls runs (after 30 hops), 16 of its runs are flagged
+    chaotic, all aperiodic; k010 falls in every run after k010_hops hops. Stance slips per 100 hops: k008_slips, k010_slips."""
     runs = []
     for t in range(20):
         runs.append(run_row(t, "A", "k008", "fell" if t < k008_falls else "completed"))
@@ -350,6 +350,7 @@ def slippery_dir(path, k008_falls=0, k010_hops="6", chaotic_share="0.8000", k008
                sub(k8, "stride_lyapunov", "all", "mean", 20, 0.395, 0.37, 0.42),
                sub(k8, "stride_sampen", "all", "mean", 20, 1.0)]
     subsets += [sub(k10, "hops", "fell", st, 20, int(k010_hops)) for st in ("median", "min", "max")]
+    subsets += [sub(k8, "hops", "fell", st, k008_falls, 30 if k008_falls else "") for st in ("median", "min", "max")]
     return write_run_dir(path, runs, summary, comparisons, subsets)
 
 
@@ -365,6 +366,16 @@ def test_slippery_k008_no_fall_flips_when_k008_falls(tmp_path):
     c = claims_by_key(R.slippery(slippery_dir(str(tmp_path), k008_falls=3), "A"))["slippery.k008_no_fall"]
     assert not c.holds
     assert "falls 3/20 = 0.15 [0.05, 0.36]" in c.measured
+
+
+def test_slippery_k008_stays_up_reads_the_falls_alone(tmp_path):
+    # stance slips make "slip was avoided" false, not "didn't fall down"; falls make both false
+    slips = claims_by_key(R.slippery(slippery_dir(str(tmp_path / "a"), k008_slips="2.000"), "A"))
+    assert slips["slippery.k008_stays_up"].holds and not slips["slippery.k008_no_fall"].holds
+    assert "falls 0/20 = 0.00 [0.00, 0.16]; hops before the fall none" in slips["slippery.k008_stays_up"].measured
+    falls = claims_by_key(R.slippery(slippery_dir(str(tmp_path / "b"), k008_falls=3), "A"))["slippery.k008_stays_up"]
+    assert not falls.holds
+    assert "falls 3/20 = 0.15 [0.05, 0.36]; hops before the fall median 30, range 30–30" in falls.measured
 
 
 def test_slippery_chaotic_reads_the_share_from_summary_csv(tmp_path):
