@@ -58,6 +58,8 @@ SCENARIOS = [
     ("2. Slippery", "slippery", lambda r: slippery(r, SLIPPERY_FOOT)),
     ("2a. Slippery, K from 0.10 to 0.20", "slippery-k-sweep", lambda r: slippery_sweep(r, SLIPPERY_FOOT)),
     ("2b. Slippery, a balance arm of 10 kg·m² (Raibert's)", "slippery-heavy-arm", lambda r: slippery(r, SLIPPERY_FOOT)),
+    ("2c. Slippery, the 10 kg·m² arm landing at the ground's speed", "slippery-heavy-arm-matched",
+     lambda r: slippery(r, SLIPPERY_FOOT)),
     ("3. Feet", "feet", lambda r: feet(r)),
     ("3a. Feet, 20–28° hills", "feet-steep", lambda r: feet(r)),
 ]

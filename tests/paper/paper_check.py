@@ -90,6 +90,16 @@ EXPECTED = {
         "slippery.k008_chaotic": False,
         "slippery.k010_falls_after_strides": False,
     },
+    # the same arm landing at the ground's speed (ground-speed matching): k008 stays up without a slip
+    # after the first landing, torque-limited on all but 0.3 % of its hops; every series is periodic
+    "slippery-heavy-arm-matched": {
+        "slippery.k008_no_fall": True,
+        "slippery.k008_stays_up": True,
+        "slippery.k008_torque_limited": True,
+        "slippery.k008_irregular_strides": False,
+        "slippery.k008_chaotic": False,
+        "slippery.k010_falls_after_strides": False,
+    },
     "feet": {
         "feet.order_c_b_a": False,
         "feet.c_below_a": False,
