@@ -177,4 +177,27 @@ BoundaryRegressionReport compare_boundaries_unpaired(const std::vector<RunRow>& 
   return rep;
 }
 
+BatchComparison compare_runs(const std::vector<RunRow>& baseline, const std::vector<RunRow>& candidate,
+                             CompareReading reading, double alpha, double margin, double margin_d,
+                             const BoundaryParams& bp) {
+  BatchComparison c;
+  switch (reading) {
+    case CompareReading::adaptive: {
+      const std::set<int> agree = agreeing_terrains(baseline, candidate);
+      c.rates = compare_batches(runs_on_terrains(baseline, agree), runs_on_terrains(candidate, agree), alpha, margin);
+      c.d50 = compare_boundaries_unpaired(baseline, candidate, agree, margin_d, alpha);
+      break;
+    }
+    case CompareReading::posterior:
+      c.rates = compare_batches(baseline, candidate, alpha, margin);
+      c.d50 = compare_boundaries_unpaired(baseline, candidate, agreeing_terrains(baseline, candidate), margin_d, alpha);
+      break;
+    case CompareReading::logistic:
+      c.rates = compare_batches(baseline, candidate, alpha, margin);
+      c.d50 = compare_boundaries(baseline, candidate, margin_d, bp);  // failure boundaries: d50 against difficulty
+      break;
+  }
+  return c;
+}
+
 }  // namespace hop

@@ -38,4 +38,24 @@ BoundaryRegressionReport compare_boundaries_unpaired(const std::vector<RunRow>& 
                                                      const std::vector<RunRow>& candidate, const std::set<int>& agree,
                                                      double margin_d, double alpha);
 
+/// How `hopbench compare` reads two batches (src/batch/compare.cpp picks it from their config.toml).
+enum class CompareReading {
+  logistic,   ///< two grid batches: fall rates paired over the terrain set, d50 by the logistic fits' bootstrap
+  posterior,  ///< a grid batch read by the posterior: fall rates paired over the terrain set, d50 unpaired
+  adaptive,   ///< an adaptive batch: fall rates paired over the agreeing terrains only, d50 unpaired
+};
+
+/// compare's two verdicts: the fall rates and the d50.
+struct BatchComparison {
+  RegressionReport rates;
+  BoundaryRegressionReport d50;
+  bool regression() const { return rates.regression || d50.regression; }  ///< compare's exit status 1
+};
+
+/// compare's rules on two batches' runs, read as `reading` (the terrains paired: agreeing_terrains);
+/// `bp` is the logistic reading's bootstrap. Throws NotComparable as the functions it calls.
+BatchComparison compare_runs(const std::vector<RunRow>& baseline, const std::vector<RunRow>& candidate,
+                             CompareReading reading, double alpha, double margin, double margin_d,
+                             const BoundaryParams& bp = {});
+
 }  // namespace hop

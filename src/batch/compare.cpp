@@ -84,28 +84,26 @@ int compare_dirs(const std::string& baseline, const std::string& candidate, cons
   if (!adaptive && a.terrain_set_hash != b.terrain_set_hash)
     throw UsageError("compare: not comparable: the terrain sets differ (the terrain copies of " + baseline + " hash to " +
                      a.terrain_set_hash + ", of " + candidate + " to " + b.terrain_set_hash + ")");
-  RegressionReport rep;
-  BoundaryRegressionReport brep;
+  BatchComparison cmp;
   try {
+    const CompareReading reading = adaptive    ? CompareReading::adaptive
+                                   : posterior ? CompareReading::posterior
+                                               : CompareReading::logistic;
     if (adaptive) {
       const std::set<int> agree = agreeing_terrains(base, cand);
       check_same_terrain_copies(baseline, candidate, agree);
       std::printf("adaptive: %zu terrains ran alike in both batches (fall rates paired on them); d50 of every run "
                   "from the two posteriors (unpaired)\n\n", agree.size());
-      rep = compare_batches(runs_on_terrains(base, agree), runs_on_terrains(cand, agree), alpha, margin);
-      brep = compare_boundaries_unpaired(base, cand, agree, opt.margin_d, alpha);
     } else if (posterior) {
       std::printf("posterior boundaries (batch.boundary_fit): fall rates paired on the terrain set; d50 from the two "
                   "posteriors (unpaired)\n\n");
-      rep = compare_batches(base, cand, alpha, margin);
-      brep = compare_boundaries_unpaired(base, cand, agreeing_terrains(base, cand), opt.margin_d, alpha);
-    } else {
-      rep = compare_batches(base, cand, alpha, margin);
-      brep = compare_boundaries(base, cand, opt.margin_d);  // failure boundaries: d50 against difficulty
     }
+    cmp = compare_runs(base, cand, reading, alpha, margin, opt.margin_d);
   } catch (const NotComparable& e) {
     throw UsageError(std::string("compare: not comparable: ") + e.what());
   }
+  const RegressionReport& rep = cmp.rates;
+  const BoundaryRegressionReport& brep = cmp.d50;
   std::fputs(format_regression_table(rep).c_str(), stdout);
   if (!brep.rows.empty()) std::fputs(("\n" + format_boundary_regression_table(brep)).c_str(), stdout);
   // what a comparison of this size can see at all: a "no regression" of a small batch says little
@@ -127,7 +125,7 @@ int compare_dirs(const std::string& baseline, const std::string& candidate, cons
     write_output_file(out_d_target, s);
     std::fprintf(stderr, "hopbench: compare: wrote %s\n", opt.out_boundaries_csv.c_str());
   }
-  return rep.regression || brep.regression ? 1 : 0;
+  return cmp.regression() ? 1 : 0;
 }
 
 }  // namespace hop

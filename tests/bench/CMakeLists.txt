@@ -28,6 +28,10 @@ add_test(NAME "psi power: both samplers' power, false alarms and power per CPU s
          COMMAND bash -c "d=$(mktemp -d) && trap 'rm -rf $d' EXIT && cp ${CMAKE_SOURCE_DIR}/tests/data/nightly/runs.csv $d/ && echo '{\"cpu_seconds\": 54.0}' > $d/manifest.json && out=$(\"$<TARGET_FILE:hopbench_psi_power>\" $d 2 0.3) && echo \"$out\" && echo \"$out\" | awk -F, 'NR==1 && $12==\"power_per_cpu_s\" {h=1} $1==\"grid\" && $5>0 && $12>0 {g=1} $1==\"adaptive\" && $5>0 && $11>0 {a=1} END {exit !(h && g && a)}' && { \"$<TARGET_FILE:hopbench_psi_power>\" $d/nosuch 2>/dev/null; test $? -eq 2; }")
 set_tests_properties("psi power: both samplers' power, false alarms and power per CPU second on a batch's model, a missing batch refused"
                      PROPERTIES LABELS eval)
+add_test(NAME "psi power verdict: compare's verdicts in each sampler's readings under the null and a shift, a bad REDRAW refused"
+         COMMAND bash -c "d=$(mktemp -d) && trap 'rm -rf $d' EXIT && cp ${CMAKE_SOURCE_DIR}/tests/data/nightly/runs.csv $d/ && echo '{\"cpu_seconds\": 54.0}' > $d/manifest.json && out=$(\"$<TARGET_FILE:hopbench_psi_power>\" $d 3 0.3 12 verdict 0.65) && echo \"$out\" && echo \"$out\" | awk -F, 'NR==1 && $16==\"power_per_cpu_s\" {h=1} $1==\"grid\" && $2==\"logistic\" && $5==0.65 && $7==120 && $14==1 {l=1} $1==\"grid\" && $2==\"posterior\" && $7==120 && $14==1 {p=1} $1==\"adaptive\" && $2==\"adaptive\" && $7<120 && $14>0 && $16>0 {a=1} END {exit !(h && l && p && a)}' && { \"$<TARGET_FILE:hopbench_psi_power>\" $d 3 0.3 12 verdict 0 2>/dev/null; test $? -eq 2; } && { \"$<TARGET_FILE:hopbench_psi_power>\" $d 3 0.3 12 verdicts 2>/dev/null; test $? -eq 2; }")
+set_tests_properties("psi power verdict: compare's verdicts in each sampler's readings under the null and a shift, a bad REDRAW refused"
+                     PROPERTIES LABELS eval)
 # hopbench_chaos_null [M] [--strides N,...] [DIR VARIANT]: the chaos test's self-consistency, false
 # alarms on linear nulls and power on chaotic maps (docs/evaluation.md, "The chaos test")
 add_executable(hopbench_chaos_null chaos_null.cpp)

@@ -137,12 +137,11 @@ int main(int argc, char** argv) {
     for (int t = 0; t < trials; ++t) {
       std::vector<RunRow> base = draw(runs, model, 1, 0, rng), cand = draw(runs, model, c.odds, c.shift, rng);
       bp.seed = 20260101 + static_cast<std::uint64_t>(t);
-      bool a = hop::compare_batches(base, cand, 0.05, 0.02).regression;
-      // compare's d50 rule of each reading (src/batch/compare.cpp)
-      bool b = fit == "posterior"
-                   ? hop::compare_boundaries_unpaired(base, cand, hop::agreeing_terrains(base, cand), 0.05, 0.05)
-                         .regression
-                   : hop::compare_boundaries(base, cand, 0.05, bp).regression;
+      // compare's two rules in each reading (eval/regression_adaptive.h, compare_runs)
+      const hop::BatchComparison cmp = hop::compare_runs(
+          base, cand, fit == "posterior" ? hop::CompareReading::posterior : hop::CompareReading::logistic, 0.05, 0.02,
+          0.05, bp);
+      const bool a = cmp.rates.regression, b = cmp.d50.regression;
       by_rate += a, by_d50 += b, either += a || b;
       delta += fall_rate(cand) - fall_rate(base);
     }

@@ -1,19 +1,31 @@
-// psi_power.cpp: hopbench_psi_power DIR [SEEDS] [SHIFT] [ROUND] — the power per CPU second of the
-// two samplers (batch.sampler grid and adaptive) on the model of a finished grid batch.
+// psi_power.cpp: hopbench_psi_power DIR [SEEDS] [SHIFT] [ROUND] [verdict] — the power per CPU second
+// of the two samplers (batch.sampler grid and adaptive) on the model of a finished grid batch.
 //
 // The model: each (foot, variant, class) cell of DIR/runs.csv outside flat falls as the posterior
 // fit of its own runs says (eval/psi.h: d50, slope, lapse), on DIR's terrains (their classes in index
-// order). Per seed and sampler it draws three batches of the same size as DIR: a baseline, a re-run of
-// the same model (null) and a candidate whose every d50 is SHIFT lower (default 0.1). The grid sampler
-// runs each terrain at DIR's own difficulty; the adaptive one chooses them in rounds of ROUND terrains
-// (default 12) by psi_choose from the draws so far, as an adaptive batch does. Each cell's d50 of two
-// batches is "different" when the 95 % credible interval of the difference excludes 0
-// (psi_prob_greater), the same method for both samplers. It prints per sampler: power (share of
-// cells x seeds where baseline and candidate differ), false alarms (baseline and null differ), the
-// median 95 % interval width of the baselines (open: 1.5) and the 10 % and 90 % quantiles of each
-// baseline's own median over its cells, how often the interval (an open end unbounded) covers the true d50, the
-// choice's CPU seconds per batch, and power per CPU second with DIR's manifest cpu_seconds as the
-// simulation's cost. docs/evaluation.md ("Adaptive sampling") quotes it.
+// order); a flat cell falls at its own fall share in DIR. Per seed and sampler it draws three batches
+// of DIR's runs: a baseline, a re-run of the same model (null) and a candidate whose every d50 is
+// SHIFT lower (default 0.1). The grid sampler runs each terrain at DIR's own difficulty; the adaptive
+// one chooses them in rounds of ROUND terrains (default 12) by psi_choose from the draws so far, as an
+// adaptive batch does.
+//
+// Without `verdict`, per cell: a cell's d50 of two batches is "different" when the 95 % credible
+// interval of the difference excludes 0 (psi_prob_greater), the same method for both samplers. It
+// prints per sampler: power (share of cells x seeds where baseline and candidate differ), false
+// alarms (baseline and null differ), the median 95 % interval width of the baselines (open: 1.5) and
+// the 10 % and 90 % quantiles of each baseline's own median over its cells, how often the interval
+// (an open end unbounded) covers the true d50, the choice's CPU seconds per batch, and power per CPU
+// second with DIR's manifest cpu_seconds as the simulation's cost.
+//
+// With `verdict`, per batch: `hopbench compare`'s own verdict (compare_runs, eval/regression_adaptive.h;
+// alpha 0.05, margin 0.02, margin-d 0.05) of baseline against null and against candidate, in each
+// reading a sampler's batches get: the grid's logistic fit (the default) and its posterior
+// (batch.boundary_fit = "posterior"), adaptive's own (fall rates paired on the terrains run alike, d50
+// unpaired). It prints per reading the share of seeds flagged by the fall-rate rule, the d50 rule
+// and either (compare's exit status 1), under the null and under the shift, the mean count of
+// terrains run alike, and the power of the verdict per CPU second. Each run is drawn on its own, so
+// a baseline and a candidate agree on a terrain no more than their models say (a re-run of the real
+// tool repeats itself exactly). docs/evaluation.md ("Adaptive sampling") quotes both.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -30,6 +42,7 @@
 #include "eval/boundary.h"
 #include "eval/csv.h"
 #include "eval/psi.h"
+#include "eval/regression_adaptive.h"
 #include "eval/summary.h"
 #include "util/rng.h"
 
@@ -42,24 +55,35 @@ struct Curve {
   double p(double d) const { return 0.5 * lapse + (1 - lapse) / (1 + std::exp(-slope * (d - d50))); }
 };
 
-// the model of DIR: terrain classes and grid difficulties in index order, each class's designs
+// the model of DIR: its runs (the rows every drawn batch copies), terrain classes and grid
+// difficulties in index order, each class's designs, their curves, and the flat cells' fall shares
 struct Model {
+  std::vector<hop::RunRow> rows;
   std::vector<std::string> cls;
   std::vector<double> grid_d;
   std::map<std::string, std::vector<std::string>> designs;      // class -> labels
   std::map<std::pair<std::string, std::string>, Curve> truth;  // (class, label) -> curve
+  std::map<std::pair<std::string, std::string>, double> share;  // (flat, label) -> fall share
 };
 
-using Posteriors = std::map<std::pair<std::string, std::string>, std::vector<double>>;
+using Key = std::pair<std::string, std::string>;
+using Posteriors = std::map<Key, std::vector<double>>;
+
+Key key_of(const hop::RunRow& r) { return {r.terrain_class, hop::run_label(r.foot, r.variant)}; }
 
 Model load_model(const std::string& dir, const hop::PsiGrid& g) {
   Model m;
-  std::map<std::pair<std::string, std::string>, std::vector<Trial>> trials;
-  for (const hop::RunRow& r : hop::read_runs_csv(dir + "/runs.csv")) {
+  m.rows = hop::read_runs_csv(dir + "/runs.csv");
+  std::map<Key, std::vector<Trial>> trials;
+  std::map<Key, std::pair<int, int>> flat;  // falls, runs
+  for (const hop::RunRow& r : m.rows) {
     if (r.terrain >= static_cast<int>(m.cls.size())) m.cls.resize(r.terrain + 1), m.grid_d.resize(r.terrain + 1);
     m.cls[r.terrain] = r.terrain_class, m.grid_d[r.terrain] = r.difficulty;
-    if (r.terrain_class == "flat" || hop::is_sim_error(r)) continue;
-    trials[{r.terrain_class, hop::run_label(r.foot, r.variant)}].push_back({r.difficulty, hop::is_fall(r)});
+    if (hop::is_sim_error(r)) continue;
+    if (r.terrain_class == "flat")
+      flat[key_of(r)].first += hop::is_fall(r), flat[key_of(r)].second += 1;
+    else
+      trials[key_of(r)].push_back({r.difficulty, hop::is_fall(r)});
   }
   if (trials.empty()) throw std::runtime_error(dir + "/runs.csv: no run outside flat ground to model");
   for (const auto& [key, t] : trials) {
@@ -70,50 +94,73 @@ Model load_model(const std::string& dir, const hop::PsiGrid& g) {
     m.truth[key] = Curve{b.d50, b.slope, b.lapse};
     m.designs[key.first].push_back(key.second);
   }
+  for (const auto& [key, c] : flat) m.share[key] = static_cast<double>(c.first) / c.second;
   return m;
 }
 
 double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
-// one batch of the model (every d50 moved by -shift) with the grid's or the adaptive difficulties;
-// returns each cell's posterior, adds the choice's CPU seconds
-Posteriors draw_batch(const Model& m, const hop::PsiGrid& g, bool adaptive, int round, double shift,
-                      hop::SplitMix64& rng, double& choice_cpu) {
-  std::map<std::pair<std::string, std::string>, std::vector<Trial>> trials;
-  auto posterior = [&](const std::string& c, const std::string& label) {
-    return hop::psi_posterior(g, hop::aggregate_levels(trials[{c, label}]));
-  };
+// the trials of every modelled (class, design) among `runs`
+std::map<Key, std::vector<Trial>> trials_of(const Model& m, const std::vector<hop::RunRow>& runs) {
+  std::map<Key, std::vector<Trial>> t;
+  for (const hop::RunRow& r : runs)
+    if (m.truth.count(key_of(r))) t[key_of(r)].push_back({r.difficulty, hop::is_fall(r)});
+  return t;
+}
+
+// the adaptive choice of terrains [first, last) from the runs drawn so far (as choose_round)
+void choose(const Model& m, const hop::PsiGrid& g, const std::vector<hop::RunRow>& drawn, int first, int last,
+            std::vector<double>& d) {
+  std::map<Key, std::vector<Trial>> trials = trials_of(m, drawn);
+  for (const auto& [c, labels] : m.designs) {
+    std::vector<int> idx;
+    for (int i = first; i < last; ++i)
+      if (m.cls[i] == c) idx.push_back(i);
+    if (idx.empty()) continue;
+    std::vector<std::vector<double>> post;
+    for (const std::string& l : labels) post.push_back(hop::psi_posterior(g, hop::aggregate_levels(trials[{c, l}])));
+    const std::vector<double> pick = hop::psi_choose(g, post, static_cast<int>(idx.size()));
+    for (std::size_t k = 0; k < idx.size(); ++k) d[idx[k]] = pick[k];
+  }
+}
+
+// one batch of the model (every d50 moved by -shift) with the grid's or the adaptive difficulties:
+// DIR's runs with the difficulty drawn and the outcome a fall when the run's latent u (one per row of
+// DIR) lies below its fall probability; adds the choice's CPU seconds
+std::vector<hop::RunRow> draw_batch(const Model& m, const hop::PsiGrid& g, bool adaptive, int round, double shift,
+                                    const std::vector<double>& u, double& choice_cpu) {
+  std::vector<double> d = m.grid_d;
+  std::vector<hop::RunRow> out;
   const int n = static_cast<int>(m.cls.size());
+  std::size_t next = 0;  // the first row not yet drawn
   for (int first = 0; first < n; first += round) {
     const int last = std::min(n, first + round);
-    std::vector<double> d(m.grid_d.begin() + first, m.grid_d.begin() + last);
     if (adaptive) {
       const double t0 = cpu_seconds();
-      for (const auto& [c, labels] : m.designs) {
-        std::vector<int> idx;
-        for (int i = first; i < last; ++i)
-          if (m.cls[i] == c) idx.push_back(i - first);
-        if (idx.empty()) continue;
-        std::vector<std::vector<double>> post;
-        for (const std::string& l : labels) post.push_back(posterior(c, l));
-        const std::vector<double> pick = hop::psi_choose(g, post, static_cast<int>(idx.size()));
-        for (std::size_t k = 0; k < idx.size(); ++k) d[idx[k]] = pick[k];
-      }
+      choose(m, g, out, first, last, d);
       choice_cpu += cpu_seconds() - t0;
     }
-    for (int i = first; i < last; ++i) {
-      const auto it = m.designs.find(m.cls[i]);
-      if (it == m.designs.end()) continue;
-      for (const std::string& l : it->second) {
-        Curve c = m.truth.at({m.cls[i], l});
-        c.d50 -= shift;
-        trials[{m.cls[i], l}].push_back({d[i - first], rng.uniform() < c.p(d[i - first])});
-      }
+    for (; next < m.rows.size() && m.rows[next].terrain < last; ++next) {
+      hop::RunRow r = m.rows[next];
+      const auto it = m.truth.find(key_of(r));
+      if (it == m.truth.end() && !m.share.count(key_of(r))) continue;  // a cell without a model: left out
+      r.difficulty = d[r.terrain];
+      Curve c = it == m.truth.end() ? Curve{} : it->second;
+      c.d50 -= shift;
+      const bool fall = u[next] < (it == m.truth.end() ? m.share.at(key_of(r)) : c.p(r.difficulty));
+      r.outcome = fall ? hop::Outcome::fell : hop::Outcome::completed;
+      r.fall_cause = fall ? hop::FallCause::tilt : hop::FallCause::none;
+      out.push_back(r);
     }
   }
+  return out;
+}
+
+Posteriors posteriors_of(const Model& m, const hop::PsiGrid& g, const std::vector<hop::RunRow>& runs) {
   Posteriors out;
+  std::map<Key, std::vector<Trial>> trials = trials_of(m, runs);
   for (const auto& [c, labels] : m.designs)
-    for (const std::string& l : labels) out[{c, l}] = posterior(c, l);
+    for (const std::string& l : labels) out[{c, l}] = hop::psi_posterior(g, hop::aggregate_levels(trials[{c, l}]));
   return out;
 }
 
@@ -128,6 +175,41 @@ double manifest_cpu_seconds(const std::string& dir) {
   return cpu;
 }
 
+// one seed's three batches: baseline, null, candidate
+struct Draws {
+  std::vector<hop::RunRow> base, null, cand;
+};
+
+// Each run's latent: the modelled cells' from `rng`, the flat ones' from `flat_rng`, in row order.
+// `redraw` < 1 couples a batch to `base`: each latent is redrawn with probability `redraw`, else kept,
+// so that a run on a terrain falls in both batches alike unless its model moved (a terrain's
+// toughness for a design is its own; a jittered re-run changes some outcomes, not all).
+std::vector<double> latents(const Model& m, hop::SplitMix64& rng, hop::SplitMix64& flat_rng, double redraw,
+                            const std::vector<double>& base, hop::SplitMix64& coin) {
+  std::vector<double> u(m.rows.size(), 1.0);
+  for (std::size_t i = 0; i < m.rows.size(); ++i) {
+    const Key k = key_of(m.rows[i]);
+    hop::SplitMix64& r = m.truth.count(k) ? rng : flat_rng;
+    if (!m.truth.count(k) && !m.share.count(k)) continue;
+    u[i] = redraw >= 1 || base.empty() || coin.uniform() < redraw ? r.uniform() : base[i];
+  }
+  return u;
+}
+
+Draws draw_seed(const Model& m, const hop::PsiGrid& g, bool adaptive, int round, double shift, int s, double redraw,
+                double& choice_cpu) {
+  hop::SplitMix64 rng(0x5eed0000u + static_cast<std::uint64_t>(s)), flat_rng(0xf1a70000u + static_cast<std::uint64_t>(s)),
+      coin(0xc0de0000u + static_cast<std::uint64_t>(s));
+  const std::vector<double> ub = latents(m, rng, flat_rng, redraw, {}, coin);
+  const std::vector<double> un = latents(m, rng, flat_rng, redraw, ub, coin);
+  const std::vector<double> uc = latents(m, rng, flat_rng, redraw, ub, coin);
+  Draws d;
+  d.base = draw_batch(m, g, adaptive, round, 0, ub, choice_cpu);
+  d.null = draw_batch(m, g, adaptive, round, 0, un, choice_cpu);
+  d.cand = draw_batch(m, g, adaptive, round, shift, uc, choice_cpu);
+  return d;
+}
+
 void study(const Model& m, const hop::PsiGrid& g, bool adaptive, int seeds, double shift, int round, double sim_cpu) {
   int power = 0, alarms = 0, covered = 0, cells = 0;
   double choice_cpu = 0;
@@ -137,10 +219,9 @@ void study(const Model& m, const hop::PsiGrid& g, bool adaptive, int seeds, doub
     return p >= 0.975 || p <= 0.025;
   };
   for (int s = 0; s < seeds; ++s) {
-    hop::SplitMix64 rng(0x5eed0000u + static_cast<std::uint64_t>(s));
-    const Posteriors base = draw_batch(m, g, adaptive, round, 0, rng, choice_cpu);
-    const Posteriors null = draw_batch(m, g, adaptive, round, 0, rng, choice_cpu);
-    const Posteriors cand = draw_batch(m, g, adaptive, round, shift, rng, choice_cpu);
+    const Draws d = draw_seed(m, g, adaptive, round, shift, s, 1.0, choice_cpu);
+    const Posteriors base = posteriors_of(m, g, d.base), null = posteriors_of(m, g, d.null),
+                     cand = posteriors_of(m, g, d.cand);
     const std::size_t first = widths.size();
     for (const auto& [key, post] : base) {
       ++cells;
@@ -166,25 +247,80 @@ void study(const Model& m, const hop::PsiGrid& g, bool adaptive, int seeds, doub
               static_cast<double>(covered) / cells, batch_choice, share / (sim_cpu + batch_choice));
 }
 
+// compare's verdicts of a reading over the seeds: [0] the null's, [1] the candidate's
+struct Tally {
+  int rates[2] = {0, 0}, d50[2] = {0, 0}, either[2] = {0, 0};
+  double agreeing[2] = {0, 0};
+  void add(int k, const std::vector<hop::RunRow>& base, const std::vector<hop::RunRow>& other,
+           hop::CompareReading reading, int s) {
+    hop::BoundaryParams bp;
+    bp.seed = 20260101 + static_cast<std::uint64_t>(s);
+    const hop::BatchComparison c = hop::compare_runs(base, other, reading, 0.05, 0.02, 0.05, bp);
+    rates[k] += c.rates.regression, d50[k] += c.d50.regression, either[k] += c.regression();
+    agreeing[k] += static_cast<double>(hop::agreeing_terrains(base, other).size());
+  }
+};
+
+// the share of runs whose outcome differs between two draws of the same runs
+double changed_share(const std::vector<hop::RunRow>& a, const std::vector<hop::RunRow>& b) {
+  int n = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) n += hop::is_fall(a[i]) != hop::is_fall(b[i]);
+  return a.empty() ? 0.0 : static_cast<double>(n) / static_cast<double>(a.size());
+}
+
+void verdict_study(const Model& m, const hop::PsiGrid& g, bool adaptive, int seeds, double shift, int round,
+                   double redraw, double sim_cpu) {
+  const std::vector<std::pair<const char*, hop::CompareReading>> readings =
+      adaptive ? std::vector<std::pair<const char*, hop::CompareReading>>{{"adaptive", hop::CompareReading::adaptive}}
+               : std::vector<std::pair<const char*, hop::CompareReading>>{
+                     {"logistic", hop::CompareReading::logistic}, {"posterior", hop::CompareReading::posterior}};
+  std::vector<Tally> t(readings.size());
+  double choice_cpu = 0, changed = 0;
+  for (int s = 0; s < seeds; ++s) {
+    const Draws d = draw_seed(m, g, adaptive, round, shift, s, redraw, choice_cpu);
+    changed += changed_share(d.base, d.null);
+    for (std::size_t k = 0; k < readings.size(); ++k) {
+      t[k].add(0, d.base, d.null, readings[k].second, s);
+      t[k].add(1, d.base, d.cand, readings[k].second, s);
+    }
+  }
+  const double cpu = sim_cpu + choice_cpu / (3.0 * seeds), n = seeds;
+  for (std::size_t k = 0; k < readings.size(); ++k)
+    std::printf("%s,%s,%.2f,%d,%.2f,%.3f,%.1f,%.1f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.1f,%.5f\n",
+                adaptive ? "adaptive" : "grid", readings[k].first, shift, seeds, redraw, changed / n, t[k].agreeing[0] / n, t[k].agreeing[1] / n, t[k].rates[0] / n,
+                t[k].d50[0] / n, t[k].either[0] / n, t[k].rates[1] / n, t[k].d50[1] / n, t[k].either[1] / n, cpu,
+                t[k].either[1] / n / cpu);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
     if (argc < 2) {
-      std::fprintf(stderr, "usage: hopbench_psi_power DIR [SEEDS] [SHIFT] [ROUND]\n");
+      std::fprintf(stderr, "usage: hopbench_psi_power DIR [SEEDS] [SHIFT] [ROUND] [verdict [REDRAW]]\n");
       return 2;
     }
     const std::string dir = argv[1];
     const int seeds = argc > 2 ? std::atoi(argv[2]) : 50;
     const double shift = argc > 3 ? std::atof(argv[3]) : 0.1;
     const int round = argc > 4 ? std::atoi(argv[4]) : 12;
-    if (seeds < 1 || round < 1 || !std::isfinite(shift)) {
-      std::fprintf(stderr, "hopbench_psi_power: SEEDS and ROUND must be >= 1, SHIFT a number\n");
+    const bool verdict = argc > 5 && std::string(argv[5]) == "verdict";
+    const double redraw = argc > 6 ? std::atof(argv[6]) : 1.0;
+    if (seeds < 1 || round < 1 || !std::isfinite(shift) || (argc > 5 && !verdict) || !(redraw > 0 && redraw <= 1)) {
+      std::fprintf(stderr, "hopbench_psi_power: SEEDS and ROUND must be >= 1, SHIFT a number, the fifth word verdict, "
+                           "REDRAW in (0, 1]\n");
       return 2;
     }
     const hop::PsiGrid g;
     const Model m = load_model(dir, g);
     const double sim_cpu = manifest_cpu_seconds(dir);
+    if (verdict) {
+      std::printf("sampler,reading,shift,seeds,redraw,null_changed,agreeing_null,agreeing_cand,null_rates,null_d50,null_either,"
+                  "power_rates,power_d50,power_either,cpu_s,power_per_cpu_s\n");
+      verdict_study(m, g, false, seeds, shift, round, redraw, sim_cpu);
+      verdict_study(m, g, true, seeds, shift, round, redraw, sim_cpu);
+      return 0;
+    }
     std::printf("sampler,shift,seeds,cells,power,false_alarms,median_width,batch_median_p10,batch_median_p90,coverage,"
                 "choice_cpu_s,power_per_cpu_s\n");
     study(m, g, false, seeds, shift, round, sim_cpu);

@@ -127,3 +127,36 @@ TEST_CASE("regression_adaptive: a side with one difficulty has no d50 and no ver
   }
   CHECK_FALSE(rep.regression);
 }
+
+TEST_CASE("regression_adaptive: compare_runs reads the fall rates and the d50 as each reading of compare does",
+          "[eval][regression]") {
+  // the candidate's foot A falls 0.3 easier (d50 0.3 against 0.6); `moved` has its terrains 0-54 at
+  // other difficulties (0.05 harder), so only 55-109 agree (the logistic reading refuses that)
+  const std::vector<RunRow> base = batch(0.6, 0.0, 31), cand = batch(0.3, 0.0, 32);
+  std::vector<RunRow> moved = cand;
+  for (RunRow& r : moved)
+    if (r.terrain < 55) r.difficulty += 0.05;
+  auto pairs_of_a = [](const BatchComparison& c) {
+    for (const RegressionRow& r : c.rates.rows)
+      if (r.foot == "A" && r.terrain_class == "all") return r.pairs;
+    return -1;
+  };
+  const BatchComparison adaptive = compare_runs(base, moved, CompareReading::adaptive, 0.05, 0.02, 0.05);
+  const BatchComparison posterior = compare_runs(base, moved, CompareReading::posterior, 0.05, 0.02, 0.05);
+  BoundaryParams bp;
+  bp.replicates = 200;
+  const BatchComparison logistic = compare_runs(base, cand, CompareReading::logistic, 0.05, 0.02, 0.05, bp);
+  CHECK(pairs_of_a(adaptive) == 55);   // the agreeing terrains only
+  CHECK(pairs_of_a(posterior) == 110);  // the whole terrain set
+  CHECK(pairs_of_a(logistic) == 110);
+  CHECK_THROWS_AS(compare_runs(base, moved, CompareReading::logistic, 0.05, 0.02, 0.05, bp), NotComparable);
+  CHECK(row_of(adaptive.d50, "A").note.find(kUnpairedNote) != std::string::npos);
+  CHECK(row_of(posterior.d50, "A").note.find(kUnpairedNote) != std::string::npos);
+  CHECK(row_of(logistic.d50, "A").note.find(kUnpairedNote) == std::string::npos);
+  for (const BatchComparison* c : {&adaptive, &posterior, &logistic}) {
+    CHECK(row_of(c->d50, "A").verdict == "regression");
+    CHECK(row_of(c->d50, "B").verdict != "regression");
+    CHECK(c->regression() == (c->rates.regression || c->d50.regression));
+    CHECK(c->regression());
+  }
+}
