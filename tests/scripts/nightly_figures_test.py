@@ -11,7 +11,8 @@ import shutil
 import subprocess
 import sys
 
-SMALL = ["--seeds", "1", "--terrains", "36", "--duration", "12", "--power-trials", "3", "--psi-seeds", "2"]
+SMALL = ["--seeds", "1", "--terrains", "36", "--duration", "12", "--power-trials", "3", "--psi-seeds", "2",
+         "--verdict-seeds", "2"]
 
 
 def run(script, hopbench, bench, out, md, extra=()):
@@ -58,6 +59,9 @@ def main(argv):
     bad = check(bad, want in page, "gains falls on the page", want)
     bad = check(bad, re.search(r"hopbench_psi_power G 2 0\.2`:\n\n```\nsampler,shift", page) is not None,
                 "psi power table")
+    bad = check(bad, re.search(r"hopbench_psi_power G 2 0\.1 12 verdict 0\.7`:\n\n```\nsampler,reading,shift,seeds,redraw,"
+                               r"(.|\n)*\ngrid,logistic,0\.10,2,0\.70,(.|\n)*\nadaptive,adaptive,0\.10,2,0\.70,", page)
+                is not None, "psi power verdict table")
 
     # --reuse: no batch runs again (their manifests stay as they were), the page is written again
     manifest = os.path.join(out, "s1", "A-k05", "manifest.json")
