@@ -21,11 +21,15 @@
 // alpha 0.05, margin 0.02, margin-d 0.05) of baseline against null and against candidate, in each
 // reading a sampler's batches get: the grid's logistic fit (the default) and its posterior
 // (batch.boundary_fit = "posterior"), adaptive's own (fall rates paired on the terrains run alike, d50
-// unpaired). It prints per reading the share of seeds flagged by the fall-rate rule, the d50 rule
-// and either (compare's exit status 1), under the null and under the shift, the mean count of
-// terrains run alike, and the power of the verdict per CPU second. Each run is drawn on its own, so
-// a baseline and a candidate agree on a terrain no more than their models say (a re-run of the real
-// tool repeats itself exactly). docs/evaluation.md ("Adaptive sampling") quotes both.
+// unpaired); and, as `replayed`, adaptive's baseline against a null and a candidate that run at the
+// difficulties the baseline chose (its design replayed, so every terrain pairs; read as compare reads
+// an adaptive baseline). It prints per reading the share of seeds flagged by the fall-rate rule, the
+// d50 rule and either (compare's exit status 1), under the null and under the shift, the share of
+// runs whose outcome differs between baseline and null, the mean count of terrains run alike, and
+// the power of the verdict per CPU second. REDRAW (default 1) is the probability that a run of the
+// null or the candidate is drawn anew rather than falling as it did in the baseline (1: every run
+// on its own; a re-run of the real tool repeats itself exactly, a jittered one changes some
+// outcomes). docs/evaluation.md ("Adaptive sampling") quotes both modes.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -128,8 +132,9 @@ void choose(const Model& m, const hop::PsiGrid& g, const std::vector<hop::RunRow
 // DIR's runs with the difficulty drawn and the outcome a fall when the run's latent u (one per row of
 // DIR) lies below its fall probability; adds the choice's CPU seconds
 std::vector<hop::RunRow> draw_batch(const Model& m, const hop::PsiGrid& g, bool adaptive, int round, double shift,
-                                    const std::vector<double>& u, double& choice_cpu) {
-  std::vector<double> d = m.grid_d;
+                                    const std::vector<double>& u, double& choice_cpu,
+                                    const std::vector<double>* fixed_d = nullptr) {
+  std::vector<double> d = fixed_d ? *fixed_d : m.grid_d;
   std::vector<hop::RunRow> out;
   const int n = static_cast<int>(m.cls.size());
   std::size_t next = 0;  // the first row not yet drawn
@@ -175,9 +180,10 @@ double manifest_cpu_seconds(const std::string& dir) {
   return cpu;
 }
 
-// one seed's three batches: baseline, null, candidate
+// one seed's three batches: baseline, null, candidate; for adaptive also the null and the candidate
+// run at the baseline's chosen difficulties (its design replayed)
 struct Draws {
-  std::vector<hop::RunRow> base, null, cand;
+  std::vector<hop::RunRow> base, null, cand, replayed_null, replayed_cand;
 };
 
 // Each run's latent: the modelled cells' from `rng`, the flat ones' from `flat_rng`, in row order.
@@ -197,7 +203,7 @@ std::vector<double> latents(const Model& m, hop::SplitMix64& rng, hop::SplitMix6
 }
 
 Draws draw_seed(const Model& m, const hop::PsiGrid& g, bool adaptive, int round, double shift, int s, double redraw,
-                double& choice_cpu) {
+                double& choice_cpu, bool replay = false) {
   hop::SplitMix64 rng(0x5eed0000u + static_cast<std::uint64_t>(s)), flat_rng(0xf1a70000u + static_cast<std::uint64_t>(s)),
       coin(0xc0de0000u + static_cast<std::uint64_t>(s));
   const std::vector<double> ub = latents(m, rng, flat_rng, redraw, {}, coin);
@@ -207,6 +213,12 @@ Draws draw_seed(const Model& m, const hop::PsiGrid& g, bool adaptive, int round,
   d.base = draw_batch(m, g, adaptive, round, 0, ub, choice_cpu);
   d.null = draw_batch(m, g, adaptive, round, 0, un, choice_cpu);
   d.cand = draw_batch(m, g, adaptive, round, shift, uc, choice_cpu);
+  if (adaptive && replay) {
+    std::vector<double> chosen = m.grid_d;
+    for (const hop::RunRow& r : d.base) chosen[static_cast<std::size_t>(r.terrain)] = r.difficulty;
+    d.replayed_null = draw_batch(m, g, false, round, 0, un, choice_cpu, &chosen);
+    d.replayed_cand = draw_batch(m, g, false, round, shift, uc, choice_cpu, &chosen);
+  }
   return d;
 }
 
@@ -270,26 +282,39 @@ double changed_share(const std::vector<hop::RunRow>& a, const std::vector<hop::R
 
 void verdict_study(const Model& m, const hop::PsiGrid& g, bool adaptive, int seeds, double shift, int round,
                    double redraw, double sim_cpu) {
-  const std::vector<std::pair<const char*, hop::CompareReading>> readings =
-      adaptive ? std::vector<std::pair<const char*, hop::CompareReading>>{{"adaptive", hop::CompareReading::adaptive}}
-               : std::vector<std::pair<const char*, hop::CompareReading>>{
-                     {"logistic", hop::CompareReading::logistic}, {"posterior", hop::CompareReading::posterior}};
+  struct Reading {
+    const char* sampler;
+    const char* name;
+    hop::CompareReading how;
+    bool replayed;  // the null and the candidate at the baseline's chosen difficulties
+  };
+  const std::vector<Reading> readings =
+      adaptive ? std::vector<Reading>{{"adaptive", "adaptive", hop::CompareReading::adaptive, false},
+                                      {"replayed", "adaptive", hop::CompareReading::adaptive, true}}
+               : std::vector<Reading>{{"grid", "logistic", hop::CompareReading::logistic, false},
+                                      {"grid", "posterior", hop::CompareReading::posterior, false}};
   std::vector<Tally> t(readings.size());
-  double choice_cpu = 0, changed = 0;
+  std::vector<double> changed(readings.size(), 0.0);
+  double choice_cpu = 0;
   for (int s = 0; s < seeds; ++s) {
-    const Draws d = draw_seed(m, g, adaptive, round, shift, s, redraw, choice_cpu);
-    changed += changed_share(d.base, d.null);
+    const Draws d = draw_seed(m, g, adaptive, round, shift, s, redraw, choice_cpu, adaptive);
     for (std::size_t k = 0; k < readings.size(); ++k) {
-      t[k].add(0, d.base, d.null, readings[k].second, s);
-      t[k].add(1, d.base, d.cand, readings[k].second, s);
+      const std::vector<hop::RunRow>& null = readings[k].replayed ? d.replayed_null : d.null;
+      const std::vector<hop::RunRow>& cand = readings[k].replayed ? d.replayed_cand : d.cand;
+      changed[k] += changed_share(d.base, null);
+      t[k].add(0, d.base, null, readings[k].how, s);
+      t[k].add(1, d.base, cand, readings[k].how, s);
     }
   }
-  const double cpu = sim_cpu + choice_cpu / (3.0 * seeds), n = seeds;
-  for (std::size_t k = 0; k < readings.size(); ++k)
-    std::printf("%s,%s,%.2f,%d,%.2f,%.3f,%.1f,%.1f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.1f,%.5f\n",
-                adaptive ? "adaptive" : "grid", readings[k].first, shift, seeds, redraw, changed / n, t[k].agreeing[0] / n, t[k].agreeing[1] / n, t[k].rates[0] / n,
-                t[k].d50[0] / n, t[k].either[0] / n, t[k].rates[1] / n, t[k].d50[1] / n, t[k].either[1] / n, cpu,
-                t[k].either[1] / n / cpu);
+  const double n = seeds;
+  for (std::size_t k = 0; k < readings.size(); ++k) {
+    // a batch's CPU seconds: the simulation's and its own choice (a replayed batch chooses nothing)
+    const double cpu = sim_cpu + (readings[k].replayed ? 0.0 : choice_cpu / (3.0 * seeds));
+    std::printf("%s,%s,%.2f,%d,%.2f,%.3f,%.1f,%.1f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.1f,%.5f\n", readings[k].sampler,
+                readings[k].name, shift, seeds, redraw, changed[k] / n, t[k].agreeing[0] / n, t[k].agreeing[1] / n,
+                t[k].rates[0] / n, t[k].d50[0] / n, t[k].either[0] / n, t[k].rates[1] / n, t[k].d50[1] / n,
+                t[k].either[1] / n, cpu, t[k].either[1] / n / cpu);
+  }
 }
 
 }  // namespace

@@ -60,7 +60,8 @@ def main(argv):
     bad = check(bad, re.search(r"hopbench_psi_power G 2 0\.2`:\n\n```\nsampler,shift", page) is not None,
                 "psi power table")
     bad = check(bad, re.search(r"hopbench_psi_power G 2 0\.1 12 verdict 0\.7`:\n\n```\nsampler,reading,shift,seeds,redraw,"
-                               r"(.|\n)*\ngrid,logistic,0\.10,2,0\.70,(.|\n)*\nadaptive,adaptive,0\.10,2,0\.70,", page)
+                               r"(.|\n)*\ngrid,logistic,0\.10,2,0\.70,(.|\n)*\nadaptive,adaptive,0\.10,2,0\.70,"
+                               r"(.|\n)*\nreplayed,adaptive,0\.10,2,0\.70,", page)
                 is not None, "psi power verdict table")
 
     # --reuse: no batch runs again (their manifests stay as they were), the page is written again
