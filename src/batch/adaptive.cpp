@@ -77,11 +77,14 @@ std::vector<double> choose_round(const BatchPlan& plan, const std::vector<RunRow
   return out;
 }
 
-void load_chosen_difficulties(BatchPlan& plan, const std::string& dir) {
-  if (!is_adaptive(plan)) return;
+namespace {
+
+// the difficulty (and class) of every terrain of `plan` in the batch folder `dir`'s terrains.csv;
+// `missing` says why the file may be absent
+void read_terrain_difficulties(BatchPlan& plan, const std::string& dir, const std::string& missing,
+                               bool check_class) {
   const std::string path = dir + "/terrains.csv";
-  if (path_kind(path) != PathKind::regular)
-    throw UsageError(path + ": missing; an adaptive batch's terrains are written when its last round is done");
+  if (path_kind(path) != PathKind::regular) throw UsageError(path + ": missing; " + missing);
   std::istringstream in(read_file_nofollow(path));
   std::string line;
   auto fields = [](const std::string& l) {
@@ -92,20 +95,53 @@ void load_chosen_difficulties(BatchPlan& plan, const std::string& dir) {
   };
   std::getline(in, line);
   const std::vector<std::string> head = fields(line);
-  const auto col = static_cast<std::size_t>(std::find(head.begin(), head.end(), "difficulty") - head.begin());
+  auto column = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+  };
+  const std::size_t col = column("difficulty"), cls_col = column("terrain_class");
+  const Config& cfg = plan.config;
   std::vector<bool> seen(plan.difficulties.size(), false);
   for (int n = 2; std::getline(in, line); ++n) {
     const std::vector<std::string> f = fields(line);
     char* end = nullptr;
     const long i = f.empty() ? -1 : std::strtol(f[0].c_str(), &end, 10);
     const double d = col < f.size() ? std::strtod(f[col].c_str(), nullptr) : NAN;
+    if (check_class && !*end && i >= plan.terrain_count)
+      throw UsageError(path + ": line " + std::to_string(n) + ": terrain " + std::to_string(i) + ", but this batch has " +
+                       std::to_string(plan.terrain_count) + " (batch.difficulties_from needs the same batch.terrains)");
     if (i < 0 || i >= plan.terrain_count || *end || !(d >= 0 && d <= 1))
       throw UsageError(path + ": line " + std::to_string(n) + ": not a terrain of this batch with a difficulty");
+    if (check_class) {
+      const std::string want = terrain_class_of(cfg.terrain, cfg.batch.seed, static_cast<int>(i));
+      const std::string got = cls_col < f.size() ? f[cls_col] : "";
+      if (got != want)
+        throw UsageError(path + ": line " + std::to_string(n) + ": terrain " + std::to_string(i) + " is " + got +
+                         " there but " + want + " in this batch: batch.difficulties_from needs the same terrains "
+                         "(batch.seed, batch.terrains and the [terrain] classes of that batch)");
+    }
     plan.difficulties[static_cast<std::size_t>(i)] = d;
     seen[static_cast<std::size_t>(i)] = true;
   }
   for (std::size_t i = 0; i < seen.size(); ++i)
     if (!seen[i]) throw UsageError(path + ": terrain " + std::to_string(i) + " missing");
+}
+
+}  // namespace
+
+void load_chosen_difficulties(BatchPlan& plan, const std::string& dir) {
+  if (!has_chosen_difficulties(plan)) return;
+  read_terrain_difficulties(plan, dir,
+                            is_adaptive(plan) ? "an adaptive batch's terrains are written when its last round is done"
+                                              : "a batch's terrains.csv is written before its first run",
+                            false);
+}
+
+void load_design_difficulties(BatchPlan& plan) {
+  const std::string& dir = plan.config.batch.difficulties_from;
+  if (dir.empty()) return;
+  if (path_kind(dir) != PathKind::directory)
+    throw UsageError("batch.difficulties_from: " + dir + ": not a batch folder");
+  read_terrain_difficulties(plan, dir, "batch.difficulties_from needs a finished batch", true);
 }
 
 bool run_rounds(BatchPlan& plan, const Journal& journal, const Shard& shard, const OtherShardRows& other_rows,

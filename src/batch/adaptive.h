@@ -18,6 +18,12 @@ namespace hop {
 /// Whether a plan samples its difficulties adaptively.
 inline bool is_adaptive(const BatchPlan& plan) { return plan.config.batch.sampler == "adaptive"; }
 
+/// Whether a plan's difficulties are not the config's levels: chosen (adaptive) or another batch's
+/// (batch.difficulties_from). Its batch's own terrains.csv then says what they were.
+inline bool has_chosen_difficulties(const BatchPlan& plan) {
+  return is_adaptive(plan) || !plan.config.batch.difficulties_from.empty();
+}
+
 /// Refuses (UsageError) what an adaptive batch cannot do: terrain files, batch.levels = 0.
 void check_adaptive(const BatchPlan& plan);
 
@@ -31,10 +37,16 @@ using OtherShardRows =
 /// the plan's config and `earlier` alone.
 std::vector<double> choose_round(const BatchPlan& plan, const std::vector<RunRow>& earlier, int first, int last);
 
-/// For an adaptive plan, the difficulties its batch chose, from DIR/terrains.csv (its `difficulty`
-/// column), so that replay and the report's strobe runs make the terrains the batch ran. Nothing for
-/// a grid plan. Throws UsageError naming the file when it is missing or lacks a terrain.
+/// For a plan with chosen difficulties (has_chosen_difficulties), the ones its batch ran, from
+/// DIR/terrains.csv (its `difficulty` column), so that replay and the report's strobe runs make the
+/// terrains the batch ran. Nothing for a grid plan of levels. Throws UsageError naming the file when
+/// it is missing or lacks a terrain.
 void load_chosen_difficulties(BatchPlan& plan, const std::string& dir);
+
+/// For a plan with batch.difficulties_from = DIR, the difficulties of DIR/terrains.csv, each terrain's
+/// class checked against this plan's (the same seed, count and [terrain] classes make the same
+/// terrains). Nothing without the key. Throws UsageError naming the file and the terrain.
+void load_design_difficulties(BatchPlan& plan);
 
 /// Runs an adaptive batch round by round. Before each round: the rows of the earlier rounds are read
 /// from the journal (this shard's runs) and through `other_rows` (the other shards' runs), the

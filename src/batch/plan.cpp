@@ -157,9 +157,10 @@ BatchPlan make_plan(const Config& cfg) {
   for (const Variant& v : cfg.variants) p.variant_configs.push_back(resolve_variant(cfg, v));
   p.from_files = !cfg.batch.terrain_files.empty();
   p.terrain_count = p.from_files ? static_cast<int>(cfg.batch.terrain_files.size()) : cfg.batch.terrains;
-  // adaptive: unknown (NaN) until the round of a terrain chooses it (batch/adaptive.h)
+  // adaptive: unknown (NaN) until the round of a terrain chooses it; from another batch: until it is
+  // read (batch/adaptive.h)
   if (!p.from_files)
-    p.difficulties = cfg.batch.sampler == "adaptive"
+    p.difficulties = cfg.batch.sampler == "adaptive" || !cfg.batch.difficulties_from.empty()
                          ? std::vector<double>(static_cast<std::size_t>(p.terrain_count), NAN)
                          : batch_difficulties(cfg.terrain, cfg.batch.seed, p.terrain_count, cfg.batch.levels);
   if (p.from_files) {

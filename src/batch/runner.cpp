@@ -515,6 +515,7 @@ int run_batch(const Config& cfg_in, const BatchOptions& opt) {
   // everything that can be wrong with the input is found before anything is written
   BatchPlan plan = make_plan(cfg_in);  // an adaptive batch sets its difficulties round by round
   check_adaptive(plan);
+  load_design_difficulties(plan);  // batch.difficulties_from: another batch's
   check_shard_dirs(plan, opt);
   check_batch_size(plan, opt);
   const std::string& dir = opt.out_dir;

@@ -23,6 +23,10 @@ int terrain_command(const Config& cfg, std::uint64_t seed, int count, const std:
     throw UsageError("batch.sampler = \"adaptive\": each terrain's difficulty is chosen by the batch from its "
                      "results, so only the batch has them: DIR/terrains/T*.csv of a finished batch (hopbench replay "
                      "DIR --terrain I re-runs one); --set batch.sampler=grid gives the grid's levels");
+  if (!cfg.batch.difficulties_from.empty())
+    throw UsageError("batch.difficulties_from: each terrain's difficulty is " + cfg.batch.difficulties_from +
+                     "'s, whose terrains/T*.csv hold them already (hopbench replay DIR --terrain I re-runs one); "
+                     "--set batch.difficulties_from= gives the grid's levels");
   OutputDir out(out_dir, force ? OutDirMode::force : OutDirMode::fresh, "terrain");  // held (locked) until the terrains are written
   out.writing();
   const std::vector<double> levels = batch_difficulties(cfg.terrain, seed, count, cfg.batch.levels);

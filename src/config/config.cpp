@@ -288,6 +288,10 @@ void set_key(Config& c, const std::string& key, const Value& v, const std::strin
     }
     case KeyType::Choice: {
       if (!std::holds_alternative<std::string>(v)) throw wrong_type();
+      if (k->choices.empty()) {  // a free string (a path): taken as written
+        k->string_field(c) = std::get<std::string>(v);
+        return;
+      }
       const std::string* ch = find_choice(*k, std::get<std::string>(v));
       if (!ch) throw fail("'" + std::get<std::string>(v) + "' is not one of " + choice_list(*k));
       k->string_field(c) = *ch;
@@ -325,6 +329,19 @@ Config resolve_variant(const Config& base, const Variant& v) {
 }
 
 namespace {
+
+// batch.difficulties_from: a path, for a grid batch of generated terrains with levels
+void check_difficulties_from(const BatchParams& b, const std::string& where, ConfigErrors& errors) {
+  const std::string& f = b.difficulties_from;
+  if (f.empty()) return;
+  const std::string key = where + ": key 'batch.difficulties_from': ";
+  if (f.find('\0') != std::string::npos) errors.add(key + "a path with a NUL byte (no file name can hold one)");
+  if (b.sampler != "grid")
+    errors.add(key + "takes the difficulties of another batch; batch.sampler = \"" + b.sampler +
+               "\" chooses its own (use batch.sampler = \"grid\")");
+  if (!b.terrain_files.empty()) errors.add(key + "sets generated terrains' difficulties; it cannot run on terrain files");
+  if (b.levels == 0) errors.add(key + "needs terrains with a difficulty: batch.levels = 0 turns them off");
+}
 
 // relations between keys that their ranges alone cannot express
 void check_relations(const Config& c, const std::string& where, ConfigErrors& errors) {
@@ -390,6 +407,7 @@ void validate(const Config& c, const std::string& where) {
     if (f.find('\0') != std::string::npos)
       errors.add(where + ": key 'batch.terrain_files': a path with a NUL byte (no file name can hold one)");
   }
+  check_difficulties_from(c.batch, where, errors);
   const std::size_t before = errors.count();
   check_relations(c, where, errors);
   // each override must be valid, and each variant's resolved config consistent (a relation the
@@ -404,18 +422,27 @@ void validate(const Config& c, const std::string& where) {
 
 // --- reading ----------------------------------------------------------------------------------
 
-void resolve_terrain_paths(Config& c, const std::string& base_dir) {
+namespace {
+
+// `f` made absolute against `base_dir` (a relative path) and normalised; kept as given when empty,
+// holding a NUL (refused by validate) or when the system cannot resolve it (the reader names it)
+void resolve_path(std::string& f, const std::string& base_dir) {
   namespace fs = std::filesystem;
-  for (std::string& f : c.batch.terrain_files) {
-    if (f.empty() || f.find('\0') != std::string::npos) continue;  // refused by validate
-    fs::path p(f);
-    if (p.is_relative()) p = fs::path(base_dir.empty() ? "." : base_dir) / p;
-    std::error_code ec;
-    fs::path abs = fs::absolute(p, ec);
-    if (ec) continue;  // kept as given: the reader names it
-    fs::path canon = fs::weakly_canonical(abs, ec);
-    f = (ec ? abs.lexically_normal() : canon).string();
-  }
+  if (f.empty() || f.find('\0') != std::string::npos) return;
+  fs::path p(f);
+  if (p.is_relative()) p = fs::path(base_dir.empty() ? "." : base_dir) / p;
+  std::error_code ec;
+  fs::path abs = fs::absolute(p, ec);
+  if (ec) return;
+  fs::path canon = fs::weakly_canonical(abs, ec);
+  f = (ec ? abs.lexically_normal() : canon).string();
+}
+
+}  // namespace
+
+void resolve_terrain_paths(Config& c, const std::string& base_dir) {
+  for (std::string& f : c.batch.terrain_files) resolve_path(f, base_dir);
+  resolve_path(c.batch.difficulties_from, base_dir);
 }
 
 Config default_config() { return Config{}; }

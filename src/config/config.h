@@ -37,11 +37,13 @@ struct BatchParams {
   std::string sampler = "grid";   ///< grid: the fixed levels; adaptive: Psi-chosen difficulties in rounds
   int round_size = 12;            ///< adaptive: terrains per round (docs/evaluation.md, "Adaptive sampling")
   std::string boundary_fit = "auto";  ///< d50 by the logistic fit or the posterior; auto: the sampler's own
+  /// a finished batch folder whose terrains.csv sets every terrain's difficulty ("" = off: the levels)
+  std::string difficulties_from;
 };
 
 /// Whether a batch's failure boundaries come from the posterior over (d50, slope, lapse) (eval/psi.h)
 /// rather than the logistic fit (eval/boundary.h): batch.boundary_fit, "auto" meaning the posterior
-/// for the adaptive sampler and the logistic fit for the grid.
+/// for the adaptive sampler and for difficulties from another batch, the logistic fit for the grid.
 bool posterior_boundaries(const BatchParams& b);
 
 /// The default tune.parameters: the controller's tuning parameters but desired_speed (the task),
@@ -140,7 +142,7 @@ struct KeyDef {
   double min = 0;      ///< inclusive range for Int/Real/RealOrAdaptive
   double max = 0;
   std::string doc;     ///< one line
-  std::vector<std::string> choices;  ///< Choice / StringList: allowed values
+  std::vector<std::string> choices;  ///< Choice / StringList: allowed values (none: any string)
   bool in_variants = false;          ///< may be overridden in [[variants]]
   /// false for a key added after batches were made: at its default value it is left out of
   /// config_hash, so that those batches (whose config.toml lacks it) still verify and compare

@@ -45,10 +45,19 @@ void add_batch_keys(std::vector<KeyDef>& k) {
       "(d50, slope, lapse), every cell with two difficulties gets one; auto = posterior for batch.sampler = "
       "adaptive, else logistic (docs/evaluation.md)",
       [](Config& c) -> std::string& { return c.batch.boundary_fit; })));
+  k.push_back(late_key(::hop::choice_key(
+      "batch.difficulties_from", {},
+      "a finished batch folder: each terrain runs at the difficulty of the same terrain in its terrains.csv (an "
+      "adaptive batch's chosen ones: its design replayed, so that compare pairs every terrain); needs batch.sampler "
+      "= grid, batch.levels > 0 and the same terrains (seed, count, classes); a relative path is relative to the "
+      "config file's folder (on the command line: to the working directory), and the resolved config.toml holds "
+      "it absolute; empty = off (docs/evaluation.md, \"A replayed design\")",
+      [](Config& c) -> std::string& { return c.batch.difficulties_from; })));
 }
 
 bool posterior_boundaries(const BatchParams& b) {
-  return b.boundary_fit == "posterior" || (b.boundary_fit == "auto" && b.sampler == "adaptive");
+  return b.boundary_fit == "posterior" ||
+         (b.boundary_fit == "auto" && (b.sampler == "adaptive" || !b.difficulties_from.empty()));
 }
 
 }  // namespace hop

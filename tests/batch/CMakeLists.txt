@@ -1,5 +1,5 @@
 # tests of src/batch/ and src/app/: the batch runner and the command line (runs build/hopbench)
-hopbench_test(batch_test SEES batch SOURCES batch_test.cpp adaptive_test.cpp boundary_fit_test.cpp terrain_files_test.cpp strobes_test.cpp levels_test.cpp input_test.cpp shard_test.cpp LIBS hopbatch)
+hopbench_test(batch_test SEES batch SOURCES batch_test.cpp adaptive_test.cpp difficulties_from_test.cpp boundary_fit_test.cpp terrain_files_test.cpp strobes_test.cpp levels_test.cpp input_test.cpp shard_test.cpp LIBS hopbatch)
 add_dependencies(batch_test hopbench)
 
 # the real-browser test of report.html: the sample batch with a strobe picture of a real simulated

@@ -13,19 +13,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "tests/batch/adaptive_config.h"
 #include "tests/test_util.h"
 
 using namespace hoptest;
 
 namespace {
-
-// an adaptive batch of 9 terrains in rounds of 3, two feet, short runs, written into `d`
-std::string adaptive_config(const TempDir& d) {
-  const std::string path = d.file("a.toml");
-  write_text(path, "[batch]\nseed = 3\nterrains = 9\nduration_s = 5.0\nfeet = [\"A\", \"C\"]\n"
-                   "sampler = \"adaptive\"\nround_size = 3\n");
-  return path;
-}
 
 const std::vector<std::string> kFiles = {"runs.csv", "strides.csv", "events.csv", "summary.csv", "boundaries.csv",
                                          "terrains.csv", "terrains/T0008.csv"};

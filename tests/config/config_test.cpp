@@ -67,7 +67,8 @@ struct LateKey {
 const LateKey kLateKeys[] = {{"batch.boundary_fit", "boundary_fit = \"auto\"\n", "posterior"},
                              {"controller.cone_placement", "cone_placement = false\n", "true"},
                              {"controller.anti_slip_foot_moment", "anti_slip_foot_moment = true\n", "false"},
-                             {"controller.anti_slip_moment_margin", "anti_slip_moment_margin = 0.6\n", "0"}};
+                             {"controller.anti_slip_moment_margin", "anti_slip_moment_margin = 0.6\n", "0"},
+                             {"batch.difficulties_from", "difficulties_from = \"\"\n", "/tmp/a-design"}};
 
 // `toml` without the default lines of the late keys still at their default in it
 std::string without_default_late_keys(std::string toml) {
