@@ -84,7 +84,9 @@ namespace {
 void read_terrain_difficulties(BatchPlan& plan, const std::string& dir, const std::string& missing,
                                bool check_class) {
   const std::string path = dir + "/terrains.csv";
-  if (path_kind(path) != PathKind::regular) throw UsageError(path + ": missing; " + missing);
+  const PathKind kind = path_kind(path);
+  if (kind == PathKind::missing) throw UsageError(path + ": missing; " + missing);
+  if (kind != PathKind::regular) throw UsageError(path + ": " + path_kind_name(kind) + ", not a file");
   std::istringstream in(read_file_nofollow(path));
   std::string line;
   auto fields = [](const std::string& l) {
@@ -106,7 +108,7 @@ void read_terrain_difficulties(BatchPlan& plan, const std::string& dir, const st
     char* end = nullptr;
     const long i = f.empty() ? -1 : std::strtol(f[0].c_str(), &end, 10);
     const double d = col < f.size() ? std::strtod(f[col].c_str(), nullptr) : NAN;
-    if (check_class && !*end && i >= plan.terrain_count)
+    if (check_class && i >= plan.terrain_count && !*end)  // (an empty line: i = -1, `end` unset)
       throw UsageError(path + ": line " + std::to_string(n) + ": terrain " + std::to_string(i) + ", but this batch has " +
                        std::to_string(plan.terrain_count) + " (batch.difficulties_from needs the same batch.terrains)");
     if (i < 0 || i >= plan.terrain_count || *end || !(d >= 0 && d <= 1))

@@ -81,6 +81,19 @@ TEST_CASE("difficulties_from: refused with the adaptive sampler, levels 0, terra
     CHECK_THAT(out, Catch::Contains(says));
     CHECK(read_text(d.file("x") + "/journal.log").empty());
   }
+  // a design whose terrains.csv holds an empty line, or is no file at all
+  REQUIRE(std::system(("cp -r '" + des + "' '" + d.file("bad") + "' && sed -i '3s/.*//' '" + d.file("bad") +
+                       "/terrains.csv' && mkdir '" + d.file("dirs") + "' '" + d.file("dirs") + "/terrains.csv'")
+                          .c_str()) == 0);
+  for (const auto& [from, says] : std::vector<std::pair<std::string, std::string>>{
+           {d.file("bad"), "line 3: not a terrain of this batch"}, {d.file("dirs"), "a directory, not a file"}}) {
+    INFO(from);
+    std::string out;
+    CHECK(run_hopbench("run " + cfg + " --set batch.difficulties_from=" + from + " --progress never --out " +
+                       d.file("y"), &out) == 2);
+    CHECK_THAT(out, Catch::Contains(says));
+    CHECK(read_text(d.file("y") + "/journal.log").empty());
+  }
   std::string out;
   CHECK(run_hopbench("terrain " + cfg + " --out " + d.file("t"), &out) == 2);
   CHECK_THAT(out, Catch::Contains("batch.difficulties_from"));
