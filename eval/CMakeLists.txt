@@ -12,6 +12,7 @@ add_library(hopeval
   regression_adaptive.cpp
   boundary.cpp
   psi.cpp
+  psi_difference.cpp
   boundary_bootstrap.cpp
   schema.cpp
   profile_features.cpp

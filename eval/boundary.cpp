@@ -183,7 +183,7 @@ std::string key_text(const RunKey& k) {
 // one label's runs that can enter a paired fit: class -> terrain -> trial
 struct LabelRuns {
   std::string foot, variant;
-  std::map<std::string, std::map<int, Trial>> by_class;
+  std::map<std::string, TrialsByTerrain> by_class;
 };
 
 // by label text (the order of a < b); a (terrain, foot, variant) twice is an error
@@ -201,14 +201,12 @@ std::map<std::string, LabelRuns> index_labels(const std::vector<RunRow>& runs) {
   return labels;
 }
 
-// the terrains of class cls that both labels ran, in terrain order
-std::vector<Pair> paired_terrains(const LabelRuns& a, const LabelRuns& b, const std::string& cls) {
+// the terrains that both labels ran, in terrain order
+std::vector<Pair> paired_terrains(const TrialsByTerrain& a, const TrialsByTerrain& b) {
   std::vector<Pair> pairs;
-  auto ca = a.by_class.find(cls), cb = b.by_class.find(cls);
-  if (ca == a.by_class.end() || cb == b.by_class.end()) return pairs;
-  for (const auto& [terrain, ta] : ca->second) {
-    auto tb = cb->second.find(terrain);
-    if (tb != cb->second.end()) pairs.push_back({ta, tb->second});
+  for (const auto& [terrain, ta] : a) {
+    auto tb = b.find(terrain);
+    if (tb != b.end()) pairs.push_back({ta, tb->second});
   }
   return pairs;
 }
@@ -375,12 +373,13 @@ std::vector<BoundaryRow> compute_boundaries_by(const std::vector<RunRow>& runs,
 
 // --- paired comparisons ---
 
-std::vector<D50ComparisonRow> compare_d50(const std::vector<RunRow>& runs, const BoundaryParams& p) {
+std::vector<D50ComparisonRow> compare_d50_by(const std::vector<RunRow>& runs, const D50PairFit& fit) {
   const std::map<std::string, LabelRuns> labels = index_labels(runs);
   // many labels (as compare_pairs): variants of a foot only against the reference variant, the
   // first in runs.csv (config) order, so that the rows grow linearly in the variants
   const bool all_pairs = labels.size() <= static_cast<std::size_t>(kAllPairsMaxLabels);
   const std::string reference = runs.empty() ? std::string() : runs.front().variant;
+  const TrialsByTerrain none;
   std::vector<D50ComparisonRow> out;
   for (auto ia = labels.begin(); ia != labels.end(); ++ia)
     for (auto ib = std::next(ia); ib != labels.end(); ++ib) {
@@ -392,20 +391,29 @@ std::vector<D50ComparisonRow> compare_d50(const std::vector<RunRow>& runs, const
       for (const auto& c : la.by_class) classes.insert(c.first);
       for (const auto& c : lb.by_class) classes.insert(c.first);
       for (const std::string& cls : classes) {
-        const std::vector<Pair> pairs = paired_terrains(la, lb, cls);
         D50ComparisonRow row;
         row.a = ia->first, row.b = ib->first, row.terrain_class = cls;
-        row.terrains = static_cast<int>(pairs.size());
-        const std::uint64_t seed = row_seed(p.seed, "d50|" + row.a + "|" + row.b + "|" + cls);
-        const PairedResult res = paired_comparison(pairs, p, seed, "a", "b");
-        row.d50_a = res.d50_a, row.d50_b = res.d50_b, row.diff = res.diff;
-        row.diff_low = res.boot.low, row.diff_high = res.boot.high;
-        row.replicates = res.boot.kept;
-        row.note = res.note;
+        auto ia_cls = la.by_class.find(cls), ib_cls = lb.by_class.find(cls);
+        const TrialsByTerrain& ta = ia_cls == la.by_class.end() ? none : ia_cls->second;
+        const TrialsByTerrain& tb = ib_cls == lb.by_class.end() ? none : ib_cls->second;
+        row.terrains = static_cast<int>(paired_terrains(ta, tb).size());
+        fit(row, ta, tb);
         out.push_back(std::move(row));
       }
     }
   return out;
+}
+
+std::vector<D50ComparisonRow> compare_d50(const std::vector<RunRow>& runs, const BoundaryParams& p) {
+  return compare_d50_by(runs, [&p](D50ComparisonRow& row, const TrialsByTerrain& a, const TrialsByTerrain& b) {
+    const std::vector<Pair> pairs = paired_terrains(a, b);
+    const std::uint64_t seed = row_seed(p.seed, "d50|" + row.a + "|" + row.b + "|" + row.terrain_class);
+    const PairedResult res = paired_comparison(pairs, p, seed, "a", "b");
+    row.d50_a = res.d50_a, row.d50_b = res.d50_b, row.diff = res.diff;
+    row.diff_low = res.boot.low, row.diff_high = res.boot.high;
+    row.replicates = res.boot.kept;
+    row.note = res.note;
+  });
 }
 
 BoundaryRegressionReport compare_boundaries(const std::vector<RunRow>& baseline,

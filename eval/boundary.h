@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -120,8 +121,9 @@ struct D50ComparisonRow {
   double diff = std::numeric_limits<double>::quiet_NaN();       ///< d50_b - d50_a
   double diff_low = std::numeric_limits<double>::quiet_NaN();   ///< paired bootstrap, percentile 95 %
   double diff_high = std::numeric_limits<double>::quiet_NaN();
-  int replicates = 0;         ///< bootstrap replicates kept (both fits usable)
+  int replicates = 0;         ///< bootstrap replicates kept (both fits usable); 0 for method psi
   std::string note;           ///< "" or notes joined by ';'
+  std::string method = "logistic";  ///< logistic (the paired bootstrap) or psi (the two posteriors, psi.h)
 };
 
 /// Paired bootstrap of d50_b - d50_a per class, for pairs of labels with the same variant (feet
@@ -130,6 +132,14 @@ struct D50ComparisonRow {
 /// labels and the class; independent of the order of `runs`. Throws std::invalid_argument when a
 /// (terrain, foot, variant) occurs twice. Sorted by (a, b, class).
 std::vector<D50ComparisonRow> compare_d50(const std::vector<RunRow>& runs, const BoundaryParams& p = {});
+
+/// One label's usable trials (not sim_error, known difficulty) in one class, by terrain index.
+using TrialsByTerrain = std::map<int, Trial>;
+/// Fills a row's d50_a … note from the two labels' trials of its class (row.a, b, class, terrains set).
+using D50PairFit = std::function<void(D50ComparisonRow& row, const TrialsByTerrain& a, const TrialsByTerrain& b)>;
+
+/// compare_d50's rows (the same pairs of labels, classes, order and `terrains`), each filled by `fit`.
+std::vector<D50ComparisonRow> compare_d50_by(const std::vector<RunRow>& runs, const D50PairFit& fit);
 
 /// boundary_regression.csv: one (foot, variant, class) of a candidate batch against a baseline.
 struct BoundaryRegressionRow {

@@ -73,6 +73,7 @@ const std::vector<Column<D50ComparisonRow>>& comparison_cols() {
       opt_real_col<R>("diff_high", 4, &R::diff_high),
       count_col<R>("replicates", &R::replicates),
       str_col<R>("note", &R::note, {}, true),
+      str_col<R>("method", &R::method, {"logistic", "psi"}),
   };
   return c;
 }
@@ -103,7 +104,7 @@ void check_row(const BoundaryRow& r, const std::string& where) {
   check_order(r.d50_low, r.d50, r.d50_high, "d50_low, d50, d50_high", where);
 }
 void check_row(const D50ComparisonRow& r, const std::string& where) {
-  check_note(r.note, {"a", "b"}, {kBootstrapNote}, where);
+  check_note(r.note, {"a", "b"}, {kBootstrapNote, kUnpairedNote}, where);
   check_order(r.diff_low, kNaN, r.diff_high, "diff_low, diff_high", where);
 }
 void check_row(const BoundaryRegressionRow& r, const std::string& where) {

@@ -91,6 +91,18 @@ std::vector<double> psi_d50_marginal(const PsiGrid& g, const std::vector<double>
 /// above (1 + L) / 2 or below (1 - L) / 2.
 double psi_prob_greater(const PsiGrid& g, const std::vector<double>& a, const std::vector<double>& b);
 
+/// The posterior of d50_b - d50_a for two independent posteriors on the same grid, from their d50
+/// marginals (psi_d50_marginal; each value's mass spread evenly over its cell, the differences on
+/// the grid of the d50 step): its central g.params().ci_level interval and its two-sided tail
+/// 2 min(P(< 0), P(> 0)), the mass at 0 split evenly.
+struct PsiDifference {
+  double low = std::numeric_limits<double>::quiet_NaN();
+  double high = std::numeric_limits<double>::quiet_NaN();
+  double tail = std::numeric_limits<double>::quiet_NaN();
+};
+PsiDifference psi_difference(const PsiGrid& g, const std::vector<double>& marginal_a,
+                             const std::vector<double>& marginal_b);
+
 /// The boundaries.csv row of one group of trials by the posterior (method "psi", labels empty):
 /// every group with two or more difficulties gets a d50 (one: no_spread); notes outside_range (median outside [0, 1]) and
 /// open_interval as fit_boundary gives them, unknown_difficulty when no trial has a difficulty.
@@ -102,6 +114,17 @@ std::vector<BoundaryRow> compute_psi_boundaries(const std::vector<RunRow>& runs,
 /// The boundaries.csv rows of a batch: compute_psi_boundaries on the default grid when `posterior`
 /// (batch.boundary_fit, posterior_boundaries of config.h), else compute_boundaries (the logistic fit).
 std::vector<BoundaryRow> fitted_boundaries(const std::vector<RunRow>& runs, bool posterior);
+
+/// boundary_comparisons.csv by the posterior (method psi): compare_d50's rows, d50_a and d50_b the
+/// two labels' boundaries.csv d50 (psi_boundary of each label's usable runs of the class), diff
+/// their difference, [diff_low, diff_high] psi_difference's interval (the two posteriors taken as
+/// independent: note `unpaired`, as compare's unpaired rows); a label without a d50 gives its note
+/// with prefix a_ / b_ and no difference. replicates 0.
+std::vector<D50ComparisonRow> compare_psi_d50(const std::vector<RunRow>& runs, const PsiGrid& g);
+
+/// The boundary_comparisons.csv rows of a batch, read as its boundaries.csv is (fitted_boundaries):
+/// compare_psi_d50 on the default grid when `posterior`, else compare_d50 (the paired bootstrap).
+std::vector<D50ComparisonRow> fitted_d50_comparisons(const std::vector<RunRow>& runs, bool posterior);
 
 /// The Psi choice for one terrain class: the difficulties (from g.candidates()) of its next `count`
 /// terrains, one for all designs. Each pick minimises the expected entropy of the (d50, slope)

@@ -36,46 +36,6 @@ BatchRuns index_batch(const std::vector<RunRow>& rows, const char* which) {
   return b;
 }
 
-// the d50 marginal of a posterior on the grid
-std::vector<double> d50_marginal(const PsiGrid& g, const std::vector<double>& post) {
-  std::vector<double> m(g.d50_values().size(), 0.0);
-  for (std::size_t i = 0; i < m.size(); ++i)
-    for (std::size_t j = 0; j < g.slope_values().size(); ++j)
-      for (std::size_t l = 0; l < g.lapses(); ++l) m[i] += post[g.index(i, j, l)];
-  return m;
-}
-
-// the posterior of cand - base on the grid of differences (step of the d50 grid), from the two
-// independent marginals: index j - i + (n - 1)
-std::vector<double> difference_mass(const std::vector<double>& base, const std::vector<double>& cand) {
-  const std::size_t n = base.size();
-  std::vector<double> w(2 * n - 1, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j) w[j + n - 1 - i] += base[i] * cand[j];
-  return w;
-}
-
-// the q-quantile of the difference, each value's mass spread evenly over its cell
-double difference_quantile(const std::vector<double>& w, double step, double q) {
-  const double n1 = static_cast<double>((w.size() - 1) / 2);
-  double cum = 0;
-  for (std::size_t k = 0; k < w.size(); ++k) {
-    if (w[k] > 0 && cum + w[k] >= q)
-      return (static_cast<double>(k) - n1 - 0.5) * step + step * (q - cum) / w[k];
-    cum += w[k];
-  }
-  return (static_cast<double>(w.size() - 1) - n1 + 0.5) * step;
-}
-
-// 2 min(P(< 0), P(> 0)), the mass at 0 split evenly
-double two_sided_tail(const std::vector<double>& w) {
-  const std::size_t zero = (w.size() - 1) / 2;
-  double below = 0.5 * w[zero], above = 0.5 * w[zero];
-  for (std::size_t k = 0; k < zero; ++k) below += w[k];
-  for (std::size_t k = zero + 1; k < w.size(); ++k) above += w[k];
-  return std::min(1.0, 2 * std::min(below, above));
-}
-
 // the trials of each (foot, variant, class) of a batch: not sim_error, known difficulty (terrains
 // read from files have none)
 std::map<Group, std::vector<Trial>> trials_of(const std::vector<RunRow>& rows) {
@@ -117,8 +77,6 @@ BoundaryRegressionReport compare_boundaries_unpaired(const std::vector<RunRow>& 
                                                      const std::vector<RunRow>& candidate, const std::set<int>& agree,
                                                      double margin_d, double alpha) {
   static const PsiGrid grid;  // the default grid, as boundaries.csv of an adaptive batch
-  const double step = grid.d50_values()[1] - grid.d50_values()[0];
-  const double tail = (1 - grid.params().ci_level) / 2;
   const auto base = trials_of(baseline), cand = trials_of(candidate);
   std::map<Group, int> pairs;
   const BatchRuns cruns = index_batch(candidate, "candidate");
@@ -146,13 +104,12 @@ BoundaryRegressionReport compare_boundaries_unpaired(const std::vector<RunRow>& 
     if (std::isnan(fc.d50) && !fc.note.empty()) row.note += "cand_" + fc.note + ";";
     row.note += kUnpairedNote;
     if (std::isfinite(fb.d50) && std::isfinite(fc.d50)) {
-      const std::vector<double> w = difference_mass(d50_marginal(grid, psi_posterior(grid, aggregate_levels(tb))),
-                                                    d50_marginal(grid, psi_posterior(grid, aggregate_levels(tc))));
+      const PsiDifference d = psi_difference(grid, psi_d50_marginal(grid, psi_posterior(grid, aggregate_levels(tb))),
+                                             psi_d50_marginal(grid, psi_posterior(grid, aggregate_levels(tc))));
       row.diff = fc.d50 - fb.d50;
-      row.diff_low = difference_quantile(w, step, tail);
-      row.diff_high = difference_quantile(w, step, 1 - tail);
+      row.diff_low = d.low, row.diff_high = d.high;
       tested.push_back(rep.rows.size());
-      p.push_back(two_sided_tail(w));
+      p.push_back(d.tail);
     } else {
       p.push_back(NAN);
     }

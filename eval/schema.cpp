@@ -70,7 +70,9 @@ std::vector<CsvSchema> make_schemas() {
                 "2: `a_foot`, `a_variant`, `b_foot`, `b_variant`, named as in runs.csv (issue 19)"}});
   s.push_back({"boundaries.csv", 2, cols(boundaries_csv_header()), true, "2",
                {"1: issue 16", "2: `lapse`, `method` (logistic or psi: the adaptive sampler's posterior)"}});
-  s.push_back({"boundary_comparisons.csv", 1, cols(boundary_comparisons_csv_header()), true, "1", {"1: issue 16"}});
+  s.push_back({"boundary_comparisons.csv", 2, cols(boundary_comparisons_csv_header()), true, "2",
+               {"1: issue 16", "2: `method`: logistic (the paired bootstrap) or psi (the two posteriors, as boundaries.csv "
+                "of a batch read by the posterior; issue 36)"}});
   s.push_back({"regression.csv", 2, cols(regression_csv_header()), false, "",
                {"1: discordant counts named `b`, `c`",
                 "2: `b`, `c` renamed `base_only_falls`, `cand_only_falls` (issue 19)"}});

@@ -98,10 +98,11 @@ std::vector<RunRow> write_summaries(const std::string& dir, const Config& cfg) {
   write_file_atomic(dir + "/comparisons.csv", c);
   // failure boundaries against difficulty, and their paired differences
   std::string b = boundaries_csv_header();
-  for (const BoundaryRow& r : fitted_boundaries(runs, posterior_boundaries(cfg.batch))) b += format_csv(r);
+  const bool posterior = posterior_boundaries(cfg.batch);
+  for (const BoundaryRow& r : fitted_boundaries(runs, posterior)) b += format_csv(r);
   write_file_atomic(dir + "/boundaries.csv", b);
   std::string bc = boundary_comparisons_csv_header();
-  for (const D50ComparisonRow& r : compare_d50(runs)) bc += format_csv(r);
+  for (const D50ComparisonRow& r : fitted_d50_comparisons(runs, posterior)) bc += format_csv(r);
   write_file_atomic(dir + "/boundary_comparisons.csv", bc);
   return runs;
 }

@@ -160,11 +160,14 @@ int report_dir(const std::string& dir, const ReportDirOptions& opt) {
     out += format_csv(r);
   }
   write_file_atomic(dir + "/runs.csv", out);
-  // the manifest records the bytes of runs.csv (merge checks a shard against it)
-  restamp_manifest(check, cfg);
-  write_summaries(dir, cfg);
   // a subsets.csv written before is rewritten from the re-evaluated runs, never left stale
   const bool subsets = path_kind(dir + "/subsets.csv") == PathKind::regular;
+  std::vector<std::string> rewritten = {"runs.csv", "summary.csv", "comparisons.csv", "boundaries.csv",
+                                        "boundary_comparisons.csv"};
+  if (subsets) rewritten.push_back("subsets.csv");
+  // the manifest records the bytes of runs.csv (merge checks a shard against it) and the layouts
+  restamp_manifest(check, cfg, rewritten);
+  write_summaries(dir, cfg);
   if (subsets) write_file_atomic(dir + "/subsets.csv", subsets_csv(dir));
   // the page, with --strobes sample runs re-simulated for its strobe pictures
   ReportOptions ro;
@@ -176,9 +179,9 @@ int report_dir(const std::string& dir, const ReportDirOptions& opt) {
     write_file_atomic(dir + "/report.html", html);
   else
     write_output_file(page, html);
-  std::printf("hopbench: report of %s (%zu runs): rewrote runs.csv, summary.csv, comparisons.csv, boundaries.csv, "
-              "boundary_comparisons.csv%s; page -> %s\n",
-              dir.c_str(), runs.size(), subsets ? ", subsets.csv" : "",
+  std::string names;
+  for (const std::string& n : rewritten) names += (names.empty() ? "" : ", ") + n;
+  std::printf("hopbench: report of %s (%zu runs): rewrote %s; page -> %s\n", dir.c_str(), runs.size(), names.c_str(),
               page.empty() ? (dir + "/report.html").c_str() : page.c_str());
   return 0;
 }

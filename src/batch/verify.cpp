@@ -12,6 +12,7 @@
 
 #include "batch/batch_files.h"
 #include "batch/output.h"
+#include "eval/schema.h"
 #include "terrain/terrain_io.h"
 #include "util/files.h"
 #include "util/hash.h"
@@ -225,7 +226,7 @@ void copy_terrain_copies(const std::string& from, const std::string& to, int cou
   write_file_atomic(to + "/terrains.csv", read_file_nofollow(from + "/terrains.csv"));
 }
 
-void restamp_manifest(const BatchCheck& c, const Config& cfg) {
+void restamp_manifest(const BatchCheck& c, const Config& cfg, const std::vector<std::string>& rewritten) {
   if (!c.has_manifest || !c.complete || !c.manifest.value("files", nlohmann::json()).is_object()) return;
   const std::string path = c.dir + "/manifest.json";
   nlohmann::ordered_json m = nlohmann::ordered_json::parse(read_file_nofollow(path));
@@ -233,6 +234,8 @@ void restamp_manifest(const BatchCheck& c, const Config& cfg) {
   m["config_hash"] = config_hash(cfg);
   m["terrain_set_hash"] = c.terrain_set_hash;
   for (const char* name : kRunFiles) m["files"][name] = fnv1a_hex(read_file_nofollow(c.dir + "/" + name));
+  // a script that checks what it reads must not be told the layout a rewritten file had before
+  for (const std::string& name : rewritten) m["csv_schema"][name] = csv_schema_version(name);
   write_file_atomic(path, m.dump(2) + "\n");
 }
 

@@ -54,9 +54,10 @@ Config with_terrain_copies(Config cfg, const std::string& dir);
 void copy_terrain_copies(const std::string& from, const std::string& to, int count);
 
 /// After `report` rewrote runs.csv of a verified, complete batch: manifest.json in hash scheme 2 with
-/// the config, terrain-set and file hashes of what is in DIR now. Nothing when it recorded no file
-/// hashes (what was never checked is not vouched for now).
-void restamp_manifest(const BatchCheck& c, const Config& cfg);
+/// the config, terrain-set and file hashes of what is in DIR now, and in csv_schema today's layout
+/// version of each file family in `rewritten` (the files report writes anew). Nothing when it
+/// recorded no file hashes (what was never checked is not vouched for now).
+void restamp_manifest(const BatchCheck& c, const Config& cfg, const std::vector<std::string>& rewritten);
 
 /// The distinct (version, git commit) pairs of manifests, as [{"version": .., "git_commit": ..}].
 nlohmann::json makers_of(const std::vector<nlohmann::json>& manifests);

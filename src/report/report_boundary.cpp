@@ -131,7 +131,8 @@ std::string boundaries_html(const ReportData& d) {
          html_escape("Method psi (an adaptive batch, or batch.boundary_fit = \"posterior\"): d50 is the posterior "
                      "median over (d50, slope, lapse) with its 95 % credible interval, and the curve includes the "
                      "posterior lapse rate. An adaptive batch's difficulties were chosen round by round where they "
-                     "tell most about each boundary.") +
+                     "tell most about each boundary. boundary_comparisons.csv then holds the differences of the "
+                     "same posteriors, with unpaired 95 % intervals.") +
          "</p>\n";
   if (d.boundaries.empty())
     return o + "<p class=\"empty\">" +

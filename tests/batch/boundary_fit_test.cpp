@@ -2,12 +2,18 @@
 // posterior's (eval/psi.h) instead of the logistic fit: the same runs, psi rows in boundaries.csv,
 // the report's text, refusals, and compare's d50 from the two posteriors.
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <map>
 #include <string>
 
 #include "eval/boundary.h"
 #include "eval/csv.h"
 #include "eval/psi.h"
+#include "eval/schema.h"
+#include "eval/summary.h"
+#include "tests/batch/adaptive_config.h"
 #include "tests/test_util.h"
 
 using namespace hoptest;
@@ -19,6 +25,28 @@ std::string grid_config(const TempDir& d) {
   const std::string path = d.file("g.toml");
   write_text(path, "[batch]\nseed = 3\nterrains = 12\nduration_s = 5.0\nfeet = [\"A\", \"C\"]\n");
   return path;
+}
+
+// boundary_comparisons.csv of a batch read by the posterior: method psi, and every d50_a, d50_b is
+// boundaries.csv's d50 of that label and class (one fact, the same in both files)
+void check_comparisons_hold_boundaries(const std::string& dir) {
+  std::map<std::string, double> d50;  // "FOOT/VARIANT|class"
+  for (const hop::BoundaryRow& b : hop::read_boundaries_csv(dir + "/boundaries.csv"))
+    d50[hop::run_label(b.foot, b.variant) + "|" + b.terrain_class] = b.d50;
+  const std::vector<hop::D50ComparisonRow> rows = hop::read_boundary_comparisons_csv(dir + "/boundary_comparisons.csv");
+  REQUIRE_FALSE(rows.empty());
+  int differences = 0;
+  for (const hop::D50ComparisonRow& r : rows) {
+    INFO(r.a << " " << r.b << " " << r.terrain_class);
+    CHECK(r.method == "psi");
+    const double a = d50.at(r.a + "|" + r.terrain_class), b = d50.at(r.b + "|" + r.terrain_class);
+    CHECK((r.d50_a == a || (std::isnan(r.d50_a) && std::isnan(a))));
+    CHECK((r.d50_b == b || (std::isnan(r.d50_b) && std::isnan(b))));
+    if (!std::isfinite(r.diff)) continue;
+    ++differences;
+    CHECK(r.diff_low <= r.diff_high);
+  }
+  CHECK(differences > 0);
 }
 
 }  // namespace
@@ -43,6 +71,10 @@ TEST_CASE("boundary fit: posterior on a grid batch writes psi boundaries of the 
     expected += hop::format_csv(r);
   CHECK(psi == expected);
   CHECK_THAT(psi, Catch::Contains(",psi\n") && !Catch::Contains(",logistic\n"));
+  // the designs' differences read as the boundaries are: each row's d50 those of boundaries.csv
+  CHECK_THAT(read_text(d.file("auto") + "/boundary_comparisons.csv"),
+             Catch::Contains(",logistic\n") && !Catch::Contains(",psi\n"));
+  check_comparisons_hold_boundaries(d.file("post"));
   // the batch is what its manifest claims, and the report says which method it shows
   std::string out;
   CHECK(run_hopbench("verify " + d.file("post"), &out) == 0);
@@ -103,4 +135,31 @@ TEST_CASE("boundary fit: a batch made before the key existed verifies and compar
   write_text(e.file("b") + "/config.toml", toml);
   CHECK(run_hopbench("verify " + e.file("b"), &out) == 2);
   CHECK_THAT(out, Catch::Contains("config.toml is not the one manifest.json names"));
+}
+
+TEST_CASE("boundary fit: an adaptive batch's boundary_comparisons.csv holds the d50 of its boundaries.csv",
+          "[cli][boundary_fit][adaptive]") {
+  TempDir d;
+  REQUIRE(run_hopbench("run " + adaptive_config(d) + " --progress never --out " + d.file("a")) == 0);
+  check_comparisons_hold_boundaries(d.file("a"));
+}
+
+TEST_CASE("boundary fit: report of an older batch records today's layout of each file it rewrote",
+          "[cli][boundary_fit][report]") {
+  // batch-e897b03's boundary_comparisons.csv is of layout 1 (no method column)
+  const std::string old = std::string(HOPBENCH_SOURCE_DIR) + "/tests/data/batch-e897b03";
+  TempDir d;
+  REQUIRE(run_command("cp -r '" + old + "' '" + d.file("b") + "'") == 0);
+  REQUIRE(read_text(d.file("b") + "/boundary_comparisons.csv").find(",method") == std::string::npos);
+  const nlohmann::json before = nlohmann::json::parse(read_text(d.file("b") + "/manifest.json"))["csv_schema"];
+  REQUIRE(before["boundary_comparisons.csv"] == 1);
+  std::string out;
+  REQUIRE(run_hopbench("report " + d.file("b"), &out) == 0);
+  CHECK_THAT(read_text(d.file("b") + "/boundary_comparisons.csv"), Catch::StartsWith(hop::boundary_comparisons_csv_header()));
+  const nlohmann::json after = nlohmann::json::parse(read_text(d.file("b") + "/manifest.json"))["csv_schema"];
+  for (const char* f : {"runs.csv", "summary.csv", "comparisons.csv", "boundaries.csv", "boundary_comparisons.csv"})
+    CHECK(after[f] == hop::csv_schema_version(f));
+  // what report does not rewrite keeps the layout it was written in
+  for (const char* f : {"terrains.csv", "strides.csv", "events.csv"}) CHECK(after[f] == before[f]);
+  CHECK(run_hopbench("verify " + d.file("b"), &out) == 0);
 }

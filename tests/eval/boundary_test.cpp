@@ -460,7 +460,7 @@ TEST_CASE("boundary: compare_boundaries refuses batches of different terrains", 
 TEST_CASE("boundary: CSV round trips of boundaries, comparisons and regressions", "[eval][boundary]") {
   CHECK(boundaries_csv_header() == "foot,variant,terrain_class,runs,falls,d50,d50_low,d50_high,slope,note,lapse,method\n");
   CHECK(boundary_comparisons_csv_header() ==
-        "a,b,terrain_class,terrains,d50_a,d50_b,diff,diff_low,diff_high,replicates,note\n");
+        "a,b,terrain_class,terrains,d50_a,d50_b,diff,diff_low,diff_high,replicates,note,method\n");
   CHECK(boundary_regression_csv_header() ==
         "foot,variant,terrain_class,pairs,base_d50,cand_d50,diff,diff_low,diff_high,verdict,note\n");
 
@@ -472,6 +472,9 @@ TEST_CASE("boundary: CSV round trips of boundaries, comparisons and regressions"
   BoundaryRow two{"C", "base", "rough", 120, 60, 1.25, 1.1, NAN, 2, "outside_range;open_interval"};
   D50ComparisonRow c{"A/base", "B/base", "steps", 120, 0.45, 0.65, 0.2, 0.1, 0.3, 998, ""};
   D50ComparisonRow cn{"A/base", "B/base", "hills", 0, NAN, NAN, NAN, NAN, NAN, 0, "a_too_few_runs;b_too_few_runs"};
+  D50ComparisonRow cp{"A/base", "B/base", "rough", 40, 0.45, 0.65, 0.2, 0.05, 0.36, 0, "unpaired", "psi"};
+  CHECK(format_csv(c) == "A/base,B/base,steps,120,0.4500,0.6500,0.2000,0.1000,0.3000,998,,logistic\n");
+  CHECK(format_csv(cp) == "A/base,B/base,rough,40,0.4500,0.6500,0.2000,0.0500,0.3600,0,unpaired,psi\n");
   BoundaryRegressionRow r{"A", "base", "steps", 120, 0.55, 0.35, -0.2, -0.3, -0.1, "regression", ""};
   BoundaryRegressionRow rn{"A", "base", "hills", 120, 0.55, NAN, NAN, NAN, NAN, "", "cand_all_falls"};
 
@@ -491,7 +494,7 @@ TEST_CASE("boundary: CSV round trips of boundaries, comparisons and regressions"
   };
   round_trip("boundaries.csv", boundaries_csv_header(), std::vector<BoundaryRow>{b, empty, two, psi}, parse_boundary_row,
              read_boundaries_csv);
-  round_trip("boundary_comparisons.csv", boundary_comparisons_csv_header(), std::vector<D50ComparisonRow>{c, cn},
+  round_trip("boundary_comparisons.csv", boundary_comparisons_csv_header(), std::vector<D50ComparisonRow>{c, cn, cp},
              parse_d50_comparison_row, read_boundary_comparisons_csv);
   round_trip("boundary_regression.csv", boundary_regression_csv_header(), std::vector<BoundaryRegressionRow>{r, rn},
              parse_boundary_regression_row, read_boundary_regression_csv);
