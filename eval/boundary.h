@@ -154,7 +154,8 @@ struct BoundaryRegressionRow {
   double diff_high = std::numeric_limits<double>::quiet_NaN();
   std::string verdict;        ///< regression, improvement, no_difference; "" when degenerate
   std::string note;
-  /// unpaired rows (compare_boundaries_unpaired): the Holm-adjusted posterior tail; NaN otherwise (not in the CSV)
+  /// unpaired rows (compare_boundaries_unpaired): the Holm-adjusted posterior tail that decides the
+  /// verdict; NaN (an empty cell) for the paired bootstrap's rows, decided by their interval
   double p_holm = std::numeric_limits<double>::quiet_NaN();
 };
 

@@ -92,6 +92,7 @@ const std::vector<Column<BoundaryRegressionRow>>& regression_cols() {
       opt_real_col<R>("diff_high", 4, &R::diff_high),
       str_col<R>("verdict", &R::verdict, {"regression", "improvement", "no_difference", ""}, true),
       str_col<R>("note", &R::note, {}, true),
+      in_range(opt_real_col<R>("p_holm", 6, &R::p_holm), 0, 1),
   };
   return c;
 }

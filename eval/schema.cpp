@@ -76,7 +76,9 @@ std::vector<CsvSchema> make_schemas() {
   s.push_back({"regression.csv", 2, cols(regression_csv_header()), false, "",
                {"1: discordant counts named `b`, `c`",
                 "2: `b`, `c` renamed `base_only_falls`, `cand_only_falls` (issue 19)"}});
-  s.push_back({"boundary_regression.csv", 1, cols(boundary_regression_csv_header()), false, "", {"1: issue 16"}});
+  s.push_back({"boundary_regression.csv", 2, cols(boundary_regression_csv_header()), false, "",
+               {"1: issue 16", "2: `p_holm`, the Holm-adjusted posterior tail that decides an unpaired row's verdict "
+                "(issue 36)"}});
   s.push_back({"subsets.csv", 1, cols(subsets_csv_header()), true, "",
                {"1: statistics over subsets (`hopbench subsets`): falls on climbs and descents, strides by slope, "
                 "ground-angle errors and slips near crests, paired differences"}});

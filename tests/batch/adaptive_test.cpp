@@ -236,7 +236,7 @@ TEST_CASE("adaptive: compare flags friction estimate 0.5 and stance gains -30 %,
   CHECK_THAT(out, Catch::Contains("no regression") && Catch::Contains("no d50 regression"));
   // the unpaired rows are the d50 rows of every non-flat cell, and they read back
   const std::string j = read_text(d.file("j.csv"));
-  CHECK_THAT(j, Catch::Contains("B,base,hills,") && Catch::Contains(",no_difference,unpaired\n"));
+  CHECK_THAT(j, Catch::Contains("B,base,hills,") && Catch::Contains(",no_difference,unpaired,"));
 }
 
 TEST_CASE("adaptive: compare refuses terrains of one difficulty whose profiles differ", "[cli][adaptive][compare]") {

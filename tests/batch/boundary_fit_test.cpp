@@ -101,8 +101,24 @@ TEST_CASE("boundary fit: compare of posterior grid batches pairs fall rates on t
   std::string out;
   CHECK(run_hopbench("compare " + d.file("a") + " " + d.file("j") + " --out-boundaries " + d.file("b.csv"), &out) == 0);
   CHECK_THAT(out, Catch::Contains("posterior boundaries (batch.boundary_fit)") && Catch::Contains("unpaired"));
-  const std::string rows = read_text(d.file("b.csv"));
-  CHECK_THAT(rows, Catch::Contains(",unpaired\n"));
+  // every row with a difference carries the Holm-adjusted tail that decides its verdict
+  int tested = 0;
+  for (const hop::BoundaryRegressionRow& r : hop::read_boundary_regression_csv(d.file("b.csv"))) {
+    INFO(r.foot << " " << r.terrain_class);
+    CHECK_THAT(r.note, Catch::EndsWith("unpaired"));
+    if (!std::isfinite(r.diff)) {
+      CHECK(std::isnan(r.p_holm));
+      continue;
+    }
+    ++tested;
+    CHECK((r.p_holm >= 0 && r.p_holm <= 1));
+    // compare's defaults: --alpha 0.05 (eval.alpha), --margin-d 0.05
+    const std::string verdict = r.p_holm < 0.05 && r.diff < -0.05  ? "regression"
+                                : r.p_holm < 0.05 && r.diff > 0.05 ? "improvement"
+                                                                   : "no_difference";
+    CHECK(r.verdict == verdict);
+  }
+  CHECK(tested > 0);
   // one side posterior is enough: the logistic batch's d50 are read by the posterior too
   CHECK(run_hopbench("compare " + d.file("l") + " " + d.file("a"), &out) == 0);
   CHECK_THAT(out, Catch::Contains("posterior boundaries (batch.boundary_fit)"));

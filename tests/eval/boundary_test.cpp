@@ -462,7 +462,7 @@ TEST_CASE("boundary: CSV round trips of boundaries, comparisons and regressions"
   CHECK(boundary_comparisons_csv_header() ==
         "a,b,terrain_class,terrains,d50_a,d50_b,diff,diff_low,diff_high,replicates,note,method\n");
   CHECK(boundary_regression_csv_header() ==
-        "foot,variant,terrain_class,pairs,base_d50,cand_d50,diff,diff_low,diff_high,verdict,note\n");
+        "foot,variant,terrain_class,pairs,base_d50,cand_d50,diff,diff_low,diff_high,verdict,note,p_holm\n");
 
   BoundaryRow b{"C", "base", "steps", 120, 47, 0.55123456, 0.5, NAN, 9.87654, "open_interval"};
   CHECK(format_csv(b) == "C,base,steps,120,47,0.5512,0.5000,,9.8765,open_interval,,logistic\n");
@@ -477,6 +477,9 @@ TEST_CASE("boundary: CSV round trips of boundaries, comparisons and regressions"
   CHECK(format_csv(cp) == "A/base,B/base,rough,40,0.4500,0.6500,0.2000,0.0500,0.3600,0,unpaired,psi\n");
   BoundaryRegressionRow r{"A", "base", "steps", 120, 0.55, 0.35, -0.2, -0.3, -0.1, "regression", ""};
   BoundaryRegressionRow rn{"A", "base", "hills", 120, 0.55, NAN, NAN, NAN, NAN, "", "cand_all_falls"};
+  BoundaryRegressionRow ru{"A", "base", "rough", 40, 0.55, 0.35, -0.2, -0.31, -0.08, "regression", "unpaired", 0.0012};
+  CHECK(format_csv(r) == "A,base,steps,120,0.5500,0.3500,-0.2000,-0.3000,-0.1000,regression,,\n");
+  CHECK(format_csv(ru) == "A,base,rough,40,0.5500,0.3500,-0.2000,-0.3100,-0.0800,regression,unpaired,0.001200\n");
 
   hoptest::TempDir dir;
   auto round_trip = [&](const std::string& name, const std::string& header, const auto& rows, auto parse, auto read) {
@@ -496,7 +499,7 @@ TEST_CASE("boundary: CSV round trips of boundaries, comparisons and regressions"
              read_boundaries_csv);
   round_trip("boundary_comparisons.csv", boundary_comparisons_csv_header(), std::vector<D50ComparisonRow>{c, cn, cp},
              parse_d50_comparison_row, read_boundary_comparisons_csv);
-  round_trip("boundary_regression.csv", boundary_regression_csv_header(), std::vector<BoundaryRegressionRow>{r, rn},
+  round_trip("boundary_regression.csv", boundary_regression_csv_header(), std::vector<BoundaryRegressionRow>{r, rn, ru},
              parse_boundary_regression_row, read_boundary_regression_csv);
 
   BoundaryRow parsed = parse_boundary_row("C,base,steps,120,47,0.5512,,,9.8765,open_interval,,logistic\n", "x:2");
