@@ -119,3 +119,21 @@ TEST_CASE("compare_psi_d50: boundary_comparisons by the posterior hold boundarie
   CHECK(a == b);
   CHECK(format_csv(fitted_d50_comparisons(runs, true).front()) == format_csv(rows.front()));
 }
+
+TEST_CASE("compare_psi_d50: the same curve is told apart rarely, a shift of 0.2 every time", "[eval][psi]") {
+  // as the logistic reading's tests (boundary_test.cpp): two labels on one curve, 20 seeds; a
+  // shift of +0.2 on 120 terrains, 5 seeds
+  int include_zero = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const D50ComparisonRow r = row_of(compare_psi_d50(batch({{"A", 0.5}, {"B", 0.5}}, seed), PsiGrid{}), "A/base",
+                                      "B/base", "hills");
+    if (r.diff_low <= 0 && r.diff_high >= 0) ++include_zero;
+  }
+  CHECK(include_zero >= 18);
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    INFO(seed);
+    const D50ComparisonRow r = row_of(compare_psi_d50(batch({{"A", 0.4}, {"B", 0.6}}, 100 + seed, 120), PsiGrid{}),
+                                      "A/base", "B/base", "hills");
+    CHECK(r.diff_low > 0);
+  }
+}
