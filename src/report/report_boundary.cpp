@@ -17,6 +17,8 @@ namespace {
 
 // the page stays bounded with many variants (docs/report.md): the first ones, in boundaries.csv order
 constexpr std::size_t kMaxBoundaryVariants = 12;
+// and at most this many d50 differences, in boundary_comparisons.csv order
+constexpr std::size_t kMaxD50ComparisonRows = 200;
 
 struct LevelCount {
   int n = 0, falls = 0;
@@ -103,6 +105,55 @@ std::string class_chart(const ReportData& d, const std::string& cls, const std::
   return c.str();
 }
 
+/// One row of the d50 differences: b − a with its interval; where the interval excludes 0 the
+/// design whose boundary lies at harder terrain is named in its colour.
+std::string difference_row(const D50ComparisonRow& r) {
+  const std::string dash = "\xE2\x80\x93";
+  auto num = [&dash](double v) { return std::isfinite(v) ? fmt_fixed(v, 2) : dash; };
+  std::string verdict = "<td class=\"verdict same\">" + (std::isfinite(r.diff) ? "not told apart" : dash) + "</td>";
+  if (r.diff_low > 0 || r.diff_high < 0) {
+    const std::string& label = r.diff_high < 0 ? r.a : r.b;
+    const std::string foot = label.substr(0, label.find('/'));
+    verdict = "<td class=\"verdict better\" style=\"background:" + foot_tint(foot) + ";border-left:6px solid " +
+              foot_colour(foot) + "\">" + html_escape(label) + "</td>";
+  }
+  const std::string diff =
+      std::isfinite(r.diff) ? num(r.diff) + " [" + num(r.diff_low) + ", " + num(r.diff_high) + "]" : dash;
+  return "<tr><td>" + html_escape(r.a) + "</td><td>" + html_escape(r.b) + "</td><td>" + html_escape(r.terrain_class) +
+         "</td><td>" + std::to_string(r.terrains) + "</td><td>" + num(r.d50_a) + "</td><td>" + num(r.d50_b) +
+         "</td><td>" + html_escape(diff) + "</td>" + verdict + "<td>" + html_escape(r.note) + "</td></tr>\n";
+}
+
+/// The designs' d50 differences (boundary_comparisons.csv) of the shown variants, in a fold.
+std::string difference_table(const std::vector<D50ComparisonRow>& all_rows, const std::vector<std::string>& variants) {
+  auto shown = [&variants](const std::string& label) {
+    return std::find(variants.begin(), variants.end(), label.substr(label.find('/') + 1)) != variants.end();
+  };
+  std::vector<const D50ComparisonRow*> rows;
+  int told = 0;
+  for (const D50ComparisonRow& r : all_rows)
+    if (shown(r.a) && shown(r.b) && rows.size() < kMaxD50ComparisonRows) {
+      rows.push_back(&r);
+      told += r.diff_low > 0 || r.diff_high < 0;
+    }
+  if (rows.empty()) return "";
+  const bool psi = std::any_of(rows.begin(), rows.end(), [](const D50ComparisonRow* r) { return r->method == "psi"; });
+  std::string o = "<details><summary>" +
+                  html_escape("d50 differences between designs (" + std::to_string(rows.size()) + " rows, " +
+                              std::to_string(told) + " with a 95 % interval that excludes 0)") +
+                  "</summary>\n<p class=\"how\">" +
+                  html_escape(std::string("b \xE2\x88\x92 a on the terrains of the class: ") +
+                              (psi ? "the two posteriors' d50, the interval of their difference unpaired"
+                                   : "the logistic fits' d50, the interval a paired bootstrap over the terrains") +
+                              "; each interval on its own, not adjusted for the number of rows." +
+                              (rows.size() < all_rows.size() ? " boundary_comparisons.csv has every row." : "")) +
+                  "</p>\n<div class=\"table-wrap\"><table class=\"cmp\">\n<thead><tr><th>a</th><th>b</th>"
+                  "<th>terrain class</th><th>terrains</th><th>d50 a</th><th>d50 b</th>"
+                  "<th>b \xE2\x88\x92 a [95 % interval]</th><th>boundary at harder terrain</th><th>note</th></tr></thead>\n<tbody>\n";
+  for (const D50ComparisonRow* r : rows) o += difference_row(*r);
+  return o + "</tbody></table></div>\n</details>\n";
+}
+
 std::string boundary_table(const std::vector<BoundaryRow>& rows) {
   std::string o = "<table class=\"data\">\n<thead><tr><th>design</th><th>class</th><th>runs</th><th>falls</th>"
                   "<th>d50 [95 % interval]</th><th>slope (logit per unit d)</th><th>note</th></tr></thead>\n<tbody>\n";
@@ -123,8 +174,8 @@ std::string boundaries_html(const ReportData& d) {
                               "difficulty at which half the runs fall (tick), with its 95 % profile-likelihood "
                               "interval (band). An empty d50 has its reason in the table: no falls, all falls, "
                               "separation (no level with both outcomes between the falls and the rest), too few "
-                              "runs. boundaries.csv holds the table, boundary_comparisons.csv the paired "
-                              "differences.") +
+                              "runs. boundaries.csv holds the table, boundary_comparisons.csv the differences "
+                              "between designs (the fold below the table).") +
                   "</p>\n";
   if (std::any_of(d.boundaries.begin(), d.boundaries.end(), [](const BoundaryRow& b) { return b.method == "psi"; }))
     o += "<p class=\"how\">" +
@@ -165,7 +216,7 @@ std::string boundaries_html(const ReportData& d) {
   std::vector<BoundaryRow> table;
   for (const BoundaryRow& b : d.boundaries)
     if (shown(b)) table.push_back(b);
-  o += "</div>\n" + boundary_table(table) + "</section>\n";
+  o += "</div>\n" + boundary_table(table) + difference_table(d.d50_comparisons, variants) + "</section>\n";
   return o;
 }
 

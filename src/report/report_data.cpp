@@ -205,6 +205,13 @@ ReportData read_report_data(const std::string& dir) {
     if (!err.empty()) d.warnings.push_back(err + " (recomputed from runs.csv)");
     d.boundaries = fitted_boundaries(d.runs, posterior);
   }
+  err.clear();
+  if (!exists(dir + "/boundary_comparisons.csv") ||
+      !read_rows<D50ComparisonRow>(dir + "/boundary_comparisons.csv", boundary_comparisons_csv_header(),
+                                   parse_d50_comparison_row, d.d50_comparisons, err)) {
+    if (!err.empty()) d.warnings.push_back(err + " (recomputed from runs.csv)");
+    d.d50_comparisons = fitted_d50_comparisons(d.runs, posterior);
+  }
   // fall sites on the terrain profiles of the falls
   std::map<int, Terrain> terrains;
   std::set<int> unreadable;

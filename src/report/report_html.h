@@ -52,6 +52,7 @@ struct ReportData {
   std::vector<SummaryRow> summary;           ///< summary.csv, or computed from runs
   std::vector<ComparisonRow> comparisons;    ///< comparisons.csv, or computed from runs
   std::vector<BoundaryRow> boundaries;       ///< boundaries.csv, or computed from runs
+  std::vector<D50ComparisonRow> d50_comparisons;  ///< boundary_comparisons.csv, or computed from runs
   std::vector<FallSite> fall_sites;          ///< falls whose terrain profile could be read
   std::vector<std::string> warnings;         ///< files that could not be read (shown on the page)
   std::vector<StrobePicture> strobes;

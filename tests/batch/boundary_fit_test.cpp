@@ -83,6 +83,9 @@ TEST_CASE("boundary fit: posterior on a grid batch writes psi boundaries of the 
   CHECK_THAT(html, Catch::Contains("batch.boundary_fit = &quot;posterior&quot;") ||
                        Catch::Contains("batch.boundary_fit = \"posterior\""));
   CHECK(read_text(d.file("post") + "/boundaries.csv") == psi);
+  // the page shows the designs' differences from boundary_comparisons.csv, read as the boundaries
+  CHECK_THAT(html, Catch::Contains("d50 differences between designs") &&
+                       Catch::Contains("the interval of their difference unpaired"));
   // an unknown method is refused, naming the key, before anything is written
   CHECK(run_hopbench("run " + cfg + " --set batch.boundary_fit=bayes --progress never --out " + d.file("bad"), &out) ==
         2);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "eval/boundary.h"
+#include "eval/psi.h"
 #include "report/report_html.h"
 
 using namespace hop;
@@ -57,6 +58,40 @@ TEST_CASE("report: failure boundaries per class, with d50, band and table", "[re
   CHECK(html.find("C/base at d 1.00: 8 of 8 fall") != std::string::npos);
   // whole page: the section is there
   CHECK(report_html(d).find("id=\"boundaries\"") != std::string::npos);
+}
+
+TEST_CASE("report: the d50 differences between designs, in the reading of boundaries.csv", "[report][boundary]") {
+  ReportData d;
+  d.runs = curve_runs("A", 0.5);
+  std::vector<RunRow> c = curve_runs("C", 0.7);
+  d.runs.insert(d.runs.end(), c.begin(), c.end());
+  d.boundaries = compute_boundaries(d.runs);
+  // no differences (a batch written before the file): no fold
+  CHECK(boundaries_html(d).find("d50 differences between designs") == std::string::npos);
+  for (bool posterior : {false, true}) {
+    INFO(posterior);
+    d.d50_comparisons = fitted_d50_comparisons(d.runs, posterior);
+    REQUIRE(d.d50_comparisons.size() == 1);
+    const D50ComparisonRow& r = d.d50_comparisons[0];
+    REQUIRE(r.diff_low > 0);  // C's boundary 0.2 above A's, on 88 paired terrains
+    const std::string html = boundaries_html(d);
+    CHECK_THAT(html, Catch::Contains("d50 differences between designs (1 rows, 1 with a 95 % interval that excludes 0)"));
+    char diff[64];
+    std::snprintf(diff, sizeof diff, "<td>%.2f [%.2f, %.2f]</td>", r.diff, r.diff_low, r.diff_high);
+    CHECK_THAT(html, Catch::Contains(diff));
+    // the design whose boundary lies at harder terrain is named, in its colour
+    CHECK_THAT(html, Catch::Contains("\">C/base</td>"));
+    CHECK_THAT(html, Catch::Contains(posterior ? "the two posteriors' d50" : "a paired bootstrap")
+                         || Catch::Contains(posterior ? "the two posteriors&#39; d50" : "a paired bootstrap"));
+  }
+  // two designs on one curve: not told apart
+  std::vector<RunRow> same = curve_runs("A", 0.5), b = curve_runs("B", 0.5);
+  same.insert(same.end(), b.begin(), b.end());
+  d.runs = same;
+  d.boundaries = compute_psi_boundaries(same, PsiGrid{});
+  d.d50_comparisons = compare_psi_d50(same, PsiGrid{});
+  CHECK_THAT(boundaries_html(d), Catch::Contains("(1 rows, 0 with a 95 % interval that excludes 0)") &&
+                                     Catch::Contains("not told apart"));
 }
 
 TEST_CASE("report: no levels, no boundaries — said, not drawn", "[report][boundary]") {
