@@ -35,14 +35,20 @@ std::vector<RunRow> curve_runs(const std::string& foot, double d50) {
   return runs;
 }
 
-}  // namespace
-
-TEST_CASE("report: failure boundaries per class, with d50, band and table", "[report][boundary]") {
+/// Foot A with d50 0.5 and foot C with d50 0.7 on the same 88 terrains, their logistic boundaries.
+ReportData two_feet() {
   ReportData d;
   d.runs = curve_runs("A", 0.5);
   std::vector<RunRow> c = curve_runs("C", 0.7);
   d.runs.insert(d.runs.end(), c.begin(), c.end());
   d.boundaries = compute_boundaries(d.runs);
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("report: failure boundaries per class, with d50, band and table", "[report][boundary]") {
+  ReportData d = two_feet();
   REQUIRE(d.boundaries.size() == 2);
   REQUIRE(std::isfinite(d.boundaries[0].d50));
   std::string html = boundaries_html(d);
@@ -61,11 +67,7 @@ TEST_CASE("report: failure boundaries per class, with d50, band and table", "[re
 }
 
 TEST_CASE("report: the d50 differences between designs, in the reading of boundaries.csv", "[report][boundary]") {
-  ReportData d;
-  d.runs = curve_runs("A", 0.5);
-  std::vector<RunRow> c = curve_runs("C", 0.7);
-  d.runs.insert(d.runs.end(), c.begin(), c.end());
-  d.boundaries = compute_boundaries(d.runs);
+  ReportData d = two_feet();
   // no differences (a batch written before the file): no fold
   CHECK(boundaries_html(d).find("d50 differences between designs") == std::string::npos);
   for (bool posterior : {false, true}) {
