@@ -205,7 +205,7 @@ PsiSummary summarize_posterior(const PsiGrid& g, const std::vector<double>& post
   return s;
 }
 
-BoundaryRow psi_boundary(const PsiGrid& g, const std::vector<Trial>& trials) {
+BoundaryRow psi_boundary(const PsiGrid& g, const std::vector<Trial>& trials, std::vector<double>* d50_marginal) {
   BoundaryRow row;
   row.method = "psi";
   const std::vector<DoseLevel> lv = aggregate_levels(trials);
@@ -218,7 +218,9 @@ BoundaryRow psi_boundary(const PsiGrid& g, const std::vector<Trial>& trials) {
     row.note = "no_spread";  // one difficulty says nothing about where the falls begin
     return row;
   }
-  const PsiSummary s = summarize_posterior(g, psi_posterior(g, lv));
+  const std::vector<double> post = psi_posterior(g, lv);
+  const PsiSummary s = summarize_posterior(g, post);
+  if (d50_marginal) *d50_marginal = psi_d50_marginal(g, post);
   row.d50 = s.d50, row.d50_low = s.d50_low, row.d50_high = s.d50_high;
   row.slope = s.slope, row.lapse = s.lapse;
   if (s.d50 < 0 || s.d50 > 1) row.note = "outside_range";

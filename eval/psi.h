@@ -106,7 +106,9 @@ PsiDifference psi_difference(const PsiGrid& g, const std::vector<double>& margin
 /// The boundaries.csv row of one group of trials by the posterior (method "psi", labels empty):
 /// every group with two or more difficulties gets a d50 (one: no_spread); notes outside_range (median outside [0, 1]) and
 /// open_interval as fit_boundary gives them, unknown_difficulty when no trial has a difficulty.
-BoundaryRow psi_boundary(const PsiGrid& g, const std::vector<Trial>& trials);
+/// With `d50_marginal`, also the posterior's d50 marginal (psi_d50_marginal) when the row has a d50
+/// (left empty otherwise), from the same posterior.
+BoundaryRow psi_boundary(const PsiGrid& g, const std::vector<Trial>& trials, std::vector<double>* d50_marginal = nullptr);
 
 /// compute_boundaries by the posterior: one row per (foot, variant, terrain class), method "psi".
 std::vector<BoundaryRow> compute_psi_boundaries(const std::vector<RunRow>& runs, const PsiGrid& g);

@@ -69,10 +69,7 @@ std::vector<D50ComparisonRow> compare_psi_d50(const std::vector<RunRow>& runs, c
   auto cell = [&](const std::string& label, const std::string& cls, const TrialsByTerrain& t) -> const Cell& {
     auto [it, added] = cells.try_emplace(label + "|" + cls);
     if (added) {
-      const std::vector<Trial> trials = trials_of(t);
-      it->second.fit = psi_boundary(g, trials);
-      if (std::isfinite(it->second.fit.d50))
-        it->second.marginal = psi_d50_marginal(g, psi_posterior(g, aggregate_levels(trials)));
+      it->second.fit = psi_boundary(g, trials_of(t), &it->second.marginal);
     }
     return it->second;
   };

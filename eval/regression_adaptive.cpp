@@ -98,14 +98,14 @@ BoundaryRegressionReport compare_boundaries_unpaired(const std::vector<RunRow>& 
     const std::vector<Trial> none;
     const std::vector<Trial>& tb = base.count(g) ? base.at(g) : none;
     const std::vector<Trial>& tc = cand.count(g) ? cand.at(g) : none;
-    const BoundaryRow fb = psi_boundary(grid, tb), fc = psi_boundary(grid, tc);
+    std::vector<double> mb, mc;  // the d50 marginals of the same posteriors
+    const BoundaryRow fb = psi_boundary(grid, tb, &mb), fc = psi_boundary(grid, tc, &mc);
     row.base_d50 = fb.d50, row.cand_d50 = fc.d50;
     if (std::isnan(fb.d50) && !fb.note.empty()) row.note += "base_" + fb.note + ";";
     if (std::isnan(fc.d50) && !fc.note.empty()) row.note += "cand_" + fc.note + ";";
     row.note += kUnpairedNote;
     if (std::isfinite(fb.d50) && std::isfinite(fc.d50)) {
-      const PsiDifference d = psi_difference(grid, psi_d50_marginal(grid, psi_posterior(grid, aggregate_levels(tb))),
-                                             psi_d50_marginal(grid, psi_posterior(grid, aggregate_levels(tc))));
+      const PsiDifference d = psi_difference(grid, mb, mc);
       row.diff = fc.d50 - fb.d50;
       row.diff_low = d.low, row.diff_high = d.high;
       tested.push_back(rep.rows.size());
