@@ -396,7 +396,8 @@ std::vector<D50ComparisonRow> compare_d50_by(const std::vector<RunRow>& runs, co
         auto ia_cls = la.by_class.find(cls), ib_cls = lb.by_class.find(cls);
         const TrialsByTerrain& ta = ia_cls == la.by_class.end() ? none : ia_cls->second;
         const TrialsByTerrain& tb = ib_cls == lb.by_class.end() ? none : ib_cls->second;
-        row.terrains = static_cast<int>(paired_terrains(ta, tb).size());
+        row.terrains = static_cast<int>(
+            std::count_if(ta.begin(), ta.end(), [&tb](const auto& t) { return tb.count(t.first) > 0; }));
         fit(row, ta, tb);
         out.push_back(std::move(row));
       }

@@ -43,7 +43,7 @@ double two_sided_tail(const std::vector<double>& w) {
   return std::min(1.0, 2 * std::min(below, above));
 }
 
-std::vector<Trial> trials_of(const TrialsByTerrain& t) {
+std::vector<Trial> all_trials(const TrialsByTerrain& t) {
   std::vector<Trial> out;
   for (const auto& [terrain, trial] : t) out.push_back(trial);
   return out;
@@ -69,7 +69,7 @@ std::vector<D50ComparisonRow> compare_psi_d50(const std::vector<RunRow>& runs, c
   auto cell = [&](const std::string& label, const std::string& cls, const TrialsByTerrain& t) -> const Cell& {
     auto [it, added] = cells.try_emplace(label + "|" + cls);
     if (added) {
-      it->second.fit = psi_boundary(g, trials_of(t), &it->second.marginal);
+      it->second.fit = psi_boundary(g, all_trials(t), &it->second.marginal);
     }
     return it->second;
   };

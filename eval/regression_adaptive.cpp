@@ -139,15 +139,16 @@ BatchComparison compare_runs(const std::vector<RunRow>& baseline, const std::vec
                              const BoundaryParams& bp) {
   BatchComparison c;
   switch (reading) {
-    case CompareReading::adaptive: {
-      const std::set<int> agree = agreeing_terrains(baseline, candidate);
-      c.rates = compare_batches(runs_on_terrains(baseline, agree), runs_on_terrains(candidate, agree), alpha, margin);
-      c.d50 = compare_boundaries_unpaired(baseline, candidate, agree, margin_d, alpha);
+    case CompareReading::adaptive:
+      c.agree = agreeing_terrains(baseline, candidate);
+      c.rates = compare_batches(runs_on_terrains(baseline, c.agree), runs_on_terrains(candidate, c.agree), alpha,
+                                margin);
+      c.d50 = compare_boundaries_unpaired(baseline, candidate, c.agree, margin_d, alpha);
       break;
-    }
     case CompareReading::posterior:
+      c.agree = agreeing_terrains(baseline, candidate);
       c.rates = compare_batches(baseline, candidate, alpha, margin);
-      c.d50 = compare_boundaries_unpaired(baseline, candidate, agreeing_terrains(baseline, candidate), margin_d, alpha);
+      c.d50 = compare_boundaries_unpaired(baseline, candidate, c.agree, margin_d, alpha);
       break;
     case CompareReading::logistic:
       c.rates = compare_batches(baseline, candidate, alpha, margin);

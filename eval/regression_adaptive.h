@@ -49,6 +49,7 @@ enum class CompareReading {
 struct BatchComparison {
   RegressionReport rates;
   BoundaryRegressionReport d50;
+  std::set<int> agree;  ///< agreeing_terrains (the adaptive and posterior readings; empty for the logistic one)
   bool regression() const { return rates.regression || d50.regression; }  ///< compare's exit status 1
 };
 

@@ -89,16 +89,15 @@ int compare_dirs(const std::string& baseline, const std::string& candidate, cons
     const CompareReading reading = adaptive    ? CompareReading::adaptive
                                    : posterior ? CompareReading::posterior
                                                : CompareReading::logistic;
+    cmp = compare_runs(base, cand, reading, alpha, margin, opt.margin_d);
     if (adaptive) {
-      const std::set<int> agree = agreeing_terrains(base, cand);
-      check_same_terrain_copies(baseline, candidate, agree);
+      check_same_terrain_copies(baseline, candidate, cmp.agree);
       std::printf("adaptive: %zu terrains ran alike in both batches (fall rates paired on them); d50 of every run "
-                  "from the two posteriors (unpaired)\n\n", agree.size());
+                  "from the two posteriors (unpaired)\n\n", cmp.agree.size());
     } else if (posterior) {
       std::printf("posterior boundaries (batch.boundary_fit): fall rates paired on the terrain set; d50 from the two "
                   "posteriors (unpaired)\n\n");
     }
-    cmp = compare_runs(base, cand, reading, alpha, margin, opt.margin_d);
   } catch (const NotComparable& e) {
     throw UsageError(std::string("compare: not comparable: ") + e.what());
   }
