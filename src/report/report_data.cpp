@@ -59,6 +59,19 @@ bool read_rows(const std::string& path, const std::string& header, Parse parse, 
   return true;
 }
 
+// a published statistics file of the batch (FILE in dir) when present and readable, else the rows
+// computed from runs.csv the same way, with a warning naming what was wrong with the file
+template <class Row, class Parse, class Recompute>
+std::vector<Row> published_or_recomputed(const std::string& dir, const std::string& file, const std::string& header,
+                                         Parse parse, Recompute recompute, std::vector<std::string>& warnings) {
+  std::vector<Row> rows;
+  std::string err;
+  const std::string path = dir + "/" + file;
+  if (exists(path) && read_rows<Row>(path, header, parse, rows, err)) return rows;
+  if (!err.empty()) warnings.push_back(err + " (recomputed from runs.csv)");
+  return recompute();
+}
+
 // a manifest value as shown on the page
 std::string json_value(const nlohmann::json& v) {
   if (v.is_string()) return v.get<std::string>();
@@ -158,61 +171,10 @@ std::string chaos_coverage_warning(const std::vector<RunRow>& runs) {
 
 // --- reading ------------------------------------------------------------------------------------
 
-ReportData read_report_data(const std::string& dir) {
-  ReportData d;
-  read_manifest(dir, d);
-  const std::string cfg_path = dir + "/config.toml";
-  double& alpha = d.alpha;
-  alpha = EvalParams{}.alpha;
-  bool posterior = posterior_boundaries(BatchParams{});
-  if (exists(cfg_path)) {
-    d.config_toml = slurp(cfg_path);
-    try {
-      const Config cfg = load_config(cfg_path);
-      alpha = cfg.eval.alpha, posterior = posterior_boundaries(cfg.batch);
-    } catch (const std::exception& e) {
-      d.warnings.push_back(std::string("config.toml: ") + e.what());
-    }
-  }
-  d.runs = read_runs_csv(dir + "/runs.csv");  // required: throws CsvError
-  read_terrain_sources(dir, d);
-  if (std::string w = chaos_coverage_warning(d.runs); !w.empty()) d.warnings.push_back(w);
-  if (exists(dir + "/strides.csv")) {
-    try {
-      d.strides = read_strides_csv(dir + "/strides.csv");
-    } catch (const std::exception& e) {
-      d.warnings.push_back(e.what());
-    }
-  }
-  // published statistics when present, else computed from runs.csv the same way
-  std::string err;
-  if (!exists(dir + "/summary.csv") ||
-      !read_rows<SummaryRow>(dir + "/summary.csv", summary_csv_header(), parse_summary_row, d.summary, err)) {
-    if (!err.empty()) d.warnings.push_back(err + " (recomputed from runs.csv)");
-    d.summary = summarize(d.runs);
-  }
-  err.clear();
-  if (!exists(dir + "/comparisons.csv") ||
-      !read_rows<ComparisonRow>(dir + "/comparisons.csv", comparisons_csv_header(), parse_comparison_row,
-                                d.comparisons, err)) {
-    if (!err.empty()) d.warnings.push_back(err + " (recomputed from runs.csv)");
-    d.comparisons = compare_pairs(d.runs, alpha);
-  }
-  err.clear();
-  if (!exists(dir + "/boundaries.csv") ||
-      !read_rows<BoundaryRow>(dir + "/boundaries.csv", boundaries_csv_header(), parse_boundary_row, d.boundaries,
-                              err)) {
-    if (!err.empty()) d.warnings.push_back(err + " (recomputed from runs.csv)");
-    d.boundaries = fitted_boundaries(d.runs, posterior);
-  }
-  err.clear();
-  if (!exists(dir + "/boundary_comparisons.csv") ||
-      !read_rows<D50ComparisonRow>(dir + "/boundary_comparisons.csv", boundary_comparisons_csv_header(),
-                                   parse_d50_comparison_row, d.d50_comparisons, err)) {
-    if (!err.empty()) d.warnings.push_back(err + " (recomputed from runs.csv)");
-    d.d50_comparisons = fitted_d50_comparisons(d.runs, posterior);
-  }
-  // fall sites on the terrain profiles of the falls
+namespace {
+
+// the fall sites of d.runs on the terrain profiles of the falls (a profile unreadable: a warning)
+void read_fall_sites(const std::string& dir, ReportData& d) {
   std::map<int, Terrain> terrains;
   std::set<int> unreadable;
   for (const RunRow& r : d.runs) {
@@ -241,6 +203,50 @@ ReportData read_report_data(const std::string& dir) {
     f.mu_s = t.segments[static_cast<std::size_t>(segment_index_at(t, r.fall_x_m))].material.mu_s;
     d.fall_sites.push_back(f);
   }
+}
+
+}  // namespace
+
+ReportData read_report_data(const std::string& dir) {
+  ReportData d;
+  read_manifest(dir, d);
+  const std::string cfg_path = dir + "/config.toml";
+  double& alpha = d.alpha;
+  alpha = EvalParams{}.alpha;
+  bool posterior = posterior_boundaries(BatchParams{});
+  if (exists(cfg_path)) {
+    d.config_toml = slurp(cfg_path);
+    try {
+      const Config cfg = load_config(cfg_path);
+      alpha = cfg.eval.alpha, posterior = posterior_boundaries(cfg.batch);
+    } catch (const std::exception& e) {
+      d.warnings.push_back(std::string("config.toml: ") + e.what());
+    }
+  }
+  d.runs = read_runs_csv(dir + "/runs.csv");  // required: throws CsvError
+  read_terrain_sources(dir, d);
+  if (std::string w = chaos_coverage_warning(d.runs); !w.empty()) d.warnings.push_back(w);
+  if (exists(dir + "/strides.csv")) {
+    try {
+      d.strides = read_strides_csv(dir + "/strides.csv");
+    } catch (const std::exception& e) {
+      d.warnings.push_back(e.what());
+    }
+  }
+  // published statistics when present, else computed from runs.csv the same way
+  const std::vector<RunRow>& runs = d.runs;
+  d.summary = published_or_recomputed<SummaryRow>(
+      dir, "summary.csv", summary_csv_header(), parse_summary_row, [&] { return summarize(runs); }, d.warnings);
+  d.comparisons = published_or_recomputed<ComparisonRow>(
+      dir, "comparisons.csv", comparisons_csv_header(), parse_comparison_row,
+      [&] { return compare_pairs(runs, alpha); }, d.warnings);
+  d.boundaries = published_or_recomputed<BoundaryRow>(
+      dir, "boundaries.csv", boundaries_csv_header(), parse_boundary_row,
+      [&] { return fitted_boundaries(runs, posterior); }, d.warnings);
+  d.d50_comparisons = published_or_recomputed<D50ComparisonRow>(
+      dir, "boundary_comparisons.csv", boundary_comparisons_csv_header(), parse_d50_comparison_row,
+      [&] { return fitted_d50_comparisons(runs, posterior); }, d.warnings);
+  read_fall_sites(dir, d);
   return d;
 }
 
