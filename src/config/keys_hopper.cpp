@@ -5,10 +5,17 @@
 
 namespace hop {
 
-void add_hopper_keys(std::vector<KeyDef>& k) {
-  // every key of these sections may be varied within a batch ([[variants]])
-  auto vary = [&k](KeyDef d) { k.push_back(variant_ok(std::move(d))); };
-  // [hopper]
+namespace {
+
+// every key of these sections but the falls may be varied within a batch ([[variants]])
+struct Varied {
+  std::vector<KeyDef>& k;
+  void operator()(KeyDef d) const { k.push_back(variant_ok(std::move(d))); }
+};
+
+// the [hopper] keys: masses, lengths, the leg spring and stops, the actuators' limits
+void body_keys(std::vector<KeyDef>& k) {
+  const Varied vary{k};
   vary(HOP_REAL_KEY("hopper.body_mass", "kg", 0.1, 1000, "mass of the body (balance arm)", hopper.body_mass));
   vary(
       HOP_REAL_KEY("hopper.body_inertia", "kg*m^2", 0.01, 1000, "body moment of inertia about z", hopper.body_inertia));
@@ -35,8 +42,11 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
   vary(HOP_REAL_KEY("hopper.max_thrust", "N", 0, 1e6, "hop actuator limit beyond the spring", hopper.max_thrust));
   vary(HOP_REAL_KEY("hopper.start_height", "m", 0, 5, "foot clearance above the ground at the start",
                     hopper.start_height));
+}
 
-  // [controller]
+// the [controller] keys of the PD laws: tick, hop height, gains, speed
+void controller_keys(std::vector<KeyDef>& k) {
+  const Varied vary{k};
   vary(HOP_REAL_KEY("controller.control_period_s", "s", 0.001, 1,
                     "period of the locomotion controller; commands are held between ticks",
                     controller.control_period_s));
@@ -63,6 +73,12 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
                     controller.touchdown_load));
   vary(HOP_REAL_KEY("controller.max_leg_angle", "rad", 0, 1.5, "largest commanded leg angle from vertical in flight",
                     controller.max_leg_angle));
+}
+
+// the [controller] keys of the anti-slip layer beneath the PD laws (its ground angle, friction estimate,
+// margins) and of the landing (ground speed matching, retraction, cone placement)
+void anti_slip_keys(std::vector<KeyDef>& k) {
+  const Varied vary{k};
   vary(HOP_BOOL_KEY("controller.anti_slip", "the anti-slip torque constraint on or off", controller.anti_slip));
   vary(HOP_BOOL_KEY("controller.ground_angle_oracle",
                     "diagnostic: the controller reads the terrain's true slope under the foot instead of the foot's "
@@ -127,7 +143,11 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
                              "anti-slip: the bound's torque range narrowed by this on each side, for the moments "
                              "the massless leg leaves out (the leg's weight about the hip, its swing)",
                              controller.anti_slip_moment_margin)));
+}
 
+// the [feet.A], [feet.B], [feet.C] keys: each foot design's geometry, springs and friction
+void feet_keys(std::vector<KeyDef>& k) {
+  const Varied vary{k};
   // [feet.A]
   vary(HOP_REAL_KEY("feet.A.length", "m", 0.02, 1, "block length along the sole", feet.A.length));
   vary(HOP_REAL_KEY("feet.A.height", "m", 0.005, 0.5, "block height", feet.A.height));
@@ -167,8 +187,11 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
   vary(HOP_REAL_KEY("feet.C.heel_limit", "rad", 0.01, 1.5, "toe-up hard stop", feet.C.heel_limit));
   vary(HOP_REAL_KEY("feet.C.sole_thickness", "m", 0.001, 0.1, "crest-sensing sole thickness", feet.C.sole_thickness));
   vary(HOP_BOOL_KEY("feet.C.sole", "the crest-sensing sole on or off (off: heel and toe only)", feet.C.sole));
+}
 
-  // [sim]
+// the [sim] keys: steps and substeps, sim_error limits, the world, the falls
+void sim_keys(std::vector<KeyDef>& k) {
+  const Varied vary{k};
   vary(HOP_REAL_KEY("sim.dt", "s", 1e-5, 0.01, "physics step (dWorldStep)", sim.dt));
   // at most 8 ms: the foot springs are explicit, and A's ankle (115 rad/s) swings in flight. The
   // default batch at 10 ms (omega h 1.15) ended 3-6 of 360 runs in sim_error (seeds 1-3), nearly all
@@ -240,8 +263,11 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
                            "leg collapse: hip lower than this fraction of the leg rest length above the ground",
                            sim.collapse_fraction));
   k.push_back(HOP_REAL_KEY("sim.stall_s", "s", 0.1, 600, "stall: no liftoff for this long", sim.stall_s));
+}
 
-  // [solver]: ODE's joint stops and contacts
+// the [solver] keys: ODE's joint stops and contacts
+void solver_keys(std::vector<KeyDef>& k) {
+  const Varied vary{k};
   vary(HOP_REAL_KEY("solver.joint_stop_erp", "1", 0, 1, "error reduction of the leg-slider and foot-hinge stops",
                     solver.joint_stop_erp));
   vary(HOP_REAL_KEY("solver.leg_stop_cfm", "1", 0, 1, "constraint force mixing (softness) of the leg-slider stops",
@@ -250,6 +276,17 @@ void add_hopper_keys(std::vector<KeyDef>& k) {
                     solver.foot_stop_cfm));
   vary(HOP_REAL_KEY("solver.bounce_min_speed", "m/s", 0, 10, "contacts slower than this do not bounce",
                     solver.bounce_min_speed));
+}
+
+}  // namespace
+
+void add_hopper_keys(std::vector<KeyDef>& k) {
+  body_keys(k);
+  controller_keys(k);
+  anti_slip_keys(k);
+  feet_keys(k);
+  sim_keys(k);
+  solver_keys(k);
 }
 
 }  // namespace hop

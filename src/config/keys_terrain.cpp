@@ -5,7 +5,10 @@
 
 namespace hop {
 
-void add_terrain_keys(std::vector<KeyDef>& k) {
+namespace {
+
+// the whole profile, the class mix and the ground material
+void profile_keys(std::vector<KeyDef>& k) {
   // whole profile
   k.push_back(HOP_REAL_KEY("terrain.length", "m", 10, 10000, "length of each generated profile", terrain.length));
   k.push_back(HOP_REAL_KEY("terrain.runup", "m", 2, 100,
@@ -46,7 +49,10 @@ void add_terrain_keys(std::vector<KeyDef>& k) {
                            "upper end of the ground stiffness range", terrain.material.stiffness_max));
   k.push_back(HOP_REAL_KEY("terrain.material.damping", "N*s/m", 0, kMaterialDampingMax, "ground contact damping",
                            terrain.material.damping));
+}
 
+// the ranges of the knobs of hills, rough and steps
+void relief_keys(std::vector<KeyDef>& k) {
   // hills
   k.push_back(HOP_REAL_KEY("terrain.hills.grade_min_deg", "deg", 0, 45, "smallest ramp grade of a hill side",
                            terrain.hills.grade_min_deg));
@@ -86,7 +92,10 @@ void add_terrain_keys(std::vector<KeyDef>& k) {
                            "horizontal run of a step riser (the profile stays x-monotone)", terrain.steps.riser_m));
   k.push_back(
       HOP_REAL_KEY("terrain.steps.up_share", "1", 0, 1, "probability that a step goes up", terrain.steps.up_share));
+}
 
+// the ranges of the knobs of slippery and obstacles
+void patch_keys(std::vector<KeyDef>& k) {
   // slippery
   k.push_back(HOP_REAL_KEY("terrain.slippery.patch_length_min_m", "m", 0.1, 10000, "shortest friction patch",
                            terrain.slippery.patch_length_min_m));
@@ -134,7 +143,10 @@ void add_terrain_keys(std::vector<KeyDef>& k) {
   k.push_back(HOP_REAL_KEY("terrain.obstacles.ground_roughness_m", "m", 0, 1,
                            "fBm amplitude (as rough.amplitude_m) of the ground under the obstacles",
                            terrain.obstacles.ground_roughness_m));
+}
 
+// each class's knobs at difficulty d (batch.levels > 0)
+void difficulty_keys(std::vector<KeyDef>& k) {
   // difficulty ramps (batch.levels > 0): each class's knobs at difficulty d in [0, 1], in place of
   // its ranges above: the value at d = 0 plus the span times d
   k.push_back(HOP_REAL_KEY("terrain.difficulty.hills_grade_max_deg", "deg", 0, 45,
@@ -182,6 +194,15 @@ void add_terrain_keys(std::vector<KeyDef>& k) {
   k.push_back(HOP_REAL_KEY("terrain.difficulty.obstacles_count_span", "1", 0, 1000,
                            "obstacles: added to the box count at difficulty 1 (rounded)",
                            terrain.difficulty.obstacles_count_span));
+}
+
+}  // namespace
+
+void add_terrain_keys(std::vector<KeyDef>& k) {
+  profile_keys(k);
+  relief_keys(k);
+  patch_keys(k);
+  difficulty_keys(k);
 }
 
 }  // namespace hop
