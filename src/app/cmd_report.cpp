@@ -10,6 +10,7 @@ namespace hop {
 Subcommand add_report_command(CLI::App& app) {
   struct Args {
     std::string dir;
+    ConfigArgs cfg;  // --set (app/cli_common.cpp): only the keys that read the runs
     ReportDirOptions opt;
   };
   auto a = std::make_shared<Args>();
@@ -23,7 +24,11 @@ Subcommand add_report_command(CLI::App& app) {
       ->check(non_empty());
   repo->add_option("--strobes", a->opt.strobes, "sample runs re-simulated for strobe pictures (default 6; 0 = none)")
       ->check(CLI::Range(0, 100));
-  return {repo, [a] { return report_dir(a->dir, a->opt); }};
+  add_set_option(*repo, a->cfg);
+  return {repo, [a] {
+            a->opt.sets = a->cfg.sets;
+            return report_dir(a->dir, a->opt);
+          }};
 }
 
 }  // namespace hop

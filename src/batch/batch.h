@@ -157,6 +157,9 @@ int compare_dirs(const std::string& baseline, const std::string& candidate, cons
 struct ReportDirOptions {
   std::string out_file;  ///< --out: the page here instead of DIR/report.html (DIR/report-partial.html)
   int strobes = 6;       ///< --strobes: sample runs re-simulated for strobe pictures, [0, 100]
+  /// --set KEY=VALUE: a finished batch re-read with these values of keys that only read the runs
+  /// (KeyDef::rereads), config.toml and manifest.json rewritten to say so
+  std::vector<std::string> sets;
 };
 
 /// `hopbench report`. A finished batch: re-evaluates the stride metrics and rewrites runs.csv,

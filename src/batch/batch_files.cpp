@@ -117,6 +117,10 @@ nlohmann::json read_manifest(const std::string& dir) {
   return m;
 }
 
+std::string batch_config_toml(const Config& cfg) {
+  return "# hopbench resolved config: `hopbench run DIR/config.toml` reproduces this batch\n" + to_toml(cfg, true);
+}
+
 Config load_dir_config(const std::string& dir) {
   try {
     return load_config(dir + "/config.toml");

@@ -55,6 +55,8 @@ std::vector<RunRow> write_summaries(const std::string& dir, const Config& cfg);
 nlohmann::json read_manifest(const std::string& dir);
 /// DIR/config.toml. Throws UsageError.
 Config load_dir_config(const std::string& dir);
+/// The text of a batch's config.toml: the resolved config, every key with its comment.
+std::string batch_config_toml(const Config& cfg);
 /// Re-simulates the runs of pick_strobe_runs(runs, opt.strobe_runs) exactly as the batch did
 /// (DIR/config.toml) and draws each over its window. A run that cannot be re-simulated gets a note.
 std::vector<StrobePicture> strobe_pictures(const std::string& dir, const std::vector<RunRow>& runs,

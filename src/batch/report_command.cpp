@@ -118,13 +118,51 @@ int partial_report(const std::string& dir, const ReportDirOptions& opt) {
   return 0;
 }
 
+// "eval.chaos_alpha 0.05 -> 0.01, …": the keys a re-read changed, with their values
+std::string describe_changes(const Config& before, const Config& after) {
+  std::string out;
+  for (const std::string& key : changed_keys(before, after))
+    out += (out.empty() ? "" : ", ") + key + " " + key_value_text(before, key) + " -> " + key_value_text(after, key);
+  return out.empty() ? "unchanged" : out;
+}
+
+// the batch's config with the --set values of report, which may change only the keys that read
+// the runs (KeyDef::rereads: the stride chaos, the statistics, the boundaries' reading); a key that
+// changes what was simulated is refused, whatever name or form it was given in. Throws UsageError.
+Config reread_config(const Config& cfg, const std::vector<std::string>& sets) {
+  Config next = cfg;
+  ConfigErrors errors;
+  for (const std::string& s : sets) errors.attempt([&] { apply_setting(next, s, "--set " + s); });
+  try {
+    errors.throw_if_any();
+    for (const std::string& key : changed_keys(cfg, next))
+      if (!find_key(key)->rereads)
+        errors.add("--set: " + key + " was applied while the runs were made, and report only re-reads what they " +
+                   "wrote (another value needs a new batch: hopbench run DIR/config.toml --set " + key +
+                   "=VALUE --out NEW)");
+    if (!errors.empty()) {
+      errors.add("report --set takes only the keys that read the runs: " + reading_key_list(""));
+      errors.throw_if_any();
+    }
+    validate(next, "command line");
+  } catch (const ConfigError& e) {
+    throw UsageError(std::string("report: ") + e.what() + "\nnothing was written");
+  }
+  return next;
+}
+
 }  // namespace
 
 int report_dir(const std::string& dir, const ReportDirOptions& opt) {
   if (opt.strobes < 0 || opt.strobes > 100)
     throw UsageError("--strobes " + std::to_string(opt.strobes) + ": must be 0..100");
   // a batch writes its journal first and removes it once every run is in the CSVs
-  if (path_kind(dir + "/journal.log") == PathKind::regular) return partial_report(dir, opt);
+  if (path_kind(dir + "/journal.log") == PathKind::regular) {
+    if (!opt.sets.empty())
+      throw UsageError("report --set: " + dir + " is an unfinished batch; --set re-reads a finished one (its page of "
+                       "the runs so far: hopbench report " + dir + ")");
+    return partial_report(dir, opt);
+  }
   if (!file_exists(dir + "/runs.csv"))
     throw UsageError(dir + "/runs.csv: missing (not a finished batch, and no journal.log of an unfinished one)");
   // an --out named by the user is checked before anything is written
@@ -139,7 +177,8 @@ int report_dir(const std::string& dir, const ReportDirOptions& opt) {
     throw UsageError("report " + dir + ": not writable (" + e.what() + ")");
   }
   require_writable_dir(dir, "report");
-  Config cfg = load_dir_config(dir);
+  const Config recorded = load_dir_config(dir);
+  const Config cfg = opt.sets.empty() ? recorded : reread_config(recorded, opt.sets);
   std::vector<RunRow> runs;
   std::vector<StrideRow> strides;
   try {
@@ -150,8 +189,15 @@ int report_dir(const std::string& dir, const ReportDirOptions& opt) {
   }
   // what it rewrites is what its manifest claims: an edited file is never blessed with a new hash
   const BatchCheck check = verify_batch(dir);
-  require_verified(check, "report", "nothing was written; 'hopbench verify " + dir + "' names the same problems");
-  // re-evaluate the stride metrics with the [eval] of DIR/config.toml
+  const bool config_edited = std::any_of(check.problems.begin(), check.problems.end(), [&](const std::string& p) {
+    return p.rfind(dir + "/config.toml", 0) == 0;
+  });
+  require_verified(check, "report",
+                   "nothing was written; 'hopbench verify " + dir + "' names the same problems" +
+                       (config_edited ? "; to re-read the batch with other [eval] thresholds, restore config.toml "
+                                        "and give them as 'hopbench report " + dir + " --set KEY=VALUE'"
+                                      : ""));
+  // re-evaluate the stride metrics with the [eval] of DIR/config.toml (and --set)
   std::map<std::tuple<int, std::string, std::string>, std::vector<StrideRow>> by_run;
   for (const StrideRow& s : strides) by_run[{s.terrain, s.foot, s.variant}].push_back(s);
   std::string out = runs_csv_header();
@@ -159,13 +205,16 @@ int report_dir(const std::string& dir, const ReportDirOptions& opt) {
     recompute_stride_metrics(r, by_run[{r.terrain, r.foot, r.variant}], cfg.eval);
     out += format_csv(r);
   }
+  // re-read with --set: config.toml says which values made the files (manifest.json its new hash)
+  if (!opt.sets.empty()) write_file_atomic(dir + "/config.toml", batch_config_toml(cfg));
   write_file_atomic(dir + "/runs.csv", out);
   // a subsets.csv written before is rewritten from the re-evaluated runs, never left stale
   const bool subsets = path_kind(dir + "/subsets.csv") == PathKind::regular;
   std::vector<std::string> rewritten = {"runs.csv", "summary.csv", "comparisons.csv", "boundaries.csv",
                                         "boundary_comparisons.csv"};
   if (subsets) rewritten.push_back("subsets.csv");
-  // the manifest records the bytes of runs.csv (merge checks a shard against it) and the layouts
+  // the manifest records the config's hash, the bytes of runs.csv (merge checks a shard against
+  // it) and the layouts
   restamp_manifest(check, cfg, rewritten);
   write_summaries(dir, cfg);
   if (subsets) write_file_atomic(dir + "/subsets.csv", subsets_csv(dir));
@@ -179,7 +228,7 @@ int report_dir(const std::string& dir, const ReportDirOptions& opt) {
     write_file_atomic(dir + "/report.html", html);
   else
     write_output_file(page, html);
-  std::string names;
+  std::string names = opt.sets.empty() ? "" : "config.toml (" + describe_changes(recorded, cfg) + ")";
   for (const std::string& n : rewritten) names += (names.empty() ? "" : ", ") + n;
   std::printf("hopbench: report of %s (%zu runs): rewrote %s; page -> %s\n", dir.c_str(), runs.size(), names.c_str(),
               page.empty() ? (dir + "/report.html").c_str() : page.c_str());

@@ -261,9 +261,7 @@ nlohmann::ordered_json start_batch_files(const BatchPlan& plan, const std::strin
                                          const std::string& terrain_hash, int threads, const BatchOptions& opt,
                                          std::time_t start_time) {
   const Config& cfg = plan.config;
-  write_file_atomic(dir + "/config.toml",
-                    "# hopbench resolved config: `hopbench run DIR/config.toml` reproduces this batch\n" +
-                        to_toml(cfg, true));
+  write_file_atomic(dir + "/config.toml", batch_config_toml(cfg));
   nlohmann::ordered_json manifest = manifest_head(cfg, hash, terrain_hash, threads, opt.shard.str());
   manifest["start_time"] = iso_time(start_time);
   manifest["end_time"] = nullptr;

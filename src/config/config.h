@@ -147,6 +147,9 @@ struct KeyDef {
   /// false for a key added after batches were made: at its default value it is left out of
   /// config_hash, so that those batches (whose config.toml lacks it) still verify and compare
   bool hashed_at_default = true;
+  /// true for a key that only reads a batch's runs (its stride metrics, statistics, boundaries):
+  /// `hopbench report DIR --set` re-reads a finished batch with another value
+  bool rereads = false;
 
   // accessors; exactly one is set, matching `type`
   bool& (*bool_field)(Config&) = nullptr;
@@ -179,6 +182,8 @@ KeyDef variant_ok(KeyDef k);
 /// Marks a key added after batches were made: left out of config_hash while at its default, so
 /// those batches verify and compare as they are (hashed_at_default = false).
 KeyDef late_key(KeyDef k);
+/// Marks a key that only reads the runs (rereads = true): report --set may change it.
+KeyDef reading_key(KeyDef k);
 
 /// The key table: every key of every section, in documentation order.
 const std::vector<KeyDef>& key_table();
@@ -228,6 +233,12 @@ std::string to_toml(const Config& c, bool with_docs = false);
 /// every key of hashed_at_default = false that is at its default: FNV-1a from `basis` (util/hash.h:
 /// kFnvOffset; kSeedBasis for batches of hash scheme 1).
 std::string config_hash(const Config& c, std::uint64_t basis = kFnvOffset);
+/// The keys (table order) whose values differ between a and b.
+std::vector<std::string> changed_keys(const Config& a, const Config& b);
+/// A key's value as config.toml writes it (`key` in the key table).
+std::string key_value_text(const Config& c, const std::string& key);
+/// The keys of rereads = true in table order, each between `quote`s, joined "a, b and c".
+std::string reading_key_list(const std::string& quote);
 /// docs/config.md: every key with type, unit, range, default and doc.
 std::string config_markdown();
 

@@ -91,6 +91,11 @@ KeyDef late_key(KeyDef k) {
   return k;
 }
 
+KeyDef reading_key(KeyDef k) {
+  k.rereads = true;
+  return k;
+}
+
 const std::vector<KeyDef>& key_table() {
   static const std::vector<KeyDef> table = [] {
     std::vector<KeyDef> keys;

@@ -38,13 +38,13 @@ void add_batch_keys(std::vector<KeyDef>& k) {
                           "batch.sampler = adaptive: terrains per round; the difficulties of a round are chosen from "
                           "the results of all earlier rounds",
                           batch.round_size));
-  k.push_back(late_key(::hop::choice_key(
+  k.push_back(reading_key(late_key(::hop::choice_key(
       "batch.boundary_fit", {"auto", "logistic", "posterior"},
       "how boundaries.csv and compare find each d50: logistic = the maximum-likelihood fit with its profile "
       "interval (none where the data separate); posterior = the posterior median and 95 % credible interval over "
       "(d50, slope, lapse), every cell with two difficulties gets one; auto = posterior for batch.sampler = "
       "adaptive, else logistic (docs/evaluation.md)",
-      [](Config& c) -> std::string& { return c.batch.boundary_fit; })));
+      [](Config& c) -> std::string& { return c.batch.boundary_fit; }))));
   k.push_back(late_key(::hop::choice_key(
       "batch.difficulties_from", {},
       "a finished batch folder: each terrain runs at the difficulty of the same terrain in its terrains.csv (an "

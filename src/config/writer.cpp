@@ -147,6 +147,27 @@ std::string config_hash(const Config& c, std::uint64_t basis) {
   return fnv1a_hex(toml_text(copy, false, true), basis);
 }
 
+std::vector<std::string> changed_keys(const Config& a, const Config& b) {
+  std::vector<std::string> out;
+  for (const KeyDef& k : key_table())
+    if (!(get_value(k, a) == get_value(k, b))) out.push_back(k.name);
+  return out;
+}
+
+std::string key_value_text(const Config& c, const std::string& key) {
+  return format_value(get_value(*find_key(key), c));
+}
+
+std::string reading_key_list(const std::string& quote) {
+  std::vector<std::string> names;
+  for (const KeyDef& k : key_table())
+    if (k.rereads) names.push_back(quote + k.name + quote);
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return out;
+}
+
 std::string config_markdown() {
   Config d = default_config();
   std::string out =
@@ -158,6 +179,9 @@ std::string config_markdown() {
       "Unknown keys, wrong types and values out of range are errors (exit 2) naming file, line "
       "and key; every bad key of a file is named (up to 20), not only the first (docs/cli.md). "
       "Foot letters (`batch.feet`) may be given in either case.\n";
+  out += "\nA finished batch can be re-read with other values of the keys that only read its runs, "
+         "without simulating again: `hopbench report DIR --set KEY=VALUE` (docs/report.md, \"Re-reading a batch\"). "
+         "They are " + reading_key_list("`") + "; every other key changes what is simulated and needs a new batch.\n";
   std::string section;
   for (const KeyDef& k : key_table()) {
     std::string sec = k.name.substr(0, k.name.rfind('.'));

@@ -164,3 +164,64 @@ TEST_CASE("cli: the report's peak memory is the manifest's, with the same name",
   CHECK(std::fabs(std::stod(p[1]) - std::stod(m[1])) <= 5e-4 * std::stod(m[1]));
   CHECK(page.find(">peak memory (MB)<") == std::string::npos);  // the process's peak is not the page's to know
 }
+
+TEST_CASE("cli: report --set re-reads a finished batch as a batch run with those values reads it", "[cli][report]") {
+  TempDir d;
+  std::string out, err;
+  const std::string batch = "run --terrains 6 --feet A,B --duration 12";
+  REQUIRE(hopbench_in(d.path, batch + " --out b", &out) == 0);
+  const std::string runs_before = read_text(d.file("b/runs.csv"));
+  const std::string sets = " --set eval.stride_min_n=20 --set batch.boundary_fit=posterior";
+  REQUIRE(hopbench_split(d.path, "report b --strobes 0" + sets, &out, &err) == 0);
+  INFO(out << err);
+  CHECK_THAT(out, Catch::Contains("rewrote config.toml (batch.boundary_fit \"auto\" -> \"posterior\", "
+                                  "eval.stride_min_n 10 -> 20), runs.csv"));
+  CHECK(read_text(d.file("b/runs.csv")) != runs_before);  // stride metrics of runs of 10-19 strides dropped
+  // the same files as a batch that ran with those values from the start, and its config hash
+  REQUIRE(hopbench_in(d.path, batch + sets + " --out c", &out) == 0);
+  for (const char* f : {"config.toml", "runs.csv", "summary.csv", "comparisons.csv", "boundaries.csv",
+                        "boundary_comparisons.csv"}) {
+    INFO(f);
+    CHECK(read_text(d.file(std::string("b/") + f)) == read_text(d.file(std::string("c/") + f)));
+  }
+  CHECK_THAT(read_text(d.file("b/boundaries.csv")), Catch::Contains(",psi\n"));
+  auto hash_of = [&](const std::string& dir) {
+    const std::string m = read_text(d.file(dir + "/manifest.json")), key = "\"config_hash\": \"";
+    return m.substr(m.find(key) + key.size(), 16);
+  };
+  CHECK(hash_of("b") == hash_of("c"));
+  // the batch is what its manifest claims, and compare reads it by its new reading
+  REQUIRE(hopbench_in(d.path, "verify b", &out) == 0);
+  REQUIRE(hopbench_in(d.path, "compare c b", &out) == 0);
+  CHECK_THAT(out, Catch::Contains("posterior boundaries (batch.boundary_fit)"));
+}
+
+TEST_CASE("cli: report --set refuses a key applied while the runs were made, in any of its names", "[cli][report]") {
+  TempDir d;
+  std::string out, err;
+  REQUIRE(hopbench_in(d.path, "run --terrains 2 --feet A --duration 2 --out b", &out) == 0);
+  const std::string before = snapshot(d.file("b"));
+  for (const std::string set : {"controller.friction_estimate=0.5", "eval.slip_speed=0.1",
+                                "eval.max_tilt_deg=30" /* sim.max_tilt_deg by its old name */}) {
+    INFO(set);
+    CHECK(hopbench_split(d.path, "report b --set eval.chaos_alpha=0.01 --set " + set, &out, &err) == 2);
+    CHECK_THAT(err, Catch::Contains("was applied while the runs were made") &&
+                        Catch::Contains("report --set takes only the keys that read the runs: batch.boundary_fit") &&
+                        Catch::Contains("nothing was written"));
+  }
+  CHECK(hopbench_split(d.path, "report b --set eval.chaos_alpha=2", &out, &err) == 2);
+  CHECK_THAT(err, Catch::Contains("eval.chaos_alpha") && Catch::Contains("out of range"));
+  CHECK(hopbench_split(d.path, "report b --set eval.no_such_key=1", &out, &err) == 2);
+  CHECK(snapshot(d.file("b")) == before);
+  // an unfinished batch: its partial page reads the batch as it is
+  make_unfinished(d.file("b"), d.file("p"), 1);
+  CHECK(hopbench_split(d.path, "report p --set eval.chaos_alpha=0.01", &out, &err) == 2);
+  CHECK_THAT(err, Catch::Contains("unfinished batch"));
+  CHECK(path_kind_missing(d.file("p/report-partial.html")));
+  // config.toml edited by hand is refused, with the way to do it instead
+  REQUIRE(std::system(("sed -i 's/^chaos_alpha = 0.05/chaos_alpha = 0.01/' '" + d.file("b/config.toml") + "'").c_str()) ==
+          0);
+  CHECK(hopbench_split(d.path, "report b", &out, &err) == 2);
+  CHECK_THAT(err, Catch::Contains("config.toml is not the one manifest.json names") &&
+                      Catch::Contains("--set KEY=VALUE"));
+}
