@@ -6,8 +6,9 @@ namespace hop {
 
 Config build_config(const std::string& file, const std::vector<Shorthand>& shorthands,
                     const std::vector<std::string>& sets, const std::vector<std::string>& terrain_files) {
-  Config c = file.empty() ? default_config() : load_config(file);
-  ConfigErrors errors;  // every bad option is named, not only the first
+  Config c = default_config();
+  ConfigErrors errors;  // every bad key of the file and every bad option is named, not only the first
+  if (!file.empty()) errors.attempt([&] { c = load_config(file); });
   for (const Shorthand& s : shorthands)
     errors.attempt(
         [&] { apply_setting(c, s.key + "=" + s.value, s.option + " '" + s.value + "' (" + s.key + ")"); });

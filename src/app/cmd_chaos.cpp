@@ -11,6 +11,7 @@
 
 #include "app/commands.h"
 #include "eval/chaos.h"
+#include "eval/evaluate.h"
 #include "util/errors.h"
 
 namespace hop {
@@ -106,14 +107,32 @@ std::vector<std::pair<std::string, std::string>> metric_cells(const ChaosMetrics
           {"chaotic", integer(c.chaotic)}};
 }
 
-int run_chaos(const std::string& file, const std::string& column, bool csv, const ConfigArgs& args) {
+// the surrogates' seed: a batch's run's ("TERRAIN/FOOT/VARIANT", as the batch seeds that run's
+// chaos test), else from batch.seed
+std::uint64_t surrogate_seed(const std::string& run, const Config& cfg) {
+  if (run.empty()) return mix64(cfg.batch.seed);
+  const std::size_t a = run.find('/'), b = a == std::string::npos ? a : run.find('/', a + 1);
+  const std::string terrain = run.substr(0, a);
+  const bool index = !terrain.empty() && terrain.size() < 10 &&
+                     terrain.find_first_not_of("0123456789") == std::string::npos;
+  if (!index || b == std::string::npos || b == a + 1 || b + 1 == run.size() ||
+      run.find('/', b + 1) != std::string::npos)
+    throw UsageError("--run '" + run + "': expected TERRAIN/FOOT/VARIANT, a run of a batch (e.g. 3/B/base)");
+  return chaos_seed(std::stoi(terrain), run.substr(a + 1, b - a - 1), run.substr(b + 1));
+}
+
+int run_chaos(const std::string& file, const std::string& column, bool csv, const std::string& run,
+              const ConfigArgs& args) {
+  if (!run.empty() && !args.seed.empty())
+    throw UsageError("--run and --seed: give one (--run draws the surrogates as the batch did for its run)");
   const Config cfg = build_config("", args);
+  const std::uint64_t seed = surrogate_seed(run, cfg);
   const std::vector<double> x = read_series(file, column);
   const EvalParams& p = cfg.eval;
   if (static_cast<int>(x.size()) < p.lyapunov_min_n)
     throw UsageError(file + ": " + std::to_string(x.size()) + " values; the chaos test needs at least " +
                      std::to_string(p.lyapunov_min_n) + " (eval.lyapunov_min_n)");
-  const ChaosMetrics c = stride_chaos(x, p, mix64(cfg.batch.seed));
+  const ChaosMetrics c = stride_chaos(x, p, seed);
   const auto cells = metric_cells(c, x.size());
   std::string out;
   for (std::size_t k = 0; k < cells.size(); ++k) {
@@ -138,7 +157,7 @@ int run_chaos(const std::string& file, const std::string& column, bool csv, cons
 
 Subcommand add_chaos_command(CLI::App& app) {
   struct Args {
-    std::string file, column;
+    std::string file, column, run;
     bool csv = false;
     ConfigArgs config;
   };
@@ -153,9 +172,15 @@ Subcommand add_chaos_command(CLI::App& app) {
       ->check(non_empty());
   cmd->add_flag("--csv", a->csv, "print a CSV header and one row instead of the table");
   add_seed_option(*cmd, a->config);
+  cmd->add_option("--run", a->run,
+                  "draw the surrogates as a batch does for its run TERRAIN/FOOT/VARIANT (e.g. 3/B/base): on that "
+                  "run's strides.csv length_m the table is the run's runs.csv row, chaos_p included")
+      ->type_name("T/F/V")
+      ->check(non_empty());
   add_set_option(*cmd, a->config);
-  cmd->footer("The surrogates are drawn from batch.seed (--seed); the eval.* keys set the test (--set).");
-  return {cmd, [a] { return run_chaos(a->file, a->column, a->csv, a->config); }};
+  cmd->footer("The surrogates are drawn from batch.seed (--seed), or as for a batch's run (--run); the eval.* keys "
+              "set the test (--set).");
+  return {cmd, [a] { return run_chaos(a->file, a->column, a->csv, a->run, a->config); }};
 }
 
 }  // namespace hop

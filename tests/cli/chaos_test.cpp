@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "tests/cli/cli_util.h"
@@ -97,4 +98,37 @@ TEST_CASE("cli chaos: bad input is exit 2 naming what and where, nothing on stdo
     CHECK_THAT(err, Catch::Contains(message));
     CHECK(out.empty());
   }
+}
+
+TEST_CASE("cli chaos: --run T/F/V draws the surrogates as the batch did: a run's strides give its runs.csv row",
+          "[cli][chaos]") {
+  TempDir d;
+  std::string out, err;
+  REQUIRE(hopbench_in(d.path, "run --terrains 3 --feet A,B --duration 60 --out b", &out) == 0);
+  // terrain, foot, variant, chaos_p, chaotic, stride_cv of every run whose chaos test ran
+  REQUIRE(run_command("cd '" + d.path + "' && awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next } "
+                      "$c[\"chaos_p\"] != \"\" { print $1, $3, $4, $c[\"chaos_p\"], $c[\"chaotic\"], "
+                      "$c[\"stride_cv\"] }' b/runs.csv",
+                      &out) == 0);
+  std::istringstream rows(out);
+  int checked = 0;
+  for (std::string t, f, v, p, chaotic, cv; rows >> t >> f >> v >> p >> chaotic >> cv;) {
+    INFO(t << "/" << f << "/" << v);
+    REQUIRE(run_command("cd '" + d.path + "' && awk -F, '$1 == \"" + t + "\" && $2 == \"" + f + "\" && $3 == \"" +
+                            v + "\" { print $9 }' b/strides.csv > s.txt",
+                        nullptr) == 0);
+    REQUIRE(hopbench_in(d.path, "chaos s.txt --csv --run " + t + "/" + f + "/" + v, &out) == 0);
+    CHECK(csv_cell(out, "chaos_p") == p);
+    CHECK(csv_cell(out, "chaotic") == chaotic);
+    CHECK(csv_cell(out, "cv") == cv);
+    ++checked;
+  }
+  CHECK(checked >= 3);
+  for (const char* bad : {"3/B", "x/B/base", "3//base", "3/B/", "1/A/base/x"}) {
+    INFO(bad);
+    CHECK(hopbench_split(d.path, std::string("chaos s.txt --run ") + bad, &out, &err) == 2);
+    CHECK_THAT(err, Catch::Contains("expected TERRAIN/FOOT/VARIANT"));
+  }
+  CHECK(hopbench_split(d.path, "chaos s.txt --run 1/A/base --seed 3", &out, &err) == 2);
+  CHECK_THAT(err, Catch::Contains("--run and --seed: give one"));
 }

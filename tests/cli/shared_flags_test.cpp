@@ -18,7 +18,7 @@ const std::string kFlat = std::string(HOPBENCH_SOURCE_DIR) + "/data/terrains/cre
 
 TEST_CASE("cli: a shared flag has the same help in every command that takes it", "[cli][shared]") {
   const std::vector<std::pair<std::string, std::vector<std::string>>> shared = {
-      {"--set", {"run", "terrain", "replay", "config", "chaos"}},
+      {"--set", {"run", "terrain", "replay", "config", "chaos", "report"}},
       {"--terrains", {"run", "terrain"}},
       {"--seed", {"run", "terrain", "chaos"}},
       {"--out", {"run", "terrain"}},
@@ -122,6 +122,14 @@ TEST_CASE("cli: a bad --set is exit 2 naming it, in every command, and every bad
   }
   CHECK(path_kind_missing(d.file("o1")));
   CHECK(path_kind_missing(d.file("o2")));
+  // a config file with errors and a bad --set: each is named, the file's first
+  write_text(d.file("bad.toml"), "[batch]\nterrains = \"many\"\n[controller]\nnope = 1\n");
+  std::string out;
+  CHECK(hopbench_in(d.path, "run bad.toml --set batch.feet=D --out o3", &out) == 2);
+  CHECK_THAT(out, Catch::Contains("bad.toml:2") && Catch::Contains("bad.toml:4") &&
+                      Catch::Contains("--set batch.feet=D"));
+  CHECK(out.find("bad.toml:4") < out.find("--set batch.feet=D"));
+  CHECK(path_kind_missing(d.file("o3")));
 }
 
 TEST_CASE("cli: --feet in either case, and a bad letter lists A, B, C", "[cli][shared]") {
