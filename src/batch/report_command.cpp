@@ -118,6 +118,33 @@ int partial_report(const std::string& dir, const ReportDirOptions& opt) {
   return 0;
 }
 
+// a finished batch is what its manifest claims before report rewrites it (an edited file is never
+// blessed with a new hash); a hand-edited config.toml gets the way to re-read the batch instead
+void require_reportable(const BatchCheck& check) {
+  const std::string& dir = check.dir;
+  const bool config_edited = std::any_of(check.problems.begin(), check.problems.end(), [&](const std::string& p) {
+    return p.rfind(dir + "/config.toml", 0) == 0;
+  });
+  require_verified(check, "report",
+                   "nothing was written; 'hopbench verify " + dir + "' names the same problems" +
+                       (config_edited ? "; to re-read the batch with other [eval] thresholds, restore config.toml "
+                                        "and give them as 'hopbench report " + dir + " --set KEY=VALUE'"
+                                      : ""));
+}
+
+// runs.csv with every run's stride metrics recomputed from its strides with `eval`
+std::string reevaluated_runs_csv(std::vector<RunRow>& runs, const std::vector<StrideRow>& strides,
+                                 const EvalParams& eval) {
+  std::map<std::tuple<int, std::string, std::string>, std::vector<StrideRow>> by_run;
+  for (const StrideRow& s : strides) by_run[{s.terrain, s.foot, s.variant}].push_back(s);
+  std::string out = runs_csv_header();
+  for (RunRow& r : runs) {
+    recompute_stride_metrics(r, by_run[{r.terrain, r.foot, r.variant}], eval);
+    out += format_csv(r);
+  }
+  return out;
+}
+
 // "eval.chaos_alpha 0.05 -> 0.01, …": the keys a re-read changed, with their values
 std::string describe_changes(const Config& before, const Config& after) {
   std::string out;
@@ -187,24 +214,9 @@ int report_dir(const std::string& dir, const ReportDirOptions& opt) {
   } catch (const CsvError& e) {
     throw UsageError(e.what());
   }
-  // what it rewrites is what its manifest claims: an edited file is never blessed with a new hash
   const BatchCheck check = verify_batch(dir);
-  const bool config_edited = std::any_of(check.problems.begin(), check.problems.end(), [&](const std::string& p) {
-    return p.rfind(dir + "/config.toml", 0) == 0;
-  });
-  require_verified(check, "report",
-                   "nothing was written; 'hopbench verify " + dir + "' names the same problems" +
-                       (config_edited ? "; to re-read the batch with other [eval] thresholds, restore config.toml "
-                                        "and give them as 'hopbench report " + dir + " --set KEY=VALUE'"
-                                      : ""));
-  // re-evaluate the stride metrics with the [eval] of DIR/config.toml (and --set)
-  std::map<std::tuple<int, std::string, std::string>, std::vector<StrideRow>> by_run;
-  for (const StrideRow& s : strides) by_run[{s.terrain, s.foot, s.variant}].push_back(s);
-  std::string out = runs_csv_header();
-  for (RunRow& r : runs) {
-    recompute_stride_metrics(r, by_run[{r.terrain, r.foot, r.variant}], cfg.eval);
-    out += format_csv(r);
-  }
+  require_reportable(check);
+  const std::string out = reevaluated_runs_csv(runs, strides, cfg.eval);
   // re-read with --set: config.toml says which values made the files (manifest.json its new hash)
   if (!opt.sets.empty()) write_file_atomic(dir + "/config.toml", batch_config_toml(cfg));
   write_file_atomic(dir + "/runs.csv", out);
