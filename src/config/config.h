@@ -123,13 +123,14 @@ class ConfigErrors {
   /// Records one message (a message of several lines counts as that many errors).
   void add(const std::string& message);
   bool empty() const { return messages_.empty(); }
-  std::size_t count() const { return messages_.size(); }
+  std::size_t count() const { return messages_.size() + unlisted_; }
   /// Throws one ConfigError: the first kMaxConfigErrors messages, one a line, then
   /// "... and N more errors" when there were more. Does nothing when there were none.
   void throw_if_any() const;
 
  private:
   std::vector<std::string> messages_;
+  std::size_t unlisted_ = 0;  ///< errors counted by a "... and N more errors" line added, not listed
 };
 
 enum class KeyType { Bool, Int, Real, Choice, StringList, RealOrAdaptive, Seed };

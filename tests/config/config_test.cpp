@@ -339,6 +339,18 @@ TEST_CASE("config: at most kMaxConfigErrors errors are listed, the rest counted"
                       Catch::Contains("c.toml:21: unknown key 'batch.unknown_119'") &&
                       Catch::EndsWith("... and 5 more errors"));
   CHECK(msg.find("unknown_120") == std::string::npos);
+  // a list thrown before and collected again (a config file's errors among the command line's):
+  // its unlisted errors still count
+  ConfigErrors outer;
+  outer.attempt([&] { throw ConfigError(msg); });
+  outer.add("--set batch.feet=D: key 'batch.feet': 'D' is not allowed");
+  CHECK(outer.count() == 26);
+  try {
+    outer.throw_if_any();
+    FAIL("no error thrown");
+  } catch (const ConfigError& e) {
+    CHECK_THAT(std::string(e.what()), Catch::EndsWith("... and 6 more errors"));
+  }
 }
 
 TEST_CASE("config: relations that do not hold are all named", "[config][messages]") {
