@@ -175,7 +175,7 @@ std::string terrain_svg(const Terrain& t) {
   std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + f2(W) + "\" height=\"" + f2(H) +
                   "\" viewBox=\"0 0 " + f2(W) + " " + f2(H) + "\" font-family=\"sans-serif\" font-size=\"11\">\n";
   s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  // the factor with 2 significant digits (at least one decimal below 10)
+  // the factor: two decimals below 1, one below 10, a whole number from 10 on
   const double ex = vertical_exaggeration(v);
   char factor[64];
   std::snprintf(factor, sizeof factor, ex < 1 ? "%.2f" : ex < 10 ? "%.1f" : "%.0f", ex);

@@ -11,7 +11,7 @@ add_executable(hopbench_bench
   bench_sim.cpp
 )
 # the benchmarks measure the whole harness and bare ODE stepping of the model: they see the batch's
-# layers and the simulator's inside (sim/sim_world.h with model and control)
+# layers and the simulator's inside (sim/world.h and sim/run.h, with model and control)
 hopbench_test_view(hopbench_bench batch sim)
 target_link_libraries(hopbench_bench PRIVATE hopbatch hopsim hopmodel OpenMP::OpenMP_CXX benchmark::benchmark hopbench_warnings)
 
