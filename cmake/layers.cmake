@@ -47,7 +47,7 @@ endmacro()
 
 # --- the table (docs/architecture.md draws it) ---------------------------------------------------
 set(_params control/params.h model/params.h sim/params.h eval/params.h terrain/params.h)
-hopbench_layer_rule(util FOLDER src/util SYSTEM unistd.h fcntl.h sys/stat.h sys/file.h)
+hopbench_layer_rule(util FOLDER src/util SYSTEM unistd.h fcntl.h sys/stat.h sys/file.h signal.h pthread.h)
 hopbench_layer_rule(control FOLDER src/control SEES util/units.h)
 hopbench_layer_rule(terrain FOLDER terrain SEES util SYSTEM CGAL/ unistd.h fcntl.h sys/stat.h)
 hopbench_layer_rule(eval FOLDER eval SEES terrain util SYSTEM Eigen/ boost/math/ sys/stat.h)

@@ -1,6 +1,6 @@
 # src/: one library per layer, each linking only the layers below it (docs/architecture.md).
 #
-#   util     hashing, atomic files, errors, units             (standard library only)
+#   util     hashing, atomic files, errors, units, held signals (standard library and POSIX)
 #   control  controller, anti-slip, the per-tick control loop  (standard library only)
 #   config   key table, TOML, --set, resolved-config writer    (util, toml++, parameter headers)
 #   model    ODE bodies and joints: hopper, feet, contact, terrain collider (ODE, terrain, control)

@@ -18,6 +18,7 @@
 #include "eval/csv.h"
 #include "eval/evaluate.h"
 #include "util/files.h"
+#include "util/signals.h"
 
 namespace hop {
 
@@ -217,17 +218,22 @@ int report_dir(const std::string& dir, const ReportDirOptions& opt) {
   const BatchCheck check = verify_batch(dir);
   require_reportable(check);
   const std::string out = reevaluated_runs_csv(runs, strides, cfg.eval);
-  // re-read with --set: config.toml says which values made the files (manifest.json its new hash)
-  if (!opt.sets.empty()) write_file_atomic(dir + "/config.toml", batch_config_toml(cfg));
-  write_file_atomic(dir + "/runs.csv", out);
   // a subsets.csv written before is rewritten from the re-evaluated runs, never left stale
   const bool subsets = path_kind(dir + "/subsets.csv") == PathKind::regular;
   std::vector<std::string> rewritten = {"runs.csv", "summary.csv", "comparisons.csv", "boundaries.csv",
                                         "boundary_comparisons.csv"};
   if (subsets) rewritten.push_back("subsets.csv");
-  // the manifest records the config's hash, the bytes of runs.csv (merge checks a shard against
-  // it) and the layouts
-  restamp_manifest(check, cfg, rewritten);
+  {
+    // config.toml, runs.csv and the manifest that vouches for them change together: a stop signal
+    // between them would leave a batch that no check accepts, so it waits until all three are written
+    const StopSignalsHeld held;
+    // re-read with --set: config.toml says which values made the files (manifest.json its new hash)
+    if (!opt.sets.empty()) write_file_atomic(dir + "/config.toml", batch_config_toml(cfg));
+    write_file_atomic(dir + "/runs.csv", out);
+    // the manifest records the config's hash, the bytes of runs.csv (merge checks a shard against
+    // it) and the layouts
+    restamp_manifest(check, cfg, rewritten);
+  }
   write_summaries(dir, cfg);
   if (subsets) write_file_atomic(dir + "/subsets.csv", subsets_csv(dir));
   // the page, with --strobes sample runs re-simulated for its strobe pictures
