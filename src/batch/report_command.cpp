@@ -123,14 +123,11 @@ int partial_report(const std::string& dir, const ReportDirOptions& opt) {
 // blessed with a new hash); a hand-edited config.toml gets the way to re-read the batch instead
 void require_reportable(const BatchCheck& check) {
   const std::string& dir = check.dir;
-  const bool config_edited = std::any_of(check.problems.begin(), check.problems.end(), [&](const std::string& p) {
-    return p.rfind(dir + "/config.toml", 0) == 0;
-  });
   require_verified(check, "report",
                    "nothing was written; 'hopbench verify " + dir + "' names the same problems" +
-                       (config_edited ? "; to re-read the batch with other [eval] thresholds, restore config.toml "
-                                        "and give them as 'hopbench report " + dir + " --set KEY=VALUE'"
-                                      : ""));
+                       (check.config_differs ? "; to re-read the batch with other [eval] thresholds, restore config.toml "
+                                              "and give them as 'hopbench report " + dir + " --set KEY=VALUE'"
+                                            : ""));
 }
 
 // runs.csv with every run's stride metrics recomputed from its strides with `eval`

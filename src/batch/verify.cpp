@@ -63,11 +63,12 @@ void check_manifest(BatchCheck& c) {
 }
 
 // the recorded hash `want` of `what` against `now`
-void expect(BatchCheck& c, const nlohmann::json& want, const std::string& now, const std::string& what,
+bool expect(BatchCheck& c, const nlohmann::json& want, const std::string& now, const std::string& what,
             const std::string& where) {
-  if (!want.is_string() || want.get<std::string>() != now)
-    c.problems.push_back(what + " is not the one " + where + " names (" + (want.is_string() ? want.get<std::string>() : "?") +
-                         ", now " + now + ")");
+  if (want.is_string() && want.get<std::string>() == now) return true;
+  c.problems.push_back(what + " is not the one " + where + " names (" + (want.is_string() ? want.get<std::string>() : "?") +
+                       ", now " + now + ")");
+  return false;
 }
 
 // runs.csv, strides.csv, events.csv against "files"
@@ -181,9 +182,11 @@ BatchCheck verify_batch(const std::string& dir) {
     return c;
   }
   const std::string config_what = dir + "/config.toml";
-  if (c.has_manifest)
-    expect(c, c.manifest["config_hash"], config_hash(cfg, hash_basis(c.hash_scheme)), config_what, "manifest.json");
-  if (journal.version == kJournalVersion) expect(c, journal.config_hash, config_hash(cfg), config_what, "journal.log");
+  if (c.has_manifest && !expect(c, c.manifest["config_hash"], config_hash(cfg, hash_basis(c.hash_scheme)),
+                                 config_what, "manifest.json"))
+    c.config_differs = true;
+  if (journal.version == kJournalVersion && !expect(c, journal.config_hash, config_hash(cfg), config_what, "journal.log"))
+    c.config_differs = true;
   check_terrains(c, terrain_count(cfg), journal);
   if (c.complete) check_run_files(c);
   return c;

@@ -20,6 +20,7 @@ struct BatchCheck {
   nlohmann::json manifest;            ///< manifest.json when it parses
   int hash_scheme = 0;                ///< of manifest.json (1: an older hopbench's basis, 2: standard FNV-1a)
   bool complete = false;              ///< manifest.json says every run of the shard is in the CSVs
+  bool config_differs = false;        ///< config.toml is not the config manifest.json (or the journal) names
   std::string terrain_set_hash;       ///< of the terrain copies, standard FNV-1a (comparable across schemes)
   bool ok() const { return problems.empty(); }
 };

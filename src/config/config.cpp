@@ -21,28 +21,15 @@ namespace hop {
 
 // --- errors -----------------------------------------------------------------------------------
 
-namespace {
-const char kMoreErrorsHead[] = "... and ";
-const char kMoreErrorsTail[] = " more errors";
-}  // namespace
+ConfigError::ConfigError(const std::string& listed, std::size_t unlisted)
+    : std::runtime_error(unlisted == 0 ? listed : listed + "\n... and " + std::to_string(unlisted) + " more errors"),
+      listed_(listed),
+      unlisted_(unlisted) {}
 
 void ConfigErrors::add(const std::string& message) {
   std::istringstream in(message);
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty()) continue;
-    // the last line of an error list thrown before (a config file's, within a command line's):
-    // its errors count, not the line
-    const std::size_t head = sizeof kMoreErrorsHead - 1, tail = sizeof kMoreErrorsTail - 1;
-    if (line.size() > head + tail && line.compare(0, head, kMoreErrorsHead) == 0 &&
-        line.compare(line.size() - tail, tail, kMoreErrorsTail) == 0) {
-      const std::string n = line.substr(head, line.size() - head - tail);
-      if (!n.empty() && n.find_first_not_of("0123456789") == std::string::npos) {
-        unlisted_ += std::stoul(n);
-        continue;
-      }
-    }
-    messages_.push_back(line);
-  }
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) messages_.push_back(line);
 }
 
 void ConfigErrors::throw_if_any() const {
@@ -50,9 +37,7 @@ void ConfigErrors::throw_if_any() const {
   std::string all;
   const std::size_t shown = std::min(messages_.size(), kMaxConfigErrors);
   for (std::size_t i = 0; i < shown; ++i) all += (i ? "\n" : "") + messages_[i];
-  const std::size_t more = messages_.size() - shown + unlisted_;
-  if (more > 0) all += "\n" + std::string(kMoreErrorsHead) + std::to_string(more) + kMoreErrorsTail;
-  throw ConfigError(all);
+  throw ConfigError(all, messages_.size() - shown + unlisted_);
 }
 
 // --- helpers ----------------------------------------------------------------------------------

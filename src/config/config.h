@@ -101,7 +101,15 @@ struct Config : ConfigSections {
 /// Bad configuration: the message names the file, line and key. The CLI exits 2 on it. A source
 /// with several errors throws one ConfigError holding all of them, one a line (ConfigErrors).
 struct ConfigError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit ConfigError(const std::string& message) : std::runtime_error(message), listed_(message) {}
+  /// The listed messages (one a line) and the number left out: what() ends "... and N more errors".
+  ConfigError(const std::string& listed, std::size_t unlisted);
+  const std::string& listed() const { return listed_; }  ///< what() without the "... and N more" line
+  std::size_t unlisted() const { return unlisted_; }
+
+ private:
+  std::string listed_;
+  std::size_t unlisted_ = 0;
 };
 
 /// At most this many errors of one source (a config file, the command line) are reported; the rest
@@ -111,13 +119,15 @@ constexpr std::size_t kMaxConfigErrors = 20;
 /// Collects the errors of one source, so that a file with two mistakes names both of them.
 class ConfigErrors {
  public:
-  /// Runs f(); a ConfigError it throws is recorded (every line of it) instead of passed on.
+  /// Runs f(); a ConfigError it throws is recorded (every line of it, and the errors it left
+  /// unlisted) instead of passed on.
   template <class F>
   void attempt(F&& f) {
     try {
       f();
     } catch (const ConfigError& e) {
-      add(e.what());
+      add(e.listed());
+      unlisted_ += e.unlisted();
     }
   }
   /// Records one message (a message of several lines counts as that many errors).
@@ -130,7 +140,7 @@ class ConfigErrors {
 
  private:
   std::vector<std::string> messages_;
-  std::size_t unlisted_ = 0;  ///< errors counted by a "... and N more errors" line added, not listed
+  std::size_t unlisted_ = 0;  ///< errors of a ConfigError recorded whole, counted but not listed
 };
 
 enum class KeyType { Bool, Int, Real, Choice, StringList, RealOrAdaptive, Seed };

@@ -341,8 +341,10 @@ TEST_CASE("config: at most kMaxConfigErrors errors are listed, the rest counted"
   CHECK(msg.find("unknown_120") == std::string::npos);
   // a list thrown before and collected again (a config file's errors among the command line's):
   // its unlisted errors still count
+  TempDir d;
+  write_text(d.file("c.toml"), toml);
   ConfigErrors outer;
-  outer.attempt([&] { throw ConfigError(msg); });
+  outer.attempt([&] { load_config(d.file("c.toml")); });
   outer.add("--set batch.feet=D: key 'batch.feet': 'D' is not allowed");
   CHECK(outer.count() == 26);
   try {
