@@ -131,6 +131,13 @@ void anti_slip_keys(std::vector<KeyDef>& k) {
   vary(HOP_REAL_KEY("controller.retraction_time_s", "s", 0, 1,
                     "ground-speed matching: the swing starts this long before the expected touchdown",
                     controller.retraction_time_s));
+  vary(late_key(HOP_REAL_KEY("controller.flight_shortening_m", "m", 0, 0.2,
+                             "leg shortening in flight, beyond the paper: the hop actuator holds the leg this much "
+                             "shorter while the body rises and lets it out past the apex (0: off)",
+                             controller.flight_shortening_m)));
+  vary(late_key(HOP_REAL_KEY("controller.flight_extend_time_s", "s", 0, 1,
+                             "leg shortening in flight: the leg is let out linearly over this long past the apex",
+                             controller.flight_extend_time_s)));
   vary(HOP_REAL_KEY("controller.anti_slip_margin", "rad", 0, 0.5,
                     "anti-slip: the bound holds the cone narrowed by this half-angle, tan(atan K - margin), for the "
                     "error of the foot's ground-angle estimate under load",

@@ -71,6 +71,8 @@ ControlTick controller_tick(const ControlLoopParams& p, const ControlState& stat
   // foot that re-compresses the leg in flight gets the full thrust. The load cell alone cannot be
   // the gate: in series with the actuator it reads the actuator's own push on the unsprung mass.
   if (next.held.law == ControlLaw::stance && pushing) t.out.thrust = hop_thrust(cp, p.machine, s);
+  // in the air (the foot below the touchdown load) the leg servo may hold the leg shortened
+  if (!loaded) t.out.thrust = flight_shortening_thrust(cp, p.machine, s);
   next.step += steps;
   return t;
 }

@@ -85,6 +85,17 @@ double hop_thrust(const ControllerParams& p, const MachineModel& m, const Sensor
   return std::clamp(f, std::max(-m.max_thrust, floor), m.max_thrust);
 }
 
+double flight_shortening_thrust(const ControllerParams& p, const MachineModel& m, const SensorReadings& s) {
+  if (!(p.flight_shortening_m > 0)) return 0.0;
+  // time past the apex, −vy/g: the whole shortening while the body rises, let out over the next T
+  const double past_apex = -s.body_vy / m.gravity;
+  const double share = p.flight_extend_time_s > 0 ? std::clamp(1 - past_apex / p.flight_extend_time_s, 0.0, 1.0)
+                                                  : (past_apex < 0 ? 1.0 : 0.0);
+  const double damping = std::max(2 * std::sqrt(m.leg_spring * m.unsprung_mass) - m.leg_damping, 0.0);
+  const double f = -m.leg_spring * p.flight_shortening_m * share - damping * s.leg_length_rate;
+  return std::clamp(f, -m.max_thrust, m.max_thrust);
+}
+
 Commands control_step(const ControllerParams& p, const MachineModel& h, const SensorReadings& s) {
   Commands c;
   c.law = choose_law(p, s);

@@ -54,7 +54,8 @@ struct FootLevers {
 };
 
 /// What the controller knows of the machine it drives: its actuator limits and, for the hop-height
-/// law, its mass, leg spring and leg length (from [hopper]).
+/// law, its mass, leg spring and leg length, and for the leg servo in flight the slider's damping
+/// (from [hopper]).
 struct MachineModel {
   double max_hip_torque = 200.0;  ///< N·m, |Tb|
   double max_thrust = 400.0;      ///< N, |Fh| of the hop actuator beyond the spring
@@ -63,6 +64,7 @@ struct MachineModel {
   /// jerked to the body's speed when the leg reaches full extension at liftoff
   double unsprung_mass = 0;
   double leg_spring = 2200.0;     ///< N/m
+  double leg_damping = 2.0;       ///< N·s/m, the leg slider's viscous damping
   double leg_rest_length = 1.0;   ///< m
   double gravity = 9.81;          ///< m/s²
   FootLevers foot;                ///< the foot's contact (anti_slip.h)
@@ -139,6 +141,14 @@ constexpr double kThrustMinCompression = 0.02;
 /// or within kThrustMinCompression of full extension. Clamped to ±max_thrust, and never below half
 /// the spring force (the leg keeps pushing).
 double hop_thrust(const ControllerParams& p, const MachineModel& m, const SensorReadings& s);
+/// The leg servo in flight (controller.flight_shortening_m > 0; else 0): the thrust that holds the
+/// leg shortened by r·share, share = clamp(1 − t / flight_extend_time_s, 0, 1) with t = −vy/g the
+/// time past the apex: the whole shortening while the body rises, let out linearly over the next
+/// flight_extend_time_s. (Not on the expected touchdown: in flight the controller has no slope, and
+/// on an ascent the flat hop's touchdown time is late, so the leg would land short.) It cancels the
+/// spring's push at that shortening, −k·r·share, and damps the unsprung mass m_u on it critically,
+/// −(2·√(k·m_u) − c)·L̇ with c the slider's own damping. Clamped to ±max_thrust.
+double flight_shortening_thrust(const ControllerParams& p, const MachineModel& m, const SensorReadings& s);
 /// One locomotion-controller tick: the law and its balance torque, clamped to the actuator limit.
 Commands control_step(const ControllerParams& p, const MachineModel& m, const SensorReadings& s);
 

@@ -41,6 +41,12 @@ struct ControllerParams {
   // 2.3/12/6.1; 1.0 swings the foot backwards, -0.1 to -0.3 m/s at touchdown, and the speed alternates)
   double retraction_gain = 0.7;       ///< 1, share of the hip's forward speed the swing cancels at the foot
   double retraction_time_s = 0.2;     ///< s, the swing starts this long before the expected touchdown
+  // leg shortening in flight, an experiment beyond the paper (off): the hop actuator holds the leg
+  // this much shorter than full length while the body rises, for clearance over a rising ground, and
+  // lets it out again over flight_extend_time_s past the apex (docs/controller.md, "Leg shortening in
+  // flight"). The paper describes no shortening.
+  double flight_shortening_m = 0.0;   ///< m, the leg's shortening held in flight (0: none)
+  double flight_extend_time_s = 0.1;  ///< s, the leg is let out over this long past the apex
   // anti-slip
   bool anti_slip = true;           ///< the anti-slip torque constraint on or off
   bool friction_adaptive = false;  ///< friction_estimate = "adaptive"

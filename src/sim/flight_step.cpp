@@ -119,6 +119,9 @@ double stop_overshoot(const RunModel& m, const SimWorld& w, double horizon) {
 long flight_steps(const RunModel& m, const SimWorld& w, const RunState& s) {
   const SimParams& sp = m.setup.sim;
   if (!(sp.flight_dt > sp.dt) || w.n_contacts > 0) return 1;
+  // a leg held shortened in flight is off its stop, on its spring and the servo's damping (at
+  // 2·√(k/m_u), about 190 /s): not what the longer step is for
+  if (m.loop.controller.flight_shortening_m > 0) return 1;
   // up to the next controller tick and no further than the end of the run
   long n = std::min(std::lround(sp.flight_dt / sp.dt), steps_to_next_tick(m.loop, s.ctl));
   n = std::min(n, static_cast<long>(std::floor((m.setup.duration_s - w.t) / sp.dt + 1e-6)));

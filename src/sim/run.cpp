@@ -47,6 +47,7 @@ RunModel build_run_model(const Terrain& terrain, const SimSetup& su, const RunOp
   mm.mass = hopper_mass(w.model);
   mm.unsprung_mass = unsprung_mass(w.model);
   mm.leg_spring = hp.leg_spring;
+  mm.leg_damping = hp.leg_damping;
   mm.leg_rest_length = hp.leg_rest_length;
   mm.gravity = su.sim.gravity;
   mm.foot = foot_levers(w.model, su.feet);

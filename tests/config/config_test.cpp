@@ -68,7 +68,9 @@ const LateKey kLateKeys[] = {{"batch.boundary_fit", "boundary_fit = \"auto\"\n",
                              {"controller.cone_placement", "cone_placement = false\n", "true"},
                              {"controller.anti_slip_foot_moment", "anti_slip_foot_moment = true\n", "false"},
                              {"controller.anti_slip_moment_margin", "anti_slip_moment_margin = 0.6\n", "0"},
-                             {"batch.difficulties_from", "difficulties_from = \"\"\n", "/tmp/a-design"}};
+                             {"batch.difficulties_from", "difficulties_from = \"\"\n", "/tmp/a-design"},
+                             {"controller.flight_shortening_m", "flight_shortening_m = 0.0\n", "0.05"},
+                             {"controller.flight_extend_time_s", "flight_extend_time_s = 0.1\n", "0.2"}};
 
 // `toml` without the default lines of the late keys still at their default in it
 std::string without_default_late_keys(std::string toml) {

@@ -181,3 +181,23 @@ TEST_CASE("control loop: the hop thrust acts only while the foot carries load, a
   CHECK(back.state.step % p.control_every != 0);
   CHECK(back.out.thrust == thrust);
 }
+
+TEST_CASE("control loop: the leg servo in flight acts only while the foot is below the touchdown load", "[control]") {
+  ControllerParams c;
+  c.anti_slip = false;
+  c.flight_shortening_m = 0.05;
+  MachineModel m;
+  ControlLoopParams p = make_control_loop(c, m, 0.001);
+  SensorReadings s = stance_sensors();
+  s.body_vy = 2.0;  // rising: the whole shortening
+  s.foot_axial = 0;
+  s.leg_force = 0;
+  ControlTick air = controller_tick(p, control_start(p), s);
+  CHECK(air.out.thrust == Approx(-m.leg_spring * 0.05));
+  CHECK(air.out.thrust == flight_shortening_thrust(c, m, s));
+  // a light touch (a toe on a rising slope) keeps it; a load above the touchdown load ends it
+  s.foot_axial = 0.5 * c.touchdown_load;
+  CHECK(controller_tick(p, air.state, s).out.thrust == air.out.thrust);
+  s.foot_axial = 2 * c.touchdown_load;
+  CHECK(controller_tick(p, air.state, s).out.thrust == 0);
+}

@@ -295,3 +295,30 @@ TEST_CASE("controller: with ground-speed matching the foot is placed where the s
   s.cone_k = 0;  // the layer off: no cone to place in
   CHECK(flight_leg_target(p, m, s).angle == Approx(place));
 }
+
+TEST_CASE("controller: the leg servo in flight holds the shortening while rising and lets it out past the apex",
+          "[controller]") {
+  ControllerParams p;
+  MachineModel m;
+  m.leg_spring = 2000;
+  m.leg_damping = 2;
+  m.unsprung_mass = 0.2;
+  m.gravity = 10;
+  SensorReadings s = flight_sensors(1.0);
+  s.body_vy = 1.0;
+  CHECK(flight_shortening_thrust(p, m, s) == 0);  // off by default
+  p.flight_shortening_m = 0.05;
+  p.flight_extend_time_s = 0.1;
+  // rising: the whole shortening, the spring's push at 5 cm cancelled
+  CHECK(flight_shortening_thrust(p, m, s) == Approx(-100));
+  s.body_vy = -0.5;  // 0.05 s past the apex: half way out
+  CHECK(flight_shortening_thrust(p, m, s) == Approx(-50));
+  s.body_vy = -1.5;  // 0.15 s past it: the leg is free
+  CHECK(flight_shortening_thrust(p, m, s) == 0);
+  // the unsprung mass critically damped on the spring: 2·√(2000·0.2) = 40 N·s/m, less the slider's 2
+  s.body_vy = 1.0;
+  s.leg_length_rate = 0.5;
+  CHECK(flight_shortening_thrust(p, m, s) == Approx(-100 - 38 * 0.5));
+  m.max_thrust = 50;  // the actuator's limit holds
+  CHECK(flight_shortening_thrust(p, m, s) == Approx(-50));
+}

@@ -421,3 +421,52 @@ TEST_CASE("sim: remove_drift puts a body that left the plane back into it", "[si
   CHECK(w[2] == 1.5);
   CHECK_FALSE(std::signbit(dBodyGetPosition(m.body)[2]));  // -0 is set to +0 too
 }
+
+TEST_CASE("sim: a leg shortened in flight is let out again by touchdown, at sim.dt", "[sim][flight]") {
+  ode_init_process();
+  ode_init_thread();
+  const Terrain t = flat(60);
+  SimSetup full = setup(Foot::C, 15, 0.005);
+  SimSetup shortened = full;
+  shortened.controller.flight_shortening_m = 0.05;
+  RunOptions traced;
+  traced.trace_period_s = full.sim.dt;
+  const RunResult a = simulate_run(t, full, traced);
+  const RunResult b = simulate_run(t, shortened, traced);
+  REQUIRE(a.record.end.outcome == Outcome::completed);
+  REQUIRE(b.record.end.outcome == Outcome::completed);
+  // each flight's shortest leg (while the foot touches nothing), and the leg where the ground force
+  // first passes 20 N after it
+  struct Flight {
+    double shortest = 1e9, at_touchdown = 0;
+  };
+  const auto flights = [](const RunResult& r) {
+    std::vector<Flight> out;
+    Flight f;
+    bool air = false;
+    for (const TraceSample& s : r.trace) {
+      if (s.fn <= 0) air = true;
+      if (air && s.fn <= 0) f.shortest = std::min(f.shortest, s.leg_length);
+      if (air && s.fn > 20) {
+        f.at_touchdown = s.leg_length;
+        out.push_back(f);
+        f = Flight{};
+        air = false;
+      }
+    }
+    return out;
+  };
+  const std::vector<Flight> fa = flights(a), fb = flights(b);
+  REQUIRE(fb.size() > 10);
+  // the flights after the run-up: held 5 cm shorter, out again by the touchdown as without it
+  for (std::size_t k = 3; k < fb.size(); ++k) {
+    INFO("flight " << k);
+    CHECK(fb[k].shortest == Approx(full.hopper.leg_rest_length - 0.05).margin(0.003));
+    CHECK(fb[k].at_touchdown > full.hopper.leg_rest_length - 0.005);
+  }
+  for (std::size_t k = 3; k < fa.size(); ++k) CHECK(fa[k].at_touchdown > full.hopper.leg_rest_length - 0.005);
+  // the servo's damping is stiff for the longer step: every step is sim.dt
+  const auto fine = [](const ServoSample& s) { return s.steps == 1; };
+  CHECK(std::all_of(b.record.samples.begin(), b.record.samples.end(), fine));
+  CHECK(!std::all_of(a.record.samples.begin(), a.record.samples.end(), fine));
+}
