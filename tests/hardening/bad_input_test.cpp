@@ -190,6 +190,193 @@ void make_parent(const std::string& path) {
   std::system(("mkdir -p '" + path.substr(0, path.rfind('/')) + "'").c_str());
 }
 
+/// What a row's set-up leaves for its command and for the checks after it.
+struct Planted {
+  std::vector<Victim> victims;  // a user's things, to be left as they were
+  std::vector<int> held_locks;  // lock descriptors this test holds for "another process"
+  std::string prefix;           // put before the command in the shell (a ulimit)
+  bool mounted = false;         // a mount at the output path, undone after the command
+  bool skip = false;            // the set-up needs what this machine lacks: the row is skipped
+};
+
+/// Plants one of a user's things, `kind:arg` of a row's set-up; false when `kind` is none of them.
+bool plant_one(const std::string& kind, const std::string& arg, const std::string& path, const std::string& out,
+               Planted& p) {
+  if (kind == "batch_out" || kind == "batch") {
+    // a finished batch of @SMALL_RUN@ at @OUT@ (or at REL)
+    const std::string where = kind == "batch" ? path : out;
+    REQUIRE(hoptest::run_command("'" + hoptest::hopbench_exe() + "' run " + kSmallRun + " --out '" + where + "'") == 0);
+  } else if (kind == "file") {
+    clear_path(path);
+    make_parent(path);
+    hoptest::write_text(path, "a user's file: " + arg + "\n");
+    p.victims.push_back({path, ""});
+  } else if (kind == "dir") {
+    clear_path(path);
+    std::system(("mkdir -p '" + path + "'").c_str());
+    hoptest::write_text(path + "/keep.txt", "a user's file in a user's folder\n");
+    p.victims.push_back({path, ""});
+  } else if (kind == "fifo") {
+    clear_path(path);
+    make_parent(path);
+    REQUIRE(mkfifo(path.c_str(), 0644) == 0);
+    p.victims.push_back({path, ""});
+  } else if (kind == "socket") {
+    clear_path(path);
+    make_parent(path);
+    int fd = socket(AF_UNIX, SOCK_STREAM, 0);
+    sockaddr_un a {};
+    a.sun_family = AF_UNIX;
+    REQUIRE(path.size() < sizeof a.sun_path);
+    std::snprintf(a.sun_path, sizeof a.sun_path, "%s", path.c_str());
+    REQUIRE(bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
+    close(fd);
+    p.victims.push_back({path, ""});
+  } else if (kind == "chardev") {
+    // a copy of /dev/full (needs root); never the real device node
+    clear_path(path);
+    if (mknod(path.c_str(), S_IFCHR | 0666, makedev(1, 7)) != 0) {
+      WARN("mknod needs root; row skipped");
+      p.skip = true;
+    }
+    p.victims.push_back({path, ""});
+  } else if (kind == "link") {
+    // link:REL=TARGET; a relative TARGET that does not exist becomes a user's file
+    const std::string target = arg.substr(arg.find('=') + 1);
+    const std::string full = target[0] == '/' ? target : path.substr(0, path.rfind('/') + 1) + target;
+    struct stat st {};
+    if (target[0] != '/' && lstat(full.c_str(), &st) != 0) hoptest::write_text(full, "a user's precious file\n");
+    clear_path(path);
+    make_parent(path);
+    REQUIRE(symlink(target.c_str(), path.c_str()) == 0);
+    p.victims.push_back({path, ""});
+  } else if (kind == "locked") {
+    // another process holds the folder REL (default @OUT@): this test holds its lock
+    const std::string dir = arg.empty() ? out : path;
+    int fd = open((dir + "/.hopbench.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    REQUIRE(fd >= 0);
+    REQUIRE(flock(fd, LOCK_EX | LOCK_NB) == 0);
+    p.held_locks.push_back(fd);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+/// Plants the user's things of a row's set-up (any of them, joined by '+'); true if it planted any,
+/// and then the output path has no other set-up.
+bool plant_users_things(const Case& c, const hoptest::TempDir& root, const std::string& out, Planted& p) {
+  bool planted = false;
+  for (const std::string& part : split(c.setup, '+')) {
+    const std::size_t colon = part.find(':');
+    const std::string kind = part.substr(0, colon);
+    const std::string arg = colon == std::string::npos ? "" : part.substr(colon + 1);
+    if (plant_one(kind, arg, root.file(arg.substr(0, arg.find('='))), out, p)) planted = true;
+  }
+  for (Victim& v : p.victims) v.before = signature(v.path);
+  return planted;
+}
+
+/// Makes the folder `out` read-only: as root, a read-only tmpfs on it, or with `bind` itself bound
+/// read-only onto itself (root ignores a folder's mode); else by its mode. Skips the row when root
+/// cannot mount here.
+void make_read_only(const std::string& out, bool bind, Planted& p) {
+  if (geteuid() != 0) {
+    chmod(out.c_str(), 0555);
+    return;
+  }
+  if (bind) {
+    p.mounted = mount(out.c_str(), out.c_str(), nullptr, MS_BIND, nullptr) == 0 &&
+                mount(nullptr, out.c_str(), nullptr, MS_REMOUNT | MS_BIND | MS_RDONLY, nullptr) == 0;
+    if (!p.mounted) umount(out.c_str());
+  } else {
+    // root ignores permissions: a read-only tmpfs is read-only for root too
+    p.mounted = mount("tmpfs", out.c_str(), "tmpfs", MS_RDONLY, "size=64k") == 0;
+  }
+  if (!p.mounted) {
+    WARN((bind ? "cannot bind-mount a folder read-only" : "cannot mount a read-only tmpfs") << " as root here; row skipped");
+    p.skip = true;
+  }
+}
+
+/// The set-up of the output path itself, for a row that planted nothing.
+void prepare_out(const Case& c, const std::string& out, Planted& p) {
+  if (c.setup == "nonempty_out") {
+    mkdir(out.c_str(), 0755);
+    hoptest::write_text(out + "/notes.txt", "a user's file\n");
+  } else if (c.setup == "out_is_file") {
+    hoptest::write_text(out, "a user's file\n");
+  } else if (c.setup == "read_only_out") {
+    mkdir(out.c_str(), 0755);
+    make_read_only(out, false, p);
+  } else if (c.setup == "read_only_batch") {
+    // a finished batch in a folder nobody may write: a read-only bind mount of it when root
+    REQUIRE(hoptest::run_command("cp -r '" + small_batch() + "' '" + out + "'") == 0);
+    make_read_only(out, true, p);
+  } else if (c.setup.rfind("tmpfs_out:", 0) == 0) {
+    // a full disk: a tmpfs of the given size (tmpfs_out:24k fills while terrains are written,
+    // tmpfs_out:112k while the results are)
+    mkdir(out.c_str(), 0755);
+    std::string opts = "size=" + c.setup.substr(10);
+    p.mounted = geteuid() == 0 && mount("tmpfs", out.c_str(), "tmpfs", 0, opts.c_str()) == 0;
+    if (!p.mounted) {
+      WARN("mounting a tiny tmpfs needs root; row skipped (file_size_limit covers a full disk)");
+      p.skip = true;
+    }
+  } else if (c.setup == "file_size_limit") {
+    // files may not grow beyond 8 KiB; SIGXFSZ ignored, so write() fails with EFBIG
+    p.prefix = "ulimit -f 8 && trap '' XFSZ && ";
+  } else if (c.setup.rfind("batch_edit:", 0) == 0) {
+    batch_edit(c.setup, out);
+  } else {
+    REQUIRE(c.setup == "-");
+  }
+}
+
+/// Everything written anywhere: the working folder's and the output path's listings, and the
+/// output path's text when it is a user's file.
+struct Before {
+  std::vector<std::string> root, out;
+  std::string out_file;
+};
+
+/// The exit status and the message as the row says; for exit 2 nothing written anywhere; for exit 3
+/// no half row in any CSV; a user's things as they were, whatever the status.
+void check_outcome(const Case& c, int status, const std::string& text, const hoptest::TempDir& root,
+                   const std::string& out, const Before& before, const Planted& p) {
+  CHECK(status == c.exit);
+  for (const std::string& w : split(c.words, '|')) {
+    INFO("expected word: " << w);
+    CHECK(text.find(w) != std::string::npos);
+  }
+  // never a crash, an abort or an uncaught exception
+  for (const char* bad : {"terminate called", "Assertion", "AddressSanitizer", "runtime error", "Aborted"}) {
+    INFO("unexpected: " << bad);
+    CHECK(text.find(bad) == std::string::npos);
+  }
+  if (c.exit == 2) {
+    // one clear message (plus CLI11's usage line), and nothing written anywhere
+    CHECK(std::count(text.begin(), text.end(), '\n') <= 2);
+    CHECK(listing(root.path) == before.root);
+    CHECK(listing(out) == before.out);
+    if (c.setup == "out_is_file") CHECK(hoptest::read_text(out) == before.out_file);
+  }
+  if (c.exit == 3 && c.setup != "read_only_out") {
+    // a failed write leaves no half row in any CSV that exists under its final name
+    for (const std::string& e : listing(out)) {
+      std::string rel = e.substr(0, e.rfind(':'));
+      if (rel.size() < 4 || rel.compare(rel.size() - 4, 4, ".csv") != 0) continue;
+      std::string body = hoptest::read_text(out + rel);
+      INFO("file " << rel);
+      CHECK((body.empty() || body.back() == '\n'));
+    }
+  }
+  for (const Victim& v : p.victims) {
+    INFO("planted " << v.path);
+    CHECK(signature(v.path) == v.before);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("hardening: bad inputs exit with the documented status and message", "[hardening]") {
@@ -199,136 +386,11 @@ TEST_CASE("hardening: bad inputs exit with the documented status and message", "
     DYNAMIC_SECTION(c.name) {
       hoptest::TempDir root;
       const std::string out = root.file("out");
-      std::string prefix;
-      bool mounted = false, skip = false;
-      std::vector<Victim> victims;
-      std::vector<int> held_locks;
-
-      // the set-ups that plant a user's things (any of them, joined by '+'), then the others
-      std::string setup = c.setup;
-      for (const std::string& part : split(c.setup, '+')) {
-        const std::size_t colon = part.find(':');
-        const std::string kind = part.substr(0, colon);
-        const std::string arg = colon == std::string::npos ? "" : part.substr(colon + 1);
-        const std::string path = root.file(arg.substr(0, arg.find('=')));
-        if (kind == "batch_out" || kind == "batch") {
-          // a finished batch of @SMALL_RUN@ at @OUT@ (or at REL)
-          const std::string where = kind == "batch" ? path : out;
-          REQUIRE(hoptest::run_command("'" + hoptest::hopbench_exe() + "' run " + kSmallRun + " --out '" + where + "'") == 0);
-        } else if (kind == "file") {
-          clear_path(path);
-          make_parent(path);
-          hoptest::write_text(path, "a user's file: " + arg + "\n");
-          victims.push_back({path, ""});
-        } else if (kind == "dir") {
-          clear_path(path);
-          std::system(("mkdir -p '" + path + "'").c_str());
-          hoptest::write_text(path + "/keep.txt", "a user's file in a user's folder\n");
-          victims.push_back({path, ""});
-        } else if (kind == "fifo") {
-          clear_path(path);
-          make_parent(path);
-          REQUIRE(mkfifo(path.c_str(), 0644) == 0);
-          victims.push_back({path, ""});
-        } else if (kind == "socket") {
-          clear_path(path);
-          make_parent(path);
-          int fd = socket(AF_UNIX, SOCK_STREAM, 0);
-          sockaddr_un a {};
-          a.sun_family = AF_UNIX;
-          REQUIRE(path.size() < sizeof a.sun_path);
-          std::snprintf(a.sun_path, sizeof a.sun_path, "%s", path.c_str());
-          REQUIRE(bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
-          close(fd);
-          victims.push_back({path, ""});
-        } else if (kind == "chardev") {
-          // a copy of /dev/full (needs root); never the real device node
-          clear_path(path);
-          if (mknod(path.c_str(), S_IFCHR | 0666, makedev(1, 7)) != 0) {
-            WARN("mknod needs root; row skipped");
-            skip = true;
-          }
-          victims.push_back({path, ""});
-        } else if (kind == "link") {
-          // link:REL=TARGET; a relative TARGET that does not exist becomes a user's file
-          const std::string target = arg.substr(arg.find('=') + 1);
-          const std::string full = target[0] == '/' ? target : path.substr(0, path.rfind('/') + 1) + target;
-          struct stat st {};
-          if (target[0] != '/' && lstat(full.c_str(), &st) != 0) hoptest::write_text(full, "a user's precious file\n");
-          clear_path(path);
-          make_parent(path);
-          REQUIRE(symlink(target.c_str(), path.c_str()) == 0);
-          victims.push_back({path, ""});
-        } else if (kind == "locked") {
-          // another process holds the folder REL (default @OUT@): this test holds its lock
-          const std::string dir = arg.empty() ? out : path;
-          int fd = open((dir + "/.hopbench.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-          REQUIRE(fd >= 0);
-          REQUIRE(flock(fd, LOCK_EX | LOCK_NB) == 0);
-          held_locks.push_back(fd);
-        } else {
-          continue;
-        }
-        setup = "-";  // planted: the output path itself has no other set-up
-      }
-      if (skip) continue;
-      for (Victim& v : victims) v.before = signature(v.path);
-
-      // set-up of the output path
-      if (setup == "-") {
-      } else if (c.setup == "nonempty_out") {
-        mkdir(out.c_str(), 0755);
-        hoptest::write_text(out + "/notes.txt", "a user's file\n");
-      } else if (c.setup == "out_is_file") {
-        hoptest::write_text(out, "a user's file\n");
-      } else if (c.setup == "read_only_out") {
-        mkdir(out.c_str(), 0755);
-        if (geteuid() == 0) {
-          // root ignores permissions: a read-only tmpfs is read-only for root too
-          mounted = mount("tmpfs", out.c_str(), "tmpfs", MS_RDONLY, "size=64k") == 0;
-          if (!mounted) {
-            WARN("cannot mount a read-only tmpfs as root here; row skipped");
-            continue;
-          }
-        } else {
-          chmod(out.c_str(), 0555);
-        }
-      } else if (c.setup == "read_only_batch") {
-        // a finished batch in a folder nobody may write: a read-only bind mount of it when root
-        REQUIRE(hoptest::run_command("cp -r '" + small_batch() + "' '" + out + "'") == 0);
-        if (geteuid() == 0) {
-          mounted = mount(out.c_str(), out.c_str(), nullptr, MS_BIND, nullptr) == 0 &&
-                    mount(nullptr, out.c_str(), nullptr, MS_REMOUNT | MS_BIND | MS_RDONLY, nullptr) == 0;
-          if (!mounted) {
-            umount(out.c_str());
-            WARN("cannot bind-mount a folder read-only as root here; row skipped");
-            continue;
-          }
-        } else {
-          chmod(out.c_str(), 0555);
-        }
-      } else if (c.setup.rfind("tmpfs_out:", 0) == 0) {
-        // a full disk: a tmpfs of the given size (tmpfs_out:24k fills while terrains are written,
-        // tmpfs_out:112k while the results are)
-        mkdir(out.c_str(), 0755);
-        std::string opts = "size=" + c.setup.substr(10);
-        mounted = geteuid() == 0 && mount("tmpfs", out.c_str(), "tmpfs", 0, opts.c_str()) == 0;
-        if (!mounted) {
-          WARN("mounting a tiny tmpfs needs root; row skipped (file_size_limit covers a full disk)");
-          continue;
-        }
-      } else if (c.setup == "file_size_limit") {
-        // files may not grow beyond 8 KiB; SIGXFSZ ignored, so write() fails with EFBIG
-        prefix = "ulimit -f 8 && trap '' XFSZ && ";
-      } else if (c.setup.rfind("batch_edit:", 0) == 0) {
-        batch_edit(c.setup, out);
-      } else {
-        REQUIRE(c.setup == "-");
-      }
+      Planted p;
+      if (!plant_users_things(c, root, out, p)) prepare_out(c, out, p);
+      if (p.skip) continue;
       hoptest::write_text(root.file("good.csv"), kGoodTerrain);
-      const std::vector<std::string> before = listing(root.path);
-      const std::vector<std::string> out_before = listing(out);
-      const std::string out_file_before = c.setup == "out_is_file" ? hoptest::read_text(out) : "";
+      const Before before{listing(root.path), listing(out), c.setup == "out_is_file" ? hoptest::read_text(out) : ""};
 
       std::string args = c.args;
       replace_all(args, "@BAD@", kSrc + "/tests/data/bad");
@@ -338,43 +400,11 @@ TEST_CASE("hardening: bad inputs exit with the documented status and message", "
       replace_all(args, "@DIR@", root.path);
       std::string text;
       int status = hoptest::run_command(
-          "cd '" + root.path + "' && " + prefix + "'" + hoptest::hopbench_exe() + "' " + args, &text);
+          "cd '" + root.path + "' && " + p.prefix + "'" + hoptest::hopbench_exe() + "' " + args, &text);
       INFO("hopbench " << args << "\n-> exit " << status << ":\n" << text);
-
-      CHECK(status == c.exit);
-      for (const std::string& w : split(c.words, '|')) {
-        INFO("expected word: " << w);
-        CHECK(text.find(w) != std::string::npos);
-      }
-      // never a crash, an abort or an uncaught exception
-      for (const char* bad : {"terminate called", "Assertion", "AddressSanitizer", "runtime error", "Aborted"}) {
-        INFO("unexpected: " << bad);
-        CHECK(text.find(bad) == std::string::npos);
-      }
-      if (c.exit == 2) {
-        // one clear message (plus CLI11's usage line), and nothing written anywhere
-        CHECK(std::count(text.begin(), text.end(), '\n') <= 2);
-        CHECK(listing(root.path) == before);
-        CHECK(listing(out) == out_before);
-        if (c.setup == "out_is_file") CHECK(hoptest::read_text(out) == out_file_before);
-      }
-      if (c.exit == 3 && c.setup != "read_only_out") {
-        // a failed write leaves no half row in any CSV that exists under its final name
-        for (const std::string& e : listing(out)) {
-          std::string rel = e.substr(0, e.rfind(':'));
-          if (rel.size() < 4 || rel.compare(rel.size() - 4, 4, ".csv") != 0) continue;
-          std::string body = hoptest::read_text(out + rel);
-          INFO("file " << rel);
-          CHECK((body.empty() || body.back() == '\n'));
-        }
-      }
-      // a user's things are never touched, whatever the exit status
-      for (const Victim& v : victims) {
-        INFO("planted " << v.path);
-        CHECK(signature(v.path) == v.before);
-      }
-      for (int fd : held_locks) close(fd);
-      if (mounted) umount(out.c_str());
+      check_outcome(c, status, text, root, out, before, p);
+      for (int fd : p.held_locks) close(fd);
+      if (p.mounted) umount(out.c_str());
     }
   }
 }

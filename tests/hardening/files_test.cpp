@@ -197,6 +197,24 @@ struct Shards {
   }
 };
 
+namespace {
+
+/// A text's lines, each with its newline.
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> v;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) v.push_back(l + "\n");
+  return v;
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& l : v) s += l;
+  return s;
+}
+
+}  // namespace
+
 TEST_CASE("hardening: merge checks every shard before it writes anything", "[hardening][merge]") {
   static Shards shards("--terrains 3 --feet A,C --duration 6 --threads 1 --progress never", 3);
   const TempDir& d = shards.d;
@@ -204,17 +222,6 @@ TEST_CASE("hardening: merge checks every shard before it writes anything", "[har
   REQUIRE(run_command("rm -rf '" + m + "'") == 0);
   auto merge_with_x2 = [&](std::string* out) {
     return hopbench("merge " + d.file("s1") + " " + x2 + " " + d.file("s3") + " --out " + m, out);
-  };
-  auto lines = [](const std::string& text) {
-    std::vector<std::string> v;
-    std::istringstream in(text);
-    for (std::string l; std::getline(in, l);) v.push_back(l + "\n");
-    return v;
-  };
-  auto join = [](const std::vector<std::string>& v) {
-    std::string s;
-    for (const std::string& l : v) s += l;
-    return s;
   };
   std::string out;
   copy_dir(d.file("s2"), x2);

@@ -18,7 +18,51 @@ namespace {
 
 double deg(double rad) { return rad * 180.0 / kPi; }
 
-/// Checks one generated terrain against the params it came from; returns its class.
+/// A segment's material within the params' ranges (a slippery terrain's: the base's or a slippery one).
+void check_material(const TerrainParams& p, const std::string& terrain_class, const Material& m) {
+  CHECK(m.mu_k <= m.mu_s);
+  CHECK(m.mu_s >= 0);
+  CHECK(m.restitution >= p.material.restitution_min - 1e-6);
+  CHECK(m.restitution <= p.material.restitution_max + 1e-6);
+  CHECK(m.stiffness >= p.material.stiffness_min - 0.05);
+  CHECK(m.stiffness <= p.material.stiffness_max + 0.05);
+  CHECK(m.damping == Approx(p.material.damping));
+  if (terrain_class == "slippery") {
+    bool base = m.mu_s == Approx(p.material.mu_s) && m.mu_k == Approx(p.material.mu_k);
+    bool slip = m.mu_s >= p.slippery.mu_s_min - 1e-6 && m.mu_s <= p.slippery.mu_s_max + 1e-6 &&
+                m.mu_k >= m.mu_s * p.slippery.mu_k_ratio_min - 2e-6 &&
+                m.mu_k <= m.mu_s * p.slippery.mu_k_ratio_max + 2e-6;
+    CHECK((base || slip));
+  } else {
+    CHECK(m.mu_s == Approx(p.material.mu_s));
+    CHECK(m.mu_k == Approx(p.material.mu_k));
+  }
+}
+
+/// Obstacles rest on the ground: bottom on the silhouette, not floating, not buried.
+void check_obstacles(const TerrainParams& p, const Terrain& t) {
+  if (t.obstacles.empty()) return;
+  GroundGeometry g(t, 0.0);
+  for (std::size_t j = 0; j < t.obstacles.size(); ++j) {
+    const Obstacle& o = t.obstacles[j];
+    ObstaclePose pose = obstacle_pose_at(t, o, 0.0);
+    double lo = pose.x - 0.5 * o.width, hi = pose.x + 0.5 * o.width;
+    double ground_max = std::max(ground_height_at(t, lo), ground_height_at(t, hi));
+    for (const Segment& s : t.segments)
+      if (s.x0 > lo && s.x0 < hi) ground_max = std::max(ground_max, s.y0);
+    CHECK(pose.y_bottom == Approx(ground_max).margin(1e-12));  // touches: not floating
+    for (int k = 0; k <= 20; ++k) {                             // never above the bottom: not buried
+      double x = lo + (hi - lo) * k / 20.0;
+      CHECK(ground_height_at(t, x) <= pose.y_bottom + 1e-12);
+    }
+    CHECK(g.height_at(pose.x) == Approx(pose.y_bottom + o.height).margin(1e-9));
+    CHECK(g.obstacle_at(pose.x) == static_cast<int>(j));
+    CHECK(o.height >= p.obstacles.height_min_m - 1e-6);
+    CHECK(o.height <= p.obstacles.height_max_m + 1e-6);
+  }
+}
+
+/// Checks one generated terrain against the params it came from.
 void check_terrain(const TerrainParams& p, const Terrain& t) {
   INFO("terrain " << t.index << " class " << t.terrain_class);
   REQUIRE(!t.segments.empty());
@@ -35,25 +79,7 @@ void check_terrain(const TerrainParams& p, const Terrain& t) {
       REQUIRE(s.x0 == t.segments[i - 1].x1);
       REQUIRE(s.y0 == t.segments[i - 1].y1);
     }
-    // materials in range
-    const Material& m = s.material;
-    CHECK(m.mu_k <= m.mu_s);
-    CHECK(m.mu_s >= 0);
-    CHECK(m.restitution >= p.material.restitution_min - 1e-6);
-    CHECK(m.restitution <= p.material.restitution_max + 1e-6);
-    CHECK(m.stiffness >= p.material.stiffness_min - 0.05);
-    CHECK(m.stiffness <= p.material.stiffness_max + 0.05);
-    CHECK(m.damping == Approx(p.material.damping));
-    if (t.terrain_class == "slippery") {
-      bool base = m.mu_s == Approx(p.material.mu_s) && m.mu_k == Approx(p.material.mu_k);
-      bool slip = m.mu_s >= p.slippery.mu_s_min - 1e-6 && m.mu_s <= p.slippery.mu_s_max + 1e-6 &&
-                  m.mu_k >= m.mu_s * p.slippery.mu_k_ratio_min - 2e-6 &&
-                  m.mu_k <= m.mu_s * p.slippery.mu_k_ratio_max + 2e-6;
-      CHECK((base || slip));
-    } else {
-      CHECK(m.mu_s == Approx(p.material.mu_s));
-      CHECK(m.mu_k == Approx(p.material.mu_k));
-    }
+    check_material(p, t.terrain_class, s.material);
     // slopes within the configured bound (step risers have their own)
     // (with the slope change that rounding y to 1e-6 m can make)
     double dx = s.x1 - s.x0;
@@ -80,27 +106,7 @@ void check_terrain(const TerrainParams& p, const Terrain& t) {
   CHECK(t.start_x < p.runup);
   CHECK(ground_height_at(t, t.start_x) == 0.0);
 
-  // obstacles rest on the ground: bottom on the silhouette, not floating, not buried
-  if (!t.obstacles.empty()) {
-    GroundGeometry g(t, 0.0);
-    for (std::size_t j = 0; j < t.obstacles.size(); ++j) {
-      const Obstacle& o = t.obstacles[j];
-      ObstaclePose pose = obstacle_pose_at(t, o, 0.0);
-      double lo = pose.x - 0.5 * o.width, hi = pose.x + 0.5 * o.width;
-      double ground_max = std::max(ground_height_at(t, lo), ground_height_at(t, hi));
-      for (const Segment& s : t.segments)
-        if (s.x0 > lo && s.x0 < hi) ground_max = std::max(ground_max, s.y0);
-      CHECK(pose.y_bottom == Approx(ground_max).margin(1e-12));  // touches: not floating
-      for (int k = 0; k <= 20; ++k) {                             // never above the bottom: not buried
-        double x = lo + (hi - lo) * k / 20.0;
-        CHECK(ground_height_at(t, x) <= pose.y_bottom + 1e-12);
-      }
-      CHECK(g.height_at(pose.x) == Approx(pose.y_bottom + o.height).margin(1e-9));
-      CHECK(g.obstacle_at(pose.x) == static_cast<int>(j));
-      CHECK(o.height >= p.obstacles.height_min_m - 1e-6);
-      CHECK(o.height <= p.obstacles.height_max_m + 1e-6);
-    }
-  }
+  check_obstacles(p, t);
 }
 
 /// Largest vertical distance from the vertices of `raw` to the profile `simple`.
