@@ -294,7 +294,8 @@ void make_read_only(const std::string& out, bool bind, Planted& p) {
     p.mounted = mount("tmpfs", out.c_str(), "tmpfs", MS_RDONLY, "size=64k") == 0;
   }
   if (!p.mounted) {
-    WARN((bind ? "cannot bind-mount a folder read-only" : "cannot mount a read-only tmpfs") << " as root here; row skipped");
+    WARN((bind ? "cannot bind-mount a folder read-only" : "cannot mount a read-only tmpfs")
+         << " as root here; row skipped");
     p.skip = true;
   }
 }
