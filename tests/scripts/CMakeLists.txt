@@ -11,5 +11,8 @@ add_test(NAME "${_nf}"
           $<TARGET_FILE:hopbench> $<TARGET_FILE_DIR:hopbench_power> ${CMAKE_SOURCE_DIR}
           ${CMAKE_BINARY_DIR}/nightly-figures-test)
 set_tests_properties("${_nf}" PROPERTIES TIMEOUT 300)
+# the project's own sources within the layout's limits (scripts/check-sizes: 600 lines a file, 80 a
+# function); it names each file and function over them
+add_test(NAME layout_sizes COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check-sizes ${CMAKE_SOURCE_DIR})
 # the pytest tests of scripts/: registered whether or not pytest imports (then they fail)
 include(${CMAKE_CURRENT_SOURCE_DIR}/pytest_tests.cmake)

@@ -44,3 +44,5 @@ hopbench_pytest(scripts_feet_tuned_pytest test_feet_tuned.py)
 hopbench_pytest(scripts_repro_tuned_pytest test_repro_tuned.py)
 # scripts/repro_c_features.py (docs/reproduction.md's rows of foot C's features one at a time)
 hopbench_pytest(scripts_repro_c_features_pytest test_repro_c_features.py)
+# scripts/check-sizes (the layout's limits: 600 lines a file, 80 a function), on planted sources
+hopbench_pytest(scripts_check_sizes_pytest test_check_sizes.py)
