@@ -119,7 +119,8 @@ void anti_slip_keys(std::vector<KeyDef>& k) {
                     "(friction at its sliding bound is steady; a rocking or rolling foot's ratio wanders)",
                     controller.adaptive_hear_spread));
   vary(HOP_BOOL_KEY("controller.ground_speed_matching",
-                    "swing the leg back in late flight so that the foot lands at about the ground's speed",
+                    "swing the leg back in late flight so that the foot lands at about the ground's speed "
+                    "(for flat ground: on hills it costs falls, docs/controller.md)",
                     controller.ground_speed_matching));
   vary(late_key(HOP_BOOL_KEY("controller.cone_placement",
                              "place the foot where the stance's sweep stays inside the anti-slip layer's cone "
