@@ -75,8 +75,8 @@ void controller_keys(std::vector<KeyDef>& k) {
                     controller.max_leg_angle));
 }
 
-// the [controller] keys of the anti-slip layer beneath the PD laws (its ground angle, friction estimate,
-// margins) and of the landing (ground speed matching, retraction, cone placement)
+// the [controller] keys of the anti-slip layer beneath the PD laws: on or off, its ground angle, the
+// friction estimate, fixed or adaptive
 void anti_slip_keys(std::vector<KeyDef>& k) {
   const Varied vary{k};
   vary(HOP_BOOL_KEY("controller.anti_slip", "the anti-slip torque constraint on or off", controller.anti_slip));
@@ -118,9 +118,16 @@ void anti_slip_keys(std::vector<KeyDef>& k) {
                     "largest range of the ankle force ratio over a sensed slide, as a share of its mean "
                     "(friction at its sliding bound is steady; a rocking or rolling foot's ratio wanders)",
                     controller.adaptive_hear_spread));
+}
+
+// the [controller] keys of the landing: ground-speed matching (the swing, its gain, time and the K it
+// is kept to), the placement inside the cone, the leg shortening in flight
+void landing_keys(std::vector<KeyDef>& k) {
+  const Varied vary{k};
   vary(HOP_BOOL_KEY("controller.ground_speed_matching",
                     "swing the leg back in late flight so that the foot lands at about the ground's speed "
-                    "(for flat ground: on hills it costs falls, docs/controller.md)",
+                    "(for flat ground: on hills it costs falls, unless kept to slippery ground by "
+                    "controller.retraction_k_max; docs/controller.md)",
                     controller.ground_speed_matching));
   vary(late_key(HOP_BOOL_KEY("controller.cone_placement",
                              "place the foot where the stance's sweep stays inside the anti-slip layer's cone "
@@ -132,6 +139,11 @@ void anti_slip_keys(std::vector<KeyDef>& k) {
   vary(HOP_REAL_KEY("controller.retraction_time_s", "s", 0, 1,
                     "ground-speed matching: the swing starts this long before the expected touchdown",
                     controller.retraction_time_s));
+  vary(late_key(HOP_REAL_KEY("controller.retraction_k_max", "1", 0, 10,
+                             "ground-speed matching swings the leg only while the anti-slip layer's K in use is at "
+                             "most this (0: at any K); with the adaptive estimate it keeps the swing to slippery "
+                             "ground (docs/controller.md)",
+                             controller.retraction_k_max)));
   vary(late_key(HOP_REAL_KEY("controller.flight_shortening_m", "m", 0, 0.2,
                              "leg shortening in flight, beyond the paper: the hop actuator holds the leg this much "
                              "shorter while the body rises and lets it out past the apex (0: off)",
@@ -139,6 +151,11 @@ void anti_slip_keys(std::vector<KeyDef>& k) {
   vary(late_key(HOP_REAL_KEY("controller.flight_extend_time_s", "s", 0, 1,
                              "leg shortening in flight: the leg is let out linearly over this long past the apex",
                              controller.flight_extend_time_s)));
+}
+
+// the [controller] keys of the anti-slip bound itself: its cone margin, the foot joint's moment
+void anti_slip_bound_keys(std::vector<KeyDef>& k) {
+  const Varied vary{k};
   vary(HOP_REAL_KEY("controller.anti_slip_margin", "rad", 0, 0.5,
                     "anti-slip: the bound holds the cone narrowed by this half-angle, tan(atan K - margin), for the "
                     "error of the foot's ground-angle estimate under load",
@@ -291,7 +308,10 @@ void solver_keys(std::vector<KeyDef>& k) {
 void add_hopper_keys(std::vector<KeyDef>& k) {
   body_keys(k);
   controller_keys(k);
+  // in this order: config.toml and docs/config.md list the keys as the table holds them
   anti_slip_keys(k);
+  landing_keys(k);
+  anti_slip_bound_keys(k);
   feet_keys(k);
   sim_keys(k);
   solver_keys(k);

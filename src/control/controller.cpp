@@ -1,6 +1,8 @@
 // controller.cpp: stance/flight PD laws chosen from the sensors, no phase state.
 #include "control/controller.h"
 
+#include "control/anti_slip.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -28,13 +30,19 @@ double cone_placement(const ControllerParams& p, const SensorReadings& s, double
   return std::clamp(angle, std::max(-a, sweep - a), std::min(a, sweep + a));
 }
 
+bool retraction_allowed(const ControllerParams& p, const SensorReadings& s) {
+  // the layer reports its narrowed cone, tan(atan K − margin): compare the bound's cone the same way
+  if (p.retraction_k_max <= 0 || s.cone_k <= 0) return true;
+  return s.cone_k <= anti_slip_cone_k(p.retraction_k_max, p.anti_slip_margin) + 1e-12;
+}
+
 LegTarget flight_leg_target(const ControllerParams& p, const MachineModel& m, const SensorReadings& s) {
   LegTarget t;
   t.angle = flight_leg_angle(p, s);
   const bool matching = p.ground_speed_matching && p.retraction_time_s > 0;
   if (s.cone_k > 0 && (matching || p.cone_placement))
     t.angle = std::clamp(cone_placement(p, s, t.angle), -p.max_leg_angle, p.max_leg_angle);
-  if (!matching) return t;
+  if (!matching || !retraction_allowed(p, s)) return t;
   // the swing rate that stops the foot: foot vx = hip vx + L·cos ψ·ψ̇ (the flight leg at full length)
   const double omega = p.retraction_gain * s.body_vx / (std::max(s.leg_length, 1e-3) * std::cos(t.angle));
   const double T = p.retraction_time_s;

@@ -98,6 +98,10 @@ double time_to_touchdown(const ControllerParams& p, const MachineModel& m, const
 /// then falls. Outside the cone the layer must turn the balance torque against the balance law for
 /// the rest of the stance (docs/controller.md, "Ground-speed matching").
 double cone_placement(const ControllerParams& p, const SensorReadings& s, double angle);
+/// Whether ground-speed matching may swing the leg: always with controller.retraction_k_max 0 or the
+/// layer off (s.cone_k 0, no K known); else only while the layer's K in use is at most
+/// retraction_k_max (its cone s.cone_k within that K's cone narrowed by the same margin).
+bool retraction_allowed(const ControllerParams& p, const SensorReadings& s);
 /// The leg angle (rad) and angular rate (rad/s) the flight law tracks.
 struct LegTarget {
   double angle = 0;
@@ -111,7 +115,8 @@ struct LegTarget {
 /// at the middle of the control period the command is held for (T = retraction_time_s). Clamped to
 /// ±max_leg_angle. A foot that lands at the ground's speed holds from touchdown, so with the layer on
 /// (s.cone_k > 0) ψ* is first placed where the stance's sweep stays inside the layer's cone
-/// (cone_placement); without matching, so is ψ* with controller.cone_placement.
+/// (cone_placement); without matching, so is ψ* with controller.cone_placement. The swing is left
+/// out (ψ* at rest, placed as with matching) where retraction_allowed is false.
 LegTarget flight_leg_target(const ControllerParams& p, const MachineModel& m, const SensorReadings& s);
 /// Vertical energy of the hop as the sensors see it in stance, J: ½·ms·vy² + ms·g·y + ½·k·(L0 − L)²,
 /// with y = L·cos(leg angle) the hip above the foot, vy its rate (leg kinematics only) and ms the

@@ -41,6 +41,10 @@ struct ControllerParams {
   // 2.3/12/6.1; 1.0 swings the foot backwards, -0.1 to -0.3 m/s at touchdown, and the speed alternates)
   double retraction_gain = 0.7;       ///< 1, share of the hip's forward speed the swing cancels at the foot
   double retraction_time_s = 0.2;     ///< s, the swing starts this long before the expected touchdown
+  // on a slope the swing diverges (a stride's error moves its touchdown time, the swing turns the time
+  // into a leg angle: docs/controller.md, "On hills it diverges"); skids need it only on low friction,
+  // so the swing can be kept to grounds the anti-slip layer's K in use calls slippery
+  double retraction_k_max = 0.0;      ///< 1, the leg swings only while the layer's K is at most this (0: any K)
   // leg shortening in flight, an experiment beyond the paper (off): the hop actuator holds the leg
   // this much shorter than full length while the body rises, for clearance over a rising ground, and
   // lets it out again over flight_extend_time_s past the apex (docs/controller.md, "Leg shortening in

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "control/anti_slip.h"
 #include "control/controller.h"
 
 using namespace hop;
@@ -294,6 +295,40 @@ TEST_CASE("controller: with ground-speed matching the foot is placed where the s
   CHECK(flight_leg_target(p, m, s).rate == 0);
   s.cone_k = 0;  // the layer off: no cone to place in
   CHECK(flight_leg_target(p, m, s).angle == Approx(place));
+}
+
+TEST_CASE("controller: retraction_k_max keeps the swing to grounds whose K in use is at most it", "[controller]") {
+  ControllerParams p;
+  MachineModel m;
+  p.ground_speed_matching = true;
+  SensorReadings s = flight_sensors(0.8);
+  const double land = std::sqrt(2 * m.gravity * p.hop_height_m);
+  s.body_vy = m.gravity * (0.05 + 0.5 * p.control_period_s) - land;  // 50 ms before the expected touchdown
+  auto cone = [&](double k) { return anti_slip_cone_k(k, p.anti_slip_margin); };
+  // the swing's target at K 0.9 (the default's): the rate −ω, as at any K while the key is 0
+  s.cone_k = cone(0.9);
+  const LegTarget swing = flight_leg_target(p, m, s);
+  REQUIRE(swing.rate < 0);
+  REQUIRE(retraction_allowed(p, s));
+  // with the key at 0.5: no swing at K 0.9, the placed angle at rest (placed as with matching)
+  p.retraction_k_max = 0.5;
+  CHECK_FALSE(retraction_allowed(p, s));
+  const LegTarget held = flight_leg_target(p, m, s);
+  CHECK(held.rate == 0);
+  CHECK(held.angle == Approx(cone_placement(p, s, flight_leg_angle(p, s))));
+  // at K 0.5 and below, the swing as before (the same K, the same margin: at the bound it swings)
+  s.cone_k = cone(0.5);
+  CHECK(retraction_allowed(p, s));
+  s.cone_k = cone(0.1);
+  p.retraction_k_max = 0;
+  const LegTarget any = flight_leg_target(p, m, s);
+  p.retraction_k_max = 0.5;
+  CHECK(flight_leg_target(p, m, s).angle == Approx(any.angle));
+  CHECK(flight_leg_target(p, m, s).rate == Approx(any.rate));
+  CHECK(any.rate < 0);
+  // the layer off: no K is known, the key cannot tell, the leg swings
+  s.cone_k = 0;
+  CHECK(retraction_allowed(p, s));
 }
 
 TEST_CASE("controller: the leg servo in flight holds the shortening while rising and lets it out past the apex",
