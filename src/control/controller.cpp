@@ -1,10 +1,10 @@
 // controller.cpp: stance/flight PD laws chosen from the sensors, no phase state.
 #include "control/controller.h"
 
-#include "control/anti_slip.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "control/anti_slip.h"
 
 namespace hop {
 
