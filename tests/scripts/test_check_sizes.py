@@ -83,3 +83,19 @@ def test_tree_over_and_within_the_limits(tmp_path):
     assert "scripts/tool:1: 601 lines" in out
     rc, out = run_on(tmp_path, "--max-function", "81", "--max-file", "601")
     assert rc == 0 and "none over 601 / 81 lines" in out
+
+
+def test_a_root_that_is_no_folder_is_refused_and_odd_files_are_skipped(tmp_path):
+    rc, out = run_on(tmp_path / "missing")
+    assert rc == 2 and "not a folder" in out
+    rc, out = run_on("")
+    assert rc == 2
+    (tmp_path / "afile").write_text("x\n")
+    assert run_on(tmp_path / "afile")[0] == 2
+    src = tmp_path / "src"
+    src.mkdir()
+    os.mkfifo(src / "pipe.cpp")  # read, it would block the check
+    (src / "ok.cpp").write_text("void f() {\n}\n")
+    os.symlink(src / "ok.cpp", src / "link.cpp")
+    rc, out = run_on(tmp_path)
+    assert rc == 0 and "1 files, 1 functions" in out
