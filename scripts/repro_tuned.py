@@ -1,10 +1,12 @@
 """The rows of docs/reproduction.md for "the feet, each at its own tuning": the paper's foot findings
-read strictly against feet A, B and C each at its own tuned controller.
+read strictly against feet A, B and C each at its own tuned controller (feet-tuned), and each at its
+own tuned controller and mechanism (feet-design-tuned: its springs, damping, rest angles and stops
+tuned too).
 
-The rows come from a finished tune of data/scenarios/feet-tuned.toml (OUTROOT/feet-tuned), made by
+The rows of each come from a finished tune of its scenario (TUNES: OUTROOT/NAME), made by
 
-    hopbench tune data/scenarios/feet-tuned.toml --out OUTROOT/feet-tuned
-    scripts/feet_tuned.py OUTROOT/feet-tuned
+    hopbench tune data/scenarios/NAME.toml --out OUTROOT/NAME
+    scripts/feet_tuned.py OUTROOT/NAME
 
 (`scripts/reproduce --tuned` runs both; `--reuse` keeps a finished one). They read: each foot's held-out
 batch (FOOT/validation/comparisons.csv: its default against its tuned config) and the ranking batches
@@ -13,6 +15,7 @@ all of its budget, paired by terrain with the others at theirs; the pairs' exact
 over the three pairs of feet, as feet_tuned.ranking computes it). A claim is decided at the full budget
 (f100), at the tune's eval.alpha; the quarter and the half are shown beside it. Nothing is typed in.
 """
+import collections
 import csv
 import os
 import tomllib
@@ -20,12 +23,22 @@ import tomllib
 import feet_tuned
 from repro_data import Claim
 
-NAME = "feet-tuned"
-TITLE = "3b. Feet, each at its own tuning"
-COMMAND = ("hopbench tune data/scenarios/feet-tuned.toml --out OUT/feet-tuned; "
-           "scripts/feet_tuned.py OUT/feet-tuned")
+# a tune scenario of the table: its name (data/scenarios/NAME.toml, OUTROOT/NAME), its rows' title, the
+# prefix of its claims' keys, and the words that say what "its own tuning" tunes
+Tune = collections.namedtuple("Tune", "name title prefix tuning")
+TUNES = (
+    Tune("feet-tuned", "3b. Feet, each at its own tuning", "feet_tuned", "each at its own tuning"),
+    Tune("feet-design-tuned", "3b. Feet, each at its own tuning of controller and mechanism", "feet_design_tuned",
+         "each at its own tuning of controller and mechanism"),
+)
 FEET = ("A", "B", "C")
 FRACTIONS = (("f025", "1/4"), ("f050", "1/2"), ("f100", "full"))
+
+
+def command(tune):
+    """The commands that make a tune's folder, as the table's command column shows them."""
+    return "hopbench tune data/scenarios/%s.toml --out OUT/%s; scripts/feet_tuned.py OUT/%s" % (
+        tune.name, tune.name, tune.name)
 
 
 def finished(d):
@@ -85,13 +98,13 @@ def _held_out(t):
                                               _p(h[f]["p_exact"])) for f in FEET)
 
 
-def _order(t):
+def _order(t, tune):
     own = t["rank"]["f100"][0]
     ra, rb, rc = (int(own[f]["falls"]) for f in FEET)
     return Claim(
-        "feet_tuned.order_c_b_a",
-        "B does better than A; C does best: fall rates C < B < A (read against each foot at its own tuning, "
-        "on held-out terrains).",
+        tune.prefix + ".order_c_b_a",
+        "B does better than A; C does best: fall rates C < B < A (read against each foot %s, "
+        "on held-out terrains)." % tune.tuning[len("each "):],
         "held-out falls at each foot's own tuning, A, B, C: %s. Each foot's tuning against its default on "
         "its held-out batch: %s" % (
             _by_fraction(t, lambda r: ", ".join(_falls(r[0][f]) for f in FEET)), _held_out(t)),
@@ -108,32 +121,34 @@ def _significant(t, key, paper, better, worse):
                  b_only < w_only and p < t["alpha"])
 
 
-def claims(d):
-    """The Claims of the tune folder d (a finished tune of feet-tuned.toml with its ranking)."""
+def claims(d, tune=TUNES[0]):
+    """The Claims of the tune folder d (a finished tune of tune's scenario with its ranking)."""
     t = load(d)
     return [
-        _order(t),
-        _significant(t, "feet_tuned.c_below_a", "C significantly below A (paired McNemar exact, Holm over the "
-                     "three pairs of feet), each at its own tuning.", "C", "A"),
-        _significant(t, "feet_tuned.c_below_b", "C does best (read as: C significantly below B too), each at its "
-                     "own tuning.", "C", "B"),
-        _significant(t, "feet_tuned.b_better_than_a", "B ... was an improvement [over A] (read as: B "
-                     "significantly below A), each at its own tuning.", "B", "A"),
+        _order(t, tune),
+        _significant(t, tune.prefix + ".c_below_a", "C significantly below A (paired McNemar exact, Holm over the "
+                     "three pairs of feet), %s." % tune.tuning, "C", "A"),
+        _significant(t, tune.prefix + ".c_below_b", "C does best (read as: C significantly below B too), %s."
+                     % tune.tuning, "C", "B"),
+        _significant(t, tune.prefix + ".b_better_than_a", "B ... was an improvement [over A] (read as: B "
+                     "significantly below A), %s." % tune.tuning, "B", "A"),
     ]
 
 
 def table_rows(root, cell, notes=None, caveats=None):
-    """The markdown rows of the tuned feet for reproduce_table.markdown: from root/feet-tuned when it
-    holds a finished tune, else one row saying how to make it."""
+    """The markdown rows of the tuned feet for reproduce_table.markdown, for each of TUNES: from
+    root/NAME when it holds a finished tune, else one row saying how to make it."""
     notes, caveats = notes or {}, caveats or {}
-    d = os.path.join(root, NAME)
-    if not finished(d):
-        return ["| %s | the paper's foot findings, each foot at its own tuning | not measured: no finished tune in "
-                "%s (`scripts/reproduce --tuned`, about 15 min) | – | `%s` |" % (TITLE, cell(d), COMMAND)]
     lines = []
-    for c in claims(d):
-        note = (caveats if c.holds else notes).get(NAME + ":" + c.key, "")
-        meas = c.measured + ((" — " + note) if note else "")
-        lines.append("| %s `%s` | %s | %s | %s | `%s` |" % (
-            TITLE, c.key, cell(c.paper), cell(meas), "yes" if c.holds else "**no**", COMMAND))
+    for tune in TUNES:
+        d = os.path.join(root, tune.name)
+        if not finished(d):
+            lines.append("| %s | the paper's foot findings, %s | not measured: no finished tune in %s "
+                         "(`scripts/reproduce --tuned`) | – | `%s` |" % (tune.title, tune.tuning, cell(d), command(tune)))
+            continue
+        for c in claims(d, tune):
+            note = (caveats if c.holds else notes).get(tune.name + ":" + c.key, "")
+            meas = c.measured + ((" — " + note) if note else "")
+            lines.append("| %s `%s` | %s | %s | %s | `%s` |" % (
+                tune.title, c.key, cell(c.paper), cell(meas), "yes" if c.holds else "**no**", command(tune)))
     return lines

@@ -3,6 +3,7 @@
 
 Usage: reproduce_table.py OUTROOT [--md FILE]
        reproduce_table.py --list        (the scenario names, one per line, in table order)
+       reproduce_table.py --list-tunes  (the tune scenarios' names, one per line: repro_tuned.TUNES)
        reproduce_table.py --check-md FILE   (exit 2 with a message unless --md FILE may be written)
 --md FILE is written only where it creates a file or replaces a table this script wrote (a regular
 file whose first line is the table's title): never an empty path, a directory, a symlink, a fifo or
@@ -10,7 +11,8 @@ device, or another file. It is written whole, through a temporary file in the sa
 over it, so a second writer or a crash never leaves half a table.
 OUTROOT holds one run directory per scenario: hill-climb/, slippery/, feet/ (each written by
 `hopbench run data/scenarios/NAME.toml --out OUTROOT/NAME`, then `hopbench subsets OUTROOT/NAME`),
-and feet-tuned/, a tune folder (repro_tuned.py; its rows say how to make it when it is missing).
+and feet-tuned/ and feet-design-tuned/, tune folders (repro_tuned.py; their rows say how to make them
+when they are missing).
 Every figure in the table comes from runs.csv, summary.csv, comparisons.csv, subsets.csv, the tune's
 files and config.toml; nothing is typed in, and nothing is computed here.
 
@@ -40,7 +42,7 @@ import sys
 from repro_data import *  # noqa: F401,F403
 from repro_findings import *  # noqa: F401,F403
 from repro_c_features import c_features
-# the rows of the feet at their own tuning, from a tune folder (OUTROOT/feet-tuned), not a run
+# the rows of the feet at their own tuning, from tune folders (OUTROOT/feet-tuned, ...), not runs
 import repro_tuned
 
 # the table's first line; a file that begins with it is a table this script wrote (write_table)
@@ -194,6 +196,9 @@ def main(argv):
         return 2
     if argv[1] == "--list":
         print("\n".join(name for _, name, _ in SCENARIOS))
+        return 0
+    if argv[1] == "--list-tunes":
+        print("\n".join(t.name for t in repro_tuned.TUNES))
         return 0
     if argv[1] == "--check-md":
         problem = md_target_problem(argv[2]) if len(argv) >= 3 else "--check-md needs a path"

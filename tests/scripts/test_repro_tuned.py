@@ -24,10 +24,10 @@ def comparison(a, b, a_only, b_only, p, both=0, cls="all"):
             "both_fall": both, "neither": 100 - a_only - b_only - both, "p_exact": "%.6f" % p}
 
 
-def tune_folder(root, falls, pair_p, held=((30, 0), (4, 0), (97, 28))):
-    """root/feet-tuned: falls {foot: n} of each foot at its own tuning in every ranking batch (of 100
+def tune_folder(root, falls, pair_p, held=((30, 0), (4, 0), (97, 28)), name="feet-tuned"):
+    """root/name: falls {foot: n} of each foot at its own tuning in every ranking batch (of 100
     terrains, no terrain on which two feet fall), pair_p {(x, y): exact p}, held per foot (default, tuned)."""
-    d = os.path.join(root, "feet-tuned")
+    d = os.path.join(root, name)
     os.makedirs(d)
     with open(os.path.join(d, "tune-config.toml"), "w") as f:
         f.write('[eval]\nalpha = 0.05\n\n[tune]\nfeet = ["A", "B", "C"]\nbudget = 8\n')
@@ -84,8 +84,10 @@ def test_a_pair_is_decided_on_its_p_holm_adjusted_over_the_three_pairs(tmp_path)
 
 def test_rows_without_a_finished_tune_say_how_to_make_it(tmp_path):
     rows = R.table_rows(str(tmp_path), lambda s: s)
-    assert len(rows) == 1
-    assert "not measured" in rows[0] and "scripts/reproduce --tuned" in rows[0]
+    assert len(rows) == len(R.TUNES) == 2  # one row per tune scenario
+    for r, tune in zip(rows, R.TUNES):
+        assert r.startswith("| %s |" % tune.title)
+        assert "not measured" in r and "scripts/reproduce --tuned" in r and R.command(tune) in r
     d = tune_folder(str(tmp_path), {"A": 0, "B": 0, "C": 31}, {("A", "B"): 1.0, ("A", "C"): 0.0, ("B", "C"): 0.0})
     os.remove(os.path.join(d, "ranking", "f100", "comparisons.csv"))  # the ranking unfinished
     assert "not measured" in R.table_rows(str(tmp_path), lambda s: s)[0]
@@ -94,8 +96,28 @@ def test_rows_without_a_finished_tune_say_how_to_make_it(tmp_path):
 def test_rows_of_a_finished_tune_are_table_rows_with_the_tune_command(tmp_path):
     tune_folder(str(tmp_path), {"A": 0, "B": 0, "C": 31}, {("A", "B"): 1.0, ("A", "C"): 0.0, ("B", "C"): 0.0})
     rows = R.table_rows(str(tmp_path), lambda s: s.replace("|", "\\|"))
-    assert len(rows) == 4
-    for r in rows:
+    assert len(rows) == 5  # feet-tuned's four claims; feet-design-tuned not made
+    for r in rows[:4]:
         assert r.startswith("| 3b. Feet, each at its own tuning `feet_tuned.")
         assert r.count(" | ") == 4  # five cells
-        assert r.endswith("| **no** | `%s` |" % R.COMMAND)
+        assert r.endswith("| **no** | `%s` |" % R.command(R.TUNES[0]))
+    assert "not measured" in rows[4] and "feet-design-tuned" in rows[4]
+
+
+def test_the_mechanism_tune_has_its_own_rows_keys_and_notes(tmp_path):
+    design = R.TUNES[1]
+    tune_folder(str(tmp_path), {"A": 4, "B": 0, "C": 13}, {("A", "B"): 0.125, ("A", "C"): 0.049, ("B", "C"): 0.0002},
+                name=design.name)
+    notes = {"feet-design-tuned:feet_design_tuned.c_below_b": "note: here"}
+    rows = R.table_rows(str(tmp_path), lambda s: s, notes)
+    assert "not measured" in rows[0]  # feet-tuned not made
+    assert len(rows) == 5
+    for r in rows[1:]:
+        assert r.startswith("| 3b. Feet, each at its own tuning of controller and mechanism `feet_design_tuned.")
+        assert r.endswith("`%s` |" % R.command(design))
+        assert "own tuning of controller and mechanism" in r
+    c = {x.key: x for x in R.claims(os.path.join(str(tmp_path), design.name), design)}
+    # Holm over 0.0002, 0.049, 0.125: 0.0006, 0.098, 0.125 -- C above A is not significant, above B it is
+    assert not c["feet_design_tuned.c_below_a"].holds and not c["feet_design_tuned.c_below_b"].holds
+    assert "full: C only 13, A only 4, p_holm 0.098" in c["feet_design_tuned.c_below_a"].measured
+    assert "— note: here" in rows[3]  # c_below_b's row

@@ -1,5 +1,6 @@
 # tests of src/tune/: the search on synthetic objectives (optimizer_test.cpp, cmaes_test.cpp), and `hopbench tune`
-# end to end on a tiny tune: bad input, threads, a kill and its resume (tune_cli_test.sh)
+# end to end on a tiny tune: bad input, threads, a kill and its resume (tune_cli_test.sh), a foot's own
+# mechanical keys (tune_design_test.sh)
 hopbench_test(tune_test SEES tune SOURCES optimizer_test.cpp cmaes_test.cpp LIBS hoptune)
 add_test(NAME "tune: bad input exits 2, threads give the same tune.csv, a killed tune resumes to the same result"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_cli_test.sh ${CMAKE_BINARY_DIR}/hopbench
@@ -11,6 +12,12 @@ add_test(NAME "tune: cmaes rounds give the same tune.csv at any thread count and
                  ${CMAKE_BINARY_DIR}/tune-rounds-test)
 set_tests_properties("tune: cmaes rounds give the same tune.csv at any thread count and resume after a kill; the folder is locked"
                      PROPERTIES LABELS "cli;kill" TIMEOUT 300)
+# data/scenarios/feet-design-tuned.toml at a tiny size: each foot's own mechanical keys tuned and applied
+add_test(NAME "tune: the mechanism scenario tunes each foot's own feet keys, runs them, and keeps the best's"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_design_test.sh ${CMAKE_BINARY_DIR}/hopbench ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/tune-design-test)
+set_tests_properties("tune: the mechanism scenario tunes each foot's own feet keys, runs them, and keeps the best's"
+                     PROPERTIES LABELS cli TIMEOUT 300)
 # a Slurm array of one tune per foot on the one-node cluster of data/slurm/local-cluster (label slurm)
 add_test(NAME "tune: a Slurm array of one tune per foot gives each foot's rows of the one-process tune"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_slurm_test.sh $<TARGET_FILE:hopbench> ${CMAKE_SOURCE_DIR})
