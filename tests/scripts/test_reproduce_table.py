@@ -286,8 +286,15 @@ def test_every_entry_of_the_notes_doc_names_a_scenario_and_a_claim_of_it():
     for name in ("repro_findings.py", "repro_c_features.py"):  # the modules that name the claims
         with open(os.path.join(os.path.dirname(R.__file__), name)) as f:
             findings += f.read()
+    tunes = {t.name: t.prefix for t in R.repro_tuned.TUNES}  # tune scenarios: keys are prefix + ".claim"
+    with open(os.path.join(os.path.dirname(R.__file__), "repro_tuned.py")) as f:
+        tuned = f.read()
     for key in list(notes) + list(caveats):
         scenario, claim = key.split(":")
+        if scenario in tunes:
+            prefix, _, rest = claim.partition(".")
+            assert prefix == tunes[scenario] and '".%s"' % rest in tuned, key
+            continue
         assert scenario in names, key
         assert '"%s"' % claim in findings, key
 
