@@ -20,7 +20,7 @@ struct TuneReportFoot {
   std::vector<double> best_values;         ///< per key
   ComparisonRow held_out;                  ///< a = FOOT/default, b = FOOT/tuned
   int default_failures = 0, tuned_failures = 0, held_out_runs = 0;
-  std::vector<std::string> warnings;       ///< best values at a bound
+  std::vector<std::string> warnings;       ///< best values at a bound; a best shared by several
 };
 
 /// The tune's section of a page: per foot, two charts and two tables.

@@ -168,6 +168,17 @@ std::vector<std::string> bound_warnings(const std::string& foot, const std::vect
   return w;
 }
 
+std::string tie_warning(const std::string& foot, const std::vector<TuneRow>& rows, std::size_t best) {
+  const double y = rows.at(best).score.objective;
+  std::size_t same = 0;
+  for (const TuneRow& r : rows) same += r.score.objective == y;
+  if (same < 2) return "";
+  return "foot " + foot + ": " + std::to_string(same) + " of " + std::to_string(rows.size()) +
+         " evaluations share the best objective " + g9(y) + ", the first at evaluation " + std::to_string(best + 1) +
+         " (kept): the training terrains cannot tell them apart (more or harder ones in tune.terrains and the "
+         "[terrain] ranges would)";
+}
+
 void check_tune_config(const Config& cfg) {
   if (cfg.tune.population == 1)
     throw UsageError("tune: key 'tune.population' is 1: CMA-ES needs at least 2 candidates a round (0 for its default)");
@@ -208,6 +219,8 @@ FootTune tune_foot(const Config& cfg, const std::string& foot, const RoundEvalua
   for (std::size_t i = 0; i < t.rows.size(); ++i)
     if (t.rows[i].score.objective < t.rows[t.best].score.objective) t.best = i;
   t.warnings = bound_warnings(foot, t.params, t.rows[t.best].values);
+  const std::string tie = tie_warning(foot, t.rows, t.best);
+  if (!tie.empty()) t.warnings.push_back(tie);
   return t;
 }
 

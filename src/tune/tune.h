@@ -37,7 +37,7 @@ struct FootTune {
   std::vector<TuneRow> rows;
   std::size_t best = 0;         ///< index into rows
   std::string stop;             ///< why the search ended
-  std::vector<std::string> warnings;  ///< best values within 2 % of a bound
+  std::vector<std::string> warnings;  ///< best values within 2 % of a bound; a best shared by several
   ComparisonRow held_out;       ///< default (a) against tuned (b) on the held-out terrains
   Score held_out_default, held_out_tuned;
 };
@@ -49,6 +49,11 @@ std::string tune_csv(const Config& cfg, const std::vector<FootTune>& feet);
 /// A best value within 2 % of its box (in the search's unit coordinate) from a bound: a warning.
 std::vector<std::string> bound_warnings(const std::string& foot, const std::vector<TuneParameter>& params,
                                         const std::vector<double>& values);
+
+/// Several evaluations sharing the best objective: the training terrains cannot tell them apart and
+/// the first is kept (docs/tuning.md, "Mechanism tuned too"). A warning that says how many, or "" when
+/// the best is the only one.
+std::string tie_warning(const std::string& foot, const std::vector<TuneRow>& rows, std::size_t best);
 
 /// Refuses (UsageError, before anything is written) a config the tuner cannot tune: more than the
 /// one plain variant, held-out terrains seeded like the training ones, a foot without parameters,

@@ -149,6 +149,32 @@ TEST_CASE("tune: tune_foot finds a plugged-in objective's optimum and warns of a
   CHECK(t.warnings[0].find("upper bound 0.6") != std::string::npos);
 }
 
+TEST_CASE("tune: a best shared by several evaluations is warned of, with how many and the one kept", "[tune]") {
+  auto rows_of = [](const std::vector<double>& objectives) {
+    std::vector<TuneRow> rows;
+    for (double y : objectives) {
+      Score sc;
+      sc.objective = y;
+      rows.push_back({"C", static_cast<int>(rows.size()) + 1, 0, {150}, sc});
+    }
+    return rows;
+  };
+  const std::string w = tie_warning("C", rows_of({0.5, 0, 0.3, 0, 0}), 1);
+  CHECK(w.find("foot C: 3 of 5 evaluations share the best objective 0, the first at evaluation 2 (kept)") !=
+        std::string::npos);
+  CHECK(tie_warning("C", rows_of({0.5, 0.1, 0.3}), 1).empty());
+  CHECK(tie_warning("C", rows_of({0.25}), 0).empty());
+  // an objective that saturates, as falls and distance do when no training terrain trips the foot
+  Config c = default_config();
+  c.tune.parameters = {"controller.stance_kp 30 750 log", "controller.speed_gain 0.05 0.6"};
+  c.tune.budget = 20;
+  const FootTune t =
+      tune_foot(c, "B", each_candidate([](const std::vector<double>& x) { return x[0] < 400 ? 0.0 : 1.0; }));
+  REQUIRE(!t.warnings.empty());
+  CHECK(t.best == 0);
+  CHECK(t.warnings.back().find("evaluations share the best objective 0, the first at evaluation 1") != std::string::npos);
+}
+
 TEST_CASE("tune: the objective is the failure share plus lambda times the distance shortfall", "[tune]") {
   Config c = default_config();
   c.controller.desired_speed = 1.0;
