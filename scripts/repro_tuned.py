@@ -24,12 +24,12 @@ import feet_tuned
 from repro_data import Claim
 
 # a tune scenario of the table: its name (data/scenarios/NAME.toml, OUTROOT/NAME), its rows' title, the
-# prefix of its claims' keys, and the words that say what "its own tuning" tunes
+# prefix of its claims' keys, and the words that say what "its own tuning" tunes (after "each foot")
 Tune = collections.namedtuple("Tune", "name title prefix tuning")
 TUNES = (
-    Tune("feet-tuned", "3b. Feet, each at its own tuning", "feet_tuned", "each at its own tuning"),
+    Tune("feet-tuned", "3b. Feet, each at its own tuning", "feet_tuned", "at its own tuning"),
     Tune("feet-design-tuned", "3b. Feet, each at its own tuning of controller and mechanism", "feet_design_tuned",
-         "each at its own tuning of controller and mechanism"),
+         "at its own tuning of controller and mechanism"),
 )
 FEET = ("A", "B", "C")
 FRACTIONS = (("f025", "1/4"), ("f050", "1/2"), ("f100", "full"))
@@ -104,7 +104,7 @@ def _order(t, tune):
     return Claim(
         tune.prefix + ".order_c_b_a",
         "B does better than A; C does best: fall rates C < B < A (read against each foot %s, "
-        "on held-out terrains)." % tune.tuning[len("each "):],
+        "on held-out terrains)." % tune.tuning,
         "held-out falls at each foot's own tuning, A, B, C: %s. Each foot's tuning against its default on "
         "its held-out batch: %s" % (
             _by_fraction(t, lambda r: ", ".join(_falls(r[0][f]) for f in FEET)), _held_out(t)),
@@ -127,11 +127,11 @@ def claims(d, tune=TUNES[0]):
     return [
         _order(t, tune),
         _significant(t, tune.prefix + ".c_below_a", "C significantly below A (paired McNemar exact, Holm over the "
-                     "three pairs of feet), %s." % tune.tuning, "C", "A"),
-        _significant(t, tune.prefix + ".c_below_b", "C does best (read as: C significantly below B too), %s."
-                     % tune.tuning, "C", "B"),
+                     "three pairs of feet), each %s." % tune.tuning, "C", "A"),
+        _significant(t, tune.prefix + ".c_below_b", "C does best (read as: C significantly below B too), each "
+                     "%s." % tune.tuning, "C", "B"),
         _significant(t, tune.prefix + ".b_better_than_a", "B ... was an improvement [over A] (read as: B "
-                     "significantly below A), %s." % tune.tuning, "B", "A"),
+                     "significantly below A), each %s." % tune.tuning, "B", "A"),
     ]
 
 
@@ -143,7 +143,7 @@ def table_rows(root, cell, notes=None, caveats=None):
     for tune in TUNES:
         d = os.path.join(root, tune.name)
         if not finished(d):
-            lines.append("| %s | the paper's foot findings, %s | not measured: no finished tune in %s "
+            lines.append("| %s | the paper's foot findings, each foot %s | not measured: no finished tune in %s "
                          "(`scripts/reproduce --tuned`) | – | `%s` |" % (tune.title, tune.tuning, cell(d), command(tune)))
             continue
         for c in claims(d, tune):
