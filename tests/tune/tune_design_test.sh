@@ -38,8 +38,9 @@ for b in bad:
 sys.exit(1 if bad else 0)
 PY
 
-# foot C: every evaluation ran its row's mechanical values; a step along one key alone (the first
-# simplex) changes the runs; the best row's values are those of best.toml and the held-out "tuned"
+# foot C: every evaluation ran its row's mechanical values; two evaluations that differ in one key
+# alone (a simplex step along it, from whichever vertex) run differently; the best row's values are
+# those of best.toml and the held-out "tuned" variant
 "$hop" config t/C/best.toml > best-resolved.toml 2>&1 || say "hopbench config t/C/best.toml: exit $?"
 python3 - t best-resolved.toml <<'PY' || fail=1
 import csv, filecmp, os, sys, tomllib
