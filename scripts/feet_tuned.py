@@ -6,7 +6,8 @@ Usage: scripts/feet_tuned.py TUNE_DIR [--threads N] [--hopbench PATH]
 
 TUNE_DIR is a finished `hopbench tune` (e.g. of data/scenarios/feet-tuned.toml). For each budget
 fraction f in 1/4, 1/2, 1, each foot's best candidate among its first ceil(f * tune.budget)
-evaluations of tune.csv (in its order) is taken, and one ordinary batch runs on the held-out terrains
+evaluations of tune.csv (in its order) is taken (of several sharing the best, the one that the tune's
+tie-break found best, tiebreak.csv), and one ordinary batch runs on the held-out terrains
 (tune.validation_seed, tune.validation_terrains) with every foot and one variant per foot holding
 that foot's tuned values ("tunedA", ...): TUNE_DIR/ranking/fNNN. Each foot is read at its own
 variant (A/tunedA against B/tunedB: the same terrains and starts, paired by terrain); the pairs'
@@ -42,11 +43,31 @@ def read_tune(d):
     return cfg, rows
 
 
-def best_within(rows, foot, n):
+def read_tiebreak(d):
+    """tiebreak.csv of the tune (docs/tuning.md, "The tie-break") as {(foot, evaluation): row}, or {}
+    when the tune ran none."""
+    p = os.path.join(d, "tiebreak.csv")
+    if not os.path.isfile(p):
+        return {}
+    with open(p, newline="") as f:
+        return {(r["foot"], int(r["evaluation"])): r for r in csv.DictReader(f)}
+
+
+def best_within(rows, foot, n, tiebreak=None):
     """The foot's best among its first n evaluations (tune.csv's order; a round of CMA-ES holds several),
-    the first of equal objectives."""
+    the first of equal objectives; among those of them that the tune's tie-break ran again (`tiebreak`,
+    read_tiebreak's), the one best there: the tune's own pick when it is among the first n."""
     mine = [r for r in rows if r["foot"] == foot][:n]
-    return min(enumerate(mine), key=lambda e: (float(e[1]["objective"]), e[0]))[1] if mine else None
+    if not mine:
+        return None
+    y = min(float(r["objective"]) for r in mine)
+    tied = [(e, (tiebreak or {}).get((foot, e))) for e, r in enumerate(mine, 1) if float(r["objective"]) == y]
+    again = [(e, t) for e, t in tied if t is not None]
+    if not again:
+        return mine[tied[0][0] - 1]
+    kept = [e for e, t in again if t["kept"] == "1"]
+    e = kept[0] if kept else min(again, key=lambda a: (float(a[1]["objective"]), a[0]))[0]
+    return mine[e - 1]
 
 
 def ranking_config(cfg_path, picks, keys):
@@ -77,13 +98,14 @@ def main():
     ap.add_argument("--hopbench", default=os.environ.get("HOPBENCH", "build/hopbench"))
     a = ap.parse_args()
     cfg, rows = read_tune(a.tune_dir)
+    tiebreak = read_tiebreak(a.tune_dir)
     t = cfg["tune"]
     feet = t["feet"]
     keys = [c for c in rows[0].keys() if c not in ("foot", "round", "candidate", "objective", "falls", "sim_errors",
                                                     "runs", "distance_m", "distance_share")] if rows else []
     for f in FRACTIONS:
         n = max(1, math.ceil(f * t["budget"]))
-        picks = {foot: best_within(rows, foot, n) for foot in feet}
+        picks = {foot: best_within(rows, foot, n, tiebreak) for foot in feet}
         if any(p is None for p in picks.values()):
             fail(f"tune.csv lacks evaluations of a foot in {feet}")
         out = os.path.join(a.tune_dir, "ranking", f"f{int(f * 100):03d}")

@@ -54,7 +54,7 @@ hopbench_layer(hopbatch batch SOURCES
 
 # tune: `hopbench tune`, every candidate an ordinary batch; NLopt's C++ header is its own; CMA-ES on Eigen
 hopbench_layer(hoptune tune SOURCES
-  tune/optimizer.cpp tune/cmaes.cpp tune/evaluation.cpp tune/tune.cpp
+  tune/optimizer.cpp tune/cmaes.cpp tune/evaluation.cpp tune/tune.cpp tune/tiebreak.cpp
   PUBLIC hopbatch Eigen3::Eigen
   PRIVATE PkgConfig::NLOPT OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 

@@ -67,6 +67,8 @@ struct TuneParams {
   int validation_terrains = 48;         ///< held-out terrains: default against tuned, per foot
   std::uint64_t validation_seed = 2002; ///< batch seed of the held-out terrains (not tune.terrain_seed)
   int population = 0;  ///< cmaes: candidates per round (0: 4 + floor(3 ln n) for n tuned keys)
+  int tiebreak_terrains = 0;           ///< terrains on which evaluations sharing the best objective run again (0: off)
+  std::uint64_t tiebreak_seed = 3003;  ///< batch seed of the tie-break terrains (not a training or held-out seed)
 };
 
 /// A config value as written in TOML or on the command line.

@@ -133,6 +133,15 @@ void add_tune_keys(std::vector<KeyDef>& k) {
                           "candidates per round of cmaes, run in parallel together (0: 4 + floor(3 ln n), n the "
                           "keys tuned for the foot); the NLopt methods ask one candidate per round",
                           tune.population));
+  k.push_back(late_key(HOP_INT_KEY("tune.tiebreak_terrains", "", 0, 100000,
+                                   "when several evaluations of a foot share the best objective, each runs again on "
+                                   "this many other terrains (tune.tiebreak_seed) and the best there is kept; 0: the "
+                                   "first is kept (docs/tuning.md, \"The tie-break\")",
+                                   tune.tiebreak_terrains)));
+  k.push_back(late_key(HOP_SEED_KEY("tune.tiebreak_seed",
+                                    "batch seed of the tie-break terrains (must differ from tune.terrain_seed and "
+                                    "tune.validation_seed)",
+                                    tune.tiebreak_seed)));
 }
 
 }  // namespace hop

@@ -83,6 +83,13 @@ Config candidate_config(const Config& base, const std::string& foot, const std::
   return c;
 }
 
+Config tiebreak_config(const Config& base, const std::string& foot, const std::vector<TuneParameter>& params,
+                       const std::vector<double>& values) {
+  Config c = on_terrains(base, foot, base.tune.tiebreak_terrains, base.tune.tiebreak_seed);
+  c.variants = {overrides("candidate", params, values)};
+  return c;
+}
+
 Config validation_config(const Config& base, const std::string& foot, const std::vector<TuneParameter>& params,
                          const std::vector<double>& values) {
   Config c = on_terrains(base, foot, base.tune.validation_terrains, base.tune.validation_seed);

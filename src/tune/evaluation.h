@@ -38,6 +38,11 @@ Config candidate_config(const Config& base, const std::string& foot, const std::
 Config validation_config(const Config& base, const std::string& foot, const std::vector<TuneParameter>& params,
                          const std::vector<double>& values);
 
+/// The tie-break batch of a candidate (docs/tuning.md, "The tie-break"): tune.tiebreak_terrains
+/// from tune.tiebreak_seed, one variant "candidate" holding the values, as candidate_config's.
+Config tiebreak_config(const Config& base, const std::string& foot, const std::vector<TuneParameter>& params,
+                       const std::vector<double>& values);
+
 /// Runs the batch `cfg` into `dir` as part of a tune (no report.html, no closing lines): a complete
 /// batch there of the same config is read back, an unfinished one is resumed, anything else in `dir`
 /// is replaced. Returns its runs.csv rows; throws UsageError when the batch there has another

@@ -2,9 +2,11 @@
 // training terrains, then the held-out comparison of the default against the tuned config.
 #include "tune/tune.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <memory>
 
 #include <exception>
@@ -44,10 +46,11 @@ std::vector<double> start_values(const Config& cfg, const std::vector<TuneParame
   return x;
 }
 
-std::string eval_dir(const std::string& out, const std::string& foot, int round) {
+// FOOT/evals/NNNN (the training batch of evaluation NNNN) or FOOT/tiebreak/NNNN (its tie-break batch)
+std::string eval_dir(const std::string& out, const std::string& foot, int evaluation, const char* part = "evals") {
   char b[16];
-  std::snprintf(b, sizeof b, "%04d", round);
-  return out + "/" + foot + "/evals/" + b;
+  std::snprintf(b, sizeof b, "%04d", evaluation);
+  return out + "/" + foot + "/" + part + "/" + b;
 }
 
 // the progress line of each evaluation, with the time of those run by this invocation for the ETA
@@ -122,7 +125,7 @@ std::unique_ptr<DirLock> prepare_out_dir(const Config& cfg, const TuneOptions& o
   if (path_kind(marker) == PathKind::regular && opt.force) {
     std::error_code ec;
     for (const std::string& f : cfg.tune.feet) fs::remove_all(dir + "/" + f);
-    for (const char* f : {"tune.csv", "report.html", kMarker}) fs::remove(dir + "/" + f, ec);
+    for (const char* f : {"tune.csv", "tiebreak.csv", "report.html", kMarker}) fs::remove(dir + "/" + f, ec);
   }
   if (path_kind(marker) != PathKind::regular)
     write_file_atomic(marker, "# hopbench tune: the resolved config; 'hopbench tune " + marker + " --out " + dir +
@@ -176,7 +179,7 @@ std::string tie_warning(const std::string& foot, const std::vector<TuneRow>& row
   return "foot " + foot + ": " + std::to_string(same) + " of " + std::to_string(rows.size()) +
          " evaluations share the best objective " + g9(y) + ", the first at evaluation " + std::to_string(best + 1) +
          " (kept): the training terrains cannot tell them apart (more or harder ones in tune.terrains and the "
-         "[terrain] ranges would)";
+         "[terrain] ranges would, or a tie-break on other terrains: tune.tiebreak_terrains)";
 }
 
 void check_tune_config(const Config& cfg) {
@@ -188,6 +191,11 @@ void check_tune_config(const Config& cfg) {
   if (cfg.tune.validation_seed == cfg.tune.terrain_seed)
     throw UsageError("tune: key 'tune.validation_seed' is tune.terrain_seed (" + std::to_string(cfg.tune.terrain_seed) +
                      "): the held-out terrains must not be the training terrains");
+  if (cfg.tune.tiebreak_terrains > 0 &&
+      (cfg.tune.tiebreak_seed == cfg.tune.terrain_seed || cfg.tune.tiebreak_seed == cfg.tune.validation_seed))
+    throw UsageError("tune: key 'tune.tiebreak_seed' is " + std::to_string(cfg.tune.tiebreak_seed) + ", the seed of " +
+                     (cfg.tune.tiebreak_seed == cfg.tune.terrain_seed ? "the training" : "the held-out") +
+                     " terrains: the tie-break must choose on terrains of its own");
   for (const std::string& foot : cfg.tune.feet) {
     const std::vector<TuneParameter> params = tune_parameters_for(cfg, foot);
     if (params.empty())
@@ -195,10 +203,12 @@ void check_tune_config(const Config& cfg) {
     const std::vector<double> x = start_values(cfg, params);
     make_plan(candidate_config(cfg, foot, params, x));
     make_plan(validation_config(cfg, foot, params, x));
+    if (cfg.tune.tiebreak_terrains > 0) make_plan(tiebreak_config(cfg, foot, params, x));
   }
 }
 
-FootTune tune_foot(const Config& cfg, const std::string& foot, const RoundEvaluator& evaluate) {
+FootTune tune_foot(const Config& cfg, const std::string& foot, const RoundEvaluator& evaluate,
+                   const TiebreakEvaluator& tiebreak) {
   FootTune t;
   t.foot = foot;
   t.params = tune_parameters_for(cfg, foot);
@@ -218,8 +228,21 @@ FootTune tune_foot(const Config& cfg, const std::string& foot, const RoundEvalua
   t.stop = m.stop;
   for (std::size_t i = 0; i < t.rows.size(); ++i)
     if (t.rows[i].score.objective < t.rows[t.best].score.objective) t.best = i;
+  const std::vector<std::size_t> tied = tied_evaluations(t.rows, t.best);
+  std::string tie = tie_warning(foot, t.rows, t.best);
+  if (tiebreak && tied.size() > 1) {
+    std::vector<std::vector<double>> xs;
+    std::vector<int> numbers;
+    for (std::size_t i : tied)  // each candidate once: the search may ask a point again (at a bound)
+      if (std::find(xs.begin(), xs.end(), t.rows[i].values) == xs.end())
+        xs.push_back(t.rows[i].values), numbers.push_back(static_cast<int>(i) + 1);
+    const std::vector<Score> scores = tiebreak(xs, numbers);
+    for (std::size_t j = 0; j < xs.size(); ++j)
+      t.tiebreak.push_back({static_cast<std::size_t>(numbers[j] - 1), scores.at(j)});
+    t.best = tiebreak_pick(t.tiebreak);
+    tie = tiebreak_warning(t, tied.size(), cfg.tune.tiebreak_terrains, cfg.tune.tiebreak_seed);
+  }
   t.warnings = bound_warnings(foot, t.params, t.rows[t.best].values);
-  const std::string tie = tie_warning(foot, t.rows, t.best);
   if (!tie.empty()) t.warnings.push_back(tie);
   return t;
 }
@@ -232,6 +255,9 @@ void validate_foot(const Config& cfg, FootTune& t, const std::string& dir, int t
   write_file_atomic(dir + "/" + t.foot + "/best.toml",
                     "# hopbench tune: foot " + t.foot + " at its best of " + std::to_string(t.rows.size()) +
                         " evaluations (objective " + g9(t.rows[t.best].score.objective) +
+                        (t.tiebreak.empty() ? std::string()
+                                            : ", evaluation " + std::to_string(t.best + 1) +
+                                                  ", the tie-break's pick of " + std::to_string(t.tiebreak.size())) +
                         "); 'hopbench run' takes it as it is\n" +
                         to_toml(tuned_config(cfg, t.foot, t.params, best), true));
   const Config v = validation_config(cfg, t.foot, t.params, best);
@@ -281,11 +307,17 @@ bool complete_batch(const std::string& d) {
   return path_kind(d + "/manifest.json") == PathKind::regular && path_kind(d + "/journal.log") == PathKind::missing;
 }
 
-// a round's candidates, each an ordinary batch in its own folder, run together: OpenMP over the
-// candidates, and each batch's own loop over its terrains in the threads left to it (nested); every
-// batch is deterministic at any thread count, so the scores are too
-std::vector<Score> run_round(const Config& cfg, const std::string& foot, const std::vector<std::vector<double>>& xs,
-                             int first, const std::string& dir, int threads, std::vector<char>& before) {
+// the batch of a candidate: candidate_config (training) or tiebreak_config
+using CandidateBatch = Config (*)(const Config&, const std::string&, const std::vector<TuneParameter>&,
+                                  const std::vector<double>&);
+
+// candidates, each an ordinary batch (`make`) in its own folder (`dirs`), run together: OpenMP over
+// the candidates, and each batch's own loop over its terrains in the threads left to it (nested);
+// every batch is deterministic at any thread count, so the scores are too
+std::vector<Score> run_candidates(const Config& cfg, const std::string& foot,
+                                  const std::vector<std::vector<double>>& xs, const std::vector<std::string>& dirs,
+                                  CandidateBatch make, int threads, std::vector<char>& before,
+                                  const std::function<void(int, const Score&, bool)>& each_done = nullptr) {
   const int n = static_cast<int>(xs.size());
   const std::vector<TuneParameter> params = tune_parameters_for(cfg, foot);
   std::vector<Score> scores(xs.size());
@@ -293,10 +325,14 @@ std::vector<Score> run_round(const Config& cfg, const std::string& foot, const s
   before.assign(xs.size(), 0);
   auto one = [&](int j, int inner) {
     try {
-      const std::string d = eval_dir(dir, foot, first + j);
+      const std::string& d = dirs.at(j);
       before[j] = complete_batch(d);
-      const Config c = candidate_config(cfg, foot, params, xs[j]);
+      const Config c = make(cfg, foot, params, xs[j]);
       scores[j] = score_runs(run_part(c, d, inner), c);
+      if (each_done) {
+#pragma omp critical(hopbench_tune_progress)
+        each_done(j, scores[j], before[j]);
+      }
     } catch (...) {
       errors[j] = std::current_exception();
     }
@@ -314,6 +350,26 @@ std::vector<Score> run_round(const Config& cfg, const std::string& foot, const s
   return scores;
 }
 
+// the tie-break's evaluator: every tied candidate's batch on the tie-break terrains, run together
+TiebreakEvaluator tiebreak_round(const Config& cfg, const std::string& foot, const std::string& dir, int threads) {
+  return [&cfg, foot, dir, threads](const std::vector<std::vector<double>>& xs, const std::vector<int>& evaluations) {
+    std::fprintf(stderr,
+                 "hopbench tune: foot %s: %zu distinct candidates share the best objective; each runs on %d tie-break "
+                 "terrains\n",
+                 foot.c_str(), xs.size(), cfg.tune.tiebreak_terrains);
+    std::vector<std::string> dirs;
+    for (int e : evaluations) dirs.push_back(eval_dir(dir, foot, e, "tiebreak"));
+    std::vector<char> before;
+    int done = 0;
+    const auto line = [&](int j, const Score& s, bool was_done) {
+      std::fprintf(stderr, "hopbench tune: foot %s tie-break %d/%zu: evaluation %d: objective %.4f (falls %d/%d)%s\n",
+                   foot.c_str(), ++done, xs.size(), evaluations[j], s.objective, s.falls + s.sim_errors, s.runs,
+                   was_done ? " (done before)" : "");
+    };
+    return run_candidates(cfg, foot, xs, dirs, tiebreak_config, threads, before, line);
+  };
+}
+
 }  // namespace
 
 int run_tune(const Config& cfg, const TuneOptions& opt) {
@@ -326,19 +382,25 @@ int run_tune(const Config& cfg, const TuneOptions& opt) {
   try {
     for (const std::string& foot : cfg.tune.feet) {
       double best = 0;
-      FootTune t = tune_foot(cfg, foot, [&](const std::vector<std::vector<double>>& xs, int first) {
+      const RoundEvaluator round = [&](const std::vector<std::vector<double>>& xs, int first) {
         std::vector<char> before;
+        std::vector<std::string> dirs;
+        for (std::size_t j = 0; j < xs.size(); ++j) dirs.push_back(eval_dir(dir, foot, first + static_cast<int>(j)));
         progress.restart_clock();
-        const std::vector<Score> scores = run_round(cfg, foot, xs, first, dir, threads, before);
+        const std::vector<Score> scores = run_candidates(cfg, foot, xs, dirs, candidate_config, threads, before);
         for (std::size_t j = 0; j < scores.size(); ++j) {
           const int e = first + static_cast<int>(j);
           best = e == 1 ? scores[j].objective : std::min(best, scores[j].objective);
           progress.done(foot, e, cfg.tune.budget, scores[j], best, !before[j]);
         }
         return scores;
-      });
+      };
+      FootTune t =
+          tune_foot(cfg, foot, round,
+                    cfg.tune.tiebreak_terrains > 0 ? tiebreak_round(cfg, foot, dir, threads) : TiebreakEvaluator());
       feet.push_back(t);
       write_file_atomic(dir + "/tune.csv", tune_csv(cfg, feet));
+      if (!feet.back().tiebreak.empty()) write_file_atomic(dir + "/tiebreak.csv", tiebreak_csv(feet));
       validate_foot(cfg, feet.back(), dir, threads);
       print_foot(feet.back());
     }

@@ -30,12 +30,20 @@ struct TuneRow {
   Score score;
 };
 
+/// An evaluation that shared the best objective, run again on the tie-break terrains.
+struct TiebreakRow {
+  std::size_t evaluation = 0;  ///< index into FootTune::rows
+  Score score;                 ///< on the tie-break terrains
+};
+
 /// What one foot's tune found.
 struct FootTune {
   std::string foot;
   std::vector<TuneParameter> params;
   std::vector<TuneRow> rows;
-  std::size_t best = 0;         ///< index into rows
+  std::size_t best = 0;         ///< index into rows: the first best, or the tie-break's pick
+  /// each distinct candidate that shares the best objective, when the tie-break ran them again
+  std::vector<TiebreakRow> tiebreak;
   std::string stop;             ///< why the search ended
   std::vector<std::string> warnings;  ///< best values within 2 % of a bound; a best shared by several
   ComparisonRow held_out;       ///< default (a) against tuned (b) on the held-out terrains
@@ -55,6 +63,19 @@ std::vector<std::string> bound_warnings(const std::string& foot, const std::vect
 /// the best is the only one.
 std::string tie_warning(const std::string& foot, const std::vector<TuneRow>& rows, std::size_t best);
 
+/// The tie-break (src/tune/tiebreak.cpp, docs/tuning.md "The tie-break"): the evaluations, as indices
+/// into `rows` in their order, whose objective is exactly rows[best]'s.
+std::vector<std::size_t> tied_evaluations(const std::vector<TuneRow>& rows, std::size_t best);
+/// The one kept: the lowest objective on the tie-break terrains, the earliest evaluation of equals.
+std::size_t tiebreak_pick(const std::vector<TiebreakRow>& rows);
+/// What the tie-break did, as a warning: how many evaluations shared the best (`tied`; t.tiebreak
+/// holds each distinct candidate of them once), the terrains, the one kept and the first (what the
+/// tune kept without it).
+std::string tiebreak_warning(const FootTune& t, std::size_t tied, int terrains, std::uint64_t seed);
+/// tiebreak.csv: foot, evaluation (from 1, tune.csv's order per foot), objective, falls, sim_errors,
+/// runs, distance_m, distance_share (on the tie-break terrains), kept (1 for the one kept).
+std::string tiebreak_csv(const std::vector<FootTune>& feet);
+
 /// Refuses (UsageError, before anything is written) a config the tuner cannot tune: more than the
 /// one plain variant, held-out terrains seeded like the training ones, a foot without parameters,
 /// or terrains a batch would refuse.
@@ -64,8 +85,14 @@ void check_tune_config(const Config& cfg);
 /// of the round's first candidate.
 using RoundEvaluator = std::function<std::vector<Score>(const std::vector<std::vector<double>>& candidates, int first)>;
 
-/// Tunes one foot; `evaluate` scores a round (run_tune: a batch per candidate, run together).
-FootTune tune_foot(const Config& cfg, const std::string& foot, const RoundEvaluator& evaluate);
+/// Scores candidates' values on the tie-break terrains; `evaluations` are their numbers (from 1).
+using TiebreakEvaluator = std::function<std::vector<Score>(const std::vector<std::vector<double>>& candidates,
+                                                           const std::vector<int>& evaluations)>;
+
+/// Tunes one foot; `evaluate` scores a round (run_tune: a batch per candidate, run together). With
+/// `tiebreak`, evaluations that share the best objective are scored by it and its pick is kept.
+FootTune tune_foot(const Config& cfg, const std::string& foot, const RoundEvaluator& evaluate,
+                   const TiebreakEvaluator& tiebreak = nullptr);
 
 /// `hopbench tune`. Returns the exit status (0, 128 + signal when stopped: resume with --resume).
 int run_tune(const Config& cfg, const TuneOptions& opt);

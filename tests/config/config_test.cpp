@@ -71,7 +71,9 @@ const LateKey kLateKeys[] = {{"batch.boundary_fit", "boundary_fit = \"auto\"\n",
                              {"batch.difficulties_from", "difficulties_from = \"\"\n", "/tmp/a-design"},
                              {"controller.flight_shortening_m", "flight_shortening_m = 0.0\n", "0.05"},
                              {"controller.flight_extend_time_s", "flight_extend_time_s = 0.1\n", "0.2"},
-                             {"controller.retraction_k_max", "retraction_k_max = 0.0\n", "0.5"}};
+                             {"controller.retraction_k_max", "retraction_k_max = 0.0\n", "0.5"},
+                             {"tune.tiebreak_terrains", "tiebreak_terrains = 0\n", "100"},
+                             {"tune.tiebreak_seed", "tiebreak_seed = 3003\n", "4004"}};
 
 // `toml` without the default lines of the late keys still at their default in it
 std::string without_default_late_keys(std::string toml) {

@@ -1,6 +1,6 @@
 # tests of src/tune/: the search on synthetic objectives (optimizer_test.cpp, cmaes_test.cpp), and `hopbench tune`
 # end to end on a tiny tune: bad input, threads, a kill and its resume (tune_cli_test.sh), a foot's own
-# mechanical keys (tune_design_test.sh)
+# mechanical keys (tune_design_test.sh), the tie-break of evaluations sharing the best (tune_tiebreak_test.sh)
 hopbench_test(tune_test SEES tune SOURCES optimizer_test.cpp cmaes_test.cpp LIBS hoptune)
 add_test(NAME "tune: bad input exits 2, threads give the same tune.csv, a killed tune resumes to the same result"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_cli_test.sh ${CMAKE_BINARY_DIR}/hopbench
@@ -18,6 +18,12 @@ add_test(NAME "tune: the mechanism scenario tunes each foot's own feet keys, run
                  ${CMAKE_BINARY_DIR}/tune-design-test)
 set_tests_properties("tune: the mechanism scenario tunes each foot's own feet keys, runs them, and keeps the best's"
                      PROPERTIES LABELS cli TIMEOUT 300)
+# several evaluations crossing every training terrain: the tie-break runs them again and keeps the best there
+add_test(NAME "tune: evaluations sharing the best run again on the tie-break terrains, the best there kept, at any thread count and after a kill"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_tiebreak_test.sh ${CMAKE_BINARY_DIR}/hopbench ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/tune-tiebreak-test)
+set_tests_properties("tune: evaluations sharing the best run again on the tie-break terrains, the best there kept, at any thread count and after a kill"
+                     PROPERTIES LABELS "cli;kill" TIMEOUT 300)
 # a Slurm array of one tune per foot on the one-node cluster of data/slurm/local-cluster (label slurm)
 add_test(NAME "tune: a Slurm array of one tune per foot gives each foot's rows of the one-process tune"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_slurm_test.sh $<TARGET_FILE:hopbench> ${CMAKE_SOURCE_DIR})

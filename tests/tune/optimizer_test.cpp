@@ -2,6 +2,7 @@
 // log scales, its determinism, and tune_foot and the score with an objective plugged in.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -173,6 +174,75 @@ TEST_CASE("tune: a best shared by several evaluations is warned of, with how man
   REQUIRE(!t.warnings.empty());
   CHECK(t.best == 0);
   CHECK(t.warnings.back().find("evaluations share the best objective 0, the first at evaluation 1") != std::string::npos);
+}
+
+TEST_CASE("tune: the tie-break runs every evaluation sharing the best again and keeps the best there", "[tune]") {
+  Config c = default_config();
+  c.tune.parameters = {"controller.stance_kp 30 750 log", "controller.speed_gain 0.05 0.6"};
+  c.tune.budget = 20;
+  c.tune.tiebreak_terrains = 50;
+  // training: every stance_kp below 400 saturates at 0; on the tie-break terrains, the farther from
+  // 200 the worse, so the first tied (the config's own 150) is not the one kept
+  std::vector<int> asked;
+  std::vector<double> seen;
+  const TiebreakEvaluator tb = [&](const std::vector<std::vector<double>>& xs, const std::vector<int>& evaluations) {
+    asked = evaluations;
+    std::vector<Score> out;
+    for (const std::vector<double>& x : xs) {
+      seen.push_back(x[0]);
+      Score s;
+      s.runs = 50;
+      s.falls = static_cast<int>(std::fabs(std::log(x[0] / 200)) * 20);
+      s.objective = std::fabs(std::log(x[0] / 200));
+      out.push_back(s);
+    }
+    return out;
+  };
+  const FootTune t =
+      tune_foot(c, "B", each_candidate([](const std::vector<double>& x) { return x[0] < 400 ? 0.0 : 1.0; }), tb);
+  const std::vector<std::size_t> tied = tied_evaluations(t.rows, 0);
+  REQUIRE(tied.size() > 1);
+  // each distinct candidate once, numbered as tune.csv's evaluations, in their order
+  std::vector<std::size_t> distinct;
+  for (std::size_t i : tied) {
+    bool again = false;
+    for (std::size_t d : distinct) again = again || t.rows[d].values == t.rows[i].values;
+    if (!again) distinct.push_back(i);
+  }
+  REQUIRE(t.tiebreak.size() == distinct.size());
+  REQUIRE(asked.size() == distinct.size());
+  for (std::size_t j = 0; j < distinct.size(); ++j) {
+    CHECK(asked[j] == static_cast<int>(distinct[j]) + 1);
+    CHECK(seen[j] == t.rows[distinct[j]].values[0]);
+    CHECK(t.tiebreak[j].evaluation == distinct[j]);
+  }
+  double closest = 1e9;
+  for (std::size_t i : tied) closest = std::min(closest, std::fabs(std::log(t.rows[i].values[0] / 200)));
+  CHECK(std::fabs(std::log(t.rows[t.best].values[0] / 200)) == closest);
+  CHECK(t.best != 0);
+  REQUIRE(!t.warnings.empty());
+  const std::string& w = t.warnings.back();
+  CHECK(w.find(std::to_string(tied.size()) + " of " + std::to_string(t.rows.size()) +
+               " evaluations share the best objective 0") != std::string::npos);
+  CHECK(w.find("run again on 50 tie-break terrains (tune.tiebreak_seed 3003), evaluation " +
+               std::to_string(t.best + 1) + " did best") != std::string::npos);
+  CHECK(w.find("the first, evaluation 1, failed on") != std::string::npos);
+  // tiebreak.csv: a row per tied evaluation, the kept one marked
+  const std::string csv = tiebreak_csv({t});
+  CHECK(csv.rfind("foot,evaluation,objective,falls,sim_errors,runs,distance_m,distance_share,kept\n", 0) == 0);
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == static_cast<long>(distinct.size()) + 1);
+  CHECK(csv.find("B," + std::to_string(t.best + 1) + ",") != std::string::npos);
+  CHECK(csv.find(",1\n") != std::string::npos);
+  CHECK(csv.find(",1\n") == csv.rfind(",1\n"));  // one kept
+  // equal tie-break scores: the earliest evaluation
+  CHECK(tiebreak_pick({{4, Score{}}, {7, Score{}}, {9, Score{}}}) == 4);
+  // without ties, no tie-break runs
+  asked.clear();
+  const FootTune one = tune_foot(c, "B", each_candidate([](const std::vector<double>& x) {
+                                   return std::pow(std::log(x[0] / 200), 2) + std::pow(x[1] - 0.3, 2);
+                                 }), tb);
+  CHECK(asked.empty());
+  CHECK(one.tiebreak.empty());
 }
 
 TEST_CASE("tune: the objective is the failure share plus lambda times the distance shortfall", "[tune]") {
