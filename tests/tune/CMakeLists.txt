@@ -12,7 +12,8 @@ add_test(NAME "tune: cmaes rounds give the same tune.csv at any thread count and
                  ${CMAKE_BINARY_DIR}/tune-rounds-test)
 set_tests_properties("tune: cmaes rounds give the same tune.csv at any thread count and resume after a kill; the folder is locked"
                      PROPERTIES LABELS "cli;kill" TIMEOUT 300)
-# data/scenarios/feet-design-tuned.toml at a tiny size: each foot's own mechanical keys tuned and applied
+# data/scenarios/feet-design-tuned.toml at a tiny size: each foot's own mechanical keys tuned and applied; and
+# feet-margin-tuned.toml's terrains spread over its difficulty levels
 add_test(NAME "tune: the mechanism scenario tunes each foot's own feet keys, runs them, and keeps the best's"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tune_design_test.sh ${CMAKE_BINARY_DIR}/hopbench ${CMAKE_SOURCE_DIR}
                  ${CMAKE_BINARY_DIR}/tune-design-test)

@@ -3,7 +3,7 @@
 # each foot's controller and mechanism, at a tiny size. Each foot's tune moves its own feet.X keys and
 # never another foot's; every evaluation runs its candidate's mechanical values, each of which
 # changes the runs; the best candidate's values are what best.toml and the held-out batch's "tuned"
-# variant hold.
+# variant hold. feet-margin-tuned.toml, the same on difficulty levels, spreads its terrains over them.
 set -u
 hop="$1"; src="$2"; scratch="$3"
 rm -rf "$scratch"; mkdir -p "$scratch"; cd "$scratch" || exit 1
@@ -70,6 +70,33 @@ got = tomllib.load(open(resolved, "rb"))["feet"]["C"]
 tuned = variant(os.path.join(t, "C", "validation", "config.toml"), "tuned")
 for what, d in (("best.toml", got), ("the held-out batch's tuned variant", tuned)):
     bad += [f"{what}: {k} = {d[k[7:]]}, the best row {best[k]}" for k in keys if not same(d[k[7:]], best[k])]
+for b in bad:
+    print("FAIL:", b)
+sys.exit(1 if bad else 0)
+PY
+
+# feet-margin-tuned.toml, the same tune on difficulty levels up to 40 deg: feet-design-tuned.toml with
+# its three level keys set, nothing else (so the two cannot drift apart); its training and held-out
+# terrains spread over the 11 levels, the steepest beyond the paper's 28 deg
+"$hop" config "$src/data/scenarios/feet-design-tuned.toml" --set batch.levels=11 --set terrain.max_grade_deg=45 \
+  --set terrain.difficulty.hills_grade_max_span_deg=32 > design-on-levels.toml 2>&1 || say "config: exit $?"
+"$hop" config "$src/data/scenarios/feet-margin-tuned.toml" > margin.toml 2>&1 || say "config: exit $?"
+cmp -s design-on-levels.toml margin.toml ||
+  say "feet-margin-tuned.toml is not feet-design-tuned.toml on levels: $(diff design-on-levels.toml margin.toml | head -4)"
+"$hop" tune "$src/data/scenarios/feet-margin-tuned.toml" --out m --threads 2 --set tune.feet=C --set tune.budget=2 \
+  --set tune.terrains=11 --set tune.validation_terrains=11 --set batch.duration_s=3 > m.log 2>&1 ||
+  say "margin tune: exit $? ($(tail -3 m.log))"
+python3 - m <<'PY' || fail=1
+import csv, os, sys
+bad = []
+for part in ("evals/0001", "validation"):
+    rows = list(csv.DictReader(open(os.path.join(sys.argv[1], "C", part, "terrains.csv"))))
+    levels = sorted({round(float(r["difficulty"]), 1) for r in rows})
+    if levels != [round(0.1 * k, 1) for k in range(11)]:
+        bad.append(f"{part}: difficulties {levels}, not the 11 levels")
+    steep = max(float(r["max_slope_deg"]) for r in rows if float(r["difficulty"]) == 1.0)
+    if not 34 <= steep <= 40:
+        bad.append(f"{part}: the steepest slope at d = 1 is {steep} deg, not up to 40")
 for b in bad:
     print("FAIL:", b)
 sys.exit(1 if bad else 0)
