@@ -36,6 +36,7 @@ const Score& tiebreak_score(const FootTune& t, std::size_t evaluation) {
 
 std::string tiebreak_warning(const FootTune& t, std::size_t tied, int terrains, std::uint64_t seed) {
   const std::size_t first = t.tiebreak.at(0).evaluation;
+  const Score& kept = tiebreak_score(t, t.best);
   char y[32];
   std::snprintf(y, sizeof y, "%.6g", t.rows.at(t.best).score.objective);
   std::string w =
@@ -43,9 +44,9 @@ std::string tiebreak_warning(const FootTune& t, std::size_t tied, int terrains, 
       " evaluations share the best objective " + y + " on the training terrains (they cannot tell them apart); " +
       (t.tiebreak.size() < tied ? std::to_string(t.tiebreak.size()) + " distinct, " : std::string()) + "run again on " +
       std::to_string(terrains) + " tie-break terrains (tune.tiebreak_seed " + std::to_string(seed) + "), evaluation " +
-      std::to_string(t.best + 1) + " did best (failures " + failures(tiebreak_score(t, t.best)) + ") and is kept";
+      std::to_string(t.best + 1) + " did best (failures " + failures(kept) + ") and is kept";
   std::size_t equal = 0;
-  for (const TiebreakRow& r : t.tiebreak) equal += r.score.objective == tiebreak_score(t, t.best).objective;
+  for (const TiebreakRow& r : t.tiebreak) equal += r.score.objective == kept.objective;
   if (equal > 1) w += " as the earliest of " + std::to_string(equal) + " that share the best there too";
   if (first != t.best)
     w += "; the first, evaluation " + std::to_string(first + 1) + ", failed on " + failures(tiebreak_score(t, first)) +

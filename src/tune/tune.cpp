@@ -173,8 +173,7 @@ std::vector<std::string> bound_warnings(const std::string& foot, const std::vect
 
 std::string tie_warning(const std::string& foot, const std::vector<TuneRow>& rows, std::size_t best) {
   const double y = rows.at(best).score.objective;
-  std::size_t same = 0;
-  for (const TuneRow& r : rows) same += r.score.objective == y;
+  const std::size_t same = tied_evaluations(rows, best).size();
   if (same < 2) return "";
   return "foot " + foot + ": " + std::to_string(same) + " of " + std::to_string(rows.size()) +
          " evaluations share the best objective " + g9(y) + ", the first at evaluation " + std::to_string(best + 1) +
