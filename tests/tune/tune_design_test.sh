@@ -76,10 +76,11 @@ sys.exit(1 if bad else 0)
 PY
 
 # feet-margin-tuned.toml, the same tune on difficulty levels up to 40 deg: feet-design-tuned.toml with
-# its three level keys set, nothing else (so the two cannot drift apart); its training and held-out
-# terrains spread over the 11 levels, the steepest beyond the paper's 28 deg
+# its three level keys and a budget of 360 set, nothing else (so the two cannot drift apart); its
+# training and held-out terrains spread over the 11 levels, the steepest beyond the paper's 28 deg
 "$hop" config "$src/data/scenarios/feet-design-tuned.toml" --set batch.levels=11 --set terrain.max_grade_deg=45 \
-  --set terrain.difficulty.hills_grade_max_span_deg=32 > design-on-levels.toml 2>&1 || say "config: exit $?"
+  --set terrain.difficulty.hills_grade_max_span_deg=32 --set tune.budget=360 > design-on-levels.toml 2>&1 ||
+  say "config: exit $?"
 "$hop" config "$src/data/scenarios/feet-margin-tuned.toml" > margin.toml 2>&1 || say "config: exit $?"
 cmp -s design-on-levels.toml margin.toml ||
   say "feet-margin-tuned.toml is not feet-design-tuned.toml on levels: $(diff design-on-levels.toml margin.toml | head -4)"
