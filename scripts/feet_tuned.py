@@ -72,10 +72,16 @@ def best_within(rows, foot, n, tiebreak=None):
 
 def ranking_config(cfg_path, picks, keys):
     """The tune's resolved config without its [[variants]], then one variant per foot."""
+    return variants_config(cfg_path, [(f"tuned{foot}", row) for foot, row in picks.items()], keys)
+
+
+def variants_config(cfg_path, variants, keys):
+    """The tune's resolved config without its [[variants]], then a variant (name, tune.csv row) for each of
+    `variants` holding the row's values of `keys` (those it has: a key not tuned for its foot is empty)."""
     text = open(cfg_path).read()
     text = text[: text.index("[[variants]]")] if "[[variants]]" in text else text
-    for foot, row in picks.items():
-        text += f'\n[[variants]]\nname = "tuned{foot}"\n'
+    for name, row in variants:
+        text += f'\n[[variants]]\nname = "{name}"\n'
         for k in keys:
             if row.get(k):
                 text += f"{k} = {float(row[k])!r}\n"
@@ -101,8 +107,7 @@ def main():
     tiebreak = read_tiebreak(a.tune_dir)
     t = cfg["tune"]
     feet = t["feet"]
-    keys = [c for c in rows[0].keys() if c not in ("foot", "round", "candidate", "objective", "falls", "sim_errors",
-                                                    "runs", "distance_m", "distance_share")] if rows else []
+    keys = tuned_keys(rows)
     for f in FRACTIONS:
         n = max(1, math.ceil(f * t["budget"]))
         picks = {foot: best_within(rows, foot, n, tiebreak) for foot in feet}
@@ -113,16 +118,29 @@ def main():
         conf = out + ".toml"
         with open(conf, "w") as fh:
             fh.write(ranking_config(os.path.join(a.tune_dir, "tune-config.toml"), picks, keys))
-        cmd = [a.hopbench, "run", conf, "--out", out, "--progress", "never", "--seed", str(t["validation_seed"]),
-               "--terrains", str(t["validation_terrains"]), "--feet", ",".join(feet), "--threads", str(a.threads)]
-        if t.get("terrain_class", "mix") != "mix":
-            for c in cfg["terrain"]["classes"]:
-                cmd += ["--set", f"terrain.classes.{c}={1.0 if c == t['terrain_class'] else 0.0}"]
-        if os.path.isfile(os.path.join(out, "manifest.json")):
-            cmd.append("--resume")
-        if subprocess.run(cmd).returncode != 0:
-            fail(f"the ranking batch {out} failed: {' '.join(cmd)}")
-        report(out, feet, f, n)
+        run_batch(a, cfg, conf, out, t["validation_seed"], t["validation_terrains"], "the ranking batch")
+        report(out, feet, f"budget {f:g} ({n} evaluations per foot)")
+
+
+def tuned_keys(rows):
+    """The tuned keys of tune.csv: its columns but the evaluation's own."""
+    own = ("foot", "round", "candidate", "objective", "falls", "sim_errors", "runs", "distance_m", "distance_share")
+    return [c for c in rows[0].keys() if c not in own] if rows else []
+
+
+def run_batch(a, cfg, conf, out, seed, terrains, what):
+    """`hopbench run conf` on `terrains` terrains of `seed` with the tune's feet (and its terrain class),
+    into `out`; resumed when a batch is there. `a`: the parsed --hopbench and --threads."""
+    t = cfg["tune"]
+    cmd = [a.hopbench, "run", conf, "--out", out, "--progress", "never", "--seed", str(seed),
+           "--terrains", str(terrains), "--feet", ",".join(t["feet"]), "--threads", str(a.threads)]
+    if t.get("terrain_class", "mix") != "mix":
+        for c in cfg["terrain"]["classes"]:
+            cmd += ["--set", f"terrain.classes.{c}={1.0 if c == t['terrain_class'] else 0.0}"]
+    if os.path.isfile(os.path.join(out, "manifest.json")):
+        cmd.append("--resume")
+    if subprocess.run(cmd).returncode != 0:
+        fail(f"{what} {out} failed: {' '.join(cmd)}")
 
 
 def ranking(out, feet):
@@ -145,9 +163,9 @@ def ranking(out, feet):
     return own, rank, pairs
 
 
-def report(out, feet, f, n):
+def report(out, feet, title):
     own, rank, pairs = ranking(out, feet)
-    print(f"budget {f:g} ({n} evaluations per foot), held-out terrains: {out}")
+    print(f"{title}, held-out terrains: {out}")
     for foot in sorted(feet, key=lambda x: (int(own[x]["falls"]), x)):
         s = own[foot]
         print(f"  {rank[foot]}. foot {foot}: falls {s['falls']}/{s['runs']} = {float(s['fall_rate']):.3f} "
