@@ -88,15 +88,15 @@ def select(runs_csv, cands, cfg):
     with open(runs_csv, newline="") as fh:
         runs = list(csv.DictReader(fh))
     t = cfg["tune"]
+    full = abs(cfg["controller"]["desired_speed"]) * cfg["batch"]["duration_s"]  # the config's, as the tune's
     rows, kept = [], {}
     for foot in t["feet"]:
         best = None
         for name, i, src, row in cands:
-            speed = float(row.get("controller.desired_speed") or cfg["controller"]["desired_speed"])
             mine = [r for r in runs if r["foot"] == foot and r["variant"] == name]
             if not mine:
                 fail(f"{runs_csv}: no runs of foot {foot}, variant {name}")
-            s = objective(mine, abs(speed) * cfg["batch"]["duration_s"], t["distance_weight"])
+            s = objective(mine, full, t["distance_weight"])
             rows.append({"foot": foot, "candidate": name, "tune": i, "values_of": src, "objective": s[0],
                          "falls": s[1], "sim_errors": s[2], "runs": s[3], "distance_m": s[4], "distance_share": s[5]})
             if best is None or s[0] < best[0]:
