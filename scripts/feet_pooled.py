@@ -16,22 +16,21 @@ seed S (the first tune's tie-break seed, 3003; a training or held-out seed is re
 Each (foot, candidate) is scored by the tune's objective (docs/tuning.md, "The objective"), and each
 foot keeps its lowest (the earliest, in tune and then foot order, of equal scores): DIR/selection.csv.
 The feet at their kept values then run on the held-out terrains, paired by terrain: DIR/ranking,
-read and printed as scripts/feet_tuned.py reads its ranking batches.
+read and printed as scripts/feet_tuned.py reads its ranking batches. DIR is made, or is an empty
+folder, or one this script wrote (its .feet_pooled file), and is locked while the script runs; else
+exit 2, and nothing is written on any refusal.
 """
 import argparse
 import csv
+import fcntl
 import os
-import sys
 import tomllib
 
 import feet_tuned as FT
+from feet_tuned import fail
 
 SHARED_TUNE_KEYS = ("feet", "terrain_class", "validation_terrains", "validation_seed", "distance_weight")
-
-
-def fail(msg):
-    print(f"feet_pooled.py: {msg}", file=sys.stderr)
-    sys.exit(2)
+MARK = ".feet_pooled"  # in DIR: the folder is this script's, and its lock
 
 
 def check_same_scenario(tunes):
@@ -55,6 +54,26 @@ def check_same_scenario(tunes):
         for k in sorted(set(a) | set(b)):
             if a.get(k) != b.get(k):
                 fail(f"{d} is not a tune of {d0}'s scenario: {k} = {b.get(k)!r} there, {a.get(k)!r} in {d0}")
+
+
+def claim_out(path):
+    """DIR for the script's files: made when absent; an existing one must be empty or this script's (its
+    MARK file), so that no file of the user's is replaced. Locked while the script runs (flock on MARK):
+    a second process on DIR exits 2. Returns the open MARK, to be held."""
+    if not path:
+        fail("--out '': an empty path")
+    if os.path.lexists(path) and not os.path.isdir(path):
+        fail(f"--out {path}: not a folder")
+    mark = os.path.join(path, MARK)
+    if os.path.isdir(path) and os.listdir(path) and not os.path.isfile(mark):
+        fail(f"--out {path}: a folder that feet_pooled.py did not write (no {MARK}); give a new or empty one")
+    os.makedirs(path, exist_ok=True)
+    fh = open(mark, "a")
+    try:
+        fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        fail(f"--out {path}: another feet_pooled.py runs there")
+    return fh
 
 
 def candidates(tunes):
@@ -139,9 +158,7 @@ def main():
     terrains = a.terrains if a.terrains is not None else t["validation_terrains"]
     if terrains < 1:
         fail(f"--terrains {terrains}: at least 1")
-    if os.path.exists(a.out) and not os.path.isdir(a.out):
-        fail(f"--out {a.out}: not a folder")
-    os.makedirs(a.out, exist_ok=True)
+    lock = claim_out(a.out)  # noqa: F841 (held until the script ends)
     cands = candidates(tunes)
     keys = list(dict.fromkeys(k for _, _, rows in tunes for k in FT.tuned_keys(rows)))
     base = os.path.join(tunes[0][0], "tune-config.toml")

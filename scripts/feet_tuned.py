@@ -27,7 +27,7 @@ FRACTIONS = (0.25, 0.5, 1.0)
 
 
 def fail(msg):
-    print(f"feet_tuned.py: {msg}", file=sys.stderr)
+    print(f"{os.path.basename(sys.argv[0])}: {msg}", file=sys.stderr)  # this script's name, or feet_pooled.py's
     sys.exit(2)
 
 

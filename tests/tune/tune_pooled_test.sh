@@ -3,8 +3,9 @@
 # several searches") on two small tunes of feet-tuned.toml, one by the simplex and one by CMA-ES: its
 # objective is the tune's (every evaluation of both tune.csv scored again from its runs.csv); each
 # foot runs every tune's pick of every foot on the selection terrains, and keeps the one of least
-# objective there; the ranking batch holds the kept values; a training or held-out seed, or a tune of
-# another scenario, exits 2 and writes nothing.
+# objective there; the ranking batch holds the kept values; a training or held-out seed, a tune of
+# another scenario, an --out that is not its own, or a second process there exits 2 and writes nothing;
+# run again, it resumes to the same selection.
 set -u
 hop="$1"; src="$2"; scratch="$3"
 rm -rf "$scratch"; mkdir -p "$scratch"; cd "$scratch" || exit 1
@@ -30,7 +31,29 @@ out=$(python3 "${pooled[@]}" --out bad-other nm other 2>&1); rc=$?
 grep -qF "batch.duration_s" <<<"$out" || say "a tune of another scenario: the message names no key: $out"
 [ ! -e bad-other ] || say "a tune of another scenario: bad-other was written"
 
+# --out: "", a file, a fifo, a dangling link, a folder of the user's: exit 2, nothing replaced or written
+echo mine > file.txt; mkfifo fifo; ln -s nowhere dangling; mkdir users; echo mine > users/notes.txt
+for o in "" file.txt fifo dangling users; do
+  out=$(timeout 60 python3 "${pooled[@]}" --out "$o" nm cm 2>&1); rc=$?
+  [ "$rc" = 2 ] || say "--out '$o': exit $rc, not 2 ($out)"
+  grep -qF -- "--out" <<<"$out" || say "--out '$o': the message names no --out: $out"
+done
+[ "$(cat file.txt)" = mine ] && [ "$(ls users)" = notes.txt ] && [ "$(cat users/notes.txt)" = mine ] ||
+  say "--out: a user's file was changed"
+[ -p fifo ] && [ -L dangling ] && [ ! -e nowhere ] || say "--out: the fifo or the dangling link was changed"
+
 python3 "${pooled[@]}" --out p --terrains 5 nm cm > p.log 2>&1 || say "feet_pooled.py: exit $? ($(tail -3 p.log))"
+# a second process on the folder while one holds it: exit 2
+out=$(python3 -c 'import fcntl, subprocess, sys
+fh = open("p/.feet_pooled", "a"); fcntl.flock(fh, fcntl.LOCK_EX)
+r = subprocess.run(sys.argv[1:], capture_output=True, text=True); print(r.returncode, r.stderr)' \
+  python3 "${pooled[@]}" --out p --terrains 5 nm cm 2>&1)
+[ "${out%% *}" = 2 ] && grep -qF "another feet_pooled.py runs there" <<<"$out" ||
+  say "a second process on p: $out"
+# run again on its own folder: both batches resume, the same selection
+cp p/selection.csv first-selection.csv
+python3 "${pooled[@]}" --out p --terrains 5 nm cm > p2.log 2>&1 || say "again on p: exit $? ($(tail -3 p2.log))"
+cmp -s first-selection.csv p/selection.csv || say "again on p: another selection.csv"
 [ -f p/selection.csv ] || { say "no selection.csv ($(tail -3 p.log))"; exit 1; }
 grep -q "pooled over 2 tunes" p.log || say "no ranking printed: $(tail -3 p.log)"
 
